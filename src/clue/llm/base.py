@@ -1,0 +1,54 @@
+"""The LLM seam: chat messages in, text and usage out.
+
+Backends live beside this file: ``openai_compat`` (any OpenAI-compatible server:
+OpenAI, vLLM, Ollama, llama.cpp), ``scripted`` (replays recorded replies, for tests)
+and ``manual`` (a person types the reply).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal, Protocol
+
+
+@dataclass(frozen=True)
+class Message:
+    role: Literal["system", "user", "assistant"]
+    content: str
+
+
+@dataclass
+class Usage:
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    latency_s: float = 0.0
+    estimated: bool = False  # True when counted locally rather than reported by an API
+
+    @property
+    def total_tokens(self) -> int:
+        return self.prompt_tokens + self.completion_tokens
+
+    def __add__(self, other: Usage) -> Usage:
+        return Usage(self.prompt_tokens + other.prompt_tokens,
+                     self.completion_tokens + other.completion_tokens,
+                     self.latency_s + other.latency_s,
+                     self.estimated or other.estimated)
+
+
+@dataclass
+class Reply:
+    text: str
+    usage: Usage = field(default_factory=Usage)
+
+
+class LLMError(RuntimeError):
+    """A backend failure that retrying did not fix (auth, missing key, server down)."""
+
+
+class LLM(Protocol):
+    """A chat model. ``schema`` is a JSON schema the reply must follow; backends that
+    support structured output pass it on, the others ignore it (callers validate)."""
+
+    name: str
+
+    def complete(self, messages: list[Message], schema: dict[str, Any] | None = None) -> Reply: ...

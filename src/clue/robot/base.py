@@ -1,0 +1,49 @@
+"""The robot seam: what CLUE asks of any robot, simulated or real.
+
+Every behaviour returns an :class:`~clue.types.Outcome` (success, distance, duration,
+why it failed, frames captured on the way) instead of raising for ordinary failures,
+so the policy can read the failure as an observation and replan. A real robot adapter
+(e.g. Spot with Nav2 and its arm SDK) implements the same six methods.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from clue.types import Frame, Outcome, Pose2D
+
+
+class Robot(Protocol):
+    def pose(self) -> Pose2D:
+        """Current pose from odometry (assumed reliable, as in the paper)."""
+        ...
+
+    def capture(self) -> Frame:
+        """One RGB-D frame from the current pose."""
+        ...
+
+    def look_around(self) -> Outcome:
+        """Turn in place through 360°, capturing frames."""
+        ...
+
+    def goto(self, xy: NDArray[np.float64], face: NDArray[np.float64] | None = None) -> Outcome:
+        """Drive to ``xy`` (capturing frames on the way); end facing ``face`` if given."""
+        ...
+
+    def face(self, xy: NDArray[np.float64]) -> Outcome:
+        """Turn in place towards a point."""
+        ...
+
+    def grasp(self, target: NDArray[np.float64]) -> Outcome:
+        """Pick up the object at a map-frame point (x, y[, z])."""
+        ...
+
+    def place(self, target: NDArray[np.float64]) -> Outcome:
+        """Put the held object down at a map-frame point (x, y)."""
+        ...
+
+    def holding(self) -> bool:
+        ...

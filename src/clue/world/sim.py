@@ -1,0 +1,230 @@
+"""The simulated world: a scene's mutable state, its renderer and its ground truth.
+
+``SimWorld`` owns where every object is now, what the robot holds, and the camera.
+Its :class:`SimTruth` is the only door to that state, used by the simulated robot,
+the simulated sensors and the benchmark grader.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from numpy.typing import NDArray
+from shapely import Point, Polygon
+
+from clue.planning.grid import FREE, OCCUPIED, Grid2D
+from clue.types import Frame, Pose2D
+from clue.world.render import Camera, SceneModel
+from clue.world.scene import (
+    ROBOT_HEIGHT,
+    Scene,
+    SceneObject,
+    object_base_z,
+    part_footprints,
+)
+from clue.world.truth import ObjectState
+
+
+@dataclass
+class _Placed:
+    position: NDArray[np.float64]  # base centre
+    yaw: float
+
+
+@dataclass(frozen=True)
+class CameraConfig:
+    width: int = 320
+    height: int = 240
+    hfov_deg: float = 90.0
+    mount_height: float = 1.0  # Spot's ZED 2i sits about 1 m above the floor
+    max_depth: float = 10.0
+
+
+class SimWorld:
+    """A scene made live: object poses that change, a held object, a camera."""
+
+    def __init__(self, scene: Scene, camera: CameraConfig | None = None) -> None:
+        self.scene = scene
+        self.camera_config = camera or CameraConfig(
+            max_depth=20.0 if scene.outdoor else 10.0)
+        self._model = SceneModel(scene)
+        self._camera: Camera | None = None
+        self._initial: dict[str, _Placed] = {}
+        self._now: dict[str, _Placed] = {}
+        for o in scene.objects:
+            p = _Placed(np.array([o.pose.x, o.pose.y, object_base_z(scene, o)]),
+                        float(np.deg2rad(o.pose.yaw_deg)))
+            self._initial[o.name] = p
+            self._now[o.name] = _Placed(p.position.copy(), p.yaw)
+        self.held: str | None = None
+        self.truth = SimTruth(self)
+        x0, y0, _, _ = scene.bounds
+        self._grid_origin = (x0, y0)
+        self._static = self._rasterise_static()
+        self._grid: Grid2D | None = None
+
+    # ------------------------------------------------------------------ geometry
+
+    def _grid_shape(self) -> tuple[int, int]:
+        x0, y0, x1, y1 = self.scene.bounds
+        r = self.scene.grid_resolution
+        return int(np.ceil((y1 - y0) / r)), int(np.ceil((x1 - x0) / r))
+
+    def _cell_centres(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        h, w = self._grid_shape()
+        r = self.scene.grid_resolution
+        xs = self._grid_origin[0] + (np.arange(w) + 0.5) * r
+        ys = self._grid_origin[1] + (np.arange(h) + 0.5) * r
+        gx, gy = np.meshgrid(xs, ys)
+        return gx, gy
+
+    def _rasterise(self, polys: list[Polygon]) -> NDArray[np.bool_]:
+        gx, gy = self._cell_centres()
+        out = np.zeros(gx.shape, dtype=bool)
+        r = self.scene.grid_resolution
+        for poly in polys:
+            # Grow by half a cell so thin parts (table legs, walls) are never missed.
+            poly = poly.buffer(r * 0.5)
+            bx0, by0, bx1, by1 = poly.bounds
+            sel = (gx >= bx0) & (gx <= bx1) & (gy >= by0) & (gy <= by1)
+            if sel.any():
+                out[sel] |= shapely.contains_xy(poly, gx[sel], gy[sel])
+        return out
+
+    def _rasterise_static(self) -> NDArray[np.bool_]:
+        return self._rasterise([w.footprint() for w in self.scene.walls])
+
+    def footprints(self, name: str) -> list[tuple[Polygon, float, float]]:
+        """Current world footprints of an object's parts with absolute z ranges."""
+        o = self.scene.by_name[name]
+        p = self._now[name]
+        return [(fp, p.position[2] + z0, p.position[2] + z1)
+                for fp, z0, z1 in part_footprints(o, p.position[0], p.position[1],
+                                                  float(np.rad2deg(p.yaw)))]
+
+    def footprint(self, name: str) -> Polygon:
+        return shapely.union_all([fp for fp, _, _ in self.footprints(name)])
+
+    def occupancy(self) -> Grid2D:
+        """The true occupancy grid: walls and everything (not held) below robot height."""
+        if self._grid is None:
+            polys = [fp for o in self.scene.objects if o.name != self.held
+                     for fp, z0, _ in self.footprints(o.name) if z0 < ROBOT_HEIGHT]
+            occ = self._static | self._rasterise(polys)
+            data = np.where(occ, OCCUPIED, FREE).astype(np.int8)
+            self._grid = Grid2D(data, self._grid_origin, self.scene.grid_resolution)
+        return self._grid
+
+    # ------------------------------------------------------------------ state
+
+    def move_object(self, name: str, position: NDArray[np.float64], yaw: float) -> None:
+        self._now[name] = _Placed(np.asarray(position, dtype=np.float64).copy(), float(yaw))
+        self._model.set_object_pose(name, self._now[name].position, yaw)
+        self._grid = None
+
+    def object_position(self, name: str) -> NDArray[np.float64]:
+        return self._now[name].position.copy()
+
+    def initial_position(self, name: str) -> NDArray[np.float64]:
+        return self._initial[name].position.copy()
+
+    def object_yaw(self, name: str) -> float:
+        return self._now[name].yaw
+
+    # ------------------------------------------------------------------ sensing
+
+    def render(self, pose: Pose2D, timestamp: float = 0.0, pitch: float = 0.0) -> Frame:
+        """Capture a frame from the robot's camera at ``pose``."""
+        if self._camera is None:
+            c = self.camera_config
+            self._camera = Camera(self._model, c.width, c.height, c.hfov_deg, c.max_depth)
+        cam = self._camera
+        cam.place(np.array([pose.x, pose.y, self.camera_config.mount_height]), pose.yaw, pitch)
+        rgb, depth, inst = cam.render()
+        return Frame(rgb=rgb, depth=depth, intrinsics=cam.intrinsics,
+                     cam_to_world=cam.cam_to_world.copy(), timestamp=timestamp, instance=inst)
+
+    def close(self) -> None:
+        if self._camera is not None:
+            self._camera.close()
+            self._camera = None
+
+    def __enter__(self) -> SimWorld:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class SimTruth:
+    """Ground truth of a :class:`SimWorld` (see :class:`clue.world.truth.GroundTruth`)."""
+
+    def __init__(self, world: SimWorld) -> None:
+        self._w = world
+        sc = world.scene
+        self._names = ["floor", "wall", *(o.name for o in sc.objects), *(a.name for a in sc.areas)]
+        self._appearance = [sc.surfaces.floor, sc.surfaces.wall,
+                            *(o.appearance for o in sc.objects),
+                            *(a.appearance or sc.surfaces.floor for a in sc.areas)]
+
+    @property
+    def instance_names(self) -> list[str]:
+        return self._names
+
+    @property
+    def instance_appearance(self) -> list[str]:
+        return self._appearance
+
+    @property
+    def scene(self) -> Scene:
+        return self._w.scene
+
+    def object(self, name: str) -> SceneObject:
+        return self._w.scene.by_name[name]
+
+    def covered_by(self, name: str) -> str | None:
+        """The occluder over ``name`` now: one that covers it, is not held, and still
+        sits where it hides it."""
+        pos = self._w.object_position(name)
+        for o in self._w.scene.objects:
+            if o.covers == name and self._w.held != o.name:
+                if np.linalg.norm(self._w.object_position(o.name)[:2] - pos[:2]) < 0.25:
+                    return o.name
+        return None
+
+    def state(self, name: str) -> ObjectState:
+        o = self._w.scene.by_name[name]
+        return ObjectState(name=name, category=o.category,
+                           position=self._w.object_position(name),
+                           yaw=self._w.object_yaw(name), held=self._w.held == name,
+                           covered_by=self.covered_by(name))
+
+    def held_object(self) -> str | None:
+        return self._w.held
+
+    def object_near(self, xy: NDArray[np.float64], radius: float = 1.0) -> str | None:
+        """The object a map coordinate refers to.
+
+        Distances are to an object's footprint now and where it started (a node made
+        before an object was moved still refers to it). Among objects equally close
+        (a point inside a tarp and the barrel under it), the smallest footprint wins:
+        it is the most specific referent.
+        """
+        pt = Point(float(xy[0]), float(xy[1]))
+        best: list[tuple[float, float, str]] = []
+        for o in self._w.scene.objects:
+            now = self._w.footprint(o.name)
+            d = pt.distance(now)
+            init = self._w.initial_position(o.name)
+            if not np.allclose(init, self._w.object_position(o.name)):
+                start_fp = shapely.union_all([fp for fp, _, _ in part_footprints(o)])
+                d = min(d, pt.distance(start_fp))
+            if d <= radius:
+                best.append((d, now.area, o.name))
+        if not best:
+            return None
+        dmin = min(b[0] for b in best)
+        close = [b for b in best if b[0] <= dmin + 0.05]
+        return min(close, key=lambda b: b[1])[2]

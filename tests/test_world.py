@@ -1,0 +1,163 @@
+"""The simulated world: rendering geometry, instance ids, navigation, manipulation."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from clue.robot.sim import SimRobot
+from clue.types import Pose2D
+from clue.world.scene import load_scene
+from clue.world.sim import SimWorld
+
+TINY = Path(__file__).parent / "data" / "tiny.yaml"
+
+
+@pytest.fixture()
+def world() -> SimWorld:
+    w = SimWorld(load_scene(TINY))
+    yield w
+    w.close()
+
+
+def test_depth_is_metric_against_known_wall(world: SimWorld) -> None:
+    # Facing +x from x=1: the east wall's inner face is at x = 6 - 0.075.
+    f = world.render(Pose2D(1.0, 2.0, 0.0))
+    h, w = f.depth.shape
+    assert f.depth[h // 2, w // 2] == pytest.approx(4.925, abs=0.01)
+    # Depth is z-depth: the same wall 20 px off-centre is at the same depth.
+    assert f.depth[h // 2 - 20, w // 2] == pytest.approx(4.925, abs=0.01)
+    # Back-projection puts the centre pixel on the wall plane, 1 m up.
+    pts, idx = f.points_world()
+    centre = np.nonzero(idx == (h // 2) * w + w // 2)[0][0]
+    assert pts[centre] == pytest.approx([5.925, 2.0, 1.0], abs=0.02)
+
+
+def test_floor_depth_matches_camera_height(world: SimWorld) -> None:
+    f = world.render(Pose2D(1.0, 2.0, 0.0))
+    k = f.intrinsics
+    v = f.depth.shape[0] - 5
+    # A floor pixel at row v is seen at z-depth h * fy / (v - cy) for a level camera.
+    expected = 1.0 * k.fy / (v - k.cy)
+    assert f.depth[v, k.width // 2] == pytest.approx(expected, rel=0.02)
+
+
+def test_instance_ids_map_back_to_object_names(world: SimWorld) -> None:
+    names = world.truth.instance_names
+    # Look straight at barrel_1 at (4.5, 1.0) from 2.5 m.
+    f = world.render(Pose2D(2.0, 1.0, 0.0))
+    assert f.instance is not None
+    centre = int(f.instance[f.depth.shape[0] // 2 + 30, f.depth.shape[1] // 2])
+    assert names[centre] == "barrel_1"
+    assert world.truth.instance_appearance[centre] == "blue plastic barrel"
+    assert names[int(f.instance[-1, 0])] == "floor"
+    visible = {names[i] for i in np.unique(f.instance) if i >= 0}
+    assert "barrel_2" not in visible  # hidden under the tarp
+
+
+def test_goto_reaches_goal_and_captures_frames(world: SimWorld) -> None:
+    robot = SimRobot(world)
+    out = robot.goto(np.array([3.0, 3.3]), face=np.array([4.5, 3.0]))
+    assert out.success, out.reason
+    assert robot.pose().xy == pytest.approx([3.0, 3.3])
+    assert out.distance_m >= math.dist((1.0, 2.0), (3.0, 3.3)) - 1e-6
+    assert out.duration_s >= out.distance_m / robot.config.speed
+    # a frame every ~0.5 m plus turns plus the final one
+    assert len(out.frames) >= int(out.distance_m / 0.5)
+
+
+def test_goto_failures_say_why(world: SimWorld) -> None:
+    robot = SimRobot(world)
+    inside = robot.goto(np.array([4.5, 1.0]))
+    assert not inside.success and "obstacle" in inside.reason
+    outside = robot.goto(np.array([9.0, 1.0]))
+    assert not outside.success and "outside" in outside.reason
+    assert robot.pose().xy == pytest.approx([1.0, 2.0])  # did not move
+
+
+def test_goto_unreachable_goal(tmp_path: Path) -> None:
+    # A closed inner room: its inside is free but cannot be reached from the start.
+    text = TINY.read_text().replace(
+        "areas:",
+        "  - {from: [3.2, 1.6], to: [3.2, 3.8]}\n  - {from: [3.2, 3.8], to: [5.9, 3.8]}\n"
+        "  - {from: [5.9, 3.8], to: [5.9, 1.6]}\n  - {from: [5.9, 1.6], to: [3.2, 1.6]}\nareas:")
+    p = tmp_path / "closed.yaml"
+    p.write_text(text)
+    with SimWorld(load_scene(p)) as w:
+        out = SimRobot(w).goto(np.array([3.7, 2.2]))
+    assert not out.success and "unreachable" in out.reason
+
+
+def test_grasp_failure_modes(world: SimWorld) -> None:
+    robot = SimRobot(world)
+    far = robot.grasp(np.array([2.5, 0.6]))  # the mug, 2 m away
+    assert not far.success and "reach" in far.reason
+    assert robot.goto(np.array([3.8, 1.0])).success
+    fixed = robot.grasp(np.array([4.5, 1.0]))  # barrel_1 is not graspable
+    assert not fixed.success and "cannot be grasped" in fixed.reason
+    nothing = robot.grasp(np.array([3.8, 2.0]))
+    assert not nothing.success and "nothing" in nothing.reason
+    assert not robot.place(np.array([3.0, 2.0])).success  # holding nothing
+
+
+def test_grasp_covered_object_fails_until_cover_lifted(world: SimWorld) -> None:
+    robot = SimRobot(world)
+    assert robot.goto(np.array([3.6, 3.0]), face=np.array([4.5, 3.0])).success
+    assert world.truth.covered_by("barrel_2") == "tarp_1"
+    # The gripper closing at the barrel's location gets the tarp on top of it.
+    out = robot.grasp(np.array([4.5, 3.0]))
+    assert out.success and world.truth.held_object() == "tarp_1"
+    assert world.truth.covered_by("barrel_2") is None
+    again = robot.grasp(np.array([4.5, 3.0]))
+    assert not again.success and "already holding" in again.reason
+
+
+def test_lifting_occluder_reveals_what_it_covers(world: SimWorld) -> None:
+    robot = SimRobot(world)
+    names = world.truth.instance_names
+    assert robot.goto(np.array([3.2, 3.0]), face=np.array([4.5, 3.0])).success
+    before = {names[i] for i in np.unique(robot.capture().instance) if i >= 0}
+    assert "tarp_1" in before and "barrel_2" not in before
+    assert robot.grasp(np.array([4.5, 3.0])).success
+    after = {names[i] for i in np.unique(robot.capture().instance) if i >= 0}
+    assert "barrel_2" in after and "tarp_1" not in after  # carried out of view
+    # put it down beside the robot; it stays there and the barrel stays uncovered
+    placed = robot.place(np.array([3.2, 2.0]))
+    assert placed.success, placed.reason
+    assert world.object_position("tarp_1")[:2] == pytest.approx([3.2, 2.0])
+    assert world.truth.covered_by("barrel_2") is None
+
+
+def test_held_object_moves_with_robot(world: SimWorld) -> None:
+    robot = SimRobot(world)
+    assert robot.goto(np.array([2.5, 1.45]), face=np.array([2.5, 0.6])).success
+    assert robot.grasp(np.array([2.5, 0.6])).success  # the mug on the table
+    assert robot.goto(np.array([1.0, 3.0])).success
+    assert np.linalg.norm(world.object_position("mug_1")[:2] - robot.pose().xy) < 1.0
+    # place it on the table: it stands on the table top
+    assert robot.goto(np.array([2.2, 1.5]), face=np.array([2.2, 0.6])).success
+    out = robot.place(np.array([2.2, 0.6]))
+    assert out.success, out.reason
+    assert world.object_position("mug_1")[2] == pytest.approx(0.75)
+    assert world.truth.object_near(np.array([2.2, 0.6])) == "mug_1"
+
+
+def test_object_near_prefers_the_specific_referent(world: SimWorld) -> None:
+    assert world.truth.object_near(np.array([4.5, 3.0])) == "barrel_2"  # not the tarp
+    assert world.truth.object_near(np.array([4.5, 1.6])) == "barrel_1"
+    assert world.truth.object_near(np.array([1.0, 2.0]), radius=0.5) is None
+
+
+def test_look_around_covers_360_degrees(world: SimWorld) -> None:
+    robot = SimRobot(world)
+    out = robot.look_around()
+    yaws = []
+    for f in out.frames:
+        fwd = f.cam_to_world[:3, 2]
+        yaws.append(math.atan2(fwd[1], fwd[0]))
+    gaps = np.diff(np.sort(np.mod(yaws, 2 * math.pi)))
+    assert len(out.frames) == 12 and gaps.max() < math.radians(45)
+    assert robot.pose().yaw == pytest.approx(0.0, abs=1e-6)
