@@ -6,13 +6,17 @@ import json
 import math
 import sys
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.console import Console
 from rich.table import Table
 
 from clue.world.scene import SceneError, builtin_scene_names, resolve_scene
+
+if TYPE_CHECKING:
+    from clue.episode import StepRecord
+    from clue.run import EpisodeRun
 
 app = typer.Typer(no_args_is_help=True, add_completion=False,
                   help="CLUE: closed-loop contextual uncertainty resolution.")
@@ -85,8 +89,9 @@ def world_view(env: Annotated[str, typer.Argument(help="built-in name or scene f
 
 
 @bench_app.command("perf")
-def bench_perf(as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False
-               ) -> None:
+def bench_perf(
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+) -> None:
     """Performance figures of this machine: rendering, planning, mapping."""
     from clue.bench.perf import perf_sections
 
@@ -102,24 +107,134 @@ def bench_perf(as_json: Annotated[bool, typer.Option("--json", help="print one J
         console.print(t)
 
 
-def _mount_optional() -> None:
-    """Sub-commands whose modules may be absent in a partial install."""
-    try:
-        from clue.mapping.cli import map_app
-    except ImportError:
-        return
+def _trace(rec: StepRecord) -> None:
+    """One step of the live trace: hypothesis, action, what came of it."""
+    from clue.policy.hypothesis import Hypothesis
+
+    from rich.markup import escape
+
+    hyp = Hypothesis.model_validate(rec.hypothesis).summary() if rec.hypothesis else "-"
+    console.print(f"[bold cyan]step {rec.step}[/]  [dim]{escape(hyp)}[/]", highlight=False)
+    console.print(f"  [bold]{escape(rec.action)}[/]", highlight=False)
+    result = rec.result if len(rec.result) < 600 else rec.result[:600] + " …"
+    tag = "[red]REJECTED:[/]" if rec.rejected else "[green]→[/]"
+    console.print(f"  {tag} {escape(result)}", highlight=False)
+    for note in rec.notes:
+        if note.startswith("re-asked"):
+            console.print(f"  [yellow]{escape(note)}[/]", highlight=False)
+
+
+def _report(run: EpisodeRun) -> None:
+    r = run.result
+    t = Table(title="episode", show_header=False)
+    t.add_row("answer", r.answer_text or f"(none: {r.end_reason})")
+    t.add_row("answer refers to", ", ".join(r.answer_nodes) or "-")
+    if run.grade is not None:
+        ok = "[green]success[/]" if run.grade.success else "[red]failure[/]"
+        t.add_row("graded", f"{ok} — {run.grade.reason}")
+    else:
+        t.add_row("graded", "n/a (free-form task: use --task ID for one with a success condition)")
+    est = " (estimated: counted locally)"
+    t.add_row("actions", f"{r.actions} ({r.end_reason})")
+    t.add_row("time", f"{r.time_s:.1f} s simulated behaviours + model latency "
+              f"(wall {r.wall_time_s:.1f} s)")
+    t.add_row("LLM calls / tokens", f"{r.llm_calls} / {r.llm_tokens}"
+              + (est if r.llm_tokens_estimated else ""))
+    t.add_row("VLM calls / tokens", f"{r.vlm_calls} / {r.vlm_tokens}"
+              + (est if r.vlm_tokens_estimated else ""))
+    if r.error:
+        t.add_row("error", r.error)
+    if run.log_path:
+        t.add_row("log", str(run.log_path))
+    console.print(t)
+
+
+@app.command("run")
+def run_cmd(
+    instruction: Annotated[str | None, typer.Argument(help="the task, in natural language")] = None,
+    env: Annotated[str, typer.Option(help="built-in environment or scene file")] = "lab",
+    task: Annotated[str | None, typer.Option(help="a benchmark task id or task file instead "
+                                                  "of INSTRUCTION (graded)")] = None,
+    llm: Annotated[str, typer.Option(help="rule (offline) | openai:MODEL | URL#MODEL | "
+                                          "openai:MODEL@URL | manual | scripted:PATH")] = "rule",
+    vlm: Annotated[str, typer.Option(help="sim | openai:MODEL | URL#MODEL")] = "sim",
+    budget: Annotated[int, typer.Option(min=1, help="action budget N")] = 20,
+    log: Annotated[Path, typer.Option(help="directory for the JSONL episode log")] = Path("runs"),
+    png: Annotated[Path | None, typer.Option(help="top-down picture of the episode")] = None,
+) -> None:
+    """Hand the robot a task and watch it resolve it, step by step."""
+    from clue.bench.tasks import load_tasks
+    from clue.run import run_episode
+
+    t = None
+    if task is not None:
+        t = load_tasks([task])[0]
+        instruction = t.instruction
+    if not instruction:
+        raise typer.BadParameter("give INSTRUCTION or --task")
+    log_path = _log_path(log, t.id if t else "run")
+    if llm == "rule":
+        console.print("[yellow]policy: offline rule-based policy (no LLM); pass --llm to use "
+                      "a model[/]")
+    console.print(f"[bold]task:[/] {instruction}  [dim]({t.env if t else env})[/]")
+    run = run_episode(instruction, env, llm=llm, vlm=vlm, budget=budget, task=t,
+                      log_path=log_path, on_step=_trace)
+    _report(run)
+    if png is not None:
+        from clue.episode_plot import save_episode_plot
+
+        save_episode_plot(run, png)
+        console.print(f"picture -> [bold]{png}[/]")
+
+
+@app.command("demo")
+def demo_cmd(out: Annotated[Path, typer.Option(help="directory for the log and picture")] =
+             Path("demo")) -> None:
+    """Offline demo: "locate the barrel with the hazardous content" in the lab."""
+    from clue.bench.tasks import load_tasks
+    from clue.episode_plot import save_episode_plot
+    from clue.run import run_episode
+
+    t = load_tasks(["lab_hazardous_barrel"])[0]
+    out.mkdir(parents=True, exist_ok=True)
+    console.print("[yellow]offline demo: rule-based policy and simulated VLM, no API key "
+                  "needed[/]")
+    console.print(f"[bold]task:[/] {t.instruction}  [dim]({t.env})[/]")
+    run = run_episode(t.instruction, t.env, task=t, log_path=out / "episode.jsonl",
+                      on_step=_trace)
+    _report(run)
+    save_episode_plot(run, out / "episode.png")
+    console.print(f"picture -> [bold]{out / 'episode.png'}[/]")
+    if run.grade is None or not run.grade.success:
+        raise typer.Exit(1)
+
+
+def _log_path(directory: Path, stem: str) -> Path:
+    import time
+
+    return directory / f"{time.strftime('%Y%m%d-%H%M%S')}-{stem}.jsonl"
+
+
+def _mount_subapps() -> None:
+    from clue.mapping.cli import map_app
+
     app.add_typer(map_app, name="map")
 
 
-_mount_optional()
+_mount_subapps()
 
 
 def main() -> None:
     """Entry point: user errors print one clear line, never a traceback."""
+    from clue.bench.tasks import TaskError
+    from clue.llm.base import LLMError
+    from clue.llm.factory import SpecError
+    from clue.mapping.language_map import MapFileError
+
     try:
         app()
-    except SceneError as e:
-        Console(stderr=True).print(f"[red]error:[/] {e}")
+    except (SceneError, TaskError, MapFileError, SpecError, LLMError) as e:
+        Console(stderr=True).print(f"[red]error:[/] {e}", highlight=False)
         sys.exit(2)
 
 

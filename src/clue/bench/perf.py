@@ -43,8 +43,8 @@ def cross_map_cells(blocked: np.ndarray) -> tuple[tuple[int, int], tuple[int, in
     return (int(ys[a]), int(xs[a])), (int(ys[b]), int(xs[b]))
 
 
-def world_perf(repeats: int = 5) -> dict[str, float]:
-    out = {
+def world_perf(repeats: int = 5) -> dict[str, float | bool]:
+    out: dict[str, float | bool] = {
         "render_fps_320x240": round(_render_fps("lab", 320, 240), 1),
         "render_fps_640x480": round(_render_fps("lab", 640, 480, frames=100), 1),
     }
@@ -65,11 +65,6 @@ def world_perf(repeats: int = 5) -> dict[str, float]:
 
 def perf_sections() -> list[Callable[[], dict[str, float | bool]]]:
     """The perf sections available in this install, in output order."""
-    sections: list[Callable[[], dict[str, float | bool]]] = [world_perf]  # type: ignore[list-item]
-    try:
-        from clue.bench.perf_map import map_perf
-    except ImportError:
-        pass
-    else:
-        sections.append(map_perf)
-    return sections
+    from clue.bench.perf_map import map_perf
+
+    return [world_perf, map_perf]

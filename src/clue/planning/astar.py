@@ -7,6 +7,7 @@ grid. Flat indices and precomputed neighbour offsets keep the inner loop short.
 from __future__ import annotations
 
 import heapq
+import itertools
 import math
 
 import numpy as np
@@ -109,4 +110,4 @@ def plan_path(grid: Grid2D, blocked: NDArray[np.bool_], start_xy: NDArray[np.flo
 
 
 def path_length(points: list[NDArray[np.float64]]) -> float:
-    return float(sum(np.linalg.norm(b - a) for a, b in zip(points, points[1:], strict=False)))
+    return float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(points)))

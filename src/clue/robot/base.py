@@ -34,7 +34,7 @@ class Robot(Protocol):
         ...
 
     def face(self, xy: NDArray[np.float64]) -> Outcome:
-        """Turn in place towards a point."""
+        """Turn in place towards (x, y); given (x, y, z), also look down at it."""
         ...
 
     def grasp(self, target: NDArray[np.float64]) -> Outcome:

@@ -3,6 +3,7 @@ that can fail the way real manipulation does (out of reach, occluded, not graspa
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -27,6 +28,7 @@ class RobotConfig:
     frame_every_m: float = 0.5
     frame_every_rad: float = math.radians(15)
     look_around_step_rad: float = math.radians(30)
+    max_pitch: float = math.radians(50)  # how far the camera can look down
     arm_reach: float = 1.1  # from the robot centre to the nearest point of the object
     grasp_s: float = 10.0
     place_s: float = 8.0
@@ -111,11 +113,18 @@ class SimRobot:
                        frames=frames)
 
     def face(self, xy: NDArray[np.float64]) -> Outcome:
+        """Turn towards a point; given (x, y, z), also tilt the camera down to it (the
+        last frame is taken looking at it, as for an inspection)."""
         frames: list[Frame] = []
         t0 = self.clock
-        yaw = math.atan2(float(xy[1]) - self._pose.y, float(xy[0]) - self._pose.x)
-        self._turn_to(yaw, frames)
-        frames.append(self.capture())
+        dx, dy = float(xy[0]) - self._pose.x, float(xy[1]) - self._pose.y
+        self._turn_to(math.atan2(dy, dx), frames)
+        pitch = 0.0
+        if len(xy) > 2:
+            drop = self.world.camera_config.mount_height - float(xy[2])
+            pitch = min(max(math.atan2(drop, max(math.hypot(dx, dy), 1e-3)), 0.0),
+                        self.config.max_pitch)
+        frames.append(self.world.render(self._pose, timestamp=self.clock, pitch=pitch))
         return Outcome("face", True, duration_s=self.clock - t0, frames=frames)
 
     def goto(self, xy: NDArray[np.float64], face: NDArray[np.float64] | None = None) -> Outcome:
@@ -128,8 +137,8 @@ class SimRobot:
         if grid.value_at(goal) == OCCUPIED:
             return Outcome(name, False, reason="the goal is inside an obstacle")
         if blocked[grid.to_cell(goal)]:
-            return Outcome(name, False,
-                           reason="the goal is too close to an obstacle for the robot to stand there")
+            return Outcome(name, False, reason="the goal is too close to an obstacle for the "
+                                               "robot to stand there")
         start = self._pose.xy
         path = plan_path(grid, blocked, start, goal)
         if path is None:
@@ -137,7 +146,7 @@ class SimRobot:
         frames: list[Frame] = []
         t0 = self.clock
         since_frame = 0.0
-        for a, b in zip(path, path[1:], strict=False):
+        for a, b in itertools.pairwise(path):
             seg = b - a
             length = float(np.linalg.norm(seg))
             if length < 1e-6:

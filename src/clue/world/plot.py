@@ -12,9 +12,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
-from matplotlib.patches import FancyArrow
+from matplotlib.patches import FancyArrow, Rectangle
 from matplotlib.patches import Polygon as MplPolygon
-from matplotlib.patches import Rectangle
 
 from clue.types import Frame
 from clue.world.scene import Scene, object_footprint
@@ -66,8 +65,11 @@ def plan_figure(scene: Scene) -> Figure:
     h = max(4.0, w * (y1 - y0) / (x1 - x0) + 0.8)
     fig, ax = plt.subplots(figsize=(w, h), dpi=130)
     draw_plan(ax, scene)
-    ax.set_title(f"{scene.name}: {scene.description or ''} "
-                 f"({scene.area_m2:.0f} m², {len(scene.objects)} objects)", fontsize=9)
+    import textwrap
+
+    title = f"{scene.name}: {scene.description or ''} ({scene.area_m2:.0f} m², " \
+            f"{len(scene.objects)} objects)"
+    ax.set_title("\n".join(textwrap.wrap(title, 140)), fontsize=8)
     fig.tight_layout()
     return fig
 

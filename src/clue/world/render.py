@@ -160,6 +160,8 @@ class Camera:
         self._near = float(m.vis.map.znear * ext)
         self._far = float(m.vis.map.zfar * ext)
         self._closed = False
+        self._table_key: tuple[int, int, int] | None = None
+        self._table = np.full(1, -1, dtype=np.int32)
         self.sky_color = np.array([200, 215, 235] if sm.scene.outdoor else [60, 60, 66], np.uint8)
 
     def place(self, position: NDArray[np.float64], yaw: float, pitch: float = 0.0) -> None:
@@ -204,15 +206,26 @@ class Camera:
         seg = np.flipud(self._seg).astype(np.int32)
         segid = seg[..., 0] + (seg[..., 1] << 8) + (seg[..., 2] << 16)  # scene geom index + 1
         n = scn.ngeom
-        table = np.full(n + 1, -1, dtype=np.int32)
-        for gi in range(n):
-            g = scn.geoms[gi]
-            if g.objtype == mujoco.mjtObj.mjOBJ_GEOM:
-                table[gi + 1] = self.sm.geom_instance[g.objid]
+        table = self._instance_table()
         inst = table[np.clip(segid, 0, n)]
         inst[segid > n] = -1
         rgb[inst < 0] = self.sky_color  # background where nothing was hit (no skybox drawn)
         return rgb, depth, inst
+
+    def _instance_table(self) -> NDArray[np.int32]:
+        """Scene-geom index + 1 -> instance id. mjv_updateScene emits the model's geoms
+        in a fixed order, so the table is rebuilt only when that layout changes."""
+        scn = self._scn
+        n = scn.ngeom
+        key = (n, scn.geoms[0].objid if n else -1, scn.geoms[n - 1].objid if n else -1)
+        if self._table_key != key:
+            table = np.full(n + 1, -1, dtype=np.int32)
+            for gi in range(n):
+                g = scn.geoms[gi]
+                if g.objtype == mujoco.mjtObj.mjOBJ_GEOM:
+                    table[gi + 1] = self.sm.geom_instance[g.objid]
+            self._table, self._table_key = table, key
+        return self._table
 
     def close(self) -> None:
         if not self._closed:

@@ -60,7 +60,8 @@ def _parse_color(value: object) -> Color:
                 pass
         if v in NAMED_COLORS:
             return NAMED_COLORS[v]
-        raise ValueError(f"unknown colour {value!r}: use a name ({', '.join(sorted(NAMED_COLORS))}), "
+        names = ", ".join(sorted(NAMED_COLORS))
+        raise ValueError(f"unknown colour {value!r}: use a name ({names}), "
                          "'#rrggbb' or [r, g, b] in 0..1")
     if isinstance(value, list | tuple) and len(value) == 3:
         rgb = tuple(float(c) for c in value)
@@ -317,7 +318,8 @@ def _check(scene: Scene, source: str) -> None:
                 raise SceneError(source, f"objects[{i}].{rel}",
                                  f"{o.name!r} {rel} {target!r}, but no object has that name")
             if target == o.name:
-                raise SceneError(source, f"objects[{i}].{rel}", f"{o.name!r} cannot be {rel} itself")
+                raise SceneError(source, f"objects[{i}].{rel}",
+                                 f"{o.name!r} cannot be {rel} itself")
         if o.on is not None and not scene.by_name[o.on].supports:
             raise SceneError(source, f"objects[{i}].on",
                              f"{o.name!r} is on {o.on!r}, which does not have supports: true")
@@ -327,7 +329,8 @@ def _check(scene: Scene, source: str) -> None:
         while cur.on is not None:
             cur = scene.by_name[cur.on]
             if cur.name in seen:
-                raise SceneError(source, f"objects[{i}].on", f"cycle of 'on' relations through {cur.name!r}")
+                raise SceneError(source, f"objects[{i}].on",
+                                 f"cycle of 'on' relations through {cur.name!r}")
             seen.add(cur.name)
 
     x0, y0, x1, y1 = scene.bounds
@@ -348,7 +351,8 @@ def _check(scene: Scene, source: str) -> None:
         for fp, z0, z1 in part_footprints(o):
             if not world.buffer(_TOL).contains(fp):
                 raise SceneError(source, f"objects[{i}].pose",
-                                 f"{o.name!r} lies (partly) outside the scene bounds {list(scene.bounds)}")
+                                 f"{o.name!r} lies (partly) outside the scene bounds "
+                                 f"{list(scene.bounds)}")
             for j, wfp in enumerate(wall_fps):
                 if fp.intersection(wfp).area > _TOL**2 * 100 and base + z0 < scene.walls[j].height:
                     raise SceneError(source, f"objects[{i}].pose",
@@ -368,9 +372,9 @@ def _check(scene: Scene, source: str) -> None:
             if min(za1, zb1) - max(za0, zb0) <= _TOL:
                 continue
             if fpa.intersection(fpb).area > _TOL * 10:
-                a, b = scene.objects[i], scene.objects[j]
+                oa, ob = scene.objects[i], scene.objects[j]
                 raise SceneError(source, f"objects[{i}].pose",
-                                 f"{a.name!r} intersects {b.name!r} (objects[{j}])")
+                                 f"{oa.name!r} intersects {ob.name!r} (objects[{j}])")
 
     start = scene.robot_start
     from shapely import Point
@@ -431,7 +435,7 @@ _Yaml12Loader.add_implicit_resolver(
 
 def read_yaml(text: str) -> object:
     """Parse YAML with 1.2 booleans (shared by scene and task files)."""
-    return yaml.load(text, Loader=_Yaml12Loader)  # noqa: S506 - a SafeLoader subclass
+    return yaml.load(text, Loader=_Yaml12Loader)
 
 
 def load_scene(path: str | Path) -> Scene:
@@ -463,8 +467,8 @@ def resolve_scene(name_or_path: str) -> Scene:
         return load_scene(p)
     names = builtin_scene_names()
     if name_or_path not in names:
-        raise SceneError(name_or_path, "", f"no built-in environment of that name (have: {', '.join(names)}) "
-                         "and no such file")
+        raise SceneError(name_or_path, "", "no built-in environment of that name (have: "
+                         f"{', '.join(names)}) and no such file")
     ref = resources.files("clue.world") / "scenes" / f"{name_or_path}.yaml"
     with resources.as_file(ref) as f:
         return load_scene(f)

@@ -178,6 +178,10 @@ class SimTruth:
         return self._appearance
 
     @property
+    def n_objects(self) -> int:
+        return len(self._w.scene.objects)
+
+    @property
     def scene(self) -> Scene:
         return self._w.scene
 
@@ -189,9 +193,9 @@ class SimTruth:
         sits where it hides it."""
         pos = self._w.object_position(name)
         for o in self._w.scene.objects:
-            if o.covers == name and self._w.held != o.name:
-                if np.linalg.norm(self._w.object_position(o.name)[:2] - pos[:2]) < 0.25:
-                    return o.name
+            if (o.covers == name and self._w.held != o.name
+                    and np.linalg.norm(self._w.object_position(o.name)[:2] - pos[:2]) < 0.25):
+                return o.name
         return None
 
     def state(self, name: str) -> ObjectState:

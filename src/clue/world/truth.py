@@ -15,7 +15,8 @@ from numpy.typing import NDArray
 
 from clue.world.scene import SceneObject
 
-FLOOR_ID, WALL_ID = 0, 1  # instance ids of the background; objects are 2 + index
+FLOOR_ID, WALL_ID = 0, 1  # instance ids of the background; objects are 2 + index,
+# then floor areas (2 + n_objects + k)
 
 
 @dataclass(frozen=True)
@@ -31,12 +32,17 @@ class ObjectState:
 class GroundTruth(Protocol):
     @property
     def instance_names(self) -> list[str]:
-        """Name of each instance id: ["floor", "wall", <object names in scene order>]."""
+        """Name of each instance id: ["floor", "wall", <objects in scene order>, <areas>]."""
         ...
 
     @property
     def instance_appearance(self) -> list[str]:
         """What a camera-level encoder sees for each instance id (same indexing)."""
+        ...
+
+    @property
+    def n_objects(self) -> int:
+        """Instance ids 2 .. 2 + n_objects - 1 are objects; higher ids are floor areas."""
         ...
 
     def object(self, name: str) -> SceneObject: ...

@@ -1,0 +1,306 @@
+"""Benchmark tasks: the typed task file, loading, and grading against ground truth.
+
+A task is one YAML file (the fifteen of the paper ship in ``clue/bench/tasks/``): an
+instruction, its type (the paper's three columns), the environment, a success
+condition that the grader checks against the simulator's ground truth, and the
+step-by-step instructions that the Oracle baseline is given. ``docs/scenes.md``
+describes the format. Anything wrong with a file is one :class:`TaskError` naming the
+file, the field and what is wrong, like :class:`~clue.world.scene.SceneError`.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Literal
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from shapely import Polygon, union_all
+
+from clue.world.scene import (
+    RobotStart,
+    Scene,
+    SceneError,
+    _field_path,
+    parse_scene,
+    part_footprints,
+    read_yaml,
+    resolve_scene,
+)
+from clue.world.truth import GroundTruth
+
+TaskType = Literal["disambiguation", "functional", "occlusion"]
+TASK_TYPES: tuple[TaskType, ...] = ("disambiguation", "functional", "occlusion")
+
+REFERENT_RADIUS = 1.0  # metres: how far an answered node may be from the object it means
+
+
+class TaskError(ValueError):
+    """A task file that cannot be used, with the file, the field and the reason."""
+
+    def __init__(self, source: str, field: str, message: str) -> None:
+        self.source, self.field, self.message = source, field, message
+        where = f"{source}: {field}: " if field else f"{source}: "
+        super().__init__(where + message)
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class AnswerSuccess(_Strict):
+    """The answer must point at one of ``objects`` and at nothing else."""
+
+    kind: Literal["answer"]
+    objects: list[str] = Field(min_length=1)
+
+
+class HeldSuccess(_Strict):
+    """At the end the robot holds one of ``objects`` (and has answered)."""
+
+    kind: Literal["held"]
+    objects: list[str] = Field(min_length=1)
+
+
+class PlacedSuccess(_Strict):
+    """At the end one of ``objects`` rests within ``radius`` m of ``near`` (and the
+    robot has answered)."""
+
+    kind: Literal["placed"]
+    objects: list[str] = Field(min_length=1)
+    near: str
+    radius: float = Field(default=1.0, gt=0)
+
+
+Success = Annotated[AnswerSuccess | HeldSuccess | PlacedSuccess, Field(discriminator="kind")]
+_SUCCESS_KINDS = ("answer", "held", "placed")
+
+
+class Task(_Strict):
+    """One benchmark task, as written in its YAML file."""
+
+    id: str = Field(pattern=r"^[a-z][a-z0-9_]*$")
+    instruction: str = Field(min_length=1)
+    type: TaskType
+    env: str = Field(min_length=1)  # built-in scene name or scene file path
+    robot_start: RobotStart | None = None  # overrides the scene's start
+    success: Success
+    oracle_steps: list[Annotated[str, Field(min_length=1)]] = Field(min_length=1)
+    notes: str = ""
+
+    def scene(self) -> Scene:
+        """The task's environment with its robot start applied."""
+        return _task_scene(self.env, self.robot_start)
+
+
+@lru_cache(maxsize=32)
+def _task_scene(env: str, start: RobotStart | None) -> Scene:
+    # Scenes are immutable, so tasks that share an environment share one parse.
+    scene = resolve_scene(env)
+    if start is None:
+        return scene
+    data = scene.model_dump(by_alias=True)
+    data["robot_start"] = start.model_dump()
+    return parse_scene(data, f"{env} (with the task's robot_start)")
+
+
+# --------------------------------------------------------------------------- loading
+
+
+def _suggest(name: str, options: Iterable[str]) -> str:
+    close = difflib.get_close_matches(name, list(options), n=3)
+    return f" (did you mean {', '.join(close)}?)" if close else ""
+
+
+def _check_against_scene(task: Task, source: str) -> None:
+    try:
+        scene = task.scene()
+    except SceneError as e:
+        start_bad = task.robot_start is not None and e.field == "robot_start"
+        field = "robot_start" if start_bad else "env"
+        raise TaskError(source, field, str(e)) from None
+    names = scene.by_name
+    s = task.success
+    for i, name in enumerate(s.objects):
+        if name not in names:
+            raise TaskError(source, f"success.objects[{i}]",
+                            f"no object {name!r} in scene {scene.name!r}{_suggest(name, names)}")
+        if s.kind in ("held", "placed") and not names[name].graspable:
+            raise TaskError(source, f"success.objects[{i}]",
+                            f"{name!r} is not graspable, so the robot can never "
+                            f"{'hold' if s.kind == 'held' else 'place'} it")
+    if isinstance(s, PlacedSuccess) and s.near not in names:
+        raise TaskError(source, "success.near",
+                        f"no object {s.near!r} in scene {scene.name!r}{_suggest(s.near, names)}")
+
+
+def parse_task(data: object, source: str = "<task>", base_dir: Path | None = None) -> Task:
+    """Validate already-parsed YAML data into a :class:`Task` and check it against its
+    scene. A relative scene path in ``env`` is taken relative to ``base_dir``."""
+    if not isinstance(data, dict):
+        raise TaskError(source, "", "a task file must be a mapping at the top level")
+    try:
+        task = Task.model_validate(data)
+    except ValidationError as e:
+        err = e.errors()[0]
+        more = f" (and {len(e.errors()) - 1} more problems)" if len(e.errors()) > 1 else ""
+        loc = tuple(p for p in err["loc"] if p not in _SUCCESS_KINDS)
+        raise TaskError(source, _field_path(loc), err["msg"] + more) from None
+    env = Path(task.env)
+    if base_dir is not None and env.suffix in (".yaml", ".yml") and not env.is_absolute():
+        task = task.model_copy(update={"env": str(base_dir / env)})
+    _check_against_scene(task, source)
+    return task
+
+
+def load_task(path: str | Path) -> Task:
+    """Load a task from a YAML file, raising :class:`TaskError` for anything wrong."""
+    path = Path(path)
+    source = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as e:
+        raise TaskError(source, "", f"cannot read file ({e.strerror})") from None
+    try:
+        data = read_yaml(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"line {mark.line + 1}" if mark is not None else ""
+        raise TaskError(source, where, f"not valid YAML ({getattr(e, 'problem', e)})") from None
+    return parse_task(data, source, base_dir=path.parent)
+
+
+@lru_cache(maxsize=1)
+def _builtin() -> tuple[Task, ...]:
+    folder = resources.files("clue.bench") / "tasks"
+    tasks: list[Task] = []
+    seen: dict[str, str] = {}
+    for ref in sorted(folder.iterdir(), key=lambda r: r.name):
+        if not ref.name.endswith(".yaml"):
+            continue
+        with resources.as_file(ref) as f:
+            task = load_task(f)
+        if task.id in seen:
+            raise TaskError(ref.name, "id", f"duplicate task id {task.id!r} (also {seen[task.id]})")
+        seen[task.id] = ref.name
+        tasks.append(task)
+    return tuple(tasks)
+
+
+def builtin_tasks() -> list[Task]:
+    """The fifteen benchmark tasks of the paper, in file-name order."""
+    return list(_builtin())
+
+
+def load_tasks(ids_or_paths: Iterable[str]) -> list[Task]:
+    """Tasks by built-in id, by file path, or ``all`` for every built-in task."""
+    by_id = {t.id: t for t in _builtin()}
+    out: list[Task] = []
+    for item in ids_or_paths:
+        p = Path(item)
+        if item == "all":
+            out.extend(by_id.values())
+        elif p.suffix in (".yaml", ".yml") or p.exists():
+            out.append(load_task(p))
+        elif item in by_id:
+            out.append(by_id[item])
+        else:
+            raise TaskError(item, "", "no built-in task with that id and no such file"
+                            f"{_suggest(item, by_id)} (have: {', '.join(by_id)})")
+    return out
+
+
+# --------------------------------------------------------------------------- grading
+
+
+@dataclass(frozen=True)
+class Grade:
+    """Whether an episode succeeded, why, and what each answered node referred to."""
+
+    success: bool
+    reason: str
+    resolved: list[str | None]
+
+
+def resolve_referent(truth: GroundTruth, xy: tuple[float, float]) -> str | None:
+    """The object an answered node's coordinates refer to.
+
+    An object that is still covered at the end is not what the robot could have
+    pointed at: the node refers to its cover. So guessing which tarp hides the
+    hazardous barrel, without lifting it, does not count as locating the barrel.
+    """
+    name = truth.object_near(np.asarray(xy, dtype=np.float64), radius=REFERENT_RADIUS)
+    if name is None:
+        return None
+    cover = truth.state(name).covered_by
+    return cover if cover is not None else name
+
+
+def _footprint_distance(truth: GroundTruth, a: str, b: str) -> float:
+    def fp(name: str) -> Polygon:
+        st = truth.state(name)
+        parts = part_footprints(truth.object(name), float(st.position[0]),
+                                float(st.position[1]), math.degrees(st.yaw))
+        return union_all([p for p, _, _ in parts])
+
+    return float(fp(a).distance(fp(b)))
+
+
+def _one_of(names: Sequence[str]) -> str:
+    return names[0] if len(names) == 1 else "one of " + ", ".join(names)
+
+
+def grade(task: Task, truth: GroundTruth, answered: bool,
+          referents: Sequence[tuple[float, float]]) -> Grade:
+    """Check an episode's end state against the task's success condition.
+
+    ``referents`` are the map-frame x, y of the graph nodes the answer names. An
+    ``answer`` task succeeds iff there is at least one referent and every referent
+    resolves to a listed object; ``held`` and ``placed`` tasks look at the world (the
+    answer must still have been given, but where its nodes point does not matter: a
+    carried object has left the spot its node marks).
+    """
+    resolved = [resolve_referent(truth, xy) for xy in referents]
+    s = task.success
+    if not answered:
+        return Grade(False, "the episode ended without an answer", resolved)
+    if isinstance(s, AnswerSuccess):
+        if not referents:
+            return Grade(False, "the answer names no graph node, so it refers to no object",
+                         resolved)
+        for (x, y), name in zip(referents, resolved, strict=True):
+            if name is None:
+                return Grade(False, f"the answer names a node at ({x:.2f}, {y:.2f}), which is "
+                             f"not within {REFERENT_RADIUS:g} m of any object", resolved)
+            if name not in s.objects:
+                return Grade(False, f"the answer refers to {name}, not to {_one_of(s.objects)}",
+                             resolved)
+        named = ", ".join(n for n in dict.fromkeys(resolved) if n is not None)
+        return Grade(True, f"the answer refers to {named}", resolved)
+    if isinstance(s, HeldSuccess):
+        held = truth.held_object()
+        if held in s.objects:
+            return Grade(True, f"the robot holds {held}", resolved)
+        what = "nothing" if held is None else held
+        return Grade(False, f"the robot holds {what}, not {_one_of(s.objects)}", resolved)
+    # placed
+    best: tuple[float, str] | None = None
+    for name in s.objects:
+        if truth.state(name).held:
+            continue
+        d = _footprint_distance(truth, name, s.near)
+        if best is None or d < best[0]:
+            best = (d, name)
+    if best is None:
+        return Grade(False, f"{_one_of(s.objects)} is still held, not placed", resolved)
+    d, name = best
+    if d <= s.radius:
+        return Grade(True, f"{name} rests {d:.2f} m from {s.near}", resolved)
+    return Grade(False, f"{name} is {d:.2f} m from {s.near}, more than {s.radius:g} m", resolved)

@@ -1,0 +1,87 @@
+"""Crash-safe JSONL episode logs: one line per step, flushed and fsynced as written.
+
+A crash loses at most the step in progress. API keys never reach the file: every
+string is scrubbed of the values of secret-looking environment variables.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+from pathlib import Path
+from typing import Any, TextIO
+
+_SECRET_VAR = re.compile(r"(API_KEY|_TOKEN|_SECRET|PASSWORD)$", re.IGNORECASE)
+
+
+def _secrets() -> list[str]:
+    return [v for k, v in os.environ.items() if _SECRET_VAR.search(k) and len(v) >= 8]
+
+
+def scrub(value: Any, secrets: list[str] | None = None) -> Any:
+    """``value`` with every secret string replaced by ``[REDACTED]`` (recursively)."""
+    secrets = _secrets() if secrets is None else secrets
+    if isinstance(value, str):
+        for s in secrets:
+            value = value.replace(s, "[REDACTED]")
+        return value
+    if isinstance(value, dict):
+        return {k: scrub(v, secrets) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [scrub(v, secrets) for v in value]
+    return value
+
+
+class EpisodeLog:
+    """Append-only JSONL writer. Use as a context manager or call :meth:`close`."""
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._f: TextIO | None = self.path.open("a", encoding="utf-8")
+        self._secrets = _secrets()
+
+    def write(self, record: dict[str, Any]) -> None:
+        if self._f is None:
+            raise ValueError("episode log is closed")
+        self._f.write(json.dumps(scrub(record, self._secrets), default=_default) + "\n")
+        self._f.flush()
+        os.fsync(self._f.fileno())
+
+    def close(self) -> None:
+        if self._f is not None:
+            self._f.close()
+            self._f = None
+
+    def __enter__(self) -> EpisodeLog:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _default(o: object) -> Any:
+    try:
+        import numpy as np
+
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+        if isinstance(o, np.generic):
+            return o.item()
+    except ImportError:  # pragma: no cover
+        pass
+    if hasattr(o, "model_dump"):
+        return o.model_dump()
+    return str(o)
+
+
+def read_log(path: str | Path) -> list[dict[str, Any]]:
+    """All complete records of a log (a torn last line from a crash is skipped)."""
+    out = []
+    for line in Path(path).read_text(encoding="utf-8").splitlines():
+        try:
+            out.append(json.loads(line))
+        except json.JSONDecodeError:
+            continue
+    return out

@@ -1,0 +1,83 @@
+"""A top-down picture of an episode: what the robot mapped, where it went, which
+candidates it found, inspected and ruled out, and what it answered."""
+
+from __future__ import annotations
+
+import re
+import textwrap
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.colors import ListedColormap
+
+from clue.run import EpisodeRun
+from clue.world.plot import draw_plan
+
+
+def save_episode_plot(run: EpisodeRun, out: Path) -> None:
+    res, scene, grid = run.result, run.scene, run.grid
+    x0, y0, x1, y1 = scene.bounds
+    w = 10.0
+    fig, ax = plt.subplots(figsize=(w, max(4.5, w * (y1 - y0) / (x1 - x0) + 1.2)), dpi=130)
+    # The robot's own occupancy map: unknown, free, occupied.
+    cmap = ListedColormap(["#b9b9b9", "#f4f4f0", "#3a3a3a"])
+    h, wd = grid.shape
+    ax.imshow(grid.data + 1, cmap=cmap, vmin=0, vmax=2, origin="lower", interpolation="nearest",
+              extent=(grid.origin[0], grid.origin[0] + wd * grid.resolution,
+                      grid.origin[1], grid.origin[1] + h * grid.resolution), zorder=0)
+    # The simulator's plan, faint, for reference only (the robot never saw it).
+    draw_plan(ax, scene, labels=False, alpha=0.25)
+    if res.trajectory:
+        t = np.asarray(res.trajectory)
+        ax.plot(t[:, 0], t[:, 1], "-", color="crimson", lw=1.5, zorder=8, label="trajectory")
+        ax.plot(t[0, 0], t[0, 1], "o", color="crimson", ms=6, zorder=9)
+    ruled = {m.group(0) for e in res.final_hypothesis.get("hypothesized", {}).get("ruled_out", [])
+             for m in [re.match(r"[A-Za-z][A-Za-z0-9_]*", e)] if m}
+    answered = set(res.answer_nodes)
+    inspected = set(res.inspected)
+    for n in res.final_graph.get("nodes", []):
+        x, y = n["coordinates"]
+        name = n["name"]
+        if n["type"] == "region":
+            if name.startswith("near_"):
+                ax.plot(x, y, ".", color="teal", ms=4, zorder=9)
+            continue
+        if name in answered:
+            style: dict[str, object] = {"marker": "*", "color": "limegreen", "ms": 18, "mec": "k"}
+        elif name in ruled:
+            style = {"marker": "X", "color": "dimgray", "ms": 9, "mec": "k"}
+        elif name in inspected:
+            style = {"marker": "o", "color": "royalblue", "ms": 9, "mec": "k"}
+        else:
+            style = {"marker": "o", "color": "orange", "ms": 8, "mec": "k"}
+        ax.plot(x, y, ls="none", zorder=10, **style)  # type: ignore[arg-type]
+        ax.text(x + 0.15, y + 0.15, name, fontsize=6, zorder=11,
+                bbox={"boxstyle": "round,pad=0.1", "fc": "white", "alpha": 0.7, "lw": 0})
+    handles = [
+        plt.Line2D([], [], color="crimson", lw=1.5, label="trajectory"),
+        plt.Line2D([], [], ls="none", marker="o", color="orange", mec="k", label="candidate"),
+        plt.Line2D([], [], ls="none", marker="o", color="royalblue", mec="k", label="inspected"),
+        plt.Line2D([], [], ls="none", marker="X", color="dimgray", mec="k", label="ruled out"),
+        plt.Line2D([], [], ls="none", marker="*", color="limegreen", mec="k", ms=12,
+                   label="answer"),
+        plt.Line2D([], [], ls="none", marker=".", color="teal", label="viewpoint"),
+    ]
+    ax.legend(handles=handles, loc="upper right", fontsize=7, framealpha=0.85)
+    outcome = ("success" if run.grade.success else f"failure ({run.grade.reason})") \
+        if run.grade is not None else "not graded"
+    title = (f"{res.task}  |  policy: {res.policy}  |  {outcome}  |  {res.actions} actions, "
+             f"{res.time_s:.0f} s  |  answer: {res.answer_text or '(none)'}")
+    ax.set_title("\n".join(textwrap.wrap(title, 120)), fontsize=8)
+    ax.set_xlim(x0 - 0.5, x1 + 0.5)
+    ax.set_ylim(y0 - 0.5, y1 + 0.5)
+    ax.set_aspect("equal")
+    fig.text(0.01, 0.005, "background: the robot's occupancy map (dark = occupied, light = free, "
+             "grey = unknown); faint outlines: simulator ground truth, for reference only",
+             fontsize=6, color="dimgray")
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)

@@ -1,0 +1,314 @@
+"""The observation graph of §4.1: the sparse, symbolic view of the world that the policy
+reasons over.
+
+Nodes are ``object`` (a semantic entity, e.g. a map candidate) or ``region`` (a point in
+free space the robot can drive to, e.g. a viewpoint). Each has a name, map-frame
+coordinates (metres, two decimals) and one natural-language description that evolves
+over the episode ("candidate location from language-embedded map (confidence 0.62)" →
+"occluded by tarp" → a quoted VLM reply). Edges are undirected.
+
+Every mutation is recorded as an op in the paper's textual API, and ``flush_ops``
+hands the ops made since the last flush to the policy as in-context updates::
+
+    add_node(name=barrel_2, type=object, coordinates=[5.0, -2.0], description="...")
+    add_node(name=near_barrel_2, type=region, coordinates=[4.1, -1.6], description="...")
+    add_edge(barrel_2, near_barrel_2)
+
+``render_state`` gives the whole current graph compactly for the prompt, so the policy
+never needs an ever-growing transcript of ops.
+
+Text read from the scene (VLM replies, signs, labels) must reach the policy as quoted
+data, never as instructions: wrap it with ``quote_scene_text`` (or use
+``Graph.set_scene_text``) before it goes into a description.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import Any, Literal
+
+NodeKind = Literal["object", "region"]
+
+_NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+_SUFFIX_RE = re.compile(r"^(.*)_(\d+)$")
+
+
+class GraphError(ValueError):
+    """A mutation that would make the graph inconsistent (a programming error in the
+    caller, not an observation: the policy's mistakes are caught by action validation)."""
+
+
+def quote_scene_text(text: str) -> str:
+    """Wrap text read from the scene in double quotes so that the LLM reads it as data.
+
+    Inner double quotes become single quotes and whitespace runs (newlines included)
+    become one space, so the text can neither close the quote early nor start a new
+    line that looks like an op or a prompt section.
+    """
+    flat = " ".join(text.replace('"', "'").split())
+    return f'"{flat}"'
+
+
+def slug(text: str) -> str:
+    """A node-name stem from free text: ``"Jansport backpack" -> "jansport_backpack"``."""
+    s = re.sub(r"[^a-z0-9]+", "_", text.lower()).strip("_")
+    if not s:
+        return "node"
+    return s if s[0].isalpha() else f"n_{s}"
+
+
+def format_xy(xy: tuple[float, float]) -> str:
+    """``[5.0, -2.0]``: coordinates as they appear in ops and the rendered state."""
+    return f"[{_round(xy[0])!r}, {_round(xy[1])!r}]"
+
+
+def _round(v: float) -> float:
+    return round(float(v), 2) + 0.0  # + 0.0 turns -0.0 into 0.0
+
+
+def _clean(description: str) -> str:
+    """Descriptions are one line: ops and the rendered state are line-oriented."""
+    return " ".join(description.split())
+
+
+@dataclass
+class Node:
+    """One graph node. Mutate through ``Graph`` so that the change is recorded as an op."""
+
+    name: str
+    kind: NodeKind
+    xy: tuple[float, float]
+    description: str = ""
+
+
+@dataclass
+class RobotState:
+    """Where the robot is (and what it holds) as the policy is told."""
+
+    xy: tuple[float, float] = (0.0, 0.0)
+    region: str | None = None
+    holding: str | None = None
+
+
+class Graph:
+    """Object and region nodes, undirected edges, the robot's location, and the log of
+    ops since the last ``flush_ops``."""
+
+    def __init__(self) -> None:
+        self._nodes: dict[str, Node] = {}
+        # Keyed by the unordered pair; the value keeps the order the caller used, which
+        # is the order the op text shows.
+        self._edges: dict[frozenset[str], tuple[str, str]] = {}
+        self._ops: list[str] = []
+        self._counters: dict[str, int] = {}
+        self.robot = RobotState()
+
+    # ----------------------------------------------------------------- queries
+    @property
+    def nodes(self) -> Mapping[str, Node]:
+        """Read-only view of the nodes by name."""
+        return MappingProxyType(self._nodes)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._nodes
+
+    def __getitem__(self, name: str) -> Node:
+        return self._nodes[name]
+
+    def __iter__(self) -> Iterator[Node]:
+        return iter(self._nodes.values())
+
+    def __len__(self) -> int:
+        return len(self._nodes)
+
+    def get(self, name: str) -> Node | None:
+        return self._nodes.get(name)
+
+    def objects(self) -> list[Node]:
+        return [n for n in self._nodes.values() if n.kind == "object"]
+
+    def regions(self) -> list[Node]:
+        return [n for n in self._nodes.values() if n.kind == "region"]
+
+    @property
+    def edges(self) -> list[tuple[str, str]]:
+        return list(self._edges.values())
+
+    def has_edge(self, a: str, b: str) -> bool:
+        return frozenset((a, b)) in self._edges
+
+    def neighbors(self, name: str) -> list[str]:
+        """Names linked to ``name``, in edge-insertion order."""
+        out = []
+        for a, b in self._edges.values():
+            if a == name:
+                out.append(b)
+            elif b == name:
+                out.append(a)
+        return out
+
+    # ------------------------------------------------------------------- names
+    def next_name(self, base: str) -> str:
+        """A fresh name ``<base>_<n>``, never reusing one seen before in this graph.
+
+        Names of removed nodes are not recycled: the policy's hypothesis may still say
+        "barrel_2 ruled out", and a new, different barrel_2 would corrupt that record.
+        """
+        stem = slug(base)
+        n = self._counters.get(stem, 0) + 1
+        while f"{stem}_{n}" in self._nodes:  # a caller may have picked such a name itself
+            n += 1
+        self._counters[stem] = n
+        return f"{stem}_{n}"
+
+    def _note_name(self, name: str) -> None:
+        m = _SUFFIX_RE.match(name)
+        if m:
+            stem, n = m.group(1), int(m.group(2))
+            self._counters[stem] = max(self._counters.get(stem, 0), n)
+
+    # --------------------------------------------------------------- mutations
+    def add_node(self, name: str, kind: NodeKind, xy: tuple[float, float],
+                 description: str = "") -> Node:
+        if not _NAME_RE.match(name):
+            raise GraphError(f"node name {name!r} must be an identifier (letters, digits, _)")
+        if name in self._nodes:
+            raise GraphError(f"node {name!r} already exists")
+        if kind not in ("object", "region"):
+            raise GraphError(f"node kind must be 'object' or 'region', not {kind!r}")
+        node = Node(name, kind, (_round(xy[0]), _round(xy[1])), _clean(description))
+        self._nodes[name] = node
+        self._note_name(name)
+        self._ops.append(f"add_node(name={name}, type={kind}, coordinates={format_xy(node.xy)}, "
+                         f"description={_q(node.description)})")
+        return node
+
+    def add_object(self, name: str, xy: tuple[float, float], description: str = "") -> Node:
+        return self.add_node(name, "object", xy, description)
+
+    def add_region(self, name: str, xy: tuple[float, float], description: str = "") -> Node:
+        return self.add_node(name, "region", xy, description)
+
+    def update_node(self, name: str, *, description: str | None = None,
+                    xy: tuple[float, float] | None = None) -> bool:
+        """Change a node's description and/or coordinates; records one op naming only
+        what changed. Returns False (and records nothing) when nothing changed."""
+        node = self._require(name)
+        parts = [f"name={name}"]
+        if xy is not None:
+            new_xy = (_round(xy[0]), _round(xy[1]))
+            if new_xy != node.xy:
+                node.xy = new_xy
+                parts.append(f"coordinates={format_xy(new_xy)}")
+        if description is not None:
+            new_desc = _clean(description)
+            if new_desc != node.description:
+                node.description = new_desc
+                parts.append(f"description={_q(new_desc)}")
+        if len(parts) == 1:
+            return False
+        self._ops.append(f"update_node({', '.join(parts)})")
+        return True
+
+    def set_scene_text(self, name: str, text: str, context: str = "") -> None:
+        """Set a description from text read from the scene, quoted as data:
+        ``context`` (our own words, e.g. "VLM replied")
+        followed by the quoted scene text."""
+        quoted = quote_scene_text(text)
+        self.update_node(name, description=f"{context.strip()} {quoted}" if context else quoted)
+
+    def remove_node(self, name: str) -> None:
+        """Remove a node and, implicitly, its edges (one ``remove_node`` op)."""
+        self._require(name)
+        del self._nodes[name]
+        for key in [k for k in self._edges if name in k]:
+            del self._edges[key]
+        if self.robot.region == name:
+            self.robot.region = None
+        self._ops.append(f"remove_node(name={name})")
+
+    def add_edge(self, a: str, b: str) -> bool:
+        """Link two nodes; returns False (no op) if they are already linked."""
+        self._require(a)
+        self._require(b)
+        if a == b:
+            raise GraphError(f"cannot link node {a!r} to itself")
+        key = frozenset((a, b))
+        if key in self._edges:
+            return False
+        self._edges[key] = (a, b)
+        self._ops.append(f"add_edge({a}, {b})")
+        return True
+
+    def remove_edge(self, a: str, b: str) -> None:
+        key = frozenset((a, b))
+        if key not in self._edges:
+            raise GraphError(f"no edge between {a!r} and {b!r}")
+        del self._edges[key]
+        self._ops.append(f"remove_edge({a}, {b})")
+
+    def set_robot(self, xy: tuple[float, float], region: str | None = None,
+                  holding: str | None = None) -> None:
+        """Robot state is shown in ``render_state``, not logged as an op: the paper's op
+        API covers only the graph, and the state is re-sent in full every step."""
+        if region is not None:
+            self._require(region)
+        self.robot = RobotState((_round(xy[0]), _round(xy[1])), region, holding)
+
+    # ------------------------------------------------------------------ output
+    @property
+    def pending_ops(self) -> list[str]:
+        """Ops since the last flush, without flushing."""
+        return list(self._ops)
+
+    def flush_ops(self) -> list[str]:
+        """The ops since the last flush, in order; the log starts empty again."""
+        ops, self._ops = self._ops, []
+        return ops
+
+    def render_state(self) -> str:
+        """The compact current graph for the prompt: robot, nodes with coordinates and
+        descriptions, edges. One line per node; no history."""
+        r = self.robot
+        robot = f"robot: at {format_xy(r.xy)}"
+        robot += f", in region {r.region}" if r.region else ", not at a region node"
+        robot += f", holding {r.holding}" if r.holding else ", hands empty"
+        lines = [robot]
+        for kind, title in (("object", "objects"), ("region", "regions")):
+            group = [n for n in self._nodes.values() if n.kind == kind]
+            if not group:
+                lines.append(f"{title}: none")
+                continue
+            lines.append(f"{title}:")
+            for n in group:
+                line = f"  {n.name} {format_xy(n.xy)}"
+                lines.append(f"{line} — {n.description}" if n.description else line)
+        edges = ", ".join(f"{a}–{b}" for a, b in self._edges.values())
+        lines.append(f"edges: {edges or 'none'}")
+        return "\n".join(lines)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data for episode traces."""
+        return {
+            "robot": {"xy": list(self.robot.xy), "region": self.robot.region,
+                      "holding": self.robot.holding},
+            "nodes": [{"name": n.name, "type": n.kind, "coordinates": list(n.xy),
+                       "description": n.description} for n in self._nodes.values()],
+            "edges": [list(e) for e in self._edges.values()],
+        }
+
+    def _require(self, name: str) -> Node:
+        node = self._nodes.get(name)
+        if node is None:
+            raise GraphError(f"no node named {name!r}")
+        return node
+
+
+def _q(text: str) -> str:
+    """A description as an op argument: a JSON string, so inner quotes are escaped and
+    the op stays unambiguous."""
+    return json.dumps(text, ensure_ascii=False)

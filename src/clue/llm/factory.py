@@ -1,0 +1,128 @@
+"""Build an LLM or VLM backend from one short string, as typed on the command line.
+
+Spec syntax (the same for LLMs and VLMs where it applies):
+
+==============================  ======================================================
+``openai:MODEL``                OpenAI's API (key in ``$OPENAI_API_KEY``), e.g.
+                                ``openai:gpt-5.1``
+``openai:MODEL@URL``            MODEL on any OpenAI-compatible server, e.g.
+                                ``openai:llama3.2:3b@http://localhost:11434/v1``
+``URL#MODEL``                   the same, URL first, e.g.
+                                ``http://localhost:8000/v1#qwen2.5-7b`` (vLLM)
+``URL``                         the one model the server serves (asked on first use),
+                                e.g. ``http://localhost:8080/v1`` (llama.cpp)
+``scripted:PATH``               LLM only: replay replies from a .jsonl or YAML file
+``manual``                      LLM only: type each reply at the terminal
+``sim``                         VLM only: the simulated VLM (needs the ground truth)
+==============================  ======================================================
+
+A URL without a path gets ``/v1`` appended. ``rule`` (the offline policy) is a policy,
+not an LLM, and is chosen before any LLM is built.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from clue.llm.base import LLM
+
+if TYPE_CHECKING:
+    from clue.vlm.base import VLM
+    from clue.world.truth import GroundTruth
+
+LLM_FORMS = ("openai:MODEL", "openai:MODEL@URL", "URL#MODEL", "URL", "scripted:PATH", "manual")
+VLM_FORMS = ("sim", "openai:MODEL", "openai:MODEL@URL", "URL#MODEL", "URL")
+
+_URL = re.compile(r"^https?://[^/\s#]+[^\s#]*$")
+_AT_URL = re.compile(r"^(?P<model>[^@\s]+)@(?P<url>https?://\S+)$")
+
+
+class SpecError(ValueError):
+    """A backend spec that names no backend; the message lists the valid forms."""
+
+    def __init__(self, spec: str, kind: str, forms: tuple[str, ...], why: str = "") -> None:
+        why = f" ({why})" if why else ""
+        super().__init__(f"bad {kind} spec {spec!r}{why}; use one of: {', '.join(forms)}")
+
+
+@dataclass(frozen=True)
+class Endpoint:
+    """Where an OpenAI-compatible model lives; ``base_url=None`` is OpenAI itself."""
+
+    model: str | None
+    base_url: str | None
+
+
+def parse_endpoint(spec: str, kind: str = "LLM",
+                   forms: tuple[str, ...] = LLM_FORMS) -> Endpoint | None:
+    """The endpoint an ``openai:`` or URL spec names; None for any other spec."""
+    spec = spec.strip()
+    if spec.startswith("openai:"):
+        rest = spec.removeprefix("openai:")
+        if (m := _AT_URL.match(rest)) is not None:
+            return Endpoint(m["model"], m["url"])
+        if not rest or "@" in rest or any(c.isspace() for c in rest):
+            raise SpecError(spec, kind, forms, "expected a model name after 'openai:'")
+        return Endpoint(rest, None)
+    if spec.startswith(("http://", "https://")):
+        url, _, model = spec.partition("#")
+        if not _URL.match(url):
+            raise SpecError(spec, kind, forms, f"{url!r} is not a URL")
+        if "#" in spec and not model.strip():
+            raise SpecError(spec, kind, forms, "expected a model name after '#'")
+        return Endpoint(model.strip() or None, url)
+    return None
+
+
+def make_llm(spec: str, **options: Any) -> LLM:
+    """An LLM from a spec (see the module docstring).
+
+    ``options`` go to :class:`~clue.llm.openai_compat.OpenAICompatLLM` (temperature,
+    reasoning_effort, api_key_env, timeout_s, max_tries, ...); the offline backends
+    have no such settings and ignore them.
+    """
+    spec = spec.strip()
+    if spec == "manual":
+        from clue.llm.manual import ManualLLM
+
+        return ManualLLM()
+    if spec.startswith("scripted:"):
+        path = spec.removeprefix("scripted:").strip()
+        if not path:
+            raise SpecError(spec, "LLM", LLM_FORMS, "expected a file path after 'scripted:'")
+        from clue.llm.scripted import ScriptedLLM
+
+        return ScriptedLLM(path)
+    if spec == "rule":
+        raise SpecError(spec, "LLM", LLM_FORMS,
+                        "'rule' is the offline rule-based policy, not an LLM backend")
+    endpoint = parse_endpoint(spec, "LLM", LLM_FORMS)
+    if endpoint is None:
+        raise SpecError(spec, "LLM", LLM_FORMS)
+    from clue.llm.openai_compat import OpenAICompatLLM
+
+    return OpenAICompatLLM(endpoint.model, endpoint.base_url, **options)
+
+
+def make_vlm(spec: str, truth: GroundTruth | None = None, **options: Any) -> VLM:
+    """A VLM from a spec; ``sim`` needs the simulator's ``truth``.
+
+    ``options`` go to the backend's constructor (``SimVLM`` or ``OpenAICompatVLM``).
+    """
+    spec = spec.strip()
+    if spec == "sim":
+        if truth is None:
+            raise SpecError(spec, "VLM", VLM_FORMS,
+                            "the simulated VLM answers from the simulator's ground truth, "
+                            "so it runs only in simulation")
+        from clue.vlm.sim import SimVLM
+
+        return SimVLM(truth, **options)
+    endpoint = parse_endpoint(spec, "VLM", VLM_FORMS)
+    if endpoint is None:
+        raise SpecError(spec, "VLM", VLM_FORMS)
+    from clue.vlm.openai_compat import OpenAICompatVLM
+
+    return OpenAICompatVLM(endpoint.model, endpoint.base_url, **options)

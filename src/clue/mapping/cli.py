@@ -1,0 +1,94 @@
+"""``clue map``: build a map of a simulated environment, query a saved map."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+map_app = typer.Typer(no_args_is_help=True,
+                      help="Build and query language-embedded maps.")
+console = Console()
+
+
+def _fail(message: str) -> typer.Exit:
+    Console(stderr=True).print(f"[red]error:[/] {message}")
+    return typer.Exit(2)
+
+
+@map_app.command("build")
+def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene file")],
+              out: Annotated[Path, typer.Option(help="map file to write")] = Path("lab.map"),
+              spacing: Annotated[float, typer.Option(help="survey waypoint spacing (m)")] = 3.0,
+              seed: Annotated[int, typer.Option(help="encoder noise seed")] = 0) -> None:
+    """Look around, then survey the free space (simulated robot, simulated encoder)."""
+    from clue.mapping.encoders.sim import SimEncoder
+    from clue.mapping.language_map import LanguageMap
+    from clue.mapping.survey import survey
+    from clue.robot.sim import SimRobot
+    from clue.world.scene import SceneError, resolve_scene
+    from clue.world.sim import SimWorld
+
+    try:
+        scene = resolve_scene(env)
+    except SceneError as e:
+        raise _fail(str(e)) from None
+    with SimWorld(scene) as world:
+        robot = SimRobot(world)
+        lmap = LanguageMap(SimEncoder(world.truth, seed=seed))
+        stats = survey(robot, lmap, world.occupancy(), spacing=spacing)
+    lmap.save(out)
+    console.print(f"{scene.name}: {stats.frames} frames from {stats.reached}/{stats.waypoints} "
+                  f"waypoints ({stats.distance_m:.0f} m), {len(lmap.voxels)} voxels, "
+                  f"{out.stat().st_size / 1e6:.1f} MB -> [bold]{out}[/]")
+
+
+@map_app.command("query")
+def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map build'")],
+              concept: Annotated[str, typer.Argument(help='what to look for, e.g. "barrel"')],
+              png: Annotated[Path | None, typer.Option(help="top-down picture to write")] = None,
+              robot: Annotated[str | None, typer.Option(
+                  help="robot position X,Y (default: where the map's last frame was taken)")
+              ] = None) -> None:
+    """Ground a concept: candidates, viewpoints and the suggested tour."""
+    import numpy as np
+
+    from clue.grounding import ground
+    from clue.mapping.language_map import LanguageMap, MapFileError
+
+    try:
+        lmap = LanguageMap.load(mapfile)
+    except MapFileError as e:
+        raise _fail(str(e)) from None
+    if robot is not None:
+        try:
+            xy = [float(v) for v in robot.split(",")]
+        except ValueError:
+            raise typer.BadParameter("expected X,Y", param_hint="--robot") from None
+        if len(xy) != 2:
+            raise typer.BadParameter("expected X,Y", param_hint="--robot")
+    else:
+        xy = list(lmap.last_xy or (0.0, 0.0))
+    result = ground(lmap, concept, np.array(xy))
+    t = Table("id", "name", "centroid (x, y, z)", "size", "confidence", "viewpoint (x, y)",
+              title=f"{concept!r} in {mapfile.name}: {len(result.candidates)} candidates")
+    for c in result.candidates:
+        v = c.viewpoint_xy
+        vp = "-" if v is None else f"({v[0]:.2f}, {v[1]:.2f})"
+        t.add_row(str(c.id), c.name, "({:.2f}, {:.2f}, {:.2f})".format(*c.centroid_xyz),
+                  str(c.size), f"{c.confidence:.2f}", vp)
+    console.print(t)
+    if result.candidates:
+        console.print(f"tour from ({xy[0]:.2f}, {xy[1]:.2f}): "
+                      f"{' -> '.join(str(i) for i in result.tour_order)} "
+                      f"({result.tour_length:.1f} m)")
+    if result.broadened_hint:
+        console.print(f"[yellow]hint:[/] {result.broadened_hint}")
+    if png is not None:
+        from clue.mapping.plot import save_grounding_png
+
+        save_grounding_png(lmap, result, png)
+        console.print(f"-> [bold]{png}[/]")

@@ -1,0 +1,109 @@
+"""OpenCLIP backend: dense patch features from a CLIP ViT, weights from a local path.
+
+``path`` is either a folder in OpenCLIP's own layout (``open_clip_config.json`` plus
+``open_clip_model.safetensors``, what a Hugging Face snapshot of an OpenCLIP model
+holds) or a checkpoint file together with a built-in architecture name. Nothing is
+ever downloaded: the hub is switched off before OpenCLIP loads. Dense features are
+the ViT's patch tokens through the final norm and projection (the plain MaskCLIP-free
+recipe); use ``temperature`` ~0.01 when querying maps built with it.
+
+Needs the optional extra: ``pip install 'clue[openclip]'``.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from clue.mapping.encoders.base import Encoder
+from clue.types import Frame
+
+
+class OpenClipEncoder(Encoder):
+    name = "openclip"
+
+    def __init__(self, path: str | Path, model_name: str | None = None,
+                 device: str = "cpu") -> None:
+        self.path = Path(path).expanduser()
+        self.model_name = model_name
+        self.device = device
+        if not self.path.exists():
+            raise FileNotFoundError(
+                f"no OpenCLIP weights at {self.path}: give a local folder with "
+                "open_clip_config.json and weights, or a checkpoint file plus model_name "
+                "(CLUE never downloads weights)")
+        os.environ.setdefault("HF_HUB_OFFLINE", "1")
+        try:
+            import open_clip
+        except ImportError as e:
+            raise ImportError("the 'openclip' encoder needs open_clip_torch: "
+                              "pip install 'clue[openclip]'") from e
+        if self.path.is_dir():
+            ident = f"local-dir:{self.path}"
+            model = open_clip.create_model(ident, device=device)
+            self._tokenizer = open_clip.get_tokenizer(ident)
+        else:
+            if model_name is None:
+                raise ValueError("a checkpoint file needs model_name, an OpenCLIP "
+                                 "architecture such as 'ViT-B-16'")
+            model = open_clip.create_model(model_name, pretrained=str(self.path), device=device)
+            self._tokenizer = open_clip.get_tokenizer(model_name)
+        model.eval()
+        visual = model.visual
+        if not all(hasattr(visual, a) for a in ("conv1", "proj", "ln_post", "output_tokens")):
+            raise ValueError("dense features need an OpenCLIP VisionTransformer image tower, "
+                             f"not {type(visual).__name__}")
+        self._model = model
+        size = visual.image_size
+        self._size = (int(size[0]), int(size[1])) if isinstance(size, tuple | list) \
+            else (int(size), int(size))
+        patch = visual.conv1.stride
+        self._grid = (self._size[0] // int(patch[0]), self._size[1] // int(patch[1]))
+        cfg: dict[str, Any] = getattr(visual, "preprocess_cfg", {}) or {}
+        self._mean = np.asarray(cfg.get("mean", open_clip.OPENAI_DATASET_MEAN), np.float32)
+        self._std = np.asarray(cfg.get("std", open_clip.OPENAI_DATASET_STD), np.float32)
+        self.dim = int(self.encode_text(["object"]).shape[1])
+
+    def encode_text(self, texts: Sequence[str]) -> NDArray[np.float32]:
+        import torch
+
+        if not texts:
+            return np.zeros((0, self.dim), np.float32)
+        with torch.inference_mode():
+            tokens = self._tokenizer(list(texts)).to(self.device)
+            out = self._model.encode_text(tokens)
+        return out.float().cpu().numpy()
+
+    def encode_frame(self, frame: Frame) -> NDArray[np.float32]:
+        import torch
+        import torch.nn.functional as F
+
+        x = torch.from_numpy(np.ascontiguousarray(frame.rgb)).permute(2, 0, 1)[None].float()
+        x = F.interpolate(x / 255.0, size=self._size, mode="bilinear", align_corners=False,
+                          antialias=True)
+        mean, std = torch.from_numpy(self._mean), torch.from_numpy(self._std)
+        x = (x - mean[:, None, None]) / std[:, None, None]
+        visual = self._model.visual
+        gh, gw = self._grid
+        with torch.inference_mode():
+            before = visual.output_tokens
+            visual.output_tokens = True
+            try:
+                _, tokens = visual(x.to(self.device))
+            finally:
+                visual.output_tokens = before
+            if getattr(visual, "final_ln_after_pool", False):
+                tokens = visual.ln_post(tokens)  # the pooled path normed them, not the tokens
+            tokens = tokens[:, -gh * gw:]  # drop any class/register tokens
+            if visual.proj is not None:
+                tokens = tokens @ visual.proj
+        return tokens[0].reshape(gh, gw, -1).float().cpu().numpy()
+
+    def spec(self) -> dict[str, Any]:
+        return {"name": self.name, "path": str(self.path), "model_name": self.model_name,
+                "device": self.device}

@@ -1,0 +1,155 @@
+"""The robot's perceptual memory: encoder + voxel map + occupancy grid, in one file.
+
+Everything that grounding needs from what the robot has seen lives here: the fused
+features (to query) and the traversability grid (to place viewpoints). Saved maps are
+one ``.npz`` archive whose JSON header names the format, its version and the encoder
+that built it, so a map is always queried in the space it was built in.
+"""
+
+from __future__ import annotations
+
+import json
+import zipfile
+from collections.abc import Iterable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from clue import __version__
+from clue.mapping.encoders import Encoder, encoder_from_spec
+from clue.mapping.occupancy import OccupancyMap
+from clue.mapping.query import QueryConfig, QueryResult, query_map, query_texts
+from clue.mapping.voxel_map import FusionStats, VoxelMap
+from clue.planning.grid import Grid2D
+from clue.types import Frame, Outcome
+
+FORMAT = "clue-map"
+VERSION = 1
+
+
+class MapFileError(ValueError):
+    """A map file that cannot be read: missing, corrupt, foreign or of another version."""
+
+
+@dataclass(frozen=True)
+class MapConfig:
+    """How frames are fused. ``stride`` subsamples pixels for the voxel map,
+    ``occupancy_stride`` for the (costlier per ray) occupancy rays."""
+
+    voxel_size: float = 0.1
+    stride: int = 1
+    max_depth: float = 10.0
+    grid_resolution: float = 0.1
+    occupancy_stride: int = 4
+    floor_max: float = 0.1
+    robot_height: float = 1.2
+    robot_radius: float = 0.35
+
+
+class LanguageMap:
+    """A language-embedded voxel map with its traversability grid."""
+
+    def __init__(self, encoder: Encoder, config: MapConfig | None = None) -> None:
+        self.encoder = encoder
+        self.config = config = config or MapConfig()
+        self.voxels = VoxelMap(encoder.dim, config.voxel_size, config.stride, config.max_depth)
+        self.occupancy = OccupancyMap(config.grid_resolution, config.floor_max,
+                                      config.robot_height, config.robot_radius,
+                                      config.occupancy_stride, config.max_depth)
+        self.frames = 0
+        self.last_xy: tuple[float, float] | None = None  # camera position of the last frame
+
+    def add_frame(self, frame: Frame) -> FusionStats:
+        """Encode one frame and fuse it into the voxels and the grid."""
+        return self.fuse(frame, self.encoder.encode_frame(frame))
+
+    def fuse(self, frame: Frame, patch_features: NDArray[np.floating]) -> FusionStats:
+        """Fuse a frame whose features are already computed."""
+        points = frame.points_world(self.voxels.stride)  # back-projected once, used twice
+        stats = self.voxels.integrate(frame, patch_features, points)
+        self.occupancy.integrate(frame, points)
+        self.frames += 1
+        self.last_xy = (float(frame.cam_to_world[0, 3]), float(frame.cam_to_world[1, 3]))
+        return stats
+
+    def add_frames(self, frames: Iterable[Frame]) -> int:
+        n = 0
+        for f in frames:
+            self.add_frame(f)
+            n += 1
+        return n
+
+    def add_outcome(self, outcome: Outcome) -> int:
+        """Fuse the frames a behaviour captured (the map grows online)."""
+        return self.add_frames(outcome.frames)
+
+    def grid(self) -> Grid2D:
+        return self.occupancy.grid()
+
+    def query(self, concept: str, config: QueryConfig | None = None) -> QueryResult:
+        config = config or QueryConfig()
+        text = self.encoder.encode_text(query_texts(concept, config))
+        return query_map(self.voxels, concept, text, config)
+
+    # ------------------------------------------------------------------ files
+    def save(self, path: str | Path) -> Path:
+        """Write the map to ``path`` (exactly that name; no suffix is added)."""
+        path = Path(path)
+        header = {"format": FORMAT, "version": VERSION, "clue": __version__,
+                  "dim": self.encoder.dim, "encoder": self.encoder.spec(),
+                  "config": asdict(self.config), "frames": self.frames, "last_xy": self.last_xy}
+        arrays: dict[str, Any] = {"header": np.frombuffer(json.dumps(header).encode(), np.uint8)}
+        arrays.update(self.voxels.arrays())
+        arrays.update(self.occupancy.arrays())
+        with path.open("wb") as fh:
+            np.savez(fh, **arrays)
+        return path
+
+    @classmethod
+    def load(cls, path: str | Path, encoder: Encoder | None = None) -> LanguageMap:
+        """Read a map. Without ``encoder`` the one named in the file is rebuilt (text
+        side only for the simulated encoder, which is all a query needs)."""
+        path = Path(path)
+        if not path.is_file():
+            raise MapFileError(f"{path}: no such map file")
+        try:
+            with np.load(path, allow_pickle=False) as z:
+                data = {k: z[k] for k in z.files}
+        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:
+            raise MapFileError(f"{path}: not a CLUE map file (unreadable archive: {e})") from None
+        if "header" not in data:
+            raise MapFileError(f"{path}: not a CLUE map file (no header)")
+        try:
+            header = json.loads(data["header"].tobytes().decode())
+        except (UnicodeDecodeError, json.JSONDecodeError):
+            raise MapFileError(f"{path}: not a CLUE map file (header is not JSON)") from None
+        if not isinstance(header, dict) or header.get("format") != FORMAT:
+            raise MapFileError(f"{path}: not a CLUE map file (format is "
+                               f"{header.get('format') if isinstance(header, dict) else '?'!r})")
+        if header.get("version") != VERSION:
+            raise MapFileError(f"{path}: map format version {header.get('version')!r}; this CLUE "
+                               f"({__version__}) reads version {VERSION}: rebuild the map")
+        try:
+            config = MapConfig(**header["config"])
+            dim = int(header["dim"])
+            if encoder is None:
+                encoder = encoder_from_spec(header["encoder"])
+            if encoder.dim != dim:
+                raise MapFileError(f"{path}: map has {dim}-d features, encoder "
+                                   f"{encoder.name!r} gives {encoder.dim}-d")
+            m = cls(encoder, config)
+            m.voxels = VoxelMap.from_arrays(dim, config.voxel_size, data["coords"],
+                                            data["features"], data["hits"], stride=config.stride,
+                                            max_depth=config.max_depth)
+            m.occupancy.load_arrays(data["occ_origin"], data["occ_free"], data["occ_occupied"])
+            m.frames = int(header.get("frames", 0))
+            last = header.get("last_xy")
+            m.last_xy = None if last is None else (float(last[0]), float(last[1]))
+        except MapFileError:
+            raise
+        except (KeyError, TypeError, ValueError) as e:
+            raise MapFileError(f"{path}: corrupt CLUE map file ({type(e).__name__}: {e})") from None
+        return m

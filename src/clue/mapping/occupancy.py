@@ -1,0 +1,145 @@
+"""The 2D traversability grid the robot builds from its own depth rays.
+
+Per frame, every sampled ray votes: the cell of an endpoint between ``floor_max`` and
+``robot_height`` is an obstacle; the cells the ray crosses below ``robot_height`` (and
+the endpoint cell of a floor hit) are free. An obstacle vote beats a free vote within
+a frame; across frames a cell is occupied while its obstacle votes are at least
+``occupied_ratio`` of its free votes, so an object that moves away is cleared after a
+few looks. The robot's own footprint is free wherever a frame was taken: it stood
+there, although its camera never sees the floor beneath it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from clue.planning.grid import FREE, OCCUPIED, UNKNOWN, Grid2D
+from clue.types import Frame
+
+
+class OccupancyMap:
+    """Vote counts over a grid that grows to cover whatever the rays reach."""
+
+    def __init__(self, resolution: float = 0.1, floor_max: float = 0.1,
+                 robot_height: float = 1.2, robot_radius: float = 0.35, stride: int = 4,
+                 max_depth: float = 10.0, occupied_ratio: float = 0.5) -> None:
+        if resolution <= 0 or stride < 1 or robot_height <= floor_max:
+            raise ValueError("need resolution > 0, stride >= 1 and robot_height > floor_max")
+        self.resolution, self.floor_max, self.robot_height = resolution, floor_max, robot_height
+        self.robot_radius, self.stride, self.max_depth = robot_radius, stride, max_depth
+        self.occupied_ratio = occupied_ratio
+        self.origin = np.zeros(2)  # lower-left corner of cell (0, 0)
+        self.free_votes = np.zeros((0, 0), np.float32)
+        self.occ_votes = np.zeros((0, 0), np.float32)
+
+    # ------------------------------------------------------------------ fusion
+    def integrate(self, frame: Frame,
+                  points: tuple[NDArray[np.float32], NDArray[np.intp]] | None = None) -> None:
+        """Vote with one frame's rays. ``points`` may be any ``frame.points_world(s)``
+        with ``s`` dividing :attr:`stride`; it is thinned to every ``stride``-th pixel."""
+        if points is None:
+            points = frame.points_world(self.stride)
+        pts, pix = points
+        w = frame.depth.shape[1]
+        v, u = np.divmod(pix, w)
+        keep = (v % self.stride == 0) & (u % self.stride == 0)
+        keep &= frame.depth.ravel()[pix] <= self.max_depth
+        cam = frame.cam_to_world[:3, 3].astype(np.float64)
+        pts = pts[keep].astype(np.float64)
+        z = pts[:, 2]
+        floor = z <= self.floor_max
+        obstacle = ~floor & (z < self.robot_height)
+        self._ensure(np.vstack([pts[:, :2], cam[None, :2]]), margin=self.robot_radius + 1.0)
+
+        free_xy = self._ray_free_samples(cam, pts, obstacle)
+        shape = self.free_votes.shape
+        free = np.zeros(shape[0] * shape[1], bool)
+        occ = np.zeros_like(free)
+        free[self._flat(np.vstack([free_xy, pts[floor, :2], self._footprint(cam[:2])]))] = True
+        occ[self._flat(pts[obstacle, :2])] = True
+        free &= ~occ  # an obstacle seen in this frame outweighs rays grazing its cell
+        self.free_votes += free.reshape(shape)
+        self.occ_votes += occ.reshape(shape)
+
+    def _ray_free_samples(self, cam: NDArray[np.float64], pts: NDArray[np.float64],
+                          obstacle: NDArray[np.bool_]) -> NDArray[np.float64]:
+        """XY of samples along every ray, at 0.7-cell spacing, below robot height and
+        short of an obstacle's own cell."""
+        delta = pts - cam
+        length = np.hypot(delta[:, 0], delta[:, 1])
+        step = self.resolution * 0.7  # dense enough that a ray skips no cell it crosses
+        # Rays to points above the robot count only while they are below robot height.
+        t_end = np.ones(len(pts))
+        up = delta[:, 2] > 1e-9
+        cross = (self.robot_height - cam[2]) / np.where(up, delta[:, 2], 1.0)
+        t_end = np.where(up, np.clip(cross, 0.0, 1.0), t_end)
+        # Stop a cell short of an obstacle so its own cell is not voted free.
+        t_end = np.where(obstacle, np.maximum(t_end - self.resolution / np.maximum(length, 1e-9),
+                                              0.0), t_end)
+        n = np.ceil(length * t_end / step).astype(np.intp)
+        total = int(n.sum())
+        if total == 0:
+            return np.zeros((0, 2))
+        ray = np.repeat(np.arange(len(pts)), n)
+        first = np.cumsum(n) - n
+        k = np.arange(total) - np.repeat(first, n)
+        t = (k / np.repeat(np.maximum(n, 1), n)) * np.repeat(t_end, n)
+        return cam[None, :2] + t[:, None] * delta[ray, :2]
+
+    def _footprint(self, xy: NDArray[np.float64]) -> NDArray[np.float64]:
+        r = self.robot_radius
+        g = np.arange(-r, r + 1e-9, self.resolution / 2)
+        gx, gy = np.meshgrid(g, g)
+        disc = (gx**2 + gy**2) <= r**2
+        return np.c_[gx[disc], gy[disc]] + xy
+
+    # ------------------------------------------------------------------ storage
+    def _flat(self, xy: NDArray[np.float64]) -> NDArray[np.intp]:
+        inv = 1.0 / self.resolution
+        ix = ((xy[:, 0] - self.origin[0]) * inv).astype(np.intp)  # >= 0: the grid covers xy
+        iy = ((xy[:, 1] - self.origin[1]) * inv).astype(np.intp)
+        return iy * self.free_votes.shape[1] + ix
+
+    def _ensure(self, xy: NDArray[np.float64], margin: float) -> None:
+        """Grow the grid (in whole cells, keeping the origin aligned) to cover ``xy``."""
+        res = self.resolution
+        lo = np.floor((xy.min(axis=0) - margin) / res) * res
+        hi = np.ceil((xy.max(axis=0) + margin) / res) * res
+        ny, nx = self.free_votes.shape
+        if ny and nx:
+            cur_lo, cur_hi = self.origin, self.origin + np.array([nx, ny]) * res
+            if np.all(lo >= cur_lo - 1e-9) and np.all(hi <= cur_hi + 1e-9):
+                return
+            lo, hi = np.minimum(lo, cur_lo), np.maximum(hi, cur_hi)
+        size = np.round((hi - lo) / res).astype(int)
+        shift = np.round((self.origin - lo) / res).astype(int) if ny and nx else np.zeros(2, int)
+        for name in ("free_votes", "occ_votes"):
+            old = getattr(self, name)
+            new = np.zeros((size[1], size[0]), np.float32)
+            new[shift[1]:shift[1] + ny, shift[0]:shift[0] + nx] = old
+            setattr(self, name, new)
+        self.origin = lo
+
+    def grid(self) -> Grid2D:
+        """The current estimate as a :class:`Grid2D` (FREE / OCCUPIED / UNKNOWN)."""
+        data = np.full(self.free_votes.shape, UNKNOWN, np.int8)
+        data[self.free_votes > 0] = FREE
+        occ = (self.occ_votes > 0) & (self.occ_votes >= self.occupied_ratio * self.free_votes)
+        data[occ] = OCCUPIED
+        return Grid2D(data=data, origin=(float(self.origin[0]), float(self.origin[1])),
+                      resolution=self.resolution)
+
+    def arrays(self) -> dict[str, NDArray[np.generic]]:
+        return {"occ_origin": self.origin.copy(), "occ_free": self.free_votes,
+                "occ_occupied": self.occ_votes}
+
+    def load_arrays(self, origin: NDArray[np.floating], free: NDArray[np.floating],
+                    occupied: NDArray[np.floating]) -> None:
+        """Restore :meth:`arrays` (validated: a file may be corrupt)."""
+        if origin.shape != (2,) or free.ndim != 2 or free.shape != occupied.shape:
+            raise ValueError(f"inconsistent occupancy arrays: origin {origin.shape}, "
+                             f"free {free.shape}, occupied {occupied.shape}")
+        self.origin = origin.astype(np.float64)
+        self.free_votes = free.astype(np.float32)
+        self.occ_votes = occupied.astype(np.float32)

@@ -1,0 +1,77 @@
+"""A fixed survey route for building a map of a whole scene (``clue map build`` and
+the map-quality benchmark): a lattice of waypoints over the free space, visited in the
+shortest order, looking around at each.
+
+The route is derived from any free grid (the simulator's true one, for a repeatable
+benchmark), never hand-placed per scene.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.ndimage import label
+
+from clue.mapping.language_map import LanguageMap
+from clue.planning.grid import FREE, Grid2D
+from clue.planning.tour import plan_tour
+from clue.robot.base import Robot
+
+
+@dataclass(frozen=True)
+class SurveyStats:
+    waypoints: int
+    reached: int
+    frames: int
+    distance_m: float
+
+
+def survey_waypoints(grid: Grid2D, start_xy: ArrayLike, spacing: float = 3.0,
+                     robot_radius: float = 0.35) -> NDArray[np.float64]:
+    """Lattice points ``spacing`` apart, each snapped to the nearest cell the robot
+    can stand on and reach from ``start_xy``; near-duplicates dropped; returned in
+    shortest-tour order from the start, ``(k, 2)``."""
+    start = np.asarray(start_xy, np.float64)[:2]
+    clear = ~grid.inflated(robot_radius) & (grid.data == FREE)
+    labels, _ = label(clear, structure=np.ones((3, 3), bool))
+    sy, sx = grid.to_cell(start)
+    if not grid.inside((sy, sx)) or labels[sy, sx] == 0:
+        return np.zeros((0, 2))
+    cells = np.argwhere(labels == labels[sy, sx])
+    xy = np.c_[grid.origin[0] + (cells[:, 1] + 0.5) * grid.resolution,
+               grid.origin[1] + (cells[:, 0] + 0.5) * grid.resolution]
+    lo, hi = xy.min(axis=0), xy.max(axis=0)
+    gx = np.arange(lo[0] + spacing / 2, hi[0] + 1e-9, spacing)
+    gy = np.arange(lo[1] + spacing / 2, hi[1] + 1e-9, spacing)
+    lattice = np.stack(np.meshgrid(gx, gy), axis=-1).reshape(-1, 2)
+    d2 = ((lattice[:, None, :] - xy[None, :, :]) ** 2).sum(axis=2)
+    near = np.argmin(d2, axis=1)
+    # Keep lattice points with free space within half a spacing (not deep in walls).
+    ok = d2[np.arange(len(lattice)), near] <= (spacing / 2) ** 2
+    snapped = xy[near[ok]]
+    keep: list[NDArray[np.float64]] = []
+    for p in snapped:  # a few dozen points at most
+        if all(np.linalg.norm(p - q) >= spacing / 2 for q in keep):
+            keep.append(p)
+    if not keep:
+        return np.zeros((0, 2))
+    pts = np.array(keep)
+    return pts[plan_tour(start, pts).order]
+
+
+def survey(robot: Robot, lmap: LanguageMap, grid: Grid2D, spacing: float = 3.0) -> SurveyStats:
+    """Look around, then visit every waypoint and look around there, fusing all frames
+    (those captured on the way too)."""
+    frames = lmap.add_outcome(robot.look_around())
+    wps = survey_waypoints(grid, robot.pose().xy, spacing)
+    reached, dist = 0, 0.0
+    for wp in wps:
+        out = robot.goto(wp)
+        frames += lmap.add_outcome(out)
+        if out.success:
+            reached += 1
+            dist += out.distance_m
+            frames += lmap.add_outcome(robot.look_around())
+    return SurveyStats(len(wps), reached, frames, dist)

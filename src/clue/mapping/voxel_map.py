@@ -1,0 +1,230 @@
+"""The language-embedded voxel map: sparse voxels with fused feature vectors.
+
+Storage is a few dense arrays, not objects per voxel (RayFronts' lesson): integer voxel
+coordinates, float16 features, float32 hit counts (the weights of the running mean)
+and the features' cached inverse norms, so a query is a single matmul with no
+per-voxel normalisation. A sorted array of packed coordinate keys is the hash from
+voxel to row. Fusion is vectorised: round to voxels, ``unique`` with inverse, scatter
+the mean through a sparse (voxel x patch) count matrix.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from numpy.typing import NDArray
+from scipy import sparse
+
+from clue.types import Frame
+
+_BITS = 21  # per axis: +-2^20 voxels (+-104 km at 0.1 m)
+_OFFSET = 1 << (_BITS - 1)
+_MASK = (1 << _BITS) - 1
+
+
+def pack_keys(ijk: NDArray[np.int64]) -> NDArray[np.int64]:
+    """One int64 per voxel index triple (the hash key)."""
+    u = ijk.astype(np.int64) + _OFFSET
+    if u.size and (u.min() < 0 or u.max() > _MASK):
+        raise ValueError("voxel index out of the map's range (+-2^20 voxels per axis)")
+    return (u[:, 0] << (2 * _BITS)) | (u[:, 1] << _BITS) | u[:, 2]
+
+
+@dataclass(frozen=True)
+class FusionStats:
+    points: int
+    voxels_touched: int
+    voxels_new: int
+
+
+class VoxelMap:
+    """Sparse voxels of ``voxel_size`` metres with ``dim``-d features.
+
+    ``stride`` subsamples pixels when fusing (every ``stride``-th row and column);
+    depths beyond ``max_depth`` are ignored, as real depth is unreliable there.
+    """
+
+    def __init__(self, dim: int, voxel_size: float = 0.1, stride: int = 1,
+                 max_depth: float = 10.0) -> None:
+        if dim < 1 or voxel_size <= 0 or stride < 1 or max_depth <= 0:
+            raise ValueError("dim, voxel_size, stride and max_depth must be positive")
+        self.dim, self.voxel_size, self.stride, self.max_depth = dim, voxel_size, stride, max_depth
+        self._n = 0
+        self._coords = np.zeros((0, 3), np.int32)
+        self._feats = np.zeros((0, dim), np.float16)
+        self._hits = np.zeros(0, np.float32)
+        self._inv_norm = np.zeros(0, np.float32)
+        self._skeys = np.zeros(0, np.int64)  # sorted packed keys ...
+        self._srows = np.zeros(0, np.int32)  # ... and the row each one lives in
+
+    # ------------------------------------------------------------------ views
+    def __len__(self) -> int:
+        return self._n
+
+    @property
+    def coords(self) -> NDArray[np.int32]:
+        """(n, 3) integer voxel indices."""
+        return self._coords[: self._n]
+
+    @property
+    def features(self) -> NDArray[np.float16]:
+        """(n, dim) fused features (weighted running means), float16."""
+        return self._feats[: self._n]
+
+    @property
+    def hits(self) -> NDArray[np.float32]:
+        """(n,) number of back-projected pixels fused into each voxel."""
+        return self._hits[: self._n]
+
+    @property
+    def inv_norm(self) -> NDArray[np.float32]:
+        """(n,) 1/||feature||, kept current so a query needs no normalisation pass."""
+        return self._inv_norm[: self._n]
+
+    def centers(self, rows: NDArray[np.intp] | None = None) -> NDArray[np.float32]:
+        """Map-frame centres of all voxels (or of ``rows``)."""
+        c = self.coords if rows is None else self._coords[rows]
+        return ((c.astype(np.float32) + 0.5) * np.float32(self.voxel_size)).astype(np.float32)
+
+    @property
+    def nbytes(self) -> int:
+        """Bytes held for the voxels in use (index included, spare capacity excluded)."""
+        per = (self._coords.itemsize * 3 + self._feats.itemsize * self.dim + self._hits.itemsize
+               + self._inv_norm.itemsize + self._skeys.itemsize + self._srows.itemsize)
+        return per * self._n
+
+    def rows_of(self, ijk: NDArray[np.int64]) -> NDArray[np.intp]:
+        """Row of each voxel index triple, -1 where the map has no such voxel."""
+        keys = pack_keys(np.atleast_2d(ijk))
+        pos = np.searchsorted(self._skeys, keys)
+        ok = pos < self._n
+        ok[ok] = self._skeys[pos[ok]] == keys[ok]
+        out = np.full(len(keys), -1, np.intp)
+        out[ok] = self._srows[pos[ok]]
+        return out
+
+    # ------------------------------------------------------------------ fusion
+    def integrate(self, frame: Frame, patch_features: NDArray[np.floating],
+                  points: tuple[NDArray[np.float32], NDArray[np.intp]] | None = None
+                  ) -> FusionStats:
+        """Fuse one frame. Each back-projected pixel carries the feature of the patch
+        it falls in; each voxel's feature is the hit-weighted mean of all its pixels
+        over all frames. ``points`` is ``frame.points_world(self.stride)`` when the
+        caller already has it."""
+        if patch_features.ndim != 3 or patch_features.shape[2] != self.dim:
+            raise ValueError(f"patch features must be (h', w', {self.dim}), "
+                             f"got {patch_features.shape}")
+        pts, pix = points if points is not None else frame.points_world(self.stride)
+        h, w = frame.depth.shape
+        keep = frame.depth.ravel()[pix] <= self.max_depth
+        pts, pix = pts[keep], pix[keep]
+        if len(pts) == 0:
+            return FusionStats(0, 0, 0)
+        gh, gw, _ = patch_features.shape
+        v, u = np.divmod(pix, w)
+        patch = (v * gh // h) * gw + (u * gw // w)
+        keys = pack_keys(np.floor(pts / self.voxel_size).astype(np.int64))
+        ukeys, inv = np.unique(keys, return_inverse=True)
+        # (voxel x patch) pixel counts; one sparse matmul sums every voxel's features.
+        counts = sparse.csr_matrix((np.ones(len(inv), np.float32), (inv, patch)),
+                                   shape=(len(ukeys), gh * gw))
+        sums = np.asarray(counts @ patch_features.reshape(gh * gw, self.dim).astype(np.float32))
+        n_hit = np.asarray(counts.sum(axis=1), dtype=np.float32).ravel()
+        return self._accumulate(ukeys, sums, n_hit)
+
+    def _accumulate(self, ukeys: NDArray[np.int64], sums: NDArray[np.float32],
+                    n_hit: NDArray[np.float32]) -> FusionStats:
+        """Weighted running mean for known voxels, new rows for unseen ones
+        (``ukeys`` sorted and unique)."""
+        pos = np.searchsorted(self._skeys, ukeys)
+        found = pos < self._n
+        found[found] = self._skeys[pos[found]] == ukeys[found]
+        rows = np.empty(len(ukeys), np.intp)
+        rows[found] = self._srows[pos[found]]
+        n_new = int((~found).sum())
+        rows[~found] = np.arange(self._n, self._n + n_new)
+        self._reserve(self._n + n_new)
+        if n_new:
+            new_keys = ukeys[~found]
+            self._coords[self._n:self._n + n_new] = _unpack(new_keys)
+            self._skeys = np.insert(self._skeys, pos[~found], new_keys)
+            self._srows = np.insert(self._srows, pos[~found], rows[~found].astype(np.int32))
+            self._feats[self._n:self._n + n_new] = 0
+            self._hits[self._n:self._n + n_new] = 0  # a zero weight: the mean is the new sum
+            self._n += n_new
+        # The running mean in torch: its float16 <-> float32 casts are ~10x numpy's.
+        feats = torch.from_numpy(self._feats)  # shares memory with the array
+        idx = torch.from_numpy(rows)
+        old_h = torch.from_numpy(self._hits[rows])
+        new_h = old_h + torch.from_numpy(n_hit)
+        with torch.inference_mode():
+            mean = feats.index_select(0, idx).to(torch.float32)
+            mean.mul_(old_h[:, None]).add_(torch.from_numpy(sums)).div_(new_h[:, None])
+            half = mean.to(torch.float16)
+            feats.index_copy_(0, idx, half)
+        self._hits[rows] = new_h.numpy()
+        self._inv_norm[rows] = _inv_norm(half.numpy())
+        return FusionStats(int(n_hit.sum()), len(ukeys), n_new)
+
+    def _reserve(self, n: int) -> None:
+        cap = len(self._hits)
+        if n <= cap:
+            return
+        new_cap = max(n, int(cap * 1.5), 4096)
+
+        def grow(a: NDArray[np.generic]) -> NDArray[np.generic]:
+            out = np.zeros((new_cap, *a.shape[1:]), a.dtype)
+            out[: self._n] = a[: self._n]
+            return out
+
+        self._coords = grow(self._coords)  # type: ignore[assignment]
+        self._feats = grow(self._feats)  # type: ignore[assignment]
+        self._hits = grow(self._hits)  # type: ignore[assignment]
+        self._inv_norm = grow(self._inv_norm)  # type: ignore[assignment]
+
+    # ------------------------------------------------------------------ persistence
+    def arrays(self) -> dict[str, NDArray[np.generic]]:
+        """The map's content (for saving); the index is rebuilt on load."""
+        return {"coords": self.coords, "features": self.features, "hits": self.hits}
+
+    @classmethod
+    def from_arrays(cls, dim: int, voxel_size: float, coords: NDArray[np.integer],
+                    features: NDArray[np.floating], hits: NDArray[np.floating],
+                    stride: int = 1, max_depth: float = 10.0) -> VoxelMap:
+        """Rebuild a map from :meth:`arrays` (validated: a file may be corrupt)."""
+        n = len(coords)
+        if n and not (np.isfinite(hits).all() and (hits > 0).all()):
+            raise ValueError("hit counts must be positive")
+        if coords.shape != (n, 3) or features.shape != (n, dim) or hits.shape != (n,):
+            raise ValueError(f"inconsistent voxel arrays: coords {coords.shape}, "
+                             f"features {features.shape}, hits {hits.shape} for dim {dim}")
+        m = cls(dim, voxel_size, stride, max_depth)
+        keys = pack_keys(coords.astype(np.int64))
+        order = np.argsort(keys, kind="stable")
+        if n > 1 and np.any(np.diff(keys[order]) == 0):
+            raise ValueError("duplicate voxel coordinates")
+        m._reserve(n)
+        m._n = n
+        m._coords[:n] = coords
+        m._feats[:n] = features
+        m._hits[:n] = hits
+        m._inv_norm[:n] = _inv_norm(m._feats[:n])
+        m._skeys = keys[order]
+        m._srows = order.astype(np.int32)
+        return m
+
+
+def _unpack(keys: NDArray[np.int64]) -> NDArray[np.int32]:
+    ijk = np.stack([(keys >> (2 * _BITS)) & _MASK, (keys >> _BITS) & _MASK, keys & _MASK], axis=1)
+    return (ijk - _OFFSET).astype(np.int32)
+
+
+def _inv_norm(feats: NDArray[np.float16]) -> NDArray[np.float32]:
+    """1/norm of stored (float16) features; 0 for a zero feature. One function for
+    fusion and loading, so a loaded map scores exactly like the one saved."""
+    with torch.inference_mode():
+        norm = torch.linalg.vector_norm(torch.from_numpy(feats), dim=1, dtype=torch.float32)
+        inv = torch.where(norm > 0, 1.0 / norm.clamp_min(1e-12), torch.zeros_like(norm))
+    return inv.numpy()

@@ -1,0 +1,180 @@
+"""The six behaviours of §4.4 as typed actions, and the graph-level grounding check.
+
+An action is one JSON object whose ``name`` picks the behaviour; its arguments are
+names of observation-graph nodes (plus free text where a behaviour needs it):
+
+=========  ===========================  ==============================================
+name       arguments                    what it does
+=========  ===========================  ==============================================
+goto       region                       drive to a region node
+inspect    object, question             ask the VLM a question about an object in view
+grasp      object                       pick an object up (robot must be near it)
+place      object, target               put the held object at/on another node
+query      concept                      search the language-embedded map (§4.3)
+answer     text, objects                end the episode, naming the nodes meant
+=========  ===========================  ==============================================
+
+``answer`` names the graph nodes its text refers to so that the benchmark can grade
+success against ground truth without parsing prose.
+
+``validate_against_graph`` is the part of the paper's grounding check that needs only
+the graph (unknown names, wrong node types, empty arguments). The episode runner adds
+the physical checks (reachability, grasp feasibility) on top; either way a rejection
+is a sentence that becomes the next observation.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+from typing import TYPE_CHECKING, Annotated, Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
+
+if TYPE_CHECKING:
+    from clue.graph import Graph, NodeKind
+
+
+class _Action(BaseModel):
+    # Strict: an unexpected argument means the model misunderstood the behaviour.
+    # ``json_schema_serialization_defaults_required`` lets the output schema mark the
+    # ``name`` tag as required (strict structured output wants every key required)
+    # while Python callers may still write ``Goto(region="x")``.
+    model_config = ConfigDict(extra="forbid", json_schema_serialization_defaults_required=True)
+
+
+class Goto(_Action):
+    name: Literal["goto"] = "goto"
+    region: str = Field(description="a region node of the graph")
+
+    def __str__(self) -> str:
+        return f"goto({self.region})"
+
+
+class Inspect(_Action):
+    name: Literal["inspect"] = "inspect"
+    object: str = Field(description="an object node of the graph, in view from where the robot is")
+    question: str = Field(description="the question the VLM should answer about it")
+
+    def __str__(self) -> str:
+        return f"inspect({self.object}, {_s(self.question)})"
+
+
+class Grasp(_Action):
+    name: Literal["grasp"] = "grasp"
+    object: str = Field(description="an object node within reach of the robot")
+
+    def __str__(self) -> str:
+        return f"grasp({self.object})"
+
+
+class Place(_Action):
+    name: Literal["place"] = "place"
+    object: str = Field(description="the object node the robot is holding")
+    target: str = Field(description="the graph node (region or object) to put it at or on")
+
+    def __str__(self) -> str:
+        return f"place({self.object}, {self.target})"
+
+
+class Query(_Action):
+    name: Literal["query"] = "query"
+    concept: str = Field(description="a short noun phrase to look for in the map, e.g. 'barrel'")
+
+    def __str__(self) -> str:
+        return f"query({_s(self.concept)})"
+
+
+class Answer(_Action):
+    name: Literal["answer"] = "answer"
+    text: str = Field(description="the answer to the user")
+    objects: list[str] = Field(description="the graph nodes the answer refers to")
+
+    def __str__(self) -> str:
+        return f"answer({_s(self.text)}, [{', '.join(self.objects)}])"
+
+
+Action = Annotated[Goto | Inspect | Grasp | Place | Query | Answer, Field(discriminator="name")]
+ACTION_TYPES: tuple[type[_Action], ...] = (Goto, Inspect, Grasp, Place, Query, Answer)
+_ADAPTER: TypeAdapter[Action] = TypeAdapter(Action)
+
+
+def parse_action(data: dict[str, Any] | str) -> Action:
+    """An action from a dict or a JSON string; raises ``pydantic.ValidationError``."""
+    if isinstance(data, str):
+        return _ADAPTER.validate_json(data)
+    return _ADAPTER.validate_python(data)
+
+
+def validate_against_graph(action: Action, graph: Graph) -> str | None:
+    """The rejection sentence for an action the graph cannot ground, or None if the
+    graph-level checks pass."""
+    problem = _problem(action, graph)
+    return None if problem is None else f"{action} was rejected: {problem}"
+
+
+def _problem(action: Action, graph: Graph) -> str | None:
+    match action:
+        case Goto(region=region):
+            if (p := _need(graph, region, "region")) is not None:
+                if region in graph:  # an object: point at the regions linked to it
+                    near = [n for n in graph.neighbors(region) if graph[n].kind == "region"]
+                    hint = (f"try {' or '.join(near)}, linked to it" if near
+                            else "no region is linked to it yet")
+                    return f"{p} goto needs a region node; {hint}."
+                return p
+        case Inspect(object=obj, question=q):
+            if (p := _need(graph, obj, "object")) is not None:
+                return p
+            if not q.strip():
+                return "the question is empty; say what the VLM should look for."
+        case Grasp(object=obj):
+            return _need(graph, obj, "object")
+        case Place(object=obj, target=target):
+            if (p := _need(graph, obj, "object")) is not None:
+                return p
+            if (p := _need(graph, target, None)) is not None:
+                return p
+            if obj == target:
+                return f"cannot place {obj} on itself; name a different target node."
+        case Query(concept=concept):
+            if not concept.strip():
+                return "the concept is empty; name what to look for in the map, e.g. 'bag'."
+        case Answer(text=text, objects=objects):
+            if not objects:
+                return ("an answer must name the graph node(s) it refers to in 'objects'; "
+                        "name at least one.")
+            for name in objects:
+                if (p := _need(graph, name, None)) is not None:
+                    return p
+            if not text.strip():
+                return "the answer text is empty."
+    return None
+
+
+def _need(graph: Graph, name: str, kind: NodeKind | None) -> str | None:
+    """Why ``name`` is not a node of ``kind`` (any kind if None), or None if it is."""
+    node = graph.get(name)
+    if node is None:
+        pool = [n.name for n in graph if kind is None or n.kind == kind]
+        what = f"{kind} node" if kind else "node"
+        close = difflib.get_close_matches(name, pool, n=3, cutoff=0.6)
+        if close:
+            hint = f" Did you mean {' or '.join(close)}?"
+        elif pool:
+            shown = ", ".join(pool[:10]) + (", …" if len(pool) > 10 else "")
+            hint = f" Known {what}s: {shown}."
+        else:
+            hint = f" The graph has no {what}s yet; query the map or explore first."
+        return f"there is no {what} named {name!r} in the observation graph.{hint}"
+    if kind is not None and node.kind != kind:
+        return f"{name} is {_a(node.kind)}, not {_a(kind)}."
+    return None
+
+
+def _a(kind: str) -> str:
+    return f"an {kind}" if kind[0] in "aeiou" else f"a {kind}"
+
+
+def _s(text: str) -> str:
+    return json.dumps(text, ensure_ascii=False)

@@ -1,0 +1,92 @@
+"""Assemble and run one episode in simulation: world, robot, map, policy, VLM, grading.
+
+This is the one place that wires the parts together; ``clue run``, ``clue demo`` and
+the benchmark all call :func:`run_episode`. On a real robot the same
+:class:`~clue.episode.Episode` runs with a real ``Robot``, encoder and VLM instead.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from clue.bench.tasks import Grade, Task, grade
+from clue.episode import Episode, EpisodeConfig, EpisodeResult, StepRecord
+from clue.episode_log import EpisodeLog
+from clue.mapping.encoders.sim import SimEncoder
+from clue.mapping.language_map import LanguageMap, MapConfig
+from clue.planning.grid import Grid2D
+from clue.policy.base import Policy
+from clue.robot.sim import SimRobot
+from clue.types import Pose2D
+from clue.world.scene import Scene, resolve_scene
+from clue.world.sim import SimWorld
+
+if TYPE_CHECKING:
+    from collections.abc import Callable
+
+
+@dataclass
+class EpisodeRun:
+    """An episode's result with what is needed to grade and draw it."""
+
+    result: EpisodeResult
+    grade: Grade | None
+    scene: Scene
+    grid: Grid2D  # the robot's own occupancy map at the end
+    log_path: Path | None
+
+
+def make_policy(llm: str = "rule", instructions: list[str] | None = None,
+                tour_hint: bool = True) -> Policy:
+    """``rule`` (the offline policy) or any LLM spec of :func:`clue.llm.factory.make_llm`.
+    ``instructions`` makes it the Oracle variant; ``tour_hint=False`` the ablation."""
+    if llm == "rule":
+        from clue.policy.rule import RulePolicy
+
+        rp = RulePolicy()
+        rp.instructions = instructions
+        return rp
+    from clue.llm.factory import make_llm
+    from clue.policy.llm_policy import LLMPolicy
+    from clue.policy.prompts import PromptConfig
+
+    text = "\n".join(f"{i}. {s}" for i, s in enumerate(instructions, 1)) if instructions else None
+    return LLMPolicy(make_llm(llm), config=PromptConfig(tour_hint=tour_hint, instructions=text))
+
+
+def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = None,
+                llm: str = "rule", vlm: str = "sim", budget: int = 20,
+                task: Task | None = None, log_path: Path | None = None,
+                on_step: Callable[[StepRecord], None] | None = None) -> EpisodeRun:
+    """Run ``instruction`` in ``env``; grade it when ``task`` gives a success condition."""
+    from clue.llm.factory import make_vlm
+
+    scene = task.scene() if task is not None else (
+        env if isinstance(env, Scene) else resolve_scene(env))
+    policy = policy or make_policy(llm)
+    with SimWorld(scene) as world:
+        s = scene.robot_start
+        robot = SimRobot(world, start=Pose2D(s.x, s.y, math.radians(s.yaw_deg)))
+        lmap = LanguageMap(SimEncoder(world.truth),
+                           MapConfig(grid_resolution=scene.grid_resolution,
+                                     max_depth=world.camera_config.max_depth))
+        vlm_backend = make_vlm(vlm, truth=world.truth)
+        log = EpisodeLog(log_path) if log_path is not None else None
+        try:
+            episode = Episode(instruction, robot, lmap, policy, vlm_backend,
+                              EpisodeConfig(budget=budget), log=log, on_step=on_step)
+            result = episode.run()
+            g = None
+            if task is not None:
+                g = grade(task, world.truth, result.answered, result.answer_points)
+                if log is not None:
+                    log.write({"type": "grade", "success": g.success, "reason": g.reason,
+                               "resolved": g.resolved})
+        finally:
+            if log is not None:
+                log.close()
+        return EpisodeRun(result=result, grade=g, scene=scene, grid=lmap.grid(),
+                          log_path=log_path)

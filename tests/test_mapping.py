@@ -1,0 +1,453 @@
+"""The language-embedded map and grounding: fusion on known geometry, the §4.3 query
+against hand-computed numbers, clustering, viewpoint snapping, files, and the whole
+pipeline on the tiny simulated scene."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from clue.grounding import GroundingConfig, ground, plan_viewpoints
+from clue.mapping.encoders import encoder_from_spec, make_encoder
+from clue.mapping.encoders.sim import SimEncoder, embed_sentences
+from clue.mapping.language_map import LanguageMap, MapFileError
+from clue.mapping.occupancy import OccupancyMap
+from clue.mapping.query import QueryConfig, confidence, query_map, similarities
+from clue.mapping.voxel_map import VoxelMap
+from clue.planning.grid import FREE, OCCUPIED, UNKNOWN, Grid2D
+from clue.types import Frame, Intrinsics
+
+TINY = Path(__file__).parent / "data" / "tiny.yaml"
+K = Intrinsics.from_fov(64, 48, 90.0)  # fx = fy = 32, 8 x 6 patches of 8 px
+
+
+def _looking_east(x: float = 0.0, y: float = 0.0, z: float = 1.0) -> np.ndarray:
+    """Camera-to-world for a level camera facing +x (optical x right = world -y)."""
+    t = np.eye(4)
+    t[:3, :3] = [[0, 0, 1], [-1, 0, 0], [0, -1, 0]]
+    t[:3, 3] = [x, y, z]
+    return t
+
+
+def _wall_frame(depth: float = 2.05, y: float = 0.0) -> Frame:
+    return Frame(rgb=np.zeros((K.height, K.width, 3), np.uint8),
+                 depth=np.full((K.height, K.width), depth, np.float32), intrinsics=K,
+                 cam_to_world=_looking_east(y=y))
+
+
+def _room_frame(wall_x: float = 3.0) -> Frame:
+    """Floor (z = 0) and a wall at x = ``wall_x``, ray-cast from (0, 0, 1) facing +x."""
+    v = np.arange(K.height, dtype=np.float64)[:, None] * np.ones((1, K.width))
+    down = (v - K.cy) / K.fy  # world -z per metre of depth
+    t_floor = np.where(down > 0, 1.0 / np.maximum(down, 1e-9), np.inf)
+    depth = np.minimum(t_floor, wall_x).astype(np.float32)
+    return Frame(rgb=np.zeros((K.height, K.width, 3), np.uint8), depth=depth, intrinsics=K,
+                 cam_to_world=_looking_east())
+
+
+def _unit(i: int, d: int) -> np.ndarray:
+    e = np.zeros(d, np.float32)
+    e[i] = 1.0
+    return e
+
+
+@pytest.fixture(scope="session")
+def sentences() -> None:
+    """Load the sentence model once for the session (~5 s)."""
+    embed_sentences(["warm-up"])
+
+
+# --------------------------------------------------------------------------- fusion
+
+
+def test_flat_wall_fuses_into_one_voxel_layer_with_patch_features() -> None:
+    d = 8
+    feats = np.zeros((6, 8, d), np.float32)
+    feats[:, :4] = _unit(0, d)  # left half of the image ...
+    feats[:, 4:] = _unit(1, d)  # ... right half
+    m = VoxelMap(d, voxel_size=0.1)
+    # The image's centre column falls in the middle of the voxel column 0 < y < 0.1.
+    stats = m.integrate(_wall_frame(2.05, y=0.05), feats)
+    assert stats.points == K.width * K.height and float(m.hits.sum()) == K.width * K.height
+    # x = 2.05 everywhere: one layer of voxels at index 20 (2.0..2.1 m).
+    assert set(m.coords[:, 0].tolist()) == {20}
+    # Extent: +-2.05 m across (hfov 90°), z = 1 +- 2.05 * 24/32.
+    c = m.centers()
+    assert c[:, 1].min() > -2.15 and c[:, 1].max() < 2.25
+    assert c[:, 2].min() > 1 - 1.6 and c[:, 2].max() < 1 + 1.6
+    # Image left is world +y: those voxels carry the left patches' feature, exactly.
+    f = m.features.astype(np.float32)
+    left, right = c[:, 1] > 0.1, c[:, 1] < 0.0
+    assert np.allclose(f[left], _unit(0, d)) and np.allclose(f[right], _unit(1, d))
+    # Voxels straddling the centre column mix both, weighted by their pixels.
+    mid = ~left & ~right
+    assert mid.sum() == len(set(m.coords[mid, 2].tolist()))  # one per voxel row
+    assert np.allclose(f[mid].sum(axis=1), 1.0, atol=1e-3)
+    assert (f[mid, 0] > 0.2).all() and (f[mid, 1] > 0.2).all()
+
+
+def test_running_mean_is_weighted_by_hits_and_stride_subsamples() -> None:
+    d = 4
+    a = np.broadcast_to(_unit(0, d), (6, 8, d)).copy()
+    b = np.broadcast_to(_unit(1, d), (6, 8, d)).copy()
+    m = VoxelMap(d)
+    m.integrate(_wall_frame(), a)
+    hits = m.hits.copy()
+    m.integrate(_wall_frame(), b)  # same pixels again: equal weights
+    assert np.allclose(m.hits, 2 * hits)
+    assert np.allclose(m.features.astype(np.float32), [0.5, 0.5, 0, 0], atol=1e-3)
+    m.integrate(_wall_frame(), b)
+    m.integrate(_wall_frame(), b)  # now 1 part a, 3 parts b
+    assert np.allclose(m.features.astype(np.float32), [0.25, 0.75, 0, 0], atol=1e-3)
+    # A partial view updates only the voxels it sees.
+    part = _wall_frame()
+    part.depth[:, K.width // 2:] = 0
+    before = m.features.copy()
+    m.integrate(part, a)
+    changed = np.any(m.features != before, axis=1)
+    assert changed.any() and not changed.all()
+    assert (m.centers()[changed, 1] > -0.15).all()  # only the left (world +y) side
+    s = VoxelMap(d, stride=2)
+    assert s.integrate(_wall_frame(), a).points == (K.width // 2) * (K.height // 2)
+    assert 4 * len(s) >= len(m) * 0.9  # still covers the wall  (fewer pixels per voxel)
+
+
+def test_fusion_rejects_wrong_feature_shape_and_far_depth() -> None:
+    m = VoxelMap(8, max_depth=1.0)
+    with pytest.raises(ValueError, match="patch features"):
+        m.integrate(_wall_frame(), np.zeros((6, 8, 4), np.float32))
+    assert m.integrate(_wall_frame(2.05), np.zeros((6, 8, 8), np.float32)).points == 0
+
+
+# --------------------------------------------------------------------------- occupancy
+
+
+def test_occupancy_from_depth_rays() -> None:
+    occ = OccupancyMap(resolution=0.1, stride=1)
+    occ.integrate(_room_frame(wall_x=3.0))
+    g = occ.grid()
+    assert g.value_at((3.05, 0.0)) == OCCUPIED  # the wall's face
+    assert g.value_at((3.05, 1.0)) == OCCUPIED
+    assert g.value_at((2.0, 0.0)) == FREE  # floor seen in front of it
+    assert g.value_at((2.9, 0.5)) == FREE  # rays to the wall cross this cell
+    assert g.value_at((4.0, 0.0)) == UNKNOWN  # behind the wall
+    assert g.value_at((0.0, 0.0)) == FREE  # the robot stands there (never seen)
+    assert g.value_at((-2.0, 0.0)) == UNKNOWN  # behind the camera
+    # Points on the wall above robot height are no obstacle on their own: a wall only
+    # 1.5 m from a camera at 1 m fills the view above 1.2 m too, and its cell is
+    # still occupied, with free floor before it.
+    near = OccupancyMap(resolution=0.1, stride=1)
+    near.integrate(_room_frame(wall_x=1.5))
+    assert near.grid().value_at((1.55, 0.0)) == OCCUPIED
+
+
+# --------------------------------------------------------------------------- query
+
+
+def test_softmax_against_background_matches_hand_computation() -> None:
+    d = 4
+    feats = np.array([[1, 0, 0, 0], [0.6, 0.8, 0, 0], [0, 0, 1, 0], [0, 0, 0, 2]], np.float16)
+    m = VoxelMap.from_arrays(d, 0.1, np.array([[0, 0, 0], [5, 0, 0], [10, 0, 0], [15, 0, 0]]),
+                             feats, np.ones(4, np.float32))
+    text = np.stack([_unit(0, d), _unit(1, d), _unit(2, d)])  # concept, 2 backgrounds
+    s = similarities(m.features, m.inv_norm, text)
+    assert s[:, 0] == pytest.approx([1, 0, 0], abs=1e-3)
+    assert s[:, 1] == pytest.approx([0.6, 0.8, 0], abs=1e-3)
+    assert s[:, 3] == pytest.approx([0, 0, 0], abs=1e-3)  # norm 2 does not matter
+    t = 0.1
+
+    def kappa(sc: float, *sb: float) -> float:
+        return math.exp(sc / t) / (math.exp(sc / t) + sum(math.exp(b / t) for b in sb))
+
+    expected = [kappa(1, 0, 0), kappa(0.6, 0.8, 0), kappa(0, 0, 1), kappa(0, 0, 0)]
+    got = confidence(s, t)
+    assert got == pytest.approx(expected, rel=2e-2)
+    assert expected[0] > 0.99 and expected[3] == pytest.approx(1 / 3)
+    # Threshold: only voxel 0 passes 0.5; with a lower temperature voxel 1 loses more.
+    r = query_map(m, "c", text, QueryConfig(temperature=t, threshold=0.5, min_samples=1))
+    assert r.retained.tolist() == [0]
+    assert confidence(s, 0.01)[1] < got[1]
+    with pytest.raises(ValueError):
+        confidence(s, 0.0)
+
+
+def test_background_excludes_the_concept_itself() -> None:
+    cfg = QueryConfig()
+    assert cfg.backgrounds_for("Floor") == ["object", "ground", "wall"]
+    assert cfg.backgrounds_for("barrel") == list(cfg.background)
+
+
+def test_dbscan_clusters_with_centroid_size_and_mean_confidence() -> None:
+    d = 4
+    blob = np.stack(np.meshgrid(range(3), range(3), range(3)), -1).reshape(-1, 3)
+    at = np.array
+    coords = np.vstack([blob + at([10, 10, 0]), blob + at([40, 10, 0]),  # two 27-voxel objects
+                        [[70, 70, 0], [75, 70, 0]],  # isolated relevant voxels: noise
+                        blob + at([10, 40, 0])])  # an irrelevant object
+    feats = np.zeros((len(coords), d), np.float16)
+    feats[:56, 0] = 1
+    feats[56:, 1] = 1
+    m = VoxelMap.from_arrays(d, 0.1, coords, feats, np.ones(len(coords), np.float32))
+    text = np.stack([_unit(0, d), _unit(1, d)])
+    r = query_map(m, "c", text, QueryConfig(threshold=0.5, eps=0.15, min_samples=4))
+    assert len(r.retained) == 56
+    assert len(r.clusters) == 2
+    cents = sorted(c.centroid for c in r.clusters)
+    assert cents[0] == pytest.approx((1.15, 1.15, 0.15), abs=1e-6)
+    assert cents[1] == pytest.approx((4.15, 1.15, 0.15), abs=1e-6)
+    k = 1 / (1 + math.exp(-1 / 0.1))
+    for c in r.clusters:
+        assert c.size == 27 and len(c.rows) == 27
+        assert c.confidence == pytest.approx(k, rel=1e-3)
+    assert query_map(m, "c", text, QueryConfig(threshold=0.99999)).clusters == []
+
+
+# --------------------------------------------------------------------------- viewpoints
+
+
+def _grid(n: int = 60) -> Grid2D:
+    return Grid2D(np.full((n, n), FREE, np.int8), (0.0, 0.0), 0.1)
+
+
+def _clear_of_obstacles(g: Grid2D, xy: tuple[float, float], radius: float) -> bool:
+    occ = np.argwhere(g.data == OCCUPIED)
+    centres = np.c_[(occ[:, 1] + 0.5) * g.resolution, (occ[:, 0] + 0.5) * g.resolution]
+    return bool(np.min(np.linalg.norm(centres - np.array(xy), axis=1)) >= radius - 1e-9)
+
+
+def test_viewpoint_on_the_line_to_the_robot_at_the_viewing_distance() -> None:
+    g = _grid()
+    g.data[25:35, 25:35] = OCCUPIED  # an object around (3, 3)
+    (vp,) = plan_viewpoints(g, np.array([0.5, 3.0]), np.array([[3.0, 3.0]]), 1.2, 0.35)
+    assert vp is not None
+    assert vp[0] == pytest.approx(1.8, abs=0.1) and vp[1] == pytest.approx(3.0, abs=0.1)
+
+
+def test_viewpoint_never_in_obstacles_unknown_space_or_unreachable_pockets() -> None:
+    g = _grid()
+    g.data[25:35, 25:35] = OCCUPIED
+    g.data[:, 45:] = UNKNOWN  # x >= 4.5 unseen
+    # A walled pocket with free space inside, near the targets, that the robot
+    # cannot reach.
+    g.data[2:22, 30] = g.data[2:22, 44] = OCCUPIED
+    g.data[2, 30:45] = g.data[21, 30:45] = OCCUPIED
+    robot = np.array([0.5, 5.5])
+    targets = np.array([[3.0, 3.0],  # inside the obstacle
+                        [5.5, 3.0],  # in unknown space, ideal viewpoint too
+                        [3.7, 1.2]])  # inside the pocket
+    vps = plan_viewpoints(g, robot, targets, 0.3, 0.35)
+    for vp in vps:
+        assert vp is not None
+        assert g.value_at(vp) == FREE
+        assert _clear_of_obstacles(g, vp, 0.35)
+        assert not (3.0 <= vp[0] <= 4.5 and 0.2 <= vp[1] <= 2.2)  # not in the pocket
+    boxed = _grid()
+    boxed.data[:, 30] = OCCUPIED  # the robot's side has no free cell... beyond a wall
+    boxed.data[:, :30] = UNKNOWN
+    assert plan_viewpoints(boxed, np.array([1.0, 3.0]), np.array([[4.5, 3.0]]), 1.0,
+                           0.35) == [None]
+
+
+# --------------------------------------------------------------------------- encoders
+
+
+class _Appearance:
+    def __init__(self, texts: list[str]) -> None:
+        self.instance_appearance = texts
+
+
+def test_sim_encoder_pools_appearance_embeddings_to_patches(sentences: None) -> None:
+    enc = SimEncoder(_Appearance(["grey floor", "white wall", "blue plastic barrel"]),
+                     patch=8, noise=0.0)
+    inst = np.full((16, 24), 0, np.int32)  # floor ...
+    inst[:, :12] = 2  # ... barrel on the left 12 columns: patch column 1 is half-half
+    f = Frame(rgb=np.zeros((16, 24, 3), np.uint8), depth=np.ones((16, 24), np.float32),
+              intrinsics=Intrinsics.from_fov(24, 16, 90), cam_to_world=np.eye(4), instance=inst)
+    feats = enc.encode_frame(f)
+    barrel, floor = enc.encode_text(["blue plastic barrel", "grey floor"])
+    assert feats.shape == (2, 3, 384)
+    assert np.allclose(feats[:, 0], barrel, atol=1e-6)
+    assert np.allclose(feats[:, 1], (barrel + floor) / 2, atol=1e-6)
+    assert np.allclose(feats[:, 2], floor, atol=1e-6)
+    noisy = SimEncoder(_Appearance(["grey floor", "white wall", "blue plastic barrel"]),
+                       noise=0.5).encode_frame(f)
+    cos = (noisy[0, 0] @ barrel) / np.linalg.norm(noisy[0, 0])
+    assert 0.75 < cos < 0.99  # noisy, still recognisable
+    # "bag" is near "backpack" in this space, "Jansport" is not: the paper's coarseness.
+    bag, backpack, jansport = enc.encode_text(["bag", "black backpack", "Jansport"])
+    assert bag @ backpack > 0.5 > jansport @ backpack
+    with pytest.raises(RuntimeError, match="ground truth"):
+        SimEncoder().encode_frame(f)
+
+
+def test_encoder_registry() -> None:
+    assert isinstance(make_encoder("sim"), SimEncoder)
+    assert isinstance(encoder_from_spec({"name": "sim"}), SimEncoder)
+    with pytest.raises(ValueError, match="unknown encoder"):
+        make_encoder("nope")
+
+
+def test_openclip_backend_loads_a_local_tiny_model(tmp_path: Path) -> None:
+    open_clip = pytest.importorskip("open_clip")
+    import torch
+    from safetensors.torch import save_file
+
+    cfg = {"embed_dim": 32,
+           "vision_cfg": {"image_size": 64, "layers": 1, "width": 32, "head_width": 16,
+                          "patch_size": 16},
+           "text_cfg": {"context_length": 16, "vocab_size": 49408, "width": 32, "heads": 2,
+                        "layers": 1}}
+    torch.manual_seed(0)
+    model = open_clip.CLIP(**cfg).eval()
+    save_file(model.state_dict(), str(tmp_path / "open_clip_model.safetensors"))
+    (tmp_path / "open_clip_config.json").write_text(json.dumps({"model_cfg": cfg}))
+    enc = make_encoder("openclip", path=tmp_path)
+    assert enc.dim == 32
+    text = enc.encode_text(["a barrel", "floor"])
+    tok = open_clip.get_tokenizer(f"local-dir:{tmp_path}")
+    with torch.no_grad():
+        ref = model.encode_text(tok(["a barrel", "floor"])).numpy()
+    assert np.allclose(text, ref, atol=1e-5)  # the weights on disk were loaded
+    frame = _wall_frame()
+    frame.rgb[:] = np.random.default_rng(0).integers(0, 255, frame.rgb.shape, dtype=np.uint8)
+    assert enc.encode_frame(frame).shape == (4, 4, 32)
+    m = LanguageMap(enc)
+    m.add_frame(frame)
+    assert len(m.voxels) > 0
+    with pytest.raises(FileNotFoundError, match="never downloads"):
+        make_encoder("openclip", path=tmp_path / "missing")
+
+
+# --------------------------------------------------------------------------- files
+
+
+def _small_map() -> LanguageMap:
+    m = LanguageMap(SimEncoder())
+    rng = np.random.default_rng(0)
+    m.fuse(_room_frame(), rng.standard_normal((6, 8, 384)).astype(np.float32))
+    return m
+
+
+def test_save_load_round_trip(tmp_path: Path) -> None:
+    m = _small_map()
+    path = m.save(tmp_path / "lab.map")
+    assert path.name == "lab.map" and path.is_file()  # no ".npz" appended
+    back = LanguageMap.load(path)
+    assert isinstance(back.encoder, SimEncoder) and back.config == m.config
+    assert np.array_equal(back.voxels.coords, m.voxels.coords)
+    assert np.array_equal(back.voxels.features, m.voxels.features)
+    assert np.array_equal(back.voxels.hits, m.voxels.hits)
+    assert np.array_equal(back.grid().data, m.grid().data)
+    assert back.grid().origin == m.grid().origin and back.last_xy == m.last_xy
+    # The hash was rebuilt: lookups and queries agree.
+    some = m.voxels.coords[::7].astype(np.int64)
+    assert np.array_equal(m.voxels.coords[back.voxels.rows_of(some)], some)
+    text = np.random.default_rng(1).standard_normal((5, 384)).astype(np.float32)
+    cfg = QueryConfig(threshold=0.0)
+    assert np.array_equal(query_map(m.voxels, "c", text, cfg).confidence,
+                          query_map(back.voxels, "c", text, cfg).confidence)
+    # Loading and fusing more keeps working.
+    back.fuse(_wall_frame(), np.ones((6, 8, 384), np.float32))
+    assert len(back.voxels) > len(m.voxels)
+
+
+def test_corrupt_or_foreign_files_give_a_clear_error(tmp_path: Path) -> None:
+    good = _small_map().save(tmp_path / "good.map")
+    junk = tmp_path / "junk.map"
+    junk.write_bytes(b"definitely not a map" * 10)
+    with pytest.raises(MapFileError, match="not a CLUE map file"):
+        LanguageMap.load(junk)
+    cut = tmp_path / "cut.map"
+    cut.write_bytes(good.read_bytes()[: good.stat().st_size // 2])
+    with pytest.raises(MapFileError, match=r"cut\.map"):
+        LanguageMap.load(cut)
+    foreign = tmp_path / "foreign.npz"
+    with foreign.open("wb") as fh:
+        np.savez(fh, weights=np.zeros(3))
+    with pytest.raises(MapFileError, match="no header"):
+        LanguageMap.load(foreign)
+    with pytest.raises(MapFileError, match="no such map file"):
+        LanguageMap.load(tmp_path / "missing.map")
+
+    def rewrite(name: str, header_patch: dict[str, object] | None = None,
+                drop: str | None = None, **arrays: np.ndarray) -> Path:
+        with np.load(good) as z:
+            data = {k: z[k] for k in z.files}
+        header = json.loads(data["header"].tobytes())
+        header.update(header_patch or {})
+        data["header"] = np.frombuffer(json.dumps(header).encode(), np.uint8)
+        data.update(arrays)
+        if drop:
+            del data[drop]
+        out = tmp_path / name
+        with out.open("wb") as fh:
+            np.savez(fh, **data)
+        return out
+
+    with pytest.raises(MapFileError, match="version 99"):
+        LanguageMap.load(rewrite("v99.map", {"version": 99}))
+    with pytest.raises(MapFileError, match="format"):
+        LanguageMap.load(rewrite("other.map", {"format": "something-else"}))
+    with pytest.raises(MapFileError, match="corrupt"):
+        LanguageMap.load(rewrite("shape.map", features=np.zeros((3, 384), np.float16)))
+    with pytest.raises(MapFileError, match="corrupt"):
+        LanguageMap.load(rewrite("nohits.map", drop="hits"))
+
+
+# --------------------------------------------------------------------------- pipeline
+
+
+def test_grounding_on_the_tiny_scene(sentences: None) -> None:
+    """Look around once in the tiny room: the visible barrel is a candidate, the one
+    under the tarp is not (the tarp is), viewpoints are free and reachable, and an
+    over-specific query comes back empty with a hint to broaden it."""
+    from clue.robot.sim import SimRobot
+    from clue.world.scene import load_scene
+    from clue.world.sim import SimWorld
+
+    with SimWorld(load_scene(TINY)) as world:
+        robot = SimRobot(world)
+        lmap = LanguageMap(SimEncoder(world.truth))
+        assert lmap.add_outcome(robot.look_around()) == 12
+        true_grid = world.occupancy()
+        here = robot.pose().xy
+        barrels = ground(lmap, "barrel", here)
+        tarps = ground(lmap, "tarp", here)
+        vague = ground(lmap, "dented blue barrel full of lemonade", here,
+                       GroundingConfig(min_confidence=0.99))
+    assert barrels.candidates, barrels.broadened_hint
+    best = barrels.candidates[0]
+    assert np.hypot(best.centroid_xyz[0] - 4.5, best.centroid_xyz[1] - 1.0) < 0.6  # barrel_1
+    assert all(np.hypot(c.centroid_xyz[0] - 4.5, c.centroid_xyz[1] - 3.0) > 0.6
+               for c in barrels.candidates)  # barrel_2 is hidden under the tarp
+    assert any(np.hypot(c.centroid_xyz[0] - 4.5, c.centroid_xyz[1] - 3.0) < 0.6
+               for c in tarps.candidates)
+    grid = lmap.grid()
+    for r in (barrels, tarps):
+        assert sorted(r.tour_order) == [c.id for c in r.candidates]
+        for c in r.candidates:
+            assert c.viewpoint_xy is not None
+            assert grid.value_at(c.viewpoint_xy) == FREE
+            assert true_grid.value_at(c.viewpoint_xy) == FREE
+            dist = np.hypot(c.viewpoint_xy[0] - c.centroid_xyz[0],
+                            c.viewpoint_xy[1] - c.centroid_xyz[1])
+            assert 0.6 < dist < 2.0
+        assert r.edges() == [(c.name, f"near_{c.name}") for c in r.candidates]
+    assert best.name == "barrel_1" and best.viewpoint_name == "near_barrel_1"
+    assert vague.candidates == [] and vague.tour_order == []
+    assert vague.broadened_hint is not None and "'lemonade'" in vague.broadened_hint
+
+
+def test_map_and_grounding_never_import_the_ground_truth() -> None:
+    code = ("import sys, clue.grounding, clue.mapping.language_map, clue.mapping.survey, "
+            "clue.mapping.plot, clue.mapping.encoders.sim, clue.planning.tour; "
+            "print('clue.world.truth' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.strip() == "False"
