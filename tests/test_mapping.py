@@ -118,6 +118,34 @@ def test_running_mean_is_weighted_by_hits_and_stride_subsamples() -> None:
     assert 4 * len(s) >= len(m) * 0.9  # still covers the wall  (fewer pixels per voxel)
 
 
+def test_vectorised_fusion_matches_a_per_pixel_reference() -> None:
+    """Random depths, a feature grid that does not divide the image, two frames from
+    different poses: every voxel equals the plain per-pixel mean."""
+    rng = np.random.default_rng(5)
+    k = Intrinsics.from_fov(16, 12, 90.0)
+    d, vs = 6, 0.25
+    m = VoxelMap(d, voxel_size=vs)
+    ref: dict[tuple[int, int, int], list[np.ndarray]] = {}
+    for pose in (_looking_east(), _looking_east(0.3, -0.2, 1.1)):
+        depth = rng.uniform(0.5, 3.0, (12, 16)).astype(np.float32)
+        depth[rng.random((12, 16)) < 0.2] = 0  # holes: no return
+        f = Frame(rgb=np.zeros((12, 16, 3), np.uint8), depth=depth, intrinsics=k,
+                  cam_to_world=pose)
+        feats = rng.standard_normal((3, 5, d)).astype(np.float32)
+        m.integrate(f, feats)
+        pts, pix = f.points_world()
+        for p, i in zip(pts, pix, strict=True):  # the reference: one pixel at a time
+            v, u = divmod(int(i), 16)
+            key = tuple(int(c) for c in np.floor(p / np.float32(vs)))
+            ref.setdefault(key, []).append(feats[v * 3 // 12, u * 5 // 16])
+    assert len(m) == len(ref)
+    rows = m.rows_of(np.array(list(ref), np.int64))
+    assert (rows >= 0).all()
+    for row, vals in zip(rows, ref.values(), strict=True):
+        assert m.hits[row] == len(vals)
+        assert np.allclose(m.features[row].astype(np.float32), np.mean(vals, axis=0), atol=2e-3)
+
+
 def test_fusion_rejects_wrong_feature_shape_and_far_depth() -> None:
     m = VoxelMap(8, max_depth=1.0)
     with pytest.raises(ValueError, match="patch features"):
@@ -166,15 +194,27 @@ def test_softmax_against_background_matches_hand_computation() -> None:
         return math.exp(sc / t) / (math.exp(sc / t) + sum(math.exp(b / t) for b in sb))
 
     expected = [kappa(1, 0, 0), kappa(0.6, 0.8, 0), kappa(0, 0, 1), kappa(0, 0, 0)]
-    got = confidence(s, t)
+    got = confidence(m.features, m.inv_norm, text, t)
     assert got == pytest.approx(expected, rel=2e-2)
     assert expected[0] > 0.99 and expected[3] == pytest.approx(1 / 3)
     # Threshold: only voxel 0 passes 0.5; with a lower temperature voxel 1 loses more.
     r = query_map(m, "c", text, QueryConfig(temperature=t, threshold=0.5, min_samples=1))
     assert r.retained.tolist() == [0]
-    assert confidence(s, 0.01)[1] < got[1]
+    assert r.confidence == pytest.approx(got)
+    assert confidence(m.features, m.inv_norm, text, 0.01)[1] < got[1]
     with pytest.raises(ValueError):
-        confidence(s, 0.0)
+        confidence(m.features, m.inv_norm, text, 0.0)
+    # Against float64 on random features: half precision costs < 1e-3 in kappa.
+    rng = np.random.default_rng(0)
+    big = VoxelMap.from_arrays(d * 96, 0.1, np.c_[np.arange(500), np.zeros((500, 2), int)],
+                               rng.standard_normal((500, d * 96)).astype(np.float16),
+                               np.ones(500, np.float32))
+    txt = rng.standard_normal((5, d * 96))
+    f64 = big.features.astype(np.float64)
+    cos = (f64 / np.linalg.norm(f64, axis=1, keepdims=True)) @ (
+        txt / np.linalg.norm(txt, axis=1, keepdims=True)).T
+    ref = 1 / (1 + np.exp((cos[:, 1:] - cos[:, :1]) / t).sum(axis=1))
+    assert np.abs(confidence(big.features, big.inv_norm, txt, t) - ref).max() < 1e-3
 
 
 def test_background_excludes_the_concept_itself() -> None:
@@ -216,7 +256,7 @@ def _grid(n: int = 60) -> Grid2D:
 
 
 def _clear_of_obstacles(g: Grid2D, xy: tuple[float, float], radius: float) -> bool:
-    occ = np.argwhere(g.data == OCCUPIED)
+    occ = np.argwhere(g.data != FREE)
     centres = np.c_[(occ[:, 1] + 0.5) * g.resolution, (occ[:, 0] + 0.5) * g.resolution]
     return bool(np.min(np.linalg.norm(centres - np.array(xy), axis=1)) >= radius - 1e-9)
 
@@ -241,11 +281,12 @@ def test_viewpoint_never_in_obstacles_unknown_space_or_unreachable_pockets() -> 
     targets = np.array([[3.0, 3.0],  # inside the obstacle
                         [5.5, 3.0],  # in unknown space, ideal viewpoint too
                         [3.7, 1.2]])  # inside the pocket
-    vps = plan_viewpoints(g, robot, targets, 0.3, 0.35)
+    vps = plan_viewpoints(g, robot, targets, 0.3, 0.35, clearance=0.1)
     for vp in vps:
         assert vp is not None
         assert g.value_at(vp) == FREE
-        assert _clear_of_obstacles(g, vp, 0.35)
+        assert _clear_of_obstacles(g, vp, 0.45)
+        assert vp[0] <= 4.5 - 0.45  # a robot standing there overlaps no unknown cell
         assert not (3.0 <= vp[0] <= 4.5 and 0.2 <= vp[1] <= 2.2)  # not in the pocket
     boxed = _grid()
     boxed.data[:, 30] = OCCUPIED  # the robot's side has no free cell... beyond a wall
@@ -444,6 +485,12 @@ def test_grounding_on_the_tiny_scene(sentences: None) -> None:
     assert vague.broadened_hint is not None and "'lemonade'" in vague.broadened_hint
 
 
+def test_grounding_on_an_empty_map_says_what_to_try(sentences: None) -> None:
+    r = ground(LanguageMap(SimEncoder()), "red backpack", (0.0, 0.0))
+    assert r.candidates == [] and r.tour_order == [] and r.tour_length == 0.0
+    assert r.broadened_hint is not None and "'backpack'" in r.broadened_hint
+
+
 def test_map_and_grounding_never_import_the_ground_truth() -> None:
     code = ("import sys, clue.grounding, clue.mapping.language_map, clue.mapping.survey, "
             "clue.mapping.plot, clue.mapping.encoders.sim, clue.planning.tour; "
@@ -451,3 +498,19 @@ def test_map_and_grounding_never_import_the_ground_truth() -> None:
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_map_quality_on_the_tiny_scene(sentences: None) -> None:
+    """The benchmark's survey finds the visible barrel, the table and the tarp; the
+    barrel under the tarp counts against recall but not against recall_visible."""
+    from clue.bench.map_quality import evaluate_map
+
+    r = evaluate_map(str(TINY))
+    assert r["frames"] > 12 and r["waypoints"] >= 1
+    cats = r["categories"]
+    assert set(cats) == {"barrel", "mug", "table", "tarp"}
+    assert cats["barrel"]["objects"] == 2 and cats["barrel"]["recall_visible"] == 1.0
+    assert cats["barrel"]["recall"] == 0.5
+    assert cats["table"]["true_positives"] >= 1 and cats["tarp"]["true_positives"] >= 1
+    assert r["precision"] is not None and r["precision"] >= 0.5
+    assert "container" in r["broader"]

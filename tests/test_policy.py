@@ -137,7 +137,6 @@ def test_bad_actions_fail_validation(data: dict[str, Any]) -> None:
     (Place(object="tarp_1", target="shelf_1"), "no node named 'shelf_1'"),
     (Place(object="tarp_1", target="tarp_1"), "cannot place tarp_1 on itself"),
     (Query(concept=" "), "concept is empty"),
-    (Answer(text="barrel_1", objects=[]), "must name the graph node(s)"),
     (Answer(text="barrel_7 is it", objects=["barrel_1", "barrel_7"]),
      "no node named 'barrel_7'"),
     (Answer(text="", objects=["barrel_1"]), "answer text is empty"),

@@ -109,9 +109,9 @@ def bench_perf(
 
 def _trace(rec: StepRecord) -> None:
     """One step of the live trace: hypothesis, action, what came of it."""
-    from clue.policy.hypothesis import Hypothesis
-
     from rich.markup import escape
+
+    from clue.policy.hypothesis import Hypothesis
 
     hyp = Hypothesis.model_validate(rec.hypothesis).summary() if rec.hypothesis else "-"
     console.print(f"[bold cyan]step {rec.step}[/]  [dim]{escape(hyp)}[/]", highlight=False)
@@ -216,9 +216,13 @@ def _log_path(directory: Path, stem: str) -> Path:
 
 
 def _mount_subapps() -> None:
+    from clue.bench.harness import tasks_cmd
+    from clue.bench.paths import paths_cmd
     from clue.mapping.cli import map_app
 
     app.add_typer(map_app, name="map")
+    bench_app.command("tasks")(tasks_cmd)
+    bench_app.command("paths")(paths_cmd)
 
 
 _mount_subapps()

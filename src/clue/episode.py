@@ -23,15 +23,15 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import ndimage
 
 from clue.episode_log import EpisodeLog
 from clue.graph import Graph, quote_scene_text, slug
 from clue.grounding import ground
 from clue.llm.base import Usage
+from clue.mapping.frontiers import find_frontiers
 from clue.mapping.language_map import LanguageMap
 from clue.planning.astar import astar
-from clue.planning.grid import FREE, OCCUPIED, UNKNOWN
+from clue.planning.grid import OCCUPIED
 from clue.policy.actions import (
     Action,
     Answer,
@@ -54,7 +54,8 @@ from clue.vlm.base import VLM
 class EpisodeConfig:
     budget: int = 20  # N: actions, rejected ones included
     inspect_s: float = 3.0  # simulated seconds to point the camera and ask the VLM
-    arm_reach: float = 1.1  # for the grasp feasibility check (robot centre to object)
+    grasp_range: float = 2.4  # robot to object node beyond which a grasp is rejected
+    place_range: float = 2.0  # robot to target node beyond which a place is rejected
     merge_radius: float = 0.6  # a new candidate this close to a node of its concept merges
     max_frontiers: int = 4
     min_frontier_cells: int = 6
@@ -287,7 +288,7 @@ class Episode:
             if self.robot.holding():
                 return f"{a} was rejected: the robot is already holding something; place it first"
             d = float(np.linalg.norm(self._node_xy(a.object) - robot_xy))
-            if d > self.config.arm_reach + 0.6:
+            if d > self.config.grasp_range:
                 near = [n for n in self.graph.neighbors(a.object)
                         if self.graph[n].kind == "region"]
                 tip = f"; go to {near[0]} first" if near else "; go closer first"
@@ -296,7 +297,7 @@ class Episode:
             if not self.robot.holding() or self.graph.robot.holding != a.object:
                 return f"{a} was rejected: the robot is not holding {a.object}"
             d = float(np.linalg.norm(self._node_xy(a.target) - robot_xy))
-            if d > self.config.arm_reach + 0.9:
+            if d > self.config.place_range:
                 return f"{a} was rejected: {a.target} is {d:.1f} m away; go next to it first"
         return None
 
@@ -420,6 +421,11 @@ class Episode:
                 if s in self.graph:
                     self.graph.remove_node(s)
             self._drop_spots = []
+        elif a.target in self._drop_spots:
+            # that spot did not work: offer another one, away from it
+            self.graph.remove_node(a.target)
+            self._drop_spots.remove(a.target)
+            self._add_drop_spot(target)
         return out.summary()
 
     # ------------------------------------------------------------------ free space
@@ -450,26 +456,8 @@ class Episode:
     def _update_frontiers(self) -> None:
         """Region nodes at the largest frontiers (free cells next to unknown ones)."""
         grid = self.lmap.grid()
-        free = grid.data == FREE
-        unknown = grid.data == UNKNOWN
-        near_unknown = ndimage.binary_dilation(unknown, structure=np.ones((3, 3), bool))
-        blocked = grid.inflated(self.lmap.config.robot_radius, unknown_blocks=False)
-        frontier = free & near_unknown
-        labels, n = ndimage.label(frontier, structure=np.ones((3, 3), bool))
-        found: list[tuple[int, tuple[float, float]]] = []
-        for k in range(1, n + 1):
-            ys, xs = np.nonzero(labels == k)
-            if len(ys) < self.config.min_frontier_cells:
-                continue
-            ok = ~blocked[ys, xs]
-            if not ok.any():
-                continue
-            ys, xs = ys[ok], xs[ok]
-            cy, cx = ys.mean(), xs.mean()
-            j = int(np.argmin((ys - cy) ** 2 + (xs - cx) ** 2))
-            fx, fy = grid.to_xy((int(ys[j]), int(xs[j])))
-            found.append((len(ys), (float(fx), float(fy))))
-        found.sort(key=lambda t: -t[0])
+        found = find_frontiers(grid, self.lmap.config.robot_radius,
+                               self.config.min_frontier_cells)
         keep: list[str] = []
         for size, xy in found[: self.config.max_frontiers]:
             old = [f for f in self._frontiers if f in self.graph

@@ -24,12 +24,15 @@ from clue.planning.tour import plan_tour
 @dataclass(frozen=True)
 class GroundingConfig:
     """``min_confidence`` is the paper's lambda (on a cluster's mean confidence);
-    ``view_distance`` how far from a candidate the robot should stand to inspect it."""
+    ``view_distance`` how far from a candidate the robot should stand to inspect it;
+    ``clearance`` is kept between a standing robot and anything occupied or unseen on
+    top of its radius, as the map's grid is an estimate of the real one."""
 
     query: QueryConfig = field(default_factory=QueryConfig)
-    min_confidence: float = 0.6
+    min_confidence: float = 0.7
     view_distance: float = 1.2
     robot_radius: float = 0.35
+    clearance: float = 0.1
 
 
 @dataclass(frozen=True)
@@ -73,7 +76,7 @@ def ground(lmap: LanguageMap, concept: str, robot_xy: ArrayLike,
     result = lmap.query(concept, config.query)
     kept = [c for c in result.clusters if c.confidence > config.min_confidence]
     views = plan_viewpoints(lmap.grid(), robot, np.array([c.centroid[:2] for c in kept]),
-                            config.view_distance, config.robot_radius)
+                            config.view_distance, config.robot_radius, config.clearance)
     slug = re.sub(r"[^a-z0-9]+", "_", concept.lower()).strip("_") or "candidate"
     candidates = [Candidate(id=i + 1, name=f"{slug}_{i + 1}", centroid_xyz=c.centroid,
                             size=c.size, confidence=c.confidence, viewpoint_xy=v)
@@ -90,22 +93,29 @@ def ground(lmap: LanguageMap, concept: str, robot_xy: ArrayLike,
 
 
 def plan_viewpoints(grid: Grid2D, robot_xy: NDArray[np.float64], targets_xy: NDArray[np.float64],
-                    distance: float, robot_radius: float) -> list[tuple[float, float] | None]:
+                    distance: float, robot_radius: float, clearance: float = 0.1
+                    ) -> list[tuple[float, float] | None]:
     """For each target, the point ``distance`` from it on the line towards the robot,
-    snapped to the nearest cell that is known free, clear of obstacles by
-    ``robot_radius`` and connected to the robot (paths may cross unknown space, as a
-    navigation stack plans optimistically; a viewpoint itself never lies there)."""
+    snapped to the nearest cell where the robot can stand and that it can reach.
+
+    Standing needs known free space: no occupied or unknown cell within
+    ``robot_radius + clearance``. Reaching only needs a path clear of obstacles by
+    ``robot_radius``; it may cross unknown space, as a navigation stack plans
+    optimistically. None where no such cell exists.
+    """
     targets = np.asarray(targets_xy, np.float64).reshape(-1, 2)
     if len(targets) == 0:
         return []
     from scipy.ndimage import label
+    from scipy.spatial import cKDTree
 
-    clear = ~grid.inflated(robot_radius, unknown_blocks=False)
-    labels, _ = label(clear, structure=np.ones((3, 3), bool))
+    passable = ~grid.inflated(robot_radius, unknown_blocks=False)
+    labels, _ = label(passable, structure=np.ones((3, 3), bool))
     comp = _component_at(grid, labels, robot_xy)
     if comp == 0:
         return [None] * len(targets)
-    cells = np.argwhere((labels == comp) & (grid.data == FREE))
+    stand = ~grid.inflated(robot_radius + clearance, unknown_blocks=True)
+    cells = np.argwhere(stand & (labels == comp) & (grid.data == FREE))
     if len(cells) == 0:
         return [None] * len(targets)
     xy = np.c_[grid.origin[0] + (cells[:, 1] + 0.5) * grid.resolution,
@@ -114,8 +124,8 @@ def plan_viewpoints(grid: Grid2D, robot_xy: NDArray[np.float64], targets_xy: NDA
     norm = np.linalg.norm(away, axis=1, keepdims=True)
     direction = np.where(norm > 1e-6, away / np.maximum(norm, 1e-12), np.array([[1.0, 0.0]]))
     ideal = targets + distance * direction
-    best = np.argmin(((xy[None, :, :] - ideal[:, None, :]) ** 2).sum(axis=2), axis=1)
-    return [(float(xy[b, 0]), float(xy[b, 1])) for b in best]
+    _, best = cKDTree(xy).query(ideal)
+    return [(float(xy[b, 0]), float(xy[b, 1])) for b in np.atleast_1d(best)]
 
 
 def _component_at(grid: Grid2D, labels: NDArray[np.int32], xy: NDArray[np.float64],

@@ -22,7 +22,8 @@ def _fail(message: str) -> typer.Exit:
 @map_app.command("build")
 def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene file")],
               out: Annotated[Path, typer.Option(help="map file to write")] = Path("lab.map"),
-              spacing: Annotated[float, typer.Option(help="survey waypoint spacing (m)")] = 3.0,
+              spacing: Annotated[float | None, typer.Option(
+                  help="survey waypoint spacing in m (default: ~12 waypoints, >= 3 m)")] = None,
               seed: Annotated[int, typer.Option(help="encoder noise seed")] = 0) -> None:
     """Look around, then survey the free space (simulated robot, simulated encoder)."""
     from clue.mapping.encoders.sim import SimEncoder

@@ -68,9 +68,8 @@ class LanguageMap:
 
     def fuse(self, frame: Frame, patch_features: NDArray[np.floating]) -> FusionStats:
         """Fuse a frame whose features are already computed."""
-        points = frame.points_world(self.voxels.stride)  # back-projected once, used twice
-        stats = self.voxels.integrate(frame, patch_features, points)
-        self.occupancy.integrate(frame, points)
+        stats = self.voxels.integrate(frame, patch_features)
+        self.occupancy.integrate(frame)
         self.frames += 1
         self.last_xy = (float(frame.cam_to_world[0, 3]), float(frame.cam_to_world[1, 3]))
         return stats
@@ -115,11 +114,15 @@ class LanguageMap:
         path = Path(path)
         if not path.is_file():
             raise MapFileError(f"{path}: no such map file")
+        with path.open("rb") as fh:
+            if fh.read(4) != b"PK\x03\x04":  # every .npz is a zip archive
+                raise MapFileError(f"{path}: not a CLUE map file (not an .npz archive)")
         try:
             with np.load(path, allow_pickle=False) as z:
                 data = {k: z[k] for k in z.files}
         except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:
-            raise MapFileError(f"{path}: not a CLUE map file (unreadable archive: {e})") from None
+            raise MapFileError(f"{path}: not a CLUE map file (corrupt or truncated archive: "
+                               f"{e})") from None
         if "header" not in data:
             raise MapFileError(f"{path}: not a CLUE map file (no header)")
         try:

@@ -34,19 +34,11 @@ class OccupancyMap:
         self.occ_votes = np.zeros((0, 0), np.float32)
 
     # ------------------------------------------------------------------ fusion
-    def integrate(self, frame: Frame,
-                  points: tuple[NDArray[np.float32], NDArray[np.intp]] | None = None) -> None:
-        """Vote with one frame's rays. ``points`` may be any ``frame.points_world(s)``
-        with ``s`` dividing :attr:`stride`; it is thinned to every ``stride``-th pixel."""
-        if points is None:
-            points = frame.points_world(self.stride)
-        pts, pix = points
-        w = frame.depth.shape[1]
-        v, u = np.divmod(pix, w)
-        keep = (v % self.stride == 0) & (u % self.stride == 0)
-        keep &= frame.depth.ravel()[pix] <= self.max_depth
+    def integrate(self, frame: Frame) -> None:
+        """Vote with the rays of every ``stride``-th pixel of one frame."""
+        p32, pix = frame.points_world(self.stride)
         cam = frame.cam_to_world[:3, 3].astype(np.float64)
-        pts = pts[keep].astype(np.float64)
+        pts = p32[frame.depth.ravel()[pix] <= self.max_depth].astype(np.float64)
         z = pts[:, 2]
         floor = z <= self.floor_max
         obstacle = ~floor & (z < self.robot_height)

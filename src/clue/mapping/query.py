@@ -1,7 +1,7 @@
 """Map query as in the paper's §4.3: cosine similarity, softmax against background
 concepts, threshold, DBSCAN.
 
-The similarity pass is the hot loop of grounding (every voxel, every query), so it
+The confidence pass is the hot loop of grounding (every voxel, every query), so it
 reads the float16 features once through torch's half-precision matmul, scaled by the
 map's cached inverse norms, instead of converting the map to float32.
 """
@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 from clue.mapping.voxel_map import VoxelMap
 
 DEFAULT_BACKGROUND: tuple[str, ...] = ("object", "ground", "wall", "floor")
-_CHUNK = 1 << 18  # voxels per matmul; bounds the temporaries on large maps
+_CHUNK = 1 << 20  # voxels per matmul; bounds the temporaries on large maps
 
 
 @dataclass(frozen=True)
@@ -33,7 +33,7 @@ class QueryConfig:
     background: tuple[str, ...] = DEFAULT_BACKGROUND
     temperature: float = 0.1
     threshold: float = 0.5
-    eps: float = 0.25
+    eps: float = 0.35  # 3.5 voxels: bridges the holes noise leaves in one object
     min_samples: int = 4
 
     def backgrounds_for(self, concept: str) -> list[str]:
@@ -61,33 +61,50 @@ class QueryResult:
     clusters: list[Cluster]  # most confident first
 
 
+def _unit_rows(text: NDArray[np.floating]) -> NDArray[np.float32]:
+    q = np.atleast_2d(np.asarray(text, np.float32))
+    return q / np.maximum(np.linalg.norm(q, axis=1, keepdims=True), 1e-12)
+
+
 def similarities(features: NDArray[np.float16], inv_norm: NDArray[np.float32],
                  text: NDArray[np.floating]) -> NDArray[np.float32]:
     """Cosine similarity of every voxel to every text embedding, ``(k, n)``."""
-    q = np.asarray(text, np.float32)
-    q = q / np.maximum(np.linalg.norm(q, axis=1, keepdims=True), 1e-12)
-    qt = torch.from_numpy(q.astype(np.float16))
+    qt = torch.from_numpy(_unit_rows(text).astype(np.float16))
     f = torch.from_numpy(np.ascontiguousarray(features))
-    n = len(features)
-    out = torch.empty((len(q), n), dtype=torch.float32)
+    out = torch.empty((len(qt), len(features)), dtype=torch.float32)
     with torch.inference_mode():
-        for i in range(0, n, _CHUNK):
+        for i in range(0, len(features), _CHUNK):
             out[:, i:i + _CHUNK] = qt @ f[i:i + _CHUNK].T
         out *= torch.from_numpy(np.ascontiguousarray(inv_norm, np.float32))
     return out.numpy()
 
 
-def confidence(sims: NDArray[np.float32], temperature: float) -> NDArray[np.float32]:
-    """kappa_j = e^(s_j/T) / (e^(s_j/T) + sum_b e^(s_bj/T)); row 0 is the concept,
-    the other rows the background concepts."""
+def confidence(features: NDArray[np.float16], inv_norm: NDArray[np.float32],
+               text: NDArray[np.floating], temperature: float) -> NDArray[np.float32]:
+    """kappa_j = e^(s_j/T) / (e^(s_j/T) + sum_b e^(s_bj/T)) for every voxel j, where
+    s is the cosine similarity to ``text[0]`` (the concept) and s_b to ``text[1:]``
+    (the background concepts).
+
+    Computed as 1 / (1 + sum_b e^((s_b - s)/T)): one half-precision matmul with the
+    differences of the unit text vectors gives every s_b - s directly (the map is read
+    once, and e^x cannot overflow into nan: a huge x gives kappa = 0, as it should).
+    """
     if temperature <= 0:
         raise ValueError("temperature must be > 0")
-    s = torch.from_numpy(sims)
+    q = _unit_rows(text)
+    n = len(features)
+    if len(q) < 2:
+        return np.ones(n, np.float32)  # nothing to compete with
+    diff = torch.from_numpy((q[1:] - q[:1]).astype(np.float16))  # (B, d)
+    f = torch.from_numpy(np.ascontiguousarray(features))
+    scale = torch.from_numpy(np.ascontiguousarray(inv_norm, np.float32)) / temperature
+    out = torch.empty(n, dtype=torch.float32)
     with torch.inference_mode():
-        # Written as 1 / (1 + sum_b e^((s_b - s)/T)): no overflow for small T.
-        z = ((s[1:] - s[:1]) / temperature).clamp_(max=80.0).exp_().sum(dim=0)
-        kappa = (1.0 / (1.0 + z)).to(torch.float32)
-    return kappa.numpy()
+        for i in range(0, n, _CHUNK):
+            z = (diff @ f[i:i + _CHUNK].T).to(torch.float32)
+            z.mul_(scale[i:i + _CHUNK]).exp_()
+            out[i:i + _CHUNK] = z.sum(dim=0).add_(1.0).reciprocal_()
+    return out.numpy()
 
 
 def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
@@ -116,12 +133,19 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
             for c in order]
 
 
+def relevant_voxels(vmap: VoxelMap, text: NDArray[np.floating], config: QueryConfig
+                    ) -> tuple[NDArray[np.float32], NDArray[np.intp]]:
+    """Confidence of every voxel and the rows above the threshold (the query minus
+    clustering)."""
+    kappa = confidence(vmap.features, vmap.inv_norm, text, config.temperature)
+    return kappa, np.flatnonzero(kappa > config.threshold)
+
+
 def query_map(vmap: VoxelMap, concept: str, text: NDArray[np.floating],
               config: QueryConfig) -> QueryResult:
     """The whole §4.3 query: ``text`` holds the embeddings of
     :func:`query_texts` (the concept first, then its background concepts)."""
-    kappa = confidence(similarities(vmap.features, vmap.inv_norm, text), config.temperature)
-    retained = np.flatnonzero(kappa > config.threshold)
+    kappa, retained = relevant_voxels(vmap, text, config)
     clusters = cluster_voxels(vmap.centers(retained), kappa[retained], retained, config.eps,
                               config.min_samples)
     return QueryResult(concept=concept, confidence=kappa, retained=retained, clusters=clusters)

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.ndimage import label
+from scipy.spatial import cKDTree
 
 from clue.mapping.language_map import LanguageMap
 from clue.planning.grid import FREE, Grid2D
@@ -28,11 +29,12 @@ class SurveyStats:
     distance_m: float
 
 
-def survey_waypoints(grid: Grid2D, start_xy: ArrayLike, spacing: float = 3.0,
+def survey_waypoints(grid: Grid2D, start_xy: ArrayLike, spacing: float | None = None,
                      robot_radius: float = 0.35) -> NDArray[np.float64]:
     """Lattice points ``spacing`` apart, each snapped to the nearest cell the robot
     can stand on and reach from ``start_xy``; near-duplicates dropped; returned in
-    shortest-tour order from the start, ``(k, 2)``."""
+    shortest-tour order from the start, ``(k, 2)``. The default spacing gives about
+    a dozen waypoints (at least 3 m apart) whatever the size of the scene."""
     start = np.asarray(start_xy, np.float64)[:2]
     clear = ~grid.inflated(robot_radius) & (grid.data == FREE)
     labels, _ = label(clear, structure=np.ones((3, 3), bool))
@@ -40,17 +42,17 @@ def survey_waypoints(grid: Grid2D, start_xy: ArrayLike, spacing: float = 3.0,
     if not grid.inside((sy, sx)) or labels[sy, sx] == 0:
         return np.zeros((0, 2))
     cells = np.argwhere(labels == labels[sy, sx])
+    if spacing is None:
+        spacing = max(3.0, float(np.sqrt(len(cells) * grid.resolution**2 / 12)))
     xy = np.c_[grid.origin[0] + (cells[:, 1] + 0.5) * grid.resolution,
                grid.origin[1] + (cells[:, 0] + 0.5) * grid.resolution]
     lo, hi = xy.min(axis=0), xy.max(axis=0)
     gx = np.arange(lo[0] + spacing / 2, hi[0] + 1e-9, spacing)
     gy = np.arange(lo[1] + spacing / 2, hi[1] + 1e-9, spacing)
     lattice = np.stack(np.meshgrid(gx, gy), axis=-1).reshape(-1, 2)
-    d2 = ((lattice[:, None, :] - xy[None, :, :]) ** 2).sum(axis=2)
-    near = np.argmin(d2, axis=1)
+    dist, near = cKDTree(xy).query(lattice)
     # Keep lattice points with free space within half a spacing (not deep in walls).
-    ok = d2[np.arange(len(lattice)), near] <= (spacing / 2) ** 2
-    snapped = xy[near[ok]]
+    snapped = xy[near[dist <= spacing / 2]]
     keep: list[NDArray[np.float64]] = []
     for p in snapped:  # a few dozen points at most
         if all(np.linalg.norm(p - q) >= spacing / 2 for q in keep):
@@ -61,7 +63,8 @@ def survey_waypoints(grid: Grid2D, start_xy: ArrayLike, spacing: float = 3.0,
     return pts[plan_tour(start, pts).order]
 
 
-def survey(robot: Robot, lmap: LanguageMap, grid: Grid2D, spacing: float = 3.0) -> SurveyStats:
+def survey(robot: Robot, lmap: LanguageMap, grid: Grid2D,
+           spacing: float | None = None) -> SurveyStats:
     """Look around, then visit every waypoint and look around there, fusing all frames
     (those captured on the way too)."""
     frames = lmap.add_outcome(robot.look_around())

@@ -4,12 +4,15 @@ Storage is a few dense arrays, not objects per voxel (RayFronts' lesson): intege
 coordinates, float16 features, float32 hit counts (the weights of the running mean)
 and the features' cached inverse norms, so a query is a single matmul with no
 per-voxel normalisation. A sorted array of packed coordinate keys is the hash from
-voxel to row. Fusion is vectorised: round to voxels, ``unique`` with inverse, scatter
-the mean through a sparse (voxel x patch) count matrix.
+voxel to row. Fusion is vectorised: round points to voxels, one ``unique`` over
+(voxel, patch) pairs, and a sparse (voxel x patch) count matrix times the patch
+features gives every voxel's sum; the stored mean is then updated hit-weighted.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
@@ -118,20 +121,38 @@ class VoxelMap:
                              f"got {patch_features.shape}")
         pts, pix = points if points is not None else frame.points_world(self.stride)
         h, w = frame.depth.shape
-        keep = frame.depth.ravel()[pix] <= self.max_depth
-        pts, pix = pts[keep], pix[keep]
+        if len(pts) and frame.depth.max() > self.max_depth:
+            keep = frame.depth.ravel()[pix] <= self.max_depth
+            pts, pix = pts[keep], pix[keep]
         if len(pts) == 0:
             return FusionStats(0, 0, 0)
         gh, gw, _ = patch_features.shape
+        n_patch = gh * gw
         v, u = np.divmod(pix, w)
         patch = (v * gh // h) * gw + (u * gw // w)
-        keys = pack_keys(np.floor(pts / self.voxel_size).astype(np.int64))
-        ukeys, inv = np.unique(keys, return_inverse=True)
-        # (voxel x patch) pixel counts; one sparse matmul sums every voxel's features.
-        counts = sparse.csr_matrix((np.ones(len(inv), np.float32), (inv, patch)),
-                                   shape=(len(ukeys), gh * gw))
-        sums = np.asarray(counts @ patch_features.reshape(gh * gw, self.dim).astype(np.float32))
-        n_hit = np.asarray(counts.sum(axis=1), dtype=np.float32).ravel()
+        # Voxel indices relative to this frame's bounding box are small enough to pair
+        # with the patch in one int64, so a single sort yields both the unique voxels
+        # and their (voxel, patch) pixel counts, already in CSR order.
+        # (3, n): per-axis reductions over contiguous rows are ~10x faster than axis 0.
+        ijk = np.floor(np.ascontiguousarray(pts.T) / np.float32(self.voxel_size)).astype(np.int64)
+        lo = ijk.min(axis=1)
+        ext = ijk.max(axis=1) - lo + 1
+        if int(ext.prod()) * n_patch >= 1 << 62:
+            raise ValueError("frame spans too many voxels; lower max_depth")
+        rel = ijk - lo[:, None]
+        local = (rel[0] * ext[1] + rel[1]) * ext[2] + rel[2]
+        pair, count = np.unique(local * n_patch + patch, return_counts=True)
+        vox = pair // n_patch
+        starts = np.flatnonzero(np.r_[True, vox[1:] != vox[:-1]])
+        counts = sparse.csr_matrix((count.astype(np.float32), pair - vox * n_patch,
+                                    np.r_[starts, len(pair)]), shape=(len(starts), n_patch))
+        # One sparse matmul sums every voxel's pixel features.
+        sums = np.asarray(counts @ patch_features.reshape(n_patch, self.dim).astype(np.float32))
+        n_hit = np.add.reduceat(count, starts).astype(np.float32)
+        uloc = vox[starts]
+        yz = ext[1] * ext[2]
+        uijk = np.stack([uloc // yz, (uloc % yz) // ext[2], uloc % ext[2]], axis=1) + lo
+        ukeys = pack_keys(uijk)  # sorted: the local order is the packed keys' order
         return self._accumulate(ukeys, sums, n_hit)
 
     def _accumulate(self, ukeys: NDArray[np.int64], sums: NDArray[np.float32],
@@ -159,13 +180,13 @@ class VoxelMap:
         idx = torch.from_numpy(rows)
         old_h = torch.from_numpy(self._hits[rows])
         new_h = old_h + torch.from_numpy(n_hit)
-        with torch.inference_mode():
+        with torch.inference_mode(), _one_thread():
             mean = feats.index_select(0, idx).to(torch.float32)
             mean.mul_(old_h[:, None]).add_(torch.from_numpy(sums)).div_(new_h[:, None])
             half = mean.to(torch.float16)
             feats.index_copy_(0, idx, half)
+            self._inv_norm[rows] = _inv_norm(half.numpy())
         self._hits[rows] = new_h.numpy()
-        self._inv_norm[rows] = _inv_norm(half.numpy())
         return FusionStats(int(n_hit.sum()), len(ukeys), n_new)
 
     def _reserve(self, n: int) -> None:
@@ -221,10 +242,26 @@ def _unpack(keys: NDArray[np.int64]) -> NDArray[np.int32]:
     return (ijk - _OFFSET).astype(np.int32)
 
 
+@contextmanager
+def _one_thread() -> Iterator[None]:
+    """Run a few small torch ops on one thread: at a frame's size, waking a second
+    worker costs more than it saves, and far more when the other core is busy."""
+    n = torch.get_num_threads()
+    if n == 1:
+        yield
+        return
+    torch.set_num_threads(1)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(n)
+
+
 def _inv_norm(feats: NDArray[np.float16]) -> NDArray[np.float32]:
     """1/norm of stored (float16) features; 0 for a zero feature. One function for
     fusion and loading, so a loaded map scores exactly like the one saved."""
-    with torch.inference_mode():
-        norm = torch.linalg.vector_norm(torch.from_numpy(feats), dim=1, dtype=torch.float32)
+    with torch.inference_mode(), _one_thread():
+        f = torch.from_numpy(np.ascontiguousarray(feats)).to(torch.float32)  # fast path
+        norm = torch.linalg.vector_norm(f, dim=1)
         inv = torch.where(norm > 0, 1.0 / norm.clamp_min(1e-12), torch.zeros_like(norm))
     return inv.numpy()

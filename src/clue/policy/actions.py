@@ -141,9 +141,8 @@ def _problem(action: Action, graph: Graph) -> str | None:
             if not concept.strip():
                 return "the concept is empty; name what to look for in the map, e.g. 'bag'."
         case Answer(text=text, objects=objects):
-            if not objects:
-                return ("an answer must name the graph node(s) it refers to in 'objects'; "
-                        "name at least one.")
+            # An empty list is allowed: "I could not find it" is an honest answer (it
+            # is graded as a failure when the task needs a referent).
             for name in objects:
                 if (p := _need(graph, name, None)) is not None:
                     return p

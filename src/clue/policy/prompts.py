@@ -66,7 +66,7 @@ reply; what a query found). If your last action was rejected, the reason: a reje
 action changes nothing in the world but still uses one step of the budget.{hint}"""
 
 _OBSERVATION_HINT = """ After a \
-query, a tour hint line ("{prefix} near_barrel_3 -> near_barrel_1 -> ..."): a \
+query, a tour hint line ("{prefix} barrel_3 -> barrel_1 -> ..."): a \
 minimum-distance order in which to visit the candidates."""
 
 _QUOTING = """\
@@ -105,7 +105,8 @@ coarse semantics only: it knows "bag" but not brands or fine attributes, it give
 positives among similar things, and it contains only what the camera has seen so far.
 - {{"name": "answer", "text": A, "objects": [...]}}: end the episode with answer A to the \
 person, listing in "objects" the graph node(s) the answer refers to (the object found, \
-the object delivered, the place meant). This is your last action."""
+the object delivered, the place meant). If nothing satisfies the task after a real \
+search, say so with an empty "objects" list. This is your last action."""
 
 _PRINCIPLES = """\
 # Planning principles

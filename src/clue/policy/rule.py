@@ -94,6 +94,9 @@ class TaskReading:
     fetch: bool
     place_target: list[str]  # concepts for where to put the object, if asked
     functional: bool
+    occluders: list[str] = field(default_factory=list)  # covers worth lifting first
+    keywords: str = ""  # the task's own qualifier: all of it read on a candidate settles it
+    avoid: str = ""  # what the target is not (from instructions): "tap water"
 
 
 def read_task(task: str) -> TaskReading:
@@ -138,6 +141,37 @@ def read_task(task: str) -> TaskReading:
                        place_target, functional)
 
 
+_QUERY_STEP = re.compile(r'query[^"]*"([^"]+)"', re.I)
+_MOVE_STEP = re.compile(r"\b(grasp|lift|remove)\b.*\b(place|put|set)\b", re.I)
+_NEGATIVE = re.compile(r"\brule (it|them) out\b|\bnot\b", re.I)
+_EVIDENCE = re.compile(r"\b(reads?|says?|label|logo|sticker|printed|lettering|confirm|has|is a)\b",
+                       re.I)
+
+
+def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
+    """The Oracle's reading: the task's, sharpened by step-by-step instructions: the
+    concepts they say to query, the covers they say to lift, and what the target's
+    evidence says (and what a ruled-out candidate's says)."""
+    vocab = vocabulary()
+    queries = [m.group(1).strip().lower() for st in steps for m in _QUERY_STEP.finditer(st)]
+    named = set(queries + reading.primary)
+    # the first thing a "grasp ... and place it" step names is what to move
+    occluders = [next(iter(nouns)) for st in steps if _MOVE_STEP.search(st)
+                 for nouns in [[n for n in _nouns_in(st.lower(), vocab) if n not in named]]
+                 if nouns]
+    positive = [st for st in steps if _EVIDENCE.search(st) and not _NEGATIVE.search(st)
+                and not _QUERY_STEP.search(st)]
+    negative = [st for st in steps if _NEGATIVE.search(st)]
+    primary = list(dict.fromkeys(queries + reading.primary))
+    qualifier = " ".join([reading.qualifier, *positive]).strip()
+    return TaskReading(primary=primary,
+                       secondary=[c for c in reading.secondary if c not in primary],
+                       qualifier=qualifier, proper_nouns=reading.proper_nouns,
+                       fetch=reading.fetch, place_target=reading.place_target,
+                       functional=reading.functional, occluders=list(dict.fromkeys(occluders)),
+                       keywords=reading.qualifier, avoid=" ".join(negative))
+
+
 def _nouns_in(text: str, vocab: tuple[str, ...]) -> list[str]:
     found: list[tuple[int, str]] = []
     for v in sorted(vocab, key=len, reverse=True):
@@ -178,6 +212,16 @@ def _purpose(text: str) -> str:
 
 
 # ---------------------------------------------------------------- observation parsing
+
+
+def _word_hits(qualifier: str, text: str) -> float:
+    """Share of the qualifier's words found in ``text`` (matching on a 5-letter stem, so
+    "hazardous" finds "hazard", "content" finds "CONTENTS")."""
+    words = [w for w in re.findall(r"[a-z0-9]+", qualifier.lower()) if w not in _STOP]
+    if not words:
+        return 0.0
+    have = {w[:5] for w in re.findall(r"[a-z0-9]+", text.lower())}
+    return sum(w[:5] in have for w in words) / len(words)
 
 
 def focus_text(result: str) -> str:
@@ -269,6 +313,7 @@ class _Cand:
     inspected: bool = False
     score: float = -1.0
     reply: str = ""
+    hits: float = 0.0  # share of the qualifier's words read on it
     occluder_checked: bool = False
     ruled_out: str = ""
 
@@ -279,7 +324,7 @@ class RulePolicy:
     name = "rule"
 
     def __init__(self, occluder_concepts: tuple[str, ...] = ("tarp", "cover", "sheet"),
-                 explore_rounds: int = 2) -> None:
+                 explore_rounds: int = 4) -> None:
         self.occluder_concepts = occluder_concepts
         self.explore_rounds = explore_rounds
         self.instructions: list[str] | None = None
@@ -296,6 +341,8 @@ class RulePolicy:
         self.occluder: str | None = None  # an occluder to lift, then put aside
         self.delivered = False
         self.grasp_failed: set[str] = set()
+        self.tour: list[str] = []  # the latest query's suggested order (shown only once)
+        self.looked_again = False
         self.reading_task = task
 
     # -------------------------------------------------------------- helpers
@@ -313,13 +360,17 @@ class RulePolicy:
             return Goto(name="goto", region=near)
         return action
 
-    def _score(self, quoted: str) -> tuple[float, bool]:
+    def _score(self, quoted: str) -> tuple[float, float, bool]:
+        """(similarity to the qualifier, share of its words read, settled by a name)."""
         assert self.reading is not None
         r = self.reading
         exact = any(p.lower() in quoted.lower() for p in r.proper_nouns)
         if not r.qualifier:
-            return (1.0 if quoted else 0.0), True
-        return similarity(r.qualifier, quoted), exact
+            return (1.0 if quoted else 0.0), 1.0, True
+        score = similarity(r.qualifier, quoted)
+        if r.avoid and similarity(r.avoid, quoted) > score:
+            return score - 1.0, 0.0, False  # reads like what the instructions rule out
+        return score, _word_hits(r.keywords or r.qualifier, quoted), exact
 
     def _question(self) -> str:
         assert self.reading is not None
@@ -350,8 +401,9 @@ class RulePolicy:
         if name is None:
             return self._step(Answer(name="answer", text=f"I could not find it: {why}",
                                      objects=[]), why)
-        desc = st.nodes[name].description if name in st.nodes else ""
-        text = f"{name}: {why}" + (f" ({desc})" if desc else "")
+        c = self.cands.get(name)
+        seen = f"; it reads: {c.reply[:160]}" if c is not None and c.reply else ""
+        text = f"{name}: {why}{seen}"
         return self._step(Answer(name="answer", text=text, objects=[name]), why)
 
     # -------------------------------------------------------------- main loop
@@ -360,6 +412,8 @@ class RulePolicy:
         if self.reading is None:
             self.reading_task = task
             self.reading = read_task(task)
+            if self.instructions:
+                self.reading = read_instructions(self.reading, self.instructions)
         r = self.reading
         st = parse_observation(observation)
         self._absorb(st)
@@ -370,43 +424,51 @@ class RulePolicy:
         if self.occluder is not None and self.occluder in st.nodes and st.holding is None:
             act = self._go_or(st, self.occluder, Grasp(name="grasp", object=self.occluder))
             return self._step(act, f"lift {self.occluder} to see what is underneath")
-        # The map has grown where it matters: ask it again before going on.
-        if self.requery:
-            again = self.requery.pop(0)
-            return self._step(Query(name="query", concept=again), f"look again for {again}")
         # Visit the open candidates in tour order: go near, inspect.
         cand = self._next_candidate(st)
         if cand is not None:
             act = self._go_or(st, cand.name, Inspect(name="inspect", object=cand.name,
                                                      question=self._question()))
             return self._step(act, f"is {cand.name} the one?")
+        # The map has grown where it matters: ask it again before going on (after what is open).
+        if self.requery:
+            again = self.requery.pop(0)
+            return self._step(Query(name="query", concept=again), f"look again for {again}")
         c = self._next_concept(r.primary)
         if c is not None:
             return self._step(Query(name="query", concept=c), f"where could a {c} be?")
         best = self._best()
-        if best is not None and best.score >= _MATCH:
-            self.chosen = best.name
+        if best is not None and r.functional and best.score >= _WEAK:
+            self.chosen = best.name  # the best of the inferred kind for the purpose
             return self.step(observation, hypothesis, task)
+        if self.cands and not self.looked_again:
+            # Inspecting brought the robot close: the map has sharper views now, and
+            # things merged or missed at a distance may stand out. Ask once more.
+            self.looked_again = True
+            self.requery = [c for c in r.primary if c in self.queried]
+            if self.requery:
+                again = self.requery.pop(0)
+                return self._step(Query(name="query", concept=again), f"look again for {again}")
         # Nothing of that kind mapped yet: see more of the place first.
         if not self.cands and self.explored < self.explore_rounds:
-            act = self._explore(st)
-            if act is not None:
-                return act
+            explore = self._explore(st)
+            if explore is not None:
+                return explore
         # Candidates of the named kind exist but none matched: one may be hidden under
         # something, which is likelier than it being of another kind.
-        pools = [list(self.occluder_concepts), r.secondary]
+        pools = [list(dict.fromkeys(r.occluders + list(self.occluder_concepts))), r.secondary]
         if not self.cands or r.functional:
             pools.reverse()
         for pool in pools:
             c = self._next_concept(pool)
             if c is not None:
-                why = ("the target may be hidden; look for covers"
-                       if c in self.occluder_concepts else f"maybe a {c} will do")
+                why = (f"maybe a {c} will do" if c in r.secondary
+                       else "the target may be hidden; look for covers")
                 return self._step(Query(name="query", concept=c), why)
         if self.explored < self.explore_rounds:
-            act = self._explore(st)
-            if act is not None:
-                return act
+            explore = self._explore(st)
+            if explore is not None:
+                return explore
         if best is not None and best.score >= _WEAK:
             self.chosen = best.name
             return self.step(observation, hypothesis, task)
@@ -462,14 +524,16 @@ class RulePolicy:
         """The map has grown (explored, an occluder lifted): ask it again."""
         assert self.reading is not None
         r = self.reading
-        pools = r.primary + r.secondary + list(self.occluder_concepts)
-        self.requery = [c for c in pools if c in self.queried]
+        pools = r.primary + r.secondary + r.occluders + list(self.occluder_concepts)
+        self.requery = [c for c in dict.fromkeys(pools) if c in self.queried]
 
     # -------------------------------------------------------------- bookkeeping
 
     def _absorb(self, st: SeenState) -> None:
         """Update candidates from the parsed observation and the last result."""
         last = st.last_action
+        if st.tour:
+            self.tour = st.tour
         concept = last[len("query("):].strip('")') if last.startswith("query(") else ""
         for n in st.nodes.values():
             if n.kind == "object" and n.name not in self.cands and "candidate" in n.description:
@@ -487,12 +551,12 @@ class RulePolicy:
                 self.occluder = name
                 c.ruled_out = "it covers something; lift it"
                 return
-            score, exact = self._score(c.reply)
-            c.score = score
-            if exact or (score >= _MATCH and self.reading is not None
-                         and not self.reading.functional):
-                self.chosen = name
-            elif not self.reading or not self.reading.functional:
+            score, hits, exact = self._score(c.reply)
+            c.score, c.hits = score, hits
+            functional = self.reading is not None and self.reading.functional
+            if exact or (not functional and hits >= 1.0):
+                self.chosen = name  # everything the task asks for was read on it
+            elif not functional and hits == 0.0:
                 c.ruled_out = f"does not match (score {score:.2f})"
         if last.startswith("goto(near_") and (st.rejected or "failed" in st.result):
             # cannot get to it: drop the candidate rather than try again
@@ -512,10 +576,22 @@ class RulePolicy:
             self._requery()  # what the occluder hid is in the map now
 
     def _next_candidate(self, st: SeenState) -> _Cand | None:
-        open_c = [c for c in self.cands.values() if not c.inspected and c.name in st.nodes]
+        open_c = []
+        done = [c for c in self.cands.values() if c.inspected and c.name in st.nodes]
+        for c in self.cands.values():
+            if c.inspected or c.name not in st.nodes:
+                continue
+            x, y = st.nodes[c.name].xy
+            twin = next((d for d in done if np.hypot(st.nodes[d.name].xy[0] - x,
+                                                     st.nodes[d.name].xy[1] - y) < 0.5), None)
+            if twin is not None:  # the same thing, found again by another query
+                c.inspected, c.reply, c.score, c.hits = True, twin.reply, twin.score, twin.hits
+                c.ruled_out = twin.ruled_out and f"same as {twin.name}"
+                continue
+            open_c.append(c)
         if not open_c:
             return None
-        order = {n: i for i, n in enumerate(st.tour)}
+        order = {n: i for i, n in enumerate(self.tour)}
         return min(open_c, key=lambda c: (order.get(c.name, len(order)),
                                           np.hypot(st.nodes[c.name].xy[0] - st.robot_xy[0],
                                                    st.nodes[c.name].xy[1] - st.robot_xy[1])))
@@ -530,7 +606,7 @@ class RulePolicy:
     def _best(self) -> _Cand | None:
         scored = [c for c in self.cands.values() if c.inspected and c.score >= 0
                   and c.name not in self.grasp_failed]
-        return max(scored, key=lambda c: c.score) if scored else None
+        return max(scored, key=lambda c: (c.hits, c.score)) if scored else None
 
     def _drop_spot(self, st: SeenState) -> str | None:
         spots = [n for n in st.nodes.values() if n.kind == "region" and "put" in n.description
@@ -557,5 +633,8 @@ class RulePolicy:
               and n.name not in self.visited_frontiers]
         if not fr:
             return None
-        rx, ry = st.robot_xy
-        return max(fr, key=lambda n: np.hypot(n.xy[0] - rx, n.xy[1] - ry)).name
+        def boundary(n: SeenNode) -> float:
+            m = re.search(r"\(([0-9.]+) m of boundary\)", n.description)
+            return float(m.group(1)) if m else 0.0
+
+        return max(fr, key=boundary).name  # the most unexplored space beyond

@@ -30,6 +30,7 @@ class RobotConfig:
     look_around_step_rad: float = math.radians(30)
     max_pitch: float = math.radians(50)  # how far the camera can look down
     arm_reach: float = 1.1  # from the robot centre to the nearest point of the object
+    approach_max: float = 2.0  # a grasp steps in by itself when the object is this close
     grasp_s: float = 10.0
     place_s: float = 8.0
 
@@ -172,18 +173,21 @@ class SimRobot:
                        frames=frames)
 
     def _grasp_target(self, point: NDArray[np.float64]) -> str | None:
-        """What a gripper closing at ``point`` would get: the outermost object there
-        (a tarp before the barrel under it, a mug before the table under it)."""
+        """What a gripper closing at ``point`` would get: something it can lift, the
+        outermost first (a tarp before the barrel under it, a mug before its table)."""
         pt = Point(float(point[0]), float(point[1]))
         cands = []
         for o in self.world.scene.objects:
             if o.name == self.world.held:
                 continue
             d = pt.distance(self.world.footprint(o.name))
-            if d <= 0.3:
+            # the hand closes within a small radius; it finds something it can lift
+            # a little further than something it cannot
+            if d <= (0.45 if o.graspable else 0.3):
                 top = self.world.object_position(o.name)[2] + o.height
-                cands.append((d > 0.05, -top, o.name))
-        return min(cands)[2] if cands else None
+                # a hand closing there takes what it can lift, the outermost first
+                cands.append((not o.graspable, d > 0.05, -top, o.name))
+        return min(cands)[-1] if cands else None
 
     def grasp(self, target: NDArray[np.float64]) -> Outcome:
         t = np.asarray(target, dtype=np.float64)
@@ -194,11 +198,24 @@ class SimRobot:
         if obj is None:
             return Outcome(name, False, reason="there is nothing to grasp at that location")
         o = self.world.scene.by_name[obj]
-        dist = Point(*self._pose.xy).distance(self.world.footprint(obj))
+        fp = self.world.footprint(obj)
+        dist = Point(*self._pose.xy).distance(fp)
+        t0 = self.clock
+        frames: list[Frame] = []
+        travelled = 0.0
         if dist > self.config.arm_reach:
-            return Outcome(name, False,
-                           reason=f"the object is out of reach ({dist:.1f} m away, "
-                                  f"reach is {self.config.arm_reach:.1f} m); go closer first")
+            # Like Spot's grasp behaviour, step in when the object is just out of reach.
+            approach = self._approach(fp) if dist <= self.config.approach_max else None
+            if approach is None:
+                return Outcome(name, False,
+                               reason=f"the object is out of reach ({dist:.1f} m away, "
+                                      f"reach is {self.config.arm_reach:.1f} m); go closer first")
+            out = self.goto(approach, face=np.asarray(fp.centroid.coords[0]))
+            frames += out.frames
+            travelled = out.distance_m
+            if not out.success:
+                return Outcome(name, False, reason=f"could not step in to reach it: {out.reason}",
+                               distance_m=travelled, duration_s=self.clock - t0, frames=frames)
         if not o.graspable:
             return Outcome(name, False, reason="the object there cannot be grasped "
                                                "(too large or fixed)")
@@ -214,13 +231,33 @@ class SimRobot:
                   >= self.world.object_position(obj)[2] + o.height - 0.02]
         if on_top:
             return Outcome(name, False, reason="something rests on top of the object")
-        t0 = self.clock
         self.world.held = obj
         self.world.occupancy()  # rebuilt without the held object
         self._carry()
         self.clock += self.config.grasp_s
-        return Outcome(name, True, duration_s=self.clock - t0, reason="holding the object now",
-                       frames=[self.capture()])
+        return Outcome(name, True, distance_m=travelled, duration_s=self.clock - t0,
+                       reason="holding the object now", frames=[*frames, self.capture()])
+
+    def _approach(self, footprint: shapely.Geometry) -> NDArray[np.float64] | None:
+        """The nearest reachable standing point within arm's reach of a footprint."""
+        grid = self.world.occupancy()
+        blocked = self._blocked()
+        c = np.asarray(footprint.centroid.coords[0])
+        r = self.config.arm_reach - 0.1
+        best: tuple[float, NDArray[np.float64]] | None = None
+        for ang in np.linspace(0, 2 * np.pi, 24, endpoint=False):
+            for extra in np.arange(0.0, 1.0, grid.resolution):
+                q = c + (extra + 0.3) * np.array([np.cos(ang), np.sin(ang)])
+                cell = grid.to_cell(q)
+                if not grid.inside(cell) or blocked[cell]:
+                    continue
+                if Point(*q).distance(footprint) > r:
+                    break
+                d = float(np.linalg.norm(q - self._pose.xy))
+                if best is None or d < best[0]:
+                    best = (d, q)
+                break
+        return None if best is None else best[1]
 
     def place(self, target: NDArray[np.float64]) -> Outcome:
         t = np.asarray(target, dtype=np.float64)

@@ -142,11 +142,11 @@ class SimVLM:
             own = re.findall(r"[a-z]+", f"{obj.category} {obj.appearance}".lower())
             return len(words & set(own))
 
-        central = [s for s in seen if abs(s.u - (w - 1) / 2) < w / 4]
-        asked = [s for s in central if named(s) > 0]
-        if asked:
-            return min(asked, key=lambda s: (-named(s), off_centre(s)))
-        return min(seen, key=off_centre)
+        # What the camera is pointed at wins; the question only breaks near-ties (two
+        # things about equally central), never pulls the focus to the side.
+        best = min(off_centre(s) for s in seen)
+        close = [s for s in seen if off_centre(s) <= best + 0.04]
+        return min(close, key=lambda s: (-named(s), off_centre(s)))
 
     def _about_focus(self, focus: _Seen, obj: SceneObject, frame: Frame,
                      seen: list[_Seen]) -> list[str]:

@@ -1,0 +1,396 @@
+"""The benchmark harness: every (method, task) pair, one episode each, into one table.
+
+Episodes run in worker processes when ``workers > 1``. The pool uses the ``spawn``
+context because MuJoCo's EGL contexts do not survive a fork: every worker imports clue
+afresh and builds its own world per episode. A failed episode (an exception in the
+runner, a dead worker) becomes a failed row with its reason, and the run goes on: one
+bad task must not throw away hours of LLM calls. Rows are appended to
+``episodes.jsonl`` as they finish, so even a killed run leaves what it measured.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import pickle
+import time
+import traceback
+from collections.abc import Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any, Protocol
+
+import typer
+
+from clue.bench.tasks import Task, TaskError, builtin_tasks, load_tasks
+
+if TYPE_CHECKING:
+    from rich.console import Console
+
+    from clue.run import EpisodeRun
+
+# The lead's ``clue.baselines.METHODS`` is authoritative; this is the fallback (and the
+# order of the tables) while that module does not exist yet.
+DEFAULT_METHODS: tuple[str, ...] = ("clue", "oracle", "nlmaps", "daaam")
+MAX_POOL_ATTEMPTS = 2  # a pair whose worker died this many times is recorded as failed
+
+
+class Runner(Protocol):
+    """What runs one episode: :func:`clue.baselines.run_method` or a test double."""
+
+    def __call__(self, method: str, task: Task, *, llm: str, vlm: str,
+                 log_path: Path | None) -> EpisodeRun: ...
+
+
+def _default_runner(method: str, task: Task, *, llm: str, vlm: str,
+                    log_path: Path | None) -> EpisodeRun:
+    # Imported here so the harness loads before (and without) the baselines package.
+    from clue.baselines import run_method
+
+    return run_method(method, task, llm=llm, vlm=vlm, log_path=log_path)
+
+
+def known_methods() -> tuple[str, ...]:
+    """``clue.baselines.METHODS`` when it exists, else the four of the paper."""
+    try:
+        from clue.baselines import METHODS
+    except ImportError:
+        return DEFAULT_METHODS
+    return tuple(METHODS)
+
+
+@dataclass
+class EpisodeRecord:
+    """One row of ``episodes.csv``: what one method did on one task."""
+
+    method: str
+    task_id: str
+    type: str
+    env: str
+    success: bool
+    reason: str  # the grader's reason, or why the episode failed without a grade
+    answered: bool
+    end_reason: str
+    actions: int | None  # None: the episode raised, so nothing was measured
+    time_s: float | None
+    llm_calls: int | None
+    llm_tokens: int | None
+    llm_tokens_estimated: bool
+    vlm_calls: int | None
+    vlm_tokens: int | None
+    vlm_tokens_estimated: bool
+    error: str | None
+    wall_s: float
+    log: str
+
+
+@dataclass
+class BenchResults:
+    """All rows of a run, with what produced them."""
+
+    episodes: list[EpisodeRecord]
+    methods: list[str]
+    task_ids: list[str]
+    llm: str
+    vlm: str
+    workers: int
+    wall_s: float
+    out_dir: Path
+    meta: dict[str, Any] = field(default_factory=dict)
+
+    def aggregate(self) -> dict[str, Any]:
+        """The Table 1 aggregate (the object ``--json`` prints)."""
+        from clue.bench.tables import aggregate
+
+        return aggregate(self.episodes, self.methods)
+
+
+def log_path_for(out_dir: Path, method: str, task_id: str) -> Path:
+    return out_dir / "logs" / method / f"{task_id}.jsonl"
+
+
+def _record_from_run(method: str, task: Task, run: EpisodeRun, wall_s: float,
+                     log: Path) -> EpisodeRecord:
+    r, g = run.result, run.grade
+    if g is not None:
+        success, reason = g.success, g.reason
+    else:
+        success, reason = False, "not graded (the runner returned no grade)"
+    if r.error and not success:
+        reason = f"{reason} ({r.error})"
+    return EpisodeRecord(
+        method=method, task_id=task.id, type=task.type, env=task.env, success=success,
+        reason=reason, answered=r.answered, end_reason=r.end_reason, actions=r.actions,
+        time_s=r.time_s, llm_calls=r.llm_calls, llm_tokens=r.llm_tokens,
+        llm_tokens_estimated=r.llm_tokens_estimated, vlm_calls=r.vlm_calls,
+        vlm_tokens=r.vlm_tokens, vlm_tokens_estimated=r.vlm_tokens_estimated,
+        error=r.error, wall_s=wall_s, log=str(log))
+
+
+def _failed_record(method: str, task: Task, error: str, wall_s: float,
+                   log: Path) -> EpisodeRecord:
+    return EpisodeRecord(
+        method=method, task_id=task.id, type=task.type, env=task.env, success=False,
+        reason=f"error: {error}", answered=False, end_reason="error", actions=None,
+        time_s=None, llm_calls=None, llm_tokens=None, llm_tokens_estimated=False,
+        vlm_calls=None, vlm_tokens=None, vlm_tokens_estimated=False, error=error,
+        wall_s=wall_s, log=str(log))
+
+
+def run_one(method: str, task: Task, llm: str, vlm: str, out_dir: Path,
+            runner: Runner | None = None) -> tuple[EpisodeRecord, str | None]:
+    """One episode, never raising: its row and, if it raised, the formatted traceback.
+
+    Top-level (picklable) so the spawn pool can call it; only the small row travels
+    back, not the world or the map.
+    """
+    log = log_path_for(out_dir, method, task.id)
+    log.parent.mkdir(parents=True, exist_ok=True)
+    log.unlink(missing_ok=True)  # episode logs append; a rerun must not mix two episodes
+    t0 = time.perf_counter()
+    try:
+        run = (runner or _default_runner)(method, task, llm=llm, vlm=vlm, log_path=log)
+    except Exception as e:
+        msg = f"{type(e).__name__}: {e}".strip()
+        return _failed_record(method, task, msg, time.perf_counter() - t0, log), \
+            traceback.format_exc()
+    return _record_from_run(method, task, run, time.perf_counter() - t0, log), None
+
+
+class _Sink:
+    """Where finished episodes go: the row list, ``episodes.jsonl``, ``errors.log``."""
+
+    def __init__(self, out_dir: Path) -> None:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        self.rows: dict[tuple[str, str], EpisodeRecord] = {}
+        self.jsonl = out_dir / "episodes.jsonl"
+        self.errors = out_dir / "errors.log"
+        self.jsonl.write_text("", encoding="utf-8")
+        self.errors.write_text("", encoding="utf-8")
+
+    def add(self, rec: EpisodeRecord, tb: str | None) -> None:
+        self.rows[(rec.method, rec.task_id)] = rec
+        with self.jsonl.open("a", encoding="utf-8") as f:
+            f.write(json.dumps(asdict(rec)) + "\n")
+        if tb is not None:
+            with self.errors.open("a", encoding="utf-8") as f:
+                f.write(f"=== {rec.method} / {rec.task_id}: {rec.error}\n{tb}\n")
+
+
+def _pairs(methods: Sequence[str], tasks: Sequence[Task]) -> list[tuple[str, Task]]:
+    return [(m, t) for m in methods for t in tasks]
+
+
+def _run_serial(pairs: list[tuple[str, Task]], llm: str, vlm: str, out_dir: Path,
+                runner: Runner | None, sink: _Sink) -> Iterator[EpisodeRecord]:
+    for method, task in pairs:
+        rec, tb = run_one(method, task, llm, vlm, out_dir, runner)
+        sink.add(rec, tb)
+        yield rec
+
+
+def _run_pool(pairs: list[tuple[str, Task]], llm: str, vlm: str, out_dir: Path,
+              runner: Runner | None, workers: int, sink: _Sink) -> Iterator[EpisodeRecord]:
+    """Run in a spawn pool; when a worker dies (a segfault in native code), start a
+    new pool for what was unfinished, giving up on a pair after MAX_POOL_ATTEMPTS."""
+    ctx = multiprocessing.get_context("spawn")
+    attempts = {(m, t.id): 0 for m, t in pairs}
+    todo = list(pairs)
+    while todo:
+        broken: list[tuple[str, Task]] = []
+        started = time.perf_counter()
+        pool = ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=ctx)
+        try:
+            futures: dict[Future[tuple[EpisodeRecord, str | None]], tuple[str, Task]] = {
+                pool.submit(run_one, m, t, llm, vlm, out_dir, runner): (m, t) for m, t in todo}
+            pending = set(futures)
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in done:
+                    method, task = futures[fut]
+                    try:
+                        rec, tb = fut.result()
+                    except BrokenProcessPool:
+                        broken.append((method, task))
+                        continue
+                    except Exception as e:  # e.g. a runner that cannot be pickled
+                        msg = f"{type(e).__name__}: {e}"
+                        rec = _failed_record(method, task, msg, 0.0,
+                                             log_path_for(out_dir, method, task.id))
+                        tb = "".join(traceback.format_exception(e))
+                    sink.add(rec, tb)
+                    yield rec
+        except BaseException:
+            # Ctrl-C or the caller gave up: do not wait for queued episodes.
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+        pool.shutdown(wait=True)
+        todo = []
+        for method, task in broken:
+            attempts[(method, task.id)] += 1
+            if attempts[(method, task.id)] < MAX_POOL_ATTEMPTS:
+                todo.append((method, task))
+            else:
+                msg = ("BrokenProcessPool: the worker process running this episode (or one "
+                       "beside it) died, twice")
+                rec = _failed_record(method, task, msg, time.perf_counter() - started,
+                                     log_path_for(out_dir, method, task.id))
+                sink.add(rec, msg + "\n")
+                yield rec
+
+
+def run_benchmark(methods: Sequence[str], tasks: Sequence[Task], *, llm: str = "rule",
+                  vlm: str = "sim", workers: int = 1, out_dir: Path = Path("bench_out"),
+                  runner: Runner | None = None, progress: bool = True,
+                  console: Console | None = None) -> BenchResults:
+    """Run every (method, task) pair once and write logs, tables, CSV and JSON to
+    ``out_dir``. ``runner`` replaces :func:`clue.baselines.run_method` (it must be a
+    top-level function when ``workers > 1``, to reach the spawned workers)."""
+    from clue.bench.tables import write_outputs
+
+    out_dir = Path(out_dir)
+    methods = list(methods)
+    pairs = _pairs(methods, tasks)
+    pool = workers > 1 and len(pairs) > 1
+    if pool and runner is not None:
+        try:
+            pickle.dumps(runner)
+        except (pickle.PicklingError, AttributeError, TypeError) as e:
+            raise ValueError(f"runner {runner!r} cannot reach worker processes ({e}); "
+                             "pass a module-level function or use workers=1") from None
+    sink = _Sink(out_dir)
+    t0 = time.perf_counter()
+    if pool:
+        stream = _run_pool(pairs, llm, vlm, out_dir, runner, workers, sink)
+    else:
+        stream = _run_serial(pairs, llm, vlm, out_dir, runner, sink)
+
+    def collect(interrupted: bool) -> BenchResults:
+        order = {(m, t.id): i for i, (m, t) in enumerate(pairs)}
+        rows = sorted(sink.rows.values(), key=lambda r: order[(r.method, r.task_id)])
+        results = BenchResults(episodes=rows, methods=methods, task_ids=[t.id for t in tasks],
+                               llm=llm, vlm=vlm, workers=max(1, workers),
+                               wall_s=time.perf_counter() - t0, out_dir=out_dir,
+                               meta={"interrupted": interrupted, "planned": len(pairs)})
+        write_outputs(results, out_dir)
+        return results
+
+    try:
+        if progress and len(pairs) > 1:
+            _consume_with_progress(stream, len(pairs), console)
+        else:
+            for _ in stream:
+                pass
+    except KeyboardInterrupt:
+        collect(interrupted=True)  # the tables of what finished, then stop as asked
+        raise
+    return collect(interrupted=False)
+
+
+def _consume_with_progress(stream: Iterator[EpisodeRecord], total: int,
+                           console: Console | None) -> None:
+    from rich.console import Console
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    # stderr: stdout stays clean for whatever the caller prints afterwards.
+    con = console or Console(stderr=True)
+    failed = 0
+    with Progress(TextColumn("[bold]episodes"), BarColumn(), MofNCompleteColumn(),
+                  TextColumn("{task.fields[last]}"), TimeElapsedColumn(),
+                  TimeRemainingColumn(), console=con, transient=False) as bar:
+        job = bar.add_task("episodes", total=total, last="")
+        for rec in stream:
+            failed += not rec.success
+            mark = "[green]✓[/]" if rec.success else ("[red]error[/]" if rec.error
+                                                         else "[yellow]✗[/]")
+            bar.update(job, advance=1,
+                       last=f"{rec.method}/{rec.task_id} {mark}  ({failed} failed)")
+
+
+# --------------------------------------------------------------------------- command
+
+
+def _parse_methods(text: str) -> list[str]:
+    known = known_methods()
+    names = [m.strip().lower() for m in text.split(",") if m.strip()]
+    if not names:
+        raise typer.BadParameter("give at least one method", param_hint="--methods")
+    for m in names:
+        if m not in known:
+            raise typer.BadParameter(f"unknown method {m!r} (have: {', '.join(known)})",
+                                     param_hint="--methods")
+    return list(dict.fromkeys(names))
+
+
+def _parse_tasks(text: str | None) -> list[Task]:
+    if text is None:
+        return builtin_tasks()
+    items = [s.strip() for s in text.split(",") if s.strip()]
+    if not items:
+        raise typer.BadParameter("give at least one task id or file", param_hint="--tasks")
+    try:
+        tasks = load_tasks(items)
+    except TaskError as e:
+        raise typer.BadParameter(str(e), param_hint="--tasks") from None
+    seen: set[str] = set()
+    unique = []
+    for t in tasks:
+        if t.id not in seen:  # logs and table rows are keyed by (method, task id)
+            seen.add(t.id)
+            unique.append(t)
+    return unique
+
+
+def default_workers() -> int:
+    return max(1, min(4, os.cpu_count() or 1))
+
+
+def tasks_cmd(
+    methods: Annotated[str, typer.Option(help="comma-separated methods to run")] =
+        ",".join(DEFAULT_METHODS),
+    llm: Annotated[str, typer.Option(help="rule (offline) or an LLM spec, as for `clue run`")] =
+        "rule",
+    vlm: Annotated[str, typer.Option(help="sim | openai:MODEL | URL#MODEL")] = "sim",
+    tasks: Annotated[str | None, typer.Option(
+        help="comma-separated task ids or task files (default: all built-in)")] = None,
+    workers: Annotated[int | None, typer.Option(
+        min=1, help="worker processes (default: min(4, CPUs))")] = None,
+    out: Annotated[Path, typer.Option(help="directory for logs, tables, CSV and JSON")] =
+        Path("bench_out"),
+    as_json: Annotated[bool, typer.Option(
+        "--json", help="print only the aggregate JSON object")] = False,
+) -> None:
+    """Tables 1 and 2 of the paper: every method on every task, one episode each."""
+    from rich.console import Console
+
+    from clue.bench.tables import print_tables
+
+    method_list = _parse_methods(methods)
+    task_list = _parse_tasks(tasks)
+    n_workers = workers if workers is not None else default_workers()
+    err = Console(stderr=True)
+    if not as_json:
+        err.print(f"[bold]{len(method_list)} methods × {len(task_list)} tasks[/] = "
+                  f"{len(method_list) * len(task_list)} episodes, {n_workers} workers, "
+                  f"llm={llm}, vlm={vlm} -> {out}", highlight=False)
+    results = run_benchmark(method_list, task_list, llm=llm, vlm=vlm, workers=n_workers,
+                            out_dir=out, progress=not as_json, console=err)
+    if as_json:
+        print(json.dumps(results.aggregate(), indent=2))
+        return
+    console = Console()
+    print_tables(results, console)
+    raised = sum(r.end_reason == "error" for r in results.episodes)
+    console.print(f"wall time {results.wall_s:.1f} s; tables, CSV and JSON in [bold]{out}[/]"
+                  + (f"; [red]{raised} episodes raised[/] (tracebacks in "
+                     f"{out / 'errors.log'})" if raised else ""), highlight=False)

@@ -1,0 +1,514 @@
+"""``clue bench paths``: can an LLM plan distance-efficient visiting orders? (§5.4)
+
+Waypoints are sampled uniformly, without repeats, on a 10×10 integer grid (metres); the
+robot's start is another grid cell. For 2..10 waypoints and ``trials`` instances each,
+every method returns a visiting order, and we report the length of the open path from
+the start through the waypoints in that order divided by the optimal one
+(:func:`clue.planning.tour.plan_tour`, exact Held-Karp at these sizes).
+
+Methods, offline (always run):
+
+* ``tsp``: the exact tour itself; ratio 1 by construction, a sanity row.
+* ``nearest_neighbour``: greedy, always the closest unvisited waypoint next.
+* ``random_order``: a uniformly random permutation.
+* ``as_listed``: the order in which the waypoints were given (i.e. sampled).
+* ``rule_policy_order``: the order in which CLUE's offline rule policy picks candidates
+  (:class:`clue.policy.rule.RulePolicy`: tour-hint position first, then distance from
+  the robot), computed from the observation *text* the runner would send, rendered by
+  :class:`~clue.policy.prompts.Observation` and read back with
+  :func:`~clue.policy.rule.parse_observation`, with the ``tour hint:`` line shown at
+  every pick. It equals ``tsp``.
+* ``rule_policy_no_hint``: the same with no hint line, where the rule falls back to
+  the nearest candidate from the robot: nearest neighbour.
+
+With an LLM (``--llm SPEC``, any :func:`clue.llm.factory.make_llm` spec):
+
+* ``path_llm``: a plain prompt asking only for a distance-efficient order.
+* ``clue_hint`` / ``clue_no_hint``: CLUE's own system prompt (with / without the
+  tour-hint parts) and its per-step user message, whose observation holds the waypoints
+  as map candidates (object nodes with ``near_*`` regions, as the runner adds them after
+  a query), the paper's "we append the generated points to the observation"; the model
+  is asked for the order in which it would visit the candidates.
+
+Each LLM reply must be JSON ``{"order": [names]}`` naming every waypoint once. An
+invalid reply is re-asked once with the error; if the second reply is invalid too the
+trial is counted as ``invalid`` and left out of the mean and std (which are then over
+``n`` valid trials). Backend failures (:class:`~clue.llm.base.LLMError`) abort the run:
+they are infrastructure faults, not answers.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any
+
+import numpy as np
+import typer
+from numpy.typing import NDArray
+
+from clue.graph import Graph, quote_scene_text
+from clue.llm.base import LLM, LLMError, Message, Usage
+from clue.planning.tour import EXACT_LIMIT, Tour, plan_tour, tour_length
+from clue.policy.hypothesis import Hypothesis
+from clue.policy.llm_policy import extract_json
+from clue.policy.prompts import Observation, PromptConfig, system_prompt, user_message
+from clue.policy.rule import parse_observation
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+GRID = 10  # the paper's 10×10 grid of integer coordinates
+CONCEPT = "barrel"  # waypoints are named as map candidates for this concept
+TASK = "locate the barrel with the hazardous content"  # the task CLUE's prompt is given
+OFFLINE_METHODS = ("tsp", "nearest_neighbour", "random_order", "as_listed",
+                   "rule_policy_order", "rule_policy_no_hint")
+LLM_METHODS = ("path_llm", "clue_hint", "clue_no_hint")
+SUMMARY_POINTS = (2, 6, 10)
+
+
+@dataclass(frozen=True)
+class PathsConfig:
+    trials: int = 25
+    min_points: int = 2
+    max_points: int = 10
+    seed: int = 0
+    llm: str | None = None  # the spec, for the record; the LLM itself is passed separately
+
+    def __post_init__(self) -> None:
+        if self.trials < 1:
+            raise ValueError("trials must be at least 1")
+        if not 1 <= self.min_points <= self.max_points:
+            raise ValueError("need 1 <= min_points <= max_points")
+        if self.max_points > EXACT_LIMIT:  # above it plan_tour is a heuristic, not optimal
+            raise ValueError(f"max_points must be at most {EXACT_LIMIT} (exact TSP limit)")
+
+    @property
+    def sizes(self) -> range:
+        return range(self.min_points, self.max_points + 1)
+
+
+@dataclass(frozen=True)
+class Instance:
+    start: NDArray[np.float64]  # (2,)
+    points: NDArray[np.float64]  # (n, 2), in the order they are listed to every method
+    names: list[str]
+
+
+def sample_instance(n: int, rng: np.random.Generator) -> Instance:
+    """``n`` distinct waypoints and a start on another cell of the grid."""
+    cells = rng.choice(GRID * GRID, size=n + 1, replace=False)
+    xy = np.c_[cells % GRID, cells // GRID].astype(np.float64)
+    return Instance(xy[0], xy[1:], [f"{CONCEPT}_{i + 1}" for i in range(n)])
+
+
+def instance_rng(seed: int, n: int, trial: int) -> np.random.Generator:
+    """One stream per (seed, size, trial): instances do not depend on which sizes or
+    methods run, so runs with different options stay comparable."""
+    return np.random.default_rng([seed, n, trial])
+
+
+# ------------------------------------------------------------------ offline methods
+def nearest_neighbour_order(inst: Instance) -> list[int]:
+    """Greedy closest-next from the start (ties: the first listed), written out here so
+    the row does not depend on the planner's private helpers."""
+    left = list(range(len(inst.points)))
+    cur, order = inst.start, []
+    while left:
+        j = min(left, key=lambda k: float(np.linalg.norm(inst.points[k] - cur)))
+        order.append(j)
+        left.remove(j)
+        cur = inst.points[j]
+    return order
+
+
+def observation_text(inst: Instance, robot_xy: NDArray[np.float64] | None = None,
+                     visited: Sequence[int] = (), hint: bool = True, step: int = 2,
+                     budget: int = 20, tour: Tour | None = None) -> str:
+    """The observation the runner would render right after ``query("barrel")`` found
+    the waypoints: candidate object nodes, a ``near_*`` region at each (the viewpoint
+    is the waypoint itself here), the ``start`` region, the robot, and (``hint``) the
+    tour-hint line with the optimal order. The ops are the query's (the ``start``
+    region came in an earlier step). ``visited`` waypoints are described as inspected,
+    with the robot at the last of them (ops are then left out: nothing reads them).
+    ``tour`` is the optimal tour if the caller has it already."""
+    g = Graph()
+    g.add_region("start", (float(inst.start[0]), float(inst.start[1])),
+                 "where the robot started; free space")
+    g.flush_ops()
+    for i, (name, p) in enumerate(zip(inst.names, inst.points, strict=True)):
+        xy = (float(p[0]), float(p[1]))
+        desc = (f"candidate for {quote_scene_text(CONCEPT)} from the language-embedded map "
+                f"(confidence 0.80, 120 voxels)")
+        if i in visited:
+            desc = "inspected; the VLM replied \"a barrel, no label visible\""
+        g.add_object(name, xy, desc)
+        g.add_region(f"near_{name}", xy, f"free space from which {name} can be inspected "
+                                         "and reached")
+        g.add_edge(name, f"near_{name}")
+    robot = inst.start if robot_xy is None else robot_xy
+    region = f"near_{inst.names[visited[-1]]}" if visited else "start"
+    g.set_robot((float(robot[0]), float(robot[1])), region=region)
+    tour = tour or plan_tour(inst.start, inst.points)
+    obs = Observation(step=step, budget=budget, graph_state=g.render_state(),
+                      ops=[] if visited else g.flush_ops(),
+                      last_action=f'query(concept="{CONCEPT}")',
+                      result=f"query({quote_scene_text(CONCEPT)}) found {len(inst.names)} "
+                             f"candidate(s): {', '.join(inst.names)}",
+                      tour_hint=[inst.names[i] for i in tour.order] if hint else None,
+                      tour_length_m=tour.length if hint else None)
+    return obs.render()
+
+
+def rule_policy_order(inst: Instance, hint: bool = True) -> list[int]:
+    """The rule policy's visiting order, one pick per rendered observation.
+
+    Each pick parses the observation text and takes the open candidate that
+    ``RulePolicy._next_candidate`` would: lowest position in the parsed tour hint, ties
+    (all of them, without a hint) broken by distance from the parsed robot position.
+    The hint line is in every observation here; in an episode the runner shows it only
+    right after the query and the rule policy keeps no copy, so there only its first
+    pick follows the hint and the rest are nearest-first.
+    """
+    index = {name: i for i, name in enumerate(inst.names)}
+    order: list[int] = []
+    robot = inst.start
+    tour = plan_tour(inst.start, inst.points)
+    for step in range(len(inst.names)):
+        st = parse_observation(observation_text(inst, robot, order, hint=hint, step=2 + step,
+                                                tour=tour))
+        rank = {name: k for k, name in enumerate(st.tour)}
+        rx, ry = st.robot_xy
+        open_names = [n for n in inst.names if index[n] not in order and n in st.nodes]
+        pick = min(open_names, key=lambda n: (rank.get(n, len(rank)),
+                                              float(np.hypot(st.nodes[n].xy[0] - rx,
+                                                             st.nodes[n].xy[1] - ry))))
+        order.append(index[pick])
+        robot = inst.points[index[pick]]
+    return order
+
+
+# ------------------------------------------------------------------ LLM methods
+ORDER_FORMAT = 'exactly one JSON object {"order": [...]} and nothing else'
+
+_PATH_SYSTEM = """\
+You plan routes for a mobile robot. Given the robot's start and a set of waypoints with \
+coordinates in metres, you return the order in which to visit the waypoints that makes \
+the total Euclidean distance travelled as short as possible. The robot starts at the \
+start, visits every waypoint exactly once and does not return."""
+
+_CLUE_QUESTION = """\
+## Question
+All candidates above must be inspected. Before choosing actions: in which order would \
+you visit the candidates, starting from where the robot is now? Reply with \
+{fmt}, where "order" lists the names of the candidate object nodes, each exactly once, \
+in the order you would visit them."""
+
+
+def order_schema(names: Sequence[str]) -> dict[str, Any]:
+    """Structured-output schema for the reply (servers that ignore it still get parsed)."""
+    return {"title": "VisitOrder", "type": "object", "additionalProperties": False,
+            "required": ["order"],
+            "properties": {"order": {"type": "array",
+                                     "items": {"type": "string", "enum": list(names)}}}}
+
+
+def path_llm_messages(inst: Instance) -> list[Message]:
+    lines = [f"start: [{inst.start[0]:.1f}, {inst.start[1]:.1f}]", "waypoints:"]
+    lines += [f"  {n} [{p[0]:.1f}, {p[1]:.1f}]" for n, p in zip(inst.names, inst.points,
+                                                                   strict=True)]
+    lines.append(f"Reply with {ORDER_FORMAT}, where \"order\" lists every waypoint name "
+                 "exactly once, in visiting order.")
+    return [Message("system", _PATH_SYSTEM), Message("user", "\n".join(lines))]
+
+
+def clue_messages(inst: Instance, hint: bool) -> list[Message]:
+    """CLUE's system prompt and user message (task, empty hypothesis, the observation
+    after the query), its closing reply instruction swapped for the order question."""
+    cfg = PromptConfig(tour_hint=hint)
+    user = user_message(TASK, Hypothesis.empty(), observation_text(inst, hint=hint), cfg)
+    head, _, last = user.rpartition("\n")
+    if last.startswith("Reply with one JSON object"):
+        user = head
+    user += "\n" + _CLUE_QUESTION.format(fmt=ORDER_FORMAT)
+    return [Message("system", system_prompt(cfg)), Message("user", user)]
+
+
+def parse_order(text: str, names: Sequence[str]) -> list[int]:
+    """Indices of ``names`` in the reply's order; ``ValueError`` says what is wrong.
+
+    Lenient about the wrapping (fences, prose, ``<think>``), a ``near_`` prefix (the
+    region of a candidate) and a leading ``start``; strict about the permutation.
+    """
+    obj = extract_json(text)
+    raw = obj.get("order")
+    if not isinstance(raw, list) or not all(isinstance(v, str) for v in raw):
+        raise ValueError('the reply needs "order": a list of name strings')
+    index = {n: i for i, n in enumerate(names)}
+    got = [v.strip().removeprefix("near_") for v in raw]
+    if got and got[0] == "start":
+        got = got[1:]
+    unknown = [v for v in got if v not in index]
+    dupes = sorted({v for v in got if got.count(v) > 1})
+    missing = [n for n in names if n not in got]
+    problems = []
+    if unknown:
+        problems.append(f"unknown names {unknown}")
+    if dupes:
+        problems.append(f"repeated names {dupes}")
+    if missing:
+        problems.append(f"missing names {missing}")
+    if problems:
+        raise ValueError(f'"order" must name each of {list(names)} exactly once: '
+                         + "; ".join(problems))
+    return [index[v] for v in got]
+
+
+@dataclass
+class LLMTally:
+    """What one LLM method spent: calls, tokens, latency, re-asks, invalid trials."""
+
+    calls: int = 0
+    usage: Usage = field(default_factory=Usage)
+    reasks: int = 0
+    invalid: int = 0
+
+    def as_dict(self) -> dict[str, Any]:
+        u = asdict(self.usage)
+        return {"calls": self.calls, "reasks": self.reasks, "invalid": self.invalid,
+                "prompt_tokens": u["prompt_tokens"], "completion_tokens": u["completion_tokens"],
+                "total_tokens": self.usage.total_tokens,
+                "latency_s": round(u["latency_s"], 3), "tokens_estimated": u["estimated"]}
+
+
+def ask_order(llm: LLM, messages: list[Message], names: Sequence[str],
+              tally: LLMTally) -> list[int] | None:
+    """The order the LLM gives, re-asked once on an invalid reply; None if still invalid."""
+    schema = order_schema(names)
+    for attempt in range(2):
+        reply = llm.complete(messages, schema)
+        tally.calls += 1
+        tally.usage = tally.usage + reply.usage
+        try:
+            return parse_order(reply.text, names)
+        except ValueError as e:
+            if attempt == 1:
+                break
+            tally.reasks += 1
+            messages = [*messages, Message("assistant", reply.text),
+                        Message("user", f"Your previous reply could not be used:\n- {e}\n"
+                                        f"Reply again with {ORDER_FORMAT}.")]
+    tally.invalid += 1
+    return None
+
+
+# ------------------------------------------------------------------ the experiment
+def method_names(with_llm: bool) -> tuple[str, ...]:
+    return OFFLINE_METHODS + (LLM_METHODS if with_llm else ())
+
+
+def offline_orders(inst: Instance, rng: np.random.Generator) -> dict[str, list[int]]:
+    n = len(inst.points)
+    return {
+        "tsp": plan_tour(inst.start, inst.points).order,
+        "nearest_neighbour": nearest_neighbour_order(inst),
+        "random_order": [int(i) for i in rng.permutation(n)],
+        "as_listed": list(range(n)),
+        "rule_policy_order": rule_policy_order(inst, hint=True),
+        "rule_policy_no_hint": rule_policy_order(inst, hint=False),
+    }
+
+
+def run_paths(config: PathsConfig, llm: LLM | None = None,
+              on_trial: Callable[[int, int], None] | None = None) -> dict[str, Any]:
+    """The whole experiment; returns the JSON object the command writes.
+
+    ``{method: {str(n): {"mean", "std", "n", "invalid"}}, "config": {...}}``, plus
+    ``"llm_usage": {method: {...}}`` when an LLM ran. ``std`` is the population std
+    over the valid trials; ``mean``/``std`` are null when no trial was valid.
+    ``on_trial(n_points, trial)`` is called after each trial (progress bars).
+    """
+    t0 = time.perf_counter()
+    methods = method_names(llm is not None)
+    ratios: dict[str, dict[int, list[float]]] = {m: {n: [] for n in config.sizes}
+                                                 for m in methods}
+    invalid: dict[str, dict[int, int]] = {m: dict.fromkeys(config.sizes, 0) for m in methods}
+    tallies = {m: LLMTally() for m in LLM_METHODS} if llm is not None else {}
+    for n in config.sizes:
+        for trial in range(config.trials):
+            rng = instance_rng(config.seed, n, trial)
+            inst = sample_instance(n, rng)
+            best = plan_tour(inst.start, inst.points).length
+            orders: dict[str, list[int] | None] = dict(offline_orders(inst, rng))
+            if llm is not None:
+                for m, msgs in (("path_llm", path_llm_messages(inst)),
+                                ("clue_hint", clue_messages(inst, hint=True)),
+                                ("clue_no_hint", clue_messages(inst, hint=False))):
+                    orders[m] = ask_order(llm, msgs, inst.names, tallies[m])
+            for m, order in orders.items():
+                if order is None:
+                    invalid[m][n] += 1
+                else:
+                    ratios[m][n].append(tour_length(inst.start, inst.points, order) / best)
+            if on_trial is not None:
+                on_trial(n, trial)
+    out: dict[str, Any] = {}
+    for m in methods:
+        out[m] = {}
+        for n in config.sizes:
+            r = np.asarray(ratios[m][n])
+            out[m][str(n)] = {"mean": float(r.mean()) if len(r) else None,
+                              "std": float(r.std()) if len(r) else None,
+                              "n": len(r), "invalid": invalid[m][n]}
+    out["config"] = {**asdict(config), "grid": GRID, "sizes": list(config.sizes),
+                     "methods": list(methods), "std": "population, over valid trials",
+                     "invalid": "trials whose LLM reply was not a permutation after one "
+                                "re-ask; excluded from mean and std",
+                     "wall_s": round(time.perf_counter() - t0, 3)}
+    if tallies:
+        out["config"]["llm_name"] = getattr(llm, "name", None)
+        out["llm_usage"] = {m: t.as_dict() for m, t in tallies.items()}
+    return out
+
+
+# ------------------------------------------------------------------ outputs
+# colour, line style, width: rows equal by construction (tsp and rule_policy_order,
+# nearest_neighbour and rule_policy_no_hint) get a wide line under a narrow one.
+_STYLE = {"tsp": ("black", "-", 4.0), "nearest_neighbour": ("tab:orange", "-", 4.0),
+          "random_order": ("tab:gray", ":", 1.8), "as_listed": ("tab:purple", ":", 1.8),
+          "rule_policy_order": ("gold", "--", 1.6), "rule_policy_no_hint": ("tab:brown", "--", 1.6),
+          "path_llm": ("tab:blue", "-", 1.8), "clue_hint": ("tab:green", "-", 1.8),
+          "clue_no_hint": ("tab:red", "-", 1.8)}
+
+
+def plot_paths(result: dict[str, Any]) -> Figure:
+    """Distance ratio to TSP against the number of waypoints, mean line ± std band."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cfg = result["config"]
+    fig, ax = plt.subplots(figsize=(7.0, 4.6), dpi=130)
+    for m in cfg["methods"]:
+        cells = result[m]
+        xs = [n for n in cfg["sizes"] if cells[str(n)]["mean"] is not None]
+        if not xs:
+            continue
+        mean = np.array([cells[str(n)]["mean"] for n in xs])
+        std = np.array([cells[str(n)]["std"] for n in xs])
+        colour, ls, lw = _STYLE.get(m, (None, "-", 1.8))
+        bad = sum(cells[str(n)]["invalid"] for n in cfg["sizes"])
+        label = m + (f" ({bad} invalid)" if bad else "")
+        line, = ax.plot(xs, mean, ls, color=colour, lw=lw, marker="o", ms=3.5, label=label)
+        ax.fill_between(xs, mean - std, mean + std, color=line.get_color(), alpha=0.12, lw=0)
+    ax.set_xlabel("number of waypoints")
+    ax.set_ylabel("distance ratio to TSP")
+    ax.set_xticks(list(cfg["sizes"]))
+    ax.set_title(f"Path length vs. optimal tour ({cfg['trials']} trials, "
+                 f"{GRID}×{GRID} grid; mean ± std)", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left", ncol=2, frameon=False)
+    fig.tight_layout()
+    return fig
+
+
+def write_outputs(result: dict[str, Any], out_dir: Path) -> tuple[Path, Path]:
+    """``paths.json`` and ``paths.png`` in ``out_dir`` (created)."""
+    import matplotlib.pyplot as plt
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    js, png = out_dir / "paths.json", out_dir / "paths.png"
+    js.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
+    fig = plot_paths(result)
+    fig.savefig(png)
+    plt.close(fig)
+    return js, png
+
+
+def summary_table(result: dict[str, Any]) -> Any:
+    """A rich table of the mean ratio per method at 2, 6 and 10 waypoints (those run)."""
+    from rich.table import Column, Table
+
+    sizes = result["config"]["sizes"]
+    cols = [n for n in SUMMARY_POINTS if n in sizes] or [sizes[0], sizes[-1]]
+    llm = any(m in LLM_METHODS for m in result["config"]["methods"])
+    t = Table(Column("method", no_wrap=True), *(Column(f"{n} pts", no_wrap=True) for n in cols),
+              *(["invalid"] if llm else []), title="distance ratio to TSP (mean ± std)")
+    for m in result["config"]["methods"]:
+        cells = [result[m][str(n)] for n in cols]
+        row = ["-" if c["mean"] is None else f"{c['mean']:.3f} ± {c['std']:.2f}" for c in cells]
+        if llm:
+            row.append(str(sum(result[m][str(n)]["invalid"] for n in sizes)))
+        t.add_row(m, *row)
+    return t
+
+
+def paths_cmd(
+    trials: Annotated[int, typer.Option(min=1, help="instances per number of waypoints")] = 25,
+    min_points: Annotated[int, typer.Option(min=1, help="fewest waypoints")] = 2,
+    max_points: Annotated[int, typer.Option(min=1, max=EXACT_LIMIT,
+                                            help="most waypoints")] = 10,
+    seed: Annotated[int, typer.Option(min=0, help="seed of the sampled instances")] = 0,
+    llm: Annotated[str | None, typer.Option(
+        help="also run path_llm, clue_hint, clue_no_hint with this LLM: openai:MODEL | "
+             "URL#MODEL | openai:MODEL@URL | scripted:PATH | manual")] = None,
+    temperature: Annotated[float | None, typer.Option(
+        help="LLM sampling temperature (server default if unset)")] = None,
+    out: Annotated[Path | None, typer.Option(
+        help="directory for paths.json and paths.png")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="print the JSON object")] = False,
+) -> None:
+    """§5.4: path length of TSP, heuristics and LLM orders relative to the optimal tour."""
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+    from clue.llm.factory import SpecError, make_llm
+
+    console = Console(stderr=as_json)
+    try:
+        config = PathsConfig(trials, min_points, max_points, seed, llm)
+        model = None
+        if llm is not None:
+            opts = {"temperature": temperature} if temperature is not None else {}
+            model = make_llm(llm, **opts)
+    except (ValueError, SpecError, LLMError) as e:
+        raise typer.BadParameter(str(e)) from None
+    try:
+        if as_json:
+            result = run_paths(config, model)
+        else:
+            total = len(config.sizes) * config.trials
+            with Progress(TextColumn("[bold]paths[/] {task.description}"), BarColumn(),
+                          MofNCompleteColumn(), console=console, transient=True) as bar:
+                task = bar.add_task("", total=total)
+
+                def tick(n: int, trial: int) -> None:
+                    bar.update(task, advance=1, description=f"{n} waypoints")
+
+                result = run_paths(config, model, tick)
+    except LLMError as e:
+        console.print(f"[red]LLM failed:[/] {e}")
+        raise typer.Exit(1) from None
+    if out is not None:
+        js, png = write_outputs(result, out)
+        if not as_json:
+            console.print(f"-> [bold]{js}[/], [bold]{png}[/]")
+    if as_json:
+        print(json.dumps(result))
+        return
+    console.print(summary_table(result))
+    if model is None:
+        console.print("[dim]offline methods only; pass --llm SPEC for path_llm, clue_hint "
+                      "and clue_no_hint[/]")
+    else:
+        u = result["llm_usage"]
+        calls = sum(v["calls"] for v in u.values())
+        tokens = sum(v["total_tokens"] for v in u.values())
+        est = any(v["tokens_estimated"] for v in u.values())
+        console.print(f"LLM {getattr(model, 'name', llm)}: {calls} calls, {tokens} tokens"
+                      + (" (estimated: counted locally)" if est else ""))
+    console.print(f"[dim]{result['config']['wall_s']:.1f} s[/]")

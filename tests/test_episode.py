@@ -1,0 +1,226 @@
+"""The closed loop (Alg. 1) end to end: runner, rule policy, LLM policy over a real HTTP
+server, budget, grounding checks, crash-safe logs, and the ground-truth firewall."""
+
+from __future__ import annotations
+
+import ast
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from clue.bench.tasks import load_task
+from clue.episode import Episode, EpisodeConfig
+from clue.episode_log import read_log
+from clue.llm.base import Message, Usage
+from clue.llm.openai_compat import OpenAICompatLLM
+from clue.mapping.encoders.sim import SimEncoder
+from clue.mapping.language_map import LanguageMap
+from clue.policy.actions import Answer, Goto, Grasp, Place, Query
+from clue.policy.base import PolicyStep
+from clue.policy.hypothesis import Hypothesis
+from clue.policy.llm_policy import LLMPolicy
+from clue.policy.rule import RulePolicy
+from clue.robot.sim import SimRobot
+from clue.run import run_episode
+from clue.vlm.sim import SimVLM
+from clue.world.scene import load_scene
+from clue.world.sim import SimWorld
+
+DATA = Path(__file__).parent / "data"
+SRC = Path(__file__).parent.parent / "src" / "clue"
+
+
+@pytest.fixture(scope="module")
+def tiny_task():  # noqa: ANN201 - a Task
+    return load_task(DATA / "tiny_task.yaml")
+
+
+def test_rule_policy_solves_the_occlusion_task_offline(tiny_task, tmp_path: Path) -> None:
+    run = run_episode(tiny_task.instruction, tiny_task.env, task=tiny_task,
+                      log_path=tmp_path / "ep.jsonl")
+    r = run.result
+    assert run.grade is not None and run.grade.success, (run.grade, r.answer_text)
+    actions = [s.action for s in r.steps]
+    # It had to lift the tarp and put it down before it could read the acid label.
+    assert any(a.startswith("grasp(") for a in actions)
+    assert any(a.startswith("place(") for a in actions)
+    assert r.answered and r.actions <= 20 and r.vlm_calls >= 2
+    assert r.llm_calls == 0 and r.llm_tokens == 0  # offline: no model
+    assert r.final_hypothesis["goal"].startswith("[offline rule policy]")
+    log = read_log(tmp_path / "ep.jsonl")
+    assert [e["type"] for e in log][0] == "start"
+    assert sum(e["type"] == "step" for e in log) == r.actions
+    assert log[-1]["type"] == "grade" and log[-1]["success"]
+
+
+class _RuleBrain:
+    """Plays the LLM behind the fake server: decides with the rule policy from the
+    observation text in the request, and answers in the LLM policy's JSON format."""
+
+    def __init__(self) -> None:
+        self.policy = RulePolicy()
+        self.task: str | None = None
+
+    def __call__(self, body: dict) -> str:
+        user = body["messages"][-1]["content"]
+        task = user.split("## Task\n", 1)[1].split("\n", 1)[0]
+        step = self.policy.step(user, Hypothesis.empty(), task)
+        return json.dumps({"hypothesis": step.hypothesis.model_dump(),
+                           "action": step.action.model_dump()})
+
+
+def test_episode_through_openai_client_on_loopback(llm_server, tiny_task,
+                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("OPENAI_API_KEY", raising=False)
+    llm_server.fail_next(status=429, times=1, message="rate limited")
+    llm_server.add("Sure! I would start by querying the map.",  # not JSON: re-asked
+                   json.dumps({"hypothesis": Hypothesis.empty().model_dump(),
+                               "action": {"name": "goto", "region": "near_nowhere"}}))
+    llm_server.responder = _RuleBrain()
+    llm = OpenAICompatLLM("test-model", llm_server.url, backoff_s=0.001)
+    run = run_episode(tiny_task.instruction, tiny_task.env, task=tiny_task,
+                      policy=LLMPolicy(llm))
+    r = run.result
+    assert run.grade is not None and run.grade.success, (run.grade, r.answer_text)
+    first = r.steps[0]
+    assert any("re-ask" in n for n in first.notes), first.notes  # malformed reply re-asked
+    assert first.rejected and "near_nowhere" in first.result  # unknown node rejected
+    assert not r.steps[1].rejected  # ... and recovered from
+    # the 429 was retried, not fatal: one more request than answers, one call per answer
+    assert len(llm_server.requests) == len(llm_server.responses) + 1
+    assert r.llm_calls == len(llm_server.responses)
+    # every call went through the real SDK with structured output and reported usage
+    assert llm_server.requests[0]["response_format"]["type"] == "json_schema"
+    assert r.llm_tokens > 0 and not r.llm_tokens_estimated
+
+
+class _Querier:
+    name = "querier"
+
+    def reset(self, task: str) -> None:
+        pass
+
+    def step(self, observation: str, hypothesis: Hypothesis, task: str) -> PolicyStep:
+        return PolicyStep(hypothesis=hypothesis, action=Query(name="query", concept="unicorn"),
+                          usage=Usage(prompt_tokens=10, completion_tokens=2), calls=1,
+                          prompt=[Message("user", observation)], reply="{}", notes=[])
+
+
+def _episode(policy: object, **cfg: object) -> tuple[Episode, SimWorld]:
+    world = SimWorld(load_scene(DATA / "tiny.yaml"))
+    ep = Episode("find a unicorn", SimRobot(world), LanguageMap(SimEncoder(world.truth)),
+                 policy, SimVLM(world.truth), EpisodeConfig(**cfg))  # type: ignore[arg-type]
+    return ep, world
+
+
+def test_budget_exhaustion_ends_the_episode_unanswered() -> None:
+    ep, world = _episode(_Querier(), budget=4)
+    with world:
+        r = ep.run()
+    assert r.actions == 4 and not r.answered and r.end_reason == "budget exhausted"
+    assert r.llm_calls == 4 and r.llm_tokens == 48
+    assert "no candidates" in r.steps[-1].result
+
+
+def test_grounding_check_rejects_infeasible_actions() -> None:
+    ep, world = _episode(_Querier())
+    with world:
+        ep.lmap.add_outcome(ep.robot.look_around())
+        g = ep.graph
+        g.add_region("start", (1.0, 2.0))
+        g.add_region("in_barrel", (4.5, 1.0))  # inside barrel_1, which the map has seen
+        g.add_object("far_thing", (5.6, 3.6))
+        g.add_object("table_thing", (2.5, 0.6))
+        g.set_robot((1.0, 2.0), "start")
+        goto = ep._physical_check(Goto(name="goto", region="in_barrel"))
+        assert goto is not None and "not reachable" in goto
+        assert ep._physical_check(Goto(name="goto", region="start")) is None
+        grasp = ep._physical_check(Grasp(name="grasp", object="far_thing"))
+        assert grasp is not None and "beyond arm's reach" in grasp
+        place = ep._physical_check(Place(name="place", object="table_thing", target="start"))
+        assert place is not None and "not holding" in place
+
+
+def test_answer_without_nodes_is_accepted_and_graded_as_failure(tiny_task) -> None:
+    class Giver(_Querier):
+        def step(self, observation: str, hypothesis: Hypothesis, task: str) -> PolicyStep:
+            s = super().step(observation, hypothesis, task)
+            s.action = Answer(name="answer", text="I could not find it", objects=[])
+            return s
+
+    run = run_episode(tiny_task.instruction, tiny_task.env, task=tiny_task, policy=Giver())
+    assert run.result.answered and run.result.actions == 1
+    assert run.grade is not None and not run.grade.success
+
+
+def test_log_survives_a_crash_and_holds_no_secrets(tmp_path: Path,
+                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    secret = "sk-test-0123456789abcdef"
+    monkeypatch.setenv("OPENAI_API_KEY", secret)
+
+    class Crasher(_Querier):
+        n = 0
+
+        def step(self, observation: str, hypothesis: Hypothesis, task: str) -> PolicyStep:
+            self.n += 1
+            if self.n == 3:
+                raise RuntimeError("power cut")
+            s = super().step(observation, hypothesis, task)
+            s.prompt = [Message("user", f"key is {secret}")]
+            return s
+
+    from clue.episode_log import EpisodeLog
+
+    ep, world = _episode(Crasher())
+    ep.log = EpisodeLog(tmp_path / "crash.jsonl")
+    with world, pytest.raises(RuntimeError, match="power cut"):
+        ep.run()
+    text = (tmp_path / "crash.jsonl").read_text()
+    records = read_log(tmp_path / "crash.jsonl")
+    assert [r["type"] for r in records] == ["start", "step", "step"]
+    assert secret not in text and "[REDACTED]" in text
+
+
+def test_rule_policy_decides_from_text_alone() -> None:
+    obs = ("## Step 1 of 20 (20 actions left, this one included)\n## Observation graph\n"
+           "robot: at [0.0, 0.0], in region start, hands empty\nobjects: none\nregions:\n"
+           "  start [0.0, 0.0] — where the robot started\nedges: none\n"
+           "## Graph updates since the last step\nnone\n## Metadata\n"
+           "last action: none (first step)")
+    step = RulePolicy().step(obs, Hypothesis.empty(), "bring me the Jansport bag")
+    assert step.action == Query(name="query", concept="jansport bag")
+
+
+# Modules on the robot side of the firewall: they get frames and text, never the truth.
+_ROBOT_SIDE = ["graph.py", "grounding.py", "episode.py", "episode_log.py", "policy",
+               "mapping/language_map.py", "mapping/voxel_map.py", "mapping/occupancy.py",
+               "mapping/query.py", "mapping/frontiers.py", "planning", "llm/base.py",
+               "llm/openai_compat.py", "llm/scripted.py", "llm/manual.py", "llm/tokens.py",
+               "robot/base.py", "baselines/nlmaps.py"]
+_TRUTH = ("clue.world.sim", "clue.world.truth", "clue.world.scene", "clue.bench.tasks",
+          "clue.robot.sim", "clue.run")
+
+
+@pytest.mark.parametrize("part", _ROBOT_SIDE)
+def test_robot_side_never_imports_ground_truth(part: str) -> None:
+    files = [SRC / part] if part.endswith(".py") else sorted((SRC / part).rglob("*.py"))
+    assert files
+    for f in files:
+        for node in ast.walk(ast.parse(f.read_text())):
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import) else
+                     [node.module or ""] if isinstance(node, ast.ImportFrom) else [])
+            for n in names:
+                assert not n.startswith(_TRUTH), f"{f.relative_to(SRC)} imports {n}"
+
+
+def test_sim_robot_steps_in_to_grasp() -> None:
+    with SimWorld(load_scene(DATA / "tiny.yaml")) as world:
+        robot = SimRobot(world)
+        assert robot.goto(np.array([2.6, 3.0])).success
+        out = robot.grasp(np.array([4.5, 3.0]))  # the tarp, 1.5 m from its edge: step in
+        assert out.success and out.distance_m > 0
+        assert world.truth.held_object() == "tarp_1"
+        assert math.dist(robot.pose().xy, (4.5, 3.0)) < 1.6
