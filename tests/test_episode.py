@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from clue.bench.tasks import load_task
+from clue.bench.tasks import Task, load_task
 from clue.episode import Episode, EpisodeConfig
 from clue.episode_log import read_log
 from clue.llm.base import Message, Usage
@@ -34,7 +34,7 @@ SRC = Path(__file__).parent.parent / "src" / "clue"
 
 
 @pytest.fixture(scope="module")
-def tiny_task():  # noqa: ANN201 - a Task
+def tiny_task() -> Task:
     return load_task(DATA / "tiny_task.yaml")
 
 
@@ -51,7 +51,7 @@ def test_rule_policy_solves_the_occlusion_task_offline(tiny_task, tmp_path: Path
     assert r.llm_calls == 0 and r.llm_tokens == 0  # offline: no model
     assert r.final_hypothesis["goal"].startswith("[offline rule policy]")
     log = read_log(tmp_path / "ep.jsonl")
-    assert [e["type"] for e in log][0] == "start"
+    assert log[0]["type"] == "start"
     assert sum(e["type"] == "step" for e in log) == r.actions
     assert log[-1]["type"] == "grade" and log[-1]["success"]
 
@@ -191,7 +191,7 @@ def test_rule_policy_decides_from_text_alone() -> None:
            "## Graph updates since the last step\nnone\n## Metadata\n"
            "last action: none (first step)")
     step = RulePolicy().step(obs, Hypothesis.empty(), "bring me the Jansport bag")
-    assert step.action == Query(name="query", concept="jansport bag")
+    assert step.action == Query(name="query", concept="bag")  # the map knows categories
 
 
 # Modules on the robot side of the firewall: they get frames and text, never the truth.

@@ -83,8 +83,9 @@ def world_view(env: Annotated[str, typer.Argument(help="built-in name or scene f
         frame = world.render(Pose2D(x, y, math.radians(yaw)))
         save_views(frame, world.truth.instance_names, out,
                    title=f"{scene.name} from ({x:.1f}, {y:.1f}) facing {yaw:.0f}°")
-        seen = sorted({world.truth.instance_names[i] for i in set(frame.instance.ravel().tolist())
-                       if i >= 2} if frame.instance is not None else set())
+        n = world.truth.n_objects
+        ids = set(frame.instance.ravel().tolist()) if frame.instance is not None else set()
+        seen = sorted(world.truth.instance_names[i] for i in ids if 2 <= i < 2 + n)
     console.print(f"visible: {', '.join(seen) or 'no objects'} -> [bold]{out}[/]")
 
 
@@ -105,6 +106,27 @@ def bench_perf(
         for k, v in result.items():
             t.add_row(k, str(v))
         console.print(t)
+
+
+@bench_app.command("map")
+def bench_map(
+    env: Annotated[str, typer.Option(help="comma-separated environments")] = "lab,office,outdoor",
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+) -> None:
+    """Map quality: precision and recall of every category's candidates after a survey."""
+    from clue.bench.map_quality import evaluate_map
+
+    results = {e: evaluate_map(e) for e in env.split(",") if e}
+    if as_json:
+        print(json.dumps(results))
+        return
+    t = Table("env", "voxels", "precision", "recall", "recall (uncovered)",
+              "most frequent false positives (queried->found)")
+    for e, r in results.items():
+        fps = ", ".join(f"{k} ×{v}" for k, v in list(r["false_positives_by_category"].items())[:4])
+        t.add_row(e, str(r["voxels"]), str(r["precision"]), str(r["recall"]),
+                  str(r["recall_visible"]), fps)
+    console.print(t)
 
 
 def _trace(rec: StepRecord) -> None:

@@ -57,6 +57,15 @@ def make_policy(llm: str = "rule", instructions: list[str] | None = None,
     return LLMPolicy(make_llm(llm), config=PromptConfig(tour_hint=tour_hint, instructions=text))
 
 
+def sim_language_map(world: SimWorld, seed: int = 0) -> LanguageMap:
+    """An empty map for a simulated robot: the simulated encoder, the scene's grid
+    resolution and the camera's range."""
+    assert world.camera_config.max_depth is not None
+    return LanguageMap(SimEncoder(world.truth, seed=seed),
+                       MapConfig(grid_resolution=world.scene.grid_resolution,
+                                 max_depth=world.camera_config.max_depth))
+
+
 def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = None,
                 llm: str = "rule", vlm: str = "sim", budget: int = 20,
                 task: Task | None = None, log_path: Path | None = None,
@@ -70,9 +79,7 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
     with SimWorld(scene) as world:
         s = scene.robot_start
         robot = SimRobot(world, start=Pose2D(s.x, s.y, math.radians(s.yaw_deg)))
-        lmap = LanguageMap(SimEncoder(world.truth),
-                           MapConfig(grid_resolution=scene.grid_resolution,
-                                     max_depth=world.camera_config.max_depth))
+        lmap = sim_language_map(world)
         vlm_backend = make_vlm(vlm, truth=world.truth)
         log = EpisodeLog(log_path) if log_path is not None else None
         try:

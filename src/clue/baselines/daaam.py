@@ -28,13 +28,11 @@ from clue.episode import EpisodeResult, StepRecord
 from clue.episode_log import EpisodeLog
 from clue.graph import Graph, quote_scene_text
 from clue.llm.base import LLM, Message, Usage
-from clue.mapping.encoders.sim import SimEncoder
 from clue.mapping.frontiers import find_frontiers
-from clue.mapping.language_map import LanguageMap, MapConfig
 from clue.policy.llm_policy import extract_json
 from clue.policy.rule import read_task, similarity
 from clue.robot.sim import SimRobot
-from clue.run import EpisodeRun
+from clue.run import EpisodeRun, sim_language_map
 from clue.types import Frame, Outcome, Pose2D
 from clue.vlm.base import VLM
 from clue.world.sim import SimWorld
@@ -115,9 +113,7 @@ def run_daaam(task: Task, *, llm: LLM | None, vlm: VLM | str = "sim",
     with SimWorld(scene) as world:
         s = scene.robot_start
         robot = SimRobot(world, start=Pose2D(s.x, s.y, math.radians(s.yaw_deg)))
-        lmap = LanguageMap(SimEncoder(world.truth),
-                           MapConfig(grid_resolution=scene.grid_resolution,
-                                     max_depth=world.camera_config.max_depth))
+        lmap = sim_language_map(world)
         vlm_b = make_vlm(vlm, truth=world.truth) if isinstance(vlm, str) else vlm
         segmenter = SimSegmenter(world.truth)
         best: dict[int, tuple[int, Segment, Frame]] = {}

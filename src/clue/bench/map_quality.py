@@ -18,10 +18,9 @@ import numpy as np
 import shapely
 
 from clue.grounding import GroundingConfig, ground
-from clue.mapping.encoders.sim import SimEncoder
-from clue.mapping.language_map import LanguageMap
 from clue.mapping.survey import survey
 from clue.robot.sim import SimRobot
+from clue.run import sim_language_map
 from clue.world.scene import resolve_scene
 from clue.world.sim import SimWorld
 
@@ -43,7 +42,7 @@ def evaluate_map(scene_name: str, spacing: float | None = None, match_radius: fl
     t0 = time.perf_counter()
     with SimWorld(scene) as world:
         robot = SimRobot(world)
-        lmap = LanguageMap(SimEncoder(world.truth, seed=seed))
+        lmap = sim_language_map(world, seed=seed)
         stats = survey(robot, lmap, world.occupancy(), spacing)
         names = [o.name for o in scene.objects]
         footprints = np.array([world.footprint(n) for n in names], dtype=object)

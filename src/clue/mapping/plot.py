@@ -37,7 +37,7 @@ def save_grounding_png(lmap: LanguageMap, result: GroundingResult, path: str | P
         ok = (cells[:, 0] >= 0) & (cells[:, 0] < h) & (cells[:, 1] >= 0) & (cells[:, 1] < w)
         top = np.zeros(h * w)
         np.maximum.at(top, cells[ok, 0] * w + cells[ok, 1], kappa[ok])
-        heat = np.ma.masked_less(top.reshape(h, w), 0.05)
+        heat = np.ma.masked_less(top.reshape(h, w), 0.15)  # leave the clearly irrelevant out
         im = ax.imshow(heat, cmap="inferno_r", vmin=0, vmax=1, origin="lower", alpha=0.85,
                        extent=(x0, x0 + w * r, y0, y0 + h * r), zorder=1)
         fig.colorbar(im, ax=ax, fraction=0.04, label=f"confidence for {result.concept!r}")

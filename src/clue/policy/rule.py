@@ -42,6 +42,7 @@ _COVERED = re.compile(r"\b(draped over|covers|covering|hidden under|hides|undern
 _QUOTED = re.compile(r'"([^"]*)"')
 _MATCH = 0.45  # cosine between the task's qualifier and what the VLM read: a match
 _WEAK = 0.2  # below this a candidate is not worth answering with
+_CLOSE = 1.8  # metres: near enough to inspect or grasp without driving first
 
 
 @lru_cache(maxsize=1)
@@ -129,10 +130,8 @@ def read_task(task: str) -> TaskReading:
         if functional:
             qualifier = main
     else:
-        for n in direct:
-            if proper:
-                primary.append(f"{' '.join(p.lower() for p in proper)} {n}")
-            primary.append(n)
+        # The map knows categories, not brands or owners: query the noun itself.
+        primary = list(direct)
         # related kinds for when the named one finds nothing ("bag" -> "backpack")
         secondary = _rank_glosses(main, others)[:2]
     primary = list(dict.fromkeys(primary))
@@ -254,6 +253,8 @@ class SeenState:
     robot_xy: tuple[float, float] = (0.0, 0.0)
     region: str | None = None
     holding: str | None = None
+    step: int = 1
+    budget: int = 1
     last_action: str = ""
     result: str = ""
     rejected: bool = False
@@ -270,6 +271,9 @@ def parse_observation(text: str) -> SeenState:
     for line in text.splitlines():
         if line.startswith("## "):
             section = line[3:].split(" (")[0]
+            m = re.match(r"## Step (\d+) of (\d+)", line)
+            if m:
+                st.step, st.budget = int(m.group(1)), int(m.group(2))
             continue
         if section == "Observation graph":
             m = _ROBOT.match(line)
@@ -353,10 +357,16 @@ class RulePolicy:
         return regs[0] if regs else None
 
     def _go_or(self, st: SeenState, obj: str, action: Action) -> Action:
+        """``action`` if the robot is close enough to ``obj`` for it, else a drive to
+        the region linked to ``obj``. Close enough: at that region, or near enough to
+        read labels (inspect) or to step in and grab (grasp)."""
         near = self._near(st, obj)
-        there = near is not None and np.hypot(st.nodes[near].xy[0] - st.robot_xy[0],
-                                              st.nodes[near].xy[1] - st.robot_xy[1]) < 0.3
-        if near is not None and st.region != near and not there:
+        rx, ry = st.robot_xy
+        there = near is not None and np.hypot(st.nodes[near].xy[0] - rx,
+                                              st.nodes[near].xy[1] - ry) < 0.3
+        ox, oy = st.nodes[obj].xy
+        close = np.hypot(ox - rx, oy - ry) <= _CLOSE
+        if near is not None and st.region != near and not there and not close:
             return Goto(name="goto", region=near)
         return action
 
@@ -420,6 +430,9 @@ class RulePolicy:
         done = self._manipulate(st)
         if done is not None:
             return done
+        last_call = self._running_out(st)
+        if last_call is not None:
+            return last_call
         # Uncovering: an inspected candidate the VLM says covers something.
         if self.occluder is not None and self.occluder in st.nodes and st.holding is None:
             act = self._go_or(st, self.occluder, Grasp(name="grasp", object=self.occluder))
@@ -473,6 +486,23 @@ class RulePolicy:
             self.chosen = best.name
             return self.step(observation, hypothesis, task)
         return self._answer(st, None, "no candidate matched the task")
+
+    def _running_out(self, st: SeenState) -> PolicyStep | None:
+        """With the budget nearly spent, commit to the best verified candidate rather
+        than end unanswered (fetching it first when the task asks and there is time)."""
+        assert self.reading is not None
+        left = st.budget - st.step + 1  # this action included
+        best = self._best()
+        if best is None or best.score < _WEAK or left > 2:
+            return None
+        if left == 2 and (self.reading.fetch or self.reading.place_target) \
+                and st.holding is None and best.name not in self.grasp_failed:
+            self.chosen = best.name
+            return self._step(Grasp(name="grasp", object=best.name),
+                              f"few actions left: take the best candidate, {best.name}")
+        if left == 1:
+            return self._answer(st, best.name, "few actions left: the best candidate so far")
+        return None
 
     def _manipulate(self, st: SeenState) -> PolicyStep | None:
         """Steps that follow from what the robot holds or has chosen."""
@@ -583,7 +613,7 @@ class RulePolicy:
                 continue
             x, y = st.nodes[c.name].xy
             twin = next((d for d in done if np.hypot(st.nodes[d.name].xy[0] - x,
-                                                     st.nodes[d.name].xy[1] - y) < 0.5), None)
+                                                     st.nodes[d.name].xy[1] - y) < 0.3), None)
             if twin is not None:  # the same thing, found again by another query
                 c.inspected, c.reply, c.score, c.hits = True, twin.reply, twin.score, twin.hits
                 c.ruled_out = twin.ruled_out and f"same as {twin.name}"

@@ -161,7 +161,7 @@ class SimVLM:
             visible = any(s.name == cover for s in seen)
             what = _a(self.truth.object(cover).category) if visible else "something"
             out.append(f"It is partly covered by {what}, so no markings or labels can be read.")
-        elif focus.depth > self.detail_range:
+        elif focus.depth > self._readable_within(obj):
             out.append("It is too far away to make out any markings, labels or fine details.")
         elif self._visible_share(focus, obj, frame) < self.min_visible:
             out.append("Only part of it is in view, so no markings or labels can be made out.")
@@ -170,6 +170,12 @@ class SimVLM:
         else:
             out.append("No markings, labels or other fine details are visible on it.")
         return out
+
+    def _readable_within(self, obj: SceneObject) -> float:
+        """``detail_range`` for things up to a metre across; big things carry big
+        lettering (a van's side), readable proportionally further, up to 2.5x."""
+        _, _, across = _outline(obj)
+        return self.detail_range * min(max(across, 1.0), 2.5)
 
     def _visible_share(self, focus: _Seen, obj: SceneObject, frame: Frame) -> float:
         """Pixels seen over the pixels its silhouette would cover at this distance."""

@@ -44,6 +44,11 @@ class SceneModel:
         self.scene = scene
         spec = mujoco.MjSpec()
         spec.visual.quality.offsamples = 0  # no MSAA: software GL is 10x faster without
+        # Coarse tessellation: software rasterising is vertex-bound here, and a barrel
+        # needs no more than 16 sides nor a box face more than one quad.
+        spec.visual.quality.numslices = 16
+        spec.visual.quality.numstacks = 2
+        spec.visual.quality.numquads = 1
         spec.visual.global_.offwidth = 1280
         spec.visual.global_.offheight = 960
         spec.visual.headlight.ambient = [0.35, 0.35, 0.35]

@@ -7,7 +7,7 @@ the simulated sensors and the benchmark grader.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import shapely
@@ -39,7 +39,7 @@ class CameraConfig:
     height: int = 240
     hfov_deg: float = 90.0
     mount_height: float = 1.0  # Spot's ZED 2i sits about 1 m above the floor
-    max_depth: float = 10.0
+    max_depth: float | None = None  # None: 10 m indoors, 20 m outdoors (the ZED's range)
 
 
 class SimWorld:
@@ -47,8 +47,10 @@ class SimWorld:
 
     def __init__(self, scene: Scene, camera: CameraConfig | None = None) -> None:
         self.scene = scene
-        self.camera_config = camera or CameraConfig(
-            max_depth=20.0 if scene.outdoor else 10.0)
+        camera = camera or CameraConfig()
+        if camera.max_depth is None:
+            camera = replace(camera, max_depth=20.0 if scene.outdoor else 10.0)
+        self.camera_config = camera
         self._model = SceneModel(scene)
         self._camera: Camera | None = None
         self._initial: dict[str, _Placed] = {}
@@ -139,6 +141,7 @@ class SimWorld:
         """Capture a frame from the robot's camera at ``pose``."""
         if self._camera is None:
             c = self.camera_config
+            assert c.max_depth is not None
             self._camera = Camera(self._model, c.width, c.height, c.hfov_deg, c.max_depth)
         cam = self._camera
         cam.place(np.array([pose.x, pose.y, self.camera_config.mount_height]), pose.yaw, pitch)
