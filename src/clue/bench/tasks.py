@@ -20,7 +20,6 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from shapely import Polygon, union_all
 
@@ -31,7 +30,7 @@ from clue.world.scene import (
     _field_path,
     parse_scene,
     part_footprints,
-    read_yaml,
+    read_yaml_file,
     resolve_scene,
 )
 from clue.world.truth import GroundTruth
@@ -163,18 +162,7 @@ def parse_task(data: object, source: str = "<task>", base_dir: Path | None = Non
 def load_task(path: str | Path) -> Task:
     """Load a task from a YAML file, raising :class:`TaskError` for anything wrong."""
     path = Path(path)
-    source = str(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise TaskError(source, "", f"cannot read file ({e.strerror})") from None
-    try:
-        data = read_yaml(text)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f"line {mark.line + 1}" if mark is not None else ""
-        raise TaskError(source, where, f"not valid YAML ({getattr(e, 'problem', e)})") from None
-    return parse_task(data, source, base_dir=path.parent)
+    return parse_task(read_yaml_file(path, TaskError), str(path), base_dir=path.parent)
 
 
 @lru_cache(maxsize=1)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from functools import cached_property
 from importlib import resources
 from pathlib import Path
@@ -438,21 +438,26 @@ def read_yaml(text: str) -> object:
     return yaml.load(text, Loader=_Yaml12Loader)
 
 
-def load_scene(path: str | Path) -> Scene:
-    """Load a scene from a YAML file, raising :class:`SceneError` for anything wrong."""
-    path = Path(path)
+def read_yaml_file(path: Path, error: Callable[[str, str, str], Exception]) -> object:
+    """A YAML file's data; an unreadable file or bad YAML raises ``error(file, where,
+    what)`` (SceneError, TaskError: the same one-line message either way)."""
     source = str(path)
     try:
         text = path.read_text(encoding="utf-8")
     except OSError as e:
-        raise SceneError(source, "", f"cannot read file ({e.strerror})") from None
+        raise error(source, "", f"cannot read file ({e.strerror})") from None
     try:
-        data = read_yaml(text)
+        return read_yaml(text)
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f"line {mark.line + 1}" if mark is not None else ""
-        raise SceneError(source, where, f"not valid YAML ({getattr(e, 'problem', e)})") from None
-    return parse_scene(data, source)
+        raise error(source, where, f"not valid YAML ({getattr(e, 'problem', e)})") from None
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Load a scene from a YAML file, raising :class:`SceneError` for anything wrong."""
+    path = Path(path)
+    return parse_scene(read_yaml_file(path, SceneError), str(path))
 
 
 def builtin_scene_names() -> list[str]:
