@@ -313,9 +313,15 @@ class Episode:
             out = self.robot.goto(target, face=face)
             self._absorb(out)
             self._update_robot(arrived_at=a.region if out.success else None)
+            summary = out.summary()
+            if out.success and a.region in self._frontiers:
+                # A frontier is there to see what lies beyond: look all the way round.
+                look = self.robot.look_around()
+                self._absorb(look)
+                summary += "; looked around at the frontier"
             if out.success:
                 self._update_frontiers()
-            return out.summary(), None
+            return summary, None
         if isinstance(a, Inspect):
             return self._inspect(a)
         if isinstance(a, Grasp):

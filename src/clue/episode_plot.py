@@ -18,6 +18,10 @@ from clue.run import EpisodeRun
 from clue.world.plot import draw_plan
 
 
+def _short(text: str, n: int = 110) -> str:
+    return text if len(text) <= n else text[: n - 1] + "…"
+
+
 def save_episode_plot(run: EpisodeRun, out: Path) -> None:
     res, scene, grid = run.result, run.scene, run.grid
     x0, y0, x1, y1 = scene.bounds
@@ -70,7 +74,7 @@ def save_episode_plot(run: EpisodeRun, out: Path) -> None:
     outcome = ("success" if run.grade.success else f"failure ({run.grade.reason})") \
         if run.grade is not None else "not graded"
     title = (f"{res.task}  |  policy: {res.policy}  |  {outcome}  |  {res.actions} actions, "
-             f"{res.time_s:.0f} s  |  answer: {res.answer_text or '(none)'}")
+             f"{res.time_s:.0f} s  |  answer: {_short(res.answer_text) or '(none)'}")
     ax.set_title("\n".join(textwrap.wrap(title, 120)), fontsize=8)
     ax.set_xlim(x0 - 0.5, x1 + 0.5)
     ax.set_ylim(y0 - 0.5, y1 + 0.5)

@@ -204,10 +204,12 @@ _PURPOSE = re.compile(r"\b(?:something|anything|an object|a thing|some way)\b\s*
 
 
 def _purpose(text: str) -> str:
-    """'I need something to carry my robot outside.' -> 'used to carry my robot outside'."""
+    """'I need something to carry my robot outside.' -> 'used to carry my robot
+    outside. I need something ...' (the purpose first, then its context)."""
     m = _PURPOSE.search(text)
     clause = m.group(1).strip() if m and m.group(1).strip() else text
-    return f"used to {clause}"
+    # The rest of the task says what "them"/"it" is: "move them with" -> heavy boxes.
+    return f"used to {clause}. {text}"
 
 
 # ---------------------------------------------------------------- observation parsing
