@@ -121,8 +121,12 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
     lab, pts, kap, rws = labels[ok], np.asarray(points, np.float64)[ok], kappa[ok], rows[ok]
     m = int(lab.max()) + 1
     size = np.bincount(lab, minlength=m)
-    sums = np.stack([np.bincount(lab, weights=pts[:, i], minlength=m) for i in range(3)], 1)
-    cen = sums / size[:, None]
+    # Confidence-weighted centroid: voxels where a patch bled onto the wall or floor
+    # behind an object are retained with lower confidence, and pull the centre less.
+    w = np.square(np.asarray(kap, np.float64))
+    wsum = np.bincount(lab, weights=w, minlength=m)
+    sums = np.stack([np.bincount(lab, weights=w * pts[:, i], minlength=m) for i in range(3)], 1)
+    cen = sums / wsum[:, None]
     conf = np.bincount(lab, weights=kap, minlength=m) / size
     order = np.argsort(-conf, kind="stable")
     members = np.argsort(lab, kind="stable")
