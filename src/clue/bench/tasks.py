@@ -24,10 +24,11 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from shapely import Polygon, union_all
 
 from clue.world.scene import (
+    SHAPE_TAGS,
     RobotStart,
     Scene,
     SceneError,
-    _field_path,
+    explain_validation,
     parse_scene,
     part_footprints,
     read_yaml_file,
@@ -148,10 +149,7 @@ def parse_task(data: object, source: str = "<task>", base_dir: Path | None = Non
     try:
         task = Task.model_validate(data)
     except ValidationError as e:
-        err = e.errors()[0]
-        more = f" (and {len(e.errors()) - 1} more problems)" if len(e.errors()) > 1 else ""
-        loc = tuple(p for p in err["loc"] if p not in _SUCCESS_KINDS)
-        raise TaskError(source, _field_path(loc), err["msg"] + more) from None
+        raise TaskError(source, *explain_validation(e, _SUCCESS_KINDS + SHAPE_TAGS)) from None
     env = Path(task.env)
     if base_dir is not None and env.suffix in (".yaml", ".yml") and not env.is_absolute():
         task = task.model_copy(update={"env": str(base_dir / env)})

@@ -395,16 +395,24 @@ ROBOT_RADIUS = 0.35  # metres; Spot's body is ~1.1 x 0.5 m, planned as a disc
 ROBOT_HEIGHT = 1.0
 
 
-def _field_path(loc: tuple[int | str, ...]) -> str:
-    out = ""
-    for part in loc:
+SHAPE_TAGS = ("box", "cylinder", "composite")
+
+
+def explain_validation(e: ValidationError, tags: tuple[str, ...] = SHAPE_TAGS
+                       ) -> tuple[str, str]:
+    """(field path, message) of a pydantic error, for one-line file errors: the first
+    problem, a count of the rest, and no discriminator ``tags`` in the path (they say
+    nothing useful)."""
+    errors = e.errors()
+    err = errors[0]
+    path = ""
+    for part in err["loc"]:
         if isinstance(part, int):
-            out += f"[{part}]"
-        elif part in ("box", "cylinder", "composite"):  # discriminator tags say nothing useful
-            continue
-        else:
-            out += ("." if out else "") + str(part)
-    return out
+            path += f"[{part}]"
+        elif part not in tags:
+            path += ("." if path else "") + str(part)
+    more = f" (and {len(errors) - 1} more problems)" if len(errors) > 1 else ""
+    return path, err["msg"] + more
 
 
 def parse_scene(data: object, source: str = "<scene>") -> Scene:
@@ -414,9 +422,7 @@ def parse_scene(data: object, source: str = "<scene>") -> Scene:
     try:
         scene = Scene.model_validate(data)
     except ValidationError as e:
-        err = e.errors()[0]
-        more = f" (and {len(e.errors()) - 1} more problems)" if len(e.errors()) > 1 else ""
-        raise SceneError(source, _field_path(err["loc"]), err["msg"] + more) from None
+        raise SceneError(source, *explain_validation(e)) from None
     _check(scene, source)
     return scene
 
