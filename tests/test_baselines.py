@@ -1,13 +1,16 @@
-"""One episode per method end to end, offline, on the tiny occlusion task."""
+"""The method registry, what ``run_method`` passes on, and one episode per method end
+to end, offline, on the tiny occlusion task."""
 
 from __future__ import annotations
 
+import sys
+import types
 from pathlib import Path
+from typing import Any
 
 import pytest
 
-from clue.baselines import METHODS, run_method
-from clue.baselines.nlmaps import NLMapsPolicy
+from clue.baselines import METHODS, REGISTRY, run_method
 from clue.bench.tasks import load_task
 from clue.episode_log import read_log
 
@@ -39,12 +42,77 @@ def test_method_runs_end_to_end(method: str, tmp_path: Path) -> None:
         assert not run.grade.success  # the acid barrel stays under its tarp
 
 
+def test_the_registry_is_the_one_list_of_methods() -> None:
+    from clue.bench import harness, tables
+
+    assert METHODS == tuple(REGISTRY) == ("clue", "oracle", "nlmaps", "daaam")
+    assert harness.DEFAULT_METHODS == METHODS and harness.known_methods() == METHODS
+    for name, m in REGISTRY.items():
+        assert m.name == name and m.description and "\n" not in m.description
+        assert tables.display_name(name) == m.display
+    assert tables.display_name("some_new_method") == "some_new_method"
+    import inspect
+
+    default = inspect.signature(harness.tasks_cmd).parameters["methods"].default
+    assert default == ",".join(METHODS)
+
+
+class _Recorder:
+    """Stands in for an episode runner: remembers what it was called with."""
+
+    def __init__(self) -> None:
+        self.calls: list[dict[str, Any]] = []
+
+    def __call__(self, *args: Any, **kwargs: Any) -> str:
+        self.calls.append(kwargs)
+        return "ran"
+
+
+@pytest.mark.parametrize("method", ["clue", "oracle", "nlmaps"])
+def test_budget_and_seed_reach_the_episode(method: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    # Stand-ins for the runner module and NLMaps' policy: this checks only what
+    # run_method passes on, not the episode itself (the end-to-end test does that).
+    episode = _Recorder()
+    run = types.ModuleType("clue.run")
+    run.run_episode = episode  # type: ignore[attr-defined]
+    run.make_policy = lambda *a, **k: types.SimpleNamespace(name="p")  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, "clue.run", run)
+    nlmaps = types.ModuleType("clue.baselines.nlmaps")
+    nlmaps.NLMapsPolicy = lambda llm: types.SimpleNamespace(name="nlmaps")  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, "clue.baselines.nlmaps", nlmaps)
+    task = load_task(TASK)
+    log = Path("x.jsonl")
+    assert run_method(method, task, budget=3, seed=2, log_path=log) == "ran"
+    (kw,) = episode.calls
+    assert kw["budget"] == 3 and kw["seed"] == 2 and kw["task"] is task
+    assert kw["log_path"] == log and kw["vlm"] == "sim"
+    run_method(method, task)
+    assert episode.calls[1]["budget"] == 20 and episode.calls[1]["seed"] == 0
+
+
+def test_seed_reaches_daaam(monkeypatch: pytest.MonkeyPatch) -> None:
+    daaam = types.ModuleType("clue.baselines.daaam")
+    survey = _Recorder()
+    daaam.run_daaam = survey  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, "clue.baselines.daaam", daaam)
+    run_method("daaam", load_task(TASK), seed=4)
+    assert survey.calls[0]["seed"] == 4 and survey.calls[0]["llm"] is None
+
+
+@pytest.mark.slow
+def test_a_short_budget_ends_the_episode(tmp_path: Path) -> None:
+    run = run_method("clue", load_task(TASK), budget=2, seed=1, log_path=tmp_path / "e.jsonl")
+    assert run.result.actions <= 2
+    assert run.result.answered or run.result.end_reason != "answered"
+
+
 def test_unknown_method_is_a_clear_error() -> None:
     with pytest.raises(ValueError, match="unknown method 'clu'"):
         run_method("clu", load_task(TASK))
 
 
 def test_nlmaps_plan_comes_from_one_llm_call() -> None:
+    from clue.baselines.nlmaps import NLMapsPolicy
     from clue.llm.scripted import ScriptedLLM
 
     llm = ScriptedLLM(['{"concept": "barrel", "fetch": false}'])

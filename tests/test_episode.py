@@ -22,6 +22,7 @@ from clue.policy.actions import Answer, Goto, Grasp, Place, Query
 from clue.policy.base import PolicyStep
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.llm_policy import LLMPolicy
+from clue.policy.observation import Observation
 from clue.policy.rule import RulePolicy
 from clue.robot.sim import SimRobot
 from clue.run import run_episode
@@ -58,18 +59,32 @@ def test_rule_policy_solves_the_occlusion_task_offline(tiny_task, tmp_path: Path
 
 class _RuleBrain:
     """Plays the LLM behind the fake server: decides with the rule policy from the
-    observation text in the request, and answers in the LLM policy's JSON format."""
+    observation the request was rendered from (its text is in the request), and answers
+    in the LLM policy's JSON format."""
 
     def __init__(self) -> None:
         self.policy = RulePolicy()
-        self.task: str | None = None
+        self.obs: Observation | None = None
 
     def __call__(self, body: dict) -> str:
         user = body["messages"][-1]["content"]
         task = user.split("## Task\n", 1)[1].split("\n", 1)[0]
-        step = self.policy.step(user, Hypothesis.empty(), task)
+        assert self.obs is not None and self.obs.render() in user
+        step = self.policy.step(self.obs, Hypothesis.empty(), task)
         return json.dumps({"hypothesis": step.hypothesis.model_dump(),
                            "action": step.action.model_dump()})
+
+
+class _Observed(LLMPolicy):
+    """The LLM policy, handing each observation to the brain behind the server too."""
+
+    def __init__(self, llm: OpenAICompatLLM, brain: _RuleBrain) -> None:
+        super().__init__(llm)
+        self.brain = brain
+
+    def step(self, observation: Observation, hypothesis: Hypothesis, task: str) -> PolicyStep:
+        self.brain.obs = observation
+        return super().step(observation, hypothesis, task)
 
 
 def test_episode_through_openai_client_on_loopback(llm_server, tiny_task,
@@ -79,10 +94,11 @@ def test_episode_through_openai_client_on_loopback(llm_server, tiny_task,
     llm_server.add("Sure! I would start by querying the map.",  # not JSON: re-asked
                    json.dumps({"hypothesis": Hypothesis.empty().model_dump(),
                                "action": {"name": "goto", "region": "near_nowhere"}}))
-    llm_server.responder = _RuleBrain()
+    brain = _RuleBrain()
+    llm_server.responder = brain
     llm = OpenAICompatLLM("test-model", llm_server.url, backoff_s=0.001)
     run = run_episode(tiny_task.instruction, tiny_task.env, task=tiny_task,
-                      policy=LLMPolicy(llm))
+                      policy=_Observed(llm, brain))
     r = run.result
     assert run.grade is not None and run.grade.success, (run.grade, r.answer_text)
     first = r.steps[0]
@@ -103,10 +119,11 @@ class _Querier:
     def reset(self, task: str) -> None:
         pass
 
-    def step(self, observation: str, hypothesis: Hypothesis, task: str) -> PolicyStep:
+    def step(self, observation: Observation, hypothesis: Hypothesis, task: str) -> PolicyStep:
         return PolicyStep(hypothesis=hypothesis, action=Query(name="query", concept="unicorn"),
                           usage=Usage(prompt_tokens=10, completion_tokens=2), calls=1,
-                          prompt=[Message("user", observation)], reply="{}", notes=[])
+                          prompt=[Message("user", observation.render())], reply="{}",
+                          notes=[])
 
 
 def _episode(policy: object, **cfg: object) -> tuple[Episode, SimWorld]:
@@ -122,7 +139,7 @@ def test_budget_exhaustion_ends_the_episode_unanswered() -> None:
         r = ep.run()
     assert r.actions == 4 and not r.answered and r.end_reason == "budget exhausted"
     assert r.llm_calls == 4 and r.llm_tokens == 48
-    assert "no candidates" in r.steps[-1].result
+    assert "found nothing" in r.steps[-1].result
 
 
 def test_grounding_check_rejects_infeasible_actions() -> None:
@@ -135,18 +152,22 @@ def test_grounding_check_rejects_infeasible_actions() -> None:
         g.add_object("far_thing", (5.6, 3.6))
         g.add_object("table_thing", (2.5, 0.6))
         g.set_robot((1.0, 2.0), "start")
-        goto = ep._physical_check(Goto(name="goto", region="in_barrel"))
+        check = ep.executor.check
+        goto = check(Goto(name="goto", region="in_barrel"))
         assert goto is not None and "not reachable" in goto
-        assert ep._physical_check(Goto(name="goto", region="start")) is None
-        grasp = ep._physical_check(Grasp(name="grasp", object="far_thing"))
+        assert check(Goto(name="goto", region="start")) is None
+        grasp = check(Grasp(name="grasp", object="far_thing"))
         assert grasp is not None and "beyond arm's reach" in grasp
-        place = ep._physical_check(Place(name="place", object="table_thing", target="start"))
+        place = check(Place(name="place", object="table_thing", target="start"))
         assert place is not None and "not holding" in place
+        unknown = check(Goto(name="goto", region="nowhere"))
+        assert unknown is not None and "no region node named 'nowhere'" in unknown
 
 
 def test_answer_without_nodes_is_accepted_and_graded_as_failure(tiny_task) -> None:
     class Giver(_Querier):
-        def step(self, observation: str, hypothesis: Hypothesis, task: str) -> PolicyStep:
+        def step(self, observation: Observation, hypothesis: Hypothesis,
+                 task: str) -> PolicyStep:
             s = super().step(observation, hypothesis, task)
             s.action = Answer(name="answer", text="I could not find it", objects=[])
             return s
@@ -164,7 +185,8 @@ def test_log_survives_a_crash_and_holds_no_secrets(tmp_path: Path,
     class Crasher(_Querier):
         n = 0
 
-        def step(self, observation: str, hypothesis: Hypothesis, task: str) -> PolicyStep:
+        def step(self, observation: Observation, hypothesis: Hypothesis,
+                 task: str) -> PolicyStep:
             self.n += 1
             if self.n == 3:
                 raise RuntimeError("power cut")
@@ -175,7 +197,7 @@ def test_log_survives_a_crash_and_holds_no_secrets(tmp_path: Path,
     from clue.episode_log import EpisodeLog
 
     ep, world = _episode(Crasher())
-    ep.log = EpisodeLog(tmp_path / "crash.jsonl")
+    ep.recorder.log = EpisodeLog(tmp_path / "crash.jsonl")
     with world, pytest.raises(RuntimeError, match="power cut"):
         ep.run()
     text = (tmp_path / "crash.jsonl").read_text()
@@ -184,18 +206,14 @@ def test_log_survives_a_crash_and_holds_no_secrets(tmp_path: Path,
     assert secret not in text and "[REDACTED]" in text
 
 
-def test_rule_policy_decides_from_text_alone() -> None:
-    obs = ("## Step 1 of 20 (20 actions left, this one included)\n## Observation graph\n"
-           "robot: at [0.0, 0.0], in region start, hands empty\nobjects: none\nregions:\n"
-           "  start [0.0, 0.0] — where the robot started\nedges: none\n"
-           "## Graph updates since the last step\nnone\n## Metadata\n"
-           "last action: none (first step)")
+def test_rule_policy_starts_by_querying_the_category() -> None:
+    obs = Observation(step=1, budget=20)
     step = RulePolicy().step(obs, Hypothesis.empty(), "bring me the Jansport bag")
     assert step.action == Query(name="query", concept="bag")  # the map knows categories
 
 
 # Modules on the robot side of the firewall: they get frames and text, never the truth.
-_ROBOT_SIDE = ["graph.py", "grounding.py", "episode.py", "episode_log.py", "policy",
+_ROBOT_SIDE = ["graph.py", "grounding", "episode", "episode_log.py", "policy",
                "mapping/language_map.py", "mapping/voxel_map.py", "mapping/occupancy.py",
                "mapping/query.py", "mapping/frontiers.py", "planning", "llm/base.py",
                "llm/openai_compat.py", "llm/scripted.py", "llm/manual.py", "llm/tokens.py",

@@ -15,6 +15,7 @@ import pytest
 
 from clue.grounding import GroundingConfig, ground, plan_viewpoints
 from clue.mapping.encoders import encoder_from_spec, make_encoder
+from clue.mapping.encoders.base import FeatureImage
 from clue.mapping.encoders.sim import SimEncoder, embed_sentences
 from clue.mapping.language_map import LanguageMap, MapFileError
 from clue.mapping.occupancy import OccupancyMap
@@ -25,6 +26,12 @@ from clue.types import Frame, Intrinsics
 
 TINY = Path(__file__).parent / "data" / "tiny.yaml"
 K = Intrinsics.from_fov(64, 48, 90.0)  # fx = fy = 32, 8 x 6 patches of 8 px
+
+
+def _spread(feats: np.ndarray, frame: Frame) -> FeatureImage:
+    """A patch grid spread over the frame's pixels (a ViT encoder's output)."""
+    h, w = frame.depth.shape
+    return FeatureImage.from_grid(feats, h, w)
 
 
 def _looking_east(x: float = 0.0, y: float = 0.0, z: float = 1.0) -> np.ndarray:
@@ -73,7 +80,8 @@ def test_flat_wall_fuses_into_one_voxel_layer_with_patch_features() -> None:
     feats[:, 4:] = _unit(1, d)  # ... right half
     m = VoxelMap(d, voxel_size=0.1)
     # The image's centre column falls in the middle of the voxel column 0 < y < 0.1.
-    stats = m.integrate(_wall_frame(2.05, y=0.05), feats)
+    wall = _wall_frame(2.05, y=0.05)
+    stats = m.integrate(wall, _spread(feats, wall))
     assert stats.points == K.width * K.height and float(m.hits.sum()) == K.width * K.height
     # x = 2.05 everywhere: one layer of voxels at index 20 (2.0..2.1 m).
     assert set(m.coords[:, 0].tolist()) == {20}
@@ -94,8 +102,8 @@ def test_flat_wall_fuses_into_one_voxel_layer_with_patch_features() -> None:
 
 def test_running_mean_is_weighted_by_hits_and_stride_subsamples() -> None:
     d = 4
-    a = np.broadcast_to(_unit(0, d), (6, 8, d)).copy()
-    b = np.broadcast_to(_unit(1, d), (6, 8, d)).copy()
+    a = _spread(np.broadcast_to(_unit(0, d), (6, 8, d)).copy(), _wall_frame())
+    b = _spread(np.broadcast_to(_unit(1, d), (6, 8, d)).copy(), _wall_frame())
     m = VoxelMap(d)
     m.integrate(_wall_frame(), a)
     hits = m.hits.copy()
@@ -132,7 +140,7 @@ def test_vectorised_fusion_matches_a_per_pixel_reference() -> None:
         f = Frame(rgb=np.zeros((12, 16, 3), np.uint8), depth=depth, intrinsics=k,
                   cam_to_world=pose)
         feats = rng.standard_normal((3, 5, d)).astype(np.float32)
-        m.integrate(f, feats)
+        m.integrate(f, FeatureImage.from_grid(feats, 12, 16))
         pts, pix = f.points_world()
         for p, i in zip(pts, pix, strict=True):  # the reference: one pixel at a time
             v, u = divmod(int(i), 16)
@@ -148,9 +156,16 @@ def test_vectorised_fusion_matches_a_per_pixel_reference() -> None:
 
 def test_fusion_rejects_wrong_feature_shape_and_far_depth() -> None:
     m = VoxelMap(8, max_depth=1.0)
-    with pytest.raises(ValueError, match="patch features"):
-        m.integrate(_wall_frame(), np.zeros((6, 8, 4), np.float32))
-    assert m.integrate(_wall_frame(2.05), np.zeros((6, 8, 8), np.float32)).points == 0
+    with pytest.raises(ValueError, match="8-d"):
+        m.integrate(_wall_frame(), _spread(np.zeros((6, 8, 4), np.float32), _wall_frame()))
+    with pytest.raises(ValueError, match="feature image"):
+        m.integrate(_wall_frame(), FeatureImage.from_grid(np.zeros((6, 8, 8), np.float32), 8, 8))
+    with pytest.raises(TypeError, match="FeatureImage"):
+        m.integrate(_wall_frame(), np.zeros((6, 8, 8), np.float32))  # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="out of range"):
+        FeatureImage(np.zeros((2, 8), np.float32), np.full((4, 4), 2, np.int32))
+    far = _wall_frame(2.05)
+    assert m.integrate(far, _spread(np.zeros((6, 8, 8), np.float32), far)).points == 0
 
 
 # --------------------------------------------------------------------------- occupancy
@@ -233,9 +248,10 @@ def test_dbscan_clusters_with_centroid_size_and_mean_confidence() -> None:
     feats = np.zeros((len(coords), d), np.float16)
     feats[:56, 0] = 1
     feats[56:, 1] = 1
-    m = VoxelMap.from_arrays(d, 0.1, coords, feats, np.ones(len(coords), np.float32))
+    # Every voxel well seen (50 pixels): an isolated one still weighs less than an object.
+    m = VoxelMap.from_arrays(d, 0.1, coords, feats, np.full(len(coords), 50, np.float32))
     text = np.stack([_unit(0, d), _unit(1, d)])
-    r = query_map(m, "c", text, QueryConfig(threshold=0.5, eps=0.15, min_samples=4))
+    r = query_map(m, "c", text, QueryConfig(threshold=0.5, eps=0.15))
     assert len(r.retained) == 56
     assert len(r.clusters) == 2
     cents = sorted(c.centroid for c in r.clusters)
@@ -303,28 +319,157 @@ class _Appearance:
         self.instance_appearance = texts
 
 
+def _instance_frame(inst: np.ndarray) -> Frame:
+    h, w = inst.shape
+    return Frame(rgb=np.zeros((h, w, 3), np.uint8), depth=np.ones((h, w), np.float32),
+                 intrinsics=Intrinsics.from_fov(w, h, 90), cam_to_world=np.eye(4),
+                 instance=inst.astype(np.int32))
+
+
+def _cos(f: np.ndarray, e: np.ndarray) -> np.ndarray:
+    return np.asarray((f @ e) / (np.linalg.norm(f, axis=-1) * np.linalg.norm(e)))
+
+
+_TEXTS = ["grey floor", "white wall", "blue plastic barrel"]
+
+
 def test_sim_encoder_pools_appearance_embeddings_to_patches(sentences: None) -> None:
-    enc = SimEncoder(_Appearance(["grey floor", "white wall", "blue plastic barrel"]),
-                     patch=8, noise=0.0)
+    enc = SimEncoder(_Appearance(_TEXTS), patch=8, noise=0.0)
     inst = np.full((16, 24), 0, np.int32)  # floor ...
     inst[:, :12] = 2  # ... barrel on the left 12 columns: patch column 1 is half-half
-    f = Frame(rgb=np.zeros((16, 24, 3), np.uint8), depth=np.ones((16, 24), np.float32),
-              intrinsics=Intrinsics.from_fov(24, 16, 90), cam_to_world=np.eye(4), instance=inst)
-    feats = enc.encode_frame(f)
+    f = _instance_frame(inst)
+    fi = enc.encode_frame(f)
+    feats = fi.dense()
     barrel, floor = enc.encode_text(["blue plastic barrel", "grey floor"])
-    assert feats.shape == (2, 3, 384)
-    assert np.allclose(feats[:, 0], barrel, atol=1e-6)
-    assert np.allclose(feats[:, 1], (barrel + floor) / 2, atol=1e-6)
-    assert np.allclose(feats[:, 2], floor, atol=1e-6)
-    noisy = SimEncoder(_Appearance(["grey floor", "white wall", "blue plastic barrel"]),
-                       noise=0.5).encode_frame(f)
-    cos = (noisy[0, 0] @ barrel) / np.linalg.norm(noisy[0, 0])
+    assert fi.table.shape == (6, 384) and feats.shape == (16, 24, 384)
+    assert np.allclose(feats[:, :8], barrel, atol=1e-6)
+    assert np.allclose(feats[:, 8:16], (barrel + floor) / 2, atol=1e-6)
+    assert np.allclose(feats[:, 16:], floor, atol=1e-6)
+    noisy = SimEncoder(_Appearance(_TEXTS), noise=0.5).encode_frame(f).dense()
+    cos = _cos(noisy[0, 0], barrel)
     assert 0.75 < cos < 0.99  # noisy, still recognisable
     # "bag" is near "backpack" in this space, "Jansport" is not: the paper's coarseness.
     bag, backpack, jansport = enc.encode_text(["bag", "black backpack", "Jansport"])
     assert bag @ backpack > 0.5 > jansport @ backpack
     with pytest.raises(RuntimeError, match="ground truth"):
         SimEncoder().encode_frame(f)
+
+
+def test_sim_encoder_is_pixel_aligned_so_a_small_object_keeps_its_feature(
+        sentences: None) -> None:
+    """A 5 x 6 px barrel on the floor: its central pixels are the barrel's own feature
+    by default; 8 px patches pool it into the floor."""
+    barrel = embed_sentences(["blue plastic barrel"])[0]
+    inst = np.zeros((48, 64), np.int32)
+    inst[20:26, 30:35] = 2
+    f = _instance_frame(inst)
+    sharp = SimEncoder(_Appearance(_TEXTS), noise=0.0).encode_frame(f).dense()
+    centre = sharp[22:24, 31:34]
+    assert (_cos(centre, barrel) > 0.9).all()
+    assert np.allclose(sharp[23, 32], barrel, atol=1e-6)  # its very centre is pure
+    pooled = SimEncoder(_Appearance(_TEXTS), patch=8, noise=0.0).encode_frame(f).dense()
+    assert (_cos(pooled[22:24, 31:34], barrel) < 0.9).all()
+    # With the default noise the centre still points at the barrel rather than the floor.
+    floor = embed_sentences(["grey floor"])[0]
+    noisy = SimEncoder(_Appearance(_TEXTS)).encode_frame(f).dense()[23, 32]
+    assert _cos(noisy, barrel) > 0.75 > _cos(noisy, floor)
+
+
+def test_sim_encoder_keeps_a_mug_seen_from_2_5_m(sentences: None) -> None:
+    """The rendered mug of the tiny scene, 2.5 m from the 320 x 240, 90 deg camera
+    (about 6 px wide): pixels of it carry the mug's own feature."""
+    from clue.types import Pose2D
+    from clue.world.scene import load_scene
+    from clue.world.sim import SimWorld
+
+    with SimWorld(load_scene(TINY)) as world:
+        frame = world.render(Pose2D(2.5, 3.1, -math.pi / 2))  # mug_1 at (2.5, 0.6)
+        mug_id = world.truth.instance_names.index("mug_1")
+        mug = embed_sentences([world.truth.instance_appearance[mug_id]])[0]
+        sharp = SimEncoder(world.truth, noise=0.0).encode_frame(frame).dense()
+        pooled = SimEncoder(world.truth, patch=8, noise=0.0).encode_frame(frame).dense()
+    assert frame.instance is not None
+    on_mug = frame.instance == mug_id
+    assert 10 < on_mug.sum() < 100  # a few pixels
+    assert (_cos(sharp[on_mug], mug) > 0.9).sum() >= 4
+    assert (_cos(pooled[on_mug], mug) > 0.9).sum() == 0
+
+
+def test_sim_encoder_boundaries_are_soft_for_a_few_pixels(sentences: None) -> None:
+    barrel, floor = embed_sentences(["blue plastic barrel", "grey floor"])
+    inst = np.zeros((20, 20), np.int32)
+    inst[:, 10:] = 2  # floor | barrel, boundary between columns 9 and 10
+    f = _instance_frame(inst)
+    for softness in (1, 2):
+        feats = SimEncoder(_Appearance(_TEXTS), noise=0.0, softness=softness).encode_frame(f)
+        dense = feats.dense()
+        for u, own, other in ((9, floor, barrel), (10, barrel, floor)):
+            # A boundary pixel mixes the two embeddings, its own the more.
+            px = dense[5, u]
+            c = np.linalg.lstsq(np.stack([own, other], 1), px, rcond=None)[0]
+            assert np.allclose(c[0] * own + c[1] * other, px, atol=1e-5)
+            assert 0.5 <= c[0] < 1.0 and c[0] + c[1] == pytest.approx(1.0, abs=1e-5)
+        # 3+ px from any boundary: pure.
+        assert np.allclose(dense[:, :7], floor, atol=1e-6)
+        assert np.allclose(dense[:, 13:], barrel, atol=1e-6)
+        assert len(feats.table) <= 2 + 2 * 2 * softness  # few distinct features
+    hard = SimEncoder(_Appearance(_TEXTS), noise=0.0, softness=0).encode_frame(f).dense()
+    assert np.allclose(hard[:, 9], floor) and np.allclose(hard[:, 10], barrel)
+    # No instance (-1, e.g. sky) is no feature at all; next to it a pixel is only scaled.
+    inst[:, :5] = -1
+    none = SimEncoder(_Appearance(_TEXTS), noise=0.0).encode_frame(_instance_frame(inst))
+    assert (none.index[:, :5] == -1).all() and (none.index[:, 5:] >= 0).all()
+    assert _cos(none.dense()[0, 5], floor) == pytest.approx(1.0, abs=1e-5)
+
+
+def test_sim_encoder_noise_is_seeded_and_spatially_correlated(sentences: None) -> None:
+    inst = np.zeros((32, 48), np.int32)
+    inst[:, 24:] = 2
+    frames = [_instance_frame(inst), _instance_frame(inst)]
+
+    def run(seed: int) -> list[np.ndarray]:
+        enc = SimEncoder(_Appearance(_TEXTS), seed=seed, noise_tile=8)
+        return [enc.encode_frame(f).dense() for f in frames]
+
+    a, a2, b = run(0), run(0), run(1)
+    assert all(np.array_equal(x, y) for x, y in zip(a, a2, strict=True))  # reproducible
+    assert not np.allclose(a[0], b[0])  # another seed, other noise
+    assert not np.allclose(a[0], a[1])  # and new noise every frame
+    clean = SimEncoder(_Appearance(_TEXTS), noise=0.0).encode_frame(frames[0]).dense()
+    noise = a[0] - clean
+    assert np.linalg.norm(noise[4, 4]) == pytest.approx(0.5, rel=0.3)
+    assert np.allclose(noise[0:8, 0:8], noise[0, 0])  # one vector per tile ...
+    assert not np.allclose(noise[0, 0], noise[0, 8])  # ... and another in the next
+    assert not np.allclose(noise[0, 24], noise[0, 16])  # per instance too
+    spec = SimEncoder(_Appearance(_TEXTS), seed=3, softness=2).spec()
+    assert spec["name"] == "sim" and spec["seed"] == 3 and spec["softness"] == 2
+    assert encoder_from_spec(spec).spec() == spec
+
+
+def test_from_grid_spreads_patches_like_the_patch_fusion() -> None:
+    """A (gh, gw) grid over pixels: pixel (v, u) gets patch (v*gh//h, u*gw//w), and
+    fusing it gives the same voxels as fusing that dense image row by row."""
+    rng = np.random.default_rng(2)
+    grid = rng.standard_normal((5, 7, 6)).astype(np.float32)
+    fi = FeatureImage.from_grid(grid, 12, 16)
+    vs, us = np.mgrid[0:12, 0:16]
+    assert np.array_equal(fi.dense(), grid[vs * 5 // 12, us * 7 // 16])
+    # The same features as one table row per pixel: identical voxels.
+    k = Intrinsics.from_fov(16, 12, 90.0)
+    f = Frame(rgb=np.zeros((12, 16, 3), np.uint8),
+              depth=rng.uniform(0.5, 3.0, (12, 16)).astype(np.float32), intrinsics=k,
+              cam_to_world=_looking_east())
+    per_pixel = FeatureImage(fi.dense().reshape(-1, 6), np.arange(12 * 16).reshape(12, 16)
+                             .astype(np.int32))
+    a, b = VoxelMap(6, voxel_size=0.2), VoxelMap(6, voxel_size=0.2)
+    a.integrate(f, fi)
+    b.integrate(f, per_pixel)
+    assert np.array_equal(a.coords, b.coords) and np.array_equal(a.hits, b.hits)
+    assert np.allclose(a.features.astype(np.float32), b.features.astype(np.float32), atol=2e-3)
+    # Pixels without a feature are not fused.
+    holes = FeatureImage(fi.table, np.where(vs < 6, fi.index, -1).astype(np.int32))
+    c = VoxelMap(6, voxel_size=0.2)
+    assert c.integrate(f, holes).points == 6 * 16
 
 
 def test_encoder_registry() -> None:
@@ -357,7 +502,8 @@ def test_openclip_backend_loads_a_local_tiny_model(tmp_path: Path) -> None:
     assert np.allclose(text, ref, atol=1e-5)  # the weights on disk were loaded
     frame = _wall_frame()
     frame.rgb[:] = np.random.default_rng(0).integers(0, 255, frame.rgb.shape, dtype=np.uint8)
-    assert enc.encode_frame(frame).shape == (4, 4, 32)
+    grid = enc.encode_frame(frame)
+    assert grid.table.shape == (16, 32) and grid.shape == (K.height, K.width)
     m = LanguageMap(enc)
     m.add_frame(frame)
     assert len(m.voxels) > 0
@@ -371,7 +517,8 @@ def test_openclip_backend_loads_a_local_tiny_model(tmp_path: Path) -> None:
 def _small_map() -> LanguageMap:
     m = LanguageMap(SimEncoder())
     rng = np.random.default_rng(0)
-    m.fuse(_room_frame(), rng.standard_normal((6, 8, 384)).astype(np.float32))
+    room = _room_frame()
+    m.fuse(room, _spread(rng.standard_normal((6, 8, 384)).astype(np.float32), room))
     return m
 
 
@@ -394,7 +541,7 @@ def test_save_load_round_trip(tmp_path: Path) -> None:
     assert np.array_equal(query_map(m.voxels, "c", text, cfg).confidence,
                           query_map(back.voxels, "c", text, cfg).confidence)
     # Loading and fusing more keeps working.
-    back.fuse(_wall_frame(), np.ones((6, 8, 384), np.float32))
+    back.fuse(_wall_frame(), _spread(np.ones((6, 8, 384), np.float32), _wall_frame()))
     assert len(back.voxels) > len(m.voxels)
 
 

@@ -23,6 +23,7 @@ from clue.bench.paths import (
     clue_messages,
     instance_rng,
     nearest_neighbour_order,
+    observation,
     observation_text,
     offline_orders,
     parse_order,
@@ -111,13 +112,28 @@ def test_rule_policy_follows_the_hint_and_falls_back_to_nearest() -> None:
 def test_observation_carries_the_hint_only_when_asked() -> None:
     inst = instances()[10]
     tsp = plan_tour(inst.start, inst.points).order
+    obs = observation(inst)
+    assert [leg.object for leg in obs.tour] == [inst.names[i] for i in tsp]
+    assert [leg.node for leg in obs.tour] == [f"near_{inst.names[i]}" for i in tsp]
+    first = float(np.hypot(*(inst.points[tsp[0]] - inst.start)))
+    assert obs.tour[0].leg_m == pytest.approx(first, abs=0.01)  # per leg, not the whole tour
+    assert {n.name for n in obs.with_role("candidate")} == set(inst.names)
+    assert all(obs.node(f"near_{n}") is not None for n in inst.names)
+    assert observation(inst, hint=False).tour == ()
     text = observation_text(inst)
-    assert f"tour hint: {' -> '.join(inst.names[i] for i in tsp)} (" in text
-    assert all(f"  near_{n} [" in text for n in inst.names)
-    assert "tour hint:" not in observation_text(inst, hint=False)
+    hint_line = next(line for line in text.splitlines() if line.startswith("tour hint"))
+    assert " -> ".join(f"near_{inst.names[i]} (" for i in tsp[:1]) in hint_line
+    assert [hint_line.index(f"near_{inst.names[i]} (") for i in tsp] == sorted(
+        hint_line.index(f"near_{inst.names[i]} (") for i in tsp)
+    assert "tour hint" not in observation_text(inst, hint=False)
+    # visited legs drop out of the tour; their candidates are inspected
+    later = observation(inst, inst.points[tsp[0]], [tsp[0]])
+    assert [leg.object for leg in later.tour] == [inst.names[i] for i in tsp[1:]]
+    node = later.node(inst.names[tsp[0]])
+    assert node is not None and node.status == "inspected"
     with_hint, without = clue_messages(inst, hint=True), clue_messages(inst, hint=False)
     assert "tour hint" in with_hint[0].content and "tour hint" not in without[0].content
-    assert "tour hint:" in with_hint[1].content and "tour hint:" not in without[1].content
+    assert "tour hint" in with_hint[1].content and "tour hint" not in without[1].content
     assert '{"order": [...]}' in without[1].content
     assert '{"hypothesis": {...}, "action": {...}}.' not in without[1].content
 

@@ -313,6 +313,19 @@ def test_grade_held(truth: FakeTruth) -> None:
     assert not grade(task, truth, answered=False, referents=[]).success
 
 
+def test_a_delivery_to_the_person_is_graded_a_success(truth: FakeTruth) -> None:
+    """"Bring me X": holding X at the end, or having put it down at the person (who waits
+    where the robot started), both count; an X left where it was does not."""
+    task = tiny_task({"kind": "held", "objects": ["mug_1"]})
+    person = (1.0, 2.0)
+    assert not grade(task, truth, True, [], person_xy=person).success  # still on the table
+    truth.move("mug_1", 1.6, 2.3)  # put down 0.67 m from the person
+    g = grade(task, truth, True, [], person_xy=person)
+    assert g.success and "handed over" in g.reason
+    assert not grade(task, truth, True, [], person_xy=(4.0, 3.5)).success  # not by them
+    assert not grade(task, truth, False, [], person_xy=person).success  # no answer
+
+
 def test_grade_placed(truth: FakeTruth) -> None:
     task = tiny_task({"kind": "placed", "objects": ["mug_1"], "near": "barrel_1",
                       "radius": 0.5})

@@ -1,21 +1,29 @@
-"""VLM backends: the simulated VLM on hand-built frames of the tiny scene, and the
-OpenAI-compatible VLM through the loopback server."""
+"""VLM inspection: marker projection and drawing, the simulated VLM on hand-built frames
+of the tiny scene and on rendered frames, and the OpenAI-compatible VLM through the
+loopback server."""
 
 from __future__ import annotations
 
 import base64
 import io
+import json
+import math
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
 from PIL import Image
 
 from clue.llm.tokens import IMAGE_TOKENS_ESTIMATE, count_tokens
-from clue.types import Frame, Intrinsics
-from clue.vlm.openai_compat import OpenAICompatVLM
+from clue.types import Frame, Intrinsics, Pose2D
+from clue.vlm.base import SeenObject
+from clue.vlm.marker import draw_marker, marker_radius, project
+from clue.vlm.openai_compat import OpenAICompatVLM, inspection_prompt
 from clue.vlm.sim import SimVLM, quote_details
-from clue.world.scene import Cylinder, Scene, SceneObject, load_scene
+from clue.world.scene import Cylinder, Scene, SceneObject, load_scene, parse_scene
+from clue.world.sim import SimWorld
 from clue.world.truth import ObjectState
 from llm_server import FakeChatServer
 
@@ -102,23 +110,64 @@ class View:
         return Frame(rgb, self.depth, K, pose, instance=self.instance)
 
 
+# ------------------------------------------------------------------ markers
+
+
+def test_project_puts_a_known_point_on_the_expected_pixel(truth: FakeTruth) -> None:
+    frame = View(truth).frame()  # camera at (0, 0, 1) looking along +x
+    assert project(frame, (3.0, 0.0, 1.0)) == pytest.approx((K.cx, K.cy))
+    # 2 m ahead, 1 m to the right (-y), 0.5 m below the camera.
+    u, v = project(frame, np.array([2.0, -1.0, 0.5])) or (0.0, 0.0)
+    assert (u, v) == pytest.approx((K.cx + K.fx * 0.5, K.cy + K.fy * 0.25))
+    assert project(frame, (-1.0, 0.0, 1.0)) is None  # behind the camera
+    assert project(frame, (0.0, 0.0, 1.0)) is None  # at the camera
+    assert project(frame, (1.0, 5.0, 1.0)) is None  # in front, but far outside the image
+
+
+def test_project_inverts_back_projection(rendered: SimWorld) -> None:
+    frame = rendered.render(Pose2D(1.0, 3.0, 0.3), pitch=0.2)
+    pts, idx = frame.points_world()
+    for i in np.linspace(0, len(idx) - 1, 25).astype(int):
+        v, u = divmod(int(idx[i]), frame.intrinsics.width)
+        assert project(frame, pts[i]) == pytest.approx((u, v), abs=0.05)
+
+
+def test_draw_marker_rings_the_point_and_leaves_it_visible() -> None:
+    rgb = np.full((240, 320, 3), 60, np.uint8)
+    out = draw_marker(rgb, (100.0, 80.0))
+    assert np.all(rgb == 60)  # the input is untouched
+    r = marker_radius(240, 320)
+    assert tuple(out[80, 100 + r]) == (230, 20, 20)  # the red ring
+    assert tuple(out[80, 100 + r + 2]) == (255, 255, 255)  # its white outline
+    assert tuple(out[80 - 3, 100]) == (230, 20, 20)  # a crosshair arm
+    assert tuple(out[80, 100]) == (60, 60, 60)  # the marked pixel keeps its colour
+    assert np.all(out[:, 130:] == 60) and np.all(out[100:] == 60)  # nothing far off
+    corner = draw_marker(rgb, (0.0, 239.0), label="A")  # clipped at the border
+    assert corner.shape == rgb.shape and np.any(corner != 60)
+
+
 # ------------------------------------------------------------------ the simulated VLM
 
 
 def test_close_uncovered_object_shows_its_details_verbatim(truth: FakeTruth) -> None:
     frame = View(truth, (3.3, 1.0)).background().paint("barrel_1", 1.2).frame()
-    answer = SimVLM(truth).ask(frame, "What does the label say?").text
-    assert "blue plastic barrel" in answer and "about 1.2 m away" in answer
-    assert 'The label reads: "CONTENTS: TAP WATER".' in answer
-    assert "CORROSIVE" not in answer  # the other barrel is not in view
+    seen = SimVLM(truth).inspect(frame, None, "What does the label say?")
+    assert seen.marker_on == "object" and seen.target is not None
+    assert seen.target.name == "barrel" and seen.target.description == "blue plastic barrel"
+    assert seen.target.text == "label reads: CONTENTS: TAP WATER" and seen.target.legible
+    assert "blue plastic barrel" in seen.answer and "about 1.2 m away" in seen.answer
+    assert 'The label reads: "CONTENTS: TAP WATER".' in seen.answer
+    assert "CONTENTS: TAP WATER" in seen.text
+    assert "CORROSIVE" not in seen.text  # the other barrel is not in view
 
 
 def test_far_object_gives_no_details(truth: FakeTruth) -> None:
     frame = View(truth, (1.0, 1.0)).background().paint("barrel_1", 3.2).frame()
-    answer = SimVLM(truth, detail_range=2.5).ask(frame, "What does the label say?").text
-    assert "blue plastic barrel" in answer
-    assert "too far away to make out any markings" in answer
-    assert "TAP WATER" not in answer
+    seen = SimVLM(truth, detail_range=2.5).inspect(frame, None, "What does the label say?")
+    assert "blue plastic barrel" in seen.answer
+    assert "too far away to make out any markings" in seen.answer
+    assert seen.target is not None and not seen.target.legible and seen.target.text == ""
+    assert "TAP WATER" not in seen.text
 
 
 def test_far_answer_does_not_leak_whether_details_exist(truth: FakeTruth) -> None:
@@ -126,85 +175,116 @@ def test_far_answer_does_not_leak_whether_details_exist(truth: FakeTruth) -> Non
     plain = View(truth).background().paint("table_1", 3.2).frame()
     vlm = SimVLM(truth)
     tail = "It is too far away to make out any markings, labels or fine details."
-    assert vlm.describe(labelled).endswith(tail) and vlm.describe(plain).endswith(tail)
+    a, b = vlm.inspect(labelled, None, ""), vlm.inspect(plain, None, "")
+    assert a.answer.endswith(tail) and b.answer.endswith(tail)
+    assert a.target is not None and b.target is not None
+    assert (a.target.legible, a.target.why_illegible) == (b.target.legible, b.target.why_illegible)
 
 
 def test_occluder_describes_the_outline_not_what_is_under_it(truth: FakeTruth) -> None:
     frame = View(truth, (3.4, 3.0)).background().paint("tarp_1", 1.1).frame()
-    answer = SimVLM(truth).ask(frame, "Is there a barrel under the tarp?").text
-    assert "green canvas tarp" in answer
-    assert "covers a cylindrical shape about 0.9 m tall and 0.6 m across" in answer
-    assert "CORROSIVE" not in answer and "blue" not in answer
+    seen = SimVLM(truth).inspect(frame, None, "Is there a barrel under the tarp?")
+    assert "green canvas tarp" in seen.answer
+    assert "covers a cylindrical shape about 0.9 m tall and 0.6 m across" in seen.answer
+    assert seen.target is not None
+    assert seen.target.covers == "a cylindrical shape about 0.9 m tall and 0.6 m across"
+    assert "CORROSIVE" not in seen.text and "blue" not in seen.text
 
 
 def test_uncovered_object_is_readable_once_the_occluder_is_gone(truth: FakeTruth) -> None:
     truth.covered_by.pop("barrel_2")  # the tarp was lifted away
     frame = View(truth, (3.3, 3.0)).background().paint("barrel_2", 1.2).frame()
-    assert '"DANGER: CORROSIVE ACID"' in SimVLM(truth).ask(frame, "Read the label").text
+    assert '"DANGER: CORROSIVE ACID"' in SimVLM(truth).inspect(frame, None, "Read it").answer
 
 
 def test_a_covered_object_seen_in_part_is_not_readable(truth: FakeTruth) -> None:
     frame = View(truth).background().paint("barrel_2", 1.2).frame()  # still under the tarp
-    answer = SimVLM(truth).describe(frame)
-    assert "partly covered" in answer and "CORROSIVE" not in answer
+    seen = SimVLM(truth).inspect(frame, None, "")
+    assert "partly covered by something" in seen.answer and "CORROSIVE" not in seen.text
+    assert seen.target is not None and seen.target.covered_by == "something"
+    assert not seen.target.legible
 
 
 def test_object_mostly_out_of_frame_is_not_readable(truth: FakeTruth) -> None:
     frame = View(truth).background().paint("barrel_1", 1.2, u_frac=1.08).frame()
-    answer = SimVLM(truth).describe(frame)
-    assert "Only part of it is in view" in answer and "TAP WATER" not in answer
+    seen = SimVLM(truth).inspect(frame, None, "")
+    assert "Only part of it is in view" in seen.answer and "TAP WATER" not in seen.text
 
 
 def test_close_object_without_details_says_so(truth: FakeTruth) -> None:
     frame = View(truth).background().paint("table_1", 1.5).frame()
-    assert "No markings, labels or other fine details" in SimVLM(truth).describe(frame)
+    seen = SimVLM(truth).inspect(frame, None, "")
+    assert "No markings, labels or other fine details" in seen.answer
+    assert seen.target is not None and seen.target.legible and seen.target.text == ""
 
 
-def test_focus_is_the_central_object_others_are_mentioned_briefly(truth: FakeTruth) -> None:
+def test_focus_is_the_central_object_others_are_listed(truth: FakeTruth) -> None:
     frame = (View(truth).background().paint("table_1", 2.0, u_frac=0.15)
-             .paint("mug_1", 1.0, u_frac=0.85).paint("barrel_1", 1.2).frame())
-    answer = SimVLM(truth).describe(frame)
-    assert answer.startswith("In the centre of the view is a blue plastic barrel")
-    assert "TAP WATER" in answer
-    assert "Also visible:" in answer and "a wooden table on the left (about 2.0 m away)" in answer
-    assert "WORLD'S BEST" not in answer  # only the focus object's details
+             .paint("tarp_1", 1.5, u_frac=0.85).paint("barrel_1", 1.2).frame())
+    seen = SimVLM(truth).inspect(frame, None, "")
+    assert seen.answer.startswith("In the centre of the view is a blue plastic barrel")
+    assert "TAP WATER" in seen.answer
+    assert "tarp" not in seen.answer  # the answer is about the target alone
+    assert [o.name for o in seen.others] == ["tarp", "table"]  # largest first
+    tarp = seen.others[0]
+    assert tarp.covers == "a cylindrical shape about 0.9 m tall and 0.6 m across"
+    assert "table (wooden table) on the left, about 2.0 m away" in seen.text
+    assert "CORROSIVE" not in seen.text
 
 
 def test_the_question_steers_attention_among_central_objects(truth: FakeTruth) -> None:
     frame = (View(truth).background().paint("barrel_1", 2.0, u_frac=0.62)
              .paint("table_1", 1.5, u_frac=0.5).frame())
     vlm = SimVLM(truth)
-    assert "a wooden table," in vlm.describe(frame, "What is this?")
-    assert "blue plastic barrel, about 2.0" in vlm.describe(frame, "Is the barrel labelled?")
+    assert "a wooden table," in vlm.inspect(frame, None, "What is this?").answer
+    assert "blue plastic barrel, about 2.0" in vlm.inspect(frame, None,
+                                                           "Is the barrel labelled?").answer
+
+
+def test_the_marker_picks_the_object_not_the_centre(truth: FakeTruth) -> None:
+    frame = (View(truth).background().paint("table_1", 2.0, u_frac=0.2)
+             .paint("barrel_1", 1.2, u_frac=0.6).frame())
+    vlm = SimVLM(truth)
+    on_table = vlm.inspect(frame, (0.2 * W, K.cy + 0.5 * K.fy / 2.0), "What is this?")
+    assert on_table.target is not None and on_table.target.name == "table"
+    assert on_table.answer.startswith("The marked object is a wooden table")
+    assert [o.name for o in on_table.others] == ["barrel"]
+    # A marker 2 px off the barrel's left edge still marks the barrel.
+    iid = truth.instance_names.index("barrel_1")
+    cols = np.nonzero((frame.instance == iid).any(axis=0))[0]
+    edge = vlm.inspect(frame, (float(cols[0]) - 2, K.cy + 10), "")
+    assert edge.target is not None and edge.target.name == "barrel"
+    assert frame.instance[round(edge.target.v), round(edge.target.u)] == iid
 
 
 def test_nothing_in_view(truth: FakeTruth) -> None:
     vlm = SimVLM(truth)
-    walls = View(truth).background().frame()
-    assert vlm.describe(walls) == ("No objects are in view, only grey concrete floor and "
-                                   "white painted wall.")
-    assert vlm.describe(View(truth).frame()) == "Nothing is in view."
+    walls = vlm.inspect(View(truth).background().frame(), None, "")
+    assert walls.answer == ("No objects are in view, only grey concrete floor and "
+                            "white painted wall.")
+    assert walls.marker_on == "nothing" and walls.target is None and walls.others == []
+    assert vlm.inspect(View(truth).frame(), None, "").answer == "Nothing is in view."
     speck = View(truth).background()
     speck.instance[10:12, 10:12] = 2  # 4 pixels of a barrel: below the threshold
-    assert vlm.describe(speck.frame()).startswith("No objects are in view")
+    assert vlm.inspect(speck.frame(), None, "").answer.startswith("No objects are in view")
 
 
 def test_usage_is_an_estimate_and_questions_are_kept(truth: FakeTruth) -> None:
     vlm = SimVLM(truth)
     frame = View(truth).background().paint("barrel_1", 1.2).frame()
     question = "What is written on it?"
-    reply = vlm.ask(frame, question)
-    assert reply.usage.estimated
-    assert reply.usage.prompt_tokens == count_tokens(question) + IMAGE_TOKENS_ESTIMATE
-    assert reply.usage.completion_tokens == count_tokens(reply.text)
-    assert vlm.history == [(question, reply.text)]
+    seen = vlm.inspect(frame, (W / 2, H / 2 + 10), question)
+    assert seen.usage.estimated
+    assert seen.usage.prompt_tokens == count_tokens(question) + IMAGE_TOKENS_ESTIMATE
+    assert seen.usage.completion_tokens == count_tokens(seen.text)
+    assert vlm.history == [(question, seen.text)]
 
 
 def test_frames_without_instance_mask_are_refused(truth: FakeTruth) -> None:
     frame = View(truth).frame()
     frame.instance = None
     with pytest.raises(ValueError, match="instance mask"):
-        SimVLM(truth).describe(frame)
+        SimVLM(truth).inspect(frame, None, "")
 
 
 def test_quote_details() -> None:
@@ -216,35 +296,193 @@ def test_quote_details() -> None:
     assert quote_details("scratched paint") == 'Up close it shows: "scratched paint".'
 
 
+# ------------------------------------------------------------------ the simulated VLM, rendered
+
+ROOM: dict[str, Any] = {
+    "name": "markers",
+    "bounds": [0, 0, 8, 6],
+    "surfaces": {"floor": "grey concrete floor", "wall": "white painted wall"},
+    "walls": [{"from": [0, 0], "to": [8, 0]}, {"from": [8, 0], "to": [8, 6]},
+              {"from": [8, 6], "to": [0, 6]}, {"from": [0, 6], "to": [0, 0]}],
+    "robot_start": {"x": 1.0, "y": 3.0},
+    "objects": [
+        {"name": "crate_1", "category": "crate", "shape": {"type": "box", "size": [0.4, 0.4, 0.5]},
+         "pose": {"x": 3.0, "y": 3.35}, "color": "tan", "appearance": "wooden crate",
+         "details": "stencil reads: FRAGILE"},
+        {"name": "bin_1", "category": "bin", "shape": {"type": "cylinder", "radius": 0.2,
+                                                       "height": 0.5},
+         "pose": {"x": 3.0, "y": 2.65}, "color": "green", "appearance": "green plastic bin"},
+        # A table: its pixel centroid falls between the legs, under the top.
+        {"name": "table_1", "category": "table", "shape": {"type": "composite", "parts": [
+            {"type": "box", "size": [0.6, 1.2, 0.05], "offset": [0, 0, 0.7]},
+            {"type": "box", "size": [0.05, 0.05, 0.7], "offset": [-0.27, -0.57, 0]},
+            {"type": "box", "size": [0.05, 0.05, 0.7], "offset": [0.27, -0.57, 0]},
+            {"type": "box", "size": [0.05, 0.05, 0.7], "offset": [-0.27, 0.57, 0]},
+            {"type": "box", "size": [0.05, 0.05, 0.7], "offset": [0.27, 0.57, 0]}]},
+         "pose": {"x": 4.2, "y": 4.6}, "color": "brown", "appearance": "wooden table"},
+        # Far too long to fit in the frame from close by.
+        {"name": "shelf_1", "category": "shelving unit",
+         "shape": {"type": "box", "size": [6.0, 0.5, 2.0]}, "pose": {"x": 4.0, "y": 0.5},
+         "color": "silver", "appearance": "tall metal shelving unit",
+         "details": "sign reads: AISLE 7"},
+    ],
+}
+
+
+@pytest.fixture(scope="module")
+def rendered() -> Iterator[SimWorld]:
+    with SimWorld(parse_scene(ROOM)) as world:
+        yield world
+
+
+def test_a_marker_on_each_of_two_side_by_side_objects_names_that_object(
+        rendered: SimWorld) -> None:
+    frame = rendered.render(Pose2D(1.0, 3.0, 0.0))
+    vlm = SimVLM(rendered.truth)
+    for name, category in (("crate_1", "crate"), ("bin_1", "bin")):
+        pos = rendered.object_position(name)
+        uv = project(frame, (pos[0], pos[1], pos[2] + 0.3))
+        assert uv is not None
+        seen = vlm.inspect(frame, uv, "What is this?")
+        assert seen.marker_on == "object" and seen.target is not None
+        assert seen.target.name == category, seen.text
+        assert category not in [o.name for o in seen.others]
+    crate = vlm.inspect(frame, project(frame, (3.0, 3.35, 0.3)), "")
+    assert crate.target is not None and crate.target.text == "stencil reads: FRAGILE"
+    assert "bin" in [o.name for o in crate.others]
+
+
+def test_a_marker_on_the_wall_or_floor_says_so(rendered: SimWorld) -> None:
+    frame = rendered.render(Pose2D(1.0, 3.0, 0.0))
+    vlm = SimVLM(rendered.truth)
+    wall = vlm.inspect(frame, project(frame, (7.9, 3.0, 1.6)), "What is this?")
+    assert wall.marker_on == "wall" and wall.target is None
+    assert wall.answer.startswith("The marker is on the wall, not on an object.")
+    floor = vlm.inspect(frame, project(frame, (2.5, 3.0, 0.0)), "What is this?")
+    assert floor.marker_on == "floor" and floor.target is None
+    assert floor.answer.startswith("The marker is on the floor, not on an object.")
+    assert "The nearest object to it is" in floor.answer
+    assert "Marked: the floor, not an object." in floor.text
+
+
+def test_others_carry_pixels_that_lie_on_their_objects(rendered: SimWorld) -> None:
+    frame = rendered.render(Pose2D(1.0, 3.0, 0.25))
+    assert frame.instance is not None
+    truth = rendered.truth
+    seen = SimVLM(truth, max_others=8).inspect(frame, project(frame, (2.5, 3.0, 0.0)), "")
+    assert {"crate", "bin", "table"} <= {o.name for o in seen.others}
+    for o in seen.others:
+        iid = int(frame.instance[round(o.v), round(o.u)])
+        assert truth.object(truth.instance_names[iid]).category == o.name
+
+
+def test_details_of_a_big_object_read_where_it_is_close(rendered: SimWorld) -> None:
+    vlm = SimVLM(rendered.truth)
+    frame = rendered.render(Pose2D(4.0, 1.8, -math.pi / 2))  # 1 m from the shelf's face
+    share = np.count_nonzero(frame.instance == rendered.truth.instance_names.index("shelf_1"))
+    assert share / frame.instance.size > 0.3  # the shelf fills the view, yet its silhouette
+    seen = vlm.inspect(frame, (159.5, 140.0), "What does the sign say?")  # does not fit
+    assert seen.target is not None and seen.target.name == "shelving unit"
+    assert seen.target.legible and seen.target.text == "sign reads: AISLE 7"
+    assert '"AISLE 7"' in seen.answer and "Only part" not in seen.answer
+
+
 # ------------------------------------------------------------------ the OpenAI-compatible VLM
 
+GOOD = {
+    "marker_on": "object",
+    "target": {"name": "barrel", "description": "a blue plastic barrel", "u": 80, "v": 70,
+               "text": "CONTENTS: TAP WATER"},
+    "answer": "It holds tap water.",
+    "others": [{"name": "table", "description": "a wooden table", "u": 20, "v": 90,
+                "legible": False, "why_illegible": "too far away"}],
+}
 
-def test_openai_vlm_sends_the_frame_as_png_and_shares_retries(llm_server: FakeChatServer,
-                                                              truth: FakeTruth) -> None:
+
+def _image(body: dict[str, Any]) -> np.ndarray:
+    url = body["messages"][-1]["content"][1]["image_url"]["url"]
+    prefix = "data:image/png;base64,"
+    assert url.startswith(prefix)
+    return np.asarray(Image.open(io.BytesIO(base64.b64decode(url[len(prefix):]))))
+
+
+def test_openai_vlm_sends_the_marked_image_and_a_schema(llm_server: FakeChatServer,
+                                                        truth: FakeTruth) -> None:
     llm_server.fail_next(429)
-    llm_server.add("A blue barrel.")
+    llm_server.add(json.dumps(GOOD))
     frame = View(truth).background().paint("barrel_1", 1.2).frame()
     frame.rgb[:, :, 0] = 200
     vlm = OpenAICompatVLM("vision-model", llm_server.url, detail="low", backoff_s=0.001)
-    reply = vlm.ask(frame, "What is this?")
-    assert reply.text == "A blue barrel." and not reply.usage.estimated
+    seen = vlm.inspect(frame, (80.0, 70.0), "What is in the barrel?")
     assert len(llm_server.requests) == 2  # the 429 was retried by the shared machinery
     body = llm_server.requests[-1]
     assert body["model"] == "vision-model"
-    user = body["messages"][-1]
-    assert user["content"][0] == {"type": "text", "text": "What is this?"}
-    image = user["content"][1]["image_url"]
-    assert image["detail"] == "low"
-    prefix = "data:image/png;base64,"
-    assert image["url"].startswith(prefix)
-    png = Image.open(io.BytesIO(base64.b64decode(image["url"][len(prefix):])))
-    assert png.size == (W, H) and np.array_equal(np.asarray(png), frame.rgb)
+    assert body["response_format"]["type"] == "json_schema"
+    schema = body["response_format"]["json_schema"]["schema"]
+    assert {"marker_on", "target", "answer", "others"} <= set(schema["properties"])
+    prompt = body["messages"][-1]["content"][0]["text"]
+    assert f"{W} x {H} pixels" in prompt and "(80, 70)" in prompt
+    assert prompt.endswith("Question: What is in the barrel?")
+    assert body["messages"][-1]["content"][1]["image_url"]["detail"] == "low"
+    png = _image(body)
+    assert png.shape == frame.rgb.shape
+    assert tuple(png[70, 80 + marker_radius(H, W)]) == (230, 20, 20)  # the marker is drawn
+    assert np.array_equal(png[:, :50], frame.rgb[:, :50])  # and nothing else changed
+    assert seen.marker_on == "object" and not seen.usage.estimated
+    assert seen.target == SeenObject("barrel", "a blue plastic barrel", 80.0, 70.0,
+                                     text="CONTENTS: TAP WATER")
+    assert seen.answer == "It holds tap water."
+    assert seen.others[0].name == "table" and not seen.others[0].legible
+    assert 'reads "CONTENTS: TAP WATER"' in seen.text and "table (a wooden table)" in seen.text
 
 
-def test_openai_vlm_estimates_usage_without_server_usage(truth: FakeTruth) -> None:
-    with FakeChatServer(["A barrel."], usage=False) as server:
+def test_openai_vlm_reasks_a_reply_that_does_not_parse(llm_server: FakeChatServer,
+                                                       truth: FakeTruth) -> None:
+    bad = {**GOOD, "target": None}  # "object" but no target: inconsistent
+    llm_server.add(json.dumps(bad), "```json\n" + json.dumps(GOOD) + "\n```")
+    vlm = OpenAICompatVLM("m", llm_server.url)
+    seen = vlm.inspect(View(truth).background().frame(), (80.0, 70.0), "What is this?")
+    assert seen.target is not None and seen.target.name == "barrel"
+    assert len(llm_server.requests) == 2
+    again = llm_server.requests[1]["messages"]
+    assert again[-2] == {"role": "assistant", "content": json.dumps(bad)}
+    assert "did not follow the schema" in again[-1]["content"]
+    assert "target is null" in again[-1]["content"]
+    assert seen.usage.prompt_tokens == sum(r["usage"]["prompt_tokens"]
+                                           for r in llm_server.responses)
+
+
+def test_openai_vlm_falls_back_to_the_raw_text(llm_server: FakeChatServer,
+                                               truth: FakeTruth) -> None:
+    llm_server.add("I see a barrel.", "Still a barrel, honestly.")
+    vlm = OpenAICompatVLM("m", llm_server.url)
+    seen = vlm.inspect(View(truth).background().frame(), (80.0, 70.0), "What is this?")
+    assert len(llm_server.requests) == 2
+    assert seen.marker_on == "unknown" and seen.target is None and seen.others == []
+    assert seen.answer == seen.text == "Still a barrel, honestly."
+
+
+def test_openai_vlm_clips_long_fields_and_pixels(llm_server: FakeChatServer,
+                                                 truth: FakeTruth) -> None:
+    many = [{"name": "box", "description": "x" * 2000, "u": 500, "v": -3}] * 20
+    llm_server.add(json.dumps({"marker_on": "floor", "answer": "y" * 2000, "others": many}))
+    seen = OpenAICompatVLM("m", llm_server.url).inspect(View(truth).frame(), (1.0, 1.0), "?")
+    assert seen.marker_on == "floor" and len(seen.answer) == 500
+    assert len(seen.others) == 8 and len(seen.others[0].description) == 500
+    assert (seen.others[0].u, seen.others[0].v) == (W - 1, 0.0)
+
+
+def test_openai_vlm_without_marker_sends_the_frame_and_estimates_usage(
+        truth: FakeTruth) -> None:
+    frame = View(truth).frame()
+    frame.rgb[10:20, 10:20] = 99
+    with FakeChatServer([json.dumps({"marker_on": "nothing", "answer": "Dark."})],
+                        usage=False) as server:
         vlm = OpenAICompatVLM("m", server.url, system=None)
-        reply = vlm.ask(View(truth).frame(), "What is this?")
-    assert reply.usage.estimated
-    assert reply.usage.prompt_tokens == count_tokens("What is this?") + IMAGE_TOKENS_ESTIMATE
-    assert [m["role"] for m in server.requests[0]["messages"]] == ["user"]
+        seen = vlm.inspect(frame, None, "What is this?")
+    body = server.requests[0]
+    assert np.array_equal(_image(body), frame.rgb)
+    assert seen.usage.estimated and seen.answer == "Dark."
+    prompt = inspection_prompt("What is this?", None, W, H)
+    assert seen.usage.prompt_tokens == count_tokens(prompt) + IMAGE_TOKENS_ESTIMATE
+    assert [m["role"] for m in body["messages"]] == ["user"]

@@ -6,7 +6,7 @@ import json
 import math
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 from rich.console import Console
@@ -126,6 +126,34 @@ def bench_map(
         fps = ", ".join(f"{k} ×{v}" for k, v in list(r["false_positives_by_category"].items())[:4])
         t.add_row(e, str(r["voxels"]), str(r["precision"]), str(r["recall"]),
                   str(r["recall_visible"]), fps)
+    console.print(t)
+
+
+@bench_app.command("grounding")
+def bench_grounding(
+    env: Annotated[list[str] | None, typer.Option(
+        help="a built-in environment or a scene file; repeat for several "
+             "(default: lab, office, outdoor)")] = None,
+    seed: Annotated[int, typer.Option(help="encoder noise seed")] = 0,
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+) -> None:
+    """Do candidates stand for objects? Recall, purity, twins, viewpoints, focus, per scene."""
+    from clue.bench.grounding import evaluate_grounding
+
+    envs = env or ["lab", "office", "outdoor"]
+    results: dict[str, dict[str, Any]] = {}
+    for e in envs:
+        r = evaluate_grounding(e, seed=seed)
+        results[str(r["scene"])] = r
+    if as_json:
+        print(json.dumps(results))
+        return
+    keys = ("recall", "recall_near", "recall_small", "purity", "twins", "viewpoint_ok",
+            "focus_ok")
+    t = Table("scene", *keys, "missed", title="grounding (goals: recall >= 0.9, recall_near "
+              ">= 0.95, purity >= 0.8, twins <= 1.1, viewpoint_ok = 1, focus_ok >= 0.95)")
+    for name, r in results.items():
+        t.add_row(name, *(str(r[k]) for k in keys), ", ".join(map(str, r["missed"]))[:60])
     console.print(t)
 
 

@@ -27,7 +27,7 @@ from __future__ import annotations
 import json
 import re
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any, Literal
 
@@ -77,12 +77,31 @@ def _clean(description: str) -> str:
 
 @dataclass
 class Node:
-    """One graph node. Mutate through ``Graph`` so that the change is recorded as an op."""
+    """One graph node. Mutate through ``Graph`` so that the change is recorded as an op.
+
+    Besides the paper's name, coordinates and description, a node carries the typed
+    facts the observation shows (see :mod:`clue.policy.observation`): its role, status
+    and reason, the map concepts that hit it, its size and where to look at it, and
+    every piece of evidence read on it (never overwritten: a grasp adds to it).
+    """
 
     name: str
     kind: NodeKind
     xy: tuple[float, float]
     description: str = ""
+    role: str = ""  # candidate, weak_candidate, seen, viewpoint, frontier, drop_spot, person
+    status: str = ""  # unverified, inspected, held, placed, unreachable, visited, open
+    reason: str = ""
+    label: str = ""
+    concepts: dict[str, float] = field(default_factory=dict)
+    extent: tuple[float, float, float] | None = None
+    height: float | None = None
+    focus: tuple[float, float, float] | None = None  # where to look at it (map frame)
+    evidence: list[Any] = field(default_factory=list)  # clue.policy.observation.Evidence
+    beyond: tuple[str, ...] = ()
+    unexplored_m: float | None = None
+    covers: str = ""
+    covered_by: str = ""
 
 
 @dataclass
@@ -214,6 +233,30 @@ class Graph:
         self._ops.append(f"update_node({', '.join(parts)})")
         return True
 
+    _TYPED = ("role", "status", "reason", "label", "concepts", "extent", "height", "focus",
+              "beyond", "unexplored_m", "covers", "covered_by")
+
+    def set(self, name: str, **fields: Any) -> bool:
+        """Change typed fields of a node (see :class:`Node`); records one
+        ``update_node`` op naming what changed. Returns False when nothing changed."""
+        node = self._require(name)
+        changed = []
+        for key, value in fields.items():
+            if key not in self._TYPED:
+                raise GraphError(f"{key!r} is not a typed node field")
+            if getattr(node, key) != value:
+                setattr(node, key, value)
+                changed.append(f"{key}={_short(value)}")
+        if changed:
+            self._ops.append(f"update_node(name={name}, {', '.join(changed)})")
+        return bool(changed)
+
+    def add_evidence(self, name: str, evidence: Any) -> None:
+        """Append one piece of evidence (recorded as an op; never replaces old ones)."""
+        node = self._require(name)
+        node.evidence.append(evidence)
+        self._ops.append(f"update_node(name={name}, evidence+={_q(str(evidence.text))})")
+
     def set_scene_text(self, name: str, text: str, context: str = "") -> None:
         """Set a description from text read from the scene, quoted as data:
         ``context`` (our own words, e.g. "VLM replied")
@@ -306,6 +349,16 @@ class Graph:
         if node is None:
             raise GraphError(f"no node named {name!r}")
         return node
+
+
+def _short(value: Any) -> str:
+    if isinstance(value, float):
+        return repr(round(value, 2))
+    if isinstance(value, tuple) and all(isinstance(v, float) for v in value):
+        return "[" + ", ".join(repr(round(v, 2)) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k}: {_short(v)}" for k, v in value.items()) + "}"
+    return _q(str(value)) if isinstance(value, str) else str(value)
 
 
 def _q(text: str) -> str:

@@ -7,11 +7,11 @@ the benchmark all call :func:`run_episode`. On a real robot the same
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from clue.bench.starts import episode_start
 from clue.bench.tasks import Grade, Task, grade
 from clue.episode import Episode, EpisodeConfig, EpisodeResult, StepRecord
 from clue.episode_log import EpisodeLog
@@ -20,7 +20,6 @@ from clue.mapping.language_map import LanguageMap, MapConfig
 from clue.planning.grid import Grid2D
 from clue.policy.base import Policy
 from clue.robot.sim import SimRobot
-from clue.types import Pose2D
 from clue.world.scene import Scene, resolve_scene
 from clue.world.sim import SimWorld
 
@@ -69,17 +68,19 @@ def sim_language_map(world: SimWorld, seed: int = 0) -> LanguageMap:
 def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = None,
                 llm: str = "rule", vlm: str = "sim", budget: int = 20,
                 task: Task | None = None, log_path: Path | None = None,
-                on_step: Callable[[StepRecord], None] | None = None) -> EpisodeRun:
-    """Run ``instruction`` in ``env``; grade it when ``task`` gives a success condition."""
+                on_step: Callable[[StepRecord], None] | None = None,
+                seed: int = 0) -> EpisodeRun:
+    """Run ``instruction`` in ``env``; grade it when ``task`` gives a success condition.
+    ``seed`` > 0 jitters the start pose and reseeds the simulated encoder's noise."""
     from clue.llm.factory import make_vlm
 
     scene = task.scene() if task is not None else (
         env if isinstance(env, Scene) else resolve_scene(env))
     policy = policy or make_policy(llm)
     with SimWorld(scene) as world:
-        s = scene.robot_start
-        robot = SimRobot(world, start=Pose2D(s.x, s.y, math.radians(s.yaw_deg)))
-        lmap = sim_language_map(world)
+        robot_start = episode_start(world, seed)
+        robot = SimRobot(world, start=robot_start)
+        lmap = sim_language_map(world, seed=seed)
         vlm_backend = make_vlm(vlm, truth=world.truth)
         log = EpisodeLog(log_path) if log_path is not None else None
         try:
@@ -88,7 +89,9 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
             result = episode.run()
             g = None
             if task is not None:
-                g = grade(task, world.truth, result.answered, result.answer_points)
+                start = robot_start.x, robot_start.y  # where the person waits
+                g = grade(task, world.truth, result.answered, result.answer_points,
+                          person_xy=start)
                 if log is not None:
                     log.write({"type": "grade", "success": g.success, "reason": g.reason,
                                "resolved": g.resolved})

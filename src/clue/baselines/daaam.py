@@ -23,8 +23,9 @@ from typing import Any
 
 import numpy as np
 
+from clue.bench.starts import episode_start
 from clue.bench.tasks import Task, grade
-from clue.episode import EpisodeResult, StepRecord
+from clue.episode import EpisodeResult, StepRecord, StepRecorder
 from clue.episode_log import EpisodeLog
 from clue.graph import Graph, quote_scene_text
 from clue.llm.base import LLM, Message, Usage
@@ -33,12 +34,13 @@ from clue.policy.llm_policy import extract_json
 from clue.policy.rule import read_task, similarity
 from clue.robot.sim import SimRobot
 from clue.run import EpisodeRun, sim_language_map
-from clue.types import Frame, Outcome, Pose2D
+from clue.types import Frame, Outcome
 from clue.vlm.base import VLM
+from clue.vlm.sim import pixel_on
 from clue.world.sim import SimWorld
 from clue.world.truth import GroundTruth
 
-CAPTION_QUESTION = "Describe the highlighted object in one sentence."
+CAPTION_QUESTION = "Describe the marked object in one sentence."
 
 RETRIEVAL_PROMPT = """\
 You answer a person's request about a place from its scene graph: a list of objects, \
@@ -101,8 +103,9 @@ def highlight(frame: Frame, track: int) -> Frame:
 
 
 def run_daaam(task: Task, *, llm: LLM | None, vlm: VLM | str = "sim",
-              log_path: Path | None = None, max_moves: int = 12) -> EpisodeRun:
-    """Survey, caption, build the scene graph, retrieve; graded like any episode."""
+              log_path: Path | None = None, max_moves: int = 12, seed: int = 0) -> EpisodeRun:
+    """Survey, caption, build the scene graph, retrieve; graded like any episode.
+    ``seed`` as for :func:`clue.run.run_episode`: start jitter and encoder noise."""
     from clue.llm.factory import make_vlm
 
     t_wall = time.perf_counter()
@@ -110,21 +113,20 @@ def run_daaam(task: Task, *, llm: LLM | None, vlm: VLM | str = "sim",
     res = EpisodeResult(task=task.instruction, policy="daaam" if llm is None
                         else f"daaam:{llm.name}")
     log = EpisodeLog(log_path) if log_path is not None else None
+    rec = StepRecorder(res, log)  # the same records and totals as CLUE's own episodes
+    rec.start(budget=max_moves)
     with SimWorld(scene) as world:
-        s = scene.robot_start
-        robot = SimRobot(world, start=Pose2D(s.x, s.y, math.radians(s.yaw_deg)))
-        lmap = sim_language_map(world)
+        start = episode_start(world, seed)
+        robot = SimRobot(world, start=start)
+        lmap = sim_language_map(world, seed=seed)
         vlm_b = make_vlm(vlm, truth=world.truth) if isinstance(vlm, str) else vlm
         segmenter = SimSegmenter(world.truth)
         best: dict[int, tuple[int, Segment, Frame]] = {}
 
         def absorb(out: Outcome) -> None:
-            res.behaviour_time_s += out.duration_s
             res.actions += 1
-            for f in out.frames:
+            for f in rec.behaviour(out):
                 lmap.add_frame(f)
-                res.trajectory.append((round(float(f.cam_to_world[0, 3]), 2),
-                                       round(float(f.cam_to_world[1, 3]), 2)))
                 for seg in segmenter.segments(f):
                     if seg.track not in best or seg.pixels > best[seg.track][0]:
                         best[seg.track] = (seg.pixels, seg, f)
@@ -145,11 +147,10 @@ def run_daaam(task: Task, *, llm: LLM | None, vlm: VLM | str = "sim",
         # 2. Caption every object once, from its best view; build the scene graph.
         graph = Graph()
         for k, (_, seg, frame) in enumerate(sorted(best.values(), key=lambda b: b[1].track)):
-            reply = vlm_b.ask(highlight(frame, seg.track), CAPTION_QUESTION)
-            res.vlm_calls += 1
-            res.vlm_tokens += reply.usage.total_tokens
-            res.vlm_tokens_estimated |= reply.usage.estimated
-            res.model_time_s += reply.usage.latency_s
+            shown = highlight(frame, seg.track)
+            assert shown.instance is not None
+            reply = vlm_b.inspect(shown, pixel_on(shown.instance == seg.track), CAPTION_QUESTION)
+            rec.vlm(reply.usage)
             graph.add_object(f"object_{k + 1}", seg.centroid[:2],
                              f"caption {quote_scene_text(reply.text)}")
         graph.flush_ops()
@@ -157,10 +158,7 @@ def run_daaam(task: Task, *, llm: LLM | None, vlm: VLM | str = "sim",
         # 3. Retrieval from the whole graph, once.
         answer, objects, usage, calls, prompt, reply_text = _retrieve(task.instruction, graph,
                                                                       scene_graph, llm)
-        res.llm_calls += calls
-        res.llm_tokens += usage.total_tokens
-        res.llm_tokens_estimated |= usage.estimated and calls > 0
-        res.model_time_s += usage.latency_s
+        rec.llm(usage, calls)
         objects = [o for o in objects if o in graph]
         res.actions += 1
         res.answered = True
@@ -170,20 +168,19 @@ def run_daaam(task: Task, *, llm: LLM | None, vlm: VLM | str = "sim",
         res.answer_points = [graph[o].xy for o in objects]
         res.final_graph = graph.to_dict()
         res.wall_time_s = time.perf_counter() - t_wall
-        rec = StepRecord(step=1, observation=scene_graph, action=f"answer({objects})",
-                         rejected=False, result=answer, hypothesis={},
-                         prompt=[{"role": m.role, "content": m.content} for m in prompt],
-                         reply=reply_text, notes=[f"survey: {len(tried)} frontier moves, "
-                                                  f"{len(best)} objects captioned"],
-                         llm_calls=calls, llm_usage=asdict(usage), vlm_usage=None,
-                         behaviour_s=res.behaviour_time_s,
-                         robot_xy=(robot.pose().x, robot.pose().y),
-                         wall_s=res.wall_time_s)
-        res.steps.append(rec)
-        g = grade(task, world.truth, res.answered, res.answer_points)
+        rec.step(StepRecord(step=1, observation=scene_graph, action=f"answer({objects})",
+                            rejected=False, result=answer, hypothesis={},
+                            prompt=[{"role": m.role, "content": m.content} for m in prompt],
+                            reply=reply_text, notes=[f"survey: {len(tried)} frontier moves, "
+                                                     f"{len(best)} objects captioned"],
+                            llm_calls=calls, llm_usage=asdict(usage), vlm_usage=None,
+                            behaviour_s=res.behaviour_time_s,
+                            robot_xy=(robot.pose().x, robot.pose().y),
+                            wall_s=res.wall_time_s))
+        rec.end()
+        g = grade(task, world.truth, res.answered, res.answer_points,
+                  person_xy=(start.x, start.y))
         if log is not None:
-            log.write({"type": "step", **asdict(rec)})
-            log.write({"type": "end", **res.summary()})
             log.write({"type": "grade", "success": g.success, "reason": g.reason,
                        "resolved": g.resolved})
             log.close()

@@ -5,12 +5,12 @@ One query, the top result taken as correct, an open-loop plan executed without
 replanning: query -> go to the most confident candidate -> inspect it (the reply is
 recorded, never acted on) -> grasp it if the task asks to fetch -> answer with it. The
 plan is made once, before anything is observed: by an LLM (one call) or, offline, by
-the rule policy's task reading.
+the task reading of :mod:`clue.policy.task_reading`. It reads the typed
+Observation (candidates' ``confidence`` and ``links``), never its text.
 """
 
 from __future__ import annotations
 
-import re
 from typing import Any
 
 from clue.llm.base import LLM, Message, Usage
@@ -18,9 +18,8 @@ from clue.policy.actions import Action, Answer, Goto, Grasp, Inspect, Query
 from clue.policy.base import PolicyError, PolicyStep
 from clue.policy.hypothesis import Confirmed, Hypothesis, Hypothesized
 from clue.policy.llm_policy import extract_json
-from clue.policy.rule import parse_observation, read_task
-
-_CONF = re.compile(r"confidence ([0-9.]+)")
+from clue.policy.observation import Observation
+from clue.policy.task_reading import read_task
 
 PLAN_PROMPT = """\
 You plan for a mobile robot with an arm. It has a language-embedded map of its \
@@ -68,26 +67,29 @@ class NLMapsPolicy:
                               prompt=msgs, reply=reply.text, notes=[]) from None
         return reply.usage, 1, msgs, reply.text
 
-    def step(self, observation: str, hypothesis: Hypothesis, task: str) -> PolicyStep:
-        usage, calls, prompt, reply = Usage(), 0, [Message("user", observation)], ""
+    def step(self, observation: Observation, hypothesis: Hypothesis, task: str) -> PolicyStep:
+        obs = observation
+        usage, calls, prompt, reply = Usage(), 0, [Message("user", obs.render())], ""
         if self.concept is None:
             usage, calls, prompt, reply = self._plan(task)
         assert self.concept is not None
-        st = parse_observation(observation)
         action: Action
         if self.stage == 0:
             action = Query(name="query", concept=self.concept)
         else:
             if self.target is None:
-                cands = [(float(m.group(1)), n.name) for n in st.nodes.values()
-                         if n.kind == "object" for m in [_CONF.search(n.description)] if m]
+                # trust the map: its most confident candidate (weak matches are not results)
+                cands = [(n.confidence, n.name) for n in obs.with_role("candidate")
+                         if n.confidence is not None]
                 if not cands:
                     action = Answer(name="answer", objects=[],
                                     text=f"the map has no {self.concept}")
                     return self._out(action, usage, calls, prompt, reply)
-                self.target = max(cands)[1]  # trust the map: its most confident result
+                self.target = max(cands)[1]
             t = self.target
-            near = [b if a == t else a for a, b in st.edges if t in (a, b)]
+            node = obs.node(t)
+            near = [r for r in (node.links if node is not None else ())
+                    if (rn := obs.node(r)) is not None and rn.kind == "region"]
             plan: list[Action] = []
             if near:
                 plan.append(Goto(name="goto", region=near[0]))

@@ -1,4 +1,8 @@
-"""The benchmark harness: every (method, task) pair, one episode each, into one table.
+"""The benchmark harness: every (method, task) pair, K seeds each, into one table.
+
+Seed 0 runs the task as written; seed k > 0 reseeds the simulated encoder's noise and
+jitters the start pose a little (:mod:`clue.bench.starts`), so repeated episodes of a
+task are samples, not replays. Rows and logs are keyed by (method, task, seed).
 
 Episodes run in worker processes when ``workers > 1``. The pool uses the ``spawn``
 context because MuJoCo's EGL contexts do not survive a fork: every worker imports clue
@@ -25,6 +29,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Protocol
 
 import typer
 
+from clue.baselines import DEFAULT_BUDGET, METHODS, REGISTRY
 from clue.bench.tasks import Task, TaskError, builtin_tasks, load_tasks
 
 if TYPE_CHECKING:
@@ -32,9 +37,8 @@ if TYPE_CHECKING:
 
     from clue.run import EpisodeRun
 
-# The lead's ``clue.baselines.METHODS`` is authoritative; this is the fallback (and the
-# order of the tables) while that module does not exist yet.
-DEFAULT_METHODS: tuple[str, ...] = ("clue", "oracle", "nlmaps", "daaam")
+# The registry in :mod:`clue.baselines` is the one list of methods (and their order).
+DEFAULT_METHODS: tuple[str, ...] = METHODS
 MAX_POOL_ATTEMPTS = 2  # a pair whose worker died this many times is recorded as failed
 
 
@@ -42,24 +46,20 @@ class Runner(Protocol):
     """What runs one episode: :func:`clue.baselines.run_method` or a test double."""
 
     def __call__(self, method: str, task: Task, *, llm: str, vlm: str,
-                 log_path: Path | None) -> EpisodeRun: ...
+                 log_path: Path | None, budget: int, seed: int) -> EpisodeRun: ...
 
 
 def _default_runner(method: str, task: Task, *, llm: str, vlm: str,
-                    log_path: Path | None) -> EpisodeRun:
-    # Imported here so the harness loads before (and without) the baselines package.
+                    log_path: Path | None, budget: int, seed: int) -> EpisodeRun:
     from clue.baselines import run_method
 
-    return run_method(method, task, llm=llm, vlm=vlm, log_path=log_path)
+    return run_method(method, task, llm=llm, vlm=vlm, log_path=log_path, budget=budget,
+                      seed=seed)
 
 
 def known_methods() -> tuple[str, ...]:
-    """``clue.baselines.METHODS`` when it exists, else the four of the paper."""
-    try:
-        from clue.baselines import METHODS
-    except ImportError:
-        return DEFAULT_METHODS
-    return tuple(METHODS)
+    """The registry's method names, in table order."""
+    return METHODS
 
 
 @dataclass
@@ -68,6 +68,7 @@ class EpisodeRecord:
 
     method: str
     task_id: str
+    seed: int  # 0: the task as written; k > 0: reseeded encoder, jittered start
     type: str
     env: str
     success: bool
@@ -85,6 +86,12 @@ class EpisodeRecord:
     error: str | None
     wall_s: float
     log: str
+    budget: int = DEFAULT_BUDGET
+    # The totals split into what was sent and what came back (None: not measured).
+    llm_prompt_tokens: int | None = None
+    llm_completion_tokens: int | None = None
+    vlm_prompt_tokens: int | None = None
+    vlm_completion_tokens: int | None = None
 
 
 @dataclass
@@ -108,12 +115,27 @@ class BenchResults:
         return aggregate(self.episodes, self.methods)
 
 
-def log_path_for(out_dir: Path, method: str, task_id: str) -> Path:
-    return out_dir / "logs" / method / f"{task_id}.jsonl"
+def log_path_for(out_dir: Path, method: str, task_id: str, seed: int = 0) -> Path:
+    """``logs/<method>/<task>.jsonl`` for seed 0, ``<task>-s<k>.jsonl`` for seed k."""
+    stem = task_id if seed == 0 else f"{task_id}-s{seed}"
+    return out_dir / "logs" / method / f"{stem}.jsonl"
 
 
-def _record_from_run(method: str, task: Task, run: EpisodeRun, wall_s: float,
-                     log: Path) -> EpisodeRecord:
+@dataclass(frozen=True)
+class Job:
+    """One episode to run: a method on a task with a seed."""
+
+    method: str
+    task: Task
+    seed: int
+
+    @property
+    def key(self) -> tuple[str, str, int]:
+        return (self.method, self.task.id, self.seed)
+
+
+def _record_from_run(job: Job, run: EpisodeRun, wall_s: float, log: Path,
+                     budget: int) -> EpisodeRecord:
     r, g = run.result, run.grade
     if g is not None:
         success, reason = g.success, g.reason
@@ -121,43 +143,50 @@ def _record_from_run(method: str, task: Task, run: EpisodeRun, wall_s: float,
         success, reason = False, "not graded (the runner returned no grade)"
     if r.error and not success:
         reason = f"{reason} ({r.error})"
+    task = job.task
     return EpisodeRecord(
-        method=method, task_id=task.id, type=task.type, env=task.env, success=success,
-        reason=reason, answered=r.answered, end_reason=r.end_reason, actions=r.actions,
-        time_s=r.time_s, llm_calls=r.llm_calls, llm_tokens=r.llm_tokens,
+        method=job.method, task_id=task.id, seed=job.seed, type=task.type, env=task.env,
+        success=success, reason=reason, answered=r.answered, end_reason=r.end_reason,
+        actions=r.actions, time_s=r.time_s, llm_calls=r.llm_calls, llm_tokens=r.llm_tokens,
         llm_tokens_estimated=r.llm_tokens_estimated, vlm_calls=r.vlm_calls,
         vlm_tokens=r.vlm_tokens, vlm_tokens_estimated=r.vlm_tokens_estimated,
-        error=r.error, wall_s=wall_s, log=str(log))
+        error=r.error, wall_s=wall_s, log=str(log), budget=budget,
+        llm_prompt_tokens=getattr(r, "llm_prompt_tokens", None),
+        llm_completion_tokens=getattr(r, "llm_completion_tokens", None),
+        vlm_prompt_tokens=getattr(r, "vlm_prompt_tokens", None),
+        vlm_completion_tokens=getattr(r, "vlm_completion_tokens", None))
 
 
-def _failed_record(method: str, task: Task, error: str, wall_s: float,
-                   log: Path) -> EpisodeRecord:
+def _failed_record(job: Job, error: str, wall_s: float, log: Path,
+                   budget: int) -> EpisodeRecord:
+    task = job.task
     return EpisodeRecord(
-        method=method, task_id=task.id, type=task.type, env=task.env, success=False,
-        reason=f"error: {error}", answered=False, end_reason="error", actions=None,
-        time_s=None, llm_calls=None, llm_tokens=None, llm_tokens_estimated=False,
-        vlm_calls=None, vlm_tokens=None, vlm_tokens_estimated=False, error=error,
-        wall_s=wall_s, log=str(log))
+        method=job.method, task_id=task.id, seed=job.seed, type=task.type, env=task.env,
+        success=False, reason=f"error: {error}", answered=False, end_reason="error",
+        actions=None, time_s=None, llm_calls=None, llm_tokens=None,
+        llm_tokens_estimated=False, vlm_calls=None, vlm_tokens=None,
+        vlm_tokens_estimated=False, error=error, wall_s=wall_s, log=str(log), budget=budget)
 
 
-def run_one(method: str, task: Task, llm: str, vlm: str, out_dir: Path,
-            runner: Runner | None = None) -> tuple[EpisodeRecord, str | None]:
+def run_one(job: Job, llm: str, vlm: str, out_dir: Path, runner: Runner | None = None,
+            budget: int = DEFAULT_BUDGET) -> tuple[EpisodeRecord, str | None]:
     """One episode, never raising: its row and, if it raised, the formatted traceback.
 
     Top-level (picklable) so the spawn pool can call it; only the small row travels
     back, not the world or the map.
     """
-    log = log_path_for(out_dir, method, task.id)
+    log = log_path_for(out_dir, job.method, job.task.id, job.seed)
     log.parent.mkdir(parents=True, exist_ok=True)
     log.unlink(missing_ok=True)  # episode logs append; a rerun must not mix two episodes
     t0 = time.perf_counter()
     try:
-        run = (runner or _default_runner)(method, task, llm=llm, vlm=vlm, log_path=log)
+        run = (runner or _default_runner)(job.method, job.task, llm=llm, vlm=vlm,
+                                          log_path=log, budget=budget, seed=job.seed)
     except Exception as e:
         msg = f"{type(e).__name__}: {e}".strip()
-        return _failed_record(method, task, msg, time.perf_counter() - t0, log), \
+        return _failed_record(job, msg, time.perf_counter() - t0, log, budget), \
             traceback.format_exc()
-    return _record_from_run(method, task, run, time.perf_counter() - t0, log), None
+    return _record_from_run(job, run, time.perf_counter() - t0, log, budget), None
 
 
 class _Sink:
@@ -165,61 +194,62 @@ class _Sink:
 
     def __init__(self, out_dir: Path) -> None:
         out_dir.mkdir(parents=True, exist_ok=True)
-        self.rows: dict[tuple[str, str], EpisodeRecord] = {}
+        self.rows: dict[tuple[str, str, int], EpisodeRecord] = {}
         self.jsonl = out_dir / "episodes.jsonl"
         self.errors = out_dir / "errors.log"
         self.jsonl.write_text("", encoding="utf-8")
         self.errors.write_text("", encoding="utf-8")
 
     def add(self, rec: EpisodeRecord, tb: str | None) -> None:
-        self.rows[(rec.method, rec.task_id)] = rec
+        self.rows[(rec.method, rec.task_id, rec.seed)] = rec
         with self.jsonl.open("a", encoding="utf-8") as f:
             f.write(json.dumps(asdict(rec)) + "\n")
         if tb is not None:
             with self.errors.open("a", encoding="utf-8") as f:
-                f.write(f"=== {rec.method} / {rec.task_id}: {rec.error}\n{tb}\n")
+                f.write(f"=== {rec.method} / {rec.task_id} / seed {rec.seed}: "
+                        f"{rec.error}\n{tb}\n")
 
 
-def _pairs(methods: Sequence[str], tasks: Sequence[Task]) -> list[tuple[str, Task]]:
-    return [(m, t) for m in methods for t in tasks]
+def _jobs(methods: Sequence[str], tasks: Sequence[Task], seeds: int) -> list[Job]:
+    return [Job(m, t, k) for m in methods for t in tasks for k in range(seeds)]
 
 
-def _run_serial(pairs: list[tuple[str, Task]], llm: str, vlm: str, out_dir: Path,
-                runner: Runner | None, sink: _Sink) -> Iterator[EpisodeRecord]:
-    for method, task in pairs:
-        rec, tb = run_one(method, task, llm, vlm, out_dir, runner)
+def _run_serial(jobs: list[Job], llm: str, vlm: str, out_dir: Path, runner: Runner | None,
+                budget: int, sink: _Sink) -> Iterator[EpisodeRecord]:
+    for job in jobs:
+        rec, tb = run_one(job, llm, vlm, out_dir, runner, budget)
         sink.add(rec, tb)
         yield rec
 
 
-def _run_pool(pairs: list[tuple[str, Task]], llm: str, vlm: str, out_dir: Path,
-              runner: Runner | None, workers: int, sink: _Sink) -> Iterator[EpisodeRecord]:
+def _run_pool(jobs: list[Job], llm: str, vlm: str, out_dir: Path, runner: Runner | None,
+              budget: int, workers: int, sink: _Sink) -> Iterator[EpisodeRecord]:
     """Run in a spawn pool; when a worker dies (a segfault in native code), start a
-    new pool for what was unfinished, giving up on a pair after MAX_POOL_ATTEMPTS."""
+    new pool for what was unfinished, giving up on a job after MAX_POOL_ATTEMPTS."""
     ctx = multiprocessing.get_context("spawn")
-    attempts = {(m, t.id): 0 for m, t in pairs}
-    todo = list(pairs)
+    attempts = {j.key: 0 for j in jobs}
+    todo = list(jobs)
     while todo:
-        broken: list[tuple[str, Task]] = []
+        broken: list[Job] = []
         started = time.perf_counter()
         pool = ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=ctx)
         try:
-            futures: dict[Future[tuple[EpisodeRecord, str | None]], tuple[str, Task]] = {
-                pool.submit(run_one, m, t, llm, vlm, out_dir, runner): (m, t) for m, t in todo}
+            futures: dict[Future[tuple[EpisodeRecord, str | None]], Job] = {
+                pool.submit(run_one, j, llm, vlm, out_dir, runner, budget): j for j in todo}
             pending = set(futures)
             while pending:
                 done, pending = wait(pending, return_when=FIRST_COMPLETED)
                 for fut in done:
-                    method, task = futures[fut]
+                    job = futures[fut]
                     try:
                         rec, tb = fut.result()
                     except BrokenProcessPool:
-                        broken.append((method, task))
+                        broken.append(job)
                         continue
                     except Exception as e:  # e.g. a runner that cannot be pickled
                         msg = f"{type(e).__name__}: {e}"
-                        rec = _failed_record(method, task, msg, 0.0,
-                                             log_path_for(out_dir, method, task.id))
+                        rec = _failed_record(job, msg, 0.0, log_path_for(
+                            out_dir, job.method, job.task.id, job.seed), budget)
                         tb = "".join(traceback.format_exception(e))
                     sink.add(rec, tb)
                     yield rec
@@ -229,15 +259,15 @@ def _run_pool(pairs: list[tuple[str, Task]], llm: str, vlm: str, out_dir: Path,
             raise
         pool.shutdown(wait=True)
         todo = []
-        for method, task in broken:
-            attempts[(method, task.id)] += 1
-            if attempts[(method, task.id)] < MAX_POOL_ATTEMPTS:
-                todo.append((method, task))
+        for job in broken:
+            attempts[job.key] += 1
+            if attempts[job.key] < MAX_POOL_ATTEMPTS:
+                todo.append(job)
             else:
                 msg = ("BrokenProcessPool: the worker process running this episode (or one "
                        "beside it) died, twice")
-                rec = _failed_record(method, task, msg, time.perf_counter() - started,
-                                     log_path_for(out_dir, method, task.id))
+                rec = _failed_record(job, msg, time.perf_counter() - started, log_path_for(
+                    out_dir, job.method, job.task.id, job.seed), budget)
                 sink.add(rec, msg + "\n")
                 yield rec
 
@@ -245,16 +275,20 @@ def _run_pool(pairs: list[tuple[str, Task]], llm: str, vlm: str, out_dir: Path,
 def run_benchmark(methods: Sequence[str], tasks: Sequence[Task], *, llm: str = "rule",
                   vlm: str = "sim", workers: int = 1, out_dir: Path = Path("bench_out"),
                   runner: Runner | None = None, progress: bool = True,
-                  console: Console | None = None) -> BenchResults:
-    """Run every (method, task) pair once and write logs, tables, CSV and JSON to
-    ``out_dir``. ``runner`` replaces :func:`clue.baselines.run_method` (it must be a
-    top-level function when ``workers > 1``, to reach the spawned workers)."""
+                  console: Console | None = None, budget: int = DEFAULT_BUDGET,
+                  seeds: int = 1) -> BenchResults:
+    """Run every (method, task) pair with seeds 0..``seeds``-1 under the action
+    ``budget`` and write logs, tables, CSV and JSON to ``out_dir``. ``runner`` replaces
+    :func:`clue.baselines.run_method` (it must be a top-level function when
+    ``workers > 1``, to reach the spawned workers)."""
     from clue.bench.tables import write_outputs
 
+    if budget < 1 or seeds < 1:
+        raise ValueError(f"budget and seeds must be at least 1 (got {budget}, {seeds})")
     out_dir = Path(out_dir)
     methods = list(methods)
-    pairs = _pairs(methods, tasks)
-    pool = workers > 1 and len(pairs) > 1
+    jobs = _jobs(methods, tasks, seeds)
+    pool = workers > 1 and len(jobs) > 1
     if pool and runner is not None:
         try:
             pickle.dumps(runner)
@@ -264,23 +298,25 @@ def run_benchmark(methods: Sequence[str], tasks: Sequence[Task], *, llm: str = "
     sink = _Sink(out_dir)
     t0 = time.perf_counter()
     if pool:
-        stream = _run_pool(pairs, llm, vlm, out_dir, runner, workers, sink)
+        stream = _run_pool(jobs, llm, vlm, out_dir, runner, budget, workers, sink)
     else:
-        stream = _run_serial(pairs, llm, vlm, out_dir, runner, sink)
+        stream = _run_serial(jobs, llm, vlm, out_dir, runner, budget, sink)
 
     def collect(interrupted: bool) -> BenchResults:
-        order = {(m, t.id): i for i, (m, t) in enumerate(pairs)}
-        rows = sorted(sink.rows.values(), key=lambda r: order[(r.method, r.task_id)])
+        order = {j.key: i for i, j in enumerate(jobs)}
+        rows = sorted(sink.rows.values(),
+                      key=lambda r: order[(r.method, r.task_id, r.seed)])
         results = BenchResults(episodes=rows, methods=methods, task_ids=[t.id for t in tasks],
                                llm=llm, vlm=vlm, workers=max(1, workers),
                                wall_s=time.perf_counter() - t0, out_dir=out_dir,
-                               meta={"interrupted": interrupted, "planned": len(pairs)})
+                               meta={"interrupted": interrupted, "planned": len(jobs),
+                                     "budget": budget, "seeds": seeds})
         write_outputs(results, out_dir)
         return results
 
     try:
-        if progress and len(pairs) > 1:
-            _consume_with_progress(stream, len(pairs), console)
+        if progress and len(jobs) > 1:
+            _consume_with_progress(stream, len(jobs), console)
         else:
             for _ in stream:
                 pass
@@ -313,8 +349,9 @@ def _consume_with_progress(stream: Iterator[EpisodeRecord], total: int,
             failed += not rec.success
             mark = "[green]✓[/]" if rec.success else ("[red]error[/]" if rec.error
                                                          else "[yellow]✗[/]")
+            seed = f"#{rec.seed}" if rec.seed else ""
             bar.update(job, advance=1,
-                       last=f"{rec.method}/{rec.task_id} {mark}  ({failed} failed)")
+                       last=f"{rec.method}/{rec.task_id}{seed} {mark}  ({failed} failed)")
 
 
 # --------------------------------------------------------------------------- command
@@ -345,7 +382,7 @@ def _parse_tasks(text: str | None) -> list[Task]:
     seen: set[str] = set()
     unique = []
     for t in tasks:
-        if t.id not in seen:  # logs and table rows are keyed by (method, task id)
+        if t.id not in seen:  # logs and table rows are keyed by (method, task id, seed)
             seen.add(t.id)
             unique.append(t)
     return unique
@@ -355,9 +392,13 @@ def default_workers() -> int:
     return max(1, min(4, os.cpu_count() or 1))
 
 
+def _methods_help() -> str:
+    return "comma-separated methods to run: " + "; ".join(
+        f"{m.name}: {m.description}" for m in REGISTRY.values())
+
+
 def tasks_cmd(
-    methods: Annotated[str, typer.Option(help="comma-separated methods to run")] =
-        ",".join(DEFAULT_METHODS),
+    methods: Annotated[str, typer.Option(help=_methods_help())] = ",".join(DEFAULT_METHODS),
     llm: Annotated[str, typer.Option(help="rule (offline) or an LLM spec, as for `clue run`")] =
         "rule",
     vlm: Annotated[str, typer.Option(help="sim | openai:MODEL | URL#MODEL")] = "sim",
@@ -367,10 +408,15 @@ def tasks_cmd(
         min=1, help="worker processes (default: min(4, CPUs))")] = None,
     out: Annotated[Path, typer.Option(help="directory for logs, tables, CSV and JSON")] =
         Path("bench_out"),
+    budget: Annotated[int, typer.Option(min=1, help="action budget N per episode")] =
+        DEFAULT_BUDGET,
+    seeds: Annotated[int, typer.Option(
+        min=1, help="episodes per (method, task): seed 0 is the task as written, later "
+                    "seeds reseed the encoder noise and jitter the start pose")] = 1,
     as_json: Annotated[bool, typer.Option(
         "--json", help="print only the aggregate JSON object")] = False,
 ) -> None:
-    """Tables 1 and 2 of the paper: every method on every task, one episode each."""
+    """Tables 1 and 2 of the paper: every method on every task, SEEDS episodes each."""
     from rich.console import Console
 
     from clue.bench.tables import print_tables
@@ -380,11 +426,13 @@ def tasks_cmd(
     n_workers = workers if workers is not None else default_workers()
     err = Console(stderr=True)
     if not as_json:
-        err.print(f"[bold]{len(method_list)} methods × {len(task_list)} tasks[/] = "
-                  f"{len(method_list) * len(task_list)} episodes, {n_workers} workers, "
-                  f"llm={llm}, vlm={vlm} -> {out}", highlight=False)
+        err.print(f"[bold]{len(method_list)} methods × {len(task_list)} tasks × {seeds} "
+                  f"seeds[/] = {len(method_list) * len(task_list) * seeds} episodes, "
+                  f"budget {budget}, {n_workers} workers, llm={llm}, vlm={vlm} -> {out}",
+                  highlight=False)
     results = run_benchmark(method_list, task_list, llm=llm, vlm=vlm, workers=n_workers,
-                            out_dir=out, progress=not as_json, console=err)
+                            out_dir=out, progress=not as_json, console=err, budget=budget,
+                            seeds=seeds)
     if as_json:
         print(json.dumps(results.aggregate(), indent=2))
         return

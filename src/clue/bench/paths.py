@@ -13,13 +13,12 @@ Methods, offline (always run):
 * ``random_order``: a uniformly random permutation.
 * ``as_listed``: the order in which the waypoints were given (i.e. sampled).
 * ``rule_policy_order``: the order in which CLUE's offline rule policy picks candidates
-  (:class:`clue.policy.rule.RulePolicy`: tour-hint position first, then distance from
-  the robot), computed from the observation *text* the runner would send, rendered by
-  :class:`~clue.policy.prompts.Observation` and read back with
-  :func:`~clue.policy.rule.parse_observation`, with the ``tour hint:`` line shown at
-  every pick. It equals ``tsp``.
-* ``rule_policy_no_hint``: the same with no hint line, where the rule falls back to
-  the nearest candidate from the robot: nearest neighbour.
+  (:func:`clue.policy.rule.next_candidate`, what ``RulePolicy`` uses: earliest in the
+  tour first, then distance from the robot), read from the typed
+  :class:`~clue.policy.observation.Observation` the runner would build (its ``tour``
+  field, shown at every pick). It equals ``tsp``.
+* ``rule_policy_no_hint``: the same with no tour, where the rule falls back to the
+  nearest candidate from the robot: nearest neighbour.
 
 With an LLM (``--llm SPEC``, any :func:`clue.llm.factory.make_llm` spec):
 
@@ -50,13 +49,13 @@ import numpy as np
 import typer
 from numpy.typing import NDArray
 
-from clue.graph import Graph, quote_scene_text
 from clue.llm.base import LLM, LLMError, Message, Usage
 from clue.planning.tour import EXACT_LIMIT, Tour, plan_tour, tour_length
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.llm_policy import extract_json
-from clue.policy.prompts import Observation, PromptConfig, system_prompt, user_message
-from clue.policy.rule import parse_observation
+from clue.policy.observation import ActionOutcome, Evidence, NodeView, Observation, TourLeg
+from clue.policy.prompts import PromptConfig, system_prompt, user_message
+from clue.policy.rule import next_candidate
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -125,69 +124,78 @@ def nearest_neighbour_order(inst: Instance) -> list[int]:
     return order
 
 
-def observation_text(inst: Instance, robot_xy: NDArray[np.float64] | None = None,
-                     visited: Sequence[int] = (), hint: bool = True, step: int = 2,
-                     budget: int = 20, tour: Tour | None = None) -> str:
-    """The observation the runner would render right after ``query("barrel")`` found
-    the waypoints: candidate object nodes, a ``near_*`` region at each (the viewpoint
-    is the waypoint itself here), the ``start`` region, the robot, and (``hint``) the
-    tour-hint line with the optimal order. The ops are the query's (the ``start``
-    region came in an earlier step). ``visited`` waypoints are described as inspected,
-    with the robot at the last of them (ops are then left out: nothing reads them).
+def observation(inst: Instance, robot_xy: NDArray[np.float64] | None = None,
+                visited: Sequence[int] = (), hint: bool = True, step: int = 2,
+                budget: int = 20, tour: Tour | None = None) -> Observation:
+    """The observation the runner would build right after ``query("barrel")`` found the
+    waypoints: candidate object nodes, a ``near_*`` viewpoint at each (the viewpoint is
+    the waypoint itself here), the ``person`` region where the robot started, the robot,
+    and (``hint``) the tour legs of the optimal order over the candidates not yet
+    inspected. ``visited`` waypoints are inspected, with the robot at the last of them.
     ``tour`` is the optimal tour if the caller has it already."""
-    g = Graph()
-    g.add_region("start", (float(inst.start[0]), float(inst.start[1])),
-                 "where the robot started; free space")
-    g.flush_ops()
+    robot = inst.start if robot_xy is None else robot_xy
+    rx, ry = float(robot[0]), float(robot[1])
+    nodes = [NodeView("person", "region", "person", (float(inst.start[0]), float(inst.start[1])),
+                      note="where the robot started; the person waits here",
+                      distance_m=round(float(np.hypot(inst.start[0] - rx,
+                                                      inst.start[1] - ry)), 2))]
     for i, (name, p) in enumerate(zip(inst.names, inst.points, strict=True)):
         xy = (float(p[0]), float(p[1]))
-        desc = (f"candidate for {quote_scene_text(CONCEPT)} from the language-embedded map "
-                f"(confidence 0.80, 120 voxels)")
+        d = round(float(np.hypot(xy[0] - rx, xy[1] - ry)), 2)
+        ev = [Evidence(1, "map", f"map candidate for {CONCEPT!r} (confidence 0.80)")]
         if i in visited:
-            desc = "inspected; the VLM replied \"a barrel, no label visible\""
-        g.add_object(name, xy, desc)
-        g.add_region(f"near_{name}", xy, f"free space from which {name} can be inspected "
-                                         "and reached")
-        g.add_edge(name, f"near_{name}")
-    robot = inst.start if robot_xy is None else robot_xy
-    region = f"near_{inst.names[visited[-1]]}" if visited else "start"
-    g.set_robot((float(robot[0]), float(robot[1])), region=region)
+            ev.append(Evidence(step - 1, "vlm", "the VLM saw", "a barrel, no label visible"))
+        nodes.append(NodeView(name, "object", "candidate", xy,
+                              status="inspected" if i in visited else "unverified",
+                              label=CONCEPT, confidence=0.8, concepts=((CONCEPT, 0.8),),
+                              evidence=tuple(ev), links=(f"near_{name}",), distance_m=d))
+        nodes.append(NodeView(f"near_{name}", "region", "viewpoint", xy, links=(name,),
+                              distance_m=d, note=f"from here {name} can be inspected and reached"))
+    region = f"near_{inst.names[visited[-1]]}" if visited else "person"
     tour = tour or plan_tour(inst.start, inst.points)
-    obs = Observation(step=step, budget=budget, graph_state=g.render_state(),
-                      ops=[] if visited else g.flush_ops(),
-                      last_action=f'query(concept="{CONCEPT}")',
-                      result=f"query({quote_scene_text(CONCEPT)}) found {len(inst.names)} "
-                             f"candidate(s): {', '.join(inst.names)}",
-                      tour_hint=[inst.names[i] for i in tour.order] if hint else None,
-                      tour_length_m=tour.length if hint else None)
-    return obs.render()
+    legs: list[TourLeg] = []
+    if hint:  # the optimal order, less the legs already done (the runner skips them)
+        prev = (rx, ry)
+        for j in tour.order:
+            if j in visited:
+                continue
+            xy = (float(inst.points[j][0]), float(inst.points[j][1]))
+            legs.append(TourLeg(f"near_{inst.names[j]}",
+                                round(float(np.hypot(xy[0] - prev[0], xy[1] - prev[1])), 2),
+                                inst.names[j]))
+            prev = xy
+    last = ActionOutcome(f'query("{CONCEPT}")', "query", True,
+                         summary=f"found {len(inst.names)} candidate(s)",
+                         found=tuple(inst.names))
+    return Observation(step=step, budget=budget, robot_xy=(rx, ry), robot_region=region,
+                       nodes=tuple(nodes), last=None if visited else last, tour=tuple(legs))
+
+
+def observation_text(inst: Instance, hint: bool = True, **kw: Any) -> str:
+    """:func:`observation` as an LLM is sent it."""
+    return observation(inst, hint=hint, **kw).render(tour_hint=hint)
 
 
 def rule_policy_order(inst: Instance, hint: bool = True) -> list[int]:
-    """The rule policy's visiting order, one pick per rendered observation.
+    """The rule policy's visiting order, one pick per observation.
 
-    Each pick parses the observation text and takes the open candidate that
-    ``RulePolicy._next_candidate`` would: lowest position in the parsed tour hint, ties
-    (all of them, without a hint) broken by distance from the parsed robot position.
-    The hint line is in every observation here; in an episode the runner shows it only
-    right after the query and the rule policy keeps no copy, so there only its first
-    pick follows the hint and the rest are nearest-first.
+    Each pick is :func:`clue.policy.rule.next_candidate` on the open candidates of the
+    typed observation: the earliest in its tour, ties (all of them, without a tour)
+    broken by distance from the robot. The tour here is recomputed from the optimal
+    one at every pick, less what was visited; the policy also keeps the last tour it
+    was shown, so in an episode it follows the hint even where the runner omits it.
     """
     index = {name: i for i, name in enumerate(inst.names)}
     order: list[int] = []
     robot = inst.start
     tour = plan_tour(inst.start, inst.points)
     for step in range(len(inst.names)):
-        st = parse_observation(observation_text(inst, robot, order, hint=hint, step=2 + step,
-                                                tour=tour))
-        rank = {name: k for k, name in enumerate(st.tour)}
-        rx, ry = st.robot_xy
-        open_names = [n for n in inst.names if index[n] not in order and n in st.nodes]
-        pick = min(open_names, key=lambda n: (rank.get(n, len(rank)),
-                                              float(np.hypot(st.nodes[n].xy[0] - rx,
-                                                             st.nodes[n].xy[1] - ry))))
-        order.append(index[pick])
-        robot = inst.points[index[pick]]
+        obs = observation(inst, robot, order, hint=hint, step=2 + step, tour=tour)
+        open_nodes = [n for n in obs.with_role("candidate") if n.status == "unverified"]
+        pick = next_candidate(obs, open_nodes, obs.tour)
+        assert pick is not None
+        order.append(index[pick.name])
+        robot = inst.points[index[pick.name]]
     return order
 
 

@@ -1,8 +1,9 @@
 """Performance figures of the map and grounding (a section of ``clue bench perf``).
 
-Synthetic inputs keep the figures about the map alone: ray-cast RGB-D frames of a
-furnished box room with random 384-d patch features (the encoder is timed on its own),
-and synthetic maps of 10^5 / 10^6 voxels for the query. Times are medians over repeats
+Synthetic inputs keep the figures about the map alone: ray-cast RGB-D frames and
+instance masks of a furnished box room, encoded by the simulated encoder and fused
+(the encoder is also timed on its own), and synthetic maps of 10^5 / 10^6 voxels for
+the query. Times are medians over repeats
 after a warm-up.
 """
 
@@ -94,14 +95,15 @@ def _synthetic_map(n: int, rng: np.random.Generator) -> VoxelMap:
     return VoxelMap.from_arrays(DIM, 0.1, coords, feats, np.ones(n, np.float32))
 
 
-def _fusion_fps(frames: list[Frame], feats: list[NDArray[np.float32]], repeats: int) -> float:
+def _fusion_fps(frames: list[Frame], repeats: int) -> float:
+    """Frames per second through encoder and fusion (``LanguageMap.add_frame``)."""
     rates = []
     for _ in range(repeats):
-        lmap = LanguageMap(SimEncoder())
-        lmap.fuse(frames[0], feats[0])  # warm-up
+        lmap = LanguageMap(SimEncoder(_Appearances()))
+        lmap.add_frame(frames[0])  # warm-up
         t0 = time.perf_counter()
-        for f, x in zip(frames, feats, strict=True):
-            lmap.fuse(f, x)
+        for f in frames:
+            lmap.add_frame(f)
         rates.append(len(frames) / (time.perf_counter() - t0))
     return float(np.median(rates))
 
@@ -110,14 +112,16 @@ def map_perf(repeats: int = 5) -> dict[str, float | bool]:
     rng = np.random.default_rng(0)
     out: dict[str, float | bool] = {}
 
-    # Fusion: a walk around the room, looking around, with 40 x 30 patch features.
+    # Fusion: a walk around the room, looking around, with the default (pixel-aligned)
+    # simulated encoder; the encoder is also timed on its own.
     angles = np.linspace(0, 2 * np.pi, 48, endpoint=False)
     frames = [room_frame(_camera(4.0 + 1.5 * np.cos(a), 3.0 + 1.2 * np.sin(a), 3 * a))
               for a in angles]
-    feats = [rng.standard_normal((30, 40, DIM), dtype=np.float32) for _ in frames]
-    out["fusion_fps_320x240"] = round(_fusion_fps(frames, feats, repeats), 1)
+    out["fusion_fps_320x240"] = round(_fusion_fps(frames, repeats), 1)
     enc = SimEncoder(_Appearances())
     out["sim_encoder_ms"] = round(_median_ms(lambda: enc.encode_frame(frames[0]), 20), 2)
+    out["sim_encoder_rows"] = round(float(np.mean([len(enc.encode_frame(f).table)
+                                                   for f in frames])), 1)
 
     # Query: similarity to concept + 4 backgrounds, softmax, threshold.
     text = rng.standard_normal((5, DIM)).astype(np.float32)

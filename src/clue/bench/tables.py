@@ -1,13 +1,18 @@
 """Tables 1 and 2 of the paper from per-episode rows, as Markdown, CSV, JSON and rich.
 
-Table 1 (§5.3): rows are methods; success by task type as percentages, then actions,
-time, LLM calls/tokens and VLM calls/tokens as mean ± std over the method's episodes.
-Table 2 (§5.4): CLUE against DAAAM on the lab tasks only, success by type and model use.
+Table 1 (§5.3): rows are methods; success by task type as percentages with a 95 %
+Wilson score interval, then actions, time, LLM calls/tokens and VLM calls/tokens as
+mean ± std over the method's episodes (every seed of every task). Tokens are given as
+the total and split into prompt / completion. Table 2 (§5.4): CLUE against DAAAM on the
+lab tasks only, success by type and model use.
 
 Conventions, so that numbers can be compared with the paper's:
 
 - success counts every episode, crashed ones as failures; a task type with no
-  episodes is ``null`` in JSON and "–" in the tables (not 0%);
+  episodes is ``null`` in JSON and "–" in the tables (not 0%). Its interval is the
+  Wilson score interval (z = 1.96), which stays inside [0, 1] and is not degenerate at
+  0/n or n/n, unlike the normal approximation; episodes of one task under different
+  seeds are not independent trials, so read it as a lower bound on the uncertainty;
 - the other metrics average the episodes that measured them: one that raised before
   finishing has no action count and is left out of those means, not counted as zero;
 - std is the population standard deviation (ddof=0), so one episode gives ± 0.0;
@@ -41,33 +46,52 @@ METRICS: dict[str, tuple[str, float]] = {
     "time_s": ("time_s", 1.0),
     "llm_calls": ("llm_calls", 1.0),
     "llm_tokens_k": ("llm_tokens", 1000.0),
+    "llm_prompt_tokens_k": ("llm_prompt_tokens", 1000.0),
+    "llm_completion_tokens_k": ("llm_completion_tokens", 1000.0),
     "vlm_calls": ("vlm_calls", 1.0),
     "vlm_tokens_k": ("vlm_tokens", 1000.0),
+    "vlm_prompt_tokens_k": ("vlm_prompt_tokens", 1000.0),
+    "vlm_completion_tokens_k": ("vlm_completion_tokens", 1000.0),
+}
+# Table columns that show two metrics' means as "prompt / completion".
+SPLIT_COLUMNS: dict[str, tuple[str, str]] = {
+    "llm_split_k": ("llm_prompt_tokens_k", "llm_completion_tokens_k"),
+    "vlm_split_k": ("vlm_prompt_tokens_k", "vlm_completion_tokens_k"),
 }
 HEADERS: dict[str, str] = {
     "dis": "Dis.", "func": "Func.", "occl": "Occl.", "all": "All",
     "actions": "Actions", "time_s": "Time (s)", "llm_calls": "LLM Calls",
-    "llm_tokens_k": "LLM Tok. (k)", "vlm_calls": "VLM Calls", "vlm_tokens_k": "VLM Tok. (k)",
+    "llm_tokens_k": "LLM Tok. (k)", "llm_split_k": "LLM Prompt / Compl. (k)",
+    "vlm_calls": "VLM Calls", "vlm_tokens_k": "VLM Tok. (k)",
+    "vlm_split_k": "VLM Prompt / Compl. (k)",
 }
 TABLE1_COLUMNS: tuple[str, ...] = ("dis", "func", "occl", "all", "actions", "time_s",
-                                   "llm_calls", "llm_tokens_k", "vlm_calls", "vlm_tokens_k")
+                                   "llm_calls", "llm_tokens_k", "llm_split_k", "vlm_calls",
+                                   "vlm_tokens_k", "vlm_split_k")
 TABLE2_COLUMNS: tuple[str, ...] = ("dis", "func", "occl", "llm_calls", "llm_tokens_k",
-                                   "vlm_calls", "vlm_tokens_k")
+                                   "llm_split_k", "vlm_calls", "vlm_tokens_k", "vlm_split_k")
+LLM_TOKEN_COLUMNS = ("llm_tokens_k", "llm_split_k")  # what the estimate mark applies to
+VLM_TOKEN_COLUMNS = ("vlm_tokens_k", "vlm_split_k")
+Z95 = 1.959963984540054  # the normal quantile of 0.975
 TABLE2_METHODS: tuple[str, ...] = ("clue", "daaam")
 LAB_ENV = "lab"  # Table 2 uses the tasks of this environment only, as in the paper
-DISPLAY: dict[str, str] = {"clue": "CLUE", "oracle": "Oracle", "nlmaps": "NLMaps",
-                           "daaam": "DAAAM"}
 NONE_MARK = "–"
 EST_MARK = "†"
 ESTIMATE_NOTE = (f"{EST_MARK} Token counts are estimates: counted locally with the "
                  "o200k_base tokenizer, not reported by an API.")
 TYPES_NOTE = ("Success by task type: object disambiguation (Dis.), functional inference "
-              "(Func.), occlusion reasoning (Occl.); other columns are mean ± std (population) "
-              "over each method's episodes.")
+              "(Func.), occlusion reasoning (Occl.), with the 95 % Wilson score interval in "
+              "brackets; other columns are mean ± std (population) over each method's "
+              "episodes; Prompt / Compl. splits the mean tokens into those sent and those "
+              "generated.")
 
 
 def display_name(method: str) -> str:
-    return DISPLAY.get(method, method)
+    """The name the paper prints (from the method registry), else ``method`` itself."""
+    from clue.baselines import REGISTRY
+
+    entry = REGISTRY.get(method)
+    return entry.display if entry is not None else method
 
 
 # --------------------------------------------------------------------------- numbers
@@ -81,8 +105,28 @@ def _mean_std(values: Sequence[float]) -> dict[str, float | None]:
     return {"mean": m, "std": math.sqrt(var)}
 
 
+def wilson_interval(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
+    """The Wilson score interval of a binomial proportion ``successes / n``."""
+    if n <= 0:
+        raise ValueError("the Wilson interval needs at least one trial")
+    if not 0 <= successes <= n:
+        raise ValueError(f"successes must lie in [0, {n}], got {successes}")
+    p, z2 = successes / n, z * z
+    denom = 1.0 + z2 / n
+    centre = (p + z2 / (2 * n)) / denom
+    half = z * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / denom
+    # Exact at the ends: 0/n has lower bound 0 and n/n upper bound 1 (no rounding fuzz).
+    lo = 0.0 if successes == 0 else max(0.0, centre - half)
+    hi = 1.0 if successes == n else min(1.0, centre + half)
+    return lo, hi
+
+
 def _rate(rows: Sequence[EpisodeRecord]) -> float | None:
     return sum(r.success for r in rows) / len(rows) if rows else None
+
+
+def _ci(rows: Sequence[EpisodeRecord]) -> list[float] | None:
+    return list(wilson_interval(sum(r.success for r in rows), len(rows))) if rows else None
 
 
 def _method_order(rows: Iterable[EpisodeRecord], methods: Sequence[str]) -> list[str]:
@@ -92,19 +136,25 @@ def _method_order(rows: Iterable[EpisodeRecord], methods: Sequence[str]) -> list
 
 
 def aggregate(rows: Sequence[EpisodeRecord], methods: Sequence[str]) -> dict[str, Any]:
-    """``{method: {"success": {...}, "actions": {"mean", "std"}, ..., "episodes",
-    "tokens_estimated"}}``: the Table 1 numbers (and, given lab rows, Table 2's)."""
+    """``{method: {"success": {...}, "success_ci95": {...}, "success_n": {...},
+    "actions": {"mean", "std"}, ..., "episodes", "seeds", "tokens_estimated"}}``: the
+    Table 1 numbers (and, given lab rows, Table 2's). ``success_ci95`` maps the keys of
+    ``success`` to ``[lo, hi]`` (or null), ``success_n`` to ``[successes, episodes]``."""
     out: dict[str, Any] = {}
     for method in _method_order(rows, methods):
         mine = [r for r in rows if r.method == method]
-        success: dict[str, float | None] = {
-            key: _rate([r for r in mine if r.type == t]) for key, t in SUCCESS_KEYS.items()}
-        success["all"] = _rate(mine)
-        entry: dict[str, Any] = {"success": success}
+        groups = {key: [r for r in mine if r.type == t] for key, t in SUCCESS_KEYS.items()}
+        groups["all"] = mine
+        entry: dict[str, Any] = {
+            "success": {k: _rate(g) for k, g in groups.items()},
+            "success_ci95": {k: _ci(g) for k, g in groups.items()},
+            "success_n": {k: [sum(r.success for r in g), len(g)] for k, g in groups.items()},
+        }
         for key, (attr, div) in METRICS.items():
             vals = [float(v) / div for r in mine if (v := getattr(r, attr)) is not None]
             entry[key] = _mean_std(vals)
         entry["episodes"] = len(mine)
+        entry["seeds"] = len({r.seed for r in mine})
         entry["tokens_estimated"] = any(r.llm_tokens_estimated or r.vlm_tokens_estimated
                                         for r in mine)
         out[method] = entry
@@ -135,11 +185,26 @@ def fmt_pct(x: float | None) -> str:
     return NONE_MARK if x is None else f"{100.0 * x:.1f}%"
 
 
+def fmt_pct_ci(x: float | None, ci: Sequence[float] | None) -> str:
+    """``"66.7% [21–94]"``: the rate and its interval in whole percent."""
+    if x is None or ci is None:
+        return NONE_MARK
+    return f"{fmt_pct(x)} [{100.0 * ci[0]:.0f}–{100.0 * ci[1]:.0f}]"
+
+
 def fmt_mean_std(ms: dict[str, float | None]) -> str:
     m, s = ms["mean"], ms["std"]
     if m is None or s is None:
         return NONE_MARK
     return f"{m:.1f} ± {s:.1f}"
+
+
+def fmt_split(prompt: dict[str, float | None], completion: dict[str, float | None]) -> str:
+    """``"4.9 / 0.8"``: mean prompt and completion tokens (k)."""
+    p, c = prompt["mean"], completion["mean"]
+    if p is None or c is None:
+        return NONE_MARK
+    return f"{p:.1f} / {c:.1f}"
 
 
 def table_cells(agg: dict[str, Any], columns: Sequence[str],
@@ -152,10 +217,16 @@ def table_cells(agg: dict[str, Any], columns: Sequence[str],
         cells = [display_name(method)]
         for col in columns:
             if col in entry["success"]:
-                cells.append(fmt_pct(entry["success"][col]))
+                cells.append(fmt_pct_ci(entry["success"][col],
+                                        entry.get("success_ci95", {}).get(col)))
                 continue
-            cell = fmt_mean_std(entry[col])
-            if (col == "llm_tokens_k" and llm_est) or (col == "vlm_tokens_k" and vlm_est):
+            if col in SPLIT_COLUMNS:
+                p, c = SPLIT_COLUMNS[col]
+                cell = fmt_split(entry[p], entry[c])
+            else:
+                cell = fmt_mean_std(entry[col])
+            if cell != NONE_MARK and ((col in LLM_TOKEN_COLUMNS and llm_est)
+                                      or (col in VLM_TOKEN_COLUMNS and vlm_est)):
                 cell += EST_MARK
             cells.append(cell)
         out.append(cells)
@@ -187,19 +258,33 @@ def markdown_table(agg: dict[str, Any], columns: Sequence[str], caption: str,
 
 def _episode_counts(agg: dict[str, Any]) -> str:
     counts = {e["episodes"] for e in agg.values()}
-    return str(counts.pop()) if len(counts) == 1 else "varying numbers of"
+    seeds = {e.get("seeds", 1) for e in agg.values()}
+    n = str(counts.pop()) if len(counts) == 1 else "varying numbers of"
+    if len(seeds) == 1 and (k := seeds.pop()) > 1:
+        n += f" ({k} seeds per task)"
+    return n
 
 
-def table1_caption(agg: dict[str, Any], llm: str = "", vlm: str = "") -> str:
-    backend = f" LLM: `{llm}`, VLM: `{vlm}`." if llm or vlm else ""
+def _run_note(llm: str, vlm: str, budget: int | None) -> str:
+    parts = []
+    if budget is not None:
+        parts.append(f"Action budget N = {budget}.")
+    if llm or vlm:
+        parts.append(f"LLM: `{llm}`, VLM: `{vlm}`.")
+    return "".join(f" {p}" for p in parts)
+
+
+def table1_caption(agg: dict[str, Any], llm: str = "", vlm: str = "",
+                   budget: int | None = None) -> str:
     return (f"**Table 1.** Baseline comparison over {_episode_counts(agg)} episodes per "
-            f"method. {TYPES_NOTE}{backend}")
+            f"method. {TYPES_NOTE}{_run_note(llm, vlm, budget)}")
 
 
-def table2_caption(agg: dict[str, Any], llm: str = "", vlm: str = "") -> str:
-    backend = f" LLM: `{llm}`, VLM: `{vlm}`." if llm or vlm else ""
+def table2_caption(agg: dict[str, Any], llm: str = "", vlm: str = "",
+                   budget: int | None = None) -> str:
     return (f"**Table 2.** Map retrieval: CLUE and DAAAM on the {LAB_ENV} tasks only "
-            f"({_episode_counts(agg)} episodes per method). {TYPES_NOTE}{backend}")
+            f"({_episode_counts(agg)} episodes per method). {TYPES_NOTE}"
+            f"{_run_note(llm, vlm, budget)}")
 
 
 # --------------------------------------------------------------------------- files
@@ -213,13 +298,18 @@ def aggregate_csv_rows(agg: dict[str, Any], columns: Sequence[str]) -> list[dict
     """Machine-readable table rows: plain numbers (fractions, k tokens), no formatting."""
     out = []
     for method, e in agg.items():
-        row: dict[str, Any] = {"method": method, "episodes": e["episodes"]}
+        row: dict[str, Any] = {"method": method, "episodes": e["episodes"],
+                               "seeds": e.get("seeds", 1)}
         for col in columns:
             if col in e["success"]:
                 row[f"success_{col}"] = e["success"][col]
+                ci = e.get("success_ci95", {}).get(col)
+                row[f"success_{col}_ci95_lo"] = None if ci is None else ci[0]
+                row[f"success_{col}_ci95_hi"] = None if ci is None else ci[1]
             else:
-                row[f"{col}_mean"] = e[col]["mean"]
-                row[f"{col}_std"] = e[col]["std"]
+                for key in _metric_keys(col):
+                    row[f"{key}_mean"] = e[key]["mean"]
+                    row[f"{key}_std"] = e[key]["std"]
         row["tokens_estimated"] = e["tokens_estimated"]
         out.append(row)
     return out
@@ -233,13 +323,19 @@ def _write_csv(path: Path, rows: list[dict[str, Any]], fields: Sequence[str]) ->
             w.writerow({k: _csv_value(r.get(k)) for k in fields})
 
 
+def _metric_keys(col: str) -> tuple[str, ...]:
+    """The :data:`METRICS` keys behind a table column."""
+    return SPLIT_COLUMNS.get(col, (col,))
+
+
 def _agg_fields(columns: Sequence[str]) -> list[str]:
-    fields = ["method", "episodes"]
+    fields = ["method", "episodes", "seeds"]
     for col in columns:
         if col in SUCCESS_KEYS or col == "all":
-            fields.append(f"success_{col}")
+            fields += [f"success_{col}", f"success_{col}_ci95_lo", f"success_{col}_ci95_hi"]
         else:
-            fields += [f"{col}_mean", f"{col}_std"]
+            for key in _metric_keys(col):
+                fields += [f"{key}_mean", f"{key}_std"]
     return [*fields, "tokens_estimated"]
 
 
@@ -255,11 +351,12 @@ def write_outputs(results: BenchResults, out_dir: Path) -> dict[str, Path]:
     paths = {name: out_dir / name for name in
              ("table1.md", "table2.md", "episodes.csv", "table1.csv", "table2.csv",
               "results.json")}
+    budget = results.meta.get("budget")
     paths["table1.md"].write_text(markdown_table(
-        agg1, TABLE1_COLUMNS, table1_caption(agg1, results.llm, results.vlm), rows),
+        agg1, TABLE1_COLUMNS, table1_caption(agg1, results.llm, results.vlm, budget), rows),
         encoding="utf-8")
     paths["table2.md"].write_text(markdown_table(
-        agg2, TABLE2_COLUMNS, table2_caption(agg2, results.llm, results.vlm), rows),
+        agg2, TABLE2_COLUMNS, table2_caption(agg2, results.llm, results.vlm, budget), rows),
         encoding="utf-8")
     ep_fields = list(EpisodeRecord.__dataclass_fields__)
     _write_csv(paths["episodes.csv"], [asdict(r) for r in rows], ep_fields)
@@ -309,7 +406,8 @@ def print_tables(results: BenchResults, console: Console) -> None:
             console.print(f"[dim]{title}: no episodes of "
                           f"{' or '.join(map(display_name, TABLE2_METHODS))}[/]")
             continue
-        note = f"{_episode_counts(agg)} episodes per method; mean ± std"
+        note = (f"{_episode_counts(agg)} episodes per method; success with its 95 % Wilson "
+                "interval in brackets; mean ± std; prompt / completion tokens as means")
         if _any_estimated(agg):
             note += "\n" + ESTIMATE_NOTE
         console.print(rich_table(agg, cols, title, note, rows))

@@ -63,10 +63,13 @@ class AnswerSuccess(_Strict):
 
 
 class HeldSuccess(_Strict):
-    """At the end the robot holds one of ``objects`` (and has answered)."""
+    """At the end the robot holds one of ``objects``, or has put it down at the person
+    (within ``radius`` m of where the robot started, where the person waits), and has
+    answered: "bring me X" is done either way."""
 
     kind: Literal["held"]
     objects: list[str] = Field(min_length=1)
+    radius: float = Field(default=1.0, gt=0)
 
 
 class PlacedSuccess(_Strict):
@@ -239,19 +242,29 @@ def _footprint_distance(truth: GroundTruth, a: str, b: str) -> float:
     return float(fp(a).distance(fp(b)))
 
 
+def _moved(truth: GroundTruth, name: str) -> bool:
+    """Whether an object is away from where the scene put it (the robot moved it)."""
+    o = truth.object(name)
+    pos = truth.state(name).position
+    return bool(np.hypot(pos[0] - o.pose.x, pos[1] - o.pose.y) > 0.05)
+
+
 def _one_of(names: Sequence[str]) -> str:
     return names[0] if len(names) == 1 else "one of " + ", ".join(names)
 
 
 def grade(task: Task, truth: GroundTruth, answered: bool,
-          referents: Sequence[tuple[float, float]]) -> Grade:
+          referents: Sequence[tuple[float, float]],
+          person_xy: tuple[float, float] | None = None) -> Grade:
     """Check an episode's end state against the task's success condition.
 
     ``referents`` are the map-frame x, y of the graph nodes the answer names. An
     ``answer`` task succeeds iff there is at least one referent and every referent
     resolves to a listed object; ``held`` and ``placed`` tasks look at the world (the
     answer must still have been given, but where its nodes point does not matter: a
-    carried object has left the spot its node marks).
+    carried object has left the spot its node marks). ``person_xy`` is where the person
+    waits (the robot's start): a ``held`` task also succeeds when the object was put
+    down there.
     """
     resolved = [resolve_referent(truth, xy) for xy in referents]
     s = task.success
@@ -274,6 +287,13 @@ def grade(task: Task, truth: GroundTruth, answered: bool,
         held = truth.held_object()
         if held in s.objects:
             return Grade(True, f"the robot holds {held}", resolved)
+        if person_xy is not None:
+            for name in s.objects:
+                st = truth.state(name)
+                d = float(np.hypot(st.position[0] - person_xy[0], st.position[1] - person_xy[1]))
+                if not st.held and d <= s.radius and _moved(truth, name):
+                    return Grade(True, f"{name} was handed over: it rests {d:.2f} m from the "
+                                       "person", resolved)
         what = "nothing" if held is None else held
         return Grade(False, f"the robot holds {what}, not {_one_of(s.objects)}", resolved)
     # placed

@@ -74,13 +74,17 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
     else:
         xy = list(lmap.last_xy or (0.0, 0.0))
     result = ground(lmap, concept, np.array(xy))
-    t = Table("id", "name", "centroid (x, y, z)", "size", "confidence", "viewpoint (x, y)",
-              title=f"{concept!r} in {mapfile.name}: {len(result.candidates)} candidates")
-    for c in result.candidates:
+    t = Table("id", "name", "focus (x, y, z)", "extent w×d×h (m)", "voxels", "confidence",
+              "viewpoint (x, y)",
+              title=f"{concept!r} in {mapfile.name}: {len(result.candidates)} candidates"
+                    + (f", {len(result.weak)} weak" if result.weak else ""))
+    for c in [*result.candidates, *result.weak]:
         v = c.viewpoint_xy
-        vp = "-" if v is None else f"({v[0]:.2f}, {v[1]:.2f})"
-        t.add_row(str(c.id), c.name, "({:.2f}, {:.2f}, {:.2f})".format(*c.centroid_xyz),
-                  str(c.size), f"{c.confidence:.2f}", vp)
+        vp = f"- ({c.viewpoint_why})" if v is None else f"({v[0]:.2f}, {v[1]:.2f})"
+        t.add_row(str(c.id), c.name + (" (weak)" if c.weak else ""),
+                  "({:.2f}, {:.2f}, {:.2f})".format(*c.focus_xyz),
+                  "{:.2f}×{:.2f}×{:.2f}".format(*c.extent), str(c.size),
+                  f"{c.confidence:.2f}", vp)
     console.print(t)
     if result.candidates:
         console.print(f"tour from ({xy[0]:.2f}, {xy[1]:.2f}): "

@@ -16,10 +16,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
 
 from clue import __version__
 from clue.mapping.encoders import Encoder, encoder_from_spec
+from clue.mapping.encoders.base import FeatureImage
 from clue.mapping.occupancy import OccupancyMap
 from clue.mapping.query import QueryConfig, QueryResult, query_map, query_texts
 from clue.mapping.voxel_map import FusionStats, VoxelMap
@@ -66,9 +66,9 @@ class LanguageMap:
         """Encode one frame and fuse it into the voxels and the grid."""
         return self.fuse(frame, self.encoder.encode_frame(frame))
 
-    def fuse(self, frame: Frame, patch_features: NDArray[np.floating]) -> FusionStats:
+    def fuse(self, frame: Frame, feats: FeatureImage) -> FusionStats:
         """Fuse a frame whose features are already computed."""
-        stats = self.voxels.integrate(frame, patch_features)
+        stats = self.voxels.integrate(frame, feats)
         self.occupancy.integrate(frame)
         self.frames += 1
         self.last_xy = (float(frame.cam_to_world[0, 3]), float(frame.cam_to_world[1, 3]))

@@ -1,8 +1,10 @@
 """The 2D traversability grid the robot builds from its own depth rays.
 
 Per frame, every sampled ray votes: the cell of an endpoint between ``floor_max`` and
-``robot_height`` is an obstacle; the cells the ray crosses below ``robot_height`` (and
-the endpoint cell of a floor hit) are free. An obstacle vote beats a free vote within
+``robot_height`` is an obstacle; the cells the ray crosses within ``free_band`` of the
+floor (and the endpoint cell of a floor hit) are free. A ray higher up says nothing about
+the column below it: one passing over a bin to the wall behind must not clear the bin's
+far side, or a viewpoint could be planned behind it. An obstacle vote beats a free vote within
 a frame; across frames a cell is occupied while its obstacle votes are at least
 ``occupied_ratio`` of its free votes, so an object that moves away is cleared after a
 few looks. The robot's own footprint is free wherever a frame was taken: it stood
@@ -23,12 +25,14 @@ class OccupancyMap:
 
     def __init__(self, resolution: float = 0.1, floor_max: float = 0.1,
                  robot_height: float = 1.2, robot_radius: float = 0.35, stride: int = 4,
-                 max_depth: float = 10.0, occupied_ratio: float = 0.5) -> None:
+                 max_depth: float = 10.0, occupied_ratio: float = 0.5,
+                 free_band: float = 0.3) -> None:
         if resolution <= 0 or stride < 1 or robot_height <= floor_max:
             raise ValueError("need resolution > 0, stride >= 1 and robot_height > floor_max")
         self.resolution, self.floor_max, self.robot_height = resolution, floor_max, robot_height
         self.robot_radius, self.stride, self.max_depth = robot_radius, stride, max_depth
         self.occupied_ratio = occupied_ratio
+        self.free_band = free_band
         self.origin = np.zeros(2)  # lower-left corner of cell (0, 0)
         self.free_votes = np.zeros((0, 0), np.float32)
         self.occ_votes = np.zeros((0, 0), np.float32)
@@ -77,7 +81,9 @@ class OccupancyMap:
         first = np.cumsum(n) - n
         k = np.arange(total) - np.repeat(first, n)
         t = (k / np.repeat(np.maximum(n, 1), n)) * np.repeat(t_end, n)
-        return cam[None, :2] + t[:, None] * delta[ray, :2]
+        # Only where the ray runs close to the floor does it show the whole column free.
+        low = cam[2] + t * delta[ray, 2] <= self.floor_max + self.free_band
+        return cam[None, :2] + t[low, None] * delta[ray[low], :2]
 
     def _footprint(self, xy: NDArray[np.float64]) -> NDArray[np.float64]:
         r = self.robot_radius

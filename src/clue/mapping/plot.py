@@ -47,16 +47,23 @@ def save_grounding_png(lmap: LanguageMap, result: GroundingResult, path: str | P
     rx, ry = result.robot_xy
     ax.plot(rx, ry, marker="o", ms=9, color="limegreen", mec="black", zorder=5)
     by_id = {c.id: c for c in result.candidates}
-    for cand in result.candidates:
-        cx, cy, _ = cand.centroid_xyz
-        ax.plot(cx, cy, marker="X", ms=9, color="red", mec="black", zorder=4)
-        ax.annotate(f"{cand.id}: {cand.confidence:.2f}", (cx, cy), xytext=(4, 4),
-                    textcoords="offset points", fontsize=7, color="darkred", zorder=6)
+    for cand in [*result.candidates, *result.weak]:
+        # The focus point (on the object), its extent as a box, the viewpoint joined to it.
+        cx, cy, _ = cand.focus_xyz
+        colour = "grey" if cand.weak else "red"
+        ax.plot(cx, cy, marker="X", ms=9, color=colour, mec="black", zorder=4)
+        ew, ed, _ = cand.extent
+        ccx, ccy, _ = cand.centroid_xyz
+        ax.add_patch(plt.Rectangle((ccx - ew / 2, ccy - ed / 2), ew, ed, fill=False, lw=0.8,
+                                   ec=colour, zorder=3))
+        tag = f"{cand.id}: {cand.confidence:.2f}" + (" weak" if cand.weak else "")
+        ax.annotate(tag, (cx, cy), xytext=(4, 4), textcoords="offset points", fontsize=7,
+                    color="dimgrey" if cand.weak else "darkred", zorder=6)
         if cand.viewpoint_xy is not None:
             vx, vy = cand.viewpoint_xy
-            ax.plot([cx, vx], [cy, vy], color="red", lw=0.8, ls=":", zorder=3)
+            ax.plot([cx, vx], [cy, vy], color=colour, lw=0.8, ls=":", zorder=3)
             ax.plot(vx, vy, marker="s", ms=6, color="gold", mec="black", zorder=4)
-    stops = [(rx, ry)] + [by_id[i].viewpoint_xy or by_id[i].centroid_xyz[:2]
+    stops = [(rx, ry)] + [by_id[i].viewpoint_xy or by_id[i].focus_xy
                           for i in result.tour_order]
     if len(stops) > 1:
         sx, sy = zip(*stops, strict=True)
@@ -64,7 +71,8 @@ def save_grounding_png(lmap: LanguageMap, result: GroundingResult, path: str | P
                 label=f"tour {result.tour_length:.1f} m")
         ax.legend(loc="upper right", fontsize=7)
     n = len(result.candidates)
-    ax.set_title(f"{result.concept!r}: {n} candidate{'s' * (n != 1)}")
+    weak = f", {len(result.weak)} weak" if result.weak else ""
+    ax.set_title(f"{result.concept!r}: {n} candidate{'s' * (n != 1)}{weak}")
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")

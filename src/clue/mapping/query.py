@@ -33,8 +33,14 @@ class QueryConfig:
     background: tuple[str, ...] = DEFAULT_BACKGROUND
     temperature: float = 0.1
     threshold: float = 0.5
-    eps: float = 0.35  # 3.5 voxels: bridges the holes noise leaves in one object
-    min_samples: int = 4
+    # Neighbours within eps are one object: 0.18 m joins voxels touching by a face, an
+    # edge or a corner (0.1 m voxels), so a gap of one empty voxel separates two objects.
+    eps: float = 0.18
+    # Hit-weighted, in half voxels: three halves, e.g. two well-seen voxels, make an object.
+    min_samples: int = 3
+    hits_full: float = 30.0  # a voxel seen by this many pixels counts fully in min_samples
+    split_cosine: float = 0.9  # two parts whose mean features differ more are two objects
+    min_part: int = 6  # voxels each part of a feature split must have
 
     def backgrounds_for(self, concept: str) -> list[str]:
         """Background concepts minus the concept itself (querying "floor" against
@@ -45,12 +51,23 @@ class QueryConfig:
 
 @dataclass(frozen=True)
 class Cluster:
-    """A DBSCAN cluster of retained voxels: the paper's (x_m, y_m, n_m, kappa_m)."""
+    """One object-sized group of retained voxels: the paper's (x_m, y_m, n_m, kappa_m),
+    plus what grounding needs to act on it.
+
+    ``focus`` is a robust centre that lies on one of its confident voxels (so bleeding
+    onto a wall or the floor behind the object does not pull it off the object);
+    ``extent`` the robust size (x, y, z) in metres; ``base_z``/``top_z`` the height span.
+    """
 
     centroid: tuple[float, float, float]
     size: int  # voxels
     confidence: float  # mean kappa over its voxels
     rows: NDArray[np.intp]  # the voxels' rows in the map
+    focus: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    extent: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    base_z: float = 0.0
+    top_z: float = 0.0
+    weight: float = 0.0  # hit-weighted evidence (pixels seen, capped per voxel)
 
 
 @dataclass(frozen=True)
@@ -108,33 +125,147 @@ def confidence(features: NDArray[np.float16], inv_norm: NDArray[np.float32],
 
 
 def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
-                   rows: NDArray[np.intp], eps: float, min_samples: int) -> list[Cluster]:
-    """DBSCAN over retained voxel centres; noise points form no cluster."""
+                   rows: NDArray[np.intp], eps: float, min_samples: int,
+                   hits: NDArray[np.floating] | None = None, hits_full: float = 30.0,
+                   features: NDArray[np.floating] | None = None,
+                   split_cosine: float = 0.9, min_part: int = 6) -> list[Cluster]:
+    """Retained voxels into object-sized clusters, most confident first.
+
+    1. DBSCAN over voxel centres with each voxel weighted by how well it was seen
+       (``hits / hits_full``, capped at 1; ``min_samples`` counts half voxels), so a
+       small object seen closely is one
+       cluster of two or three voxels while a speck seen by a few pixels is noise.
+       ``eps`` of one voxel diagonal means any gap splits two objects.
+    2. A cluster whose voxels carry clearly different features (a backpack touching a
+       duffel bag, both retained for "bag") is split in two by 2-means on the unit
+       features, when the two means differ (cosine < ``split_cosine``) and both parts
+       are spatially coherent, repeatedly.
+    """
     if len(points) == 0:
         return []
     from sklearn.cluster import DBSCAN
 
-    labels = DBSCAN(eps=eps, min_samples=min_samples).fit_predict(points)
-    ok = labels >= 0
-    if not ok.any():
-        return []
-    lab, pts, kap, rws = labels[ok], np.asarray(points, np.float64)[ok], kappa[ok], rows[ok]
-    m = int(lab.max()) + 1
-    size = np.bincount(lab, minlength=m)
+    pts = np.asarray(points, np.float64)
+    kap = np.asarray(kappa, np.float64)
+    w = (np.ones(len(pts)) if hits is None
+         else np.clip(np.asarray(hits, np.float64) / hits_full, 0.05, 1.0))
+    # DBSCAN counts weights against an integer: a fully seen voxel weighs two halves.
+    labels = DBSCAN(eps=eps, min_samples=min_samples).fit_predict(pts, sample_weight=2 * w)
+    groups = [np.flatnonzero(labels == k) for k in range(int(labels.max()) + 1)]
+    if features is not None:
+        groups = [part for g in groups
+                  for part in _split_by_features(g, pts, features, eps, split_cosine, min_part)]
+    groups = _absorb_fragments([g for g in groups if len(g)], pts)
+    clusters = [_describe(g, pts, kap, w, rows) for g in groups]
+    clusters.sort(key=lambda c: -c.confidence)
+    return clusters
+
+
+def _absorb_fragments(groups: list[NDArray[np.intp]], pts: NDArray[np.float64]
+                      ) -> list[NDArray[np.intp]]:
+    """A small group lying inside a much larger one's box is a fragment of it (a patch
+    of the desk top where a laptop's features mixed in), not an object of its own."""
+    groups = sorted(groups, key=len, reverse=True)
+    boxes = [(pts[g].min(axis=0) - 0.05, pts[g].max(axis=0) + 0.05) for g in groups]
+    keep: list[list[NDArray[np.intp]]] = []
+    owner: list[int] = []
+    for i, g in enumerate(groups):
+        c = np.median(pts[g], axis=0)
+        host = next((j for j, k in enumerate(owner)
+                     if len(g) * 3 < len(groups[k])
+                     and np.all(c >= boxes[k][0]) and np.all(c <= boxes[k][1])), None)
+        if host is None:
+            keep.append([g])
+            owner.append(i)
+        else:
+            keep[host].append(g)
+    return [np.concatenate(parts) if len(parts) > 1 else parts[0] for parts in keep]
+
+
+def _split_by_features(idx: NDArray[np.intp], pts: NDArray[np.float64],
+                       features: NDArray[np.floating], eps: float, split_cosine: float,
+                       min_part: int, depth: int = 0) -> list[NDArray[np.intp]]:
+    """``idx`` as one group, or split where its features fall into two clear kinds."""
+    if len(idx) < 2 * min_part or depth >= 3:
+        return [idx]
+    f = np.asarray(features[idx], np.float32)
+    f = f / np.maximum(np.linalg.norm(f, axis=1, keepdims=True), 1e-6)
+    # 2-means from the two most different voxels (deterministic, no random restarts).
+    a = int(np.argmin(f @ f.mean(axis=0)))
+    b = int(np.argmin(f @ f[a]))
+    ca, cb = f[a].copy(), f[b].copy()
+    side = np.zeros(len(f), bool)
+    for _ in range(10):
+        new = (f @ cb) > (f @ ca)
+        if new.sum() in (0, len(f)):
+            return [idx]
+        ca, cb = f[~new].mean(axis=0), f[new].mean(axis=0)
+        if np.array_equal(new, side):
+            break
+        side = new
+    na, nb = np.linalg.norm(ca), np.linalg.norm(cb)
+    cos = float(ca @ cb) / max(float(na * nb), 1e-9)
+    if min(int(side.sum()), int((~side).sum())) < min_part or cos >= split_cosine:
+        return [idx]
+    # Each kind must also be made of places of its own (two toolboxes on a workbench),
+    # not noise sprinkled through one object: most of its voxels lie in connected
+    # pieces of at least ``min_part`` voxels. Crumbs left between the pieces are dropped.
+    out: list[NDArray[np.intp]] = []
+    for part in (idx[~side], idx[side]):
+        lab = _components(pts[part], eps)
+        sizes = np.bincount(lab)
+        big = np.flatnonzero(sizes >= min_part)
+        if sizes[big].sum() < 0.7 * len(part):
+            return [idx]
+        for k in big:
+            out += _split_by_features(part[lab == k], pts, features, eps, split_cosine,
+                                      min_part, depth + 1)
+    return out
+
+
+def _components(pts: NDArray[np.float64], eps: float) -> NDArray[np.intp]:
+    """Connected-component label of each point, neighbours within ``eps``."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+
+    pairs = cKDTree(pts).query_pairs(eps, output_type="ndarray")
+    adj = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])),
+                     shape=(len(pts), len(pts)))
+    _, lab = connected_components(adj, directed=False)
+    return np.asarray(lab, np.intp)
+
+
+def _describe(g: NDArray[np.intp], pts: NDArray[np.float64], kap: NDArray[np.float64],
+              w: NDArray[np.float64], rows: NDArray[np.intp]) -> Cluster:
+    p, k, wt = pts[g], kap[g], w[g]
     # Confidence-weighted centroid: voxels where a patch bled onto the wall or floor
     # behind an object are retained with lower confidence, and pull the centre less.
-    w = np.square(np.asarray(kap, np.float64))
-    wsum = np.bincount(lab, weights=w, minlength=m)
-    sums = np.stack([np.bincount(lab, weights=w * pts[:, i], minlength=m) for i in range(3)], 1)
-    cen = sums / wsum[:, None]
-    conf = np.bincount(lab, weights=kap, minlength=m) / size
-    order = np.argsort(-conf, kind="stable")
-    members = np.argsort(lab, kind="stable")
-    starts = np.concatenate([[0], np.cumsum(size)])
-    return [Cluster(centroid=(float(cen[c, 0]), float(cen[c, 1]), float(cen[c, 2])),
-                    size=int(size[c]), confidence=float(conf[c]),
-                    rows=rws[members[starts[c]:starts[c + 1]]])
-            for c in order]
+    cw = np.square(k) * wt
+    cen = (p * cw[:, None]).sum(axis=0) / max(cw.sum(), 1e-12)
+    # Focus: among the most confident half, a well-seen voxel near their weighted
+    # median, so it sits on the object itself: on a solid part of it, not on a voxel
+    # that a thin rail only grazes (a marker there would land on the wall behind).
+    conf = k >= np.quantile(k, 0.5)
+    cand = p[conf]
+    med = np.array([_weighted_median(cand[:, i], cw[conf]) for i in range(3)])
+    near = np.linalg.norm(cand - med, axis=1)
+    focus = cand[int(np.argmax(wt[conf] * np.square(k[conf]) / (1.0 + near / 0.15)))]
+    lo = np.quantile(p, 0.03, axis=0) if len(p) > 10 else p.min(axis=0)
+    hi = np.quantile(p, 0.97, axis=0) if len(p) > 10 else p.max(axis=0)
+    ext = hi - lo + 0.1  # voxel centres: add one voxel of thickness
+    return Cluster(centroid=(float(cen[0]), float(cen[1]), float(cen[2])), size=len(g),
+                   confidence=float(k.mean()), rows=rows[g],
+                   focus=(float(focus[0]), float(focus[1]), float(focus[2])),
+                   extent=(float(ext[0]), float(ext[1]), float(ext[2])),
+                   base_z=float(max(lo[2] - 0.05, 0.0)), top_z=float(hi[2] + 0.05),
+                   weight=float(wt.sum()))
+
+
+def _weighted_median(v: NDArray[np.float64], w: NDArray[np.float64]) -> float:
+    order = np.argsort(v)
+    cum = np.cumsum(w[order])
+    return float(v[order][int(np.searchsorted(cum, cum[-1] / 2))])
 
 
 def relevant_voxels(vmap: VoxelMap, text: NDArray[np.floating], config: QueryConfig
@@ -151,7 +282,9 @@ def query_map(vmap: VoxelMap, concept: str, text: NDArray[np.floating],
     :func:`query_texts` (the concept first, then its background concepts)."""
     kappa, retained = relevant_voxels(vmap, text, config)
     clusters = cluster_voxels(vmap.centers(retained), kappa[retained], retained, config.eps,
-                              config.min_samples)
+                              config.min_samples, hits=vmap.hits[retained],
+                              hits_full=config.hits_full, features=vmap.features[retained],
+                              split_cosine=config.split_cosine, min_part=config.min_part)
     return QueryResult(concept=concept, confidence=kappa, retained=retained, clusters=clusters)
 
 

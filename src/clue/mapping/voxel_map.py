@@ -4,9 +4,11 @@ Storage is a few dense arrays, not objects per voxel (RayFronts' lesson): intege
 coordinates, float16 features, float32 hit counts (the weights of the running mean)
 and the features' cached inverse norms, so a query is a single matmul with no
 per-voxel normalisation. A sorted array of packed coordinate keys is the hash from
-voxel to row. Fusion is vectorised: round points to voxels, one ``unique`` over
-(voxel, patch) pairs, and a sparse (voxel x patch) count matrix times the patch
-features gives every voxel's sum; the stored mean is then updated hit-weighted.
+voxel to row. Fusion is vectorised: a frame's features arrive as a small table plus a
+per-pixel row index (:class:`~clue.mapping.encoders.base.FeatureImage`); round points to
+voxels, one ``unique`` over (voxel, feature row) pairs, and a sparse (voxel x row) count
+matrix times the table gives every voxel's sum; the stored mean is then updated
+hit-weighted.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ import torch
 from numpy.typing import NDArray
 from scipy import sparse
 
+from clue.mapping.encoders.base import FeatureImage
 from clue.types import Frame
 
 _BITS = 21  # per axis: +-2^20 voxels (+-104 km at 0.1 m)
@@ -109,45 +112,50 @@ class VoxelMap:
         return out
 
     # ------------------------------------------------------------------ fusion
-    def integrate(self, frame: Frame, patch_features: NDArray[np.floating],
+    def integrate(self, frame: Frame, feats: FeatureImage,
                   points: tuple[NDArray[np.float32], NDArray[np.intp]] | None = None
                   ) -> FusionStats:
-        """Fuse one frame. Each back-projected pixel carries the feature of the patch
-        it falls in; each voxel's feature is the hit-weighted mean of all its pixels
-        over all frames. ``points`` is ``frame.points_world(self.stride)`` when the
-        caller already has it."""
-        if patch_features.ndim != 3 or patch_features.shape[2] != self.dim:
-            raise ValueError(f"patch features must be (h', w', {self.dim}), "
-                             f"got {patch_features.shape}")
-        pts, pix = points if points is not None else frame.points_world(self.stride)
+        """Fuse one frame. Each back-projected pixel carries its feature-table row
+        (pixels without one are skipped); each voxel's feature is the hit-weighted mean
+        of all its pixels over all frames. ``points`` is ``frame.points_world(self.stride)``
+        when the caller already has it."""
+        if not isinstance(feats, FeatureImage):
+            raise TypeError("integrate takes a FeatureImage (FeatureImage.from_grid for a "
+                            f"patch grid), got {type(feats).__name__}")
+        if feats.dim != self.dim:
+            raise ValueError(f"features must be {self.dim}-d, got {feats.dim}-d")
         h, w = frame.depth.shape
+        if feats.shape != (h, w):
+            raise ValueError(f"feature image is {feats.shape}, the frame {(h, w)}")
+        pts, pix = points if points is not None else frame.points_world(self.stride)
         if len(pts) and frame.depth.max() > self.max_depth:
             keep = frame.depth.ravel()[pix] <= self.max_depth
             pts, pix = pts[keep], pix[keep]
+        row = feats.index.ravel()[pix].astype(np.int64)
+        if len(row) and row.min() < 0:
+            keep = row >= 0
+            pts, row = pts[keep], row[keep]
         if len(pts) == 0:
             return FusionStats(0, 0, 0)
-        gh, gw, _ = patch_features.shape
-        n_patch = gh * gw
-        v, u = np.divmod(pix, w)
-        patch = (v * gh // h) * gw + (u * gw // w)
+        n_feat = len(feats.table)
         # Voxel indices relative to this frame's bounding box are small enough to pair
-        # with the patch in one int64, so a single sort yields both the unique voxels
-        # and their (voxel, patch) pixel counts, already in CSR order.
+        # with the feature row in one int64, so a single sort yields both the unique
+        # voxels and their (voxel, row) pixel counts, already in CSR order.
         # (3, n): per-axis reductions over contiguous rows are ~10x faster than axis 0.
         ijk = np.floor(np.ascontiguousarray(pts.T) / np.float32(self.voxel_size)).astype(np.int64)
         lo = ijk.min(axis=1)
         ext = ijk.max(axis=1) - lo + 1
-        if int(ext.prod()) * n_patch >= 1 << 62:
+        if int(ext.prod()) * n_feat >= 1 << 62:
             raise ValueError("frame spans too many voxels; lower max_depth")
         rel = ijk - lo[:, None]
         local = (rel[0] * ext[1] + rel[1]) * ext[2] + rel[2]
-        pair, count = np.unique(local * n_patch + patch, return_counts=True)
-        vox = pair // n_patch
+        pair, count = np.unique(local * n_feat + row, return_counts=True)
+        vox = pair // n_feat
         starts = np.flatnonzero(np.r_[True, vox[1:] != vox[:-1]])
-        counts = sparse.csr_matrix((count.astype(np.float32), pair - vox * n_patch,
-                                    np.r_[starts, len(pair)]), shape=(len(starts), n_patch))
+        counts = sparse.csr_matrix((count.astype(np.float32), pair - vox * n_feat,
+                                    np.r_[starts, len(pair)]), shape=(len(starts), n_feat))
         # One sparse matmul sums every voxel's pixel features.
-        sums = np.asarray(counts @ patch_features.reshape(n_patch, self.dim).astype(np.float32))
+        sums = np.asarray(counts @ feats.table.astype(np.float32, copy=False))
         n_hit = np.add.reduceat(count, starts).astype(np.float32)
         uloc = vox[starts]
         yz = ext[1] * ext[2]

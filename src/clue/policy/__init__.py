@@ -18,7 +18,8 @@ from clue.policy.actions import (
 from clue.policy.base import Policy, PolicyError, PolicyStep
 from clue.policy.hypothesis import Confirmed, Hypothesis, Hypothesized
 from clue.policy.llm_policy import LLMPolicy, PolicyOutput, output_schema
-from clue.policy.prompts import Observation, PromptConfig, system_prompt, user_message
+from clue.policy.observation import Observation
+from clue.policy.prompts import PromptConfig, system_prompt, user_message
 
 __all__ = [
     "Action",

@@ -1,9 +1,9 @@
 """The policy seam: π(o_{i-1}, h_{i-1}, ℓ) → (h_i, a_i) of Algorithm 1.
 
 CLUE's LLM policy, the baselines and the offline rule-based policy all implement
-``Policy``. A policy sees only text (the task and the observation the runner rendered)
-plus the previous hypothesis; it never touches the graph, the map or the simulator, so
-any policy can be swapped for any other.
+``Policy``. A policy sees only the task, the typed :class:`~clue.policy.observation.Observation`
+(whose ``render()`` is exactly what an LLM is sent) and the previous hypothesis; it never
+touches the graph, the map or the simulator, so any policy can be swapped for any other.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ from typing import Protocol
 from clue.llm.base import Message, Usage
 from clue.policy.actions import Action
 from clue.policy.hypothesis import Hypothesis
+from clue.policy.observation import Observation
 
 
 @dataclass
@@ -57,7 +58,8 @@ class Policy(Protocol):
         """Start a new episode for ``task``."""
         ...
 
-    def step(self, observation: str, hypothesis: Hypothesis, task: str) -> PolicyStep:
-        """Choose the next hypothesis and action. Raises ``PolicyError`` when no valid
+    def step(self, observation: Observation, hypothesis: Hypothesis, task: str) -> PolicyStep:
+        """Choose the next hypothesis and action from the typed observation (an LLM
+        policy sends ``observation.render()``). Raises ``PolicyError`` when no valid
         decision could be made."""
         ...

@@ -27,6 +27,7 @@ from clue.llm.base import LLM, Message, Usage
 from clue.policy.actions import Action
 from clue.policy.base import PolicyError, PolicyStep
 from clue.policy.hypothesis import Hypothesis
+from clue.policy.observation import Observation
 from clue.policy.prompts import PromptConfig, reask_message, system_prompt, user_message
 
 
@@ -174,9 +175,10 @@ class LLMPolicy:
     def reset(self, task: str) -> None:
         self.task = task
 
-    def step(self, observation: str, hypothesis: Hypothesis, task: str) -> PolicyStep:
+    def step(self, observation: Observation, hypothesis: Hypothesis, task: str) -> PolicyStep:
+        text = observation.render(tour_hint=self.config.tour_hint)
         messages = [Message("system", system_prompt(self.config)),
-                    Message("user", user_message(task, hypothesis, observation, self.config))]
+                    Message("user", user_message(task, hypothesis, text, self.config))]
         schema = self._schema if self.use_schema else None
         usage, calls = Usage(), 0
         notes: list[str] = []

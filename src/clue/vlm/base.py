@@ -1,18 +1,111 @@
-"""The VLM seam: a captured frame and a question in, text and usage out.
+"""The VLM seam: a captured frame, a marked point and a question in, a structured
+inspection out.
 
-Real backends send ``frame.rgb``; the simulated VLM also reads the simulator's instance
-mask to answer only from what is really visible in that frame.
+The caller marks the point it wants looked at (set-of-mark style, see
+:mod:`clue.vlm.marker`); the reply says what the marker is on, describes the marked
+object (what it is, what it reads, what covers it), answers the question where the view
+allows, and lists the other objects in view with a pixel on each, so that the caller can
+back-project them through the depth image. Real backends send only the marked
+``frame.rgb``; the simulated VLM also reads the simulator's instance mask.
 """
 
 from __future__ import annotations
 
-from typing import Protocol
+from dataclasses import dataclass, field
+from typing import Literal, Protocol
 
-from clue.llm.base import Reply
+import numpy as np
+
+from clue.llm.base import Usage
 from clue.types import Frame
+
+MarkerOn = Literal["object", "wall", "floor", "nothing", "unknown"]
+
+
+@dataclass(frozen=True)
+class SeenObject:
+    name: str            # short category noun phrase, e.g. "toolbox", "fire extinguisher"
+    description: str     # what it looks like, one short sentence
+    u: float             # image column of a point ON the object (pixels of the sent image)
+    v: float             # image row of that point
+    text: str = ""       # text read on it, verbatim ("" if none or unreadable)
+    covered_by: str = ""  # what covers it, if something does ("a green tarp")
+    covers: str = ""     # if draped over something: the outline ("a cylindrical shape ...")
+    legible: bool = True  # False when too far / covered / partly in view to read details
+    why_illegible: str = ""
+
+
+@dataclass(frozen=True)
+class Inspection:
+    marker_on: MarkerOn
+    target: SeenObject | None   # the marked object (None unless marker_on == "object")
+    answer: str                 # the answer to the question where the view allows one
+    others: list[SeenObject]    # other objects in view, each with its image position
+    text: str                   # the whole reply as plain text (logs, fallbacks)
+    usage: Usage = field(default_factory=Usage)
 
 
 class VLM(Protocol):
     name: str
 
-    def ask(self, frame: Frame, question: str) -> Reply: ...
+    def inspect(self, frame: Frame, marker: tuple[float, float] | None,
+                question: str) -> Inspection:
+        """Look at ``frame`` with ``marker`` (u, v pixel) drawn on it, or with no
+        marker (the object nearest the image centre is the target)."""
+        ...
+
+
+# ------------------------------------------------------------------ plain-text rendering
+
+
+def where_words(u: float, width: int) -> str:
+    """Left / centre / right of the view, from an image column."""
+    x = u / max(width - 1, 1)
+    return ("on the left" if x < 1 / 3 else "on the right" if x > 2 / 3
+            else "in the centre of the view")
+
+
+def depth_at(frame: Frame, u: float, v: float) -> float:
+    """Depth (m) at pixel (u, v), or the nearest valid return within 2 px; 0 if none."""
+    h, w = frame.depth.shape
+    c, r = min(max(round(u), 0), w - 1), min(max(round(v), 0), h - 1)
+    d = float(frame.depth[r, c])
+    if d > 0:
+        return d
+    win = frame.depth[max(r - 2, 0): r + 3, max(c - 2, 0): c + 3]
+    ok = win[win > 0]
+    return float(np.median(ok)) if ok.size else 0.0
+
+
+def object_line(frame: Frame, o: SeenObject) -> str:
+    """One object as a clause: name, look, where, distance, what it reads or why not."""
+    d = depth_at(frame, o.u, o.v)
+    parts = [f"{o.name} ({o.description.rstrip('.')}) {where_words(o.u, frame.depth.shape[1])}"
+             + (f", about {d:.1f} m away" if d > 0 else "")]
+    if o.covers:
+        parts.append(f"draped over {o.covers}")
+    if o.covered_by:
+        parts.append(f"partly covered by {o.covered_by}")
+    if o.text:
+        parts.append(f'reads "{o.text}"')
+    elif not o.legible and o.why_illegible:
+        parts.append(f"details not readable ({o.why_illegible})")
+    return ", ".join(parts)
+
+
+_ON_WORDS = {"wall": "the wall", "floor": "the floor", "nothing": "nothing visible",
+             "unknown": "something the VLM did not say"}
+
+
+def render_text(frame: Frame, marker_on: MarkerOn, target: SeenObject | None, answer: str,
+                others: list[SeenObject]) -> str:
+    """The whole reply as plain text: marked object, answer, the others with positions."""
+    if target is not None:
+        lines = [f"Marked object: {object_line(frame, target)}."]
+    else:
+        lines = [f"Marked: {_ON_WORDS.get(marker_on, marker_on)}, not an object."]
+    if answer:
+        lines.append(f"Answer: {answer}")
+    if others:
+        lines.append("Also in view: " + "; ".join(object_line(frame, o) for o in others) + ".")
+    return "\n".join(lines)

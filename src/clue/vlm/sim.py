@@ -4,35 +4,43 @@ No VLM ships its weights in a package reachable here, so inspection in simulatio
 answered from the simulator's instance mask, depth and ground truth, with the limits
 of a real camera:
 
-* It looks at the object nearest the image centre (the robot faces what it
-  inspects); among objects near the centre, one the question names wins, as a real
-  VLM attends to what it is asked about. Other clearly visible objects get a brief
-  mention: appearance, side, distance.
-* The focus object's ``details`` (labels, printed text) are quoted verbatim only when
-  it is within ``detail_range`` (median depth of its pixels), uncovered, and enough of
-  it is in view. Otherwise the answer says why nothing can be read, in the same words
-  whether or not the object has details, so that the answer never leaks whether there
-  is anything to read.
+* The marked object is the one under the marker: the instance at the marker pixel, or,
+  when that pixel is background, the object nearest it within ``marker_radius`` pixels
+  (a marker on an object's edge still counts). A marker on the floor, a wall or empty
+  space says so plainly and names the nearest object instead. Without a marker the
+  target is the object nearest the image centre; among objects about equally central,
+  one the question names wins, as a real VLM attends to what it is asked about.
+* Details (labels, printed text) are quoted verbatim only when legible: the object is
+  within reading range (``detail_range``, further for big lettering on big things) at
+  the point looked at, uncovered, and enough of it is in view: a share of its
+  silhouette, or, for something too big to fit in the frame (a truck, a shelving unit),
+  a good share of the image. Otherwise the reply says why nothing can be read, in the
+  same words whether or not the object has details, so it never leaks whether there is
+  anything to read.
 * An occluder still covering something says so, with the outline's shape and size
   ("covers a cylindrical shape about 0.9 m tall"), never what is underneath.
+* The other objects clearly in view are listed, largest first, each with a pixel that
+  lies on it (not its centroid, which can fall off a cart or a table).
 * It cannot reason: the question only steers its attention, and the answer is a
-  description. Each question and answer is kept in ``history``.
+  description. Each question and reply is kept in ``history``.
 
 Usage is an estimate (``estimated=True``): the question's tokens plus
-``image_tokens`` (85, OpenAI's price of a low-detail image) in, the answer's tokens out.
+``image_tokens`` (85, OpenAI's price of a low-detail image) in, the reply's tokens out.
 """
 
 from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import NDArray
 
-from clue.llm.base import Reply, Usage
+from clue.llm.base import Usage
 from clue.llm.tokens import IMAGE_TOKENS_ESTIMATE, count_tokens
 from clue.types import Frame
+from clue.vlm.base import Inspection, MarkerOn, SeenObject, render_text, where_words
 from clue.world.scene import Box, Cylinder, SceneObject
 from clue.world.truth import FLOOR_ID, WALL_ID, GroundTruth
 
@@ -45,89 +53,166 @@ class _Seen:
     """One object instance in the frame."""
 
     name: str
+    iid: int
     pixels: int
     u: float  # centroid column
     v: float  # centroid row
     depth: float  # median depth of its pixels, metres
+    us: NDArray[np.intp] = field(repr=False, compare=False)  # its pixels
+    vs: NDArray[np.intp] = field(repr=False, compare=False)
+
+    def nearest_pixel(self, u: float, v: float) -> tuple[int, int, float]:
+        """Its pixel nearest (u, v) and the distance to it."""
+        d2 = (self.us - u) ** 2 + (self.vs - v) ** 2
+        i = int(np.argmin(d2))
+        return int(self.us[i]), int(self.vs[i]), float(math.sqrt(d2[i]))
+
+    @property
+    def anchor(self) -> tuple[int, int]:
+        """A pixel on the object: the one nearest its pixel centroid."""
+        u, v, _ = self.nearest_pixel(self.u, self.v)
+        return u, v
+
+
+def pixel_on(mask: NDArray[np.bool_]) -> tuple[float, float] | None:
+    """The pixel (u, v) of ``mask`` nearest the mask's centroid; None if it is empty.
+
+    A point that lies on the thing, unlike the centroid of a non-convex shape."""
+    vs, us = np.nonzero(mask)
+    if us.size == 0:
+        return None
+    d2 = (us - us.mean()) ** 2 + (vs - vs.mean()) ** 2
+    i = int(np.argmin(d2))
+    return float(us[i]), float(vs[i])
 
 
 class SimVLM:
     """Answers inspection questions from what the rendered frame really shows.
 
     ``min_fraction`` of the image is the least an object must cover to count as in
-    view (at least 12 pixels), ``clear_fraction`` to be mentioned beside the focus;
-    ``min_visible`` is the share of the focus object's expected silhouette that must be
-    in view for its details to be legible.
+    view (at least 12 pixels), ``clear_fraction`` to be listed among the others;
+    ``min_visible`` is the share of an object's expected silhouette that must be in
+    view for its details to be legible, unless it covers ``big_fraction`` of the image.
+    ``marker_radius`` (pixels) is how far off an object a marker may land and still
+    mark it.
     """
 
     name = "sim"
 
     def __init__(self, truth: GroundTruth, detail_range: float = 2.5, *,
-                 min_fraction: float = 0.0005, clear_fraction: float = 0.005,
-                 min_visible: float = 0.3, max_others: int = 4,
+                 min_fraction: float = 0.0005, clear_fraction: float = 0.001,
+                 min_visible: float = 0.3, big_fraction: float = 0.08,
+                 marker_radius: float = 3.0, max_others: int = 6,
                  image_tokens: int = IMAGE_TOKENS_ESTIMATE) -> None:
         self.truth = truth
         self.detail_range = detail_range
         self.min_fraction = min_fraction
         self.clear_fraction = clear_fraction
         self.min_visible = min_visible
+        self.big_fraction = big_fraction
+        self.marker_radius = marker_radius
         self.max_others = max_others
         self.image_tokens = image_tokens
         self.history: list[tuple[str, str]] = []
 
-    def ask(self, frame: Frame, question: str) -> Reply:
-        answer = self.describe(frame, question)
-        self.history.append((question, answer))
-        usage = Usage(count_tokens(question) + self.image_tokens, count_tokens(answer),
-                      0.0, estimated=True)
-        return Reply(answer, usage)
-
-    # ------------------------------------------------------------------ description
-
-    def describe(self, frame: Frame, question: str = "") -> str:
-        """The answer text for ``frame``; ``question`` only picks the focus."""
+    def inspect(self, frame: Frame, marker: tuple[float, float] | None,
+                question: str) -> Inspection:
         if frame.instance is None:
             raise ValueError("the simulated VLM needs a simulator frame with an instance mask")
         inst, depth = frame.instance, frame.depth
         h, w = inst.shape
         min_px = max(12, round(self.min_fraction * h * w))
-        seen = self._objects_in_view(inst, depth, min_px)
-        if not seen:
-            surfaces = [self.truth.instance_appearance[i] for i in (FLOOR_ID, WALL_ID)
-                        if int(np.count_nonzero(inst == i)) >= min_px]
-            if surfaces:
-                return f"No objects are in view, only {' and '.join(surfaces)}."
-            return "Nothing is in view."
-        focus = self._focus(seen, w, h, question)
-        obj = self.truth.object(focus.name)
-        parts = [f"{_where(focus.u, w, capital=True)} is {_a(obj.appearance)}, "
-                 f"about {focus.depth:.1f} m away."]
-        parts += self._about_focus(focus, obj, frame, seen)
+        every = self._objects_in_view(inst, depth)
+        seen = [s for s in every if s.pixels >= min_px]
+        marker_on: MarkerOn
+        focus: _Seen | None = None
+        point: tuple[int, int] | None = None
+        if marker is None:
+            if seen:
+                focus = self._focus(seen, w, h, question)
+                point = focus.anchor
+            marker_on = "object" if focus is not None else "nothing"
+        else:
+            marker_on, iid, point = self._under_marker(inst, marker)
+            focus = next((s for s in every if s.iid == iid), None)
+        target: SeenObject | None = None
+        if focus is not None and point is not None:
+            target, about = self._seen_object(focus, point, frame, seen)
+            obj = self.truth.object(focus.name)
+            d = _depth_or(depth, point, focus.depth)
+            head = ("The marked object is" if marker is not None
+                    else f"{_where(focus.u, w, capital=True)} is")
+            answer = " ".join([f"{head} {_a(obj.appearance)}, about {d:.1f} m away.", *about])
+        elif marker is None:
+            answer = self._nothing_in_view(inst, min_px) if not seen else ""
+        else:
+            answer = self._off_object(marker_on, marker, seen, depth, w)
         clear = max(min_px, round(self.clear_fraction * h * w))
-        others = sorted((s for s in seen if s is not focus and s.pixels >= clear),
-                        key=lambda s: -s.pixels)[: self.max_others]
-        if others:
-            items = [f"{_a(self.truth.object(s.name).appearance)} {_where(s.u, w)} "
-                     f"(about {s.depth:.1f} m away)" for s in others]
-            parts.append("Also visible: " + _join(items) + ".")
-        return " ".join(parts)
+        others = [self._seen_object(s, s.anchor, frame, seen)[0]
+                  for s in sorted((s for s in seen if s is not focus and s.pixels >= clear),
+                                  key=lambda s: -s.pixels)[: self.max_others]]
+        text = render_text(frame, marker_on, target, answer, others)
+        self.history.append((question, text))
+        usage = Usage(count_tokens(question) + self.image_tokens, count_tokens(text),
+                      0.0, estimated=True)
+        return Inspection(marker_on, target, answer, others, text, usage)
 
-    def _objects_in_view(self, inst: np.ndarray, depth: np.ndarray, min_px: int) -> list[_Seen]:
+    # ------------------------------------------------------------------ what is where
+
+    def _objects_in_view(self, inst: np.ndarray, depth: np.ndarray) -> list[_Seen]:
         names = self.truth.instance_names
         objects = (inst >= 2) & (inst < 2 + self.truth.n_objects)  # not floor, walls, areas
-        ids, counts = np.unique(inst[objects], return_counts=True)
+        vs_all, us_all = np.nonzero(objects)
+        if us_all.size == 0:
+            return []
+        ids = inst[vs_all, us_all]
+        order = np.argsort(ids, kind="stable")
+        ids, us_all, vs_all = ids[order], us_all[order], vs_all[order]
+        uniq, starts = np.unique(ids, return_index=True)
+        ends = [*starts[1:].tolist(), ids.size]
         out = []
-        for iid, n in zip(ids.tolist(), counts.tolist(), strict=True):
-            if n < min_px or iid >= len(names):
+        for iid, a, b in zip(uniq.tolist(), starts.tolist(), ends, strict=True):
+            if iid >= len(names):
                 continue
-            vs, us = np.nonzero(inst == iid)
+            us, vs = us_all[a:b], vs_all[a:b]
             d = depth[vs, us]
             d = d[d > 0]
             if d.size == 0:
                 continue
-            out.append(_Seen(names[iid], n, float(us.mean()), float(vs.mean()),
-                             float(np.median(d))))
+            out.append(_Seen(names[iid], iid, b - a, float(us.mean()), float(vs.mean()),
+                             float(np.median(d)), us, vs))
         return out
+
+    def _under_marker(self, inst: np.ndarray, marker: tuple[float, float]
+                      ) -> tuple[MarkerOn, int, tuple[int, int] | None]:
+        """What the marker is on, the object's instance id (-1 if none) and a pixel on it."""
+        h, w = inst.shape
+        u, v = float(marker[0]), float(marker[1])
+        c, r = round(u), round(v)
+        if not (0 <= c < w and 0 <= r < h):
+            return "nothing", -1, None
+        here = int(inst[r, c])
+        if self._is_object(here):
+            return "object", here, (c, r)
+        rad = self.marker_radius
+        k = math.ceil(rad)
+        r0, c0 = max(r - k, 0), max(c - k, 0)
+        win = inst[r0: r + k + 1, c0: c + k + 1]
+        vs, us = np.nonzero((win >= 2) & (win < 2 + self.truth.n_objects))
+        if us.size:
+            d2 = (us + c0 - u) ** 2 + (vs + r0 - v) ** 2
+            i = int(np.argmin(d2))
+            if d2[i] <= rad**2:
+                pu, pv = int(us[i] + c0), int(vs[i] + r0)
+                return "object", int(inst[pv, pu]), (pu, pv)
+        if here == WALL_ID:
+            return "wall", -1, None
+        if here < 0:
+            return "nothing", -1, None
+        return "floor", -1, None  # the floor or a floor area (a rug, a lawn)
+
+    def _is_object(self, iid: int) -> bool:
+        return 2 <= iid < 2 + self.truth.n_objects
 
     def _focus(self, seen: list[_Seen], w: int, h: int, question: str) -> _Seen:
         def off_centre(s: _Seen) -> float:
@@ -148,28 +233,73 @@ class SimVLM:
         close = [s for s in seen if off_centre(s) <= best + 0.04]
         return min(close, key=lambda s: (-named(s), off_centre(s)))
 
-    def _about_focus(self, focus: _Seen, obj: SceneObject, frame: Frame,
-                     seen: list[_Seen]) -> list[str]:
-        out = []
+    # ------------------------------------------------------------------ wording of a reply
+
+    def _nothing_in_view(self, inst: np.ndarray, min_px: int) -> str:
+        surfaces = [self.truth.instance_appearance[i] for i in (FLOOR_ID, WALL_ID)
+                    if int(np.count_nonzero(inst == i)) >= min_px]
+        if surfaces:
+            return f"No objects are in view, only {' and '.join(surfaces)}."
+        return "Nothing is in view."
+
+    def _off_object(self, marker_on: MarkerOn, marker: tuple[float, float], seen: list[_Seen],
+                    depth: np.ndarray, w: int) -> str:
+        """The marker missed every object: say where it is, and what is nearest it."""
+        h = depth.shape[0]
+        u, v = float(marker[0]), float(marker[1])
+        if not (-0.5 <= u < w - 0.5 and -0.5 <= v < h - 0.5):
+            head = "The marker is outside the image, not on an object."
+        elif marker_on == "nothing":
+            head = "The marker is on empty space where nothing can be seen, not on an object."
+        else:
+            head = f"The marker is on the {marker_on}, not on an object."
+        if not seen:
+            return head + " No objects are in view."
+        near = min(seen, key=lambda s: s.nearest_pixel(u, v)[2])
+        pu, pv, _ = near.nearest_pixel(u, v)
+        d = _depth_or(depth, (pu, pv), near.depth)
+        return (f"{head} The nearest object to it is "
+                f"{_a(self.truth.object(near.name).appearance)} {_where(near.u, w)}, "
+                f"about {d:.1f} m away.")
+
+    def _seen_object(self, s: _Seen, point: tuple[int, int], frame: Frame,
+                     seen: list[_Seen]) -> tuple[SeenObject, list[str]]:
+        """``s`` as a reported object at ``point``, and the sentences about it."""
+        obj = self.truth.object(s.name)
+        out: list[str] = []
+        covers = ""
         if obj.covers is not None and self.truth.state(obj.covers).covered_by == obj.name:
-            hidden = self.truth.object(obj.covers)
-            shape, tall, across = _outline(hidden)
-            out.append(f"It covers {_a(shape)} shape about {tall:.1f} m tall and "
-                       f"{across:.1f} m across; what that is cannot be seen.")
+            shape, tall, across = _outline(self.truth.object(obj.covers))
+            covers = f"{_a(shape)} shape about {tall:.1f} m tall and {across:.1f} m across"
+            out.append(f"It covers {covers}; what that is cannot be seen.")
+        covered_by = ""
         cover = self.truth.state(obj.name).covered_by
         if cover is not None:
-            visible = any(s.name == cover for s in seen)
-            what = _a(self.truth.object(cover).category) if visible else "something"
-            out.append(f"It is partly covered by {what}, so no markings or labels can be read.")
-        elif focus.depth > self._readable_within(obj):
+            visible = any(o.name == cover for o in seen)
+            covered_by = _a(self.truth.object(cover).category) if visible else "something"
+        d = _depth_or(frame.depth, point, s.depth)
+        h, w = frame.depth.shape
+        if covered_by:
+            why = f"partly covered by {covered_by}"
+            out.append(f"It is partly covered by {covered_by}, so no markings or labels "
+                       "can be read.")
+        elif d > self._readable_within(obj):
+            why = "too far away"
             out.append("It is too far away to make out any markings, labels or fine details.")
-        elif self._visible_share(focus, obj, frame) < self.min_visible:
+        elif (self._visible_share(s, obj, frame) < self.min_visible
+              and s.pixels < self.big_fraction * h * w):
+            why = "only part of it is in view"
             out.append("Only part of it is in view, so no markings or labels can be made out.")
-        elif obj.details.strip():
-            out.append(quote_details(obj.details))
         else:
-            out.append("No markings, labels or other fine details are visible on it.")
-        return out
+            why = ""
+            out.append(quote_details(obj.details) if obj.details.strip() else
+                       "No markings, labels or other fine details are visible on it.")
+        text = obj.details.strip() if not why else ""
+        seen_obj = SeenObject(name=obj.category, description=obj.appearance,
+                              u=float(point[0]), v=float(point[1]), text=text,
+                              covered_by=covered_by, covers=covers, legible=not why,
+                              why_illegible=why)
+        return seen_obj, out
 
     def _readable_within(self, obj: SceneObject) -> float:
         """``detail_range`` for things up to a metre across; big things carry big
@@ -177,7 +307,7 @@ class SimVLM:
         _, _, across = _outline(obj)
         return self.detail_range * min(max(across, 1.0), 2.5)
 
-    def _visible_share(self, focus: _Seen, obj: SceneObject, frame: Frame) -> float:
+    def _visible_share(self, s: _Seen, obj: SceneObject, frame: Frame) -> float:
         """Pixels seen over the pixels its silhouette would cover at this distance."""
         state = self.truth.state(obj.name)
         cam = frame.cam_to_world[:3, 3]
@@ -191,8 +321,13 @@ class SimVLM:
             else:
                 width = p.size[0] * abs(math.sin(rel)) + p.size[1] * abs(math.cos(rel))
             area += width * p.height
-        expected = k.fx * k.fy * area / max(focus.depth, 1e-3) ** 2
-        return min(1.0, focus.pixels / expected) if expected > 0 else 1.0
+        expected = k.fx * k.fy * area / max(s.depth, 1e-3) ** 2
+        return min(1.0, s.pixels / expected) if expected > 0 else 1.0
+
+
+def _depth_or(depth: np.ndarray, point: tuple[int, int], default: float) -> float:
+    d = float(depth[point[1], point[0]])
+    return d if d > 0 else default
 
 
 # ------------------------------------------------------------------ wording
@@ -235,9 +370,7 @@ def _outline(obj: SceneObject) -> tuple[str, float, float]:
 
 
 def _where(u: float, w: int, capital: bool = False) -> str:
-    x = u / max(w - 1, 1)
-    text = ("on the left" if x < 1 / 3 else "on the right" if x > 2 / 3
-            else "in the centre of the view")
+    text = where_words(u, w)
     return text[0].upper() + text[1:] if capital else text
 
 

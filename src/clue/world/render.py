@@ -69,8 +69,10 @@ class SceneModel:
 
         cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
         fc = scene.surfaces.floor_color
+        # The floor ends at the scene's bounds: beyond them there is nothing to drive on,
+        # so the camera must not see free floor there (no depth return instead).
         add(wb, FLOOR_ID, type=mujoco.mjtGeom.mjGEOM_BOX, pos=[cx, cy, -0.05],
-            size=[(x1 - x0) / 2 + 5, (y1 - y0) / 2 + 5, 0.05], rgba=[*fc, 1.0])
+            size=[(x1 - x0) / 2, (y1 - y0) / 2, 0.05], rgba=[*fc, 1.0])
         for k, a in enumerate(scene.areas):
             if a.color is None:
                 continue

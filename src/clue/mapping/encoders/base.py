@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -17,12 +18,59 @@ from numpy.typing import NDArray
 from clue.types import Frame
 
 
-class Encoder(ABC):
-    """Maps text to ``(n, dim)`` and a frame to dense ``(h', w', dim)`` features.
+@dataclass(frozen=True)
+class FeatureImage:
+    """Dense features of one frame: pixel (v, u) carries ``table[index[v, u]]``;
+    index -1 = no feature.
 
-    ``h' x w'`` is the encoder's own patch grid (a ViT's token grid); the map spreads
-    each patch feature over the pixels it covers, so the grid need not divide the image.
+    An index into a small table, not an ``(H, W, dim)`` array: a frame holds few
+    distinct features (a ViT's patches, or a segmentation-grade encoder's regions), and
+    fusion then sums each voxel's pixels per distinct feature with one sparse matmul
+    instead of moving ``H * W * dim`` floats.
     """
+
+    table: NDArray[np.float32]  # (k, dim)
+    index: NDArray[np.int32]  # (H, W), same size as the frame
+
+    def __post_init__(self) -> None:
+        if self.table.ndim != 2 or self.index.ndim != 2:
+            raise ValueError(f"a FeatureImage needs a (k, dim) table and an (H, W) index, "
+                             f"got {self.table.shape} and {self.index.shape}")
+        if self.index.size and (int(self.index.min()) < -1
+                                or int(self.index.max()) >= len(self.table)):
+            raise ValueError(f"feature index out of range for a table of {len(self.table)} rows")
+
+    @property
+    def dim(self) -> int:
+        return int(self.table.shape[1])
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """``(H, W)`` of the frame."""
+        return int(self.index.shape[0]), int(self.index.shape[1])
+
+    @classmethod
+    def from_grid(cls, grid: NDArray[np.floating], height: int, width: int) -> FeatureImage:
+        """A ``(gh, gw, dim)`` patch grid spread over the pixels each patch covers
+        (ViT encoders); the grid need not divide the image."""
+        if grid.ndim != 3:
+            raise ValueError(f"a patch grid is (gh, gw, dim), got {grid.shape}")
+        gh, gw, dim = grid.shape
+        rows = (np.arange(height) * gh // height)[:, None] * gw \
+            + (np.arange(width) * gw // width)[None, :]
+        table = np.ascontiguousarray(grid.reshape(gh * gw, dim), dtype=np.float32)
+        return cls(table, rows.astype(np.int32))
+
+    def dense(self) -> NDArray[np.float32]:
+        """``(H, W, dim)`` features, zero where there is none (tests, small frames)."""
+        out = np.zeros((*self.index.shape, self.dim), np.float32)
+        ok = self.index >= 0
+        out[ok] = self.table[self.index[ok]]
+        return out
+
+
+class Encoder(ABC):
+    """Maps text to ``(n, dim)`` and a frame to dense per-pixel features."""
 
     #: Registry name, stored in map files so that a saved map is queried with the
     #: encoder that built it.
@@ -34,8 +82,9 @@ class Encoder(ABC):
         """Embeddings of ``texts``, shape ``(len(texts), dim)``."""
 
     @abstractmethod
-    def encode_frame(self, frame: Frame) -> NDArray[np.float32]:
-        """Dense features of one frame, shape ``(h', w', dim)``."""
+    def encode_frame(self, frame: Frame) -> FeatureImage:
+        """Dense features of one frame, one per pixel (ViT backends: each patch's
+        feature over the pixels it covers, :meth:`FeatureImage.from_grid`)."""
 
     def spec(self) -> dict[str, Any]:
         """Constructor arguments that rebuild a text-capable encoder from a map file

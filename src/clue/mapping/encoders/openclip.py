@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from clue.mapping.encoders.base import Encoder
+from clue.mapping.encoders.base import Encoder, FeatureImage
 from clue.types import Frame
 
 
@@ -79,7 +79,7 @@ class OpenClipEncoder(Encoder):
             out = self._model.encode_text(tokens)
         return out.float().cpu().numpy()
 
-    def encode_frame(self, frame: Frame) -> NDArray[np.float32]:
+    def encode_frame(self, frame: Frame) -> FeatureImage:
         import torch
         import torch.nn.functional as F
 
@@ -102,7 +102,9 @@ class OpenClipEncoder(Encoder):
             tokens = tokens[:, -gh * gw:]  # drop any class/register tokens
             if visual.proj is not None:
                 tokens = tokens @ visual.proj
-        return tokens[0].reshape(gh, gw, -1).float().cpu().numpy()
+        grid = tokens[0].reshape(gh, gw, -1).float().cpu().numpy()
+        h, w = frame.depth.shape
+        return FeatureImage.from_grid(grid, h, w)
 
     def spec(self) -> dict[str, Any]:
         return {"name": self.name, "path": str(self.path), "model_name": self.model_name,

@@ -1,0 +1,264 @@
+"""``clue bench grounding``: do candidates stand for objects the robot can act on?
+
+Per scene: the standard look-around and survey route (:func:`clue.mapping.survey.survey`)
+builds a map, then every object category of the scene is queried from where the survey
+ended, and the candidates are scored against the simulator's truth (a benchmark, like
+the grader, may read it):
+
+* ``recall``: objects with a candidate whose focus lies within ``match_radius`` (0.5 m)
+  of their footprint, over every object of every category (small ones included);
+  ``recall_visible`` leaves out objects something covers (no camera sees a barrel under
+  a tarp); ``recall_near`` is over objects the camera saw from at most ``near_m`` (2.5 m);
+  ``recall_small`` over objects under 0.3 m;
+* ``purity``: candidates whose focus lies on exactly one object, of the queried category;
+* ``twins``: candidates per object found (1.0: no object got two nodes);
+* ``viewpoint_ok``: offered viewpoints that the robot can really reach (A* on the true
+  grid) and from which the camera, turned and tilted to the focus, really sees the
+  candidate's object at the focus pixel; ``viewpoint_missing`` candidates got none;
+* ``focus_ok``: inspections from those viewpoints whose marked object (the simulated
+  VLM's reply) is the candidate's object.
+
+``--env FILE`` runs any scene file, so the figures can be taken on scenes nobody tuned to.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import Counter
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import shapely
+
+from clue.grounding import Candidate, GroundingConfig, ground
+from clue.mapping.language_map import LanguageMap
+from clue.mapping.survey import survey
+from clue.planning.astar import plan_path
+from clue.robot.sim import SimRobot
+from clue.run import sim_language_map
+from clue.types import Frame, Outcome, Pose2D
+from clue.vlm.marker import project
+from clue.vlm.sim import SimVLM
+from clue.world.scene import ROBOT_RADIUS, Scene, resolve_scene
+from clue.world.sim import SimWorld
+
+SMALL_M = 0.3  # objects whose largest extent is below this are "small"
+
+
+@dataclass
+class _Seen:
+    """How close the camera came to each object during the survey."""
+
+    nearest: dict[str, float]
+
+    @classmethod
+    def empty(cls) -> _Seen:
+        return cls({})
+
+    def add(self, frame: Frame, names: list[str], n_objects: int, min_px: int = 12) -> None:
+        assert frame.instance is not None
+        inst = frame.instance.ravel()
+        depth = frame.depth.ravel()
+        sel = (inst >= 2) & (inst < 2 + n_objects) & (depth > 0)
+        if not sel.any():
+            return
+        ids, counts = np.unique(inst[sel], return_counts=True)
+        for iid, n in zip(ids.tolist(), counts.tolist(), strict=True):
+            if n < min_px:
+                continue
+            d = float(np.median(depth[sel][inst[sel] == iid]))
+            name = names[iid]
+            self.nearest[name] = min(self.nearest.get(name, math.inf), d)
+
+
+class _Recorder:
+    """A robot wrapper that lets every captured frame through ``_Seen``."""
+
+    def __init__(self, robot: SimRobot, seen: _Seen, names: list[str], n: int) -> None:
+        self.robot, self.seen, self.names, self.n = robot, seen, names, n
+
+    def _watch(self, out: Outcome) -> Outcome:
+        for f in out.frames:
+            self.seen.add(f, self.names, self.n)
+        return out
+
+    def look_around(self) -> Outcome:
+        return self._watch(self.robot.look_around())
+
+    def goto(self, xy: np.ndarray, face: np.ndarray | None = None) -> Outcome:
+        return self._watch(self.robot.goto(xy, face=face))
+
+    def pose(self) -> Pose2D:
+        return self.robot.pose()
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.robot, name)
+
+
+def _object_boxes(world: SimWorld, scene: Scene) -> dict[str, tuple[shapely.Geometry, float,
+                                                                    float]]:
+    out = {}
+    for o in scene.objects:
+        z = world.object_position(o.name)[2]
+        out[o.name] = (world.footprint(o.name), float(z), float(z + o.height))
+    return out
+
+
+def _on_objects(xyz: tuple[float, float, float], boxes: dict[str, tuple[shapely.Geometry,
+                                                                         float, float]],
+                margin: float = 0.1) -> list[str]:
+    """Objects whose (slightly grown) 3D box contains a point, smallest footprint first."""
+    pt = shapely.Point(xyz[0], xyz[1])
+    hits = [(fp.area, name) for name, (fp, z0, z1) in boxes.items()
+            if z0 - margin <= xyz[2] <= z1 + margin and fp.distance(pt) <= margin]
+    return [n for _, n in sorted(hits)]
+
+
+def evaluate_grounding(env: str, *, seed: int = 0, match_radius: float = 0.5,
+                       near_m: float = 2.5, config: GroundingConfig | None = None,
+                       spacing: float | None = None,
+                       prebuilt: tuple[LanguageMap, dict[str, float], tuple[float, float]]
+                       | None = None) -> dict[str, Any]:
+    """Survey ``env`` (a built-in name or a scene file), query every category, score.
+    ``prebuilt`` (map, nearest camera distance per object, robot position) skips the
+    survey, for tuning on a saved map."""
+    scene = resolve_scene(env)
+    t0 = time.perf_counter()
+    with SimWorld(scene) as world:
+        robot = SimRobot(world)
+        if prebuilt is None:
+            seen = _Seen.empty()
+            lmap = sim_language_map(world, seed=seed)
+            stats = survey(_Recorder(robot, seen, world.truth.instance_names,
+                                     world.truth.n_objects), lmap, world.occupancy(), spacing)
+            nearest, start, frames = seen.nearest, robot.pose().xy, stats.frames
+        else:
+            lmap, nearest, xy = prebuilt
+            start, frames = np.asarray(xy, np.float64), lmap.frames
+        build_s = time.perf_counter() - t0
+        out = _score(world, lmap, nearest, start, config or GroundingConfig(), match_radius,
+                     near_m)
+    out.update({"frames": frames, "voxels": len(lmap.voxels), "build_s": round(build_s, 1)})
+    return out
+
+
+def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
+           start: np.ndarray, cfg: GroundingConfig, match_radius: float,
+           near_m: float) -> dict[str, Any]:
+    scene = world.scene
+    boxes = _object_boxes(world, scene)
+    cats = {o.name: o.category for o in scene.objects}
+    covered = {o.name for o in scene.objects if world.truth.covered_by(o.name) is not None}
+    small = {o.name for o in scene.objects if _largest_extent(world, o.name) < SMALL_M}
+    true_grid = world.occupancy()
+    blocked = true_grid.inflated(ROBOT_RADIUS)
+    vlm = SimVLM(world.truth)
+    found: set[str] = set()
+    per_object: Counter[str] = Counter()
+    n_cand = n_pure = n_vp = n_vp_ok = n_vp_missing = n_focus = n_focus_ok = 0
+    confusions: Counter[str] = Counter()
+    bad_views: list[str] = []
+    t1 = time.perf_counter()
+    for category in sorted(set(cats.values())):
+        res = ground(lmap, category, start, cfg)
+        members = [n for n, c in cats.items() if c == category]
+        for cand in res.candidates:
+            n_cand += 1
+            on = _on_objects(cand.focus_xyz, boxes)
+            # A focus on a tarp lies inside the barrel's box too: the object of the
+            # queried kind, if the focus is on one, is the one it means.
+            on = sorted(on, key=lambda o: cats[o] != category)
+            if on and cats[on[0]] == category:
+                n_pure += 1
+            else:
+                confusions[f"{category}->{cats[on[0]] if on else 'nothing'}"] += 1
+            pt = shapely.Point(cand.focus_xy)
+            near = [(boxes[m][0].distance(pt), m) for m in members]
+            near = [t for t in near if t[0] <= match_radius]
+            if near:
+                obj = min(near)[1]
+                found.add(obj)
+                per_object[obj] += 1
+            # What the camera must see at the focus: the object it lies on (for a
+            # confusion, any of them: a "coat rack" focus on a tarp means the tarp).
+            targets = on or ([min(near)[1]] if near else [])
+            target = targets[0] if targets else None
+            if cand.viewpoint_xy is None:
+                n_vp_missing += 1
+                continue
+            n_vp += 1
+            ok_vp, marked = _check_view(world, cand, targets, true_grid, blocked, start, vlm)
+            n_vp_ok += ok_vp
+            if not ok_vp:
+                bad_views.append(f"{category}:{target}")
+            if target is not None and ok_vp:
+                n_focus += 1
+                n_focus_ok += marked
+    query_s = time.perf_counter() - t1
+    objects = list(cats)
+    visible = [o for o in objects if o not in covered]
+    near_objs = [o for o in objects if nearest.get(o, math.inf) <= near_m]
+    small_objs = [o for o in objects if o in small]
+    return {
+        "scene": scene.name, "objects": len(objects), "categories": len(set(cats.values())),
+        "query_s": round(query_s, 1),
+        "recall": _ratio(sum(o in found for o in objects), len(objects)),
+        "recall_visible": _ratio(sum(o in found for o in visible), len(visible)),
+        "recall_near": _ratio(sum(o in found for o in near_objs), len(near_objs)),
+        "recall_small": _ratio(sum(o in found for o in small_objs), len(small_objs)),
+        "purity": _ratio(n_pure, n_cand),
+        "twins": round(sum(per_object.values()) / len(per_object), 3) if per_object else None,
+        "viewpoint_ok": _ratio(n_vp_ok, n_vp),
+        "viewpoint_missing": n_vp_missing,
+        "focus_ok": _ratio(n_focus_ok, n_focus),
+        "candidates": n_cand,
+        "missed": sorted(o for o in visible if o not in found),
+        "missed_near": sorted(o for o in near_objs if o not in found),
+        "bad_views": bad_views[:10],
+        "confusions": dict(confusions.most_common(8)),
+    }
+
+
+def _check_view(world: SimWorld, cand: Candidate, targets: list[str], grid: Any,
+                blocked: np.ndarray, start: np.ndarray, vlm: SimVLM) -> tuple[bool, bool]:
+    """(viewpoint reachable and one of the targets visible at the focus pixel, the
+    simulated VLM's marked object is that target), checked on the simulator's truth."""
+    assert cand.viewpoint_xy is not None
+    vp = np.asarray(cand.viewpoint_xy, np.float64)
+    if plan_path(grid, blocked, start, vp) is None:
+        return False, False
+    f = np.asarray(cand.focus_xyz, np.float64)
+    yaw = math.atan2(f[1] - vp[1], f[0] - vp[0])
+    cam_h = world.camera_config.mount_height
+    pitch = max(0.0, math.atan2(cam_h - f[2], max(float(np.linalg.norm(f[:2] - vp)), 1e-3)))
+    frame = world.render(Pose2D(float(vp[0]), float(vp[1]), yaw), pitch=min(pitch, 0.87))
+    uv = project(frame, f)
+    if uv is None or not targets or frame.instance is None:
+        return False, False
+    u, v = round(uv[0]), round(uv[1])
+    win = frame.instance[max(v - 3, 0):v + 4, max(u - 3, 0):u + 4]
+    names = world.truth.instance_names
+    visible = [names[i] for i in np.unique(win) if 0 <= i < len(names) and names[i] in targets]
+    if not visible:
+        return False, False
+    reply = vlm.inspect(frame, uv, "What is the marked object?")
+    marked = reply.target is not None and reply.marker_on == "object" and \
+        any(_same(world, reply.target.name, t) for t in visible)
+    return True, marked
+
+
+def _same(world: SimWorld, vlm_name: str, target: str) -> bool:
+    """The simulated VLM names the marked object by its category."""
+    return vlm_name.strip().lower() == world.truth.object(target).category.strip().lower()
+
+
+def _largest_extent(world: SimWorld, name: str) -> float:
+    o = world.scene.by_name[name]
+    x0, y0, x1, y1 = world.footprint(name).bounds
+    return max(x1 - x0, y1 - y0, o.height)
+
+
+def _ratio(a: int, b: int) -> float | None:
+    return round(a / b, 3) if b else None

@@ -1,0 +1,341 @@
+"""The executor: the paper's grounding check and the behaviours of §4.4.
+
+``check`` rejects what cannot be grounded (names not in the graph, wrong node types, a
+region the robot's own map shows no way to, an object beyond arm's reach, placing what is
+not held); ``execute`` runs one behaviour on the robot and turns what happened into graph
+updates (through :class:`~clue.grounding.to_graph.GraphBuilder`) and a typed
+:class:`~clue.policy.observation.ActionOutcome`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from clue.episode.recorder import StepRecorder
+from clue.graph import Graph
+from clue.grounding import GroundingConfig, ground
+from clue.grounding.to_graph import PERSON, GraphBuilder
+from clue.llm.base import Usage
+from clue.mapping.language_map import LanguageMap
+from clue.planning.astar import astar
+from clue.planning.grid import FREE, OCCUPIED
+from clue.policy.actions import (
+    Action,
+    Answer,
+    Goto,
+    Grasp,
+    Inspect,
+    Place,
+    Query,
+    validate_against_graph,
+)
+from clue.policy.observation import ActionOutcome, quote
+from clue.robot.base import Robot
+from clue.types import Outcome
+from clue.vlm.base import VLM
+from clue.vlm.marker import project
+
+
+@dataclass(frozen=True)
+class EpisodeConfig:
+    budget: int = 20  # N: actions, rejected ones included
+    inspect_s: float = 3.0  # simulated seconds to point the camera and ask the VLM
+    grasp_range: float = 2.4  # robot to object node beyond which a grasp is rejected
+    place_range: float = 2.0  # robot to target node beyond which a place is rejected
+    max_frontiers: int = 4
+    min_frontier_cells: int = 10  # a metre of boundary: smaller gaps are corners, not ways on
+    look_around_first: bool = True  # Alg. 1 starts from an empty map; look before acting
+
+
+class Executor:
+    """Checks and runs actions for one episode."""
+
+    def __init__(self, robot: Robot, lmap: LanguageMap, vlm: VLM, graph: Graph,
+                 builder: GraphBuilder, recorder: StepRecorder, config: EpisodeConfig,
+                 grounding: GroundingConfig | None = None) -> None:
+        self.robot, self.lmap, self.vlm = robot, lmap, vlm
+        self.graph, self.builder, self.rec, self.config = graph, builder, recorder, config
+        self.grounding = grounding or builder.config
+        self.step = 0
+        self.vlm_usage: Usage | None = None
+
+    # ------------------------------------------------------------------ helpers
+
+    def absorb(self, out: Outcome) -> None:
+        """Time, trajectory and map growth from a behaviour's outcome."""
+        for f in self.rec.behaviour(out):
+            self.lmap.add_frame(f)
+
+    def robot_xy(self) -> NDArray[np.float64]:
+        return self.robot.pose().xy
+
+    def update_robot(self, arrived_at: str | None = None) -> None:
+        """The robot's graph state: the region it just drove to, else the region node
+        it stands on (if any)."""
+        p = self.robot.pose()
+        near = [n.name for n in self.graph.regions() if math.dist(n.xy, (p.x, p.y)) < 0.3]
+        current = self.graph.robot.region
+        region = (arrived_at if arrived_at in near else
+                  current if current in near else near[0] if near else None)
+        holding = self.graph.robot.holding if self.robot.holding() else None
+        self.graph.set_robot((p.x, p.y), region, holding)
+
+    def _xy(self, name: str) -> NDArray[np.float64]:
+        return np.array(self.graph[name].xy, dtype=np.float64)
+
+    def _focus(self, name: str) -> NDArray[np.float64]:
+        n = self.graph[name]
+        if n.focus is not None:
+            return np.array(n.focus, dtype=np.float64)
+        return np.array([n.xy[0], n.xy[1], 0.5])
+
+    # ------------------------------------------------------------------ checks
+
+    def check(self, a: Action) -> str | None:
+        """Why ``a`` cannot be grounded now, as the sentence the policy will read."""
+        graph_problem = validate_against_graph(a, self.graph)
+        if graph_problem is not None:
+            return graph_problem
+        robot_xy = self.robot_xy()
+        if isinstance(a, Goto):
+            why = self._reachable(self._xy(a.region))
+            return f"{a} was rejected: region {a.region} is not reachable: {why}" if why else None
+        if isinstance(a, Grasp):
+            if self.robot.holding():
+                return f"{a} was rejected: the robot is already holding something; place it first"
+            if self.graph[a.object].status == "held":
+                return f"{a} was rejected: the robot already holds {a.object}"
+            d = float(np.linalg.norm(self._xy(a.object) - robot_xy))
+            if d > self.config.grasp_range:
+                vp = self.builder.viewpoint_of(a.object)
+                tip = f"; go to {vp} first" if vp else "; go closer first"
+                return f"{a} was rejected: {a.object} is {d:.1f} m away, beyond arm's reach{tip}"
+        if isinstance(a, Place):
+            if not self.robot.holding() or self.graph.robot.holding != a.object:
+                held = self.graph.robot.holding
+                what = f"it holds {held}" if held else "its hands are empty"
+                return f"{a} was rejected: the robot is not holding {a.object} ({what})"
+            d = float(np.linalg.norm(self._xy(a.target) - robot_xy))
+            if d > self.config.place_range:
+                vp = self.builder.viewpoint_of(a.target)
+                tip = f"; go to {vp} first" if vp else "; go next to it first"
+                return f"{a} was rejected: {a.target} is {d:.1f} m away{tip}"
+        if isinstance(a, Inspect) and self.graph[a.object].status == "held":
+            return f"{a} was rejected: {a.object} is in the robot's hand, behind the camera"
+        return None
+
+    def _reachable(self, xy: NDArray[np.float64]) -> str | None:
+        """Why the robot could not drive to ``xy`` on its own map, or None. Unknown
+        space counts as traversable (the robot may drive into what it has not seen)."""
+        grid = self.lmap.grid()
+        cell = grid.to_cell(xy)
+        if not grid.inside(cell):
+            return "it lies outside the mapped area"
+        if grid.data[cell] == OCCUPIED:
+            return "it lies inside an obstacle on the map"
+        blocked = grid.inflated(self.lmap.config.robot_radius * 0.8, unknown_blocks=False)
+        start = grid.to_cell(self.robot_xy())
+        if not grid.inside(start):
+            return None
+        blocked[start] = False
+        blocked[cell] = False
+        if astar(blocked, start, cell) is None:
+            return "the map shows no path to it"
+        return None
+
+    # ------------------------------------------------------------------ behaviours
+
+    def execute(self, a: Action) -> ActionOutcome:
+        self.vlm_usage = None
+        if isinstance(a, Query):
+            return self._query(a)
+        if isinstance(a, Goto):
+            return self._goto(a)
+        if isinstance(a, Inspect):
+            return self._inspect(a)
+        if isinstance(a, Grasp):
+            return self._grasp(a)
+        if isinstance(a, Place):
+            return self._place(a)
+        assert isinstance(a, Answer)
+        r = self.rec.result
+        r.answer_text = a.text
+        r.answer_nodes = list(a.objects)
+        r.answer_points = [self.graph[n].xy for n in a.objects]
+        return ActionOutcome(str(a), "answer", True, summary=f"answered {quote(a.text, 300)}")
+
+    def _query(self, a: Query) -> ActionOutcome:
+        g = ground(self.lmap, a.concept, self.robot_xy(), self.grounding,
+                   avoid=self.builder.failed_spots)
+        strong, weak = self.builder.apply_grounding(g, self.step)
+        c = quote(a.concept, 80)
+        if strong:
+            summary = f"query({c}) found {len(strong)} candidate(s) in the map"
+        elif weak:
+            summary = (f"query({c}) found no confident candidate; the best matches below the "
+                       "threshold are listed as weak")
+        else:
+            best = max((cl.confidence for cl in g.query.clusters), default=None) \
+                if g.query is not None else None
+            seen = (f"its best match had confidence {best:.2f}" if best is not None
+                    else "no part of the map matches it")
+            summary = (f"query({c}) found nothing in what the robot has mapped so far "
+                       f"({seen}); try a broader or related concept, or explore a frontier "
+                       "and query again")
+        return ActionOutcome(str(a), "query", bool(strong or weak), summary=summary,
+                             found=tuple(strong), weak=tuple(weak))
+
+    def _goto(self, a: Goto) -> ActionOutcome:
+        node = self.graph[a.region]
+        obj = self.builder.object_of(a.region)
+        face = self._focus(obj) if obj is not None and node.role == "viewpoint" else None
+        out = self.robot.goto(self._xy(a.region), face=face)
+        self.absorb(out)
+        self.update_robot(arrived_at=a.region if out.success else None)
+        summary = out.summary()
+        if not out.success:
+            what = self.builder.replan_viewpoint(a.region, out.reason, self.robot_xy())
+            self.builder.update_frontiers(self.robot_xy())
+            return ActionOutcome(str(a), "goto", False, summary=f"{summary}; {what}",
+                                 target=a.region)
+        if node.role == "frontier":
+            # A frontier is there to see what lies beyond: look all the way round.
+            self.absorb(self.robot.look_around())
+            summary += "; looked around at the frontier"
+            self.builder.visited_spots.append(node.xy)
+            self.graph.set(a.region, status="visited")
+        self.builder.update_frontiers(self.robot_xy())
+        self.builder.plan_missing_viewpoints(self.robot_xy())
+        return ActionOutcome(str(a), "goto", True, summary=summary, target=a.region)
+
+    def _inspect(self, a: Inspect) -> ActionOutcome:
+        focus = self._focus(a.object)
+        out = self.robot.face(focus)
+        self.absorb(out)
+        self.rec.result.behaviour_time_s += self.config.inspect_s
+        frame = out.frames[-1] if out.frames else self.robot.capture()
+        marker = project(frame, focus)
+        reply = self.vlm.inspect(frame, marker, a.question)
+        self.rec.vlm(reply.usage)
+        self.vlm_usage = reply.usage
+        r = self.rec.result
+        if a.object not in r.inspected:
+            r.inspected.append(a.object)
+        self.update_robot()
+        seen = self.builder.apply_inspection(a.object, frame, reply, self.step,
+                                             self.robot_xy(), a.question)
+        self.builder.plan_missing_viewpoints(self.robot_xy())
+        summary = ("the camera turned to the marked point" if marker is not None
+                   else "the marked point is out of the camera's view; the VLM looked at the "
+                        "centre of the image")
+        target = reply.target
+        evidence_text = " ".join(e.scene_text for e in self.graph[a.object].evidence[-1:])
+        answer = reply.answer if _new_text(reply.answer, evidence_text) else ""
+        if target is not None and reply.marker_on == "object":
+            summary += f"; the evidence on {a.object} holds what the VLM saw"
+        return ActionOutcome(str(a), "inspect", True, summary=summary, target=a.object,
+                             found=tuple(s.node for s in seen), marker_on=reply.marker_on,
+                             answer=answer, seen=tuple(seen))
+
+    def _grasp(self, a: Grasp) -> ActionOutcome:
+        xy = self._xy(a.object)
+        focus = self._focus(a.object)
+        out = self.robot.grasp(np.array([focus[0], focus[1], focus[2]]))
+        self.absorb(out)
+        if out.success:
+            p = self.robot.pose()
+            self.graph.set_robot((p.x, p.y), self.graph.robot.region, a.object)
+            self.builder.held(a.object, self.step, (float(xy[0]), float(xy[1])))
+            vp = self.builder.viewpoint_of(a.object)
+            if vp is not None and self.graph.robot.region != vp:
+                self.graph.remove_node(vp)
+            self._add_drop_spot(xy)
+        else:
+            self.graph.set(a.object, reason=f"grasp failed: {out.reason}")
+        self.update_robot()
+        return ActionOutcome(str(a), "grasp", out.success, summary=out.summary(),
+                             target=a.object)
+
+    def _place(self, a: Place) -> ActionOutcome:
+        target = self.graph[a.target]
+        spot = self._place_spot(a.target)
+        if spot is None:
+            return ActionOutcome(str(a), "place", False, target=a.target,
+                                 summary=f"place failed: the map shows no free spot within "
+                                         f"reach next to {a.target}")
+        out = self.robot.place(spot)
+        self.absorb(out)
+        if out.success:
+            p = self.robot.pose()
+            self.graph.set_robot((p.x, p.y), self.graph.robot.region, None)
+            where = "the person" if a.target == PERSON else a.target
+            self.builder.placed(a.object, self.step, where, (float(spot[0]), float(spot[1])))
+            self.builder.clear_drop_spots()
+        elif target.role == "drop_spot":
+            # that spot did not work: offer another one, away from it
+            self.graph.remove_node(a.target)
+            self.builder.drop_spots = [s for s in self.builder.drop_spots if s != a.target]
+            self._add_drop_spot(np.asarray(target.xy))
+        self.update_robot()
+        return ActionOutcome(str(a), "place", out.success, summary=out.summary(),
+                             target=a.target)
+
+    # ------------------------------------------------------------------ free space
+
+    def _place_spot(self, target: str) -> NDArray[np.float64] | None:
+        """Where to put the held object for ``place(_, target)``: a drop spot or a region
+        the robot is not standing on is used as it is; next to an object, or at a region
+        the robot stands on (the person), the nearest free cell within reach beside it."""
+        node = self.graph[target]
+        robot = self.robot_xy()
+        xy = np.asarray(node.xy, np.float64)
+        if node.kind == "region" and float(np.linalg.norm(xy - robot)) > 0.6:
+            return xy
+        grid = self.lmap.grid()
+        blocked = grid.inflated(0.3, unknown_blocks=True)
+        half = 0.5 * max(node.extent[:2]) if node.kind == "object" and node.extent else 0.0
+        best: tuple[float, NDArray[np.float64]] | None = None
+        for r in (half + 0.45, half + 0.65, half + 0.85):
+            for ang in np.linspace(0, 2 * np.pi, 24, endpoint=False):
+                q = xy + r * np.array([np.cos(ang), np.sin(ang)])
+                c = grid.to_cell(q)
+                if not grid.inside(c) or blocked[c] or grid.data[c] != FREE:
+                    continue
+                d = float(np.linalg.norm(q - robot))
+                if d < 0.65 or d > 1.5:
+                    continue
+                if best is None or d < best[0]:
+                    best = (d, q)
+            if best is not None:
+                break
+        return None if best is None else best[1]
+
+    def _add_drop_spot(self, avoid: NDArray[np.float64]) -> None:
+        """A free cell within reach, away from where the object was, to put it down."""
+        grid = self.lmap.grid()
+        # clear by half a typical carried object (a folded tarp, a box), never unknown
+        blocked = grid.inflated(0.6, unknown_blocks=True)
+        p = self.robot_xy()
+        best: tuple[float, NDArray[np.float64]] | None = None
+        for ang in np.linspace(0, 2 * np.pi, 16, endpoint=False):
+            for r in (1.0, 1.2, 1.4):
+                q = p + r * np.array([np.cos(ang), np.sin(ang)])
+                c = grid.to_cell(q)
+                if not grid.inside(c) or blocked[c]:
+                    continue
+                score = float(np.linalg.norm(q - avoid))
+                if best is None or score > best[0]:
+                    best = (score, q)
+        if best is not None:
+            self.builder.add_drop_spot((float(best[1][0]), float(best[1][1])))
+
+
+def _new_text(answer: str, evidence: str) -> bool:
+    """Whether the VLM's answer says more than the evidence already recorded (so each
+    reply is shown once)."""
+    a = " ".join(answer.lower().split())
+    return bool(a) and a not in " ".join(evidence.lower().split())

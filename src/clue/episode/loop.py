@@ -1,0 +1,153 @@
+"""The closed loop of Algorithm 1: ``h_i, a_i = π(o_{i-1}, h_{i-1}, ℓ)``, then grounding
+or execution makes ``o_i``, until ``answer`` or the budget N runs out.
+
+The loop itself is short: build the typed observation, ask the policy, check and run the
+action (:class:`~clue.episode.executor.Executor`), record the step
+(:class:`~clue.episode.recorder.StepRecorder`). What happens in the world becomes graph
+updates in :class:`~clue.grounding.to_graph.GraphBuilder`.
+
+The runner sees the robot only through :class:`clue.robot.base.Robot`, the world only
+through frames fused into the :class:`LanguageMap`, and never the simulator's truth:
+grading happens outside, on the :class:`EpisodeResult`.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import asdict
+
+from clue.episode.executor import EpisodeConfig, Executor
+from clue.episode.recorder import EpisodeResult, StepRecord, StepRecorder
+from clue.episode_log import EpisodeLog
+from clue.graph import Graph
+from clue.grounding import GroundingConfig
+from clue.grounding.to_graph import GraphBuilder
+from clue.llm.base import Message, Usage
+from clue.mapping.language_map import LanguageMap
+from clue.policy.actions import Answer
+from clue.policy.base import Policy, PolicyError, PolicyStep
+from clue.policy.hypothesis import Hypothesis
+from clue.policy.observation import ActionOutcome, Observation
+from clue.robot.base import Robot
+from clue.vlm.base import VLM
+
+
+class Episode:
+    """One task, one robot, one policy: run it with :meth:`run`."""
+
+    def __init__(self, task: str, robot: Robot, lmap: LanguageMap, policy: Policy, vlm: VLM,
+                 config: EpisodeConfig | None = None, log: EpisodeLog | None = None,
+                 on_step: Callable[[StepRecord], None] | None = None,
+                 grounding: GroundingConfig | None = None) -> None:
+        self.task = task
+        self.robot = robot
+        self.lmap = lmap
+        self.policy = policy
+        self.config = config or EpisodeConfig()
+        self.graph = Graph()
+        self.result = EpisodeResult(task=task, policy=policy.name)
+        self.recorder = StepRecorder(self.result, log, on_step)
+        self.builder = GraphBuilder(self.graph, lmap, grounding,
+                                    max_frontiers=self.config.max_frontiers,
+                                    min_frontier_cells=self.config.min_frontier_cells)
+        self.executor = Executor(robot, lmap, vlm, self.graph, self.builder, self.recorder,
+                                 self.config)
+
+    def _observe(self, i: int, last: ActionOutcome | None) -> Observation:
+        ops = self.graph.flush_ops()
+        return self.builder.observation(i, self.config.budget, self.robot.pose().xy, last,
+                                        _changes(ops))
+
+    def run(self) -> EpisodeResult:
+        t_wall = time.perf_counter()
+        res, ex = self.result, self.executor
+        self.policy.reset(self.task)
+        self.recorder.start(budget=self.config.budget)
+        last: ActionOutcome | None = None
+        if self.config.look_around_first:
+            out = self.robot.look_around()
+            ex.absorb(out)
+            last = ActionOutcome("look_around (automatic, before the first step)", "none", True,
+                                 summary=out.summary())
+        p = self.robot.pose()
+        self.builder.add_person((p.x, p.y))
+        ex.update_robot()
+        self.builder.update_frontiers(p.xy)
+        hyp = Hypothesis.empty()
+        for i in range(1, self.config.budget + 1):
+            ex.step = i
+            obs = self._observe(i, last)
+            t0 = time.perf_counter()
+            try:
+                step = self.policy.step(obs, hyp, self.task)
+            except PolicyError as e:
+                self.recorder.llm(e.usage, e.calls)
+                res.error = f"policy output invalid after re-asks: {e}"
+                res.end_reason = "policy error"
+                self._record(i, obs, None, str(e), True, e.usage, e.calls, e.prompt, e.reply,
+                             e.notes, 0.0, time.perf_counter() - t0)
+                break
+            self.recorder.llm(step.usage, step.calls)
+            hyp = step.hypothesis
+            self.builder.set_ruled_out(hyp.hypothesized.ruled_out)
+            res.actions += 1
+            clock0 = res.behaviour_time_s
+            rejection = ex.check(step.action)
+            if rejection is not None:
+                last = ActionOutcome(str(step.action), step.action.name, False, rejected=True,
+                                     summary=rejection)
+                ex.vlm_usage = None
+            else:
+                last = ex.execute(step.action)
+            self._record(i, obs, step, last.render(), last.rejected, step.usage, step.calls,
+                         step.prompt, step.reply, step.notes, res.behaviour_time_s - clock0,
+                         time.perf_counter() - t0)
+            if isinstance(step.action, Answer) and not last.rejected:
+                res.answered = True
+                res.end_reason = "answered"
+                break
+        else:
+            res.end_reason = "budget exhausted"
+        res.final_hypothesis = hyp.model_dump()
+        res.final_graph = self.graph.to_dict()
+        res.wall_time_s = time.perf_counter() - t_wall
+        self.recorder.end()
+        return res
+
+    def _record(self, i: int, obs: Observation, step: PolicyStep | None, result: str,
+                rejected: bool, usage: Usage, calls: int, prompt: list[Message], reply: str,
+                notes: list[str], behaviour_s: float, wall_s: float) -> None:
+        p = self.robot.pose()
+        vlm = self.executor.vlm_usage
+        self.recorder.step(StepRecord(
+            step=i, observation=obs.render(), action=str(step.action) if step else "(none)",
+            rejected=rejected, result=result,
+            hypothesis=step.hypothesis.model_dump() if step else {},
+            prompt=[{"role": m.role, "content": m.content} for m in prompt], reply=reply,
+            notes=list(notes), llm_calls=calls, llm_usage=asdict(usage),
+            vlm_usage=asdict(vlm) if vlm else None, behaviour_s=behaviour_s,
+            robot_xy=(round(p.x, 3), round(p.y, 3)), wall_s=wall_s))
+
+
+def _changes(ops: list[str]) -> list[str]:
+    """"added x", "updated y", "removed z" from the graph ops since the last step (the
+    full state is in the observation; this says what moved)."""
+    added: list[str] = []
+    updated: list[str] = []
+    removed: list[str] = []
+    for op in ops:
+        head, _, rest = op.partition("(")
+        name = rest.split(",")[0].split(")")[0].removeprefix("name=").strip()
+        if head == "add_node":
+            added.append(name)
+        elif head == "update_node" and name not in added:
+            updated.append(name)
+        elif head == "remove_node":
+            removed.append(name)
+    out = []
+    for word, names in (("added", added), ("updated", updated), ("removed", removed)):
+        names = [n for n in dict.fromkeys(names) if word != "updated" or n not in removed]
+        if names:
+            out.append(f"{word} {', '.join(names)}")
+    return out

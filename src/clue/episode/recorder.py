@@ -1,0 +1,131 @@
+"""The episode's record: one :class:`StepRecord` per action, the running totals of
+:class:`EpisodeResult`, and the crash-safe JSONL log they are written to.
+
+Every runner (CLUE's loop, the DAAAM-style baseline) records through
+:class:`StepRecorder`, so the log, the live trace and the benchmark's columns mean the
+same thing whichever method produced them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+from clue.episode_log import EpisodeLog
+from clue.llm.base import Usage
+from clue.types import Frame, Outcome
+
+
+@dataclass
+class StepRecord:
+    step: int
+    observation: str
+    action: str
+    rejected: bool
+    result: str
+    hypothesis: dict[str, Any]
+    prompt: list[dict[str, str]]
+    reply: str
+    notes: list[str]
+    llm_calls: int
+    llm_usage: dict[str, Any]
+    vlm_usage: dict[str, Any] | None
+    behaviour_s: float
+    robot_xy: tuple[float, float]
+    wall_s: float
+
+
+@dataclass
+class EpisodeResult:
+    task: str
+    policy: str
+    answered: bool = False
+    answer_text: str = ""
+    answer_nodes: list[str] = field(default_factory=list)
+    answer_points: list[tuple[float, float]] = field(default_factory=list)
+    actions: int = 0
+    behaviour_time_s: float = 0.0
+    model_time_s: float = 0.0
+    wall_time_s: float = 0.0
+    llm_calls: int = 0
+    llm_tokens: int = 0
+    llm_prompt_tokens: int = 0
+    llm_completion_tokens: int = 0
+    llm_tokens_estimated: bool = False
+    vlm_calls: int = 0
+    vlm_tokens: int = 0
+    vlm_prompt_tokens: int = 0
+    vlm_completion_tokens: int = 0
+    vlm_tokens_estimated: bool = False
+    error: str | None = None
+    end_reason: str = ""
+    trajectory: list[tuple[float, float]] = field(default_factory=list)
+    inspected: list[str] = field(default_factory=list)
+    final_hypothesis: dict[str, Any] = field(default_factory=dict)
+    final_graph: dict[str, Any] = field(default_factory=dict)
+    steps: list[StepRecord] = field(default_factory=list)
+
+    @property
+    def time_s(self) -> float:
+        """The paper's "Time": behaviours plus waiting for models."""
+        return self.behaviour_time_s + self.model_time_s
+
+    def summary(self) -> dict[str, Any]:
+        d = asdict(self)
+        d.pop("steps")
+        d["time_s"] = self.time_s
+        return d
+
+
+class StepRecorder:
+    """Counts what an episode spends and writes each step as it completes."""
+
+    def __init__(self, result: EpisodeResult, log: EpisodeLog | None = None,
+                 on_step: Callable[[StepRecord], None] | None = None) -> None:
+        self.result = result
+        self.log = log
+        self.on_step = on_step
+
+    def start(self, **fields: Any) -> None:
+        if self.log:
+            self.log.write({"type": "start", "task": self.result.task,
+                            "policy": self.result.policy, **fields})
+
+    def llm(self, usage: Usage, calls: int) -> None:
+        r = self.result
+        r.llm_calls += calls
+        r.llm_tokens += usage.total_tokens
+        r.llm_prompt_tokens += usage.prompt_tokens
+        r.llm_completion_tokens += usage.completion_tokens
+        r.llm_tokens_estimated |= usage.estimated and calls > 0
+        r.model_time_s += usage.latency_s
+
+    def vlm(self, usage: Usage) -> None:
+        r = self.result
+        r.vlm_calls += 1
+        r.vlm_tokens += usage.total_tokens
+        r.vlm_prompt_tokens += usage.prompt_tokens
+        r.vlm_completion_tokens += usage.completion_tokens
+        r.vlm_tokens_estimated |= usage.estimated
+        r.model_time_s += usage.latency_s
+
+    def behaviour(self, out: Outcome) -> list[Frame]:
+        """Time and trajectory from a behaviour's outcome; returns its frames."""
+        self.result.behaviour_time_s += out.duration_s
+        for f in out.frames:
+            xy = (round(float(f.cam_to_world[0, 3]), 2), round(float(f.cam_to_world[1, 3]), 2))
+            if not self.result.trajectory or self.result.trajectory[-1] != xy:
+                self.result.trajectory.append(xy)
+        return out.frames
+
+    def step(self, rec: StepRecord) -> None:
+        self.result.steps.append(rec)
+        if self.log:
+            self.log.write({"type": "step", **asdict(rec)})
+        if self.on_step:
+            self.on_step(rec)
+
+    def end(self) -> None:
+        if self.log:
+            self.log.write({"type": "end", **self.result.summary()})

@@ -1,0 +1,532 @@
+"""``ToObservation``: grounding results and inspection reports into observation-graph
+updates, and the typed :class:`~clue.policy.observation.Observation` built from the graph.
+
+One node per object: a map candidate is matched to the node it already has by the voxels
+they share (or, for objects the VLM reported, by where they are), so a re-query, or
+another concept that hits the same object, updates that node's concepts and never adds a
+twin; node names never change. Every object gets a viewpoint region that the robot can
+reach and see it from (:class:`~clue.grounding.candidates.ViewpointPlanner`); when a goto
+there fails, the next best one replaces it and both nodes say why.
+
+Everything here works from the robot's own map, frames and the VLM's replies; nothing
+reads the simulator's truth.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+from numpy.typing import NDArray
+
+from clue.graph import Graph, Node, slug
+from clue.grounding.candidates import Candidate, GroundingConfig, GroundingResult, ViewpointPlanner
+from clue.mapping.frontiers import find_frontiers
+from clue.mapping.language_map import LanguageMap
+from clue.planning.grid import FREE
+from clue.planning.tour import plan_tour
+from clue.policy.observation import (
+    ActionOutcome,
+    Evidence,
+    NodeView,
+    Observation,
+    SeenView,
+    TourLeg,
+    is_suspicious,
+)
+from clue.types import Frame
+from clue.vlm.base import Inspection, SeenObject
+
+PERSON = "person"
+
+
+@dataclass
+class _ObjectMemo:
+    """What the runner keeps about an object node beyond the graph: its voxels."""
+
+    rows: NDArray[np.intp] = field(default_factory=lambda: np.zeros(0, np.intp))
+    last_query: str = ""
+
+
+class GraphBuilder:
+    """Owns the observation graph's content: objects, viewpoints, frontiers, the person."""
+
+    def __init__(self, graph: Graph, lmap: LanguageMap, config: GroundingConfig | None = None,
+                 *, max_frontiers: int = 4, min_frontier_cells: int = 6) -> None:
+        self.graph = graph
+        self.lmap = lmap
+        self.config = config or GroundingConfig()
+        self.max_frontiers = max_frontiers
+        self.min_frontier_cells = min_frontier_cells
+        self.memo: dict[str, _ObjectMemo] = {}
+        self.failed_spots: list[tuple[float, float]] = []
+        self.visited_spots: list[tuple[float, float]] = []
+        self.frontiers: list[str] = []
+        self.drop_spots: list[str] = []
+        self.ruled_out: dict[str, str] = {}  # from the policy's hypothesis
+        self.tour_objects: list[str] = []  # the last query's candidates, for the tour hint
+
+    # ------------------------------------------------------------------ basics
+
+    def add_person(self, xy: tuple[float, float]) -> None:
+        self.graph.add_region(PERSON, xy, "the person who gave the task waits here")
+        self.graph.set(PERSON, role="person", status="open",
+                       reason="hand things over with place(<object>, person)")
+
+    def viewpoint_of(self, obj: str) -> str | None:
+        for n in self.graph.neighbors(obj):
+            if self.graph[n].role == "viewpoint":
+                return n
+        return None
+
+    def object_of(self, region: str) -> str | None:
+        for n in self.graph.neighbors(region):
+            if self.graph[n].kind == "object":
+                return n
+        return None
+
+    # ------------------------------------------------------------------ queries
+
+    def apply_grounding(self, g: GroundingResult, step: int) -> tuple[list[str], list[str]]:
+        """Candidates and weak matches into object nodes (new or matched); returns their
+        names (strong, weak)."""
+        strong: list[str] = []
+        weak: list[str] = []
+        taken: set[str] = set()
+        for cand in [*g.candidates, *g.weak]:
+            name = self._match(cand, taken)
+            if name is None:
+                name = self.graph.next_name(g.concept)
+                self.graph.add_object(name, cand.focus_xy)
+                self.memo[name] = _ObjectMemo()
+                self.graph.set(name, role="weak_candidate" if cand.weak else "candidate",
+                               status="unverified", label=g.concept)
+            taken.add(name)
+            node = self.graph[name]
+            concepts = dict(node.concepts)
+            concepts[g.concept] = round(max(cand.confidence, concepts.get(g.concept, 0.0)), 2)
+            role = node.role
+            if not cand.weak and role in ("weak_candidate", "seen"):
+                role = "candidate"
+            memo = self.memo.setdefault(name, _ObjectMemo())
+            memo.rows = np.union1d(memo.rows, cand.rows) if len(memo.rows) < 4000 else cand.rows
+            memo.last_query = g.concept
+            self.graph.set(name, role=role, concepts=concepts,
+                           extent=tuple(round(v, 2) for v in cand.extent),
+                           height=round(cand.base_z, 2),
+                           focus=tuple(round(v, 2) for v in cand.focus_xyz))
+            if node.status in ("", "unverified") and not node.evidence:
+                self.graph.update_node(name, xy=cand.focus_xy)
+            self._set_viewpoint(name, cand.viewpoint_xy, cand.viewpoint_why)
+            (weak if cand.weak and role == "weak_candidate" else strong).append(name)
+        self.tour_objects = list(dict.fromkeys(strong))
+        return strong, weak
+
+    def _match(self, cand: Candidate, taken: set[str]) -> str | None:
+        """The existing object node this candidate is: shared voxels, else a focus
+        within a few decimetres (objects the VLM reported have no voxels yet)."""
+        best: tuple[float, str] | None = None
+        f = np.asarray(cand.focus_xyz)
+        for node in self.graph.objects():
+            if node.name in taken or node.status in ("held", "placed"):
+                continue
+            memo = self.memo.get(node.name)
+            score = 0.0
+            if memo is not None and len(memo.rows) and len(cand.rows):
+                shared = len(np.intersect1d(memo.rows, cand.rows, assume_unique=False))
+                score = shared / min(len(memo.rows), len(cand.rows))
+            if score < 0.2 and node.focus is not None:
+                # No voxels in common (a node the VLM reported has none): the same
+                # object if its point lies within the candidate's box.
+                p = np.asarray(node.focus)
+                lo = np.asarray(cand.centroid_xyz) - np.asarray(cand.extent) / 2 - 0.15
+                hi = np.asarray(cand.centroid_xyz) + np.asarray(cand.extent) / 2 + 0.15
+                d = float(np.linalg.norm(p[:2] - f[:2]))
+                inside = bool(np.all(p[:2] >= lo[:2]) and np.all(p[:2] <= hi[:2])
+                              and lo[2] - 0.3 <= p[2] <= hi[2] + 0.3)
+                if inside or d < 0.3:
+                    score = 0.2 + 0.5 / (1.0 + d)
+            if score >= 0.2 and (best is None or score > best[0]):
+                best = (score, node.name)
+        return best[1] if best else None
+
+    # ------------------------------------------------------------------ viewpoints
+
+    def _set_viewpoint(self, obj: str, xy: tuple[float, float] | None, why: str,
+                       replaced: str = "") -> None:
+        vp = self.viewpoint_of(obj)
+        if xy is None:
+            self.graph.set(obj, reason=f"no viewpoint yet: {why}" if why else "no viewpoint yet")
+            return
+        if vp is None:
+            vp = f"near_{obj}"
+            if vp in self.graph:
+                vp = self.graph.next_name(vp)
+            self.graph.add_region(vp, xy)
+            self.graph.add_edge(obj, vp)
+        elif math.dist(self.graph[vp].xy, xy) > 0.25 or replaced:
+            self.graph.update_node(vp, xy=xy)
+        note = "reachable on the map, clear line of sight to it"
+        if replaced:
+            note = f"replaces a viewpoint that failed ({replaced}); " + note
+        self.graph.set(vp, role="viewpoint", status="open", reason=note)
+        node = self.graph[obj]
+        if node.reason.startswith("no viewpoint"):
+            self.graph.set(obj, reason="")
+
+    def replan_viewpoint(self, region: str, why: str, robot_xy: NDArray[np.float64]) -> str:
+        """A goto to ``region`` failed: remember the spot, and if it is an object's
+        viewpoint, put the next best one in its place. Returns what was done, in words."""
+        node = self.graph[region]
+        self.failed_spots.append(node.xy)
+        obj = self.object_of(region)
+        if node.role != "viewpoint" or obj is None:
+            self.graph.set(region, status="unreachable", reason=why)
+            return f"{region} is marked unreachable"
+        o = self.graph[obj]
+        planner = ViewpointPlanner(self.lmap, robot_xy, self.config, self.failed_spots)
+        focus = o.focus or (o.xy[0], o.xy[1], 0.5)
+        xy, nwhy = planner.plan(focus, o.extent or (0.3, 0.3, 0.3),
+                                self.memo.get(obj, _ObjectMemo()).rows)
+        if xy is None:
+            self.graph.set(region, status="unreachable", reason=why)
+            self.graph.set(obj, status="unreachable" if o.status == "unverified" else o.status,
+                           reason=f"its viewpoint failed ({why}) and no other works: {nwhy}")
+            return f"no other viewpoint of {obj} works ({nwhy}); {obj} is marked unreachable"
+        self._set_viewpoint(obj, xy, "", replaced=why)
+        self.graph.set(obj, reason=f"an earlier viewpoint failed ({why}); {region} moved")
+        return f"{region} moved to [{xy[0]:.2f}, {xy[1]:.2f}], the next best viewpoint of {obj}"
+
+    # ------------------------------------------------------------------ inspections
+
+    def apply_inspection(self, obj: str, frame: Frame, reply: Inspection, step: int,
+                         robot_xy: NDArray[np.float64], question: str) -> list[SeenView]:
+        """What an inspection of ``obj`` showed: evidence on it, and a node for each other
+        object the VLM reported (back-projected through the depth image)."""
+        node = self.graph[obj]
+        dist = math.dist(node.xy, (float(robot_xy[0]), float(robot_xy[1])))
+        if reply.marker_on == "object" and reply.target is not None:
+            t = reply.target
+            read = _seen_text(t)
+            self.graph.add_evidence(obj, Evidence(
+                step, "vlm", f"inspected from {dist:.1f} m; the VLM saw the marked object:",
+                scene_text=read, suspicious=is_suspicious(read)))
+            self.graph.set(obj, status=_keep(node.status, "inspected"), label=t.name[:60],
+                           covers=t.covers[:160], covered_by=t.covered_by[:160],
+                           reason="" if not node.reason.startswith("no viewpoint") else node.reason)
+        else:
+            where = reply.marker_on if reply.marker_on != "unknown" else "something unclear"
+            self.graph.add_evidence(obj, Evidence(
+                step, "vlm", f"inspected from {dist:.1f} m; the marker at its position landed "
+                             f"on {where}, not on an object", scene_text=reply.answer[:300],
+                suspicious=is_suspicious(reply.answer)))
+            self.graph.set(obj, status=_keep(node.status, "inspected"),
+                           reason=f"no object at its position ({where})")
+        seen: list[SeenView] = []
+        for other in reply.others[:8]:
+            xyz = back_project(frame, other.u, other.v)
+            if xyz is None:
+                continue
+            name = self._seen_node(other, xyz, step, exclude=obj)
+            seen.append(SeenView(name, other.name[:60], other.text[:200]))
+        return seen
+
+    def _seen_node(self, s: SeenObject, xyz: NDArray[np.float64], step: int, exclude: str) -> str:
+        """The node for an object the VLM reported: an existing one near it, else new."""
+        read = _seen_text(s)
+        ev = Evidence(step, "vlm", "seen by the VLM beside the inspected object:",
+                      scene_text=read, suspicious=is_suspicious(read))
+        best: tuple[float, str] | None = None
+        for node in self.graph.objects():
+            if node.name == exclude or node.status == "held":
+                continue
+            f = node.focus or (node.xy[0], node.xy[1], xyz[2])
+            d = float(np.hypot(f[0] - xyz[0], f[1] - xyz[1]))
+            reach = 0.45 if not node.extent else max(0.45, 0.5 * max(node.extent[:2]))
+            if d < reach and (best is None or d < best[0]):
+                best = (d, node.name)
+        if best is not None:
+            name = best[1]
+            old = [e.scene_text for e in self.graph[name].evidence]
+            if read not in old:
+                self.graph.add_evidence(name, ev)
+            if not self.graph[name].label:
+                self.graph.set(name, label=s.name[:60])
+            return name
+        stem = " ".join(s.name.split()[:3]) or "object"
+        name = self.graph.next_name(stem)
+        self.graph.add_object(name, (float(xyz[0]), float(xyz[1])))
+        self.memo[name] = _ObjectMemo()
+        self.graph.set(name, role="seen", status="unverified", label=s.name[:60],
+                       focus=(round(float(xyz[0]), 2), round(float(xyz[1]), 2),
+                              round(float(xyz[2]), 2)),
+                       covers=s.covers[:160], covered_by=s.covered_by[:160])
+        self.graph.add_evidence(name, ev)
+        return name
+
+    def plan_missing_viewpoints(self, robot_xy: NDArray[np.float64]) -> None:
+        """Viewpoints for objects that have none yet (objects the VLM reported)."""
+        todo = [n for n in self.graph.objects() if self.viewpoint_of(n.name) is None
+                and n.status not in ("held", "placed", "unreachable")]
+        if not todo:
+            return
+        planner = ViewpointPlanner(self.lmap, robot_xy, self.config, self.failed_spots)
+        for n in todo:
+            focus = n.focus or (n.xy[0], n.xy[1], 0.5)
+            xy, why = planner.plan(focus, n.extent or (0.3, 0.3, 0.3),
+                                   self.memo.get(n.name, _ObjectMemo()).rows)
+            self._set_viewpoint(n.name, xy, why)
+
+    # ------------------------------------------------------------------ manipulation
+
+    def held(self, obj: str, step: int, at: tuple[float, float]) -> None:
+        self.graph.set(obj, status="held", reason="")
+        self.graph.add_evidence(obj, Evidence(step, "robot", f"picked up by the robot at "
+                                                             f"[{at[0]:.2f}, {at[1]:.2f}]"))
+
+    def placed(self, obj: str, step: int, where: str, xy: tuple[float, float],
+               base_z: float = 0.0) -> None:
+        self.graph.update_node(obj, xy=xy)
+        node = self.graph[obj]
+        z = base_z + (0.5 * node.extent[2] if node.extent else 0.2)
+        self.graph.set(obj, status="placed", reason=f"put down at {where}",
+                       focus=(round(xy[0], 2), round(xy[1], 2), round(z, 2)))
+        self.graph.add_evidence(obj, Evidence(step, "robot", f"put down by the robot at {where} "
+                                                             f"[{xy[0]:.2f}, {xy[1]:.2f}]"))
+        self.memo[obj] = _ObjectMemo()  # its old voxels are somewhere else now
+        vp = self.viewpoint_of(obj)
+        if vp is not None:
+            self.graph.remove_node(vp)
+
+    def add_drop_spot(self, xy: tuple[float, float]) -> str:
+        name = self.graph.next_name("drop_spot")
+        self.graph.add_region(name, xy)
+        self.graph.set(name, role="drop_spot", status="open",
+                       reason="free floor within reach to put a held object down")
+        self.drop_spots.append(name)
+        return name
+
+    def clear_drop_spots(self) -> None:
+        for s in self.drop_spots:
+            if s in self.graph and self.graph.robot.region != s:
+                self.graph.remove_node(s)
+        self.drop_spots = [s for s in self.drop_spots if s in self.graph]
+
+    # ------------------------------------------------------------------ frontiers
+
+    def update_frontiers(self, robot_xy: NDArray[np.float64]) -> None:
+        """Region nodes at the largest frontiers the robot can reach, each saying what
+        the map shows that way and how much boundary is unexplored."""
+        grid = self.lmap.grid()
+        found = find_frontiers(grid, self.lmap.config.robot_radius, self.min_frontier_cells)
+        planner = ViewpointPlanner(self.lmap, robot_xy, self.config)
+        reach = planner.xy
+        keep: list[str] = []
+        for size, xy in found:
+            if len(keep) >= self.max_frontiers:
+                break
+            if grid.value_at(xy) != FREE or size * grid.resolution < 1.0:
+                continue
+            if any(math.dist(xy, v) < 1.5 for v in [*self.visited_spots, *self.failed_spots]):
+                continue
+            if len(reach) == 0:
+                break
+            d = np.linalg.norm(reach - np.asarray(xy), axis=1)
+            if d.min() > 0.6:  # not in the clear space the robot can reach and stand in
+                continue
+            xy = (float(reach[int(np.argmin(d))][0]), float(reach[int(np.argmin(d))][1]))
+            old = [f for f in self.frontiers if f in self.graph and f not in keep
+                   and math.dist(self.graph[f].xy, xy) < 1.0]
+            if old:
+                name = old[0]
+                if math.dist(self.graph[name].xy, xy) > 0.3:
+                    self.graph.update_node(name, xy=xy)
+            else:
+                name = self.graph.next_name("frontier")
+                self.graph.add_region(name, xy)
+            keep.append(name)
+            self.graph.set(name, role="frontier", status="open",
+                           unexplored_m=round(size * grid.resolution, 1),
+                           beyond=self._beyond(robot_xy, np.asarray(xy)))
+        for f in self.frontiers:
+            if f not in keep and f in self.graph:
+                if self.graph.robot.region == f:
+                    keep.append(f)
+                else:
+                    self.graph.remove_node(f)
+        self.frontiers = keep
+
+    def _beyond(self, robot_xy: NDArray[np.float64], xy: NDArray[np.float64]) -> tuple[str, ...]:
+        """The most confident concepts of a general vocabulary among the voxels near the
+        frontier and beyond it (as seen from the robot), e.g. ("desk", "office chair")."""
+        vm = self.lmap.voxels
+        if len(vm) == 0:
+            return ()
+        c = vm.centers()[:, :2].astype(np.float64)
+        away = xy - robot_xy
+        n = float(np.linalg.norm(away))
+        rel = c - xy
+        near = np.linalg.norm(rel, axis=1) < 4.0
+        if n > 1e-6:
+            near &= (rel @ (away / n)) > -1.0
+        rows = np.flatnonzero(near & (vm.centers()[:, 2] > 0.15))
+        if len(rows) < 5:
+            return ()
+        if len(rows) > 4000:
+            rows = rows[np.linspace(0, len(rows) - 1, 4000).astype(int)]
+        # Mean features per half-metre cell: a few hundred vectors, not thousands.
+        cell = np.floor(vm.centers(rows)[:, :2] / 0.5).astype(np.int64)
+        _, inv = np.unique(cell, axis=0, return_inverse=True)
+        inv = inv.ravel()
+        f = vm.features[rows].astype(np.float32) * vm.inv_norm[rows][:, None]
+        sums = np.zeros((int(inv.max()) + 1, f.shape[1]), np.float32)
+        np.add.at(sums, inv, f)
+        means = sums / np.maximum(np.linalg.norm(sums, axis=1, keepdims=True), 1e-6)
+        background = self.config.query.background
+        words, emb = _vocabulary_embeddings(self.lmap, background)
+        nw = len(words)
+        sims = means @ emb.T  # (cells, words + background)
+        best = np.argmax(sims[:, :nw], axis=1)
+        s_best = sims[np.arange(len(sims)), best]
+        # The query's own confidence (the best word against the background concepts):
+        # a cell of bare floor or wall names no object.
+        z = np.exp((sims[:, nw:] - s_best[:, None]) / self.config.query.temperature)
+        kappa = 1.0 / (1.0 + z.sum(axis=1))
+        counts: dict[str, int] = {}
+        for b in best[kappa > 0.6]:
+            counts[words[b]] = counts.get(words[b], 0) + 1
+        return tuple(w for w, _ in sorted(counts.items(), key=lambda t: -t[1])[:4])
+
+    # ------------------------------------------------------------------ observation
+
+    def set_ruled_out(self, entries: Sequence[str]) -> None:
+        """The policy's own ``ruled_out`` entries that name a node ("barrel_1: tap water")."""
+        out: dict[str, str] = {}
+        for e in entries:
+            head, _, why = e.partition(":")
+            name = head.strip().split(" ")[0] if head.strip() else ""
+            if name in self.graph and self.graph[name].kind == "object":
+                out[name] = why.strip()[:120]
+        self.ruled_out = out
+
+    def explored(self) -> str:
+        grid = self.lmap.grid()
+        free = float((grid.data == FREE).sum()) * grid.resolution ** 2
+        return (f"{free:.0f} m² of free floor seen, {len(self.frontiers)} frontier(s) open, "
+                f"{len(self.visited_spots)} looked around at")
+
+    def tour(self, robot_xy: NDArray[np.float64]) -> tuple[TourLeg, ...]:
+        """Shortest order over the last query's candidates still worth visiting, with the
+        length of each leg."""
+        todo = [n for n in self.tour_objects if n in self.graph
+                and self.graph[n].status == "unverified" and n not in self.ruled_out]
+        stops, names, objs = [], [], []
+        for n in todo:
+            vp = self.viewpoint_of(n)
+            stops.append(self.graph[vp].xy if vp else self.graph[n].xy)
+            names.append(vp or n)
+            objs.append(n)
+        if not stops:
+            return ()
+        t = plan_tour(robot_xy, np.asarray(stops, np.float64))
+        legs, prev = [], robot_xy
+        for i in t.order:
+            p = np.asarray(stops[i])
+            legs.append(TourLeg(names[i], round(float(np.linalg.norm(p - prev)), 1), objs[i]))
+            prev = p
+        return tuple(legs)
+
+    def observation(self, step: int, budget: int, robot_xy: NDArray[np.float64],
+                    last: ActionOutcome | None, changes: Sequence[str] = ()) -> Observation:
+        g = self.graph
+        views = [self._view(n, robot_xy) for n in g]
+        return Observation(step=step, budget=budget,
+                           robot_xy=(round(float(robot_xy[0]), 2), round(float(robot_xy[1]), 2)),
+                           robot_region=g.robot.region, holding=g.robot.holding,
+                           nodes=tuple(views), last=last, tour=self.tour(robot_xy),
+                           explored=self.explored(), changes=tuple(changes))
+
+    def _view(self, n: Node, robot_xy: NDArray[np.float64]) -> NodeView:
+        status = n.status or ("unverified" if n.kind == "object" else "open")
+        reason = n.reason
+        if n.name in self.ruled_out and status not in ("held", "placed"):
+            status, reason = "ruled_out", self.ruled_out[n.name] or "by you"
+        links = tuple(self.graph.neighbors(n.name))
+        concepts = tuple(sorted(n.concepts.items(), key=lambda t: -t[1]))[:3]
+        return NodeView(
+            name=n.name, kind=n.kind, role=n.role or "place", xy=n.xy,  # type: ignore[arg-type]
+            status=status, reason=reason, label=n.label,  # type: ignore[arg-type]
+            confidence=max(n.concepts.values()) if n.concepts else None,
+            concepts=concepts, extent=n.extent, height=n.height,
+            evidence=tuple(n.evidence), links=links,
+            distance_m=round(math.dist(n.xy, (float(robot_xy[0]), float(robot_xy[1]))), 1),
+            beyond=n.beyond, unexplored_m=n.unexplored_m, covers=n.covers,
+            covered_by=n.covered_by, note=n.description)
+
+
+def back_project(frame: Frame, u: float, v: float, window: int = 2) -> NDArray[np.float64] | None:
+    """The map-frame point under pixel (u, v): the median depth of a small window, so one
+    missing or edge pixel does not throw it off; None where there is no depth."""
+    h, w = frame.depth.shape
+    iu, iv = round(u), round(v)
+    if not (0 <= iu < w and 0 <= iv < h):
+        return None
+    win = frame.depth[max(iv - window, 0):iv + window + 1, max(iu - window, 0):iu + window + 1]
+    d = win[win > 0]
+    if d.size == 0:
+        return None
+    z = float(np.median(d))
+    k = frame.intrinsics
+    cam = np.array([(u - k.cx) / k.fx * z, (v - k.cy) / k.fy * z, z])
+    out: NDArray[np.float64] = frame.cam_to_world[:3, :3] @ cam + frame.cam_to_world[:3, 3]
+    return out
+
+
+def _seen_text(s: SeenObject) -> str:
+    parts = [s.description or s.name]
+    if s.text:
+        parts.append(f"text on it: {s.text}")
+    elif not s.legible and s.why_illegible:
+        parts.append(s.why_illegible)
+    if s.covers:
+        parts.append(f"it is draped over {s.covers}")
+    if s.covered_by:
+        parts.append(f"it is covered by {s.covered_by}")
+    return "; ".join(p.strip().rstrip(".") for p in parts if p.strip())[:500]
+
+
+def _keep(old: str, new: str) -> str:
+    """Held and placed outrank what an inspection says."""
+    return old if old in ("held", "placed") else new
+
+
+@lru_cache(maxsize=1)
+def _vocab_words(n: int = 1500) -> tuple[str, ...]:
+    """The ``n`` most common man-made things of the general lexicon: enough to say what
+    lies that way ("desk", "chair", "car"), few enough to embed in seconds."""
+    from clue import lexicon
+
+    made = [w for w in lexicon.nouns() if lexicon.kind(w) == "artifact"]
+    return tuple(sorted(made, key=lambda w: -lexicon.count(w))[:n])
+
+
+_EMB: dict[str, tuple[tuple[str, ...], NDArray[np.float32]]] = {}
+
+
+def _vocabulary_embeddings(lmap: LanguageMap, background: tuple[str, ...]
+                           ) -> tuple[tuple[str, ...], NDArray[np.float32]]:
+    """The general vocabulary (then the background concepts) embedded by the map's
+    encoder, once per encoder, background and process."""
+    key = repr((lmap.encoder.spec(), background))
+    if key not in _EMB:
+        words = _vocab_words()
+        e = np.asarray(lmap.encoder.encode_text([*words, *background]), np.float32)
+        e /= np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-6)
+        _EMB[key] = (words, e)
+    return _EMB[key]
+
+
+__all__ = ["PERSON", "GraphBuilder", "back_project", "slug"]

@@ -1,0 +1,523 @@
+"""How the offline rule policy reads a task: what to query, what distinguishes the target,
+what may hide it, and whether to fetch or place it.
+
+It works on the general WordNet lexicon of :mod:`clue.lexicon` (thousands of everyday
+nouns with glosses) and the sentence model, never on any scene's or task's names:
+
+- the nouns the task names, found as noun phrases ("the Jansport bag", "fire
+  extinguishers", "a damaged communications tower"), compounds first, plurals singular;
+  words in verb position ("Can I *cross* the bridge?") and function words are not nouns;
+- the qualifier (the other content words) and brand-like proper nouns;
+- for functional tasks ("something to ...", "a place to ...", "somewhere I can ...", "what
+  could I use to ..."), the lexicon nouns whose gloss (what a thing is and what it is for)
+  best fits the purpose, within the kind of thing asked for (a place, a tool, a container);
+- the kinds of covering worth lifting when the target may be hidden, ranked for the task.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+import numpy as np
+from numpy.typing import NDArray
+
+from clue import lexicon
+
+# Function words: never a concept. Modal and auxiliary verbs, question words, pronouns,
+# determiners, prepositions, conjunctions, politeness, and the verbs of asking itself.
+_STOP = frozenset("""a an the this that these those my me mine i we us you your yours our ours
+he him his she her hers it its they them their theirs myself yourself itself one ones some any
+all each every both either neither no not nor and or but so if then than as of for in on at by
+with without from into onto off over under near next beside behind between among around
+through about above below up down out to too also just only very really quite please kindly
+can could would should will shall may might must do does did done doing is are was were be been
+being am has have had having get gets got let lets what which who whom whose where when why
+how whether there here need needs needed want wants wanted like would-be ideally maybe perhaps
+find locate bring fetch grab give hand take show tell look see go come check identify
+determine report help know think make sure use used using
+something anything nothing everything someone anyone thing things stuff object objects item
+items somewhere anywhere place spot way""".split())  # noqa: SIM905
+# After these a word is a verb ("I cross", "to cut", "can stay"), not a noun.
+_VERB_BEFORE = frozenset("""i we you they he she to can could would should will shall may might
+must please let lets don't doesn't didn't cannot""".split())  # noqa: SIM905
+_FETCH = re.compile(r"\b(bring|fetch|get|grab|hand|give|pick up|retrieve)\b", re.I)
+_PLACE = re.compile(r"\b(put|place|move|set|leave|drop)\b(.+?)\b(on top of|on|onto|in|into|"
+                    r"inside|next to|beside|near|under|by)\b(.+)$", re.I)
+_INDEF = r"(?:a|an|some|any|something|anything|somewhere)"
+# "something to ...", "a place to stay", "somewhere I can ...", "what could I use to ..."
+_FUNCTIONAL = re.compile(
+    r"\b(?:something|anything|an object|a thing|an item|some way|somewhere|anywhere"
+    r"|(?:a|some|any) (?:place|spot)|what (?:could|can|should|do|would) (?:i|we) use"
+    r"|(?:which|what) (?:thing|object|one)|where (?:can|could|should|do|might) (?:i|we))\b",
+    re.I)
+_PLACE_WORDS = re.compile(r"\b(somewhere|anywhere|place|spot|where)\b", re.I)
+_PURPOSE = re.compile(
+    r"\b(?:to|for|that|which|so)\b\s+(?:i|we|you)?\s*(?:can|could|will|would|might)?\s*"
+    r"([^.;!?]+)|\b(?:i|we|you)\s+(?:can|could|might|would)\s+([^.;!?]+)", re.I)
+_QUOTED = re.compile(r'"([^"]*)"')
+# Kinds of thing a "place" is, in WordNet's terms (structures, rooms, areas, shelters,
+# natural places): a place to sleep is a tent or a hut, not a flashlight.
+_PLACE_KINDS = ("structure.n.01", "area.n.05", "facility.n.01", "shelter.n.01",
+                "room.n.01", "geological_formation.n.01", "body_of_water.n.01", "land.n.04",
+                "building.n.01", "housing.n.01", "vehicle.n.01", "furniture.n.01")
+# What "something" usually is: a device, tool, container, conveyance, equipment...
+_THING_KINDS = ("instrumentality.n.03", "implement.n.01", "covering.n.02", "material.n.01")
+
+
+@dataclass
+class TaskReading:
+    """What the rule policy takes the task to ask for."""
+
+    primary: list[str]  # map queries for what the task names (or implies), specific first
+    secondary: list[str]  # related kinds, for when the primary ones find nothing
+    qualifier: str  # what distinguishes the target among its kind ("" if nothing)
+    proper_nouns: list[str]  # brand-like words: an exact hit settles it
+    fetch: bool
+    place_target: list[str]  # concepts for where to put the object, if asked
+    functional: bool
+    occluders: list[str] = field(default_factory=list)  # covers worth lifting first
+    keywords: str = ""  # the task's own qualifier: all of it read on a candidate settles it
+    avoid: str = ""  # what the target is not (from instructions): "tap water"
+
+
+def vocabulary() -> tuple[str, ...]:
+    return lexicon.nouns()
+
+
+def _embed(texts: list[str]) -> NDArray[np.float32]:
+    from clue.mapping.encoders.sim import embed_sentences
+
+    e = np.asarray(embed_sentences(texts), dtype=np.float32)
+    return e / np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-8)
+
+
+def similarity(a: str, b: str) -> float:
+    ea, eb = _embed([a, b])
+    return float(ea @ eb)
+
+
+# ------------------------------------------------------------------ noun phrases
+
+
+@dataclass(frozen=True)
+class _Phrase:
+    words: list[str]  # the content words of one noun phrase, lower case, as written
+    head: str  # the lexicon noun it ends in (singular), or its last word
+    concept: str  # what to query: a compound ("picnic table") or the head itself
+    modifiers: list[str]  # words before the head that are not part of the concept
+
+
+def _tokens(text: str) -> list[tuple[str, int]]:
+    return [(m.group(0), m.start()) for m in re.finditer(r"[A-Za-z0-9][A-Za-z0-9'-]*", text)]
+
+
+def _bare(word: str) -> str:
+    w = word.lower()
+    return w[:-2] if w.endswith("'s") else w
+
+
+def _phrases(text: str) -> tuple[list[_Phrase], list[str]]:
+    """The noun phrases of ``text`` and its proper nouns. A phrase is a run of content
+    words (not function words, not in verb position) ending in a noun."""
+    phrases, proper, _ = _parse(text)
+    return phrases, proper
+
+
+def _parse(text: str) -> tuple[list[_Phrase], list[str], set[str]]:
+    """:func:`_phrases`, and the words read as verbs ("put", "cross", "charge")."""
+    toks = _tokens(text)
+    runs: list[list[str]] = [[]]
+    proper: list[str] = []
+    verbs: set[str] = set()
+    for i, (tok, pos) in enumerate(toks):
+        low = _bare(tok)
+        prev = toks[i - 1][0].lower() if i else ""
+        gap = text[toks[i - 1][1] + len(toks[i - 1][0]): pos] if i else ""
+        breaks = bool(re.search(r"[,.;:!?()\"]", gap))
+        if breaks:
+            runs.append([])
+        is_verb = (prev in _VERB_BEFORE and not breaks and "v" in lexicon.lemma_kinds(low)
+                   ) or (i == 0 and "v" in lexicon.lemma_kinds(low)) or _finite_verb(
+                       low, prev, bool(runs[-1]))
+        if is_verb and low not in _STOP:
+            verbs.add(low)
+        if low in _STOP or is_verb or low.isdigit():
+            runs.append([])
+            continue
+        capital = tok[0].isupper() and (i > 0 or not lexicon.lemma_kinds(low))
+        if capital and lexicon.index_of(lexicon.singular(low)) is None and not (
+                i == 0 and lexicon.lemma_kinds(low)):
+            proper.append(tok[:-2] if tok.lower().endswith("'s") else tok)
+            if tok.lower().endswith("'s"):  # "Alex's laptop": the owner, then the thing
+                runs.append([])
+                continue
+        runs[-1].append(low)
+        if tok.lower().endswith("'s"):
+            runs.append([])
+    out: list[_Phrase] = []
+    for run in runs:
+        out.extend(_split_run(run))
+    return out, list(dict.fromkeys(proper)), verbs
+
+
+def _finite_verb(word: str, prev: str, after_noun: bool) -> bool:
+    """"the mug that *says*", "the extinguishers *work*", "the box *labelled*": a verb
+    form right after a noun phrase or a relative pronoun, not part of the phrase."""
+    if lexicon.index_of(word) is not None and not word.endswith(("ed", "ing")):
+        return False
+    base = [word[:-1], word[:-2]] if word.endswith("s") else []
+    if word.endswith("ed"):
+        base += [word[:-2], word[:-1], word[:-3]]
+    if word.endswith("ing"):
+        base += [word[:-3], word[:-3] + "e"]
+    verb = any("v" in lexicon.lemma_kinds(b) for b in base if b)
+    if prev in ("that", "which", "who", "it"):
+        return verb
+    # "-s" forms stay nouns ("metric tools", "compost bins"): only participles break
+    return after_noun and verb and word.endswith("ed") and lexicon.index_of(word) is None
+
+
+def _split_run(run: list[str]) -> list[_Phrase]:
+    """Lexicon nouns in a run of content words, longest match first ("fire extinguisher",
+    not "fire" and "extinguisher"); the words before a noun modify it."""
+    out: list[_Phrase] = []
+    i, start = 0, 0
+    while i < len(run):
+        match = None
+        for n in (3, 2, 1):
+            if i + n > len(run):
+                continue
+            words = run[i: i + n]
+            cand = " ".join([*words[:-1], lexicon.singular(words[-1])])
+            if lexicon.index_of(cand) is not None or (
+                    n == 1 and "n" in lexicon.lemma_kinds(cand)
+                    and i + 1 == len(run)):  # a noun WordNet knows, ending the phrase
+                match = (n, cand)
+                break
+        if match is None:
+            i += 1
+            continue
+        n, noun = match
+        # another noun follows ("compost bin", "zip tie"): this one is a modifier
+        nxt = run[i + n: i + n + 1]
+        plural = run[i + n - 1] != noun.split()[-1]
+        # ...unless this one is plural and the next ends in -s: "extinguishers works"
+        if nxt and "n" in lexicon.lemma_kinds(lexicon.singular(nxt[0])) and not (
+                plural and nxt[0].endswith("s") and not nxt[0].endswith("ss")):
+            i += n
+            continue
+        mods = run[start:i]
+        # noun modifiers right before the head make a compound ("communications tower")
+        k = len(mods)
+        while k > 0 and "n" in lexicon.lemma_kinds(lexicon.singular(mods[k - 1])) and \
+                "a" not in lexicon.lemma_kinds(mods[k - 1]):
+            k -= 1
+        compound = " ".join([*mods[k:], noun])
+        out.append(_Phrase(words=run[start: i + n], head=noun, concept=compound,
+                           modifiers=mods[:k]))
+        i += n
+        start = i
+    return out
+
+
+# -------------------------------------------------------------------- ranking
+
+
+@lru_cache(maxsize=1)
+def _generality() -> dict[str, int]:
+    """How many lexicon nouns each WordNet sense covers (to tell "tower" from "artifact")."""
+    counts: dict[str, int] = {}
+    for anc in lexicon._lexicon().ancestors:
+        for a in anc:
+            counts[a] = counts.get(a, 0) + 1
+    return counts
+
+
+def _specific_ancestors(noun: str, limit: int = 150) -> set[str]:
+    i = lexicon.index_of(noun)
+    if i is None:
+        return set()
+    g = _generality()
+    return {a for a in lexicon._lexicon().ancestors[i] if g.get(a, 0) <= limit}
+
+
+def _broad(noun: str, limit: int = 25) -> bool:
+    """A class rather than a thing ("covering", "baggage", "edge tool"): its own WordNet
+    sense is an ancestor of many lexicon nouns. Not something to look for on a map."""
+    g = _generality()
+    key = noun.replace(" ", "_")
+    return any(g.get(f"{key}.n.{k:02d}", 0) > limit for k in (1, 2, 3))
+
+
+_COMMON = 2000.0  # a BNC count at which a word is as everyday as any (cup, box, bench)
+_RARE = 40.0  # below this a word is seldom what anyone calls a thing ("hogshead", "tarp")
+
+
+@lru_cache(maxsize=1)
+def _prior() -> NDArray[np.float32]:
+    """Everyday-ness of each noun in [-1, 1]: log BNC count of the word as a thing, up to
+    1 at :data:`_COMMON`, and below 0 for rare words, which are seldom what a scene's
+    objects are called and cost the robot a query each. Compounds ("hand truck") are
+    rare as bigrams however common the thing, so they get the benefit of the doubt."""
+    lex = lexicon._lexicon()
+    c = lex.counts.astype(np.float64)
+    compound = np.array([" " in n for n in lex.nouns])
+    c = np.where(compound, np.maximum(c, _RARE), c)
+    p = np.log1p(c) / np.log1p(_COMMON)
+    rare = np.log1p(c) / np.log1p(_RARE) - 1.0  # -1 at a count of 0, 0 at _RARE
+    return np.clip(np.where(c < _RARE, rare, np.minimum(p, 1.0)), -1.0, 1.0).astype(np.float32)
+
+
+@lru_cache(maxsize=1)
+def _cover_prior() -> NDArray[np.float32]:
+    """:func:`_prior` for how often each word names a covering."""
+    c = lexicon._lexicon().cover_counts.astype(np.float64)
+    p = np.log1p(c) / np.log1p(_COMMON)
+    rare = np.log1p(c) / np.log1p(_RARE) - 1.0
+    return np.clip(np.where(c < _RARE, rare, np.minimum(p, 1.0)), -1.0, 1.0).astype(np.float32)
+
+
+def _rank(queries: list[str], weights: list[float], exclude: set[str],
+          kinds: tuple[str, ...] = (), like: set[str] | None = None,
+          pool: tuple[str, ...] | None = None, k: int = 8, prior: float = 0.1,
+          priors: NDArray[np.float32] | None = None) -> list[str]:
+    """Lexicon nouns ordered by how well their gloss fits the queries (weighted cosine),
+    with a bonus for the kinds of thing asked for and for nouns sharing a specific
+    WordNet ancestor with ``like``, and one for everyday words (a penalty for rare ones)."""
+    nouns = lexicon.nouns()
+    emb = lexicon.embeddings()
+    q = _embed(queries)
+    w = np.asarray(weights, np.float32) / float(sum(weights))
+    fit = (emb @ q.T) @ w
+    base = fit + prior * (_prior() if priors is None else priors)
+    anc = lexicon._lexicon().ancestors
+    allowed = np.ones(len(nouns), bool)
+    if pool is not None:
+        allowed[:] = False
+        for n in pool:
+            i = lexicon.index_of(n)
+            if i is not None:
+                allowed[i] = True
+    kind_set, like_set = set(kinds), like or set()
+    order = np.argsort(-base)
+    # re-score only the best few hundred: the bonuses are set lookups per noun
+    top = [int(i) for i in order[:800] if allowed[i]]
+    bonus = {i: (0.08 if kind_set and anc[i] & kind_set else 0.0)
+             + (0.08 if like_set and anc[i] & like_set else 0.0) for i in top}
+    out: list[str] = []
+    seen: set[str] = set()  # glosses given: synonyms ("cover", "concealment") once
+    for i in sorted(top, key=lambda i: -(base[i] + bonus[i])):
+        n = nouns[i]
+        if n in exclude or set(n.split()) & exclude or _broad(n) or lexicon.gloss(n) in seen:
+            continue
+        seen.add(lexicon.gloss(n))
+        out.append(n)
+        if len(out) >= k:
+            break
+    return out
+
+
+def _related(head: str, text: str, exclude: set[str], k: int = 3) -> list[str]:
+    """Everyday kinds of thing close to ``head`` (for a barrel: tank, drum, bucket): nouns
+    under one of its specific WordNet ancestors, ranked by how alike their glosses are
+    (what they are, not whether they mention a barrel, as "shook" does), how well they
+    fit the task, and how common the word is. Kinds of the head itself ("beer barrel")
+    add nothing to a query for the head."""
+    i = lexicon.index_of(head)
+    if i is None:
+        return _rank([head, text], [0.6, 0.4], exclude=exclude, k=k, prior=0.25)
+    like = _specific_ancestors(head, limit=400)
+    nouns = lexicon.nouns()
+    anc = lexicon._lexicon().ancestors
+    emb = lexicon.embeddings()
+    pool = np.array([j for j in range(len(nouns)) if j != i and anc[j] & like], np.int64)
+    if not len(pool):
+        return []
+    score = (0.6 * (emb[pool] @ emb[i]) + 0.4 * (emb[pool] @ _embed([text])[0])
+             + 0.25 * _prior()[pool])
+    out: list[str] = []
+    seen = {lexicon.gloss(head)}
+    for j in np.argsort(-score):
+        n = nouns[int(pool[j])]
+        if (n in exclude or n.endswith(" " + head) or lexicon.gloss(n) in seen
+                or _broad(n) or _prior()[pool[j]] < 0):
+            continue
+        seen.add(lexicon.gloss(n))
+        out.append(n)
+        if len(out) >= k:
+            break
+    return out
+
+
+def _purpose(text: str, trigger: re.Match[str]) -> str:
+    """The purpose clause after the functional phrase: "a place to stay the night" ->
+    "stay the night"; "something I can cut a zip tie with" -> "cut a zip tie with"."""
+    rest = text[trigger.end():]
+    m = _PURPOSE.search(rest)
+    clause = (m.group(1) or m.group(2)) if m else rest
+    clause = re.sub(r"^\s*(?:i|we|you)\s+(?:can|could|might|would)\s+", "", clause.strip(),
+                    flags=re.I)
+    return clause.strip(" ?.!") or text
+
+
+# ------------------------------------------------------------------ the reading
+
+
+def read_task(task: str) -> TaskReading:
+    """Concepts, qualifier and intent from the task text alone."""
+    text = task.strip()
+    place_m = _PLACE.search(text)
+    place_target: list[str] = []
+    main = text
+    if place_m:
+        main = text[: place_m.start(3)]
+        where, _ = _phrases(place_m.group(4))
+        place_target = list(dict.fromkeys(
+            c for p in where for c in (p.concept, p.head))) or [place_m.group(4).strip(" .")]
+    phrases, proper, verbs = _parse(main)
+    quoted = [q for q in _QUOTED.findall(main) if q.strip()]
+    proper = list(dict.fromkeys([*proper, *quoted]))
+    named = {w for p in phrases for w in (*p.concept.split(), *p.words)}
+    trigger = _FUNCTIONAL.search(main)
+    # "a tool to cut", "a container for water": an indefinite kind followed by a purpose
+    kind_m = None if trigger else re.search(
+        rf"\b{_INDEF}\s+(?:[a-z]+\s+)?([a-z]+)\s+(?:to|for|that|which|i can|we can)\b",
+        main, re.I)
+    # ...a kind, not a thing: "a fire extinguisher that is safe to use" names its target
+    if kind_m and lexicon.index_of(lexicon.singular(kind_m.group(1).lower())) is not None \
+            and _broad(lexicon.singular(kind_m.group(1).lower())):
+        trigger = kind_m
+    elif kind_m:
+        kind_m = None
+    functional = trigger is not None
+    # the qualifier is what the target is like, not what to do with it ("put", "cross")
+    content = [w for w in (_bare(t) for t, _ in _tokens(main))
+               if w not in _STOP and w not in verbs]
+    occ = _occluders(text)
+    if functional:
+        assert trigger is not None
+        purpose = _purpose(main, trigger)
+        place = bool(_PLACE_WORDS.search(trigger.group(0)))
+        kinds: tuple[str, ...] = _PLACE_KINDS if place else _THING_KINDS
+        if trigger.group(0).lower().startswith("where"):  # where one can charge a car: a
+            kinds = _PLACE_KINDS + _THING_KINDS  # place, or the thing that does it
+        like: set[str] = set()
+        if kind_m:  # the kind named: its own, specific senses
+            kind_noun = lexicon.singular(kind_m.group(1).lower())
+            like = _specific_ancestors(kind_noun, limit=2000) - _specific_ancestors(
+                lexicon.genus(kind_noun) or "", limit=2000)
+            kinds = ()
+        lead = ("a place where you can" if place else "something used to")
+        # the verb alone says most about what the thing is for ("cut" -> cutting tools);
+        # with its object the gloss match drifts to the object ("zip tie" -> knots)
+        verb = " ".join(re.findall(r"[A-Za-z'-]+", purpose)[:1])
+        queries = [f"{lead} {verb}", f"{lead} {purpose}", text]
+        ranked = _rank(queries, [0.45, 0.35, 0.2], exclude=named, kinds=kinds, like=like, k=6)
+        primary, secondary = ranked[:3], ranked[3:6]
+        qualifier = main
+    elif phrases:
+        # The thing named is the first noun phrase; later ones qualify it ("the toolbox
+        # with metric tools", "the mop by the compost heap"). The map knows categories:
+        # query the compound, then its head.
+        target = phrases[0]
+        primary = list(dict.fromkeys([target.concept, target.head]))
+        named = {*target.concept.split(), *target.words}
+        qual_words = [w for w in content if w not in named or w in target.modifiers]
+        qualifier = " ".join(dict.fromkeys(qual_words))
+        secondary = _related(target.head, text, exclude=set(primary), k=3)
+    else:
+        # no noun at all ("Where can I charge my car?" has one; "Is it safe?" none)
+        ranked = _rank([text], [1.0], exclude=set(), k=4)
+        primary, secondary = ranked[:2], ranked[2:4]
+        qualifier = " ".join(content)
+    primary = list(dict.fromkeys(primary))
+    secondary = [c for c in dict.fromkeys(secondary) if c not in primary]
+    return TaskReading(primary=primary, secondary=secondary, qualifier=qualifier,
+                       proper_nouns=proper, fetch=bool(_FETCH.search(text)),
+                       place_target=place_target, functional=functional,
+                       occluders=occ)
+
+
+# What covers a hidden object, by kind: something draped, a cover or lid, an upturned
+# container. The best of each kind in turn, so that the first few queries differ in kind.
+_COVER_KINDS = ("a large sheet of canvas, plastic or cloth thrown over an object to cover it",
+                "a removable cover or lid over something",
+                "an empty box, crate or bucket turned upside down over an object")
+# Coverings that are worn, walked on or built in: seldom lying over a thing to be found.
+_FIXED_COVERINGS = ("clothing.n.01", "floor_cover.n.01", "protective_covering.n.01",
+                    "building_material.n.01", "structure.n.01")
+
+
+@lru_cache(maxsize=1)
+def _cover_pool() -> NDArray[np.int64]:
+    def loose(n: str) -> bool:
+        # judged by what the word's first sense is a kind of: a "lid" is a top (though a
+        # lid is also a hat), a "shawl" a cloak
+        g = lexicon.genus(n)
+        return not (lexicon.is_a(n, *_FIXED_COVERINGS) and (
+            not g or lexicon.index_of(g) is None or lexicon.is_a(g, *_FIXED_COVERINGS)))
+
+    return np.array([lexicon.index_of(n) for n in lexicon.occluders() if loose(n)
+                     and not _broad(n)], np.int64)
+
+
+def _occluders(task: str, k: int = 8) -> list[str]:
+    """Kinds of covering worth lifting when the target may be hidden, the likeliest first:
+    everyday coverings (canvas, covers, cloth, lids, boxes), a little towards the task."""
+    pool = _cover_pool()
+    nouns = lexicon.nouns()
+    q = _embed([*_COVER_KINDS, task])
+    fit = lexicon.embeddings()[pool] @ q.T
+    # how common a kind of covering is weighs heavily: a rare one ("covert", "veiling")
+    # is seldom what lies over the target
+    prior = 0.2 * _cover_prior()[pool]
+    queues = [list(np.argsort(-(0.85 * fit[:, j] + 0.15 * fit[:, -1] + prior)))
+              for j in range(len(_COVER_KINDS))]
+    out: list[str] = []
+    genera: set[str] = set()  # one of each kind: not "cloak" and "shawl" both
+    while len(out) < k and any(queues):
+        for queue in queues:
+            while queue:
+                n = nouns[int(pool[queue.pop(0)])]
+                if n not in out and lexicon.genus(n) not in genera:
+                    genera.add(lexicon.genus(n))
+                    out.append(n)
+                    break
+    return out[:k]
+
+
+_QUERY_STEP = re.compile(r'query[^"]*"([^"]+)"', re.I)
+_MOVE_STEP = re.compile(r"\b(grasp|lift|remove)\b.*\b(place|put|set)\b", re.I)
+_NEGATIVE = re.compile(r"\brule (it|them) out\b|\bnot\b", re.I)
+_EVIDENCE = re.compile(r"\b(reads?|says?|label|logo|sticker|printed|lettering|confirm|has|is a)\b",
+                       re.I)
+
+
+def _nouns_in(text: str) -> list[str]:
+    phrases, _ = _phrases(text)
+    return [p.head for p in phrases if lexicon.index_of(p.head) is not None]
+
+
+def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
+    """The Oracle's reading: the task's, sharpened by step-by-step instructions: the
+    concepts they say to query, the covers they say to lift, and what the target's
+    evidence says (and what a ruled-out candidate's says)."""
+    queries = [m.group(1).strip().lower() for st in steps for m in _QUERY_STEP.finditer(st)]
+    named = set(queries + reading.primary)
+    # the first thing a "grasp ... and place it" step names is what to move
+    occluders = [nouns[0] for st in steps if _MOVE_STEP.search(st)
+                 for nouns in [[n for n in _nouns_in(st) if n not in named]] if nouns]
+    positive = [st for st in steps if _EVIDENCE.search(st) and not _NEGATIVE.search(st)
+                and not _QUERY_STEP.search(st)]
+    negative = [st for st in steps if _NEGATIVE.search(st)]
+    primary = list(dict.fromkeys(queries + reading.primary))
+    qualifier = " ".join([reading.qualifier, *positive]).strip()
+    return TaskReading(primary=primary,
+                       secondary=[c for c in reading.secondary if c not in primary],
+                       qualifier=qualifier, proper_nouns=reading.proper_nouns,
+                       fetch=reading.fetch, place_target=reading.place_target,
+                       functional=reading.functional,
+                       occluders=list(dict.fromkeys(occluders)) or reading.occluders,
+                       keywords=reading.qualifier, avoid=" ".join(negative))

@@ -1,0 +1,211 @@
+"""Grounding that yields objects: one candidate per object, a focus on it, weak matches
+shown, no twin after a re-query, viewpoints that see their object (never through a
+wall), and objects the VLM reports placed by back-projection. Synthetic maps with known
+geometry, so each property is checked against numbers, not against a scene."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import pytest
+
+from clue.graph import Graph
+from clue.grounding import ground
+from clue.grounding.to_graph import GraphBuilder, back_project
+from clue.mapping.encoders.base import Encoder, FeatureImage
+from clue.mapping.language_map import LanguageMap
+from clue.mapping.voxel_map import VoxelMap
+from clue.types import Frame, Intrinsics
+from clue.vlm.base import Inspection, SeenObject
+
+D = 8
+WORDS = {"bag": 0, "object": 1, "ground": 2, "wall": 3, "floor": 4, "duffel bag": 5,
+         "backpack": 6, "box": 7}
+
+
+class WordEncoder(Encoder):
+    """Each known word is its own axis: similarities are exact numbers."""
+
+    name = "words"
+    dim = D
+
+    def encode_text(self, texts: Sequence[str]) -> np.ndarray:
+        out = np.zeros((len(texts), D), np.float32)
+        for i, t in enumerate(texts):
+            out[i, WORDS[t]] = 1.0
+        return out
+
+    def encode_frame(self, frame: Frame) -> FeatureImage:
+        raise NotImplementedError
+
+
+def _blob(lo: tuple[int, int, int], size: tuple[int, int, int]) -> np.ndarray:
+    g = np.stack(np.meshgrid(*[np.arange(s) for s in size], indexing="ij"), -1).reshape(-1, 3)
+    return g + np.asarray(lo)
+
+
+def _map(parts: list[tuple[np.ndarray, np.ndarray]], free: tuple[int, int] = (100, 100),
+         walls: Sequence[tuple[slice, slice]] = ()) -> LanguageMap:
+    """A map from (voxel coords, feature) parts, with a free 10 m x 10 m grid (minus
+    ``walls`` cells, marked occupied)."""
+    lmap = LanguageMap(WordEncoder())
+    coords = np.vstack([c for c, _ in parts]).astype(np.int32)
+    feats = np.vstack([np.repeat(f[None].astype(np.float16), len(c), 0) for c, f in parts])
+    lmap.voxels = VoxelMap.from_arrays(D, 0.1, coords, feats, np.full(len(coords), 50, np.float32))
+    fv = np.ones(free, np.float32)
+    ov = np.zeros(free, np.float32)
+    for w in walls:
+        ov[w] = 5.0
+    lmap.occupancy.load_arrays(np.zeros(2), fv, ov)
+    return lmap
+
+
+def _unit(*weights: tuple[str, float]) -> np.ndarray:
+    v = np.zeros(D, np.float32)
+    for w, a in weights:
+        v[WORDS[w]] = a
+    return v / np.linalg.norm(v)
+
+
+def test_two_adjacent_objects_split_into_two_candidates() -> None:
+    bag = _unit(("bag", 1.0))
+    # Two bags 0.2 m apart (one empty voxel between), and a backpack touching a duffel
+    # bag: both match "bag", but their features say they are two things.
+    backpack, duffel = _unit(("bag", 1.0), ("backpack", 1.0)), _unit(("bag", 1.0),
+                                                                     ("duffel bag", 1.0))
+    lmap = _map([(_blob((10, 10, 0), (4, 4, 4)), bag), (_blob((15, 10, 0), (4, 4, 4)), bag),
+                 (_blob((40, 40, 0), (4, 4, 4)), backpack), (_blob((44, 40, 0), (4, 4, 4)),
+                                                             duffel)])
+    r = ground(lmap, "bag", (5.0, 5.0))
+    xs = sorted(round(c.focus_xyz[0], 1) for c in r.candidates)
+    assert len(r.candidates) == 4, xs
+    for c in r.candidates:
+        assert c.size == 64
+        assert c.extent == pytest.approx((0.4, 0.4, 0.4), abs=0.05)
+    # the focus lies on a voxel of its own object
+    assert xs[:2] == [pytest.approx(1.2, abs=0.2), pytest.approx(1.7, abs=0.2)]
+
+
+def test_focus_is_not_pulled_off_the_object_by_bleeding() -> None:
+    bag = _unit(("bag", 1.0))
+    bleed = _unit(("bag", 1.0), ("wall", 0.75))  # a wall behind it, retained less surely
+    lmap = _map([(_blob((10, 10, 5), (3, 3, 3)), bag), (_blob((13, 8, 0), (1, 8, 12)), bleed)])
+    c = ground(lmap, "bag", (0.0, 1.1)).candidates[0]  # the most confident one
+    assert 1.0 <= c.focus_xyz[0] <= 1.3 and 0.5 <= c.focus_xyz[2] <= 0.8
+    assert c.base_z == pytest.approx(0.5, abs=0.06)  # it sits on something 0.5 m up
+
+
+def test_weak_matches_are_reported_when_nothing_passes_lambda() -> None:
+    weak = _unit(("bag", 1.0), ("object", 0.9))  # kappa about 0.68: retained, below 0.75
+    lmap = _map([(_blob((20, 20, 0), (4, 4, 4)), weak)])
+    r = ground(lmap, "bag", (1.0, 1.0))
+    assert r.candidates == [] and r.broadened_hint is not None
+    (w,) = r.weak
+    assert w.weak and 0.6 <= w.confidence <= 0.75
+    assert w.viewpoint_xy is not None
+
+
+def test_no_twin_after_a_requery_or_another_concept() -> None:
+    bag = _unit(("bag", 1.0), ("backpack", 0.8))
+    lmap = _map([(_blob((20, 20, 0), (4, 4, 5)), bag), (_blob((50, 20, 0), (4, 4, 5)), bag)])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    first, _ = b.apply_grounding(ground(lmap, "bag", (1.0, 1.0)), step=1)
+    again, _ = b.apply_grounding(ground(lmap, "bag", (3.0, 1.0)), step=2)
+    other, _ = b.apply_grounding(ground(lmap, "backpack", (3.0, 1.0)), step=3)
+    assert len(first) == 2 and sorted(again) == sorted(first) and sorted(other) == sorted(first)
+    assert len(graph.objects()) == 2
+    assert set(graph[first[0]].concepts) == {"bag", "backpack"}
+    assert all(n.startswith("bag_") for n in first)  # names stay as they were
+
+
+def test_no_viewpoint_behind_a_wall() -> None:
+    box = _unit(("box", 1.0))
+    wall = _unit(("wall", 1.0))
+    # A wall along x = 3.0 m from y = 0 to 8 m (a door above y = 8), 2.5 m tall; the box
+    # stands at x = 4 m, y = 1 m, just beyond it; the robot is on the near side.
+    wall_vox = _blob((30, 0, 0), (1, 80, 25))
+    lmap = _map([(_blob((40, 10, 0), (3, 3, 5)), box), (wall_vox, wall)],
+                walls=[(slice(0, 80), slice(30, 31))])
+    (c,) = ground(lmap, "box", (1.0, 1.0)).candidates
+    assert c.viewpoint_xy is not None
+    assert c.viewpoint_xy[0] > 3.3, c.viewpoint_xy  # on the box's side, reached via the door
+    # With the door closed there is no way round: no viewpoint rather than a blind one.
+    shut = _map([(_blob((40, 10, 0), (3, 3, 5)), box), (_blob((30, 0, 0), (1, 100, 25)), wall)],
+                walls=[(slice(0, 100), slice(30, 31))])
+    (c2,) = ground(shut, "box", (1.0, 1.0)).candidates
+    assert c2.viewpoint_xy is None and c2.viewpoint_why
+
+
+def _east_frame(depth: float) -> Frame:
+    k = Intrinsics.from_fov(64, 48, 90.0)
+    t = np.eye(4)
+    t[:3, :3] = [[0, 0, 1], [-1, 0, 0], [0, -1, 0]]
+    t[:3, 3] = [1.0, 2.0, 1.0]
+    return Frame(rgb=np.zeros((48, 64, 3), np.uint8), depth=np.full((48, 64), depth, np.float32),
+                 intrinsics=k, cam_to_world=t)
+
+
+def test_a_reported_object_is_back_projected_to_its_map_coordinates() -> None:
+    f = _east_frame(2.0)
+    k = f.intrinsics
+    # The image centre at 2 m: 2 m ahead of the camera at (1, 2, 1), facing +x.
+    assert back_project(f, k.cx, k.cy) == pytest.approx([3.0, 2.0, 1.0], abs=1e-6)
+    # 16 px right of centre at fx = 32: 1 m to the camera's right (world -y).
+    assert back_project(f, k.cx + 16, k.cy) == pytest.approx([3.0, 1.0, 1.0], abs=1e-6)
+    assert back_project(_east_frame(0.0), k.cx, k.cy) is None  # no depth, no point
+    lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
+    (box,) = graph.objects()
+    reply = Inspection("object", SeenObject("box", "a cardboard box", k.cx, k.cy), "a box",
+                       [SeenObject("backpack", "a black backpack", k.cx + 16, k.cy,
+                                   text="JANSPORT")], "text")
+    (seen,) = b.apply_inspection(box.name, f, reply, step=2, robot_xy=np.array([1.0, 2.0]),
+                                 question="what is it?")
+    node = graph[seen.node]
+    assert node.role == "seen" and node.label == "backpack"
+    assert node.xy == pytest.approx((3.0, 1.0), abs=0.01)
+    assert "JANSPORT" in node.evidence[-1].scene_text
+    assert graph[box.name].status == "inspected"
+    # Reported again from elsewhere, it updates that node rather than adding a twin.
+    b.apply_inspection(box.name, f, reply, step=3, robot_xy=np.array([1.0, 2.0]),
+                       question="again?")
+    assert len(graph.objects()) == 2
+
+
+def test_the_observation_keeps_evidence_through_grasp_and_place() -> None:
+    lmap = _map([(_blob((30, 30, 0), (3, 3, 3)), _unit(("box", 1.0)))])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    (box,), _ = b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
+    f = _east_frame(2.0)
+    k = f.intrinsics
+    reply = Inspection("object", SeenObject("box", "a cardboard box", k.cx, k.cy,
+                                            text="CABLES + ADAPTERS"), "a box", [], "text")
+    b.apply_inspection(box, f, reply, step=2, robot_xy=np.array([1.0, 2.0]), question="?")
+    b.held(box, step=3, at=(3.1, 3.1))
+    b.placed(box, step=5, where="the person", xy=(1.5, 1.0))
+    view = b.observation(6, 20, np.array([1.0, 1.0]), None).node(box)
+    assert view is not None and view.status == "placed"
+    texts = [e.text + " " + e.scene_text for e in view.evidence]
+    assert any("CABLES + ADAPTERS" in t for t in texts)  # read at step 2, still there
+    assert any("picked up" in t for t in texts) and any("put down" in t for t in texts)
+    assert [e.step for e in view.evidence] == [2, 3, 5]
+
+
+def test_a_failed_viewpoint_is_replaced_and_both_nodes_say_why() -> None:
+    lmap = _map([(_blob((50, 50, 0), (3, 3, 5)), _unit(("box", 1.0)))])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    (box,), _ = b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
+    vp = b.viewpoint_of(box)
+    assert vp is not None
+    before = graph[vp].xy
+    what = b.replan_viewpoint(vp, "no path to the goal (unreachable)", np.array([1.0, 1.0]))
+    after = graph[vp].xy
+    assert np.hypot(after[0] - before[0], after[1] - before[1]) > 0.5  # not the failed spot
+    assert "moved" in what and "failed" in graph[vp].reason and "failed" in graph[box].reason
+    assert graph[vp].status == "open"

@@ -1,0 +1,222 @@
+"""The offline policy's task reading on the WordNet lexicon (clue.lexicon)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from clue import lexicon
+from clue.policy.task_reading import read_instructions, read_task, similarity, vocabulary
+
+# Tools that cut, as WordNet files them: any of these among the first concepts will do.
+_CUTTING = ("edge_tool.n.01", "cutter.n.06", "knife.n.01", "knife.n.02", "cutting_implement.n.01")
+
+
+def test_lexicon_is_large_and_general() -> None:
+    nouns = lexicon.nouns()
+    assert len(nouns) > 5000
+    for n in ("mop", "blanket", "compost", "fire extinguisher", "hand truck", "tarp",
+              "wheelbarrow", "scissors", "tent", "antenna", "ladder", "laptop"):
+        assert n in nouns, n
+        assert lexicon.gloss(n), n
+    assert "vessel" in lexicon.gloss("bucket")
+    assert set(vocabulary()) == set(nouns)
+
+
+def test_occluders_come_from_the_lexicon_structure() -> None:
+    occ = set(lexicon.occluders())
+    assert len(occ) > 100
+    for n in ("tarp", "blanket", "cloth", "sheet", "jacket", "lid", "box", "bucket", "towel",
+              "cover"):
+        assert n in occ, n
+    for n in ("ladder", "laptop", "scissors", "tent pole"):
+        assert n not in occ, n
+
+
+def test_plurals_and_parts_of_speech() -> None:
+    assert lexicon.singular("knives") == "knife"
+    assert lexicon.singular("boxes") == "box"
+    assert lexicon.singular("fire extinguishers") == "fire extinguisher"
+    assert "v" in lexicon.lemma_kinds("cross")
+
+
+def test_modal_verbs_are_not_nouns() -> None:
+    r = read_task("Can I cross the bridge?")
+    assert r.primary[0] == "bridge"
+    assert "can" not in r.primary + r.secondary
+    assert "cross" not in r.primary
+
+
+def test_named_noun_brand_and_fetch() -> None:
+    r = read_task("Bring me the Jansport bag")
+    assert r.primary[0] == "bag"
+    assert r.proper_nouns == ["Jansport"]
+    assert r.fetch
+    assert not r.functional
+
+
+def test_compounds_and_plurals_are_found() -> None:
+    r = read_task("Which of the fire extinguishers works on electrical fires?")
+    assert r.primary[0] == "fire extinguisher"
+    r = read_task("Is the mop by the compost heap?")
+    assert "mop" in r.primary
+
+
+def test_place_target() -> None:
+    r = read_task("Put the mug next to the printer")
+    assert r.primary[0] == "mug"
+    assert r.place_target[0] == "printer"
+    assert not r.fetch
+
+
+def test_a_place_to_stay_the_night_is_a_shelter() -> None:
+    r = read_task("I need a place to stay the night")
+    assert r.functional
+    concepts = r.primary + r.secondary
+    assert "flashlight" not in concepts
+    assert any(lexicon.is_a(c, "shelter.n.01", "housing.n.01", "building.n.01", "tent.n.01")
+               for c in r.primary), concepts
+
+
+def test_something_to_cut_a_zip_tie() -> None:
+    r = read_task("I need something I can cut a zip tie with")
+    assert r.functional
+    assert any(lexicon.is_a(c, *_CUTTING) for c in r.primary), r.primary
+    assert not {"zip", "tie"} & set(r.primary + r.secondary)
+
+
+@pytest.mark.xfail(reason="gloss ranking gives luggage for 'carry': that a robot is heavy, so "
+                   "wheels are needed, is not in the sentence", strict=False)
+def test_something_to_carry_the_robot_is_a_cart() -> None:
+    r = read_task("I need something to carry my robot outside")
+    assert r.functional
+    assert any(lexicon.is_a(c, "wheeled_vehicle.n.01", "handcart.n.01", "hand_truck.n.01")
+               for c in r.primary), r.primary
+
+
+def test_damaged_communications_tower() -> None:
+    r = read_task("Find the damaged communications tower")
+    assert "tower" in r.primary
+    assert "radio" not in r.primary
+    assert "damaged" in r.qualifier
+
+
+def test_occluders_in_the_reading_are_general_coverings() -> None:
+    r = read_task("Find the red toolbox, it may be hidden")
+    assert len(r.occluders) >= 4
+    assert all(o in lexicon.occluders() for o in r.occluders)
+    assert set(r.occluders) - {"tarp", "cover", "sheet"}
+
+
+def test_instructions_sharpen_the_reading() -> None:
+    r = read_task("Bring me the Jansport bag")
+    s = read_instructions(r, ['Query "backpack".', "Lift the jacket and place it aside.",
+                              "Confirm the logo reads JANSPORT."])
+    assert s.primary[0] == "backpack"
+    assert s.occluders == ["jacket"]
+    assert "JANSPORT" in s.qualifier
+
+
+def test_similarity_is_a_cosine() -> None:
+    assert similarity("a red mug", "a red mug") == pytest.approx(1.0, abs=1e-4)
+    assert similarity("a mug", "a cup") > similarity("a mug", "a bridge")
+
+
+@pytest.mark.slow
+def test_lexicon_loads_offline(tmp_path: os.PathLike[str]) -> None:
+    """A fresh process with the hub switched off reads the lexicon from the wheel's data."""
+    env = {**os.environ, "HF_HUB_OFFLINE": "1", "CLUE_CACHE_DIR": str(tmp_path)}
+    code = ("from clue import lexicon; n = lexicon.nouns(); "
+            "assert len(n) > 5000 and lexicon.gloss('mop'); print(len(n))")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                         text=True, timeout=240, check=True)
+    assert int(out.stdout.strip()) > 5000
+
+
+# ----------------------------------------------------------- everyday readings
+
+
+def test_secondaries_and_occluders_are_common_words() -> None:
+    """Each query costs the robot an action: no rare senses ("shook", "hogshead",
+    "arquebus" for a barrel; "concealment", "remnant" as covers)."""
+    r = read_task("Locate the barrel with the hazardous content.")
+    assert r.primary[0] == "barrel"
+    assert r.qualifier == "hazardous content"
+    assert not {"shook", "hogshead", "arquebus"} & set(r.secondary), r.secondary
+    assert all(lexicon.count(c) >= 40 for c in r.secondary), r.secondary
+    assert not {"concealment", "remnant", "oddment", "wearable"} & set(r.occluders)
+    assert {"cover", "lid"} <= set(r.occluders), r.occluders
+    assert all(lexicon.cover_count(o) >= 40 for o in r.occluders[:3]), r.occluders
+
+
+def test_word_counts_are_per_word() -> None:
+    # a verb form's counts are not the noun's; a word that is mostly abstract is rare as
+    # a thing; a common thing stays common
+    assert lexicon.count("shook") < 60
+    assert lexicon.cover_count("remnant") < lexicon.cover_count("blanket") / 10
+    assert lexicon.count("box") > 1000 and lexicon.count("tank") > 1000
+
+
+def test_verbs_are_not_qualifiers() -> None:
+    r = read_task("Put the mug next to the laptop.")
+    assert r.primary[0] == "mug" and r.place_target[0] == "laptop"
+    assert "put" not in r.qualifier
+    assert "cross" not in read_task("Can I cross the bridge?").qualifier
+
+
+def test_named_targets_with_qualifiers() -> None:
+    r = read_task("Bring me the toolbox with the metric sockets.")
+    assert r.primary[0] == "toolbox" and r.fetch
+    assert "metric sockets" in r.qualifier
+    r = read_task("Find a fire extinguisher that is safe to use on electrical fires")
+    assert r.primary[0] == "fire extinguisher"
+    assert not r.functional
+    assert "electrical fires" in r.qualifier
+    r = read_task("Bring me Dana's mug")
+    assert r.primary[0] == "mug" and r.proper_nouns == ["Dana"]
+    assert read_task("Which barrel is the hazardous one?").primary[0] == "barrel"
+    assert "valve" in read_task("find the irrigation valve").primary
+
+
+def test_something_to_cut_with_is_a_cutter() -> None:
+    r = read_task("Bring me something I can cut a zip tie with.")
+    assert r.functional and r.fetch
+    assert any(lexicon.is_a(c, *_CUTTING) or "cutter" in c or c == "scissors"
+               for c in r.primary[:2]), r.primary
+
+
+def test_where_can_i_charge_a_car() -> None:
+    r = read_task("Where can I charge my electric car?")
+    assert r.functional
+    assert any("charg" in c for c in r.primary[:2]), r.primary
+
+
+@pytest.mark.xfail(reason="gloss ranking gives restaurants and kitchens: that one eats "
+                   "lunch outside at a bench or a picnic table is not in the glosses",
+                   strict=False)
+def test_a_place_to_sit_and_eat_outside() -> None:
+    r = read_task("Is there a place where I can sit and eat lunch outside?")
+    assert any(lexicon.is_a(c, "bench.n.01", "table.n.02") or c in ("bench", "table")
+               for c in r.primary), r.primary
+
+
+@pytest.mark.xfail(reason="gloss ranking gives suitcases and ships for 'transport': carts "
+                   "are not what the glosses of 'transport' match", strict=False)
+def test_something_to_transport_equipment_is_a_cart() -> None:
+    r = read_task("I need something to transport equipment for field experiments. "
+                  "Ideally with a perch for my laptop.")
+    assert r.functional
+    assert any(lexicon.is_a(c, "wheeled_vehicle.n.01", "handcart.n.01", "hand_truck.n.01")
+               for c in r.primary), r.primary
+
+
+def test_read_task_is_quick() -> None:
+    import time
+
+    read_task("Find the red toolbox")  # the sentence model and the lexicon, loaded once
+    t = time.perf_counter()
+    read_task("I need something to carry my robot outside")
+    assert time.perf_counter() - t < 3.0
