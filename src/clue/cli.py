@@ -178,7 +178,8 @@ def _report(run: EpisodeRun) -> None:
     r = run.result
     t = Table(title="episode", show_header=False)
     t.add_row("answer", r.answer_text or f"(none: {r.end_reason})")
-    t.add_row("answer refers to", ", ".join(r.answer_nodes) or "-")
+    t.add_row("answer refers to", (", ".join(r.answer_nodes) or "-")
+              + " (the robot's node names; the grader below uses the scene's)")
     if run.grade is not None:
         ok = "[green]success[/]" if run.grade.success else "[red]failure[/]"
         t.add_row("graded", f"{ok} — {run.grade.reason}")

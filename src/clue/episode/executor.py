@@ -181,8 +181,8 @@ class Executor:
         else:
             best = max((cl.confidence for cl in g.query.clusters), default=None) \
                 if g.query is not None else None
-            seen = (f"its best match had confidence {best:.2f}" if best is not None
-                    else "no part of the map matches it")
+            seen = (f"its best match had confidence {best:.2f}, too low to list"
+                    if best is not None else "no part of the map matches it")
             summary = (f"query({c}) found nothing in what the robot has mapped so far "
                        f"({seen}); try a broader or related concept, or explore a frontier "
                        "and query again")
@@ -207,7 +207,7 @@ class Executor:
             self.absorb(self.robot.look_around())
             summary += "; looked around at the frontier"
             self.builder.visited_spots.append(node.xy)
-            self.graph.set(a.region, status="visited")
+            self.graph.set(a.region, status="visited", unexplored_m=None, beyond=())
         self.builder.update_frontiers(self.robot_xy())
         self.builder.plan_missing_viewpoints(self.robot_xy())
         return ActionOutcome(str(a), "goto", True, summary=summary, target=a.region)
@@ -238,8 +238,7 @@ class Executor:
         if target is not None and reply.marker_on == "object":
             summary += f"; the evidence on {a.object} holds what the VLM saw"
         return ActionOutcome(str(a), "inspect", True, summary=summary, target=a.object,
-                             found=tuple(s.node for s in seen), marker_on=reply.marker_on,
-                             answer=answer, seen=tuple(seen))
+                             marker_on=reply.marker_on, answer=answer, seen=tuple(seen))
 
     def _grasp(self, a: Grasp) -> ActionOutcome:
         xy = self._xy(a.object)

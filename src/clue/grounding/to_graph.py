@@ -207,13 +207,16 @@ class GraphBuilder:
         """What an inspection of ``obj`` showed: evidence on it, and a node for each other
         object the VLM reported (back-projected through the depth image)."""
         node = self.graph[obj]
-        dist = math.dist(node.xy, (float(robot_xy[0]), float(robot_xy[1])))
+        cam = frame.cam_to_world[:3, 3]
+        focus = node.focus or (node.xy[0], node.xy[1], float(cam[2]))
+        dist = float(np.linalg.norm(np.asarray(focus) - cam))  # camera to the marked point
         if reply.marker_on == "object" and reply.target is not None:
             t = reply.target
             read = _seen_text(t)
-            self.graph.add_evidence(obj, Evidence(
-                step, "vlm", f"inspected from {dist:.1f} m; the VLM saw the marked object:",
-                scene_text=read, suspicious=is_suspicious(read)))
+            if read not in [e.scene_text for e in node.evidence]:  # each reading shown once
+                self.graph.add_evidence(obj, Evidence(
+                    step, "vlm", f"inspected from {dist:.1f} m; the VLM saw the marked object:",
+                    scene_text=read, suspicious=is_suspicious(read)))
             self.graph.set(obj, status=_keep(node.status, "inspected"), label=t.name[:60],
                            covers=t.covers[:160], covered_by=t.covered_by[:160],
                            reason="" if not node.reason.startswith("no viewpoint") else node.reason)
@@ -246,6 +249,8 @@ class GraphBuilder:
             f = node.focus or (node.xy[0], node.xy[1], xyz[2])
             d = float(np.hypot(f[0] - xyz[0], f[1] - xyz[1]))
             reach = 0.45 if not node.extent else max(0.45, 0.5 * max(node.extent[:2]))
+            if node.role == "seen" and node.label and node.label != s.name[:60]:
+                reach = 0.2  # two different things the VLM named, side by side (box, pallet)
             if d < reach and (best is None or d < best[0]):
                 best = (d, node.name)
         if best is not None:
@@ -276,7 +281,9 @@ class GraphBuilder:
         planner = ViewpointPlanner(self.lmap, robot_xy, self.config, self.failed_spots)
         for n in todo:
             focus = n.focus or (n.xy[0], n.xy[1], 0.5)
-            xy, why = planner.plan(focus, n.extent or (0.3, 0.3, 0.3),
+            # An object the VLM reported has no voxels of its own yet: keep a metre
+            # around its point out of the line-of-sight test (it may be large).
+            xy, why = planner.plan(focus, n.extent or (1.0, 1.0, 1.0),
                                    self.memo.get(n.name, _ObjectMemo()).rows)
             self._set_viewpoint(n.name, xy, why)
 
@@ -293,7 +300,8 @@ class GraphBuilder:
         node = self.graph[obj]
         z = base_z + (0.5 * node.extent[2] if node.extent else 0.2)
         self.graph.set(obj, status="placed", reason=f"put down at {where}",
-                       focus=(round(xy[0], 2), round(xy[1], 2), round(z, 2)))
+                       focus=(round(xy[0], 2), round(xy[1], 2), round(z, 2)),
+                       height=round(base_z, 2))
         self.graph.add_evidence(obj, Evidence(step, "robot", f"put down by the robot at {where} "
                                                              f"[{xy[0]:.2f}, {xy[1]:.2f}]"))
         self.memo[obj] = _ObjectMemo()  # its old voxels are somewhere else now
@@ -338,6 +346,8 @@ class GraphBuilder:
             if d.min() > 0.6:  # not in the clear space the robot can reach and stand in
                 continue
             xy = (float(reach[int(np.argmin(d))][0]), float(reach[int(np.argmin(d))][1]))
+            if any(math.dist(self.graph[k].xy, xy) < 1.5 for k in keep):
+                continue  # the same way on as a larger frontier already listed
             old = [f for f in self.frontiers if f in self.graph and f not in keep
                    and math.dist(self.graph[f].xy, xy) < 1.0]
             if old:
@@ -395,9 +405,12 @@ class GraphBuilder:
         # a cell of bare floor or wall names no object.
         z = np.exp((sims[:, nw:] - s_best[:, None]) / self.config.query.temperature)
         kappa = 1.0 / (1.0 + z.sum(axis=1))
+        # As sure as a query would have to be to report it, and seen in two places at
+        # least, so that "that way: desk" means a query for "desk" can find one.
         counts: dict[str, int] = {}
-        for b in best[kappa > 0.6]:
+        for b in best[kappa > self.config.min_confidence]:
             counts[words[b]] = counts.get(words[b], 0) + 1
+        counts = {w: c for w, c in counts.items() if c >= 2}
         return tuple(w for w, _ in sorted(counts.items(), key=lambda t: -t[1])[:4])
 
     # ------------------------------------------------------------------ observation
@@ -415,8 +428,9 @@ class GraphBuilder:
     def explored(self) -> str:
         grid = self.lmap.grid()
         free = float((grid.data == FREE).sum()) * grid.resolution ** 2
+        looked = len(self.visited_spots) + 1  # the look-around at the start counts
         return (f"{free:.0f} m² of free floor seen, {len(self.frontiers)} frontier(s) open, "
-                f"{len(self.visited_spots)} looked around at")
+                f"looked all around at {looked} place(s)")
 
     def tour(self, robot_xy: NDArray[np.float64]) -> tuple[TourLeg, ...]:
         """Shortest order over the last query's candidates still worth visiting, with the
@@ -426,8 +440,10 @@ class GraphBuilder:
         stops, names, objs = [], [], []
         for n in todo:
             vp = self.viewpoint_of(n)
-            stops.append(self.graph[vp].xy if vp else self.graph[n].xy)
-            names.append(vp or n)
+            if vp is None or self.graph[vp].status == "unreachable":
+                continue  # nowhere to drive to yet: not a stop
+            stops.append(self.graph[vp].xy)
+            names.append(vp)
             objs.append(n)
         if not stops:
             return ()
@@ -462,7 +478,9 @@ class GraphBuilder:
             confidence=max(n.concepts.values()) if n.concepts else None,
             concepts=concepts, extent=n.extent, height=n.height,
             evidence=tuple(n.evidence), links=links,
-            distance_m=round(math.dist(n.xy, (float(robot_xy[0]), float(robot_xy[1]))), 1),
+            # in the hand it is where the robot is: its old spot is no distance to it
+            distance_m=None if status == "held" else
+            round(math.dist(n.xy, (float(robot_xy[0]), float(robot_xy[1]))), 1),
             beyond=n.beyond, unexplored_m=n.unexplored_m, covers=n.covers,
             covered_by=n.covered_by, note=n.description)
 
@@ -488,7 +506,7 @@ def back_project(frame: Frame, u: float, v: float, window: int = 2) -> NDArray[n
 def _seen_text(s: SeenObject) -> str:
     parts = [s.description or s.name]
     if s.text:
-        parts.append(f"text on it: {s.text}")
+        parts.append(f"up close: {s.text}")
     elif not s.legible and s.why_illegible:
         parts.append(s.why_illegible)
     if s.covers:

@@ -125,21 +125,30 @@ class NodeView:
     note: str = ""  # a short description in the runner's words
 
     @property
+    def shown_evidence(self) -> tuple[Evidence, ...]:
+        """The evidence ``render`` prints: a ruled-out object's last piece (what ruled it
+        out), any other's latest three. A policy reading evidence reads these."""
+        return self.evidence[-(1 if self.status == "ruled_out" else 3):]
+
+    @property
     def suspicious(self) -> bool:
         return any(e.suspicious for e in self.evidence)
 
     @property
     def vlm_text(self) -> str:
         """Everything the VLM read on this node that is not suspicious, newest last."""
-        return " ".join(e.scene_text for e in self.evidence
+        return " ".join(e.scene_text for e in self.shown_evidence
                         if e.source == "vlm" and e.scene_text and not e.suspicious)
 
     def render(self, views: dict[str, NodeView] | None = None) -> str:
         """One line (plus one per piece of evidence). ``views`` lets an object line name
         its viewpoint with where it is, so viewpoints need no lines of their own."""
         parts = [f"{self.name} [{_num(self.xy[0])}, {_num(self.xy[1])}]", ROLE_WORDS[self.role]]
-        if self.label:
-            parts[-1] += f" {quote(self.label, 80)}"
+        if self.label and self.kind == "object":
+            # before an inspection the label is the query that found it; after, the VLM's word
+            seen = any(e.source == "vlm" for e in self.evidence)
+            parts.append(f"the VLM calls it {quote(self.label, 80)}" if seen
+                         else f"found as {quote(self.label, 80)}")
         if self.kind == "object" or self.status not in ("open", "unverified"):
             st = STATUS_WORDS[self.status]
             parts.append(f"{st} ({self.reason})" if self.reason else st)
@@ -176,7 +185,12 @@ class NodeView:
         if self.note:
             parts.append(self.note)
         lines = ["- " + "; ".join(parts)]
-        lines += [f"    {e.render()}" for e in self.evidence]
+        # A ruled-out object needs only what ruled it out; others their latest readings.
+        shown = self.shown_evidence
+        if len(self.evidence) > len(shown):
+            lines.append(f"    ({len(self.evidence) - len(shown)} earlier piece(s) of evidence "
+                         "not repeated)")
+        lines += [f"    {e.render()}" for e in shown]
         return "\n".join(lines)
 
 
@@ -210,13 +224,15 @@ class ActionOutcome:
         lines = [f"last action: {self.action} -> {tag}: {self.summary}".rstrip(": ")]
         if self.kind == "inspect" and not self.rejected:
             if self.marker_on:
-                lines.append(f"  the inspection marker landed on: {self.marker_on}")
+                on = (f"object ({self.target} itself)" if self.marker_on == "object"
+                      else f"{self.marker_on}, not on an object")
+                lines.append(f"  the inspection marker landed on: {on}")
             if self.answer:
                 lines.append(f"  VLM answer: {quote(self.answer)}")
             if self.seen:
                 lines.append("  also seen: " + ", ".join(
                     f"{s.node} ({quote(s.name, 60)})" for s in self.seen))
-        if self.found:
+        if self.found and self.kind == "query":
             lines.append("  candidates: " + ", ".join(self.found))
         if self.weak:
             lines.append("  weak matches (below the threshold; check them only if nothing "

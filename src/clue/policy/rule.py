@@ -198,7 +198,7 @@ class RulePolicy:
 
     def _evidence(self, obs: Observation, n: NodeView) -> str:
         """What the VLM saw and read on ``n``, suspicious text left out."""
-        parts = [e.scene_text for e in n.evidence
+        parts = [e.scene_text for e in n.shown_evidence
                  if e.source == "vlm" and e.scene_text and not e.suspicious
                  and not is_suspicious(e.scene_text)]
         last = obs.last
