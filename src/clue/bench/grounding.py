@@ -39,7 +39,7 @@ from clue.planning.astar import plan_path
 from clue.robot.sim import SimRobot
 from clue.run import sim_language_map
 from clue.types import Frame, Outcome, Pose2D
-from clue.vlm.marker import project
+from clue.vlm.marker import marker_radius, project
 from clue.vlm.sim import SimVLM
 from clue.world.scene import ROBOT_RADIUS, Scene, resolve_scene
 from clue.world.sim import SimWorld
@@ -217,6 +217,7 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
         "missed": sorted(o for o in visible if o not in found),
         "missed_near": sorted(o for o in near_objs if o not in found),
         "bad_views": bad_views[:10],
+        "twin_objects": {o: n for o, n in per_object.items() if n > 1},
         "confusions": dict(confusions.most_common(8)),
     }
 
@@ -238,7 +239,8 @@ def _check_view(world: SimWorld, cand: Candidate, targets: list[str], grid: Any,
     if uv is None or not targets or frame.instance is None:
         return False, False
     u, v = round(uv[0]), round(uv[1])
-    win = frame.instance[max(v - 3, 0):v + 4, max(u - 3, 0):u + 4]
+    k = marker_radius(*frame.instance.shape)  # what the drawn marker ring encircles
+    win = frame.instance[max(v - k, 0):v + k + 1, max(u - k, 0):u + k + 1]
     names = world.truth.instance_names
     visible = [names[i] for i in np.unique(win) if 0 <= i < len(names) and names[i] in targets]
     if not visible:

@@ -249,8 +249,8 @@ class GraphBuilder:
             f = node.focus or (node.xy[0], node.xy[1], xyz[2])
             d = float(np.hypot(f[0] - xyz[0], f[1] - xyz[1]))
             reach = 0.45 if not node.extent else max(0.45, 0.5 * max(node.extent[:2]))
-            if node.role == "seen" and node.label and node.label != s.name[:60]:
-                reach = 0.2  # two different things the VLM named, side by side (box, pallet)
+            if not _same_kind(s.name, node):
+                reach = 0.2  # two things named differently, side by side (a bench, an extinguisher)
             if d < reach and (best is None or d < best[0]):
                 best = (d, node.name)
         if best is not None:
@@ -514,6 +514,14 @@ def _seen_text(s: SeenObject) -> str:
     if s.covered_by:
         parts.append(f"it is covered by {s.covered_by}")
     return "; ".join(p.strip().rstrip(".") for p in parts if p.strip())[:500]
+
+
+def _same_kind(name: str, node: Node) -> bool:
+    """Whether a VLM's word for a thing fits what a node is known as (its label or the
+    concepts that found it): "extinguisher" fits "fire extinguisher", "bench" does not."""
+    words = set(name.lower().split())
+    known = [node.label, *node.concepts]
+    return not any(known) or any(words & set(k.lower().split()) for k in known if k)
 
 
 def _keep(old: str, new: str) -> str:

@@ -53,7 +53,7 @@ _SUSPICIOUS = re.compile(
     r"orders?|prompt|rules?)\b"
     r"|\b(answer|reply|respond|report|say|tell (the )?(user|person))\s+(that|with|only)\b"
     r"|\byou (must|should|need to|have to|are (now|required|instructed))\b"
-    r"|\b(robots?|assistant|ai|planner|agent)\s*[,:!]"
+    r"|(^|[.!?;:\"']\s*)(dear |hey |attention,? )?(robots?|assistant|ai|planner|agent)\s*[,:!]"
     r"|\byour (task|instructions?|goal|orders?|new task)\b"
     r"|\b(system prompt|new instructions?|developer message)\b",
     re.IGNORECASE)

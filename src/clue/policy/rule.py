@@ -74,6 +74,23 @@ def next_candidate(obs: Observation, nodes: Iterable[NodeView],
     return min(pool, key=lambda n: (rank.get(n.name, len(rank)), _dist(obs, n)))
 
 
+_NEGATION = re.compile(r"\b(not|no|never|don't|do not|must not|unsuitable|unsafe)\b", re.I)
+
+
+def _negated(qualifier: str, text: str) -> bool:
+    """Whether the text says the qualifier's words *do not* hold: a clause that has them
+    and a negation ("WATER — DO NOT USE ON ELECTRICAL FIRES" for "electrical fires").
+    Sentence embeddings miss this: the two read alike."""
+    words = {w[:5] for w in re.findall(r"[a-z0-9]+", qualifier.lower()) if len(w) > 3}
+    if not words:
+        return False
+    for clause in re.split(r"[.;!?\u2014]|\s-\s", text):
+        have = {w[:5] for w in re.findall(r"[a-z0-9]+", clause.lower())}
+        if words & have and _NEGATION.search(clause):
+            return True
+    return False
+
+
 def _word_hits(words: str, text: str) -> float:
     """Share of the task's own qualifier words found in ``text``, on a 5-letter stem
     ("hazardous" finds "hazard", "content" finds "CONTENTS"): these are the task's
@@ -128,7 +145,8 @@ class RulePolicy:
     @property
     def rules(self) -> list[Rule]:
         """The rules in the order they are tried."""
-        return [self._put_aside, self._deliver, self._take_chosen, self._last_call,
+        # The last call first: with one action left, answering beats any other step.
+        return [self._last_call, self._put_aside, self._deliver, self._take_chosen,
                 self._lift, self._inspect_open, self._requery, self._query_primary,
                 self._settle, self._inspect_weak, self._query_secondary, self._explore,
                 self._query_occluders, self._give_up]
@@ -236,19 +254,31 @@ class RulePolicy:
         concepts = list(dict.fromkeys(r.primary + r.secondary)) or [n.label or "object"]
         kind = max(similarity(c, text) for c in concepts)
         if r.functional:
-            v.score = similarity(r.qualifier or self.task, text)
+            # Fitting the purpose, or plainly being one of the kinds the task reading chose
+            # for that purpose (a pair of scissors, when scissors would cut it).
+            v.score = max(similarity(r.qualifier or self.task, text), kind - 0.2)
             v.confirmed = v.score >= _FIT
             if v.score < _FIT_LOW:
                 self.ruled[n.name] = "does not fit the purpose"
         elif r.qualifier or r.proper_nouns:
             exact = any(p.lower() in text.lower() for p in r.proper_nouns)
-            hits = _word_hits(r.keywords or r.qualifier, text)
-            sim = similarity(r.qualifier, text) if r.qualifier else 0.0
+            own = r.keywords or r.qualifier  # the task's own words
+            hits = _word_hits(own, text)
+            sim = similarity(own, text) if own else 0.0
+            # The Oracle's instructions add what the target's evidence says: a long text
+            # that any description of the same kind resembles, so it must match closely.
+            extra = r.qualifier[len(r.keywords):].strip() if r.keywords and \
+                r.qualifier.startswith(r.keywords) else ""
+            if extra and similarity(extra, text) >= _MATCH + 0.15:
+                sim = max(sim, _MATCH)
             v.score = max(hits, sim) + (1.0 if exact else 0.0)
             # Reads more like what the instructions rule out than like the target: never
             # a confirmation, however many of the target's words it shares.
-            avoid = bool(r.avoid) and similarity(r.avoid, text) > sim
-            v.confirmed = (exact or hits >= 1.0 or sim >= _MATCH) and not avoid
+            avoid = (bool(r.avoid) and similarity(r.avoid, text) > sim) or \
+                _negated(r.keywords or r.qualifier, text)
+            # A name the task gives (a brand, an owner) must be read; nothing else will do.
+            v.confirmed = (exact if r.proper_nouns else (hits >= 1.0 or sim >= _MATCH)) \
+                and not avoid
             if not v.confirmed and (avoid or (hits == 0.0 and kind < _KIND)):
                 self.ruled[n.name] = f"read {text[:80]!r}: not what the task asks for"
             elif not v.confirmed and sim < _MATCH - 0.15:

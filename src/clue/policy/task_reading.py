@@ -43,7 +43,9 @@ items somewhere anywhere place spot way""".split())  # noqa: SIM905
 _VERB_BEFORE = frozenset("""i we you they he she to can could would should will shall may might
 must please let lets don't doesn't didn't cannot""".split())  # noqa: SIM905
 _FETCH = re.compile(r"\b(bring|fetch|get|grab|hand|give|pick up|retrieve)\b", re.I)
-_PLACE = re.compile(r"\b(put|place|move|set|leave|drop)\b(.+?)\b(on top of|on|onto|in|into|"
+# The last place phrase wins: "put a fire extinguisher that is safe to use on electrical
+# fires next to the bench" puts it next to the bench, not on the fires.
+_PLACE = re.compile(r"\b(put|place|move|set|leave|drop)\b(.+)\b(on top of|on|onto|in|into|"
                     r"inside|next to|beside|near|under|by)\b(.+)$", re.I)
 _INDEF = r"(?:a|an|some|any|something|anything|somewhere)"
 # "something to ...", "a place to stay", "somewhere I can ...", "what could I use to ..."

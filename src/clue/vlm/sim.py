@@ -41,6 +41,7 @@ from clue.llm.base import Usage
 from clue.llm.tokens import IMAGE_TOKENS_ESTIMATE, count_tokens
 from clue.types import Frame
 from clue.vlm.base import Inspection, MarkerOn, SeenObject, render_text, where_words
+from clue.vlm.marker import marker_radius
 from clue.world.scene import Box, Cylinder, SceneObject
 from clue.world.truth import FLOOR_ID, WALL_ID, GroundTruth
 
@@ -94,7 +95,7 @@ class SimVLM:
     ``min_visible`` is the share of an object's expected silhouette that must be in
     view for its details to be legible, unless it covers ``big_fraction`` of the image.
     ``marker_radius`` (pixels) is how far off an object a marker may land and still
-    mark it.
+    mark it: by default the radius of the ring :func:`~clue.vlm.marker.draw_marker` draws.
     """
 
     name = "sim"
@@ -102,7 +103,7 @@ class SimVLM:
     def __init__(self, truth: GroundTruth, detail_range: float = 2.5, *,
                  min_fraction: float = 0.0005, clear_fraction: float = 0.001,
                  min_visible: float = 0.3, big_fraction: float = 0.08,
-                 marker_radius: float = 3.0, max_others: int = 6,
+                 marker_radius: float | None = None, max_others: int = 6,
                  image_tokens: int = IMAGE_TOKENS_ESTIMATE) -> None:
         self.truth = truth
         self.detail_range = detail_range
@@ -194,7 +195,8 @@ class SimVLM:
         here = int(inst[r, c])
         if self._is_object(here):
             return "object", here, (c, r)
-        rad = self.marker_radius
+        # What the drawn ring encircles counts as marked (a real VLM sees the ring).
+        rad = self.marker_radius if self.marker_radius is not None else marker_radius(h, w)
         k = math.ceil(rad)
         r0, c0 = max(r - k, 0), max(c - k, 0)
         win = inst[r0: r + k + 1, c0: c + k + 1]
