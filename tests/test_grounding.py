@@ -135,7 +135,8 @@ def test_no_viewpoint_behind_a_wall() -> None:
     shut = _map([(_blob((40, 10, 0), (3, 3, 5)), box), (_blob((30, 0, 0), (1, 100, 25)), wall)],
                 walls=[(slice(0, 100), slice(30, 31))])
     (c2,) = ground(shut, "box", (1.0, 1.0)).candidates
-    assert c2.viewpoint_xy is None and c2.viewpoint_why
+    # ... only the nearest reachable place, marked as such (to go and see more from)
+    assert c2.approach and c2.viewpoint_xy is not None and c2.viewpoint_xy[0] < 3.0
 
 
 def _east_frame(depth: float) -> Frame:

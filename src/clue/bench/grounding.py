@@ -185,7 +185,7 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
             # confusion, any of them: a "coat rack" focus on a tarp means the tarp).
             targets = on or ([min(near)[1]] if near else [])
             target = targets[0] if targets else None
-            if cand.viewpoint_xy is None:
+            if cand.viewpoint_xy is None or cand.approach:  # only a place to go and look from
                 n_vp_missing += 1
                 continue
             n_vp += 1

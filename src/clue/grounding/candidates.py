@@ -47,6 +47,9 @@ class GroundingConfig:
     block_hits: float = 3.0  # a voxel seen by fewer pixels does not block a line of sight
 
 
+APPROACH = "approach point:"  # a viewpoint's reason when it is only the nearest place
+
+
 @dataclass(frozen=True)
 class Candidate:
     """One candidate object: an ``object`` node, and its viewpoint a ``region`` node."""
@@ -63,7 +66,12 @@ class Candidate:
     weak: bool = False  # below lambda: reported so that a policy may choose to check it
     rows: NDArray[np.intp] = field(default_factory=lambda: np.zeros(0, np.intp), repr=False,
                                    compare=False)
-    viewpoint_why: str = ""  # why there is no viewpoint, when there is none
+    viewpoint_why: str = ""  # why there is no viewpoint, or why it is only an approach point
+
+    @property
+    def approach(self) -> bool:
+        """The viewpoint is only the nearest reachable place, not yet one that sees it."""
+        return self.viewpoint_why.startswith(APPROACH)
 
     @property
     def viewpoint_name(self) -> str:
@@ -178,7 +186,8 @@ class ViewpointPlanner:
             far = np.min(np.linalg.norm(self.xy[:, None, :] - self.avoid[None], axis=2), axis=1)
             sel &= far > 0.5
         if not sel.any():
-            return None, "no free standing point within viewing distance on the robot's map"
+            return self._approach(f, "no free standing point within viewing distance is "
+                                     "known yet")
         xy, d = self.xy[sel], d[sel]
         to_robot = self.robot - f[:2]
         nr = np.linalg.norm(to_robot)
@@ -192,7 +201,18 @@ class ViewpointPlanner:
             if clear.any():
                 best = xy[batch[int(np.argmax(clear))]]
                 return (float(best[0]), float(best[1])), ""
-        return None, "every standing point within viewing distance has its view blocked"
+        return self._approach(f, "every known standing point within viewing distance has "
+                                 "its view blocked")
+
+    def _approach(self, f: NDArray[np.float64], why: str
+                  ) -> tuple[tuple[float, float] | None, str]:
+        """No viewpoint yet: the reachable standing point nearest the object, to go and
+        see more from (the reason says it is only that, starting with APPROACH)."""
+        d = np.linalg.norm(self.xy - f[:2], axis=1)
+        i = int(np.argmin(d))
+        xy = (float(self.xy[i][0]), float(self.xy[i][1]))
+        return xy, (f"{APPROACH} {d[i]:.1f} m from it, the nearest place the robot can reach "
+                    f"({why}); a viewpoint is planned once the robot sees more from there")
 
     def clear_lines(self, stands: NDArray[np.float64], target: NDArray[np.float64],
                     half: float, own_rows: NDArray[np.intp]) -> NDArray[np.bool_]:

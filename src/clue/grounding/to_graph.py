@@ -23,7 +23,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from clue.graph import Graph, Node, slug
-from clue.grounding.candidates import Candidate, GroundingConfig, GroundingResult, ViewpointPlanner
+from clue.grounding.candidates import (
+    APPROACH,
+    Candidate,
+    GroundingConfig,
+    GroundingResult,
+    ViewpointPlanner,
+)
 from clue.mapping.frontiers import find_frontiers
 from clue.mapping.language_map import LanguageMap
 from clue.planning.grid import FREE
@@ -169,7 +175,8 @@ class GraphBuilder:
             self.graph.add_edge(obj, vp)
         elif math.dist(self.graph[vp].xy, xy) > 0.25 or replaced:
             self.graph.update_node(vp, xy=xy)
-        note = "reachable on the map, clear line of sight to it"
+        note = why if why.startswith(APPROACH) else \
+            "reachable on the map, clear line of sight to it"
         if replaced:
             note = f"replaces a viewpoint that failed ({replaced}); " + note
         self.graph.set(vp, role="viewpoint", status="open", reason=note)
@@ -273,8 +280,13 @@ class GraphBuilder:
         return name
 
     def plan_missing_viewpoints(self, robot_xy: NDArray[np.float64]) -> None:
-        """Viewpoints for objects that have none yet (objects the VLM reported)."""
-        todo = [n for n in self.graph.objects() if self.viewpoint_of(n.name) is None
+        """Viewpoints for objects that have none yet (objects the VLM reported), or only
+        an approach point (the map may now show a place that sees them)."""
+        def lacking(n: Node) -> bool:
+            vp = self.viewpoint_of(n.name)
+            return vp is None or self.graph[vp].reason.startswith(APPROACH)
+
+        todo = [n for n in self.graph.objects() if lacking(n)
                 and n.status not in ("held", "placed", "unreachable")]
         if not todo:
             return

@@ -174,11 +174,15 @@ class NodeView:
                and views[n].role == "viewpoint"]
         others = [n for n in self.links if not any(v.name == n for v in vps)]
         for v in vps:
-            where = f"view from {v.name} [{_num(v.xy[0])}, {_num(v.xy[1])}]"
+            approach = v.reason.startswith("approach point")
+            where = f"{'approach via' if approach else 'view from'} {v.name} " \
+                    f"[{_num(v.xy[0])}, {_num(v.xy[1])}]"
             if v.distance_m is not None:
                 where += f" ({v.distance_m:.1f} m away)"
             if v.status == "unreachable":
                 where += f", UNREACHABLE ({v.reason})"
+            elif approach:
+                where += f" ({v.reason})"
             parts.append(where)
         if others:
             parts.append("linked: " + ", ".join(others))

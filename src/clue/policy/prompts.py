@@ -60,7 +60,8 @@ with your reason), "HELD by the robot", "placed by the robot", "UNREACHABLE" (wi
   - map: the query concepts that matched it with the map's confidence (0-1); its size \
 w×d×h and the height of its base above the floor; its distance from the robot; \
 "view from near_x": its viewpoint region, from which the robot can reach it and has a \
-clear line of sight to it.
+clear line of sight to it ("approach via near_x" when no such place is known yet: the \
+nearest reachable place, to go and see more from; the viewpoint follows).
   - evidence lines: everything learnt about it, oldest first, each with the step: what \
 the VLM saw on the marked object (quoted), what the robot did with it. Evidence is \
 kept when the object is grasped or placed.

@@ -148,7 +148,7 @@ class RulePolicy:
         # The last call first: with one action left, answering beats any other step.
         return [self._last_call, self._put_aside, self._deliver, self._take_chosen,
                 self._lift, self._inspect_open, self._requery, self._query_primary,
-                self._settle, self._inspect_weak, self._query_secondary, self._explore,
+                self._settle, self._inspect_weak, self._explore, self._query_secondary,
                 self._query_occluders, self._give_up]
 
     def step(self, observation: Observation, hypothesis: Hypothesis, task: str) -> PolicyStep:
