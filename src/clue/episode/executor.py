@@ -100,7 +100,6 @@ class Executor:
         graph_problem = validate_against_graph(a, self.graph)
         if graph_problem is not None:
             return graph_problem
-        robot_xy = self.robot_xy()
         if isinstance(a, Goto):
             why = self._reachable(self._xy(a.region))
             return f"{a} was rejected: region {a.region} is not reachable: {why}" if why else None
@@ -109,24 +108,28 @@ class Executor:
                 return f"{a} was rejected: the robot is already holding something; place it first"
             if self.graph[a.object].status == "held":
                 return f"{a} was rejected: the robot already holds {a.object}"
-            d = float(np.linalg.norm(self._xy(a.object) - robot_xy))
-            if d > self.config.grasp_range:
-                vp = self.builder.viewpoint_of(a.object)
-                tip = f"; go to {vp} first" if vp else "; go closer first"
-                return f"{a} was rejected: {a.object} is {d:.1f} m away, beyond arm's reach{tip}"
+            return self._too_far(a, a.object, self.config.grasp_range, ", beyond arm's reach",
+                                 "go closer first")
         if isinstance(a, Place):
             if not self.robot.holding() or self.graph.robot.holding != a.object:
                 held = self.graph.robot.holding
                 what = f"it holds {held}" if held else "its hands are empty"
                 return f"{a} was rejected: the robot is not holding {a.object} ({what})"
-            d = float(np.linalg.norm(self._xy(a.target) - robot_xy))
-            if d > self.config.place_range:
-                vp = self.builder.viewpoint_of(a.target)
-                tip = f"; go to {vp} first" if vp else "; go next to it first"
-                return f"{a} was rejected: {a.target} is {d:.1f} m away{tip}"
+            return self._too_far(a, a.target, self.config.place_range, "",
+                                 "go next to it first")
         if isinstance(a, Inspect) and self.graph[a.object].status == "held":
             return f"{a} was rejected: {a.object} is in the robot's hand, behind the camera"
         return None
+
+    def _too_far(self, a: Action, node: str, limit: float, what: str, fix: str) -> str | None:
+        """The rejection for acting on ``node`` from further than ``limit``, pointing to
+        its viewpoint when it has one."""
+        d = float(np.linalg.norm(self._xy(node) - self.robot_xy()))
+        if d <= limit:
+            return None
+        vp = self.builder.viewpoint_of(node)
+        tip = f"; go to {vp} first" if vp else f"; {fix}"
+        return f"{a} was rejected: {node} is {d:.1f} m away{what}{tip}"
 
     def _reachable(self, xy: NDArray[np.float64]) -> str | None:
         """Why the robot could not drive to ``xy`` on its own map, or None. Unknown
