@@ -404,8 +404,11 @@ class GraphBuilder:
         _, inv = np.unique(cell, axis=0, return_inverse=True)
         inv = inv.ravel()
         f = vm.features[rows].astype(np.float32) * vm.inv_norm[rows][:, None]
-        sums = np.zeros((int(inv.max()) + 1, f.shape[1]), np.float32)
-        np.add.at(sums, inv, f)
+        from scipy import sparse
+
+        member = sparse.csr_matrix((np.ones(len(inv), np.float32), (inv, np.arange(len(inv)))),
+                                   shape=(int(inv.max()) + 1, len(inv)))
+        sums = np.asarray(member @ f)  # one sparse product instead of a slow np.add.at
         means = sums / np.maximum(np.linalg.norm(sums, axis=1, keepdims=True), 1e-6)
         background = self.config.query.background
         words, emb = _vocabulary_embeddings(self.lmap, background)
