@@ -244,6 +244,7 @@ class Executor:
                              marker_on=reply.marker_on, answer=answer, seen=tuple(seen))
 
     def _grasp(self, a: Grasp) -> ActionOutcome:
+        uncovered: str | None = None
         xy = self._xy(a.object)
         focus = self._focus(a.object)
         out = self.robot.grasp(np.array([focus[0], focus[1], focus[2]]))
@@ -251,7 +252,9 @@ class Executor:
         if out.success:
             p = self.robot.pose()
             self.graph.set_robot((p.x, p.y), self.graph.robot.region, a.object)
-            self.builder.held(a.object, self.step, (float(xy[0]), float(xy[1])))
+            uncovered = self.builder.held(a.object, self.step, (float(xy[0]), float(xy[1])))
+            if uncovered is not None:
+                self.builder.plan_missing_viewpoints(self.robot_xy())
             vp = self.builder.viewpoint_of(a.object)
             if vp is not None and self.graph.robot.region != vp:
                 self.graph.remove_node(vp)
@@ -259,8 +262,11 @@ class Executor:
         else:
             self.graph.set(a.object, reason=f"grasp failed: {out.reason}")
         self.update_robot()
-        return ActionOutcome(str(a), "grasp", out.success, summary=out.summary(),
-                             target=a.object)
+        summary = out.summary()
+        if out.success and uncovered is not None:
+            summary += f"; what it covered is uncovered now: {uncovered}"
+        return ActionOutcome(str(a), "grasp", out.success, summary=summary, target=a.object,
+                             found=(uncovered,) if uncovered else ())
 
     def _place(self, a: Place) -> ActionOutcome:
         target = self.graph[a.target]

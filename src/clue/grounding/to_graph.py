@@ -55,6 +55,7 @@ class _ObjectMemo:
 
     rows: NDArray[np.intp] = field(default_factory=lambda: np.zeros(0, np.intp))
     last_query: str = ""
+    center: tuple[float, float] | None = None  # middle of its voxels (its focus is on a face)
 
 
 class GraphBuilder:
@@ -118,13 +119,17 @@ class GraphBuilder:
             if not cand.weak and role in ("weak_candidate", "seen"):
                 role = "candidate"
             memo = self.memo.setdefault(name, _ObjectMemo())
+            first_voxels = len(memo.rows) == 0
             memo.rows = np.union1d(memo.rows, cand.rows) if len(memo.rows) < 4000 else cand.rows
             memo.last_query = g.concept
+            memo.center = (cand.centroid_xyz[0], cand.centroid_xyz[1])
             self.graph.set(name, role=role, concepts=concepts,
                            extent=tuple(round(v, 2) for v in cand.extent),
                            height=round(cand.base_z, 2),
                            focus=tuple(round(v, 2) for v in cand.focus_xyz))
-            if node.status in ("", "unverified") and not node.evidence:
+            # The map's focus is where the object is: a node placed from an image point (or
+            # where an occluder was) moves there once the map has voxels for it.
+            if first_voxels or (node.status in ("", "unverified") and not node.evidence):
                 self.graph.update_node(name, xy=cand.focus_xy)
             self._set_viewpoint(name, cand.viewpoint_xy, cand.viewpoint_why)
             (weak if cand.weak and role == "weak_candidate" else strong).append(name)
@@ -301,10 +306,33 @@ class GraphBuilder:
 
     # ------------------------------------------------------------------ manipulation
 
-    def held(self, obj: str, step: int, at: tuple[float, float]) -> None:
-        self.graph.set(obj, status="held", reason="")
+    def held(self, obj: str, step: int, at: tuple[float, float]) -> str | None:
+        """``obj`` is in the hand. If the VLM had seen it covering something, that thing
+        is uncovered now, where ``obj`` was: it becomes an object node of its own (the
+        robot knows where it lifted from), to inspect next. Returns its name."""
+        node = self.graph[obj]
+        covered = node.covers
+        self.graph.set(obj, status="held", reason="", covers="")
         self.graph.add_evidence(obj, Evidence(step, "robot", f"picked up by the robot at "
                                                              f"[{at[0]:.2f}, {at[1]:.2f}]"))
+        if not covered:
+            return None
+        name = self.graph.next_name("uncovered")
+        # What it covered stood inside it: at the middle of its voxels, not on its face.
+        memo = self.memo.get(obj)
+        mid = memo.center if memo is not None and memo.center is not None else at
+        focus = node.focus or (at[0], at[1], 0.4)
+        focus = (mid[0], mid[1], focus[2])
+        self.graph.add_object(name, (round(mid[0], 2), round(mid[1], 2)))
+        self.memo[name] = _ObjectMemo()
+        self.graph.set(name, role="seen", status="unverified", label=f"what {obj} covered",
+                       focus=(focus[0], focus[1], min(focus[2], 0.6)),
+                       reason=f"uncovered when {obj} was lifted")
+        self.graph.add_evidence(name, Evidence(step, "robot", f"was under {obj} until the robot "
+                                                              f"lifted it; the VLM had seen "
+                                                              f"{obj} draped over",
+                                               scene_text=covered))
+        return name
 
     def placed(self, obj: str, step: int, where: str, xy: tuple[float, float],
                base_z: float = 0.0) -> None:
@@ -435,9 +463,11 @@ class GraphBuilder:
         out: dict[str, str] = {}
         for e in entries:
             head, _, why = e.partition(":")
-            name = head.strip().split(" ")[0] if head.strip() else ""
-            if name in self.graph and self.graph[name].kind == "object":
-                out[name] = why.strip()[:120]
+            # "barrel_1: tap water", also "van_2, van_3: slivers of one van"
+            for name in (w.strip() for w in head.replace(" and ", ",").split(",")):
+                name = name.split(" ")[0] if name else ""
+                if name in self.graph and self.graph[name].kind == "object":
+                    out[name] = why.strip()[:120]
         self.ruled_out = out
 
     def explored(self) -> str:

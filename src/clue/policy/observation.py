@@ -228,8 +228,8 @@ class ActionOutcome:
         lines = [f"last action: {self.action} -> {tag}: {self.summary}".rstrip(": ")]
         if self.kind == "inspect" and not self.rejected:
             if self.marker_on:
-                on = (f"object ({self.target} itself)" if self.marker_on == "object"
-                      else f"{self.marker_on}, not on an object")
+                on = (f"object, at {self.target}'s point (its evidence says what it is)"
+                      if self.marker_on == "object" else f"{self.marker_on}, not on an object")
                 lines.append(f"  the inspection marker landed on: {on}")
             if self.answer:
                 lines.append(f"  VLM answer: {quote(self.answer)}")

@@ -277,8 +277,10 @@ class RulePolicy:
             avoid = (bool(r.avoid) and similarity(r.avoid, text) > sim) or \
                 _negated(r.keywords or r.qualifier, text)
             # A name the task gives (a brand, an owner) must be read; nothing else will do.
-            v.confirmed = (exact if r.proper_nouns else (hits >= 1.0 or sim >= _MATCH)) \
-                and not avoid
+            # Look-alikes share most words ("SAE SOCKETS" for "metric sockets"): a close
+            # reading must also carry most of the task's own words.
+            v.confirmed = (exact if r.proper_nouns else
+                           (hits >= 1.0 or (sim >= _MATCH and hits >= 0.6))) and not avoid
             if not v.confirmed and (avoid or (hits == 0.0 and kind < _KIND)):
                 self.ruled[n.name] = f"read {text[:80]!r}: not what the task asks for"
             elif not v.confirmed and sim < _MATCH - 0.15:

@@ -193,13 +193,24 @@ class SimVLM:
         if not (0 <= c < w and 0 <= r < h):
             return "nothing", -1, None
         here = int(inst[r, c])
-        if self._is_object(here):
-            return "object", here, (c, r)
         # What the drawn ring encircles counts as marked (a real VLM sees the ring).
         rad = self.marker_radius if self.marker_radius is not None else marker_radius(h, w)
         k = math.ceil(rad)
         r0, c0 = max(r - k, 0), max(c - k, 0)
         win = inst[r0: r + k + 1, c0: c + k + 1]
+        # A small thing lying wholly inside the ring (scissors on a table) is what the ring
+        # marks, even when the ring's centre falls on the surface it lies on.
+        yy, xx = np.mgrid[r0:r0 + win.shape[0], c0:c0 + win.shape[1]]
+        ring = (xx - u) ** 2 + (yy - v) ** 2 <= rad**2
+        inside = [int(i) for i in np.unique(win[ring]) if self._is_object(int(i)) and i != here]
+        whole = [i for i in inside if (win[ring] == i).sum() >= 0.6 * (inst == i).sum()]
+        if whole:
+            best = min(whole, key=lambda i: int((inst == i).sum()))
+            vs0, us0 = np.nonzero((win == best) & ring)
+            j = int(np.argmin((us0 + c0 - u) ** 2 + (vs0 + r0 - v) ** 2))
+            return "object", best, (int(us0[j] + c0), int(vs0[j] + r0))
+        if self._is_object(here):
+            return "object", here, (c, r)
         vs, us = np.nonzero((win >= 2) & (win < 2 + self.truth.n_objects))
         if us.size:
             d2 = (us + c0 - u) ** 2 + (vs + r0 - v) ** 2
