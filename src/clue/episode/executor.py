@@ -252,7 +252,10 @@ class Executor:
         if out.success:
             p = self.robot.pose()
             self.graph.set_robot((p.x, p.y), self.graph.robot.region, a.object)
-            uncovered = self.builder.held(a.object, self.step, (float(xy[0]), float(xy[1])))
+            seen_from = self.rec.result.trajectory[-2] if len(self.rec.result.trajectory) > 1 \
+                else (p.x, p.y)
+            uncovered = self.builder.held(a.object, self.step, (float(xy[0]), float(xy[1])),
+                                          robot_xy=seen_from)
             if uncovered is not None:
                 self.builder.plan_missing_viewpoints(self.robot_xy())
             vp = self.builder.viewpoint_of(a.object)
@@ -322,6 +325,11 @@ class Executor:
                 break
         return None if best is None else best[1]
 
+    def _near_placed(self, q: NDArray[np.float64], clear: float = 1.2) -> bool:
+        """Whether ``q`` is where the robot put something down (it may lie outside the
+        camera's view, so the map need not show it)."""
+        return any(float(np.hypot(q[0] - x, q[1] - y)) < clear for x, y in _placed_xy(self.graph))
+
     def _add_drop_spot(self, avoid: NDArray[np.float64]) -> None:
         """A free cell within reach, away from where the object was, to put it down."""
         grid = self.lmap.grid()
@@ -333,13 +341,17 @@ class Executor:
             for r in (1.0, 1.2, 1.4):
                 q = p + r * np.array([np.cos(ang), np.sin(ang)])
                 c = grid.to_cell(q)
-                if not grid.inside(c) or blocked[c]:
+                if not grid.inside(c) or blocked[c] or self._near_placed(q):
                     continue
                 score = float(np.linalg.norm(q - avoid))
                 if best is None or score > best[0]:
                     best = (score, q)
         if best is not None:
             self.builder.add_drop_spot((float(best[1][0]), float(best[1][1])))
+
+
+def _placed_xy(graph: Graph) -> list[tuple[float, float]]:
+    return [n.xy for n in graph.objects() if n.status == "placed"]
 
 
 def _new_text(answer: str, evidence: str) -> bool:

@@ -306,7 +306,8 @@ class GraphBuilder:
 
     # ------------------------------------------------------------------ manipulation
 
-    def held(self, obj: str, step: int, at: tuple[float, float]) -> str | None:
+    def held(self, obj: str, step: int, at: tuple[float, float],
+             robot_xy: tuple[float, float] | None = None) -> str | None:
         """``obj`` is in the hand. If the VLM had seen it covering something, that thing
         is uncovered now, where ``obj`` was: it becomes an object node of its own (the
         robot knows where it lifted from), to inspect next. Returns its name."""
@@ -321,6 +322,12 @@ class GraphBuilder:
         # What it covered stood inside it: at the middle of its voxels, not on its face.
         memo = self.memo.get(obj)
         mid = memo.center if memo is not None and memo.center is not None else at
+        if (memo is None or memo.center is None) and robot_xy is not None:
+            # Only a point on its near face is known: the covered thing is further in.
+            d = np.asarray(at) - np.asarray(robot_xy)
+            n = float(np.linalg.norm(d))
+            if n > 1e-6:
+                mid = (at[0] + 0.3 * d[0] / n, at[1] + 0.3 * d[1] / n)
         focus = node.focus or (at[0], at[1], 0.4)
         focus = (mid[0], mid[1], focus[2])
         self.graph.add_object(name, (round(mid[0], 2), round(mid[1], 2)))

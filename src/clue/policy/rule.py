@@ -200,8 +200,11 @@ class RulePolicy:
         """The occluder is down: what stood under it is worth another look."""
         self.lifted.add(occluder)
         self.lifting = None
-        self.requery = self._asked_again()
         was = obs.node(occluder)
+        # The runner names what the lift uncovered; only when it did not, ask the map again.
+        uncovered = [n for n in obs.objects() if n.reason.startswith(f"uncovered when {occluder}")]
+        self.requery = [] if uncovered else self._asked_again()
+        self.reinspect.update(n.name for n in uncovered)
         for n in obs.objects():
             near = was is not None and math.hypot(n.xy[0] - was.xy[0],
                                                   n.xy[1] - was.xy[1]) <= _UNDER
