@@ -17,6 +17,7 @@ nouns with glosses) and the sentence model, never on any scene's or task's names
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -308,11 +309,18 @@ def _rank(queries: list[str], weights: list[float], exclude: set[str],
     top = [int(i) for i in order[:800] if allowed[i]]
     bonus = {i: (0.08 if kind_set and anc[i] & kind_set else 0.0)
              + (0.08 if like_set and anc[i] & like_set else 0.0) for i in top}
+    ranked = (nouns[i] for i in sorted(top, key=lambda i: -(base[i] + bonus[i])))
+    return _first(ranked, k, lambda n: n in exclude or bool(set(n.split()) & exclude))
+
+
+def _first(ranked: Iterable[str], k: int, skip: Callable[[str], bool],
+           seen: set[str] | None = None) -> list[str]:
+    """The first ``k`` nouns of ``ranked`` that are not skipped, not broad classes, and
+    whose gloss was not given yet (synonyms such as "cover", "concealment" once)."""
+    seen = set() if seen is None else seen
     out: list[str] = []
-    seen: set[str] = set()  # glosses given: synonyms ("cover", "concealment") once
-    for i in sorted(top, key=lambda i: -(base[i] + bonus[i])):
-        n = nouns[i]
-        if n in exclude or set(n.split()) & exclude or _broad(n) or lexicon.gloss(n) in seen:
+    for n in ranked:
+        if skip(n) or _broad(n) or lexicon.gloss(n) in seen:
             continue
         seen.add(lexicon.gloss(n))
         out.append(n)
@@ -339,18 +347,11 @@ def _related(head: str, text: str, exclude: set[str], k: int = 3) -> list[str]:
         return []
     score = (0.6 * (emb[pool] @ emb[i]) + 0.4 * (emb[pool] @ _embed([text])[0])
              + 0.25 * _prior()[pool])
-    out: list[str] = []
-    seen = {lexicon.gloss(head)}
-    for j in np.argsort(-score):
-        n = nouns[int(pool[j])]
-        if (n in exclude or n.endswith(" " + head) or lexicon.gloss(n) in seen
-                or _broad(n) or _prior()[pool[j]] < 0):
-            continue
-        seen.add(lexicon.gloss(n))
-        out.append(n)
-        if len(out) >= k:
-            break
-    return out
+    prior = _prior()
+    common = {nouns[int(j)] for j in pool if prior[j] >= 0}
+    ranked = (nouns[int(pool[j])] for j in np.argsort(-score))
+    return _first(ranked, k, lambda n: n in exclude or n.endswith(" " + head)
+                  or n not in common, seen={lexicon.gloss(head)})
 
 
 def _purpose(text: str, trigger: re.Match[str]) -> str:
