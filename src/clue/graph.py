@@ -42,14 +42,20 @@ class GraphError(ValueError):
     caller, not an observation: the policy's mistakes are caught by action validation)."""
 
 
-def quote_scene_text(text: str) -> str:
-    """Wrap text read from the scene in double quotes so that the LLM reads it as data.
+def quote_scene_text(text: str, limit: int | None = None) -> str:
+    """Wrap text that did not come from the runner (read in the scene, or written by an
+    LLM) in double quotes so that the LLM reads it as data.
 
-    Inner double quotes become single quotes and whitespace runs (newlines included)
-    become one space, so the text can neither close the quote early nor start a new
-    line that looks like an op or a prompt section.
+    Inner quotes (straight and curly) become single quotes, backslashes are doubled and
+    whitespace runs (newlines included) become one space, so the text can neither close
+    the quote early nor start a new line that looks like an op or a prompt section; it
+    is cut at ``limit`` characters when one is given.
     """
-    flat = " ".join(text.replace('"', "'").split())
+    flat = " ".join(text.split()).replace("\\", "\\\\")
+    for q in ('"', "\u201c", "\u201d", "\u201e", "\u00ab", "\u00bb"):
+        flat = flat.replace(q, "'")
+    if limit is not None and len(flat) > limit:
+        flat = flat[: limit - 1] + "…"
     return f'"{flat}"'
 
 

@@ -20,6 +20,8 @@ import re
 from dataclasses import dataclass, field
 from typing import Literal
 
+from clue.graph import quote_scene_text
+
 Role = Literal["candidate", "weak_candidate", "seen", "viewpoint", "frontier", "drop_spot",
                "person", "place"]
 Status = Literal["unverified", "inspected", "ruled_out", "held", "placed", "unreachable",
@@ -66,17 +68,9 @@ def is_suspicious(text: str) -> bool:
 
 
 def quote(text: str, limit: int = 600) -> str:
-    """Text that did not come from the runner (scene text, or text an LLM wrote) as one
-    quoted, single-line string: inner quotes (straight and curly) become single quotes,
-    backslashes are doubled, whitespace runs become one space, and it is cut at
-    ``limit`` characters, so it can neither close its quote nor start a prompt line."""
-    flat = " ".join(text.split())
-    flat = flat.replace("\\", "\\\\")
-    for q in ('"', "\u201c", "\u201d", "\u201e", "\u00ab", "\u00bb"):
-        flat = flat.replace(q, "'")
-    if len(flat) > limit:
-        flat = flat[: limit - 1] + "…"
-    return f'"{flat}"'
+    """:func:`clue.graph.quote_scene_text`, cut at ``limit`` characters: every quoted
+    string in the rendered observation goes through it."""
+    return quote_scene_text(text, limit)
 
 
 @dataclass(frozen=True)
