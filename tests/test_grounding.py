@@ -164,16 +164,14 @@ def test_a_reported_object_is_back_projected_to_its_map_coordinates() -> None:
     reply = Inspection("object", SeenObject("box", "a cardboard box", k.cx, k.cy), "a box",
                        [SeenObject("backpack", "a black backpack", k.cx + 16, k.cy,
                                    text="JANSPORT")], "text")
-    (seen,) = b.apply_inspection(box.name, f, reply, step=2, robot_xy=np.array([1.0, 2.0]),
-                                 question="what is it?")
+    (seen,) = b.apply_inspection(box.name, f, reply, step=2)
     node = graph[seen.node]
     assert node.role == "seen" and node.label == "backpack"
     assert node.xy == pytest.approx((3.0, 1.0), abs=0.01)
     assert "JANSPORT" in node.evidence[-1].scene_text
     assert graph[box.name].status == "inspected"
     # Reported again from elsewhere, it updates that node rather than adding a twin.
-    b.apply_inspection(box.name, f, reply, step=3, robot_xy=np.array([1.0, 2.0]),
-                       question="again?")
+    b.apply_inspection(box.name, f, reply, step=3)
     assert len(graph.objects()) == 2
 
 
@@ -186,7 +184,7 @@ def test_the_observation_keeps_evidence_through_grasp_and_place() -> None:
     k = f.intrinsics
     reply = Inspection("object", SeenObject("box", "a cardboard box", k.cx, k.cy,
                                             text="CABLES + ADAPTERS"), "a box", [], "text")
-    b.apply_inspection(box, f, reply, step=2, robot_xy=np.array([1.0, 2.0]), question="?")
+    b.apply_inspection(box, f, reply, step=2)
     b.held(box, step=3, at=(3.1, 3.1))
     b.placed(box, step=5, where="the person", xy=(1.5, 1.0))
     view = b.observation(6, 20, np.array([1.0, 1.0]), None).node(box)

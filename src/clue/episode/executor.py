@@ -229,8 +229,7 @@ class Executor:
         if a.object not in r.inspected:
             r.inspected.append(a.object)
         self.update_robot()
-        seen = self.builder.apply_inspection(a.object, frame, reply, self.step,
-                                             self.robot_xy(), a.question)
+        seen = self.builder.apply_inspection(a.object, frame, reply, self.step)
         self.builder.plan_missing_viewpoints(self.robot_xy())
         summary = ("the camera turned to the marked point" if marker is not None
                    else "the marked point is out of the camera's view; the VLM looked at the "

@@ -214,8 +214,8 @@ class GraphBuilder:
 
     # ------------------------------------------------------------------ inspections
 
-    def apply_inspection(self, obj: str, frame: Frame, reply: Inspection, step: int,
-                         robot_xy: NDArray[np.float64], question: str) -> list[SeenView]:
+    def apply_inspection(self, obj: str, frame: Frame, reply: Inspection,
+                         step: int) -> list[SeenView]:
         """What an inspection of ``obj`` showed: evidence on it, and a node for each other
         object the VLM reported (back-projected through the depth image)."""
         node = self.graph[obj]
