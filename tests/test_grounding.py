@@ -5,6 +5,7 @@ geometry, so each property is checked against numbers, not against a scene."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -208,3 +209,46 @@ def test_a_failed_viewpoint_is_replaced_and_both_nodes_say_why() -> None:
     assert np.hypot(after[0] - before[0], after[1] - before[1]) > 0.5  # not the failed spot
     assert "moved" in what and "failed" in graph[vp].reason and "failed" in graph[box].reason
     assert graph[vp].status == "open"
+
+
+def test_an_object_picked_up_is_not_found_again_where_it_stood() -> None:
+    """The map keeps the voxels of where a grasped object stood; a query for it must not
+    offer them as a new candidate (a ghost of the object in the hand)."""
+    lmap = _map([(_blob((30, 30, 0), (3, 3, 3)), _unit(("box", 1.0)))])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    (box,), _ = b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
+    b.held(box, step=2, at=(3.1, 3.1))
+    strong, weak = b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=3)
+    assert strong == [] and weak == [] and len(graph.objects()) == 1
+    # another concept there (what a lifted cover hid) is still found
+    b2 = GraphBuilder(Graph(), lmap)
+    (box2,), _ = b2.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
+    b2.held(box2, step=2, at=(3.1, 3.1))
+    lmap2 = _map([(_blob((30, 30, 0), (3, 3, 3)), _unit(("box", 0.8), ("bag", 0.6)))])
+    b2.lmap = lmap2
+    found, _ = b2.apply_grounding(ground(lmap2, "bag", (1.0, 1.0)), step=3)
+    assert len(found) == 1
+
+
+def test_details_unreadable_from_afar_move_the_viewpoint_closer() -> None:
+    """An inspection whose details were unreadable (too far) moves the object's viewpoint
+    about a metre closer, and says so; the evidence carries why nothing was read."""
+    lmap = _map([(_blob((60, 20, 0), (3, 3, 5)), _unit(("box", 1.0)))])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    (box,), _ = b.apply_grounding(ground(lmap, "box", (1.0, 2.0)), step=1)
+    f = _east_frame(5.0)  # camera at (1, 2), the box 5 m east
+    k = f.intrinsics
+    reply = Inspection("object", SeenObject("box", "a cardboard box", k.cx, k.cy, legible=False,
+                                            why_illegible="too far away"), "a box", [], "text")
+    b.apply_inspection(box, f, reply, step=2)
+    vp = b.viewpoint_of(box)
+    assert vp is not None
+    node = graph[box]
+    focus = node.focus
+    assert focus is not None
+    assert math.dist(graph[vp].xy, focus[:2]) <= 5.1 - 1.0 + 1e-6
+    assert "moved closer" in node.reason
+    assert node.evidence[-1].unreadable == "too far away"
+    assert "details not readable" in node.evidence[-1].render()

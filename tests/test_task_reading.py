@@ -220,3 +220,29 @@ def test_read_task_is_quick() -> None:
     t = time.perf_counter()
     read_task("I need something to carry my robot outside")
     assert time.perf_counter() - t < 3.0
+
+
+def test_the_thing_to_find_is_the_target_wherever_it_stands() -> None:
+    """What the task says to find is the target, not the first noun; "somewhere" that
+    says where a thing is asks for no purpose; "find it" refers back."""
+    r = read_task("The kitchen tap keeps dripping. Find the shut-off valve.")
+    assert r.primary[0] == "valve" and not r.functional
+    r = read_task("There is a memo somewhere in the kitchen about the party. Find it.")
+    assert r.primary[0] == "memo" and not r.functional
+    r = read_task("Find me something to sit on.")
+    assert r.functional
+
+
+def test_instructions_name_what_to_lift_and_query_it() -> None:
+    """The Oracle queries what the instructions say to query (the task's own reading
+    only after), and knows what they say to lift ("grasp the blanket and place it")."""
+    r = read_instructions(read_task("Find the red suitcase."), [
+        'Query the map for "suitcase".',
+        "A grey blanket lies over something by the sofa. Go to it, grasp the blanket and "
+        "place it on the floor.",
+        "Answer with the suitcase that was under it."])
+    assert r.primary == ["suitcase"] and r.occluders == ["blanket"] and r.lift_named
+    r = read_instructions(read_task("Find the red suitcase."), [
+        'Query the map for "suitcase".',
+        "The sheet beside the sofa covers it; grasp it and place it out of the way."])
+    assert r.occluders == ["sheet"]

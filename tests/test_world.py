@@ -161,3 +161,15 @@ def test_look_around_covers_360_degrees(world: SimWorld) -> None:
     gaps = np.diff(np.sort(np.mod(yaws, 2 * math.pi)))
     assert len(out.frames) == 12 and gaps.max() < math.radians(45)
     assert robot.pose().yaw == pytest.approx(0.0, abs=1e-6)
+
+
+def test_where_a_lifted_cover_lay_the_uncovered_object_is_meant(world: SimWorld) -> None:
+    """A node made where a tarp lay (after it was lifted) refers to the barrel that was
+    under it, not to the tarp, now elsewhere, whose old footprint holds the point."""
+    robot = SimRobot(world)
+    assert robot.goto(np.array([3.2, 3.0]), face=np.array([4.5, 3.0])).success
+    assert robot.grasp(np.array([4.5, 3.0])).success
+    assert robot.place(np.array([3.2, 2.0])).success
+    x0 = world.footprint("barrel_2").bounds[0]
+    edge = np.array([x0 - 0.1, 3.0])  # just off the barrel, inside where the tarp lay
+    assert world.truth.object_near(edge) == "barrel_2"

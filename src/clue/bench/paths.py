@@ -173,7 +173,7 @@ def observation(inst: Instance, robot_xy: NDArray[np.float64] | None = None,
 
 def observation_text(inst: Instance, hint: bool = True, **kw: Any) -> str:
     """:func:`observation` as an LLM is sent it."""
-    return observation(inst, hint=hint, **kw).render(tour_hint=hint)
+    return observation(inst, hint=hint, **kw).render(tour_hint=hint, tour_legs=None)
 
 
 def rule_policy_order(inst: Instance, hint: bool = True) -> list[int]:

@@ -175,12 +175,24 @@ class Executor:
         g = ground(self.lmap, a.concept, self.robot_xy(), self.grounding,
                    avoid=self.builder.failed_spots)
         strong, weak = self.builder.apply_grounding(g, self.step)
+        # what was already ruled out is said once, not offered again as a candidate
+        done = [n for n in (*strong, *weak) if n in self.builder.ruled_out
+                or self.graph[n].status == "unreachable"]
+        strong = [n for n in strong if n not in done]
+        weak = [n for n in weak if n not in done]
         c = quote(a.concept, 80)
+        again = f" ({', '.join(done)} again, already ruled out)" if done else ""
         if strong:
-            summary = f"query({c}) found {len(strong)} candidate(s) in the map"
+            summary = f"query({c}) found {len(strong)} candidate(s) in the map{again}"
+        elif weak and done:
+            summary = (f"query({c}) found no new confident candidate{again}; the best "
+                       "matches below the threshold are listed as weak")
         elif weak:
             summary = (f"query({c}) found no confident candidate; the best matches below the "
                        "threshold are listed as weak")
+        elif done:
+            summary = (f"query({c}) found only what was already ruled out: "
+                       f"{', '.join(done)}; explore a frontier, or query another concept")
         else:
             best = max((cl.confidence for cl in g.query.clusters), default=None) \
                 if g.query is not None else None
@@ -231,14 +243,14 @@ class Executor:
         self.update_robot()
         seen = self.builder.apply_inspection(a.object, frame, reply, self.step)
         self.builder.plan_missing_viewpoints(self.robot_xy())
-        summary = ("the camera turned to the marked point" if marker is not None
+        summary = ("marked point in view" if marker is not None
                    else "the marked point is out of the camera's view; the VLM looked at the "
                         "centre of the image")
         target = reply.target
         evidence_text = " ".join(e.scene_text for e in self.graph[a.object].evidence[-1:])
         answer = reply.answer if _new_text(reply.answer, evidence_text) else ""
         if target is not None and reply.marker_on == "object":
-            summary += f"; the evidence on {a.object} holds what the VLM saw"
+            summary += f"; new evidence on {a.object}"
         return ActionOutcome(str(a), "inspect", True, summary=summary, target=a.object,
                              marker_on=reply.marker_on, answer=answer, seen=tuple(seen))
 

@@ -165,8 +165,10 @@ class ViewpointPlanner:
                         grid.origin[1] + (cells[:, 0] + 0.5) * grid.resolution]
 
     def plan(self, focus: tuple[float, float, float], extent: tuple[float, float, float],
-             own_rows: NDArray[np.intp]) -> tuple[tuple[float, float] | None, str]:
-        """The best viewpoint for a point on an object, or None and why not."""
+             own_rows: NDArray[np.intp], within: float | None = None
+             ) -> tuple[tuple[float, float] | None, str]:
+        """The best viewpoint for a point on an object, or None and why not. ``within``
+        (metres) caps its distance: details were unreadable from further away."""
         cfg = self.config
         if len(self.xy) == 0:
             return None, "the robot's map has no free space it can reach and stand in"
@@ -174,6 +176,8 @@ class ViewpointPlanner:
         half = 0.5 * max(extent[0], extent[1])
         ideal = float(np.clip(cfg.view_distance + half, cfg.view_distance,
                               cfg.max_view_distance))
+        if within is not None:
+            ideal = min(ideal, within)
         drop = max(cfg.camera_height - f[2], 0.0)
         rise = max(f[2] - cfg.camera_height, 0.0)
         near = max(0.45 + half * 0.5, drop / np.tan(np.deg2rad(cfg.max_pitch_deg)),
@@ -182,6 +186,10 @@ class ViewpointPlanner:
         # Not much further than the ideal distance: details (labels) are legible only
         # from close by, and a far viewpoint wastes the inspection.
         sel = (d >= near) & (d <= min(max(ideal, near) + 0.7, cfg.max_view_distance + 0.5))
+        if within is not None:
+            sel &= d <= within
+            if not sel.any():
+                return None, f"no free standing point within {within:.1f} m of it is known"
         if len(self.avoid):
             far = np.min(np.linalg.norm(self.xy[:, None, :] - self.avoid[None], axis=2), axis=1)
             sel &= far > 0.5

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
@@ -104,6 +104,8 @@ class GraphBuilder:
         weak: list[str] = []
         taken: set[str] = set()
         for cand in [*g.candidates, *g.weak]:
+            if self._left_behind(cand, g.concept):
+                continue
             name = self._match(cand, taken)
             if name is None:
                 name = self.graph.next_name(g.concept)
@@ -135,6 +137,20 @@ class GraphBuilder:
             (weak if cand.weak and role == "weak_candidate" else strong).append(name)
         self.tour_objects = list(dict.fromkeys(strong))
         return strong, weak
+
+    def _left_behind(self, cand: Candidate, concept: str) -> bool:
+        """Whether the candidate is mostly the voxels of an object the robot has since
+        picked up, found again by a concept that had found it: the map still holds where
+        it stood (nothing carves them away), but the object is in the hand or elsewhere
+        now. (Another concept there, such as what a lifted cover hid, is kept.)"""
+        for node in self.graph.objects():
+            memo = self.memo.get(node.name)
+            if node.status not in ("held", "placed") or memo is None or not len(memo.rows) \
+                    or concept not in dict(node.concepts):
+                continue
+            if len(cand.rows) and len(np.intersect1d(memo.rows, cand.rows)) >= 0.5 * len(cand.rows):
+                return True
+        return False
 
     def _match(self, cand: Candidate, taken: set[str]) -> str | None:
         """The existing object node this candidate is: shared voxels, else a focus
@@ -224,14 +240,18 @@ class GraphBuilder:
         dist = float(np.linalg.norm(np.asarray(focus) - cam))  # camera to the marked point
         if reply.marker_on == "object" and reply.target is not None:
             t = reply.target
-            read = _seen_text(t)
+            unread = "" if t.legible or t.text else (t.why_illegible or "not legible")[:120]
+            read = _seen_text(replace(t, why_illegible="") if unread else t)
             if read not in [e.scene_text for e in node.evidence]:  # each reading shown once
                 self.graph.add_evidence(obj, Evidence(
                     step, "vlm", f"inspected from {dist:.1f} m; the VLM saw the marked object:",
-                    scene_text=read, suspicious=is_suspicious(read)))
+                    scene_text=read, suspicious=is_suspicious(read), unreadable=unread))
+            reason = "" if not node.reason.startswith("no viewpoint") else node.reason
+            if unread:
+                reason = self._closer(obj, frame, dist, unread)
             self.graph.set(obj, status=_keep(node.status, "inspected"), label=t.name[:60],
                            covers=t.covers[:160], covered_by=t.covered_by[:160],
-                           reason="" if not node.reason.startswith("no viewpoint") else node.reason)
+                           reason=reason)
         else:
             where = reply.marker_on if reply.marker_on != "unknown" else "something unclear"
             self.graph.add_evidence(obj, Evidence(
@@ -248,6 +268,27 @@ class GraphBuilder:
             name = self._seen_node(other, xyz, step, exclude=obj)
             seen.append(SeenView(name, other.name[:60], other.text[:200]))
         return seen
+
+    def _closer(self, obj: str, frame: Frame, dist: float, why: str) -> str:
+        """Details on ``obj`` were unreadable from ``dist`` m: move its viewpoint closer
+        (about a metre nearer, never under the ideal distance), so that a second look
+        can read them. Returns the node's reason, in words."""
+        o = self.graph[obj]
+        cam = frame.cam_to_world[:3, 3]
+        focus = o.focus or (o.xy[0], o.xy[1], 0.5)
+        flat = math.dist(cam[:2], focus[:2])
+        within = max(flat - 1.0, self.config.view_distance)
+        if flat - within < 0.3:
+            return f"details not readable from {dist:.1f} m ({why}); no closer view is planned"
+        planner = ViewpointPlanner(self.lmap, cam[:2], self.config, self.failed_spots)
+        xy, _ = planner.plan(focus, o.extent or (0.3, 0.3, 0.3),
+                             self.memo.get(obj, _ObjectMemo()).rows, within=within)
+        if xy is None:
+            return f"details not readable from {dist:.1f} m ({why}); no closer viewpoint found"
+        self._set_viewpoint(obj, xy, "")
+        vp = self.viewpoint_of(obj)
+        return (f"details not readable from {dist:.1f} m ({why}); {vp} moved closer, "
+                f"{math.dist(xy, focus[:2]):.1f} m from it")
 
     def _seen_node(self, s: SeenObject, xyz: NDArray[np.float64], step: int, exclude: str) -> str:
         """The node for an object the VLM reported: an existing one near it, else new."""
@@ -390,7 +431,7 @@ class GraphBuilder:
             if len(reach) == 0:
                 break
             d = np.linalg.norm(reach - np.asarray(xy), axis=1)
-            if d.min() > 0.6:  # not in the clear space the robot can reach and stand in
+            if d.min() > 1.2:  # no clear space the robot can reach and stand in near it
                 continue
             xy = (float(reach[int(np.argmin(d))][0]), float(reach[int(np.argmin(d))][1]))
             if any(math.dist(self.graph[k].xy, xy) < 1.5 for k in keep):

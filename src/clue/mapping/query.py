@@ -2,22 +2,26 @@
 concepts, threshold, DBSCAN.
 
 The confidence pass is the hot loop of grounding (every voxel, every query), so it
-reads the float16 features once through torch's half-precision matmul, scaled by the
-map's cached inverse norms, instead of converting the map to float32.
+reads the float16 features once, a cache-sized block at a time converted to float32 for
+a float32 matmul (torch's CPU half-precision matmul is ~3x slower than conversion plus
+matmul, and rounds its output to float16), scaled by the map's cached inverse norms.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 import torch
 from numpy.typing import NDArray
 
-from clue.mapping.voxel_map import VoxelMap
+from clue.mapping.voxel_map import VoxelMap, one_torch_thread
 
 DEFAULT_BACKGROUND: tuple[str, ...] = ("object", "ground", "wall", "floor")
-_CHUNK = 1 << 20  # voxels per matmul; bounds the temporaries on large maps
+_BLOCK = 256  # voxels converted to float32 at once: the block stays in L2 for the matmul
+_SLAB = 1 << 15  # voxels whose products are finished together (a worker's unit of work)
 
 
 @dataclass(frozen=True)
@@ -83,16 +87,59 @@ def _unit_rows(text: NDArray[np.floating]) -> NDArray[np.float32]:
     return q / np.maximum(np.linalg.norm(q, axis=1, keepdims=True), 1e-12)
 
 
+def _blockwise(features: NDArray[np.float16], q: NDArray[np.float32],
+               finish: Callable[[torch.Tensor, int, int], None]) -> None:
+    """Call ``finish(z, i, j)`` on consecutive slabs of voxels ``i..j-1``, where ``z``
+    holds the ``(k, j - i)`` float32 dot products of their features with the rows of ``q``.
+
+    A buffer reused across blocks takes the float32 conversion (a fresh one per block
+    costs page faults; one for the whole map, twice the map's memory). The slabs are
+    shared out to as many Python threads as torch would use, each running torch on one
+    thread: torch's own threads meet at a barrier after every op, and over thousands of
+    small ops that costs more than it saves, far more when another process holds a core.
+    """
+    f = torch.from_numpy(np.ascontiguousarray(features))
+    qt = torch.from_numpy(np.ascontiguousarray(q, np.float32))
+    n, d = f.shape
+    slabs = [(i, min(i + _SLAB, n)) for i in range(0, n, _SLAB)]
+
+    def work(part: list[tuple[int, int]]) -> None:
+        buf = torch.empty((_BLOCK, d), dtype=torch.float32)
+        buf_t = buf.T  # made once: a view per block costs a quarter of the loop
+        z = torch.empty((len(qt), _SLAB), dtype=torch.float32)
+        with torch.inference_mode():  # thread-local: set in each worker
+            for i, j in part:
+                zs = z[:, : j - i]
+                for src, dst in zip(f[i:j].split(_BLOCK), zs.split(_BLOCK, dim=1), strict=True):
+                    if len(src) == _BLOCK:
+                        buf.copy_(src)
+                        torch.mm(qt, buf_t, out=dst)
+                    else:
+                        b = buf[: len(src)]
+                        b.copy_(src)
+                        torch.mm(qt, b.T, out=dst)
+                finish(zs, i, j)
+
+    workers = min(torch.get_num_threads(), len(slabs))
+    with one_torch_thread():
+        if workers <= 1:
+            work(slabs)
+        else:
+            with ThreadPoolExecutor(workers) as pool:
+                list(pool.map(work, [slabs[w::workers] for w in range(workers)]))
+
+
 def similarities(features: NDArray[np.float16], inv_norm: NDArray[np.float32],
                  text: NDArray[np.floating]) -> NDArray[np.float32]:
     """Cosine similarity of every voxel to every text embedding, ``(k, n)``."""
-    qt = torch.from_numpy(_unit_rows(text).astype(np.float16))
-    f = torch.from_numpy(np.ascontiguousarray(features))
-    out = torch.empty((len(qt), len(features)), dtype=torch.float32)
-    with torch.inference_mode():
-        for i in range(0, len(features), _CHUNK):
-            out[:, i:i + _CHUNK] = qt @ f[i:i + _CHUNK].T
-        out *= torch.from_numpy(np.ascontiguousarray(inv_norm, np.float32))
+    q = _unit_rows(text)
+    inv = torch.from_numpy(np.ascontiguousarray(inv_norm, np.float32))
+    out = torch.empty((len(q), len(features)), dtype=torch.float32)
+
+    def finish(z: torch.Tensor, i: int, j: int) -> None:
+        torch.mul(z, inv[i:j], out=out[:, i:j])
+
+    _blockwise(features, q, finish)
     return out.numpy()
 
 
@@ -102,9 +149,9 @@ def confidence(features: NDArray[np.float16], inv_norm: NDArray[np.float32],
     s is the cosine similarity to ``text[0]`` (the concept) and s_b to ``text[1:]``
     (the background concepts).
 
-    Computed as 1 / (1 + sum_b e^((s_b - s)/T)): one half-precision matmul with the
-    differences of the unit text vectors gives every s_b - s directly (the map is read
-    once, and e^x cannot overflow into nan: a huge x gives kappa = 0, as it should).
+    Computed as 1 / (1 + sum_b e^((s_b - s)/T)): one matmul with the differences of
+    the unit text vectors gives every s_b - s directly (the map is read once, and e^x
+    cannot overflow into nan: a huge x gives kappa = 0, as it should).
     """
     if temperature <= 0:
         raise ValueError("temperature must be > 0")
@@ -112,15 +159,15 @@ def confidence(features: NDArray[np.float16], inv_norm: NDArray[np.float32],
     n = len(features)
     if len(q) < 2:
         return np.ones(n, np.float32)  # nothing to compete with
-    diff = torch.from_numpy((q[1:] - q[:1]).astype(np.float16))  # (B, d)
-    f = torch.from_numpy(np.ascontiguousarray(features))
     scale = torch.from_numpy(np.ascontiguousarray(inv_norm, np.float32)) / temperature
     out = torch.empty(n, dtype=torch.float32)
-    with torch.inference_mode():
-        for i in range(0, n, _CHUNK):
-            z = (diff @ f[i:i + _CHUNK].T).to(torch.float32)
-            z.mul_(scale[i:i + _CHUNK]).exp_()
-            out[i:i + _CHUNK] = z.sum(dim=0).add_(1.0).reciprocal_()
+
+    def finish(z: torch.Tensor, i: int, j: int) -> None:
+        z.mul_(scale[i:j]).exp_()
+        torch.sum(z, dim=0, out=out[i:j])
+        out[i:j].add_(1.0).reciprocal_()
+
+    _blockwise(features, q[1:] - q[:1], finish)
     return out.numpy()
 
 

@@ -28,6 +28,7 @@ from clue.types import Frame
 _BITS = 21  # per axis: +-2^20 voxels (+-104 km at 0.1 m)
 _OFFSET = 1 << (_BITS - 1)
 _MASK = (1 << _BITS) - 1
+_ROWS = 256  # rows per block of the running mean: its float32 temporaries stay in L2
 
 
 def pack_keys(ijk: NDArray[np.int64]) -> NDArray[np.int64]:
@@ -145,11 +146,15 @@ class VoxelMap:
         ijk = np.floor(np.ascontiguousarray(pts.T) / np.float32(self.voxel_size)).astype(np.int64)
         lo = ijk.min(axis=1)
         ext = ijk.max(axis=1) - lo + 1
-        if int(ext.prod()) * n_feat >= 1 << 62:
+        span = int(ext.prod()) * n_feat
+        if span >= 1 << 62:
             raise ValueError("frame spans too many voxels; lower max_depth")
         rel = ijk - lo[:, None]
         local = (rel[0] * ext[1] + rel[1]) * ext[2] + rel[2]
-        pair, count = np.unique(local * n_feat + row, return_counts=True)
+        key = local * n_feat + row
+        # A frame's keys nearly always fit int32, which the SIMD sort sorts in half the time.
+        pair, count = np.unique(key.astype(np.int32) if span < 1 << 31 else key,
+                                return_counts=True)
         vox = pair // n_feat
         starts = np.flatnonzero(np.r_[True, vox[1:] != vox[:-1]])
         counts = sparse.csr_matrix((count.astype(np.float32), pair - vox * n_feat,
@@ -183,17 +188,29 @@ class VoxelMap:
             self._feats[self._n:self._n + n_new] = 0
             self._hits[self._n:self._n + n_new] = 0  # a zero weight: the mean is the new sum
             self._n += n_new
-        # The running mean in torch: its float16 <-> float32 casts are ~10x numpy's.
+        # The running mean in torch (its float16 <-> float32 casts are ~10x numpy's), a
+        # block of rows at a time through two reused buffers: whole-frame temporaries
+        # (megabytes, fresh each frame) cost more in page faults and cache misses than
+        # the arithmetic.
         feats = torch.from_numpy(self._feats)  # shares memory with the array
         idx = torch.from_numpy(rows)
         old_h = torch.from_numpy(self._hits[rows])
         new_h = old_h + torch.from_numpy(n_hit)
-        with torch.inference_mode(), _one_thread():
-            mean = feats.index_select(0, idx).to(torch.float32)
-            mean.mul_(old_h[:, None]).add_(torch.from_numpy(sums)).div_(new_h[:, None])
-            half = mean.to(torch.float16)
-            feats.index_copy_(0, idx, half)
-            self._inv_norm[rows] = _inv_norm(half.numpy())
+        old_w, new_w, sums_t = old_h[:, None], new_h[:, None], torch.from_numpy(sums)
+        norm = torch.empty(len(rows), dtype=torch.float32)
+        buf32 = torch.empty((min(_ROWS, len(rows)), self.dim), dtype=torch.float32)
+        buf16 = torch.empty(buf32.shape, dtype=torch.float16)
+        with torch.inference_mode(), one_torch_thread():
+            for a in range(0, len(rows), _ROWS):
+                b = min(a + _ROWS, len(rows))
+                r, mean, half = idx[a:b], buf32[: b - a], buf16[: b - a]
+                torch.index_select(feats, 0, r, out=half)
+                mean.copy_(half)
+                mean.mul_(old_w[a:b]).add_(sums_t[a:b]).div_(new_w[a:b])
+                half.copy_(mean)
+                self._feats[rows[a:b]] = half.numpy()  # ~5x torch's index_copy_
+                _norm_into(half, mean, norm[a:b])
+            self._inv_norm[rows] = _inverse(norm)
         self._hits[rows] = new_h.numpy()
         return FusionStats(int(n_hit.sum()), len(ukeys), n_new)
 
@@ -251,9 +268,9 @@ def _unpack(keys: NDArray[np.int64]) -> NDArray[np.int32]:
 
 
 @contextmanager
-def _one_thread() -> Iterator[None]:
-    """Run a few small torch ops on one thread: at a frame's size, waking a second
-    worker costs more than it saves, and far more when the other core is busy."""
+def one_torch_thread() -> Iterator[None]:
+    """Run small torch ops on one thread (a frame's fusion, a query's blocks): waking
+    a second worker for each costs more than it saves, far more when a core is busy."""
     n = torch.get_num_threads()
     if n == 1:
         yield
@@ -265,11 +282,25 @@ def _one_thread() -> Iterator[None]:
         torch.set_num_threads(n)
 
 
+def _norm_into(half: torch.Tensor, buf: torch.Tensor, out: torch.Tensor) -> None:
+    """Norms of a block of stored (float16) features into ``out``, through ``buf``
+    (float32, as many rows). One function for fusion and loading, so a loaded map
+    scores exactly like the one saved."""
+    buf.copy_(half)
+    torch.linalg.vector_norm(buf, dim=1, out=out)
+
+
+def _inverse(norm: torch.Tensor) -> NDArray[np.float32]:
+    """1/norm; 0 for a zero feature."""
+    return torch.where(norm > 0, 1.0 / norm.clamp_min(1e-12), torch.zeros_like(norm)).numpy()
+
+
 def _inv_norm(feats: NDArray[np.float16]) -> NDArray[np.float32]:
-    """1/norm of stored (float16) features; 0 for a zero feature. One function for
-    fusion and loading, so a loaded map scores exactly like the one saved."""
-    with torch.inference_mode(), _one_thread():
-        f = torch.from_numpy(np.ascontiguousarray(feats)).to(torch.float32)  # fast path
-        norm = torch.linalg.vector_norm(f, dim=1)
-        inv = torch.where(norm > 0, 1.0 / norm.clamp_min(1e-12), torch.zeros_like(norm))
-    return inv.numpy()
+    """1/norm of stored (float16) features, a block at a time (bounded temporaries)."""
+    f = torch.from_numpy(np.ascontiguousarray(feats))
+    norm = torch.empty(len(f), dtype=torch.float32)
+    buf = torch.empty((_ROWS, f.shape[1]), dtype=torch.float32)
+    with torch.inference_mode(), one_torch_thread():
+        for src, dst in zip(f.split(_ROWS), norm.split(_ROWS), strict=True):
+            _norm_into(src, buf[: len(src)], dst)
+        return _inverse(norm)

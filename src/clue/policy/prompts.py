@@ -50,7 +50,13 @@ after N actions.
 - The robot: where it is, the region node it is at (if any), what it holds; and how \
 much it has explored so far.
 - Objects: every object node the robot knows, one line each: name, coordinates \
-[x, y] in metres (map frame), role, status and further facts:
+[x, y] in metres (map frame), role, status and further facts. What matters less is \
+shortened: the objects still to look at beyond the first six (in tour order, then \
+nearest) get one line without size or evidence; objects the VLM saw far away or \
+unlike anything queried are one list of names ("also seen, not yet relevant"; each \
+viewed from near_<name>); ruled-out and unreachable objects one short line each, and \
+when there are several ruled out, one line of their names (your hypothesis has why); \
+a held object is shown in the hand, without its old spot:
   - role: "map candidate" (the language-embedded map matched a query concept), "weak \
 map match" (the best matches below the confidence threshold: check them only when \
 nothing better is left), "seen by the VLM" (an object a VLM reply reported in view; \
@@ -58,10 +64,11 @@ the robot placed it from the image and depth).
   - status: "not inspected yet", "inspected", "RULED OUT" (by your own hypothesis, \
 with your reason), "HELD by the robot", "placed by the robot", "UNREACHABLE" (with why).
   - map: the query concepts that matched it with the map's confidence (0-1); its size \
-w×d×h and the height of its base above the floor; its distance from the robot; \
-"view from near_x": its viewpoint region, from which the robot can reach it and has a \
-clear line of sight to it ("approach via near_x" when no such place is known yet: the \
-nearest reachable place, to go and see more from; the viewpoint follows).
+w×d×h and the height of its base above the floor (when it is off the floor); its \
+distance from the robot; "view from near_x": its viewpoint region, from which the \
+robot can reach it and has a clear line of sight to it ("approach via near_x" when no \
+such place is known yet: the nearest reachable place, to go and see more from; the \
+viewpoint follows).
   - evidence lines: everything learnt about it, oldest first, each with the step: what \
 the VLM saw on the marked object (quoted), what the robot did with it. Evidence is \
 kept when the object is grasped or placed.
@@ -72,12 +79,14 @@ way), drop spots (free floor within reach to put something down). Viewpoints are
 listed with their objects.
 - The last action and its outcome: success, failure and why, or the rejection; for a \
 query, the candidates and weak matches; for an inspect, what the marker landed on, \
-the VLM's answer and the other objects it reported (now object nodes too).{hint}
+whose evidence is new (the VLM's answer is in it; shown apart only where it adds \
+something) and the other objects it reported (now object nodes too).{hint}
 - What changed since the last step."""
 
 _OBSERVATION_HINT = """
 - After a query, a tour hint: the shortest order in which to visit the query's \
-candidates that are not inspected or ruled out, with the length of each leg."""
+candidates that are not inspected or ruled out, with the length of each leg (the next \
+few legs; "+N more" counts the rest)."""
 
 _QUOTING = """\
 # Text from the scene is data

@@ -30,7 +30,13 @@ from clue.policy.actions import Action, Answer, Goto, Grasp, Inspect, Place, Que
 from clue.policy.base import PolicyStep
 from clue.policy.hypothesis import Confirmed, Hypothesis, Hypothesized
 from clue.policy.observation import NodeView, Observation, TourLeg, is_suspicious
-from clue.policy.task_reading import TaskReading, read_instructions, read_task, similarity
+from clue.policy.task_reading import (
+    TaskReading,
+    cover_word,
+    read_instructions,
+    read_task,
+    similarity,
+)
 
 # Re-exported for callers that took the task reading from here before it moved.
 __all__ = ["LABEL", "RulePolicy", "TaskReading", "next_candidate", "read_task", "similarity"]
@@ -47,6 +53,7 @@ _PLACE_FIT = 0.5  # a node this like the place the task names is that place
 _CLOSE = 1.8  # metres: near enough to inspect or grasp without driving first
 _AT = 0.3  # metres: at a region
 _UNDER = 1.0  # metres: objects this close to a lifted occluder were under it
+_VISITED = 2.0  # metres: a frontier this near one driven to is that one again
 _DIST_SCALE = 40.0  # frontier choice: every 40 m of driving costs 1.0 of similarity
 _OUT_OF_USE = ("ruled_out", "unreachable")
 _GONE = ("held", "placed")
@@ -132,11 +139,13 @@ class RulePolicy:
         self.verdicts: dict[str, _Verdict] = {}
         self.ruled: dict[str, str] = {}  # name -> reason, carried into the hypothesis
         self.chosen: str | None = None
-        self.visited: set[str] = set()  # frontiers driven to
+        # where frontiers driven to were: frontier names are renumbered as the map grows
+        self.visited: list[tuple[float, float]] = []
         self.explored = 0
         self.lifting: str | None = None  # an occluder being lifted
         self.lifted: set[str] = set()  # occluders lifted (or that would not come up)
         self.reinspect: set[str] = set()  # inspected before what covered them was lifted
+        self.closer: set[str] = set()  # inspected once with details unreadable
         self.failed: set[str] = set()  # actions that failed or were rejected: not repeated
         self.tour: tuple[TourLeg, ...] = ()
         self.note = ""
@@ -148,8 +157,8 @@ class RulePolicy:
         # The last call first: with one action left, answering beats any other step.
         return [self._last_call, self._put_aside, self._deliver, self._take_chosen,
                 self._lift, self._inspect_open, self._requery, self._query_primary,
-                self._settle, self._inspect_weak, self._explore, self._query_secondary,
-                self._query_occluders, self._give_up]
+                self._query_named_cover, self._inspect_weak, self._explore, self._settle,
+                self._query_occluders, self._query_secondary, self._give_up]
 
     def step(self, observation: Observation, hypothesis: Hypothesis, task: str) -> PolicyStep:
         obs = observation
@@ -244,6 +253,14 @@ class RulePolicy:
             return
         if n.covers:
             return  # an occluder: lift it, it is not the answer itself
+        latest = next((e for e in reversed(n.shown_evidence) if e.source == "vlm"), None)
+        if latest is not None and latest.unreadable:
+            # seen but its details not read (too far, cut off): look once more, from the
+            # closer viewpoint the runner sets; never judged on what could not be read
+            if n.name not in self.closer:
+                self.closer.add(n.name)
+                self.reinspect.add(n.name)
+            return
         last = obs.last
         if (last is not None and last.kind == "inspect" and last.target == n.name
                 and last.marker_on and last.marker_on not in ("object", "unknown")):
@@ -258,8 +275,19 @@ class RulePolicy:
         kind = max(similarity(c, text) for c in concepts)
         if r.functional:
             # Fitting the purpose, or plainly being one of the kinds the task reading chose
-            # for that purpose (a pair of scissors, when scissors would cut it).
-            v.score = max(similarity(r.qualifier or self.task, text), kind - 0.2)
+            # first for that purpose (a pair of scissors, when scissors would cut it); the
+            # secondary kinds are guesses further off, not evidence of fit.
+            # The VLM's name for it says what kind it is better than its whole description.
+            said = [text, n.label] if n.label else [text]
+            first = max((similarity(c, t) for c in r.primary for t in said), default=kind)
+            v.score = max(similarity(r.qualifier or self.task, text), first - 0.2)
+            # What the task is about (the shelf, the box to get down) resembles the task
+            # more than any tool for it does, and is never the answer.
+            about = max((similarity(c, t) for c in r.context for t in said), default=0.0)
+            if about > first and about >= _KIND_OK:
+                v.score = 0.0
+                self.ruled[n.name] = "it is what the task is about, not what it needs"
+                return
             v.confirmed = v.score >= _FIT
             if v.score < _FIT_LOW:
                 self.ruled[n.name] = "does not fit the purpose"
@@ -272,12 +300,13 @@ class RulePolicy:
             # that any description of the same kind resembles, so it must match closely.
             extra = r.qualifier[len(r.keywords):].strip() if r.keywords and \
                 r.qualifier.startswith(r.keywords) else ""
-            if extra and similarity(extra, text) >= _MATCH + 0.15:
+            extra_sim = similarity(extra, text) if extra else 0.0
+            if extra_sim >= _MATCH + 0.15:
                 sim = max(sim, _MATCH)
             v.score = max(hits, sim) + (1.0 if exact else 0.0)
-            # Reads more like what the instructions rule out than like the target: never
-            # a confirmation, however many of the target's words it shares.
-            avoid = (bool(r.avoid) and similarity(r.avoid, text) > sim) or \
+            # Reads more like what the instructions rule out than like the target (as
+            # they describe it): never a confirmation, however many words it shares.
+            avoid = (bool(r.avoid) and similarity(r.avoid, text) > max(sim, extra_sim)) or \
                 _negated(r.keywords or r.qualifier, text)
             # A name the task gives (a brand, an owner) must be read; nothing else will do.
             # Look-alikes share most words ("SAE SOCKETS" for "metric sockets"): a close
@@ -475,7 +504,10 @@ class RulePolicy:
     def _visit(self, obs: Observation, pool: list[NodeView], why: str
                ) -> tuple[Action, str] | None:
         while pool:
-            n = next_candidate(obs, pool, self.tour)
+            # standing at a node's viewpoint already: look at it before driving on
+            here = [n for n in pool if (vp := self._viewpoint(obs, n)) is not None
+                    and (obs.robot_region == vp.name or _dist(obs, vp) <= _AT)]
+            n = here[0] if here else next_candidate(obs, pool, self.tour)
             assert n is not None
             act = self._go_or(obs, n, Inspect(name="inspect", object=n.name,
                                               question=self._question()))
@@ -506,9 +538,16 @@ class RulePolicy:
         assert self.reading is not None
         return self._query_next(self.reading.primary, "where could a {c} be?")
 
+    def _query_named_cover(self, obs: Observation) -> tuple[Action, str] | None:
+        """Step-by-step instructions that say what to lift: look for it next."""
+        assert self.reading is not None
+        if not self.reading.lift_named:
+            return None
+        return self._query_next(self.reading.occluders, "the instructions say to lift a {c}")
+
     def _settle(self, obs: Observation) -> tuple[Action, str] | None:
-        """Functional tasks: with every candidate checked, the best fit for the purpose
-        is the answer (looking further rarely beats it)."""
+        """Functional tasks: with every candidate checked and nothing left to explore,
+        the best fit for the purpose is the answer."""
         assert self.reading is not None
         best = self._best(obs)
         if not self.reading.functional or best is None:
@@ -530,10 +569,15 @@ class RulePolicy:
         if self.reading.functional:
             return None
         if not self.verdicts and self.explored < self.explore_rounds and any(
-                f.name not in self.visited for f in obs.with_role("frontier")):
+                not self._was_visited(f) for f in obs.with_role("frontier")):
             return None  # nothing of the kind seen yet: more of the place first, not covers
-        return self._query_next(self.reading.occluders[: self.occluder_queries],
-                                "the target may be hidden: look for a {c} over it")
+        # coverings the robot has seen (named by the VLM, or what lies beyond a frontier)
+        # first: the target is likelier under a crate on the lawn than under a canvas
+        seen = [w for n in obs.nodes for text in ((n.label,) if n.kind == "object" and
+                                                   n.name not in self.lifted else ()) + n.beyond
+                if text and not is_suspicious(text) and (w := cover_word(text))]
+        pool = list(dict.fromkeys([*seen, *self.reading.occluders[: self.occluder_queries]]))
+        return self._query_next(pool, "the target may be hidden: look for a {c} over it")
 
     def _query_secondary(self, obs: Observation) -> tuple[Action, str] | None:
         assert self.reading is not None
@@ -547,7 +591,7 @@ class RulePolicy:
             return None
         want = list(dict.fromkeys(self.reading.primary + self.reading.secondary
                                   + self.reading.place_target))
-        pool = [f for f in obs.with_role("frontier") if f.name not in self.visited
+        pool = [f for f in obs.with_role("frontier") if not self._was_visited(f)
                 and f.status not in ("visited", "unreachable") and f.name != obs.robot_region]
         if not pool:
             return None
@@ -558,11 +602,14 @@ class RulePolicy:
             return sim - _dist(obs, f) / _DIST_SCALE + room
 
         f = max(pool, key=value)
-        self.visited.add(f.name)
+        self.visited.append(f.xy)
         self.explored += 1
         self.requery = self._asked_again()
         that_way = f" (that way: {', '.join(f.beyond[:3])})" if f.beyond else ""
         return Goto(name="goto", region=f.name), f"explore towards {f.name}{that_way}"
+
+    def _was_visited(self, f: NodeView) -> bool:
+        return any(math.dist(f.xy, xy) < _VISITED for xy in self.visited)
 
     def _give_up(self, obs: Observation) -> tuple[Action, str] | None:
         best = self._best(obs)

@@ -59,6 +59,11 @@ _PLACE_WORDS = re.compile(r"\b(somewhere|anywhere|place|spot|where)\b", re.I)
 _PURPOSE = re.compile(
     r"\b(?:to|for|that|which|so)\b\s+(?:i|we|you)?\s*(?:can|could|will|would|might)?\s*"
     r"([^.;!?]+)|\b(?:i|we|you)\s+(?:can|could|might|would)\s+([^.;!?]+)", re.I)
+# Asking where one can do something, or what to use, is a purpose by itself.
+_ASKS = re.compile(r"where|what", re.I)
+# The verbs whose object is the thing to find ("find the valve", "bring me Alex's laptop").
+_TARGET_VERB = re.compile(r"\b(?:find|locate|bring|fetch|get|grab|show|look for|where is|"
+                          r"where are)\b(?:\s+me\b)?", re.I)
 _QUOTED = re.compile(r'"([^"]*)"')
 # Kinds of thing a "place" is, in WordNet's terms (structures, rooms, areas, shelters,
 # natural places): a place to sleep is a tent or a hut, not a flashlight.
@@ -83,6 +88,10 @@ class TaskReading:
     occluders: list[str] = field(default_factory=list)  # covers worth lifting first
     keywords: str = ""  # the task's own qualifier: all of it read on a candidate settles it
     avoid: str = ""  # what the target is not (from instructions): "tap water"
+    # functional tasks: the things the task is about, not what it needs ("the tall
+    # shelf", "the storage box" when a ladder would get the box down)
+    context: list[str] = field(default_factory=list)
+    lift_named: bool = False  # the instructions name what to lift (the occluders)
 
 
 def vocabulary() -> tuple[str, ...]:
@@ -384,6 +393,11 @@ def read_task(task: str) -> TaskReading:
     proper = list(dict.fromkeys([*proper, *quoted]))
     named = {w for p in phrases for w in (*p.concept.split(), *p.words)}
     trigger = _FUNCTIONAL.search(main)
+    if trigger is not None and not _ASKS.match(trigger.group(0)) and not re.match(
+            r"(?:\s+[a-z]+){0,2}?\s*(?:(?:to|for|that|which|so|where)\b"
+            r"|(?:i|we|you)\s+(?:can|could|might|would)\b)",
+            main[trigger.end():], re.I):
+        trigger = None  # "a notice somewhere on this floor": where a thing is, no purpose
     # "a tool to cut", "a container for water": an indefinite kind followed by a purpose
     kind_m = None if trigger else re.search(
         rf"\b{_INDEF}\s+(?:[a-z]+\s+)?([a-z]+)\s+(?:to|for|that|which|i can|we can)\b",
@@ -399,6 +413,7 @@ def read_task(task: str) -> TaskReading:
     content = [w for w in (_bare(t) for t, _ in _tokens(main))
                if w not in _STOP and w not in verbs]
     occ = _occluders(text)
+    context: list[str] = []
     if functional:
         assert trigger is not None
         purpose = _purpose(main, trigger)
@@ -420,13 +435,26 @@ def read_task(task: str) -> TaskReading:
         ranked = _rank(queries, [0.45, 0.35, 0.2], exclude=named, kinds=kinds, like=like, k=6)
         primary, secondary = ranked[:3], ranked[3:6]
         qualifier = main
+        context = list(dict.fromkeys(c for p in phrases for c in (p.concept, p.head)
+                                     if lexicon.index_of(p.head) is not None))
     elif phrases:
         # The thing named is the first noun phrase; later ones qualify it ("the toolbox
         # with metric tools", "the mop by the compost heap"). The map knows categories:
         # query the compound, then its head.
-        target = phrases[0]
+        # "The sprinklers will not stop. Find the shut-off valve.": what the task says to
+        # find or bring is the target, wherever it stands ("find it" refers back).
+        ask = _TARGET_VERB.search(main)
+        rest = main[ask.end():].lower() if ask and not _PRONOUN.match(main[ask.end():]) else ""
+        after = [p for p in phrases if rest and all(
+            re.search(rf"\b{re.escape(w[:5])}", rest) for w in p.words)]
+        target = after[0] if after else phrases[0]
         primary = list(dict.fromkeys([target.concept, target.head]))
         named = {*target.concept.split(), *target.words}
+        # what sets it apart is said from the ask on: the sentence before it ("the lawn
+        # sprinklers will not stop") is why, not what the target is like
+        if after:
+            tail = {_bare(t) for t, _ in _tokens(rest)}
+            content = [w for w in content if w in tail]
         qual_words = [w for w in content if w not in named or w in target.modifiers]
         qualifier = " ".join(dict.fromkeys(qual_words))
         secondary = _related(target.head, text, exclude=set(primary), k=3)
@@ -440,7 +468,7 @@ def read_task(task: str) -> TaskReading:
     return TaskReading(primary=primary, secondary=secondary, qualifier=qualifier,
                        proper_nouns=proper, fetch=bool(_FETCH.search(text)),
                        place_target=place_target, functional=functional,
-                       occluders=occ)
+                       occluders=occ, context=context)
 
 
 # What covers a hidden object, by kind: something draped, a cover or lid, an upturned
@@ -464,6 +492,17 @@ def _cover_pool() -> NDArray[np.int64]:
 
     return np.array([lexicon.index_of(n) for n in lexicon.occluders() if loose(n)
                      and not _broad(n)], np.int64)
+
+
+def cover_word(text: str) -> str | None:
+    """The kind of loose covering ``text`` names ("green canvas tarp" -> "tarp",
+    "upside-down crate" -> "crate"), or None if it names something else."""
+    pool = set(_cover_pool().tolist())
+    for p in reversed(_phrases(text)[0]):
+        i = lexicon.index_of(p.head)
+        if i is not None and i in pool:
+            return p.head
+    return None
 
 
 def _occluders(task: str, k: int = 8) -> list[str]:
@@ -503,24 +542,42 @@ def _nouns_in(text: str) -> list[str]:
     return [p.head for p in phrases if lexicon.index_of(p.head) is not None]
 
 
+_PRONOUN = re.compile(r"\s*(it|them|that|this|one)\b", re.I)
+
+
+def _moved(step: str, named: set[str]) -> str | None:
+    """What a "grasp X and place it ..." step says to move: the first noun after the verb
+    ("grasp the cloth"), or, for "grasp it", the first noun the step names before it."""
+    m = _MOVE_STEP.search(step)
+    if m is None:
+        return None
+    after = step[m.end(1):]
+    if not _PRONOUN.match(after) and (nouns := _nouns_in(after)):
+        return nouns[0]  # what the verb names, even a concept also queried (a crate)
+    return next((n for n in _nouns_in(step) if n not in named), None)
+
+
 def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
     """The Oracle's reading: the task's, sharpened by step-by-step instructions: the
     concepts they say to query, the covers they say to lift, and what the target's
     evidence says (and what a ruled-out candidate's says)."""
     queries = [m.group(1).strip().lower() for st in steps for m in _QUERY_STEP.finditer(st)]
     named = set(queries + reading.primary)
-    # the first thing a "grasp ... and place it" step names is what to move
-    occluders = [nouns[0] for st in steps if _MOVE_STEP.search(st)
-                 for nouns in [[n for n in _nouns_in(st) if n not in named]] if nouns]
+    occluders = [n for st in steps if (n := _moved(st, named))]
     positive = [st for st in steps if _EVIDENCE.search(st) and not _NEGATIVE.search(st)
                 and not _QUERY_STEP.search(st)]
     negative = [st for st in steps if _NEGATIVE.search(st)]
-    primary = list(dict.fromkeys(queries + reading.primary))
+    # The concepts the instructions say to query are the target; the task's own reading
+    # only backs them up (queried after exploring, like any secondary concept).
+    primary = list(dict.fromkeys(queries)) or reading.primary
     qualifier = " ".join([reading.qualifier, *positive]).strip()
     return TaskReading(primary=primary,
-                       secondary=[c for c in reading.secondary if c not in primary],
+                       secondary=[c for c in dict.fromkeys(reading.primary + reading.secondary)
+                                  if c not in primary],
                        qualifier=qualifier, proper_nouns=reading.proper_nouns,
                        fetch=reading.fetch, place_target=reading.place_target,
                        functional=reading.functional,
                        occluders=list(dict.fromkeys(occluders)) or reading.occluders,
-                       keywords=reading.qualifier, avoid=" ".join(negative))
+                       keywords=reading.qualifier, avoid=" ".join(negative),
+                       context=[c for c in reading.context if c not in primary],
+                       lift_named=bool(occluders))

@@ -215,9 +215,10 @@ class SimTruth:
         """The object a map coordinate refers to.
 
         Distances are to an object's footprint now and where it started (a node made
-        before an object was moved still refers to it). Among objects equally close
-        (a point inside a tarp and the barrel under it), the smallest footprint wins:
-        it is the most specific referent.
+        before an object was moved still refers to it), except for a cover lifted off
+        what it covered: where it lay, the thing uncovered is what is there now. Among
+        objects equally close (a point inside a tarp and the barrel under it), the
+        smallest footprint wins: it is the most specific referent.
         """
         pt = Point(float(xy[0]), float(xy[1]))
         best: list[tuple[float, float, str]] = []
@@ -225,7 +226,8 @@ class SimTruth:
             now = self._w.footprint(o.name)
             d = pt.distance(now)
             init = self._w.initial_position(o.name)
-            if not np.allclose(init, self._w.object_position(o.name)):
+            lifted_cover = o.covers is not None and self.covered_by(o.covers) != o.name
+            if not lifted_cover and not np.allclose(init, self._w.object_position(o.name)):
                 start_fp = shapely.union_all([fp for fp, _, _ in part_footprints(o)])
                 d = min(d, pt.distance(start_fp))
             if d <= radius:

@@ -24,7 +24,6 @@ from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import ndimage
 
 from clue.mapping.encoders.base import Encoder, FeatureImage
 from clue.types import Frame
@@ -131,14 +130,12 @@ class SimEncoder(Encoder):
         r = self.softness
         if r > 0:
             size = 2 * r + 1
-            small = ids.astype(np.uint16) if n <= 1 << 16 else ids  # half the bytes to filter
-            hi = ndimage.maximum_filter(small, size, mode="nearest").astype(np.int32)
-            lo = ndimage.minimum_filter(small, size, mode="nearest").astype(np.int32)
+            pad = np.pad(ids, r, mode="edge")  # outside the image: more of the same
+            hi, lo = _window_max_min(pad, r)
             ev, eu = np.nonzero(hi != lo)  # within r px of a boundary
             if len(ev):
                 own = ids[ev, eu]
                 other = np.where(hi[ev, eu] != own, hi[ev, eu], lo[ev, eu])
-                pad = np.pad(ids, r, mode="edge")  # outside the image: more of the same
                 same = np.zeros(len(ev), np.int32)
                 for dy in range(size):
                     for dx in range(size):
@@ -233,6 +230,25 @@ def _bank_rows(salt: int, tile: NDArray[np.int64], inst: NDArray[np.int64]) -> N
     rows = (x % np.uint64(_BANK)).astype(np.int64)
     rows[inst == 0] = _BANK  # the bank's zero row
     return rows
+
+
+def _window_max_min(pad: NDArray[np.int32], r: int
+                    ) -> tuple[NDArray[np.int32], NDArray[np.int32]]:
+    """Max and min over the (2r+1)^2 window of each pixel of an image padded by ``r``
+    on each side: ``ndimage.maximum_filter``/``minimum_filter`` of the unpadded image
+    in mode "nearest", but as maxima of shifted slices, one axis after the other, which
+    for so small a window is several times faster."""
+    h, w = pad.shape[0] - 2 * r, pad.shape[1] - 2 * r
+    out = []
+    for op in (np.maximum, np.minimum):
+        cols = pad[:, : w].copy()
+        for k in range(1, 2 * r + 1):
+            op(cols, pad[:, k:k + w], out=cols)
+        img = cols[: h].copy()
+        for k in range(1, 2 * r + 1):
+            op(img, cols[k:k + h], out=img)
+        out.append(img)
+    return out[0], out[1]
 
 
 def _unique_runs(key: NDArray[np.int64]) -> tuple[NDArray[np.int64], NDArray[np.int32]]:
