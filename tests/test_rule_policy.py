@@ -282,6 +282,21 @@ def test_a_covering_the_robot_has_seen_is_looked_under_first() -> None:
     assert asked[-1] == "crate"
 
 
+def test_a_purpose_asks_each_kind_once_before_exploring() -> None:
+    """For a purpose any ranked kind may do: each is asked once (a query costs one
+    action, a frontier two); with step-by-step instructions only what they name."""
+    front = region("frontier_1", (10.0, 0.0), beyond=("benches",), unexplored_m=30.0,
+                   distance_m=10.0)
+    empty = ActionOutcome('query("cart")', "query", False, summary="nothing found")
+    acts = [run(p := RulePolicy(), observe(front), task=FIELD_TASK)]
+    acts += [run(p, observe(front, last=empty), task=FIELD_TASK) for _ in range(2)]
+    assert acts == [Query(concept="cart"), Query(concept="trolley"), Goto(region="frontier_1")]
+    p = RulePolicy(instructions=['Query the map for "cart".'])
+    acts = [run(p, observe(front), task=FIELD_TASK)]
+    acts += [run(p, observe(front, last=empty), task=FIELD_TASK)]
+    assert acts == [Query(concept="cart"), Goto(region="frontier_1")]
+
+
 # ------------------------------------------------------------------ occlusion and weak
 def test_lifts_an_occluder_then_looks_under_it() -> None:
     p = RulePolicy()

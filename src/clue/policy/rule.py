@@ -146,6 +146,7 @@ class RulePolicy:
         self.lifted: set[str] = set()  # occluders lifted (or that would not come up)
         self.reinspect: set[str] = set()  # inspected before what covered them was lifted
         self.closer: set[str] = set()  # inspected once with details unreadable
+        self.seen_covers: list[str] = []  # kinds of covering seen so far, in order
         self.failed: set[str] = set()  # actions that failed or were rejected: not repeated
         self.tour: tuple[TourLeg, ...] = ()
         self.note = ""
@@ -199,6 +200,13 @@ class RulePolicy:
             self._uncovered(obs, self.lifting)
         if last is not None and last.kind == "inspect" and last.ok:
             self.reinspect.discard(last.target)
+        # kinds of covering the VLM has named (not the map's guesses of what lies beyond
+        # a frontier): kept, as the node may drop out of view by the time it matters
+        for n in obs.objects():
+            if n.role == "seen" and n.label and n.status not in _GONE + _OUT_OF_USE \
+                    and not is_suspicious(n.label) and (w := cover_word(n.label)) \
+                    and w not in self.seen_covers:
+                self.seen_covers.append(w)
         for n in obs.objects():
             if n.status in _OUT_OF_USE:
                 self.ruled.setdefault(n.name, n.reason or n.status.replace("_", " "))
@@ -224,7 +232,7 @@ class RulePolicy:
         """What to ask the map again once it has grown: the task's own concepts asked
         so far (not every cover and related kind: each query costs an action)."""
         assert self.reading is not None
-        return [c for c in self.reading.primary[:2] if c in self.queried]
+        return [c for c in self.reading.primary[:1] if c in self.queried]
 
     def _evidence(self, obs: Observation, n: NodeView) -> str:
         """What the VLM saw and read on ``n``, suspicious text left out."""
@@ -536,7 +544,12 @@ class RulePolicy:
 
     def _query_primary(self, obs: Observation) -> tuple[Action, str] | None:
         assert self.reading is not None
-        return self._query_next(self.reading.primary, "where could a {c} be?")
+        r = self.reading
+        # A purpose can be served by any of the kinds the reading ranked, and a query
+        # costs one action where a frontier costs two: ask each once before driving off.
+        # (Step-by-step instructions name what to query: those alone, then explore.)
+        pool = r.primary + r.secondary if r.functional and not self.instructions else r.primary
+        return self._query_next(pool, "where could a {c} be?")
 
     def _query_named_cover(self, obs: Observation) -> tuple[Action, str] | None:
         """Step-by-step instructions that say what to lift: look for it next."""
@@ -571,12 +584,10 @@ class RulePolicy:
         if not self.verdicts and self.explored < self.explore_rounds and any(
                 not self._was_visited(f) for f in obs.with_role("frontier")):
             return None  # nothing of the kind seen yet: more of the place first, not covers
-        # coverings the robot has seen (named by the VLM, or what lies beyond a frontier)
-        # first: the target is likelier under a crate on the lawn than under a canvas
-        seen = [w for n in obs.nodes for text in ((n.label,) if n.kind == "object" and
-                                                   n.name not in self.lifted else ()) + n.beyond
-                if text and not is_suspicious(text) and (w := cover_word(text))]
-        pool = list(dict.fromkeys([*seen, *self.reading.occluders[: self.occluder_queries]]))
+        # coverings the robot has seen first: the target is likelier under a crate seen
+        # on the lawn than under a canvas nobody saw
+        pool = list(dict.fromkeys([*self.seen_covers,
+                                   *self.reading.occluders[: self.occluder_queries]]))
         return self._query_next(pool, "the target may be hidden: look for a {c} over it")
 
     def _query_secondary(self, obs: Observation) -> tuple[Action, str] | None:
