@@ -252,3 +252,20 @@ def test_details_unreadable_from_afar_move_the_viewpoint_closer() -> None:
     assert "moved closer" in node.reason
     assert node.evidence[-1].unreadable == "too far away"
     assert "details not readable" in node.evidence[-1].render()
+
+
+def test_two_things_reported_side_by_side_are_two_nodes() -> None:
+    """One reply naming two boxes next to each other gives two nodes, never one node
+    shown twice."""
+    lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
+    (box,) = graph.objects()
+    f = _east_frame(2.0)
+    k = f.intrinsics
+    reply = Inspection("object", SeenObject("box", "a cardboard box", k.cx, k.cy), "a box",
+                       [SeenObject("box", "a cardboard box", k.cx + 16, k.cy),
+                        SeenObject("box", "a taped-shut box", k.cx + 20, k.cy)], "text")
+    seen = b.apply_inspection(box.name, f, reply, step=2)
+    assert len({s.node for s in seen}) == 2 and len(graph.objects()) == 3

@@ -265,7 +265,7 @@ class GraphBuilder:
             xyz = back_project(frame, other.u, other.v)
             if xyz is None:
                 continue
-            name = self._seen_node(other, xyz, step, exclude=obj)
+            name = self._seen_node(other, xyz, step, exclude={obj, *(v.node for v in seen)})
             seen.append(SeenView(name, other.name[:60], other.text[:200]))
         return seen
 
@@ -290,14 +290,17 @@ class GraphBuilder:
         return (f"details not readable from {dist:.1f} m ({why}); {vp} moved closer, "
                 f"{math.dist(xy, focus[:2]):.1f} m from it")
 
-    def _seen_node(self, s: SeenObject, xyz: NDArray[np.float64], step: int, exclude: str) -> str:
-        """The node for an object the VLM reported: an existing one near it, else new."""
+    def _seen_node(self, s: SeenObject, xyz: NDArray[np.float64], step: int,
+                   exclude: set[str]) -> str:
+        """The node for an object the VLM reported: an existing one near it, else new.
+        ``exclude``: the inspected object and what this reply has already placed (two
+        things the VLM reports side by side are two nodes, not one)."""
         read = _seen_text(s)
         ev = Evidence(step, "vlm", "seen by the VLM beside the inspected object:",
                       scene_text=read, suspicious=is_suspicious(read))
         best: tuple[float, str] | None = None
         for node in self.graph.objects():
-            if node.name == exclude or node.status == "held":
+            if node.name in exclude or node.status == "held":
                 continue
             f = node.focus or (node.xy[0], node.xy[1], xyz[2])
             d = float(np.hypot(f[0] - xyz[0], f[1] - xyz[1]))
