@@ -470,7 +470,9 @@ def _shown(obs: Observation, text: str, owner: str, attr: str, value: Any) -> bo
             return STATUS_WORDS[value] in seg or (node.kind == "region"
                                                   and value in ("open", "unverified"))
         case ("node", "label"):
-            return quote(value, 80) in seg
+            # a label the name already says ("barrel" of barrel_6) is not written again
+            stem = re.sub(r"_\d+$", "", owner).replace("_", " ")
+            return quote(value, 80) in seg or str(value).lower() == stem
         case ("node", "confidence"):
             return f"{value:.2f}" in seg
         case ("node", "concepts"):

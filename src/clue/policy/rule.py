@@ -200,10 +200,11 @@ class RulePolicy:
             self._uncovered(obs, self.lifting)
         if last is not None and last.kind == "inspect" and last.ok:
             self.reinspect.discard(last.target)
-        # kinds of covering the VLM has named (not the map's guesses of what lies beyond
-        # a frontier): kept, as the node may drop out of view by the time it matters
+        # kinds of covering seen as objects (named by the VLM or found by a query; not the
+        # map's guesses of what lies beyond a frontier): kept, as the node may drop out of
+        # view by the time it matters
         for n in obs.objects():
-            if n.role == "seen" and n.label and n.status not in _GONE + _OUT_OF_USE \
+            if n.label and n.status not in _GONE + _OUT_OF_USE \
                     and not is_suspicious(n.label) and (w := cover_word(n.label)) \
                     and w not in self.seen_covers:
                 self.seen_covers.append(w)
