@@ -24,6 +24,7 @@ from clue.policy.observation import (
     TourLeg,
     quote,
     repeats,
+    stem,
 )
 from clue.policy.rule import LABEL, RulePolicy
 from clue.policy.task_reading import TaskReading
@@ -471,8 +472,7 @@ def _shown(obs: Observation, text: str, owner: str, attr: str, value: Any) -> bo
                                                   and value in ("open", "unverified"))
         case ("node", "label"):
             # a label the name already says ("barrel" of barrel_6) is not written again
-            stem = re.sub(r"_\d+$", "", owner).replace("_", " ")
-            return quote(value, 80) in seg or str(value).lower() == stem
+            return quote(value, 80) in seg or str(value).lower() == stem(owner)
         case ("node", "confidence"):
             return f"{value:.2f}" in seg
         case ("node", "concepts"):

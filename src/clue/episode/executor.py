@@ -184,12 +184,9 @@ class Executor:
         again = f" ({', '.join(done)} again, already ruled out)" if done else ""
         if strong:
             summary = f"query({c}) found {len(strong)} candidate(s) in the map{again}"
-        elif weak and done:
-            summary = (f"query({c}) found no new confident candidate{again}; the best "
-                       "matches below the threshold are listed as weak")
         elif weak:
-            summary = (f"query({c}) found no confident candidate; the best matches below the "
-                       "threshold are listed as weak")
+            summary = (f"query({c}) found no {'new ' if done else ''}confident candidate{again}; "
+                       "the best matches below the threshold are listed as weak")
         elif done:
             summary = (f"query({c}) found only what was already ruled out: "
                        f"{', '.join(done)}; explore a frontier, or query another concept")

@@ -205,6 +205,14 @@ class GraphBuilder:
         if node.reason.startswith("no viewpoint"):
             self.graph.set(obj, reason="")
 
+    def _plan(self, planner: ViewpointPlanner, n: Node, within: float | None = None,
+              unknown_extent: tuple[float, float, float] = (0.3, 0.3, 0.3)
+              ) -> tuple[tuple[float, float] | None, str]:
+        """``planner``'s viewpoint for node ``n``: at its focus, with its size (or
+        ``unknown_extent``) and its own voxels, which do not block the view of it."""
+        return planner.plan(_focus(n), n.extent or unknown_extent,
+                            self.memo.get(n.name, _ObjectMemo()).rows, within=within)
+
     def replan_viewpoint(self, region: str, why: str, robot_xy: NDArray[np.float64]) -> str:
         """A goto to ``region`` failed: remember the spot, and if it is an object's
         viewpoint, put the next best one in its place. Returns what was done, in words."""
@@ -216,9 +224,7 @@ class GraphBuilder:
             return f"{region} is marked unreachable"
         o = self.graph[obj]
         planner = ViewpointPlanner(self.lmap, robot_xy, self.config, self.failed_spots)
-        focus = o.focus or (o.xy[0], o.xy[1], 0.5)
-        xy, nwhy = planner.plan(focus, o.extent or (0.3, 0.3, 0.3),
-                                self.memo.get(obj, _ObjectMemo()).rows)
+        xy, nwhy = self._plan(planner, o)
         if xy is None:
             self.graph.set(region, status="unreachable", reason=why)
             self.graph.set(obj, status="unreachable" if o.status == "unverified" else o.status,
@@ -275,14 +281,13 @@ class GraphBuilder:
         can read them. Returns the node's reason, in words."""
         o = self.graph[obj]
         cam = frame.cam_to_world[:3, 3]
-        focus = o.focus or (o.xy[0], o.xy[1], 0.5)
+        focus = _focus(o)
         flat = math.dist(cam[:2], focus[:2])
         within = max(flat - 1.0, self.config.view_distance)
         if flat - within < 0.3:
             return f"details not readable from {dist:.1f} m ({why}); no closer view is planned"
         planner = ViewpointPlanner(self.lmap, cam[:2], self.config, self.failed_spots)
-        xy, _ = planner.plan(focus, o.extent or (0.3, 0.3, 0.3),
-                             self.memo.get(obj, _ObjectMemo()).rows, within=within)
+        xy, _ = self._plan(planner, o, within=within)
         if xy is None:
             return f"details not readable from {dist:.1f} m ({why}); no closer viewpoint found"
         self._set_viewpoint(obj, xy, "")
@@ -341,11 +346,9 @@ class GraphBuilder:
             return
         planner = ViewpointPlanner(self.lmap, robot_xy, self.config, self.failed_spots)
         for n in todo:
-            focus = n.focus or (n.xy[0], n.xy[1], 0.5)
             # An object the VLM reported has no voxels of its own yet: keep a metre
             # around its point out of the line-of-sight test (it may be large).
-            xy, why = planner.plan(focus, n.extent or (1.0, 1.0, 1.0),
-                                   self.memo.get(n.name, _ObjectMemo()).rows)
+            xy, why = self._plan(planner, n, unknown_extent=(1.0, 1.0, 1.0))
             self._set_viewpoint(n.name, xy, why)
 
     # ------------------------------------------------------------------ manipulation
@@ -597,6 +600,11 @@ def back_project(frame: Frame, u: float, v: float, window: int = 2) -> NDArray[n
     cam = np.array([(u - k.cx) / k.fx * z, (v - k.cy) / k.fy * z, z])
     out: NDArray[np.float64] = frame.cam_to_world[:3, :3] @ cam + frame.cam_to_world[:3, 3]
     return out
+
+
+def _focus(n: Node) -> tuple[float, float, float]:
+    """Where on ``n`` to look: its focus point, else half a metre up at its spot."""
+    return n.focus or (n.xy[0], n.xy[1], 0.5)
 
 
 def _seen_text(s: SeenObject) -> str:

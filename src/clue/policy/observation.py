@@ -16,6 +16,7 @@ to the robot is flagged as suspicious and never counts as confirmation.
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, field
 from typing import Literal
@@ -144,7 +145,7 @@ def repeats(answer: str, evidence: tuple[Evidence, ...]) -> bool:
     return len(said - known) <= len(said) // 10
 
 
-def _stem(name: str) -> str:
+def stem(name: str) -> str:
     """What a node's name says it is: ``electrical_box_1`` -> "electrical box"."""
     return re.sub(r"_\d+$", "", name).replace("_", " ")
 
@@ -214,7 +215,7 @@ class NodeView:
             # before an inspection the label is the query that found it; after, the VLM's word
             seen = any(e.source == "vlm" for e in self.evidence)
             if seen:
-                if self.label.lower() != _stem(self.name):  # else its name says it
+                if self.label.lower() != stem(self.name):  # else its name says it
                     parts.append(f"the VLM calls it {quote(self.label, 80)}")
             elif all(c != self.label for c, _ in self.concepts):  # else "map:" says it
                 parts.append(f"found as {quote(self.label, 80)}")
@@ -308,7 +309,7 @@ class ActionOutcome:
                 lines.append(f"  VLM answer: {quote(self.answer)}")
             if self.seen:
                 lines.append("  also seen (object nodes now): " + ", ".join(
-                    s.node + ("" if _stem(s.node) == s.name.lower() else f" ({quote(s.name, 60)})")
+                    s.node + ("" if stem(s.node) == s.name.lower() else f" ({quote(s.name, 60)})")
                     for s in self.seen))
         if self.found and self.kind == "query":
             lines.append("  candidates: " + ", ".join(self.found))
@@ -406,10 +407,11 @@ class Observation:
         return self.last.render(target.shown_evidence if target is not None else ())
 
     # ------------------------------------------------------------------ compact forms
-    def _distance(self, n: NodeView) -> float:
+    def distance(self, n: NodeView) -> float:
+        """Metres from the robot to ``n``: along its path where known, else straight."""
         if n.distance_m is not None:
             return n.distance_m
-        return ((n.xy[0] - self.robot_xy[0]) ** 2 + (n.xy[1] - self.robot_xy[1]) ** 2) ** 0.5
+        return math.hypot(n.xy[0] - self.robot_xy[0], n.xy[1] - self.robot_xy[1])
 
     def _asked(self) -> set[str]:
         """The words of every concept queried so far (as far as the graph shows)."""
@@ -434,22 +436,22 @@ class Observation:
         out = [n for n in objects if n.status in ("ruled_out", "unreachable")]
         later = [n for n in objects if n.role == "seen" and n.status == "unverified"
                  and n.name not in rank and not self._notable(n)
-                 and (self._distance(n) > NEAR_M
-                      or not (_words(f"{n.label} {_stem(n.name)}") - _FILLER) & asked)]
+                 and (self.distance(n) > NEAR_M
+                      or not (_words(f"{n.label} {stem(n.name)}") - _FILLER) & asked)]
         # What is still to be looked at, in the order to look: the tour's, then nearest.
         gone = {n.name for n in later}
         open_ = sorted((n for n in objects if n.status == "unverified" and n.name not in gone
                         and n.role in ("candidate", "weak_candidate", "seen")
                         and not self._notable(n)),
                        key=lambda n: (n.role == "weak_candidate", rank.get(n.name, len(rank)),
-                                      self._distance(n)))
+                                      self.distance(n)))
         brief = open_[FULL_CANDIDATES:]
         skip = {n.name for n in (*brief, *out, *later)}
         lines = [n.render(views, "held" if n.status == "held" else "full")
                  for n in objects if n.name not in skip]
         lines += [n.render(views, "brief") for n in brief]
         if later:
-            names = [n.name + ("" if not n.label or _stem(n.name) == n.label.lower()
+            names = [n.name + ("" if not n.label or stem(n.name) == n.label.lower()
                                else f" ({quote(n.label, 40)})")
                      + ("" if f"near_{n.name}" in views else " (no viewpoint yet)")
                      for n in later]

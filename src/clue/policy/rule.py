@@ -29,7 +29,7 @@ from clue.llm.base import Message, Usage
 from clue.policy.actions import Action, Answer, Goto, Grasp, Inspect, Place, Query
 from clue.policy.base import PolicyStep
 from clue.policy.hypothesis import Confirmed, Hypothesis, Hypothesized
-from clue.policy.observation import NodeView, Observation, TourLeg, is_suspicious
+from clue.policy.observation import NodeView, Observation, TourLeg, is_suspicious, stem
 from clue.policy.task_reading import (
     TaskReading,
     cover_word,
@@ -61,12 +61,6 @@ _GONE = ("held", "placed")
 Rule = Callable[[Observation], "tuple[Action, str] | None"]
 
 
-def _dist(obs: Observation, n: NodeView) -> float:
-    if n.distance_m is not None:
-        return n.distance_m
-    return math.hypot(n.xy[0] - obs.robot_xy[0], n.xy[1] - obs.robot_xy[1])
-
-
 def next_candidate(obs: Observation, nodes: Iterable[NodeView],
                    tour: Sequence[TourLeg] = ()) -> NodeView | None:
     """Which of ``nodes`` to visit next: the earliest in the tour (a leg names the
@@ -78,7 +72,7 @@ def next_candidate(obs: Observation, nodes: Iterable[NodeView],
     pool = list(nodes)
     if not pool:
         return None
-    return min(pool, key=lambda n: (rank.get(n.name, len(rank)), _dist(obs, n)))
+    return min(pool, key=lambda n: (rank.get(n.name, len(rank)), obs.distance(n)))
 
 
 _NEGATION = re.compile(r"\b(not|no|never|don't|do not|must not|unsuitable|unsafe)\b", re.I)
@@ -357,13 +351,19 @@ class RulePolicy:
                 return r
         return None
 
+    @staticmethod
+    def _at(obs: Observation, region: NodeView | None) -> bool:
+        """Whether the robot stands at ``region`` (a viewpoint, say)."""
+        return region is not None and (obs.robot_region == region.name
+                                       or obs.distance(region) <= _AT)
+
     def _go_or(self, obs: Observation, n: NodeView, action: Action) -> Action | None:
         """``action`` if the robot is at ``n``'s viewpoint or close to ``n``, else a drive
         to that viewpoint (None if there is none and the robot is far)."""
         vp = self._viewpoint(obs, n)
-        if vp is not None and (obs.robot_region == vp.name or _dist(obs, vp) <= _AT):
+        if self._at(obs, vp):
             return action
-        if _dist(obs, n) <= _CLOSE and (vp is None or f"goto({vp.name})" in self.failed):
+        if obs.distance(n) <= _CLOSE and (vp is None or f"goto({vp.name})" in self.failed):
             return action
         if vp is None or vp.status == "unreachable":
             return None
@@ -418,7 +418,7 @@ class RulePolicy:
             spots = [s for s in obs.with_role("person", "place") if s.status not in _OUT_OF_USE]
         if not spots:
             return None
-        spot = min(spots, key=lambda s: _dist(obs, s))
+        spot = min(spots, key=lambda s: obs.distance(s))
         place = Place(name="place", object=held, target=spot.name)
         if str(place) in self.failed and obs.robot_region != spot.name:
             return Goto(name="goto", region=spot.name), f"go to {spot.name} to put {held} down"
@@ -450,7 +450,7 @@ class RulePolicy:
         pool = [n for n in obs.nodes if n.name != self.chosen and n.role not in
                 ("viewpoint", "frontier", "drop_spot") and n.name not in self.ruled
                 and n.status != "unreachable"]
-        scored = [(similarity(want, n.label or re.sub(r"_\d+$", "", n.name).replace("_", " ")),
+        scored = [(similarity(want, n.label or stem(n.name)),
                    n) for n in pool]
         good = [(s, n) for s, n in scored if s >= _PLACE_FIT]
         return max(good, key=lambda t: t[0])[1] if good else None
@@ -514,8 +514,7 @@ class RulePolicy:
                ) -> tuple[Action, str] | None:
         while pool:
             # standing at a node's viewpoint already: look at it before driving on
-            here = [n for n in pool if (vp := self._viewpoint(obs, n)) is not None
-                    and (obs.robot_region == vp.name or _dist(obs, vp) <= _AT)]
+            here = [n for n in pool if self._at(obs, self._viewpoint(obs, n))]
             n = here[0] if here else next_candidate(obs, pool, self.tour)
             assert n is not None
             act = self._go_or(obs, n, Inspect(name="inspect", object=n.name,
@@ -611,7 +610,7 @@ class RulePolicy:
         def value(f: NodeView) -> float:
             sim = max((similarity(b, c) for b in f.beyond for c in want), default=0.0)
             room = math.log1p(f.unexplored_m or 0.0) / 20  # a tie-breaker, not the rule
-            return sim - _dist(obs, f) / _DIST_SCALE + room
+            return sim - obs.distance(f) / _DIST_SCALE + room
 
         f = max(pool, key=value)
         self.visited.append(f.xy)

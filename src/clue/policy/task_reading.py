@@ -64,6 +64,8 @@ _ASKS = re.compile(r"where|what", re.I)
 # The verbs whose object is the thing to find ("find the valve", "bring me Alex's laptop").
 _TARGET_VERB = re.compile(r"\b(?:find|locate|bring|fetch|get|grab|show|look for|where is|"
                           r"where are)\b(?:\s+me\b)?", re.I)
+# A pronoun right after a verb refers back ("find it", "grasp it and place it").
+_PRONOUN = re.compile(r"\s*(it|them|that|this|one)\b", re.I)
 _QUOTED = re.compile(r'"([^"]*)"')
 # Kinds of thing a "place" is, in WordNet's terms (structures, rooms, areas, shelters,
 # natural places): a place to sleep is a tent or a hut, not a flashlight.
@@ -494,10 +496,17 @@ def _cover_pool() -> NDArray[np.int64]:
                      and not _broad(n)], np.int64)
 
 
+@lru_cache(maxsize=1)
+def _cover_set() -> frozenset[int]:
+    return frozenset(_cover_pool().tolist())
+
+
+@lru_cache(maxsize=4096)
 def cover_word(text: str) -> str | None:
     """The kind of loose covering ``text`` names ("green canvas tarp" -> "tarp",
-    "upside-down crate" -> "crate"), or None if it names something else."""
-    pool = set(_cover_pool().tolist())
+    "upside-down crate" -> "crate"), or None if it names something else. Cached: the
+    rule policy asks it of every object's label at every step."""
+    pool = _cover_set()
     for p in reversed(_phrases(text)[0]):
         i = lexicon.index_of(p.head)
         if i is not None and i in pool:
@@ -540,9 +549,6 @@ _EVIDENCE = re.compile(r"\b(reads?|says?|label|logo|sticker|printed|lettering|co
 def _nouns_in(text: str) -> list[str]:
     phrases, _ = _phrases(text)
     return [p.head for p in phrases if lexicon.index_of(p.head) is not None]
-
-
-_PRONOUN = re.compile(r"\s*(it|them|that|this|one)\b", re.I)
 
 
 def _moved(step: str, named: set[str]) -> str | None:
