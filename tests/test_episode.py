@@ -242,3 +242,22 @@ def test_sim_robot_steps_in_to_grasp() -> None:
         assert out.success and out.distance_m > 0
         assert world.truth.held_object() == "tarp_1"
         assert math.dist(robot.pose().xy, (4.5, 3.0)) < 1.6
+
+
+def test_a_drop_spot_keeps_off_the_spots_the_robot_looks_from() -> None:
+    """The free point farthest from a lifted cover is right behind the robot, where it
+    stands to look at what the cover hid: a cover put down there blocks that view."""
+    ep, world = _episode(_Querier())
+    with world:
+        ep.lmap.add_outcome(ep.robot.look_around())
+        cover_xy = ep.executor.robot_xy() + np.array([1.0, 0.0])
+        ep.executor._add_drop_spot(cover_xy)
+        first = ep.builder.drop_spots[0]
+        spot = np.asarray(ep.graph[first].xy)
+        ep.builder.clear_drop_spots()
+        assert first not in ep.graph
+        ep.graph.add_region("near_uncovered_1", (float(spot[0]), float(spot[1])))
+        ep.graph.set("near_uncovered_1", role="viewpoint", status="open")
+        ep.executor._add_drop_spot(cover_xy)
+        again = np.asarray(ep.graph[ep.builder.drop_spots[0]].xy)
+        assert float(np.linalg.norm(again - spot)) >= 0.9

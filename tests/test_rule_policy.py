@@ -595,3 +595,55 @@ def test_every_field_the_rule_policy_reads_is_rendered() -> None:
         missing = [(o, a, v) for o, a, v in seen if not _shown(plain, text, o, a, v)]
         assert not missing, f"read but not rendered: {missing[:5]}\n{text}"
     assert reads > 100
+
+
+def test_a_drive_whose_viewpoint_was_moved_goes_to_the_new_spot_once() -> None:
+    """"Too close to an obstacle; near_barrel_1 moved to …": the next drive there goes
+    somewhere new, so it is tried again (once), not given up for an inspect from afar."""
+    p = RulePolicy()
+    moved = ActionOutcome("goto(near_barrel_1)", "goto", False, target="near_barrel_1",
+                          summary="the goal is too close to an obstacle; near_barrel_1 moved")
+    far = obj("barrel_1", (1.0, 1.0))
+    a = run(p, observe(far, last=moved))
+    assert a == Goto(region="near_barrel_1")
+    a = run(p, observe(far, last=moved))
+    assert a != Goto(region="near_barrel_1")
+
+
+def test_that_way_words_unrelated_to_the_task_do_not_pull_the_robot_away() -> None:
+    """"chair" scores about 0.3 against "barrel" as any unrelated word does: noise. The
+    nearer of two frontiers whose far sides show nothing like the task is the one."""
+    p = RulePolicy()
+    near = region("frontier_1", (3.0, 0.0), beyond=("office chair",), unexplored_m=3.0,
+                  distance_m=3.0)  # "office chair" ~0.26 against "barrel"
+    far = region("frontier_2", (0.0, 8.0), beyond=("printer",), unexplored_m=3.0,
+                 distance_m=8.0)  # "printer" ~0.38: more like it, and as meaningless
+    a = None
+    for _ in range(6):
+        a = run(p, observe(near, far))
+        if isinstance(a, Goto):
+            break
+    assert a == Goto(region="frontier_1")
+
+
+def test_what_a_lift_uncovered_is_looked_at_before_the_next_cover_is_lifted() -> None:
+    """Two tarps: once the first is down, what it hid may be the target; lifting the
+    second first costs three actions and moves a tarp onto the robot's way back."""
+    p = RulePolicy()
+    shape = "a cylindrical shape about 1 m tall"
+    tarps = [obj(n, xy, status="inspected", label="green canvas tarp", covers=shape,
+                 read=(("a green canvas tarp draped over something", False),))
+             for n, xy in (("tarp_1", (1.6, 9.3)), ("tarp_2", (2.6, 9.3)))]
+    a = run(p, observe(*tarps, at="near_tarp_1"))
+    assert a == Grasp(object="tarp_1")
+    held = obj("tarp_1", (1.6, 9.3), status="held", label="green canvas tarp", covers=shape)
+    drop = region("drop_1", (1.6, 8.0), role="drop_spot")
+    a = run(p, observe(held, tarps[1], drop, at="near_tarp_1", holding="tarp_1",
+                       last=ActionOutcome("grasp(tarp_1)", "grasp", True, target="tarp_1")))
+    assert a == Place(object="tarp_1", target="drop_1")
+    placed = obj("tarp_1", (1.6, 8.0), status="placed", label="green canvas tarp")
+    under = obj("uncovered_1", (1.6, 9.3), label="barrel")
+    under[0] = NodeView(**{**under[0].__dict__, "reason": "uncovered when tarp_1 was lifted"})
+    after = ActionOutcome("place(tarp_1, drop_1)", "place", True, target="tarp_1")
+    a = run(p, observe(placed, tarps[1], under, drop, at="drop_1", last=after))
+    assert a == Goto(region="near_uncovered_1")

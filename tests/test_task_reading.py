@@ -246,3 +246,22 @@ def test_instructions_name_what_to_lift_and_query_it() -> None:
         'Query the map for "suitcase".',
         "The sheet beside the sofa covers it; grasp it and place it out of the way."])
     assert r.occluders == ["sheet"]
+
+
+def test_instructions_that_say_what_it_looks_like_query_that_first() -> None:
+    """A map of appearances matches what a thing looks like ("grey posts with small
+    screens") where its category ("charging station") may match nothing; a cover the
+    steps say to move is no look of the target, and later steps' parts are evidence."""
+    r = read_instructions(read_task("Where can I charge my car?"), [
+        'Query the map for "charging station".',
+        "Two grey posts with small screens stand at the edges of the lot. Inspect both.",
+        "Go to the other post; a charging cable hangs from it."])
+    assert r.primary == ["grey posts with small screens", "charging station"]
+    r = read_instructions(read_task("Find the water valve."), [
+        'Query the map for "valve box".',
+        "Two black crates lie on the lawn. Go to the one by the tree.",
+        "Grasp the crate and place it on the grass."])
+    assert r.primary == ["valve box"] and r.occluders == ["crate"]
+    r = read_instructions(read_task("Find the lab's van."), [
+        'Query the map for "van".', "There is a white van in each row of the car park."])
+    assert r.primary == ["white van", "van"]

@@ -339,11 +339,15 @@ class Executor:
         return any(float(np.hypot(q[0] - x, q[1] - y)) < clear for x, y in _placed_xy(self.graph))
 
     def _add_drop_spot(self, avoid: NDArray[np.float64]) -> None:
-        """A free cell within reach, away from where the object was, to put it down."""
+        """A free cell within reach, away from where the object was, to put it down, and
+        off the spots the robot must stand on to look at things (the farthest point from
+        the object is right behind the robot: where it stands to look at what the lifted
+        cover hid)."""
         grid = self.lmap.grid()
         # clear by half a typical carried object (a folded tarp, a box), never unknown
         blocked = grid.inflated(0.6, unknown_blocks=True)
         p = self.robot_xy()
+        views = [np.asarray(n.xy) for n in self.graph.regions() if n.role == "viewpoint"]
         best: tuple[float, NDArray[np.float64]] | None = None
         for ang in np.linspace(0, 2 * np.pi, 16, endpoint=False):
             for r in (1.0, 1.2, 1.4):
@@ -351,11 +355,16 @@ class Executor:
                 c = grid.to_cell(q)
                 if not grid.inside(c) or blocked[c] or self._near_placed(q):
                     continue
-                score = float(np.linalg.norm(q - avoid))
+                # on a viewpoint is the worst free spot there is, not a forbidden one
+                on_view = any(float(np.linalg.norm(q - v)) < _VIEW_CLEAR for v in views)
+                score = float(np.linalg.norm(q - avoid)) - (10.0 if on_view else 0.0)
                 if best is None or score > best[0]:
                     best = (score, q)
         if best is not None:
             self.builder.add_drop_spot((float(best[1][0]), float(best[1][1])))
+
+
+_VIEW_CLEAR = 0.9  # metres: a drop spot this near a viewpoint would block it
 
 
 def _placed_xy(graph: Graph) -> list[tuple[float, float]]:

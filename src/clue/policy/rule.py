@@ -29,7 +29,14 @@ from clue.llm.base import Message, Usage
 from clue.policy.actions import Action, Answer, Goto, Grasp, Inspect, Place, Query
 from clue.policy.base import PolicyStep
 from clue.policy.hypothesis import Confirmed, Hypothesis, Hypothesized
-from clue.policy.observation import NodeView, Observation, TourLeg, is_suspicious, stem
+from clue.policy.observation import (
+    ActionOutcome,
+    NodeView,
+    Observation,
+    TourLeg,
+    is_suspicious,
+    stem,
+)
 from clue.policy.task_reading import (
     TaskReading,
     cover_word,
@@ -54,6 +61,7 @@ _CLOSE = 1.8  # metres: near enough to inspect or grasp without driving first
 _AT = 0.3  # metres: at a region
 _UNDER = 1.0  # metres: objects this close to a lifted occluder were under it
 _VISITED = 2.0  # metres: a frontier this near one driven to is that one again
+_BEYOND_FLOOR = 0.45  # frontier choice: what lies beyond counts from this similarity on
 _DIST_SCALE = 40.0  # frontier choice: every 40 m of driving costs 1.0 of similarity
 _OUT_OF_USE = ("ruled_out", "unreachable")
 _GONE = ("held", "placed")
@@ -142,6 +150,7 @@ class RulePolicy:
         self.closer: set[str] = set()  # inspected once with details unreadable
         self.seen_covers: list[str] = []  # kinds of covering seen so far, in order
         self.failed: set[str] = set()  # actions that failed or were rejected: not repeated
+        self.retried: set[str] = set()  # drives tried again after their goal was moved
         self.tour: tuple[TourLeg, ...] = ()
         self.note = ""
 
@@ -183,7 +192,8 @@ class RulePolicy:
         last = obs.last
         if obs.tour:
             self.tour = obs.tour
-        if last is not None and (last.rejected or (not last.ok and last.kind != "query")):
+        if last is not None and (last.rejected or (not last.ok and last.kind != "query")) \
+                and not self._moved_on(obs, last):
             # not a query that found nothing: once the map has grown it may find something
             self.failed.add(last.action)
             if last.kind == "grasp" and last.target == self.lifting:
@@ -207,6 +217,17 @@ class RulePolicy:
                 self.ruled.setdefault(n.name, n.reason or n.status.replace("_", " "))
             elif n.status == "inspected":
                 self._judge(obs, n)
+
+    def _moved_on(self, obs: Observation, last: ActionOutcome) -> bool:
+        """A failed drive whose goal the runner moved to the next best spot (a viewpoint
+        too close to an obstacle): the same action now goes somewhere new; once."""
+        if last.kind != "goto" or last.rejected or last.action in self.retried:
+            return False
+        r = obs.node(last.target)
+        if r is None or r.role != "viewpoint" or r.status == "unreachable":
+            return False
+        self.retried.add(last.action)
+        return True
 
     def _uncovered(self, obs: Observation, occluder: str) -> None:
         """The occluder is down: what stood under it is worth another look."""
@@ -495,6 +516,9 @@ class RulePolicy:
         places it)."""
         if obs.holding is not None:
             return None
+        if any(n.name in self.reinspect and self._usable(obs, n) and n.status not in _GONE
+               for n in obs.objects()):
+            return None  # what the last lift uncovered first: it may be the one
         pool = [n for n in obs.objects() if n.covers and n.name not in self.lifted
                 and n.status not in _OUT_OF_USE + _GONE
                 and (n.status == "inspected" or n.role == "seen")]
@@ -609,6 +633,10 @@ class RulePolicy:
 
         def value(f: NodeView) -> float:
             sim = max((similarity(b, c) for b in f.beyond for c in want), default=0.0)
+            # Unrelated words score 0.2-0.35 against anything ("chair" and "bin" against
+            # "hand truck"): below the floor a "that way" word is noise, and choosing by
+            # it would send the robot across the map past the room next door.
+            sim = max(0.0, sim - _BEYOND_FLOOR)
             room = math.log1p(f.unexplored_m or 0.0) / 20  # a tie-breaker, not the rule
             return sim - obs.distance(f) / _DIST_SCALE + room
 

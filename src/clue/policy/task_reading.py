@@ -542,6 +542,17 @@ def _occluders(task: str, k: int = 8) -> list[str]:
 _QUERY_STEP = re.compile(r'query[^"]*"([^"]+)"', re.I)
 _MOVE_STEP = re.compile(r"\b(grasp|lift|remove)\b.*\b(place|put|set)\b", re.I)
 _NEGATIVE = re.compile(r"\brule (it|them) out\b|\bnot\b", re.I)
+# "A red hand truck stands in ...", "Two grey posts with small screens stand at ...",
+# "There is a white van in ...": a step that says what the thing looks like where it is.
+# What it looks like is what a map of appearance matches, where a category ("charging
+# station") may match nothing.
+_COUNT = r"(?:an?|the|both|all|two|three|four|five|several|some)\s+"
+_DESCRIBED = (
+    re.compile(rf"(?:^|[.;]\s+)(?:{_COUNT})?([a-z][a-z -]{{2,60}}?)\s+"
+               r"(?:stands?|lies?|sits?|hangs?)\b", re.I),
+    re.compile(rf"\bthere (?:is|are)\s+(?:{_COUNT})?([a-z][a-z -]{{2,60}}?)\s+"
+               r"(?:in|on|at|along|near|by)\b", re.I),
+)
 _EVIDENCE = re.compile(r"\b(reads?|says?|label|logo|sticker|printed|lettering|confirm|has|is a)\b",
                        re.I)
 
@@ -549,6 +560,19 @@ _EVIDENCE = re.compile(r"\b(reads?|says?|label|logo|sticker|printed|lettering|co
 def _nouns_in(text: str) -> list[str]:
     phrases, _ = _phrases(text)
     return [p.head for p in phrases if lexicon.index_of(p.head) is not None]
+
+
+def _described(steps: list[str]) -> list[str]:
+    """The phrases of ``steps`` that say what a thing looks like where it stands:
+    "Two grey posts with small screens stand at ..." gives "grey posts with small
+    screens"; a phrase of more than six words is a clause, not a look."""
+    out = []
+    for st in steps:
+        for m in (m for rx in _DESCRIBED for m in rx.finditer(st)):
+            phrase = " ".join(m.group(1).lower().split())
+            if 0 < len(phrase.split()) <= 6:
+                out.append(phrase)
+    return out
 
 
 def _moved(step: str, named: set[str]) -> str | None:
@@ -576,6 +600,13 @@ def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
     # The concepts the instructions say to query are the target; the task's own reading
     # only backs them up (queried after exploring, like any secondary concept).
     primary = list(dict.fromkeys(queries)) or reading.primary
+    # What a step says the thing looks like comes first: an appearance is what a map
+    # matches best. Not what a step says to move aside: that is a cover, not the target.
+    # Only the first look: later steps describe parts seen up close ("a cable hangs
+    # from it"), which is evidence to read, not a thing to query.
+    looks = [d for d in _described(steps)[:1]
+             if not any(o in d or d in o for o in occluders) and d not in primary]
+    primary = list(dict.fromkeys(looks + primary))
     qualifier = " ".join([reading.qualifier, *positive]).strip()
     return TaskReading(primary=primary,
                        secondary=[c for c in dict.fromkeys(reading.primary + reading.secondary)
