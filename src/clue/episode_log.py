@@ -2,6 +2,10 @@
 
 A crash loses at most the step in progress. API keys never reach the file: every
 string is scrubbed of the values of secret-looking environment variables.
+
+Pictures (the camera image of each inspection, the top-down picture at the end) are PNG
+files in a folder beside the log, ``<stem>_files/``, named in the records relative to the
+log's folder, so that ``clue report`` can make a page later from the log alone.
 """
 
 from __future__ import annotations
@@ -49,6 +53,20 @@ class EpisodeLog:
         self._f.flush()
         os.fsync(self._f.fileno())
 
+    @property
+    def assets(self) -> Path:
+        """The folder of this log's pictures (made on the first one)."""
+        return asset_dir(self.path)
+
+    def save_image(self, name: str, rgb: Any) -> str:
+        """Write an (H, W, 3) uint8 image as ``<stem>_files/<name>``; returns the name that
+        records use (relative to the log's folder)."""
+        from PIL import Image
+
+        self.assets.mkdir(parents=True, exist_ok=True)
+        Image.fromarray(rgb).save(self.assets / name, optimize=True)
+        return asset_name(self.path, name)
+
     def close(self) -> None:
         if self._f is not None:
             self._f.close()
@@ -74,6 +92,16 @@ def _default(o: object) -> Any:
     if hasattr(o, "model_dump"):
         return o.model_dump()
     return str(o)
+
+
+def asset_dir(log_path: str | Path) -> Path:
+    p = Path(log_path)
+    return p.with_name(f"{p.stem}_files")
+
+
+def asset_name(log_path: str | Path, name: str) -> str:
+    """How a record names picture ``name`` of the log at ``log_path``."""
+    return f"{asset_dir(log_path).name}/{name}"
 
 
 def read_log(path: str | Path) -> list[dict[str, Any]]:

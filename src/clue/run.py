@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 from clue.bench.starts import episode_start
 from clue.bench.tasks import Grade, Task, grade
 from clue.episode import Episode, EpisodeConfig, EpisodeResult, StepRecord
-from clue.episode_log import EpisodeLog
+from clue.episode_log import EpisodeLog, asset_name
 from clue.mapping.encoders.sim import SimEncoder
 from clue.mapping.language_map import LanguageMap, MapConfig
 from clue.planning.grid import Grid2D
@@ -25,6 +25,8 @@ from clue.world.sim import SimWorld
 
 if TYPE_CHECKING:
     from collections.abc import Callable
+
+    from clue.viz.base import EpisodeView
 
 
 @dataclass
@@ -69,9 +71,11 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
                 llm: str = "rule", vlm: str = "sim", budget: int = 20,
                 task: Task | None = None, log_path: Path | None = None,
                 on_step: Callable[[StepRecord], None] | None = None,
-                seed: int = 0) -> EpisodeRun:
+                seed: int = 0, view: EpisodeView | None = None) -> EpisodeRun:
     """Run ``instruction`` in ``env``; grade it when ``task`` gives a success condition.
-    ``seed`` > 0 jitters the start pose and reseeds the simulated encoder's noise."""
+    ``seed`` > 0 jitters the start pose and reseeds the simulated encoder's noise.
+    ``view`` shows the episode live (it is closed at the end); with ``log_path`` the log
+    ends with the top-down picture beside it, so ``clue report`` needs nothing else."""
     from clue.llm.factory import make_vlm
 
     scene = task.scene() if task is not None else (
@@ -84,8 +88,11 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
         vlm_backend = make_vlm(vlm, truth=world.truth)
         log = EpisodeLog(log_path) if log_path is not None else None
         try:
+            if log is not None:
+                log.write(setup_record(scene, task, seed, vlm))
             episode = Episode(instruction, robot, lmap, policy, vlm_backend,
-                              EpisodeConfig(budget=budget), log=log, on_step=on_step)
+                              EpisodeConfig(budget=budget), log=log, on_step=on_step,
+                              view=view)
             result = episode.run()
             g = None
             if task is not None:
@@ -95,8 +102,28 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
                 if log is not None:
                     log.write({"type": "grade", "success": g.success, "reason": g.reason,
                                "resolved": g.resolved})
+            run = EpisodeRun(result=result, grade=g, scene=scene, grid=lmap.grid(),
+                             log_path=log_path)
+            if log is not None:
+                write_picture(run, log)
         finally:
             if log is not None:
                 log.close()
-        return EpisodeRun(result=result, grade=g, scene=scene, grid=lmap.grid(),
-                          log_path=log_path)
+            if view is not None:
+                view.close()
+        return run
+
+
+def setup_record(scene: Scene, task: Task | None, seed: int, vlm: str) -> dict[str, object]:
+    """The log's first line: what the episode was run on (the report's header)."""
+    return {"type": "setup", "env": scene.name, "task_id": task.id if task else None,
+            "task_type": task.type if task else None, "seed": seed, "vlm": vlm}
+
+
+def write_picture(run: EpisodeRun, log: EpisodeLog) -> None:
+    """The top-down picture beside the log, named in a ``picture`` record."""
+    from clue.episode_plot import save_episode_plot
+
+    log.assets.mkdir(parents=True, exist_ok=True)
+    save_episode_plot(run, log.assets / "topdown.png")
+    log.write({"type": "picture", "topdown": asset_name(log.path, "topdown.png")})

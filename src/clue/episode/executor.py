@@ -175,6 +175,7 @@ class Executor:
         g = ground(self.lmap, a.concept, self.robot_xy(), self.grounding,
                    avoid=self.builder.failed_spots)
         strong, weak = self.builder.apply_grounding(g, self.step)
+        self.rec.grounding(g)
         # what was already ruled out is said once, not offered again as a candidate
         done = [n for n in (*strong, *weak) if n in self.builder.ruled_out
                 or self.graph[n].status == "unreachable"]
@@ -233,6 +234,7 @@ class Executor:
         marker = project(frame, focus)
         reply = self.vlm.inspect(frame, marker, a.question)
         self.rec.vlm(reply.usage)
+        self.rec.inspection(frame, marker, a.question, reply)
         self.vlm_usage = reply.usage
         r = self.rec.result
         if a.object not in r.inspected:

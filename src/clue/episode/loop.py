@@ -30,6 +30,7 @@ from clue.policy.base import Policy, PolicyError, PolicyStep
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.observation import ActionOutcome, Observation
 from clue.robot.base import Robot
+from clue.viz.base import EpisodeView
 from clue.vlm.base import VLM
 
 
@@ -39,7 +40,8 @@ class Episode:
     def __init__(self, task: str, robot: Robot, lmap: LanguageMap, policy: Policy, vlm: VLM,
                  config: EpisodeConfig | None = None, log: EpisodeLog | None = None,
                  on_step: Callable[[StepRecord], None] | None = None,
-                 grounding: GroundingConfig | None = None) -> None:
+                 grounding: GroundingConfig | None = None,
+                 view: EpisodeView | None = None) -> None:
         self.task = task
         self.robot = robot
         self.lmap = lmap
@@ -47,7 +49,8 @@ class Episode:
         self.config = config or EpisodeConfig()
         self.graph = Graph()
         self.result = EpisodeResult(task=task, policy=policy.name)
-        self.recorder = StepRecorder(self.result, log, on_step)
+        self.view = view
+        self.recorder = StepRecorder(self.result, log, on_step, view)
         self.builder = GraphBuilder(self.graph, lmap, grounding,
                                     max_frontiers=self.config.max_frontiers,
                                     min_frontier_cells=self.config.min_frontier_cells)
@@ -64,6 +67,8 @@ class Episode:
         res, ex = self.result, self.executor
         self.policy.reset(self.task)
         self.recorder.start(budget=self.config.budget)
+        if self.view is not None:
+            self.view.start(self.task, self.builder)
         last: ActionOutcome | None = None
         if self.config.look_around_first:
             out = self.robot.look_around()

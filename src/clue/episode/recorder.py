@@ -3,18 +3,24 @@
 
 Every runner (CLUE's loop, the DAAAM-style baseline) records through
 :class:`StepRecorder`, so the log, the live trace and the benchmark's columns mean the
-same thing whichever method produced them.
+same thing whichever method produced them. It is also where a live viewer
+(:class:`~clue.viz.base.EpisodeView`) hears of frames, groundings and inspections.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from clue.episode_log import EpisodeLog
 from clue.llm.base import Usage
 from clue.types import Frame, Outcome
+
+if TYPE_CHECKING:
+    from clue.grounding import GroundingResult
+    from clue.viz.base import EpisodeView
+    from clue.vlm.base import Inspection
 
 
 @dataclass
@@ -34,6 +40,9 @@ class StepRecord:
     behaviour_s: float
     robot_xy: tuple[float, float]
     wall_s: float
+    # An inspect step's question, the VLM's reply, the marker and the camera image
+    # (a file name beside the log, when there is a log): what the report shows.
+    inspection: dict[str, Any] | None = None
 
 
 @dataclass
@@ -82,10 +91,13 @@ class StepRecorder:
     """Counts what an episode spends and writes each step as it completes."""
 
     def __init__(self, result: EpisodeResult, log: EpisodeLog | None = None,
-                 on_step: Callable[[StepRecord], None] | None = None) -> None:
+                 on_step: Callable[[StepRecord], None] | None = None,
+                 view: EpisodeView | None = None) -> None:
         self.result = result
         self.log = log
         self.on_step = on_step
+        self.view = view
+        self._inspection: dict[str, Any] | None = None  # of the step in progress
 
     def start(self, **fields: Any) -> None:
         if self.log:
@@ -117,12 +129,39 @@ class StepRecorder:
             xy = (round(float(f.cam_to_world[0, 3]), 2), round(float(f.cam_to_world[1, 3]), 2))
             if not self.result.trajectory or self.result.trajectory[-1] != xy:
                 self.result.trajectory.append(xy)
+        if self.view is not None and out.frames:
+            self.view.frames(out.frames)
         return out.frames
 
+    def grounding(self, result: GroundingResult) -> None:
+        if self.view is not None:
+            self.view.grounding(result)
+
+    def inspection(self, frame: Frame, marker: tuple[float, float] | None, question: str,
+                   reply: Inspection) -> None:
+        """What the VLM was shown and said, for the step in progress: the image, with
+        its marker drawn as the VLM saw it, goes beside the log."""
+        from clue.vlm.marker import draw_marker
+
+        info: dict[str, Any] = {"question": question, "reply": reply.text,
+                                "marker": list(marker) if marker is not None else None,
+                                "marker_on": reply.marker_on}
+        if self.log is not None:
+            rgb = draw_marker(frame.rgb, marker) if marker is not None else frame.rgb
+            info["image"] = self.log.save_image(
+                f"step{len(self.result.steps) + 1:02d}_inspect.png", rgb)
+        self._inspection = info
+        if self.view is not None:
+            self.view.inspection(frame, marker, question, reply)
+
     def step(self, rec: StepRecord) -> None:
+        if self._inspection is not None and rec.inspection is None:
+            rec.inspection, self._inspection = self._inspection, None
         self.result.steps.append(rec)
         if self.log:
             self.log.write({"type": "step", **asdict(rec)})
+        if self.view is not None:
+            self.view.step(rec)
         if self.on_step:
             self.on_step(rec)
 
