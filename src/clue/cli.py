@@ -17,6 +17,7 @@ from clue.world.scene import SceneError, builtin_scene_names, resolve_scene
 if TYPE_CHECKING:
     from clue.episode import StepRecord
     from clue.run import EpisodeRun
+    from clue.viz.base import EpisodeView
 
 app = typer.Typer(no_args_is_help=True, add_completion=False,
                   help="CLUE: closed-loop contextual uncertainty resolution.")
@@ -212,6 +213,15 @@ def run_cmd(
     budget: Annotated[int, typer.Option(min=1, help="action budget N")] = 20,
     log: Annotated[Path, typer.Option(help="directory for the JSONL episode log")] = Path("runs"),
     png: Annotated[Path | None, typer.Option(help="top-down picture of the episode")] = None,
+    rerun: Annotated[Path | None, typer.Option(
+        "--rerun", help="write a Rerun recording (.rrd) of the episode (needs clue[rerun])")
+    ] = None,
+    rerun_spawn: Annotated[bool, typer.Option(
+        "--rerun-spawn", help="stream the episode to a Rerun viewer it starts")] = False,
+    report: Annotated[Path | None, typer.Option(
+        help="write the episode's HTML report to this file")] = None,
+    quiet: Annotated[bool, typer.Option(
+        "--quiet", "-q", help="no live trace: only the summary at the end")] = False,
 ) -> None:
     """Hand the robot a task and watch it resolve it, step by step."""
     from clue.bench.tasks import load_tasks
@@ -228,36 +238,89 @@ def run_cmd(
         console.print("[yellow]policy: offline rule-based policy (no LLM); pass --llm to use "
                       "a model[/]")
     console.print(f"[bold]task:[/] {instruction}  [dim]({t.env if t else env})[/]")
+    view = _rerun_view(rerun, rerun_spawn)
     run = run_episode(instruction, env, llm=llm, vlm=vlm, budget=budget, task=t,
-                      log_path=log_path, on_step=_trace)
+                      log_path=log_path, on_step=None if quiet else _trace, view=view)
     _report(run)
     if png is not None:
         from clue.episode_plot import save_episode_plot
 
         save_episode_plot(run, png)
         console.print(f"picture -> [bold]{png}[/]")
+    if rerun is not None:
+        console.print(f"recording -> [bold]{rerun}[/] (open it with: rerun {rerun})")
+    if report is not None:
+        from clue.viz.report import write_report
+
+        console.print(f"report -> [bold]{write_report(log_path, report)}[/]")
+
+
+def _rerun_view(path: Path | None, spawn: bool) -> EpisodeView | None:
+    if path is None and not spawn:
+        return None
+    from clue.viz.base import rerun_episode_view
+
+    return rerun_episode_view(path, spawn=spawn)
 
 
 @app.command("demo")
 def demo_cmd(out: Annotated[Path, typer.Option(help="directory for the log and picture")] =
-             Path("demo")) -> None:
-    """Offline demo: "locate the barrel with the hazardous content" in the lab."""
+             Path("demo"),
+             quiet: Annotated[bool, typer.Option("--quiet", "-q", help="no live trace")] =
+             False) -> None:
+    """Offline demo: "locate the barrel with the hazardous content" in the lab. Writes
+    the log, the top-down picture, the HTML report and (with clue[rerun]) a recording."""
+    import shutil
+
     from clue.bench.tasks import load_tasks
-    from clue.episode_plot import save_episode_plot
+    from clue.episode_log import asset_dir
     from clue.run import run_episode
+    from clue.viz.base import ViewerError
+    from clue.viz.report import write_report
 
     t = load_tasks(["lab_hazardous_barrel"])[0]
     out.mkdir(parents=True, exist_ok=True)
+    log_path = out / "episode.jsonl"
+    log_path.unlink(missing_ok=True)  # logs append: a second demo must not mix two episodes
     console.print("[yellow]offline demo: rule-based policy and simulated VLM, no API key "
                   "needed[/]")
     console.print(f"[bold]task:[/] {t.instruction}  [dim]({t.env})[/]")
-    run = run_episode(t.instruction, t.env, task=t, log_path=out / "episode.jsonl",
-                      on_step=_trace)
+    try:
+        view = _rerun_view(out / "episode.rrd", spawn=False)
+    except ViewerError as e:  # the demo still runs without the optional viewer
+        console.print(f"[yellow]no recording: {e}[/]")
+        view = None
+    run = run_episode(t.instruction, t.env, task=t, log_path=log_path,
+                      on_step=None if quiet else _trace, view=view)
     _report(run)
-    save_episode_plot(run, out / "episode.png")
+    shutil.copyfile(asset_dir(log_path) / "topdown.png", out / "episode.png")
     console.print(f"picture -> [bold]{out / 'episode.png'}[/]")
+    console.print(f"report -> [bold]{write_report(log_path, out / 'report.html')}[/]")
+    if view is not None:
+        console.print(f"recording -> [bold]{out / 'episode.rrd'}[/]")
     if run.grade is None or not run.grade.success:
         raise typer.Exit(1)
+    if run.grade is None or not run.grade.success:
+        raise typer.Exit(1)
+
+
+@app.command("report")
+def report_cmd(
+    logs: Annotated[list[Path], typer.Argument(help="episode logs (JSONL), e.g. from clue run")],
+    out: Annotated[Path, typer.Option(help="directory for the HTML pages")] = Path("reports"),
+) -> None:
+    """One self-contained HTML page per episode log: task, outcome, metrics, top-down
+    picture, step timeline with camera images, folded prompts and replies."""
+    from clue.viz.report import write_report
+
+    for log in logs:
+        if not log.is_file():
+            raise typer.BadParameter(f"{log}: no such file", param_hint="LOGS")
+        try:
+            page = write_report(log, out / f"{log.stem}.html")
+        except ValueError as e:
+            raise typer.BadParameter(str(e), param_hint="LOGS") from None
+        console.print(f"{log} -> [bold]{page}[/]")
 
 
 def _log_path(directory: Path, stem: str) -> Path:
@@ -285,10 +348,11 @@ def main() -> None:
     from clue.llm.base import LLMError
     from clue.llm.factory import SpecError
     from clue.mapping.language_map import MapFileError
+    from clue.viz.base import ViewerError
 
     try:
         app()
-    except (SceneError, TaskError, MapFileError, SpecError, LLMError) as e:
+    except (SceneError, TaskError, MapFileError, SpecError, LLMError, ViewerError) as e:
         Console(stderr=True).print(f"[red]error:[/] {e}", highlight=False)
         sys.exit(2)
 

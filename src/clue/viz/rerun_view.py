@@ -1,0 +1,220 @@
+"""The Rerun backend: an episode, a map survey or a query as a Rerun recording.
+
+Importing this module imports ``rerun`` (the optional ``rerun-sdk``, ``pip install
+'clue[rerun]'``); :func:`open_recording` is the one way in and says how to install it
+when it is missing. Everything is on one timeline, ``step`` for an episode (``frame`` for
+a survey): step 0 is the look-around before the first action, and what step *i* did is
+logged at *i*. Entities (map frame, z up, metres):
+
+- ``world/camera`` (pose and pinhole) with ``rgb``, ``depth`` and ``instance`` images: the
+  last frame of each behaviour (all of them would make a recording of hundreds of MB);
+- ``world/map/voxels``: the voxel map, coloured by the last query's relevancy (grey before
+  any query); ``world/map/occupancy``: occupied cells; ``occupancy``: the grid as an image;
+- ``world/graph/{candidates,weak,viewpoints,frontiers,objects}``: labelled graph nodes;
+  ``world/graph/tour``: the suggested tour; ``world/robot/path``: where the robot went;
+- ``inspection/image``: what the VLM was shown, marker drawn; ``text/{action,hypothesis,
+  vlm_reply}``: the step as text.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import rerun as rr
+from numpy.typing import NDArray
+
+from clue.planning.grid import FREE, OCCUPIED, Grid2D
+
+if TYPE_CHECKING:
+    from clue.episode.recorder import StepRecord
+    from clue.grounding import GroundingResult
+    from clue.grounding.to_graph import GraphBuilder
+    from clue.mapping.language_map import LanguageMap
+    from clue.types import Frame
+    from clue.vlm.base import Inspection
+
+MAX_POINTS = 300_000  # voxels per logged map; more are subsampled (the viewer stays quick)
+ROLES: dict[str, tuple[str, tuple[int, int, int]]] = {  # graph role -> entity, colour
+    "candidate": ("candidates", (255, 140, 0)),
+    "weak_candidate": ("weak", (250, 210, 90)),
+    "viewpoint": ("viewpoints", (0, 150, 150)),
+    "frontier": ("frontiers", (170, 60, 200)),
+}
+
+
+def open_recording(name: str, path: Path | None = None, spawn: bool = False
+                   ) -> rr.RecordingStream:
+    """A recording stream writing to ``path`` and/or a spawned viewer."""
+    rec = rr.RecordingStream(f"clue_{name}")
+    if spawn:
+        rr.spawn(connect=False, recording=rec)
+    sinks: list[Any] = []
+    if path is not None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        sinks.append(rr.FileSink(str(path)))
+    if spawn:
+        sinks.append(rr.GrpcSink())
+    rec.set_sinks(*sinks)
+    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    return rec
+
+
+def relevancy_colors(conf: NDArray[np.floating] | None, n: int) -> NDArray[np.uint8]:
+    """(n, 3) colours: viridis of each voxel's relevancy; voxels the query did not score
+    (added since) and a map never queried are grey."""
+    from matplotlib import colormaps
+
+    out = np.full((n, 3), 150, np.uint8)
+    if conf is None or n == 0:
+        return out
+    m = min(n, len(conf))
+    c = np.clip(np.asarray(conf[:m], np.float64), 0.0, 1.0)
+    out[:m] = (colormaps["viridis"](c)[:, :3] * 255).astype(np.uint8)
+    return out
+
+
+def log_frame(rec: rr.RecordingStream, frame: Frame) -> None:
+    k = frame.intrinsics
+    rec.log("world/camera", rr.Transform3D(translation=frame.cam_to_world[:3, 3],
+                                           mat3x3=frame.cam_to_world[:3, :3]))
+    rec.log("world/camera", rr.Pinhole(
+        image_from_camera=np.array([[k.fx, 0, k.cx], [0, k.fy, k.cy], [0, 0, 1]]),
+        width=k.width, height=k.height, camera_xyz=rr.ViewCoordinates.RDF,
+        image_plane_distance=0.4))
+    rec.log("world/camera/rgb", rr.Image(frame.rgb).compress(jpeg_quality=85))
+    depth_mm = np.clip(frame.depth * 1000.0, 0, 65535).astype(np.uint16)
+    rec.log("world/camera/depth", rr.DepthImage(depth_mm, meter=1000.0))
+    if frame.instance is not None:  # the simulator's ids; -1 (nothing) becomes 0
+        rec.log("world/camera/instance",
+                rr.SegmentationImage(np.clip(frame.instance + 1, 0, 65535).astype(np.uint16)))
+
+
+def log_map(rec: rr.RecordingStream, lmap: LanguageMap,
+            relevancy: NDArray[np.floating] | None = None) -> None:
+    """The voxel map (coloured by ``relevancy``) and the occupancy grid."""
+    pts = lmap.voxels.centers()
+    colors = relevancy_colors(relevancy, len(pts))
+    if len(pts) > MAX_POINTS:
+        keep = np.linspace(0, len(pts) - 1, MAX_POINTS).astype(np.intp)
+        pts, colors = pts[keep], colors[keep]
+    rec.log("world/map/voxels", rr.Points3D(pts, colors=colors,
+                                            radii=lmap.config.voxel_size / 2))
+    log_grid(rec, lmap.grid())
+
+
+def log_grid(rec: rr.RecordingStream, grid: Grid2D) -> None:
+    ij = np.argwhere(grid.data == OCCUPIED)
+    xy = np.c_[grid.origin[0] + (ij[:, 1] + 0.5) * grid.resolution,
+               grid.origin[1] + (ij[:, 0] + 0.5) * grid.resolution]
+    rec.log("world/map/occupancy", rr.Points3D(np.c_[xy, np.full(len(xy), 0.02)],
+                                               colors=(60, 60, 60),
+                                               radii=grid.resolution / 2))
+    img = np.full((*grid.shape, 3), 185, np.uint8)  # unknown: grey
+    img[grid.data == FREE] = (244, 244, 240)
+    img[grid.data == OCCUPIED] = (58, 58, 58)
+    rec.log("occupancy", rr.Image(img[::-1]))  # row 0 is the grid's bottom (y = origin)
+
+
+def log_grounding(rec: rr.RecordingStream, g: GroundingResult) -> None:
+    """Candidates, weak matches, their viewpoints and the tour of one query."""
+    for entity, cands, color in (("candidates", g.candidates, (255, 140, 0)),
+                                 ("weak", g.weak, (250, 210, 90))):
+        rec.log(f"world/graph/{entity}", rr.Points3D(
+            [c.focus_xyz for c in cands] or np.zeros((0, 3)), colors=color, radii=0.12,
+            labels=[f"{c.name} {c.confidence:.2f}" for c in cands]))
+    vps = [c for c in [*g.candidates, *g.weak] if c.viewpoint_xy is not None]
+    rec.log("world/graph/viewpoints", rr.Points3D(
+        [(*c.viewpoint_xy, 0.1) for c in vps if c.viewpoint_xy] or np.zeros((0, 3)),
+        colors=(0, 150, 150), radii=0.1, labels=[c.viewpoint_name for c in vps]))
+    by_id = {c.id: c for c in g.candidates}
+    stops = [by_id[i].viewpoint_xy or by_id[i].focus_xy for i in g.tour_order if i in by_id]
+    rec.log("world/graph/tour", rr.LineStrips3D(
+        [[(*g.robot_xy, 0.1), *[(*s, 0.1) for s in stops]]] if stops else [],
+        colors=(230, 50, 50), radii=0.03))
+
+
+class RerunEpisodeView:
+    """:class:`~clue.viz.base.EpisodeView` that logs to a Rerun recording."""
+
+    def __init__(self, path: Path | None = None, spawn: bool = False) -> None:
+        self.rec = open_recording("episode", path, spawn)
+        self.builder: GraphBuilder | None = None
+        self.relevancy: NDArray[np.float32] | None = None
+        self.path: list[tuple[float, float, float]] = []
+        self.steps = 0
+        self.rec.set_time("step", sequence=0)
+
+    def start(self, task: str, builder: GraphBuilder) -> None:
+        self.builder = builder
+        self.rec.log("text/task", rr.TextDocument(task), static=True)
+
+    def frames(self, frames: Sequence[Frame]) -> None:
+        for f in frames:
+            p = f.cam_to_world[:3, 3]
+            self.path.append((float(p[0]), float(p[1]), 0.05))
+        log_frame(self.rec, frames[-1])
+
+    def grounding(self, result: GroundingResult) -> None:
+        self.relevancy = result.query.confidence if result.query is not None else None
+
+    def inspection(self, frame: Frame, marker: tuple[float, float] | None, question: str,
+                   reply: Inspection) -> None:
+        from clue.vlm.marker import draw_marker
+
+        rgb = draw_marker(frame.rgb, marker) if marker is not None else frame.rgb
+        self.rec.log("inspection/image", rr.Image(rgb).compress(jpeg_quality=90))
+        self.rec.log("text/vlm_reply", rr.TextDocument(
+            f"Q: {question}\nmarker: {marker} (on {reply.marker_on})\n\n{reply.text}"))
+
+    def step(self, record: StepRecord) -> None:
+        rec = self.rec
+        rec.set_time("step", sequence=record.step)
+        self.steps += 1
+        head = "REJECTED " if record.rejected else ""
+        rec.log("text/action", rr.TextDocument(f"{head}{record.action}\n\n{record.result}"))
+        rec.log("text/hypothesis", rr.TextDocument(
+            "```json\n" + json.dumps(record.hypothesis, indent=2) + "\n```",
+            media_type=rr.MediaType.MARKDOWN))
+        if self.path:
+            rec.log("world/robot/path", rr.LineStrips3D([self.path], colors=(220, 20, 60),
+                                                        radii=0.03))
+        x, y = record.robot_xy
+        rec.log("world/robot/position", rr.Points3D([(x, y, 0.1)], colors=(220, 20, 60),
+                                                    radii=0.18, labels=["robot"]))
+        if self.builder is not None:
+            log_map(rec, self.builder.lmap, self.relevancy)
+            self._graph(np.array([x, y]))
+        rec.set_time("step", sequence=record.step + 1)  # what comes next is the next step's
+
+    def _graph(self, robot_xy: NDArray[np.float64]) -> None:
+        assert self.builder is not None
+        graph = self.builder.graph
+        groups: dict[str, tuple[list[tuple[float, float, float]], list[str],
+                                tuple[int, int, int]]] = {
+            entity: ([], [], color) for entity, color in ROLES.values()}
+        groups["objects"] = ([], [], (70, 110, 220))
+        for n in graph:
+            if n.role == "person":
+                continue
+            entity = ROLES.get(n.role, ("objects" if n.kind == "object" else "", (0, 0, 0)))[0]
+            if not entity:
+                continue
+            z = n.focus[2] if n.focus is not None else 0.1
+            groups[entity][0].append((n.xy[0], n.xy[1], z))
+            groups[entity][1].append(f"{n.name} ({n.status})" if n.status else n.name)
+        for entity, (pts, labels, color) in groups.items():
+            self.rec.log(f"world/graph/{entity}", rr.Points3D(
+                pts or np.zeros((0, 3)), labels=labels, colors=color, radii=0.12))
+        legs = self.builder.tour(robot_xy)
+        stops = [graph[leg.node].xy for leg in legs if leg.node in graph]
+        self.rec.log("world/graph/tour", rr.LineStrips3D(
+            [[(robot_xy[0], robot_xy[1], 0.1), *[(s[0], s[1], 0.1) for s in stops]]]
+            if stops else [], colors=(230, 50, 50), radii=0.03))
+
+    def close(self) -> None:
+        self.rec.flush()
+        self.rec.disconnect()
