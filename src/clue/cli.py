@@ -136,16 +136,37 @@ def bench_grounding(
         help="a built-in environment or a scene file; repeat for several "
              "(default: lab, office, outdoor)")] = None,
     seed: Annotated[int, typer.Option(help="encoder noise seed")] = 0,
+    out: Annotated[Path | None, typer.Option(
+        help="directory for grounding.json and index.html (a figure per environment)")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
     """Do candidates stand for objects? Recall, purity, twins, viewpoints, focus, per scene."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
     from clue.bench.grounding import evaluate_grounding
 
     envs = env or ["lab", "office", "outdoor"]
     results: dict[str, dict[str, Any]] = {}
-    for e in envs:
-        r = evaluate_grounding(e, seed=seed)
-        results[str(r["scene"])] = r
+    names: dict[str, str] = {}
+    with Progress(TextColumn("[bold]grounding[/] {task.description}"), BarColumn(),
+                  MofNCompleteColumn(), console=Console(stderr=True), transient=True,
+                  disable=as_json) as bar:
+        job = bar.add_task("", total=len(envs))
+        for e in envs:
+            bar.update(job, description=e)
+            r = evaluate_grounding(e, seed=seed)
+            results[str(r["scene"])] = r
+            names[str(r["scene"])] = e
+            bar.advance(job)
+    if out is not None:
+        from clue.viz.bench_pages import grounding_index
+
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "grounding.json").write_text(json.dumps(results, indent=2) + "\n",
+                                            encoding="utf-8")
+        index = grounding_index(results, names, out)
+        if not as_json:
+            console.print(f"-> [bold]{out / 'grounding.json'}[/], [bold]{index}[/]")
     if as_json:
         print(json.dumps(results))
         return

@@ -160,6 +160,7 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
     n_cand = n_pure = n_vp = n_vp_ok = n_vp_missing = n_focus = n_focus_ok = 0
     confusions: Counter[str] = Counter()
     bad_views: list[str] = []
+    points: list[dict[str, Any]] = []  # every candidate's focus, for the index's figure
     t1 = time.perf_counter()
     for category in sorted(set(cats.values())):
         res = ground(lmap, category, start, cfg)
@@ -170,7 +171,10 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
             # A focus on a tarp lies inside the barrel's box too: the object of the
             # queried kind, if the focus is on one, is the one it means.
             on = sorted(on, key=lambda o: cats[o] != category)
-            if on and cats[on[0]] == category:
+            pure = bool(on) and cats[on[0]] == category
+            points.append({"xy": [round(cand.focus_xy[0], 2), round(cand.focus_xy[1], 2)],
+                           "category": category, "pure": pure})
+            if pure:
                 n_pure += 1
             else:
                 confusions[f"{category}->{cats[on[0]] if on else 'nothing'}"] += 1
@@ -219,6 +223,7 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
         "bad_views": bad_views[:10],
         "twin_objects": {o: n for o, n in per_object.items() if n > 1},
         "confusions": dict(confusions.most_common(8)),
+        "candidate_points": points,
     }
 
 

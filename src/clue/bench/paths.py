@@ -467,7 +467,7 @@ def paths_cmd(
     temperature: Annotated[float | None, typer.Option(
         help="LLM sampling temperature (server default if unset)")] = None,
     out: Annotated[Path | None, typer.Option(
-        help="directory for paths.json and paths.png")] = None,
+        help="directory for paths.json, paths.png and index.html")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print the JSON object")] = False,
 ) -> None:
     """§5.4: path length of TSP, heuristics and LLM orders relative to the optimal tour."""
@@ -502,9 +502,12 @@ def paths_cmd(
         console.print(f"[red]LLM failed:[/] {e}")
         raise typer.Exit(1) from None
     if out is not None:
+        from clue.viz.bench_pages import paths_index
+
         js, png = write_outputs(result, out)
+        index = paths_index(result, out)
         if not as_json:
-            console.print(f"-> [bold]{js}[/], [bold]{png}[/]")
+            console.print(f"-> [bold]{js}[/], [bold]{png}[/], [bold]{index}[/]")
     if as_json:
         print(json.dumps(result))
         return

@@ -340,8 +340,9 @@ def _agg_fields(columns: Sequence[str]) -> list[str]:
 
 
 def write_outputs(results: BenchResults, out_dir: Path) -> dict[str, Path]:
-    """``table1.md``, ``table2.md``, ``episodes.csv``, ``table1.csv``, ``table2.csv`` and
-    ``results.json`` in ``out_dir``; returns what was written, by name."""
+    """``table1.md``, ``table2.md``, ``episodes.csv``, ``table1.csv``, ``table2.csv``,
+    ``results.json`` and ``index.html`` (with ``reports/``, a page per episode) in
+    ``out_dir``; returns what was written, by name."""
     from clue.bench.harness import EpisodeRecord
 
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -374,6 +375,9 @@ def write_outputs(results: BenchResults, out_dir: Path) -> dict[str, Path]:
         "table2": agg2,
     }
     paths["results.json"].write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
+    from clue.viz.bench_pages import tasks_index
+
+    paths["index.html"] = tasks_index(results, out_dir)  # and the episode reports it links
     return paths
 
 

@@ -3,11 +3,25 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.console import Console
 from rich.table import Table
+
+if TYPE_CHECKING:
+    from clue.types import Outcome
+    from clue.viz.rerun_view import RerunRecording
+
+
+def _recording(name: str, path: Path | None, spawn: bool) -> RerunRecording | None:
+    if path is None and not spawn:
+        return None
+    from clue.viz.base import rerun_backend
+
+    rec: RerunRecording = rerun_backend().RerunRecording(name, path, spawn)
+    return rec
+
 
 map_app = typer.Typer(no_args_is_help=True,
                       help="Build and query language-embedded maps.")
@@ -24,8 +38,16 @@ def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene fi
               out: Annotated[Path, typer.Option(help="map file to write")] = Path("lab.map"),
               spacing: Annotated[float | None, typer.Option(
                   help="survey waypoint spacing in m (default: ~12 waypoints, >= 3 m)")] = None,
-              seed: Annotated[int, typer.Option(help="encoder noise seed")] = 0) -> None:
+              seed: Annotated[int, typer.Option(help="encoder noise seed")] = 0,
+              rerun: Annotated[Path | None, typer.Option(
+                  "--rerun", help="write a Rerun recording (.rrd) of the survey")] = None,
+              rerun_spawn: Annotated[bool, typer.Option(
+                  "--rerun-spawn", help="stream the survey to a Rerun viewer")] = False,
+              quiet: Annotated[bool, typer.Option("--quiet", "-q", help="no progress bar")] =
+              False) -> None:
     """Look around, then survey the free space (simulated robot, simulated encoder)."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
     from clue.mapping.encoders.sim import SimEncoder
     from clue.mapping.language_map import LanguageMap
     from clue.mapping.survey import survey
@@ -37,10 +59,28 @@ def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene fi
         scene = resolve_scene(env)
     except SceneError as e:
         raise _fail(str(e)) from None
-    with SimWorld(scene) as world:
+    rec = _recording("map", rerun, rerun_spawn)
+    with SimWorld(scene) as world, Progress(
+            TextColumn("[bold]survey"), BarColumn(), MofNCompleteColumn(),
+            TextColumn("waypoints, {task.fields[frames]} frames"),
+            console=Console(stderr=True), disable=quiet, transient=True) as bar:
         robot = SimRobot(world)
         lmap = LanguageMap(SimEncoder(world.truth, seed=seed))
-        stats = survey(robot, lmap, world.occupancy(), spacing=spacing)
+        job = bar.add_task("survey", total=None, frames=0)
+        n_frames = 0
+
+        def heard(outcome: Outcome, i: int, total: int) -> None:
+            nonlocal n_frames
+            n_frames += len(outcome.frames)
+            bar.update(job, completed=i, total=total, frames=n_frames)
+            if rec is not None and outcome.frames:
+                rec.set_time("frame", sequence=n_frames)
+                rec.log_frame(outcome.frames[-1])
+                rec.log_map(lmap)
+
+        stats = survey(robot, lmap, world.occupancy(), spacing=spacing, on_outcome=heard)
+    if rec is not None:
+        rec.close()
     lmap.save(out)
     console.print(f"{scene.name}: {stats.frames} frames from {stats.reached}/{stats.waypoints} "
                   f"waypoints ({stats.distance_m:.0f} m), {len(lmap.voxels)} voxels, "
@@ -53,7 +93,12 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
               png: Annotated[Path | None, typer.Option(help="top-down picture to write")] = None,
               robot: Annotated[str | None, typer.Option(
                   help="robot position X,Y (default: where the map's last frame was taken)")
-              ] = None) -> None:
+              ] = None,
+              rerun: Annotated[Path | None, typer.Option(
+                  "--rerun", help="write a Rerun recording (.rrd): the map coloured by "
+                                  "relevancy, candidates, viewpoints, tour")] = None,
+              rerun_spawn: Annotated[bool, typer.Option(
+                  "--rerun-spawn", help="show it in a Rerun viewer")] = False) -> None:
     """Ground a concept: candidates, viewpoints and the suggested tour."""
     import numpy as np
 
@@ -92,6 +137,13 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
                       f"({result.tour_length:.1f} m)")
     if result.broadened_hint:
         console.print(f"[yellow]hint:[/] {result.broadened_hint}")
+    rec = _recording("query", rerun, rerun_spawn)
+    if rec is not None:
+        rec.log_map(lmap, result.query.confidence if result.query is not None else None)
+        rec.log_grounding(result)
+        rec.close()
+        if rerun is not None:
+            console.print(f"recording -> [bold]{rerun}[/]")
     if png is not None:
         from clue.mapping.plot import save_grounding_png
 

@@ -8,6 +8,7 @@ benchmark), never hand-placed per scene.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,6 +20,7 @@ from clue.mapping.language_map import LanguageMap
 from clue.planning.grid import FREE, Grid2D
 from clue.planning.tour import plan_tour
 from clue.robot.base import Robot
+from clue.types import Outcome
 
 
 @dataclass(frozen=True)
@@ -64,17 +66,26 @@ def survey_waypoints(grid: Grid2D, start_xy: ArrayLike, spacing: float | None = 
 
 
 def survey(robot: Robot, lmap: LanguageMap, grid: Grid2D,
-           spacing: float | None = None) -> SurveyStats:
+           spacing: float | None = None,
+           on_outcome: Callable[[Outcome, int, int], None] | None = None) -> SurveyStats:
     """Look around, then visit every waypoint and look around there, fusing all frames
-    (those captured on the way too)."""
-    frames = lmap.add_outcome(robot.look_around())
+    (those captured on the way too). ``on_outcome(outcome, waypoint, waypoints)`` hears
+    of each behaviour once its frames are fused (a progress bar, a recording)."""
     wps = survey_waypoints(grid, robot.pose().xy, spacing)
+
+    def run(out: Outcome, i: int) -> int:
+        n = lmap.add_outcome(out)
+        if on_outcome is not None:
+            on_outcome(out, i, len(wps))
+        return n
+
+    frames = run(robot.look_around(), 0)
     reached, dist = 0, 0.0
-    for wp in wps:
+    for i, wp in enumerate(wps, 1):
         out = robot.goto(wp)
-        frames += lmap.add_outcome(out)
+        frames += run(out, i)
         if out.success:
             reached += 1
             dist += out.distance_m
-            frames += lmap.add_outcome(robot.look_around())
+            frames += run(robot.look_around(), i)
     return SurveyStats(len(wps), reached, frames, dist)

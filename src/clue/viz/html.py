@@ -122,7 +122,7 @@ def bar_chart(title: str, categories: Sequence[str], series: Mapping[str, Sequen
             v = series[name][i]
             if v is None:
                 continue
-            h = ph * min(v, top) / top
+            h = max(ph * min(v, top) / top, 1.5)  # a measured zero shows as a line
             x = x0 + j * bar
             parts.append(f'<rect x="{x:.1f}" y="{top_pad + ph - h:.1f}" width="{bar * 0.92:.1f}" '
                          f'height="{h:.1f}" fill="{PALETTE[j % len(PALETTE)]}">'

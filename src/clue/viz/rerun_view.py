@@ -1,10 +1,10 @@
 """The Rerun backend: an episode, a map survey or a query as a Rerun recording.
 
 Importing this module imports ``rerun`` (the optional ``rerun-sdk``, ``pip install
-'clue[rerun]'``); :func:`open_recording` is the one way in and says how to install it
-when it is missing. Everything is on one timeline, ``step`` for an episode (``frame`` for
-a survey): step 0 is the look-around before the first action, and what step *i* did is
-logged at *i*. Entities (map frame, z up, metres):
+'clue[rerun]'``), so it is imported only through :func:`clue.viz.base.rerun_backend`,
+which says how to install it when it is missing. Everything is on one timeline, ``step``
+for an episode (``frame`` for a survey): step 0 is the look-around before the first
+action, and what step *i* did is logged at *i*. Entities (map frame, z up, metres):
 
 - ``world/camera`` (pose and pinhole) with ``rgb``, ``depth`` and ``instance`` images: the
   last frame of each behaviour (all of them would make a recording of hundreds of MB);
@@ -46,23 +46,6 @@ ROLES: dict[str, tuple[str, tuple[int, int, int]]] = {  # graph role -> entity, 
 }
 
 
-def open_recording(name: str, path: Path | None = None, spawn: bool = False
-                   ) -> rr.RecordingStream:
-    """A recording stream writing to ``path`` and/or a spawned viewer."""
-    rec = rr.RecordingStream(f"clue_{name}")
-    if spawn:
-        rr.spawn(connect=False, recording=rec)
-    sinks: list[Any] = []
-    if path is not None:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        sinks.append(rr.FileSink(str(path)))
-    if spawn:
-        sinks.append(rr.GrpcSink())
-    rec.set_sinks(*sinks)
-    rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-    return rec
-
-
 def relevancy_colors(conf: NDArray[np.floating] | None, n: int) -> NDArray[np.uint8]:
     """(n, 3) colours: viridis of each voxel's relevancy; voxels the query did not score
     (added since) and a map never queried are grey."""
@@ -77,76 +60,104 @@ def relevancy_colors(conf: NDArray[np.floating] | None, n: int) -> NDArray[np.ui
     return out
 
 
-def log_frame(rec: rr.RecordingStream, frame: Frame) -> None:
-    k = frame.intrinsics
-    rec.log("world/camera", rr.Transform3D(translation=frame.cam_to_world[:3, 3],
-                                           mat3x3=frame.cam_to_world[:3, :3]))
-    rec.log("world/camera", rr.Pinhole(
-        image_from_camera=np.array([[k.fx, 0, k.cx], [0, k.fy, k.cy], [0, 0, 1]]),
-        width=k.width, height=k.height, camera_xyz=rr.ViewCoordinates.RDF,
-        image_plane_distance=0.4))
-    rec.log("world/camera/rgb", rr.Image(frame.rgb).compress(jpeg_quality=85))
-    depth_mm = np.clip(frame.depth * 1000.0, 0, 65535).astype(np.uint16)
-    rec.log("world/camera/depth", rr.DepthImage(depth_mm, meter=1000.0))
-    if frame.instance is not None:  # the simulator's ids; -1 (nothing) becomes 0
-        rec.log("world/camera/instance",
-                rr.SegmentationImage(np.clip(frame.instance + 1, 0, 65535).astype(np.uint16)))
+class RerunRecording:
+    """One Rerun recording (to a file and/or a spawned viewer) and how CLUE's things are
+    logged to it: frames, the map, the occupancy grid, a query's grounding."""
 
+    def __init__(self, name: str, path: Path | None = None, spawn: bool = False) -> None:
+        self.stream = rec = rr.RecordingStream(f"clue_{name}")
+        if spawn:
+            rr.spawn(connect=False, recording=rec)
+        sinks: list[Any] = []
+        if path is not None:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            sinks.append(rr.FileSink(str(path)))
+        if spawn:
+            sinks.append(rr.GrpcSink())
+        rec.set_sinks(*sinks)
+        rec.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
 
-def log_map(rec: rr.RecordingStream, lmap: LanguageMap,
-            relevancy: NDArray[np.floating] | None = None) -> None:
-    """The voxel map (coloured by ``relevancy``) and the occupancy grid."""
-    pts = lmap.voxels.centers()
-    colors = relevancy_colors(relevancy, len(pts))
-    if len(pts) > MAX_POINTS:
-        keep = np.linspace(0, len(pts) - 1, MAX_POINTS).astype(np.intp)
-        pts, colors = pts[keep], colors[keep]
-    rec.log("world/map/voxels", rr.Points3D(pts, colors=colors,
-                                            radii=lmap.config.voxel_size / 2))
-    log_grid(rec, lmap.grid())
+    def set_time(self, timeline: str, sequence: int) -> None:
+        self.stream.set_time(timeline, sequence=sequence)
 
+    def log(self, entity: str, what: Any, static: bool = False) -> None:
+        self.stream.log(entity, what, static=static)
 
-def log_grid(rec: rr.RecordingStream, grid: Grid2D) -> None:
-    ij = np.argwhere(grid.data == OCCUPIED)
-    xy = np.c_[grid.origin[0] + (ij[:, 1] + 0.5) * grid.resolution,
-               grid.origin[1] + (ij[:, 0] + 0.5) * grid.resolution]
-    rec.log("world/map/occupancy", rr.Points3D(np.c_[xy, np.full(len(xy), 0.02)],
-                                               colors=(60, 60, 60),
-                                               radii=grid.resolution / 2))
-    img = np.full((*grid.shape, 3), 185, np.uint8)  # unknown: grey
-    img[grid.data == FREE] = (244, 244, 240)
-    img[grid.data == OCCUPIED] = (58, 58, 58)
-    rec.log("occupancy", rr.Image(img[::-1]))  # row 0 is the grid's bottom (y = origin)
+    def log_frame(self, frame: Frame) -> None:
+        """The camera's pose and pinhole, and its RGB, depth and instance images."""
+        k, pose = frame.intrinsics, frame.cam_to_world
+        self.log("world/camera", rr.Transform3D(translation=pose[:3, 3], mat3x3=pose[:3, :3]))
+        self.log("world/camera", rr.Pinhole(
+            image_from_camera=np.array([[k.fx, 0, k.cx], [0, k.fy, k.cy], [0, 0, 1]]),
+            width=k.width, height=k.height, camera_xyz=rr.ViewCoordinates.RDF,
+            image_plane_distance=0.4))
+        self.log("world/camera/rgb", rr.Image(frame.rgb).compress(jpeg_quality=85))
+        # millimetres in uint16: half the bytes of float32, finer than the map's voxels
+        depth_mm = np.clip(frame.depth * 1000.0, 0, 65535).astype(np.uint16)
+        self.log("world/camera/depth", rr.DepthImage(depth_mm, meter=1000.0))
+        if frame.instance is not None:  # the simulator's ids; -1 (nothing) becomes 0
+            ids = np.clip(frame.instance + 1, 0, 65535).astype(np.uint16)
+            self.log("world/camera/instance", rr.SegmentationImage(ids))
 
+    def log_map(self, lmap: LanguageMap, relevancy: NDArray[np.floating] | None = None
+                ) -> None:
+        """The voxel map (coloured by ``relevancy``) and the occupancy grid."""
+        pts = lmap.voxels.centers()
+        colors = relevancy_colors(relevancy, len(pts))
+        if len(pts) > MAX_POINTS:
+            keep = np.linspace(0, len(pts) - 1, MAX_POINTS).astype(np.intp)
+            pts, colors = pts[keep], colors[keep]
+        self.log("world/map/voxels", rr.Points3D(pts, colors=colors,
+                                                 radii=lmap.config.voxel_size / 2))
+        self.log_grid(lmap.grid())
 
-def log_grounding(rec: rr.RecordingStream, g: GroundingResult) -> None:
-    """Candidates, weak matches, their viewpoints and the tour of one query."""
-    for entity, cands, color in (("candidates", g.candidates, (255, 140, 0)),
-                                 ("weak", g.weak, (250, 210, 90))):
-        rec.log(f"world/graph/{entity}", rr.Points3D(
-            [c.focus_xyz for c in cands] or np.zeros((0, 3)), colors=color, radii=0.12,
-            labels=[f"{c.name} {c.confidence:.2f}" for c in cands]))
-    vps = [c for c in [*g.candidates, *g.weak] if c.viewpoint_xy is not None]
-    rec.log("world/graph/viewpoints", rr.Points3D(
-        [(*c.viewpoint_xy, 0.1) for c in vps if c.viewpoint_xy] or np.zeros((0, 3)),
-        colors=(0, 150, 150), radii=0.1, labels=[c.viewpoint_name for c in vps]))
-    by_id = {c.id: c for c in g.candidates}
-    stops = [by_id[i].viewpoint_xy or by_id[i].focus_xy for i in g.tour_order if i in by_id]
-    rec.log("world/graph/tour", rr.LineStrips3D(
-        [[(*g.robot_xy, 0.1), *[(*s, 0.1) for s in stops]]] if stops else [],
-        colors=(230, 50, 50), radii=0.03))
+    def log_grid(self, grid: Grid2D) -> None:
+        """Occupied cells in 3D, and the whole grid as a 2D image."""
+        ij = np.argwhere(grid.data == OCCUPIED)
+        xy = np.c_[grid.origin[0] + (ij[:, 1] + 0.5) * grid.resolution,
+                   grid.origin[1] + (ij[:, 0] + 0.5) * grid.resolution]
+        self.log("world/map/occupancy", rr.Points3D(
+            np.c_[xy, np.full(len(xy), 0.02)], colors=(60, 60, 60), radii=grid.resolution / 2))
+        img = np.full((*grid.shape, 3), 185, np.uint8)  # unknown: grey
+        img[grid.data == FREE] = (244, 244, 240)
+        img[grid.data == OCCUPIED] = (58, 58, 58)
+        self.log("occupancy", rr.Image(img[::-1]))  # row 0 is the grid's bottom (y = origin)
+
+    def log_grounding(self, g: GroundingResult) -> None:
+        """Candidates, weak matches, their viewpoints and the tour of one query."""
+        for entity, cands, color in (("candidates", g.candidates, ROLES["candidate"][1]),
+                                     ("weak", g.weak, ROLES["weak_candidate"][1])):
+            self.log(f"world/graph/{entity}", rr.Points3D(
+                [c.focus_xyz for c in cands] or np.zeros((0, 3)), colors=color, radii=0.12,
+                labels=[f"{c.name} {c.confidence:.2f}" for c in cands]))
+        vps = [(c.viewpoint_name, c.viewpoint_xy) for c in [*g.candidates, *g.weak]
+               if c.viewpoint_xy is not None]
+        self.log("world/graph/viewpoints", rr.Points3D(
+            [(xy[0], xy[1], 0.1) for _, xy in vps] or np.zeros((0, 3)),
+            colors=ROLES["viewpoint"][1], radii=0.1, labels=[n for n, _ in vps]))
+        by_id = {c.id: c for c in g.candidates}
+        stops = [by_id[i].viewpoint_xy or by_id[i].focus_xy for i in g.tour_order if i in by_id]
+        self.log_tour(g.robot_xy, stops)
+
+    def log_tour(self, start: Sequence[float], stops: Sequence[Sequence[float]]) -> None:
+        line = [(start[0], start[1], 0.1), *[(s[0], s[1], 0.1) for s in stops]]
+        self.log("world/graph/tour", rr.LineStrips3D([line] if stops else [],
+                                                     colors=(230, 50, 50), radii=0.03))
+
+    def close(self) -> None:
+        self.stream.flush()
+        self.stream.disconnect()
 
 
 class RerunEpisodeView:
     """:class:`~clue.viz.base.EpisodeView` that logs to a Rerun recording."""
 
     def __init__(self, path: Path | None = None, spawn: bool = False) -> None:
-        self.rec = open_recording("episode", path, spawn)
+        self.rec = RerunRecording("episode", path, spawn)
         self.builder: GraphBuilder | None = None
         self.relevancy: NDArray[np.float32] | None = None
         self.path: list[tuple[float, float, float]] = []
-        self.steps = 0
-        self.rec.set_time("step", sequence=0)
+        self.rec.set_time("step", 0)
 
     def start(self, task: str, builder: GraphBuilder) -> None:
         self.builder = builder
@@ -156,7 +167,7 @@ class RerunEpisodeView:
         for f in frames:
             p = f.cam_to_world[:3, 3]
             self.path.append((float(p[0]), float(p[1]), 0.05))
-        log_frame(self.rec, frames[-1])
+        self.rec.log_frame(frames[-1])
 
     def grounding(self, result: GroundingResult) -> None:
         self.relevancy = result.query.confidence if result.query is not None else None
@@ -172,8 +183,7 @@ class RerunEpisodeView:
 
     def step(self, record: StepRecord) -> None:
         rec = self.rec
-        rec.set_time("step", sequence=record.step)
-        self.steps += 1
+        rec.set_time("step", record.step)
         head = "REJECTED " if record.rejected else ""
         rec.log("text/action", rr.TextDocument(f"{head}{record.action}\n\n{record.result}"))
         rec.log("text/hypothesis", rr.TextDocument(
@@ -186,9 +196,9 @@ class RerunEpisodeView:
         rec.log("world/robot/position", rr.Points3D([(x, y, 0.1)], colors=(220, 20, 60),
                                                     radii=0.18, labels=["robot"]))
         if self.builder is not None:
-            log_map(rec, self.builder.lmap, self.relevancy)
+            rec.log_map(self.builder.lmap, self.relevancy)
             self._graph(np.array([x, y]))
-        rec.set_time("step", sequence=record.step + 1)  # what comes next is the next step's
+        rec.set_time("step", record.step + 1)  # what comes next is the next step's
 
     def _graph(self, robot_xy: NDArray[np.float64]) -> None:
         assert self.builder is not None
@@ -210,11 +220,8 @@ class RerunEpisodeView:
             self.rec.log(f"world/graph/{entity}", rr.Points3D(
                 pts or np.zeros((0, 3)), labels=labels, colors=color, radii=0.12))
         legs = self.builder.tour(robot_xy)
-        stops = [graph[leg.node].xy for leg in legs if leg.node in graph]
-        self.rec.log("world/graph/tour", rr.LineStrips3D(
-            [[(robot_xy[0], robot_xy[1], 0.1), *[(s[0], s[1], 0.1) for s in stops]]]
-            if stops else [], colors=(230, 50, 50), radii=0.03))
+        self.rec.log_tour((float(robot_xy[0]), float(robot_xy[1])),
+                          [graph[leg.node].xy for leg in legs if leg.node in graph])
 
     def close(self) -> None:
-        self.rec.flush()
-        self.rec.disconnect()
+        self.rec.close()
