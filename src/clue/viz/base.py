@@ -51,14 +51,15 @@ class ViewerError(RuntimeError):
 def rerun_backend() -> ModuleType:
     """:mod:`clue.viz.rerun_view`, imported now (it imports ``rerun``), or a
     :class:`ViewerError` saying how to install the optional ``rerun-sdk``."""
+    import importlib
+
     try:
-        from clue.viz import rerun_view
+        return importlib.import_module("clue.viz.rerun_view")
     except ImportError as e:
         if (e.name or "").split(".")[0] in ("rerun", "rerun_bindings"):
             raise ViewerError("--rerun needs the optional rerun-sdk: "
                               "pip install 'clue[rerun]'") from None
         raise
-    return rerun_view
 
 
 def rerun_episode_view(path: Path | None, spawn: bool = False) -> EpisodeView:

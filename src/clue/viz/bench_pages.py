@@ -79,8 +79,8 @@ def tasks_index(results: BenchResults, out_dir: Path) -> Path:
             ("Table 2: map retrieval (lab tasks)", agg2, TABLE2_COLUMNS,
              table2_caption(agg2, results.llm, results.vlm, budget))):
         body.append(f"<h2>{esc(title)}</h2>")
-        if not agg:
-            body.append('<p class="sub">no episodes of these methods</p>')
+        if not any(e["episodes"] for e in agg.values()):
+            body.append('<p class="sub">no episodes of these methods (on these tasks)</p>')
             continue
         body.append(table(["Method", *(_header(c) for c in cols)],
                           table_cells(agg, cols, rows)))
@@ -194,7 +194,7 @@ def grounding_index(results: dict[str, dict[str, Any]], envs: dict[str, str],
                     out_dir: Path) -> Path:
     """``index.html`` of ``clue bench grounding``; ``envs`` maps each result's scene name
     to the environment argument it was run with (a name or a scene file)."""
-    rows = [[name, *(esc(r.get(k)) for k in GROUNDING_KEYS),
+    rows = [[name, *("–" if r.get(k) is None else esc(r[k]) for k in GROUNDING_KEYS),
              esc(", ".join(map(str, r.get("missed", []))) or "-")]
             for name, r in results.items()]
     body = ["<h1>CLUE benchmark: grounding</h1>",

@@ -79,11 +79,13 @@ def img_figure(fig: Any, alt: str, dpi: int = 110) -> str:
     return f'<img src="{data_uri(buf.getvalue())}" alt="{esc(alt)}">'
 
 
-def table(head: Sequence[str], rows: Sequence[Sequence[str]], numeric_from: int = 1,
+def table(head: Sequence[str] | None, rows: Sequence[Sequence[str]], numeric_from: int = 1,
           raw: bool = False) -> str:
-    """A table; cells from column ``numeric_from`` on are right-aligned. ``raw`` cells
-    are HTML already (links), else they are escaped."""
-    out = ["<table><tr>", *(f"<th>{esc(h)}</th>" for h in head), "</tr>"]
+    """A table (``head`` None: no header row); cells from column ``numeric_from`` on are
+    right-aligned. ``raw`` cells are HTML already (links), else they are escaped."""
+    out = ["<table>"]
+    if head is not None:
+        out += ["<tr>", *(f"<th>{esc(h)}</th>" for h in head), "</tr>"]
     for r in rows:
         out.append("<tr>")
         for i, c in enumerate(r):

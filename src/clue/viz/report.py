@@ -197,7 +197,7 @@ def render_report(path: str | Path) -> str:
            f'<div class="card"><span class="{cls}">{esc(head)}</span> — {esc(why)}</div>']
     cols = ['<div><h2>Metrics</h2>']
     if data.end is not None:
-        cols.append(table(["", ""], metrics_rows(data.end), numeric_from=9))
+        cols.append(table(None, metrics_rows(data.end), numeric_from=2))
     else:
         cols.append('<p class="sub">no end record: no totals</p>')
     cols.append(_cost_charts(data.steps))
