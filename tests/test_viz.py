@@ -68,9 +68,10 @@ def _inspects(run: EpisodeRun) -> list[int]:
 def test_log_carries_what_the_report_needs(episode) -> None:
     run, log, _ = episode
     records = read_log(log)
-    setup = records[0]
-    assert setup["type"] == "setup" and setup["env"] == "tiny"
-    assert setup["task_id"] == "tiny_acid_barrel" and setup["task_type"] == "occlusion"
+    start = records[0]
+    assert start["type"] == "start" and start["env"] == "tiny" and start["budget"] == 20
+    assert start["task_id"] == "tiny_acid_barrel" and start["task_type"] == "occlusion"
+    assert [r["type"] for r in records[-3:]] == ["end", "picture", "grade"]
     pictures = [r for r in records if r["type"] == "picture"]
     assert len(pictures) == 1 and (log.parent / pictures[0]["topdown"]).is_file()
     steps = [r for r in records if r["type"] == "step"]
@@ -250,3 +251,38 @@ def test_rerun_loads_only_when_asked(monkeypatch) -> None:
     monkeypatch.setitem(sys.modules, "rerun", None)  # as if not installed
     with pytest.raises(ViewerError, match=r"pip install 'clue\[rerun\]'"):
         rerun_episode_view(Path("x.rrd"))
+
+
+def test_spawning_a_viewer_without_a_display_is_a_clear_error(monkeypatch) -> None:
+    pytest.importorskip("rerun")
+    from clue.viz.base import ViewerError
+    from clue.viz.rerun_view import RerunRecording
+
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    if not sys.platform.startswith("linux"):
+        pytest.skip("the display check is for Linux")
+    with pytest.raises(ViewerError, match="needs a display"):
+        RerunRecording("episode", None, spawn=True)
+
+
+@pytest.mark.slow
+def test_quiet_turns_the_live_trace_off(episode, monkeypatch, tmp_path) -> None:
+    import clue.run
+    from clue.cli import app
+
+    run, _, _ = episode
+
+    def replay(*args: object, on_step=None, **kw: object) -> EpisodeRun:
+        for s in run.result.steps:
+            if on_step is not None:
+                on_step(s)
+        return run
+
+    monkeypatch.setattr(clue.run, "run_episode", replay)
+    args = ["run", "find the acid", "--log", str(tmp_path)]
+    loud = CliRunner().invoke(app, args)
+    quiet = CliRunner().invoke(app, [*args, "--quiet"])
+    assert loud.exit_code == quiet.exit_code == 0, loud.output + quiet.output
+    assert "step 1" in loud.output and "step 1" not in quiet.output
+    assert "actions" in quiet.output  # the summary is still printed

@@ -40,8 +40,11 @@ def scrub(value: Any, secrets: list[str] | None = None) -> Any:
 class EpisodeLog:
     """Append-only JSONL writer. Use as a context manager or call :meth:`close`."""
 
-    def __init__(self, path: str | Path) -> None:
+    def __init__(self, path: str | Path, setup: dict[str, Any] | None = None) -> None:
         self.path = Path(path)
+        # What the runner knows of the episode (environment, task id, seed...): the
+        # recorder adds it to the log's first record, ``start``.
+        self.setup: dict[str, Any] = dict(setup or {})
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._f: TextIO | None = self.path.open("a", encoding="utf-8")
         self._secrets = _secrets()

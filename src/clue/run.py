@@ -86,10 +86,9 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
         robot = SimRobot(world, start=robot_start)
         lmap = sim_language_map(world, seed=seed)
         vlm_backend = make_vlm(vlm, truth=world.truth)
-        log = EpisodeLog(log_path) if log_path is not None else None
+        log = EpisodeLog(log_path, setup_fields(scene, task, seed, vlm)) \
+            if log_path is not None else None
         try:
-            if log is not None:
-                log.write(setup_record(scene, task, seed, vlm))
             episode = Episode(instruction, robot, lmap, policy, vlm_backend,
                               EpisodeConfig(budget=budget), log=log, on_step=on_step,
                               view=view)
@@ -99,13 +98,13 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
                 start = robot_start.x, robot_start.y  # where the person waits
                 g = grade(task, world.truth, result.answered, result.answer_points,
                           person_xy=start)
-                if log is not None:
-                    log.write({"type": "grade", "success": g.success, "reason": g.reason,
-                               "resolved": g.resolved})
             run = EpisodeRun(result=result, grade=g, scene=scene, grid=lmap.grid(),
                              log_path=log_path)
             if log is not None:
                 write_picture(run, log)
+                if g is not None:  # the grade stays the log's last line
+                    log.write({"type": "grade", "success": g.success, "reason": g.reason,
+                               "resolved": g.resolved})
         finally:
             if log is not None:
                 log.close()
@@ -114,9 +113,9 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
         return run
 
 
-def setup_record(scene: Scene, task: Task | None, seed: int, vlm: str) -> dict[str, object]:
-    """The log's first line: what the episode was run on (the report's header)."""
-    return {"type": "setup", "env": scene.name, "task_id": task.id if task else None,
+def setup_fields(scene: Scene, task: Task | None, seed: int, vlm: str) -> dict[str, object]:
+    """What the episode was run on, for the log's ``start`` record (the report's header)."""
+    return {"env": scene.name, "task_id": task.id if task else None,
             "task_type": task.type if task else None, "seed": seed, "vlm": vlm}
 
 

@@ -33,7 +33,7 @@ from clue.mapping.frontiers import find_frontiers
 from clue.policy.llm_policy import extract_json
 from clue.policy.rule import read_task, similarity
 from clue.robot.sim import SimRobot
-from clue.run import EpisodeRun, setup_record, sim_language_map, write_picture
+from clue.run import EpisodeRun, setup_fields, sim_language_map, write_picture
 from clue.types import Frame, Outcome
 from clue.vlm.base import VLM
 from clue.vlm.sim import pixel_on
@@ -112,9 +112,8 @@ def run_daaam(task: Task, *, llm: LLM | None, vlm: VLM | str = "sim",
     scene = task.scene()
     res = EpisodeResult(task=task.instruction, policy="daaam" if llm is None
                         else f"daaam:{llm.name}")
-    log = EpisodeLog(log_path) if log_path is not None else None
-    if log is not None:
-        log.write(setup_record(scene, task, seed, vlm if isinstance(vlm, str) else vlm.name))
+    setup = setup_fields(scene, task, seed, vlm if isinstance(vlm, str) else vlm.name)
+    log = EpisodeLog(log_path, setup) if log_path is not None else None
     rec = StepRecorder(res, log)  # the same records and totals as CLUE's own episodes
     rec.start(budget=max_moves)
     with SimWorld(scene) as world:
@@ -184,9 +183,9 @@ def run_daaam(task: Task, *, llm: LLM | None, vlm: VLM | str = "sim",
                   person_xy=(start.x, start.y))
         run = EpisodeRun(result=res, grade=g, scene=scene, grid=lmap.grid(), log_path=log_path)
         if log is not None:
+            write_picture(run, log)
             log.write({"type": "grade", "success": g.success, "reason": g.reason,
                        "resolved": g.resolved})
-            write_picture(run, log)
             log.close()
         return run
 

@@ -102,7 +102,7 @@ class StepRecorder:
     def start(self, **fields: Any) -> None:
         if self.log:
             self.log.write({"type": "start", "task": self.result.task,
-                            "policy": self.result.policy, **fields})
+                            "policy": self.result.policy, **self.log.setup, **fields})
 
     def llm(self, usage: Usage, calls: int) -> None:
         r = self.result

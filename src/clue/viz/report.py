@@ -31,8 +31,7 @@ class EpisodeLogData:
     """The records of one episode log, by type."""
 
     path: Path
-    setup: dict[str, Any] = field(default_factory=dict)
-    start: dict[str, Any] = field(default_factory=dict)
+    start: dict[str, Any] = field(default_factory=dict)  # task, policy, budget, env, seed...
     steps: list[dict[str, Any]] = field(default_factory=list)
     end: dict[str, Any] | None = None
     grade: dict[str, Any] | None = None
@@ -43,9 +42,7 @@ class EpisodeLogData:
         data = cls(Path(path))
         for r in read_log(path):
             kind = r.get("type")
-            if kind == "setup":
-                data.setup = r
-            elif kind == "start":
+            if kind == "start":
                 data.start = r
             elif kind == "step":
                 data.steps.append(r)
@@ -185,7 +182,7 @@ def render_report(path: str | Path) -> str:
     data = EpisodeLogData.read(path)
     head, why, ok = outcome(data)
     cls = "ok" if ok else "bad" if ok is False or head == "incomplete" else ""
-    setup = data.setup
+    setup = data.start
     bits = [f"policy <b>{esc(data.start.get('policy', '?'))}</b>"]
     for key, label in (("env", "environment"), ("task_id", "task"), ("task_type", "type"),
                        ("seed", "seed"), ("vlm", "VLM")):

@@ -19,6 +19,8 @@ action, and what step *i* did is logged at *i*. Entities (map frame, z up, metre
 from __future__ import annotations
 
 import json
+import os
+import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -28,6 +30,7 @@ import rerun as rr
 from numpy.typing import NDArray
 
 from clue.planning.grid import FREE, OCCUPIED, Grid2D
+from clue.viz.base import ViewerError
 
 if TYPE_CHECKING:
     from clue.episode.recorder import StepRecord
@@ -65,6 +68,12 @@ class RerunRecording:
     logged to it: frames, the map, the occupancy grid, a query's grounding."""
 
     def __init__(self, name: str, path: Path | None = None, spawn: bool = False) -> None:
+        if spawn and sys.platform.startswith("linux") and not (
+                os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            # The viewer would fail to open a window, and every log call would wait on it.
+            raise ViewerError("--rerun-spawn needs a display (DISPLAY or WAYLAND_DISPLAY is "
+                              "not set); record with --rerun FILE.rrd and open it with "
+                              "`rerun FILE.rrd` where there is one")
         self.stream = rec = rr.RecordingStream(f"clue_{name}")
         if spawn:
             rr.spawn(connect=False, recording=rec)
@@ -145,7 +154,10 @@ class RerunRecording:
                                                      colors=(230, 50, 50), radii=0.03))
 
     def close(self) -> None:
-        self.stream.flush()
+        try:
+            self.stream.flush(timeout_sec=10.0)
+        except RuntimeError as e:  # a viewer closed mid-run: the episode is not lost for it
+            print(f"warning: rerun: {e}", file=sys.stderr)
         self.stream.disconnect()
 
 
