@@ -286,3 +286,42 @@ def test_quiet_turns_the_live_trace_off(episode, monkeypatch, tmp_path) -> None:
     assert loud.exit_code == quiet.exit_code == 0, loud.output + quiet.output
     assert "step 1" in loud.output and "step 1" not in quiet.output
     assert "actions" in quiet.output  # the summary is still printed
+
+
+@pytest.mark.slow
+def test_query_recording_has_candidates_viewpoints_tour_and_relevancy(tmp_path) -> None:
+    """What ``clue map query --rerun`` writes, on a map of one look around the tiny room."""
+    rr = pytest.importorskip("rerun")
+    from clue.grounding import ground
+    from clue.robot.sim import SimRobot
+    from clue.run import sim_language_map
+    from clue.viz.rerun_view import RerunRecording
+    from clue.world.scene import load_scene
+    from clue.world.sim import SimWorld
+
+    with SimWorld(load_scene(DATA / "tiny.yaml")) as world:
+        robot = SimRobot(world)
+        lmap = sim_language_map(world)
+        lmap.add_outcome(robot.look_around())
+        g = ground(lmap, "barrel", robot.pose().xy)
+    assert g.candidates and g.query is not None
+    rec = RerunRecording("query", tmp_path / "q.rrd")
+    rec.log_map(lmap, g.query.confidence)
+    rec.log_grounding(g)
+    rec.close()
+    got: dict[str, dict[str, list]] = {}
+    for chunk in rr.chunk.RrdReader(tmp_path / "q.rrd").stream():
+        batch = chunk.to_record_batch()
+        got[chunk.entity_path.lstrip("/")] = {n.split(":")[-1]: batch.column(n)[0].as_py()
+                                              for n in batch.schema.names if ":" in n}
+    labels = got["world/graph/candidates"]["labels"]
+    assert labels == [f"{c.name} {c.confidence:.2f}" for c in g.candidates]
+    n_vp = sum(c.viewpoint_xy is not None for c in [*g.candidates, *g.weak])
+    assert len(got["world/graph/viewpoints"]["positions"]) == n_vp
+    assert len(got["world/graph/tour"]["strips"][0]) == len(g.tour_order) + 1  # from the robot
+    colors = np.array(got["world/map/voxels"]["colors"], np.uint32)
+    assert len(colors) == len(lmap.voxels) and len(np.unique(colors)) > 10  # a colour ramp
+    # the candidates' voxels are the most relevant: brighter (viridis yellow) than the rest
+    best = g.candidates[0].rows
+    green = (colors >> 16) & 255
+    assert green[best].mean() > green.mean() + 40

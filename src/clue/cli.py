@@ -321,8 +321,6 @@ def demo_cmd(out: Annotated[Path, typer.Option(help="directory for the log and p
         console.print(f"recording -> [bold]{out / 'episode.rrd'}[/]")
     if run.grade is None or not run.grade.success:
         raise typer.Exit(1)
-    if run.grade is None or not run.grade.success:
-        raise typer.Exit(1)
 
 
 @app.command("report")
