@@ -187,13 +187,20 @@ def test_paths_and_grounding_indexes_in_chromium(tmp_path) -> None:
 def test_report_of_a_log_cut_short_says_so(tmp_path) -> None:
     log = tmp_path / "cut.jsonl"
     step = {"type": "step", "step": 1, "observation": "o", "action": 'query("mug")',
-            "rejected": False, "result": "found 1", "hypothesis": {}, "prompt": [],
-            "reply": "", "notes": [], "llm_calls": 0, "llm_usage": {}, "vlm_usage": None,
-            "behaviour_s": 0.0, "robot_xy": [0, 0], "wall_s": 0.1}
+            "rejected": False, "result": "found 1", "hypothesis": {},
+            "prompt": [{"role": "system", "content": "You are <CLUE>."},
+                       {"role": "user", "content": "## Task\nfind the mug"}],
+            "reply": '{"action": "query(mug)"}', "notes": [], "llm_calls": 1,
+            "llm_usage": {"prompt_tokens": 120, "completion_tokens": 30, "latency_s": 1.5},
+            "vlm_usage": None, "behaviour_s": 0.0, "robot_xy": [0, 0], "wall_s": 0.1}
     log.write_text(json.dumps({"type": "start", "task": "find the mug", "policy": "rule"})
                    + "\n" + json.dumps(step) + "\n" + '{"type": "st')  # torn last line
     html = render_report(log)
     assert "incomplete" in html and "1 steps were recorded" in html and "query(&quot;mug" in html
+    # the LLM call, folded: its prompt (escaped) and reply, and what it cost
+    assert "<summary>LLM prompt (2 messages)</summary>" in html
+    assert "You are &lt;CLUE&gt;." in html and "{&quot;action&quot;: &quot;query(mug)" in html
+    assert "LLM 1 call(s), 150 tok" in html and "model 1.5 s" in html
     assert EpisodeLogData.read(log).end is None
     (tmp_path / "empty.jsonl").write_text("")
     with pytest.raises(ValueError, match="not an episode log"):
