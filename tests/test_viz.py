@@ -246,7 +246,7 @@ def test_rerun_recording_reads_back_with_every_entity_and_step(episode) -> None:
     assert steps["inspection/image"] == set(_inspects(run)) == steps["text/vlm_reply"]
 
 
-def test_rerun_loads_only_when_asked(monkeypatch) -> None:
+def test_rerun_loads_only_when_asked(monkeypatch, tmp_path) -> None:
     """Nothing imports rerun until a recording is asked for; without the package the
     request is one clear error naming the extra to install."""
     code = ("import sys, clue.cli, clue.run, clue.episode, clue.viz.report; "
@@ -257,7 +257,7 @@ def test_rerun_loads_only_when_asked(monkeypatch) -> None:
     monkeypatch.delitem(sys.modules, "clue.viz.rerun_view", raising=False)
     monkeypatch.setitem(sys.modules, "rerun", None)  # as if not installed
     with pytest.raises(ViewerError, match=r"pip install 'clue\[rerun\]'"):
-        rerun_episode_view(Path("x.rrd"))
+        rerun_episode_view(tmp_path / "x.rrd")
 
 
 def test_spawning_a_viewer_without_a_display_is_a_clear_error(monkeypatch) -> None:

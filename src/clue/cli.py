@@ -235,7 +235,8 @@ def run_cmd(
     log: Annotated[Path, typer.Option(help="directory for the JSONL episode log")] = Path("runs"),
     png: Annotated[Path | None, typer.Option(help="top-down picture of the episode")] = None,
     rerun: Annotated[Path | None, typer.Option(
-        "--rerun", help="write a Rerun recording (.rrd) of the episode (needs clue[rerun])")
+        "--rerun", help="write a Rerun recording (.rrd) of the episode (needs the rerun "
+                        "extra)")
     ] = None,
     rerun_spawn: Annotated[bool, typer.Option(
         "--rerun-spawn", help="stream the episode to a Rerun viewer it starts")] = False,
@@ -289,8 +290,10 @@ def demo_cmd(out: Annotated[Path, typer.Option(help="directory for the log and p
              Path("demo"),
              quiet: Annotated[bool, typer.Option("--quiet", "-q", help="no live trace")] =
              False) -> None:
-    """Offline demo: "locate the barrel with the hazardous content" in the lab. Writes
-    the log, the top-down picture, the HTML report and (with clue[rerun]) a recording."""
+    """Offline demo: "locate the barrel with the hazardous content" in the lab.
+
+    Writes the log, the top-down picture, the HTML report and, where the optional Rerun
+    SDK is installed, a recording."""
     import shutil
 
     from clue.bench.tasks import load_tasks
@@ -328,8 +331,10 @@ def report_cmd(
     logs: Annotated[list[Path], typer.Argument(help="episode logs (JSONL), e.g. from clue run")],
     out: Annotated[Path, typer.Option(help="directory for the HTML pages")] = Path("reports"),
 ) -> None:
-    """One self-contained HTML page per episode log: task, outcome, metrics, top-down
-    picture, step timeline with camera images, folded prompts and replies."""
+    """One self-contained HTML page per episode log.
+
+    Task, outcome, metrics, top-down picture, step timeline with camera images, folded
+    prompts and replies: all from the log and the pictures beside it."""
     from clue.viz.report import write_report
 
     for log in logs:
@@ -372,7 +377,9 @@ def main() -> None:
     try:
         app()
     except (SceneError, TaskError, MapFileError, SpecError, LLMError, ViewerError) as e:
-        Console(stderr=True).print(f"[red]error:[/] {e}", highlight=False)
+        from rich.markup import escape  # "clue[rerun]" is not markup
+
+        Console(stderr=True).print(f"[red]error:[/] {escape(str(e))}", highlight=False)
         sys.exit(2)
 
 
