@@ -647,3 +647,19 @@ def test_what_a_lift_uncovered_is_looked_at_before_the_next_cover_is_lifted() ->
     after = ActionOutcome("place(tarp_1, drop_1)", "place", True, target="tarp_1")
     a = run(p, observe(placed, tarps[1], under, drop, at="drop_1", last=after))
     assert a == Goto(region="near_uncovered_1")
+
+
+def test_a_covering_the_map_shows_beyond_a_frontier_is_looked_for_before_others() -> None:
+    """The map's "that way: cover" is a guess, but one of the kinds the reading already
+    counts as likely covers: it is asked before the reading's own order (tarp first)."""
+    p = RulePolicy(explore_rounds=0)
+    front = region("frontier_1", (10.0, 0.0), beyond=("sofa", "cover"), unexplored_m=3.0,
+                   distance_m=10.0)
+    asked = []
+    for _ in range(4):
+        a = run(p, observe(front))
+        assert isinstance(a, Query)
+        asked.append(a.concept)
+        if a.concept not in ("barrel", "drum"):
+            break
+    assert asked[-1] == "cover"

@@ -346,22 +346,26 @@ class Executor:
         the object is right behind the robot: where it stands to look at what the lifted
         cover hid)."""
         grid = self.lmap.grid()
-        # clear by half a typical carried object (a folded tarp, a box), never unknown
-        blocked = grid.inflated(0.6, unknown_blocks=True)
         p = self.robot_xy()
         views = [np.asarray(n.xy) for n in self.graph.regions() if n.role == "viewpoint"]
         best: tuple[float, NDArray[np.float64]] | None = None
-        for ang in np.linspace(0, 2 * np.pi, 16, endpoint=False):
-            for r in (1.0, 1.2, 1.4):
-                q = p + r * np.array([np.cos(ang), np.sin(ang)])
-                c = grid.to_cell(q)
-                if not grid.inside(c) or blocked[c] or self._near_placed(q):
-                    continue
-                # on a viewpoint is the worst free spot there is, not a forbidden one
-                on_view = any(float(np.linalg.norm(q - v)) < _VIEW_CLEAR for v in views)
-                score = float(np.linalg.norm(q - avoid)) - (10.0 if on_view else 0.0)
-                if best is None or score > best[0]:
-                    best = (score, q)
+        # clear by half a typical carried object (a folded tarp, a box), never unknown;
+        # in a cramped corner, by less and nearer the robot rather than no spot at all
+        for clear, radii in ((0.6, (1.0, 1.2, 1.4)), (0.4, (0.8, 1.0, 1.2))):
+            blocked = grid.inflated(clear, unknown_blocks=True)
+            for ang in np.linspace(0, 2 * np.pi, 16, endpoint=False):
+                for r in radii:
+                    q = p + r * np.array([np.cos(ang), np.sin(ang)])
+                    c = grid.to_cell(q)
+                    if not grid.inside(c) or blocked[c] or self._near_placed(q):
+                        continue
+                    # on a viewpoint is the worst free spot there is, not a forbidden one
+                    on_view = any(float(np.linalg.norm(q - v)) < _VIEW_CLEAR for v in views)
+                    score = float(np.linalg.norm(q - avoid)) - (10.0 if on_view else 0.0)
+                    if best is None or score > best[0]:
+                        best = (score, q)
+            if best is not None:
+                break
         if best is not None:
             self.builder.add_drop_spot((float(best[1][0]), float(best[1][1])))
 

@@ -149,6 +149,7 @@ class RulePolicy:
         self.reinspect: set[str] = set()  # inspected before what covered them was lifted
         self.closer: set[str] = set()  # inspected once with details unreadable
         self.seen_covers: list[str] = []  # kinds of covering seen so far, in order
+        self.map_covers: list[str] = []  # likely coverings the map shows beyond frontiers
         self.failed: set[str] = set()  # actions that failed or were rejected: not repeated
         self.retried: set[str] = set()  # drives tried again after their goal was moved
         self.tour: tuple[TourLeg, ...] = ()
@@ -207,6 +208,13 @@ class RulePolicy:
         # kinds of covering seen as objects (named by the VLM or found by a query; not the
         # map's guesses of what lies beyond a frontier): kept, as the node may drop out of
         # view by the time it matters
+        # coverings the map shows beyond a frontier: the map's guesses, so only those the
+        # task's reading already counts as likely covers, and after those the VLM named
+        assert self.reading is not None
+        for f in obs.regions():
+            for w in f.beyond if f.role == "frontier" else ():
+                if w in self.reading.occluders and w not in self.map_covers:
+                    self.map_covers.append(w)
         for n in obs.objects():
             if n.label and n.status not in _GONE + _OUT_OF_USE \
                     and not is_suspicious(n.label) and (w := cover_word(n.label)) \
@@ -610,7 +618,7 @@ class RulePolicy:
             return None  # nothing of the kind seen yet: more of the place first, not covers
         # coverings the robot has seen first: the target is likelier under a crate seen
         # on the lawn than under a canvas nobody saw
-        pool = list(dict.fromkeys([*self.seen_covers,
+        pool = list(dict.fromkeys([*self.seen_covers, *self.map_covers,
                                    *self.reading.occluders[: self.occluder_queries]]))
         return self._query_next(pool, "the target may be hidden: look for a {c} over it")
 
@@ -631,8 +639,13 @@ class RulePolicy:
         if not pool:
             return None
 
+        covers = [] if self.reading.functional else self.reading.occluders[:self.occluder_queries]
+
         def value(f: NodeView) -> float:
             sim = max((similarity(b, c) for b in f.beyond for c in want), default=0.0)
+            # coverings that way may hide the target: worth half as much as the target
+            hid = max((similarity(b, c) for b in f.beyond for c in covers), default=0.0)
+            sim = max(sim, _BEYOND_FLOOR + 0.5 * (hid - _BEYOND_FLOOR))
             # Unrelated words score 0.2-0.35 against anything ("chair" and "bin" against
             # "hand truck"): below the floor a "that way" word is noise, and choosing by
             # it would send the robot across the map past the room next door.

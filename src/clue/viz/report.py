@@ -160,7 +160,7 @@ def metrics_rows(end: dict[str, Any]) -> list[list[str]]:
     est = " (estimated locally)"
     return [
         ["answer", str(end.get("answer_text") or f"(none: {end.get('end_reason', '?')})")],
-        ["answer refers to", ", ".join(end.get("answer_nodes") or []) or "-"],
+        ["answer names (graph nodes)", ", ".join(end.get("answer_nodes") or []) or "-"],
         ["actions", f"{end.get('actions', '?')} ({end.get('end_reason', '?')})"],
         ["time", f"{float(end.get('time_s', 0)):.1f} s (behaviours "
                  f"{float(end.get('behaviour_time_s', 0)):.1f} s + models "
