@@ -205,16 +205,15 @@ class RulePolicy:
             self._uncovered(obs, self.lifting)
         if last is not None and last.kind == "inspect" and last.ok:
             self.reinspect.discard(last.target)
-        # kinds of covering seen as objects (named by the VLM or found by a query; not the
-        # map's guesses of what lies beyond a frontier): kept, as the node may drop out of
-        # view by the time it matters
         # coverings the map shows beyond a frontier: the map's guesses, so only those the
-        # task's reading already counts as likely covers, and after those the VLM named
+        # task's reading already counts as likely covers (asked after those seen as objects)
         assert self.reading is not None
         for f in obs.regions():
-            for w in f.beyond if f.role == "frontier" else ():
-                if w in self.reading.occluders and w not in self.map_covers:
-                    self.map_covers.append(w)
+            for b in f.beyond if f.role == "frontier" else ():
+                if b in self.reading.occluders and b not in self.map_covers:
+                    self.map_covers.append(b)
+        # kinds of covering seen as objects (named by the VLM or found by a query): kept,
+        # as the node may drop out of view by the time it matters
         for n in obs.objects():
             if n.label and n.status not in _GONE + _OUT_OF_USE \
                     and not is_suspicious(n.label) and (w := cover_word(n.label)) \
