@@ -26,7 +26,7 @@ from clue.policy.observation import (
     repeats,
     stem,
 )
-from clue.policy.rule import LABEL, RulePolicy
+from clue.policy.rule import _FIT, _FIT_LOW, LABEL, RulePolicy
 from clue.policy.task_reading import TaskReading
 
 BARREL_TASK = "Locate the barrel with the hazardous content."
@@ -663,3 +663,33 @@ def test_a_covering_the_map_shows_beyond_a_frontier_is_looked_for_before_others(
         if a.concept not in ("barrel", "drum"):
             break
     assert asked[-1] == "cover"
+
+
+def test_a_purpose_with_a_plausible_fit_looks_one_frontier_further_then_settles() -> None:
+    """A fit short of confirmed (a platform trolley for carrying field equipment): one
+    more frontier in case something fits better, then that trolley, not five frontiers."""
+    p = RulePolicy()
+    trolley = obj("trolley_1", (1.0, 1.0), status="inspected", label="trolley",
+                  read=(("a blue platform trolley with four small wheels", False),))
+    f1 = region("frontier_1", (10.0, 0.0), beyond=("benches",), unexplored_m=9.0,
+                distance_m=10.0)
+    f2 = region("frontier_2", (0.0, 10.0), beyond=("desks",), unexplored_m=9.0,
+                distance_m=10.0)
+    empty = ActionOutcome('query("cart")', "query", False, summary="nothing found")
+    a = None
+    for _ in range(4):  # each ranked kind is asked once first
+        a = run(p, observe(trolley, f1, f2, at="near_trolley_1", last=empty), FIELD_TASK)
+        if isinstance(a, Goto):
+            break
+    assert _FIT_LOW <= p.verdicts["trolley_1"].score < _FIT
+    assert a in (Goto(region="frontier_1"), Goto(region="frontier_2"))
+    assert isinstance(a, Goto)
+    went = a.region
+    rest = f2 if went == "frontier_1" else f1
+    there = region(went, (10.0, 0.0), status="visited", distance_m=0.0)
+    for _ in range(3):  # the map has grown: the first kind is asked again
+        a = run(p, observe(trolley, there, rest, at=went, last=empty), FIELD_TASK)
+        if not isinstance(a, Query):
+            break
+    assert a != Goto(region=rest.name)
+    assert a == Goto(region="near_trolley_1") or answered(a) == ["trolley_1"]

@@ -53,6 +53,7 @@ LABEL = "[offline rule policy]"
 _MATCH = 0.45  # sentence similarity of the qualifier and what was read: a confirmation
 _FIT = 0.45  # functional tasks: a description this close to the purpose settles it
 _FIT_LOW = 0.2  # ... and below this an inspected object is no answer at all
+_HEDGE = 1  # ... and with one between, this many more frontiers before settling on it
 _KIND = 0.3  # an inspected object this unlike every target concept is something else
 _KIND_OK = 0.45  # no qualifier: an object this like the target concept is the target
 _SEEN_FIT = 0.5  # an object the VLM named this like the target concept is worth a look
@@ -144,6 +145,7 @@ class RulePolicy:
         # where frontiers driven to were: frontier names are renumbered as the map grows
         self.visited: list[tuple[float, float]] = []
         self.explored = 0
+        self.hedged_from: int | None = None  # explorations when a plausible fit was found
         self.lifting: str | None = None  # an occluder being lifted
         self.lifted: set[str] = set()  # occluders lifted (or that would not come up)
         self.reinspect: set[str] = set()  # inspected before what covered them was lifted
@@ -631,6 +633,15 @@ class RulePolicy:
         assert self.reading is not None
         if self.explored >= self.explore_rounds:
             return None
+        if self.reading.functional:
+            # A purpose with a plausible fit in hand (the VLM saw scissors, for "something
+            # to cut with"): one more look round for a better one, not five, then settle.
+            best = self._best(obs)
+            if best is not None and self.verdicts[best.name].score >= _FIT_LOW:
+                if self.hedged_from is None:
+                    self.hedged_from = self.explored
+                if self.explored - self.hedged_from >= _HEDGE:
+                    return None
         want = list(dict.fromkeys(self.reading.primary + self.reading.secondary
                                   + self.reading.place_target))
         pool = [f for f in obs.with_role("frontier") if not self._was_visited(f)
