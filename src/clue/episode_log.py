@@ -1,51 +1,36 @@
 """Crash-safe JSONL episode logs: one line per step, flushed and fsynced as written.
 
 A crash loses at most the step in progress. API keys never reach the file: every
-string is scrubbed of the values of secret-looking environment variables.
+string is scrubbed (:mod:`clue.redact`). A log is created exclusively: a second run
+that picks the same name fails at once instead of interleaving its records with the
+first one's.
 """
 
 from __future__ import annotations
 
 import json
 import os
-import re
 from pathlib import Path
 from typing import Any, TextIO
 
-_SECRET_VAR = re.compile(r"(API_KEY|_TOKEN|_SECRET|PASSWORD)$", re.IGNORECASE)
+from clue.redact import scrub, secret_values
 
-
-def _secrets() -> list[str]:
-    return [v for k, v in os.environ.items() if _SECRET_VAR.search(k) and len(v) >= 8]
-
-
-def scrub(value: Any, secrets: list[str] | None = None) -> Any:
-    """``value`` with every secret string replaced by ``[REDACTED]`` (recursively)."""
-    secrets = _secrets() if secrets is None else secrets
-    if isinstance(value, str):
-        for s in secrets:
-            value = value.replace(s, "[REDACTED]")
-        return value
-    if isinstance(value, dict):
-        return {k: scrub(v, secrets) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [scrub(v, secrets) for v in value]
-    return value
+__all__ = ["EpisodeLog", "read_log", "scrub"]
 
 
 class EpisodeLog:
-    """Append-only JSONL writer. Use as a context manager or call :meth:`close`."""
+    """Append-only JSONL writer on a new file (``FileExistsError`` if ``path`` exists).
+    Use as a context manager or call :meth:`close`."""
 
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._f: TextIO | None = self.path.open("a", encoding="utf-8")
-        self._secrets = _secrets()
+        self._f: TextIO | None = self.path.open("x", encoding="utf-8")
 
     def write(self, record: dict[str, Any]) -> None:
         if self._f is None:
             raise ValueError("episode log is closed")
-        self._f.write(json.dumps(scrub(record, self._secrets), default=_default) + "\n")
+        self._f.write(json.dumps(scrub(record, secret_values()), default=_default) + "\n")
         self._f.flush()
         os.fsync(self._f.fileno())
 

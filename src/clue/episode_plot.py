@@ -14,6 +14,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import ListedColormap
 
+from clue.redact import scrub_figure
 from clue.run import EpisodeRun
 from clue.world.plot import draw_plan
 
@@ -73,7 +74,8 @@ def save_episode_plot(run: EpisodeRun, out: Path) -> None:
     ax.legend(handles=handles, loc="upper right", fontsize=7, framealpha=0.85)
     outcome = ("success" if run.grade.success else f"failure ({run.grade.reason})") \
         if run.grade is not None else "not graded"
-    title = (f"{res.task}  |  policy: {res.policy}  |  {outcome}  |  {res.actions} actions, "
+    title = (f"{_short(res.task, 300)}  |  policy: {_short(res.policy)}  |  {outcome}  |  "
+             f"{res.actions} actions, "
              f"{res.time_s:.0f} s  |  answer: {_short(res.answer_text) or '(none)'}")
     ax.set_title("\n".join(textwrap.wrap(title, 120)), fontsize=8)
     ax.set_xlim(x0 - 0.5, x1 + 0.5)
@@ -83,5 +85,6 @@ def save_episode_plot(run: EpisodeRun, out: Path) -> None:
              "grey = unknown); faint outlines: simulator ground truth, for reference only",
              fontsize=6, color="dimgray")
     fig.tight_layout()
+    scrub_figure(fig)  # titles carry model text
     fig.savefig(out)
     plt.close(fig)

@@ -56,6 +56,7 @@ from clue.policy.llm_policy import extract_json
 from clue.policy.observation import ActionOutcome, Evidence, NodeView, Observation, TourLeg
 from clue.policy.prompts import PromptConfig, system_prompt, user_message
 from clue.policy.rule import next_candidate
+from clue.redact import scrub_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -432,6 +433,7 @@ def write_outputs(result: dict[str, Any], out_dir: Path) -> tuple[Path, Path]:
     js, png = out_dir / "paths.json", out_dir / "paths.png"
     js.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
     fig = plot_paths(result)
+    scrub_figure(fig)  # titles carry model text
     fig.savefig(png)
     plt.close(fig)
     return js, png

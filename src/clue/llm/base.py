@@ -42,7 +42,15 @@ class Reply:
 
 
 class LLMError(RuntimeError):
-    """A backend failure that retrying did not fix (auth, missing key, server down)."""
+    """A backend failure that retrying did not fix (auth, missing key, server down).
+
+    The message is scrubbed of secrets when the error is made: servers echo request
+    headers in their error bodies, and this message is printed and logged."""
+
+    def __init__(self, message: str) -> None:
+        from clue.redact import scrub_text
+
+        super().__init__(scrub_text(message))
 
 
 class LLM(Protocol):

@@ -16,14 +16,21 @@ here rather than by the caller:
 * **Retries**: the SDK's own retries are off so that every retry is logged and
   testable: 429, 408/409, 5xx, timeouts and connection errors are retried with
   exponential backoff, a bounded number of times.
-* **Usage**: token counts from the reply's ``usage``; servers that send none are
-  counted locally (``estimated=True``). Latency is the wall time of the whole call,
+  A ``Retry-After`` longer than ``max_backoff_s`` is cut to it, and the warning says so.
+* **Usage**: token counts from the reply's ``usage``; servers that send none (or nulls)
+  are counted locally (``estimated=True``). Latency is the wall time of the whole call,
   retries included, because that is what the robot waits.
+* **Shape**: the SDK does not validate replies, so a server that sends ``content`` as a
+  number or ``message`` as a string would surface as a ``TypeError`` deep in the
+  caller; the reply's shape is checked here and a wrong one is an ``LLMError``.
+* **Secrets**: the key is registered with :mod:`clue.redact`, and reply text and error
+  bodies are scrubbed of it before anything else sees them (servers echo headers).
 """
 
 from __future__ import annotations
 
 import logging
+import math
 import os
 import re
 import time
@@ -37,6 +44,7 @@ from openai.types.chat import ChatCompletion
 
 from clue.llm.base import LLMError, Message, Reply, Usage
 from clue.llm.tokens import count_messages, count_tokens
+from clue.redact import register_secret, scrub_text
 
 log = logging.getLogger(__name__)
 
@@ -100,6 +108,8 @@ class OpenAICompatLLM:
                     f"{api_key_env} (e.g. `export {api_key_env}=sk-...`), or use a local "
                     "OpenAI-compatible server, or the offline rule-based policy")
             key = DUMMY_KEY
+        else:
+            register_secret(key)
         self.max_tries = max_tries
         self.backoff_s = backoff_s
         self.max_backoff_s = max_backoff_s
@@ -159,17 +169,40 @@ class OpenAICompatLLM:
             except openai.OpenAIError as e:  # e.g. a reply that is not OpenAI-shaped
                 raise LLMError(f"{self.name}: {e}") from e
         latency = time.perf_counter() - start
-        if not isinstance(resp, ChatCompletion) or not resp.choices:
-            raise LLMError(f"{self.name} did not answer like an OpenAI-compatible server "
-                           f"(check the base URL {self.base_url}, usually ending in /v1)")
-        msg = resp.choices[0].message
-        text = msg.content if msg.content is not None else (getattr(msg, "refusal", None) or "")
+        text = scrub_text(self._reply_text(resp))
         text = _THINK.sub("", text)  # reasoning models served locally inline their thoughts
-        if resp.usage is not None:
-            usage = Usage(resp.usage.prompt_tokens, resp.usage.completion_tokens, latency)
+        counts = _usage_counts(getattr(resp, "usage", None))
+        if counts is not None:
+            usage = Usage(counts[0], counts[1], latency)
         else:
             usage = Usage(estimate_prompt_tokens(), count_tokens(text), latency, estimated=True)
         return Reply(text, usage)
+
+    def _reply_text(self, resp: object) -> str:
+        """The text of the first choice, or an ``LLMError`` saying what is misshapen."""
+        def bad(what: str) -> LLMError:
+            return LLMError(f"{self.name} did not answer like an OpenAI-compatible server "
+                            f"({what}; check the base URL {self.base_url}, usually ending "
+                            "in /v1)")
+
+        if not isinstance(resp, ChatCompletion):
+            raise bad(f"the reply is {type(resp).__name__}, not a chat completion")
+        choices = _field(resp, "choices")
+        if not isinstance(choices, list) or not choices:
+            raise bad("no choices")
+        msg = _field(choices[0], "message")
+        if msg is None or isinstance(msg, str | int | float | list):
+            raise bad(f"choices[0].message is {type(msg).__name__}, not an object")
+        content = _field(msg, "content")
+        if content is None:
+            refusal = _field(msg, "refusal")
+            return refusal if isinstance(refusal, str) else ""
+        if isinstance(content, str):
+            return content
+        if isinstance(content, list) and all(
+                isinstance(p, dict) and isinstance(p.get("text"), str) for p in content):
+            return "".join(p["text"] for p in content)  # content parts, as some servers send
+        raise bad(f"choices[0].message.content is {type(content).__name__}, not text")
 
     # ------------------------------------------------------------------ internals
 
@@ -221,10 +254,14 @@ class OpenAICompatLLM:
                 raise LLMError(f"{self.name}: {what} failed after {attempt} tries "
                                f"({reason}){self._hint(reason)}")
             delay = min(self.backoff_s * 2 ** (attempt - 1), self.max_backoff_s)
-            if retry_after is not None and retry_after <= self.max_backoff_s:
-                delay = max(delay, retry_after)
-            log.warning("%s: %s failed (%s), try %d/%d; retrying in %.2f s",
-                        self.name, what, reason, attempt, self.max_tries, delay)
+            capped = ""
+            if retry_after is not None:
+                if retry_after > self.max_backoff_s:
+                    capped = (f" (the server asked for Retry-After {retry_after:g} s; "
+                              f"waiting at most {self.max_backoff_s:g} s)")
+                delay = max(delay, min(retry_after, self.max_backoff_s))
+            log.warning("%s: %s failed (%s), try %d/%d; retrying in %.2f s%s",
+                        self.name, what, reason, attempt, self.max_tries, delay, capped)
             time.sleep(delay)
         raise AssertionError("unreachable")
 
@@ -250,15 +287,38 @@ def _response_format(fmt: str, schema: dict[str, Any]) -> dict[str, Any]:
     return {"type": "json_schema", "json_schema": {"name": name, "schema": schema, "strict": False}}
 
 
+ERROR_CHARS = 300  # of a server's error text in a message: enough to say what is wrong
+
+
 def _error_text(e: openai.APIStatusError) -> str:
+    """The server's own words, scrubbed (bodies echo headers) and cut."""
     body = e.body
+    text = e.message
     if isinstance(body, dict):
         err = body.get("error", body)
         if isinstance(err, dict) and err.get("message"):
-            return str(err["message"])
-        if isinstance(err, str):
-            return err
-    return e.message
+            text = str(err["message"])
+        elif isinstance(err, str):
+            text = err
+    text = " ".join(scrub_text(text).split())
+    return text if len(text) <= ERROR_CHARS else text[: ERROR_CHARS - 1] + "…"
+
+
+def _field(obj: object, name: str) -> Any:
+    """``obj.name`` or ``obj[name]``: the SDK leaves parts it could not type as dicts."""
+    if isinstance(obj, dict):
+        return obj.get(name)
+    return getattr(obj, name, None)
+
+
+def _usage_counts(usage: object) -> tuple[int, int] | None:
+    """(prompt, completion) tokens if the server reported both as counts, else None."""
+    if usage is None:
+        return None
+    counts = (_field(usage, "prompt_tokens"), _field(usage, "completion_tokens"))
+    if all(isinstance(c, int) and not isinstance(c, bool) and c >= 0 for c in counts):
+        return counts[0], counts[1]
+    return None
 
 
 def _mentions(e: openai.APIStatusError, *words: str) -> bool:
@@ -272,6 +332,7 @@ def _mentions(e: openai.APIStatusError, *words: str) -> bool:
 def _retry_after(e: openai.APIStatusError) -> float | None:
     value = e.response.headers.get("retry-after")
     try:
-        return float(value) if value is not None else None
-    except ValueError:
+        seconds = float(value) if value is not None else None
+    except ValueError:  # an HTTP date: rare, and the backoff covers it
         return None
+    return seconds if seconds is not None and math.isfinite(seconds) and seconds >= 0 else None

@@ -14,6 +14,7 @@ import numpy as np
 from clue.grounding import GroundingResult
 from clue.mapping.language_map import LanguageMap
 from clue.planning.grid import FREE, OCCUPIED
+from clue.redact import scrub_figure
 
 
 def save_grounding_png(lmap: LanguageMap, result: GroundingResult, path: str | Path) -> Path:
@@ -77,6 +78,7 @@ def save_grounding_png(lmap: LanguageMap, result: GroundingResult, path: str | P
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     fig.tight_layout()
+    scrub_figure(fig)  # titles carry model text
     fig.savefig(path)
     plt.close(fig)
     return path

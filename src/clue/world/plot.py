@@ -15,6 +15,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import FancyArrow, Rectangle
 from matplotlib.patches import Polygon as MplPolygon
 
+from clue.redact import scrub_figure
 from clue.types import Frame
 from clue.world.scene import Scene, object_footprint
 
@@ -76,6 +77,7 @@ def plan_figure(scene: Scene) -> Figure:
 
 def save_plan(scene: Scene, out: Path) -> None:
     fig = plan_figure(scene)
+    scrub_figure(fig)  # titles carry model text
     fig.savefig(out)
     plt.close(fig)
 
@@ -110,5 +112,6 @@ def save_views(frame: Frame, names: list[str], out: Path, title: str = "") -> No
     if title:
         fig.suptitle(title, fontsize=9)
     fig.tight_layout()
+    scrub_figure(fig)  # titles carry model text
     fig.savefig(out)
     plt.close(fig)
