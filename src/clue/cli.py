@@ -36,6 +36,8 @@ def _parse_pose(text: str) -> tuple[float, float, float]:
         parts.append(0.0)
     if len(parts) != 3:
         raise typer.BadParameter("expected X,Y or X,Y,YAW_DEG")
+    if not all(math.isfinite(v) and abs(v) <= 1e4 for v in parts):
+        raise typer.BadParameter("X, Y and YAW_DEG must be finite numbers up to 10000")
     return parts[0], parts[1], parts[2]
 
 
@@ -54,12 +56,14 @@ def world_list() -> None:
 def world_show(env: Annotated[str, typer.Argument(help="built-in name or scene file")],
                out: Annotated[Path, typer.Option(help="PNG to write")] = Path("top.png")) -> None:
     """Top-down plan: walls, labelled objects, robot start. Also validates a scene file."""
+    from clue.outputs import check_image_file
     from clue.world.plot import save_plan
 
+    check_image_file(out, "--out")
     scene = resolve_scene(env)
     save_plan(scene, out)
     console.print(f"{scene.name}: {len(scene.objects)} objects, {scene.area_m2:.0f} m² "
-                  f"-> [bold]{out}[/]")
+                  f"-> [bold]{_shown(str(out))}[/]")
 
 
 @world_app.command("view")
@@ -67,12 +71,15 @@ def world_view(env: Annotated[str, typer.Argument(help="built-in name or scene f
                at: Annotated[str | None, typer.Option(
                    help="camera pose X,Y,YAW_DEG (default: robot start)")] = None,
                out: Annotated[Path, typer.Option(help="PNG to write")] = Path("view.png"),
-               width: int = 320, height: int = 240) -> None:
+               width: Annotated[int, typer.Option(min=16, max=4096)] = 320,
+               height: Annotated[int, typer.Option(min=16, max=4096)] = 240) -> None:
     """RGB, depth and instance images from a pose, side by side."""
+    from clue.outputs import check_image_file
     from clue.types import Pose2D
     from clue.world.plot import save_views
     from clue.world.sim import CameraConfig, SimWorld
 
+    check_image_file(out, "--out")
     scene = resolve_scene(env)
     if at is None:
         s = scene.robot_start
@@ -200,6 +207,34 @@ def _report(run: EpisodeRun) -> None:
     console.print(t)
 
 
+MAX_INSTRUCTION_CHARS = 2000  # a task is a sentence or a paragraph, never a document
+SHOWN_CHARS = 300  # of user text echoed on the terminal (rich wraps long text slowly)
+
+
+def _shown(text: str, limit: int = SHOWN_CHARS) -> str:
+    """User or model text for a terminal line: one line, cut, rich markup escaped."""
+    from rich.markup import escape
+
+    flat = " ".join(text.split())
+    return escape(flat if len(flat) <= limit else flat[: limit - 1] + "…")
+
+
+def _instruction(instruction: str | None, task: str | None) -> str | None:
+    """The positional INSTRUCTION, checked; None when ``--task`` gives it."""
+    if task is not None and instruction is not None:
+        raise typer.BadParameter("give INSTRUCTION or --task, not both (a task file or id "
+                                 "brings its own instruction)", param_hint="INSTRUCTION")
+    if task is not None:
+        return None
+    if instruction is None or not instruction.strip():
+        raise typer.BadParameter("give INSTRUCTION (a non-empty task in words) or --task",
+                                 param_hint="INSTRUCTION")
+    if len(instruction) > MAX_INSTRUCTION_CHARS:
+        raise typer.BadParameter(f"is {len(instruction)} characters; at most "
+                                 f"{MAX_INSTRUCTION_CHARS}", param_hint="INSTRUCTION")
+    return instruction.strip()
+
+
 @app.command("run")
 def run_cmd(
     instruction: Annotated[str | None, typer.Argument(help="the task, in natural language")] = None,
@@ -209,33 +244,42 @@ def run_cmd(
     llm: Annotated[str, typer.Option(help="rule (offline) | openai:MODEL | URL#MODEL | "
                                           "openai:MODEL@URL | manual | scripted:PATH")] = "rule",
     vlm: Annotated[str, typer.Option(help="sim | openai:MODEL | URL#MODEL")] = "sim",
-    budget: Annotated[int, typer.Option(min=1, help="action budget N")] = 20,
+    budget: Annotated[int, typer.Option(min=1, max=1000, help="action budget N")] = 20,
     log: Annotated[Path, typer.Option(help="directory for the JSONL episode log")] = Path("runs"),
     png: Annotated[Path | None, typer.Option(help="top-down picture of the episode")] = None,
+    timeout: Annotated[float, typer.Option(
+        min=0.1, max=3600, help="seconds to wait for one LLM/VLM server reply")] = 120.0,
+    tries: Annotated[int, typer.Option(
+        min=1, max=20, help="tries per LLM/VLM call (timeouts, 429, 5xx are retried)")] = 4,
 ) -> None:
     """Hand the robot a task and watch it resolve it, step by step."""
     from clue.bench.tasks import load_tasks
+    from clue.outputs import check_image_file, check_output_dir
     from clue.run import run_episode
 
-    t = None
-    if task is not None:
-        t = load_tasks([task])[0]
-        instruction = t.instruction
-    if not instruction:
-        raise typer.BadParameter("give INSTRUCTION or --task")
-    log_path = _log_path(log, t.id if t else "run")
+    given = _instruction(instruction, task)
+    t = load_tasks([task])[0] if task is not None else None
+    text = t.instruction if t is not None else given
+    assert text is not None
+    # Outputs are checked before the episode runs: finding out afterwards loses it.
+    log_path = _log_path(check_output_dir(log, "--log"), t.id if t else "run")
+    if png is not None:
+        check_image_file(png, "--png")
     if llm == "rule":
         console.print("[yellow]policy: offline rule-based policy (no LLM); pass --llm to use "
                       "a model[/]")
-    console.print(f"[bold]task:[/] {instruction}  [dim]({t.env if t else env})[/]")
-    run = run_episode(instruction, env, llm=llm, vlm=vlm, budget=budget, task=t,
-                      log_path=log_path, on_step=_trace)
+    console.print(f"[bold]task:[/] {_shown(text)}  [dim]({_shown(t.env if t else env, 80)})[/]")
+    run = run_episode(text, env, llm=llm, vlm=vlm, budget=budget, task=t, log_path=log_path,
+                      on_step=_trace, client={"timeout_s": timeout, "max_tries": tries})
     _report(run)
     if png is not None:
         from clue.episode_plot import save_episode_plot
 
         save_episode_plot(run, png)
-        console.print(f"picture -> [bold]{png}[/]")
+        console.print(f"picture -> [bold]{_shown(str(png))}[/]")
+    if run.result.end_reason in ("llm error", "vlm error"):
+        _error_line(run.result.error or run.result.end_reason)
+        raise typer.Exit(1)
 
 
 @app.command("demo")
@@ -244,26 +288,48 @@ def demo_cmd(out: Annotated[Path, typer.Option(help="directory for the log and p
     """Offline demo: "locate the barrel with the hazardous content" in the lab."""
     from clue.bench.tasks import load_tasks
     from clue.episode_plot import save_episode_plot
+    from clue.outputs import check_output_dir
     from clue.run import run_episode
 
     t = load_tasks(["lab_hazardous_barrel"])[0]
-    out.mkdir(parents=True, exist_ok=True)
+    check_output_dir(out, "--out")
+    log_path = out / "episode.jsonl"
+    log_path.unlink(missing_ok=True)  # the demo's log is replaced on purpose, run by run
     console.print("[yellow]offline demo: rule-based policy and simulated VLM, no API key "
                   "needed[/]")
     console.print(f"[bold]task:[/] {t.instruction}  [dim]({t.env})[/]")
-    run = run_episode(t.instruction, t.env, task=t, log_path=out / "episode.jsonl",
-                      on_step=_trace)
+    run = run_episode(t.instruction, t.env, task=t, log_path=log_path, on_step=_trace)
     _report(run)
     save_episode_plot(run, out / "episode.png")
-    console.print(f"picture -> [bold]{out / 'episode.png'}[/]")
+    console.print(f"picture -> [bold]{_shown(str(out / 'episode.png'))}[/]")
     if run.grade is None or not run.grade.success:
         raise typer.Exit(1)
 
 
 def _log_path(directory: Path, stem: str) -> Path:
+    """A log name no other run can pick: the time to the second (so logs sort), the
+    process id and random bits (so two runs in one second differ). The log is then
+    created exclusively, so even a collision could not mix two episodes."""
+    import os
+    import secrets
     import time
 
-    return directory / f"{time.strftime('%Y%m%d-%H%M%S')}-{stem}.jsonl"
+    return directory / (f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}-"
+                        f"{secrets.token_hex(4)}-{stem}.jsonl")
+
+
+MAX_ERROR_CHARS = 2000
+
+
+def _error_line(message: str) -> None:
+    """One error line on stderr, markup-safe: brackets in the message stay."""
+    from rich.markup import escape
+
+    text = " ".join(message.split())
+    if len(text) > MAX_ERROR_CHARS:
+        text = text[: MAX_ERROR_CHARS - 1] + "…"
+    Console(stderr=True).print(f"[red]error:[/] {escape(text)}", highlight=False,
+                               soft_wrap=True)
 
 
 def _mount_subapps() -> None:
@@ -285,11 +351,19 @@ def main() -> None:
     from clue.llm.base import LLMError
     from clue.llm.factory import SpecError
     from clue.mapping.language_map import MapFileError
+    from clue.outputs import OutputPathError
+    from clue.redact import ScrubbingStream
 
+    # Every byte the program prints goes through the scrubber: a key a server echoed
+    # cannot reach the terminal whichever path printed it.
+    if not isinstance(sys.stdout, ScrubbingStream):
+        sys.stdout = ScrubbingStream(sys.stdout)
+    if not isinstance(sys.stderr, ScrubbingStream):
+        sys.stderr = ScrubbingStream(sys.stderr)
     try:
         app()
-    except (SceneError, TaskError, MapFileError, SpecError, LLMError) as e:
-        Console(stderr=True).print(f"[red]error:[/] {e}", highlight=False)
+    except (SceneError, TaskError, MapFileError, SpecError, LLMError, OutputPathError) as e:
+        _error_line(str(e))
         sys.exit(2)
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from clue.bench.starts import episode_start
 from clue.bench.tasks import Grade, Task, grade
@@ -39,9 +39,10 @@ class EpisodeRun:
 
 
 def make_policy(llm: str = "rule", instructions: list[str] | None = None,
-                tour_hint: bool = True) -> Policy:
+                tour_hint: bool = True, client: dict[str, Any] | None = None) -> Policy:
     """``rule`` (the offline policy) or any LLM spec of :func:`clue.llm.factory.make_llm`.
-    ``instructions`` makes it the Oracle variant; ``tour_hint=False`` the ablation."""
+    ``instructions`` makes it the Oracle variant; ``tour_hint=False`` the ablation;
+    ``client`` are server-client options (``timeout_s``, ``max_tries``)."""
     if llm == "rule":
         from clue.policy.rule import RulePolicy
 
@@ -53,7 +54,8 @@ def make_policy(llm: str = "rule", instructions: list[str] | None = None,
     from clue.policy.prompts import PromptConfig
 
     text = "\n".join(f"{i}. {s}" for i, s in enumerate(instructions, 1)) if instructions else None
-    return LLMPolicy(make_llm(llm), config=PromptConfig(tour_hint=tour_hint, instructions=text))
+    return LLMPolicy(make_llm(llm, **(client or {})),
+                     config=PromptConfig(tour_hint=tour_hint, instructions=text))
 
 
 def sim_language_map(world: SimWorld, seed: int = 0) -> LanguageMap:
@@ -69,19 +71,21 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
                 llm: str = "rule", vlm: str = "sim", budget: int = 20,
                 task: Task | None = None, log_path: Path | None = None,
                 on_step: Callable[[StepRecord], None] | None = None,
-                seed: int = 0) -> EpisodeRun:
+                seed: int = 0, client: dict[str, Any] | None = None) -> EpisodeRun:
     """Run ``instruction`` in ``env``; grade it when ``task`` gives a success condition.
-    ``seed`` > 0 jitters the start pose and reseeds the simulated encoder's noise."""
+    ``seed`` > 0 jitters the start pose and reseeds the simulated encoder's noise;
+    ``client`` goes to the LLM and VLM server clients (``timeout_s``, ``max_tries``)."""
     from clue.llm.factory import make_vlm
 
     scene = task.scene() if task is not None else (
         env if isinstance(env, Scene) else resolve_scene(env))
-    policy = policy or make_policy(llm)
+    policy = policy or make_policy(llm, client=client)
     with SimWorld(scene) as world:
         robot_start = episode_start(world, seed)
         robot = SimRobot(world, start=robot_start)
         lmap = sim_language_map(world, seed=seed)
-        vlm_backend = make_vlm(vlm, truth=world.truth)
+        vlm_backend = make_vlm(vlm, truth=world.truth,
+                               **((client or {}) if vlm.strip() != "sim" else {}))
         log = EpisodeLog(log_path) if log_path is not None else None
         try:
             episode = Episode(instruction, robot, lmap, policy, vlm_backend,

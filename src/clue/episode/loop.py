@@ -23,7 +23,7 @@ from clue.episode_log import EpisodeLog
 from clue.graph import Graph
 from clue.grounding import GroundingConfig
 from clue.grounding.to_graph import GraphBuilder
-from clue.llm.base import Message, Usage
+from clue.llm.base import LLMError, Message, Usage
 from clue.mapping.language_map import LanguageMap
 from clue.policy.actions import Answer
 from clue.policy.base import Policy, PolicyError, PolicyStep
@@ -88,6 +88,15 @@ class Episode:
                 self._record(i, obs, None, str(e), True, e.usage, e.calls, e.prompt, e.reply,
                              e.notes, 0.0, time.perf_counter() - t0)
                 break
+            except LLMError as e:
+                # A backend fault (timeout, 5xx after retries, a misshapen reply) ends the
+                # episode as a recorded failure: the step, the end record, the result
+                # table and the picture must all still be written.
+                res.error = f"LLM failed: {e}"
+                res.end_reason = "llm error"
+                self._record(i, obs, None, f"FAILED: {res.error}", True, Usage(), 0, [], "",
+                             [], 0.0, time.perf_counter() - t0)
+                break
             self.recorder.llm(step.usage, step.calls)
             hyp = step.hypothesis
             self.builder.set_ruled_out(hyp.hypothesized.ruled_out)
@@ -99,7 +108,17 @@ class Episode:
                                      summary=rejection)
                 ex.vlm_usage = None
             else:
-                last = ex.execute(step.action)
+                try:
+                    last = ex.execute(step.action)
+                except LLMError as e:  # the VLM's backend: recorded like the LLM's
+                    res.error = f"VLM failed: {e}"
+                    res.end_reason = "vlm error"
+                    last = ActionOutcome(str(step.action), step.action.name, False,
+                                         summary=res.error)
+                    self._record(i, obs, step, last.render(), False, step.usage, step.calls,
+                                 step.prompt, step.reply, step.notes,
+                                 res.behaviour_time_s - clock0, time.perf_counter() - t0)
+                    break
             self._record(i, obs, step, last.render(), last.rejected, step.usage, step.calls,
                          step.prompt, step.reply, step.notes, res.behaviour_time_s - clock0,
                          time.perf_counter() - t0)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated
 
@@ -15,7 +16,11 @@ console = Console()
 
 
 def _fail(message: str) -> typer.Exit:
-    Console(stderr=True).print(f"[red]error:[/] {message}")
+    from rich.markup import escape
+
+    # escaped: "[xmin, ymin, xmax, ymax]" in a message is text, not rich markup
+    Console(stderr=True).print(f"[red]error:[/] {escape(' '.join(message.split()))}",
+                               highlight=False, soft_wrap=True)
     return typer.Exit(2)
 
 
@@ -29,13 +34,15 @@ def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene fi
     from clue.mapping.encoders.sim import SimEncoder
     from clue.mapping.language_map import LanguageMap
     from clue.mapping.survey import survey
+    from clue.outputs import OutputPathError, check_output_file
     from clue.robot.sim import SimRobot
     from clue.world.scene import SceneError, resolve_scene
     from clue.world.sim import SimWorld
 
     try:
+        check_output_file(out, "--out")
         scene = resolve_scene(env)
-    except SceneError as e:
+    except (SceneError, OutputPathError) as e:
         raise _fail(str(e)) from None
     with SimWorld(scene) as world:
         robot = SimRobot(world)
@@ -56,13 +63,20 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
               ] = None) -> None:
     """Ground a concept: candidates, viewpoints and the suggested tour."""
     import numpy as np
+    from rich.markup import escape
 
     from clue.grounding import ground
     from clue.mapping.language_map import LanguageMap, MapFileError
+    from clue.outputs import OutputPathError, check_image_file
 
+    if not concept.strip() or len(concept) > 200:
+        raise typer.BadParameter("give a short noun phrase (1 to 200 characters)",
+                                 param_hint="CONCEPT")
     try:
+        if png is not None:
+            check_image_file(png, "--png")
         lmap = LanguageMap.load(mapfile)
-    except MapFileError as e:
+    except (MapFileError, OutputPathError) as e:
         raise _fail(str(e)) from None
     if robot is not None:
         try:
@@ -71,12 +85,15 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
             raise typer.BadParameter("expected X,Y", param_hint="--robot") from None
         if len(xy) != 2:
             raise typer.BadParameter("expected X,Y", param_hint="--robot")
+        if not all(math.isfinite(v) and abs(v) <= 1e4 for v in xy):
+            raise typer.BadParameter("X and Y must be finite numbers within 10 km of the "
+                                     "map's origin", param_hint="--robot")
     else:
         xy = list(lmap.last_xy or (0.0, 0.0))
     result = ground(lmap, concept, np.array(xy))
     t = Table("id", "name", "focus (x, y, z)", "extent w×d×h (m)", "voxels", "confidence",
               "viewpoint (x, y)",
-              title=f"{concept!r} in {mapfile.name}: {len(result.candidates)} candidates"
+              title=escape(f"{concept!r} in {mapfile.name}: {len(result.candidates)} candidates")
                     + (f", {len(result.weak)} weak" if result.weak else ""))
     for c in [*result.candidates, *result.weak]:
         v = c.viewpoint_xy
