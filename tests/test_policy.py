@@ -298,8 +298,9 @@ def test_a_big_scene_renders_compact_with_every_name_to_act_on() -> None:
     for n in obs.objects():  # every object a policy may act on is named
         assert n.name in text
     few = _big_scene(ruled=2).render()
-    assert "- cabinet_1 [26.7, 1.0]; RULED OUT (read 'a green metal util…icker': no sign of " \
-           "a charging cable)" in few  # cut in the middle: what it was about, what was found
+    # cut in the middle (what it was about, what was found), quoted: the policy wrote it
+    assert "- cabinet_1 [26.7, 1.0]; RULED OUT (\"read 'a green metal util…icker': no sign " \
+           "of a charging cable\")" in few
 
 
 def test_an_inspection_is_said_once() -> None:

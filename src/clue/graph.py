@@ -42,21 +42,47 @@ class GraphError(ValueError):
     caller, not an observation: the policy's mistakes are caught by action validation)."""
 
 
+def _quote_marks() -> dict[int, str]:
+    """Every character that reads as a quotation mark (straight, curly, low, angle,
+    full-width, primes), mapped to a plain single quote."""
+    import unicodedata
+
+    marks = {'"', "\uff02", "\u2033", "\u2036", "\u301d", "\u301e", "\u301f"}
+    for code in range(0x10000):
+        c = chr(code)
+        if unicodedata.category(c) in ("Pi", "Pf") or "QUOTATION MARK" in unicodedata.name(c, ""):
+            marks.add(c)
+    marks.discard("'")
+    return {ord(c): "'" for c in marks}
+
+
+_QUOTE_MARKS = _quote_marks()
+
+
 def quote_scene_text(text: str, limit: int | None = None) -> str:
     """Wrap text that did not come from the runner (read in the scene, or written by an
     LLM) in double quotes so that the LLM reads it as data.
 
-    Inner quotes (straight and curly) become single quotes, backslashes are doubled and
-    whitespace runs (newlines included) become one space, so the text can neither close
-    the quote early nor start a new line that looks like an op or a prompt section; it
-    is cut at ``limit`` characters when one is given.
+    Every quotation mark (straight, curly, angle, full-width) becomes a single quote,
+    backslashes are doubled and whitespace runs (newlines included) become one space,
+    so the text can neither close the quote early nor start a new line that looks like
+    an op or a prompt section. It is cut at ``limit`` characters *before* escaping, so a
+    cut can never leave a lone backslash in front of the closing quote.
     """
-    flat = " ".join(text.split()).replace("\\", "\\\\")
-    for q in ('"', "\u201c", "\u201d", "\u201e", "\u00ab", "\u00bb"):
-        flat = flat.replace(q, "'")
+    flat = " ".join(text.split())
     if limit is not None and len(flat) > limit:
         flat = flat[: limit - 1] + "…"
+    flat = flat.replace("\\", "\\\\").translate(_QUOTE_MARKS)
     return f'"{flat}"'
+
+
+NAME = re.compile(r"[a-z][a-z0-9_]{0,79}")  # what a node name looks like
+
+
+def show_name(name: str) -> str:
+    """A node name as an action or a rejection shows it: bare when it looks like a node
+    name, else quoted like scene text (an LLM may invent ``"near_x\\n## Task ..."``)."""
+    return name if NAME.fullmatch(name) else quote_scene_text(name, 80)
 
 
 def slug(text: str) -> str:

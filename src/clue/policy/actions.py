@@ -26,10 +26,11 @@ is a sentence that becomes the next observation.
 from __future__ import annotations
 
 import difflib
-import json
 from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
+
+from clue.graph import NAME, quote_scene_text, show_name
 
 if TYPE_CHECKING:
     from clue.graph import Graph, NodeKind
@@ -48,7 +49,7 @@ class Goto(_Action):
     region: str = Field(description="a region node of the graph")
 
     def __str__(self) -> str:
-        return f"goto({self.region})"
+        return f"goto({show_name(self.region)})"
 
 
 class Inspect(_Action):
@@ -57,7 +58,7 @@ class Inspect(_Action):
     question: str = Field(description="the question the VLM should answer about it")
 
     def __str__(self) -> str:
-        return f"inspect({self.object}, {_s(self.question)})"
+        return f"inspect({show_name(self.object)}, {_s(self.question)})"
 
 
 class Grasp(_Action):
@@ -65,7 +66,7 @@ class Grasp(_Action):
     object: str = Field(description="an object node within reach of the robot")
 
     def __str__(self) -> str:
-        return f"grasp({self.object})"
+        return f"grasp({show_name(self.object)})"
 
 
 class Place(_Action):
@@ -74,7 +75,7 @@ class Place(_Action):
     target: str = Field(description="the graph node (region or object) to put it at or on")
 
     def __str__(self) -> str:
-        return f"place({self.object}, {self.target})"
+        return f"place({show_name(self.object)}, {show_name(self.target)})"
 
 
 class Query(_Action):
@@ -91,7 +92,7 @@ class Answer(_Action):
     objects: list[str] = Field(description="the graph nodes the answer refers to")
 
     def __str__(self) -> str:
-        return f"answer({_s(self.text)}, [{', '.join(self.objects)}])"
+        return f"answer({_s(self.text)}, [{', '.join(map(show_name, self.objects))}])"
 
 
 Action = Annotated[Goto | Inspect | Grasp | Place | Query | Answer, Field(discriminator="name")]
@@ -165,7 +166,8 @@ def _need(graph: Graph, name: str, kind: NodeKind | None) -> str | None:
             hint = f" Known {what}s: {shown}."
         else:
             hint = f" The graph has no {what}s yet; query the map or explore first."
-        return f"there is no {what} named {name!r} in the observation graph.{hint}"
+        shown = f"'{name}'" if NAME.fullmatch(name) else show_name(name)
+        return f"there is no {what} named {shown} in the observation graph.{hint}"
     if kind is not None and node.kind != kind:
         return f"{name} is {_a(node.kind)}, not {_a(kind)}."
     return None
@@ -176,4 +178,6 @@ def _a(kind: str) -> str:
 
 
 def _s(text: str) -> str:
-    return json.dumps(text, ensure_ascii=False)
+    """Free text the LLM wrote, quoted and escaped exactly like scene text: it is shown
+    back to the LLM in the next prompt."""
+    return quote_scene_text(text)

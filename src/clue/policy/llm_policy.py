@@ -28,7 +28,18 @@ from clue.policy.actions import Action
 from clue.policy.base import PolicyError, PolicyStep
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.observation import Observation
-from clue.policy.prompts import PromptConfig, reask_message, system_prompt, user_message
+from clue.policy.prompts import (
+    GOAL_CHARS,
+    MAX_ENTRIES,
+    MAX_FAILED_STARTS,
+    MAX_REPLY_CHARS,
+    TEXT_CHARS,
+    PromptConfig,
+    bounds_text,
+    reask_message,
+    system_prompt,
+    user_message,
+)
 
 
 class PolicyOutput(BaseModel):
@@ -70,6 +81,32 @@ def _strictify(schema: Any) -> Any:
     return out
 
 
+# ----------------------------------------------------------------------- bounds
+_LONG_TEXT = frozenset(("goal", "text"))  # the fields allowed GOAL_CHARS
+
+
+def check_bounds(data: Any, path: str = "") -> list[str]:
+    """Problems with ``data`` (a reply's JSON) against the bounds, one line each."""
+    problems: list[str] = []
+    if isinstance(data, str):
+        limit = GOAL_CHARS if path.rsplit(".", 1)[-1] in _LONG_TEXT else TEXT_CHARS
+        if len(data) > limit:
+            problems.append(f"- {path or 'reply'}: {len(data)} characters; at most {limit}")
+    elif isinstance(data, dict):
+        for k, v in data.items():
+            problems += check_bounds(v, f"{path}.{k}" if path else str(k))
+    elif isinstance(data, list):
+        if len(data) > MAX_ENTRIES:
+            problems.append(f"- {path}: {len(data)} items; at most {MAX_ENTRIES}")
+        for i, v in enumerate(data[:MAX_ENTRIES]):
+            problems += check_bounds(v, f"{path}[{i}]")
+    return problems
+
+
+class BoundsError(ValueError):
+    """A reply that is valid but too long somewhere; the message lists where."""
+
+
 # ----------------------------------------------------------------------- parsing
 _THINK = re.compile(r"<think>.*?</think>", re.DOTALL | re.IGNORECASE)
 _KEYS = frozenset(("hypothesis", "action"))
@@ -82,10 +119,13 @@ def extract_json(text: str) -> dict[str, Any]:
     model that drafts and then corrects itself means the later one); merges a lone
     ``{"hypothesis": ...}`` and ``{"action": ...}``; raises ``ValueError`` otherwise.
     """
+    if len(text) > MAX_REPLY_CHARS:
+        raise BoundsError(f"- reply: {len(text)} characters; at most {MAX_REPLY_CHARS} (a "
+                          "decision is a few hundred)")
     text = _THINK.sub("", text).strip()
     try:
         whole = json.loads(text)
-    except json.JSONDecodeError:
+    except (json.JSONDecodeError, RecursionError):
         pass
     else:
         if isinstance(whole, dict):
@@ -108,16 +148,24 @@ def extract_json(text: str) -> dict[str, Any]:
 
 
 def _top_level_objects(text: str) -> tuple[list[dict[str, Any]], str | None]:
+    """The JSON objects in ``text``, scanning from each ``{``. Bounded: a failed start
+    costs up to the rest of the text, so after ``MAX_FAILED_STARTS`` of them the scan
+    stops (80k unmatched braces would otherwise take minutes)."""
     decoder = json.JSONDecoder()
     objects: list[dict[str, Any]] = []
     first_error: str | None = None
+    failed = 0
     i = text.find("{")
     while i != -1:
         try:
             value, end = decoder.raw_decode(text, i)
-        except json.JSONDecodeError as e:
+        except (json.JSONDecodeError, RecursionError) as e:
             if first_error is None:
-                first_error = f"{e.msg} at character {e.pos}"
+                first_error = (f"{e.msg} at character {e.pos}"
+                               if isinstance(e, json.JSONDecodeError) else "nested too deeply")
+            failed += 1
+            if failed >= MAX_FAILED_STARTS:
+                break
             i = text.find("{", i + 1)
             continue
         if isinstance(value, dict):
@@ -127,12 +175,23 @@ def _top_level_objects(text: str) -> tuple[list[dict[str, Any]], str | None]:
 
 
 def parse_output(text: str) -> PolicyOutput:
-    """Parse and validate a reply; raises ``ValueError`` (``ValidationError`` is one)."""
-    return PolicyOutput.model_validate(extract_json(text))
+    """Parse, bound and validate a reply; raises ``ValueError`` (``ValidationError`` and
+    ``BoundsError`` are ones)."""
+    data = extract_json(text)
+    try:
+        problems = check_bounds(data)
+    except RecursionError:
+        raise BoundsError("- reply: nested too deeply") from None
+    if problems:
+        more = f"\n- … and {len(problems) - 8} more" if len(problems) > 8 else ""
+        raise BoundsError("\n".join(problems[:8]) + more + f"\n(limits: {bounds_text()})")
+    return PolicyOutput.model_validate(data)
 
 
 def describe_error(exc: Exception) -> str:
     """A compact, model-readable account of why a reply was invalid."""
+    if isinstance(exc, BoundsError):
+        return str(exc)
     if not isinstance(exc, ValidationError):
         return f"- {exc}"
     lines = []

@@ -193,6 +193,11 @@ class NodeView:
         return " ".join(e.scene_text for e in self.shown_evidence
                         if e.source == "vlm" and e.scene_text and not e.suspicious)
 
+    def _reason(self) -> str:
+        """Why it is out, cut; quoted when it is the policy's own words (a ruled-out
+        reason comes from the LLM's hypothesis and goes back into its next prompt)."""
+        return quote(cut(self.reason)) if self.status == "ruled_out" else cut(self.reason)
+
     def render(self, views: dict[str, NodeView] | None = None, form: Form = "full") -> str:
         """One line (plus one per piece of evidence). ``views`` lets an object line name
         its viewpoint with where it is, so viewpoints need no lines of their own.
@@ -204,7 +209,7 @@ class NodeView:
         if form == "out":
             st = STATUS_WORDS[self.status]
             return (f"- {self.name} [{_num(self.xy[0])}, {_num(self.xy[1])}]; "
-                    + (f"{st} ({cut(self.reason)})" if self.reason else st))
+                    + (f"{st} ({self._reason()})" if self.reason else st))
         st = STATUS_WORDS[self.status]
         if form == "held":
             parts = [f"{self.name} [{st}" + (f" ({self.reason})]" if self.reason else "]"),
@@ -220,7 +225,8 @@ class NodeView:
             elif all(c != self.label for c, _ in self.concepts):  # else "map:" says it
                 parts.append(f"found as {quote(self.label, 80)}")
         if form != "held" and (self.kind == "object" or self.status not in ("open", "unverified")):
-            parts.append(f"{st} ({self.reason})" if self.reason else st)
+            why = quote(self.reason, 120) if self.status == "ruled_out" else self.reason
+            parts.append(f"{st} ({why})" if self.reason else st)
         if self.concepts:
             parts.append("map: " + ", ".join(f"{quote(c, 60)} {k:.2f}" for c, k in self.concepts))
         if self.extent is not None and form != "brief":

@@ -33,6 +33,22 @@ class PromptConfig:
     instructions: str | None = None
 
 
+# Everything the LLM writes is re-sent in every later prompt and logged at every step,
+# so a reply may not grow without bound (a 10 MB goal would make every prompt 10 MB).
+# A decision is a few hundred characters; these limits are far above any real one.
+MAX_REPLY_CHARS = 100_000  # of a whole reply, checked before any parsing
+GOAL_CHARS = 1000  # the hypothesis's goal and an answer's text
+TEXT_CHARS = 300  # any other string: a node name, a concept, a question, an entry
+MAX_ENTRIES = 50  # items in any list
+MAX_FAILED_STARTS = 100  # '{' positions the lenient scan may try and fail at
+
+
+def bounds_text() -> str:
+    """The limits in words, for the prompt and the re-ask."""
+    return (f"the goal and an answer's text at most {GOAL_CHARS} characters, every other "
+            f"string at most {TEXT_CHARS}, at most {MAX_ENTRIES} items in a list")
+
+
 # ----------------------------------------------------------------- system prompt
 _ROLE = """\
 You are the planner of a mobile robot with an arm and a forward-facing RGB-D camera. \
@@ -180,7 +196,8 @@ rejected, each starting with the node name and a short reason, e.g. "barrel_1: l
 says tap water" (the observation then shows that node as ruled out).
 - "uncertainties": [...]: the open questions that still matter, e.g. "which barrel \
 holds hazardous content", "is barrel_3 covered?".
-Keep entries short. Carry forward what still holds; never drop ruled-out entries."""
+Keep entries short ({bounds}: longer replies are refused). Carry forward what still \
+holds; never drop ruled-out entries."""
 
 _OUTPUT = """\
 # Output format
@@ -208,7 +225,7 @@ def system_prompt(config: PromptConfig | None = None) -> str:
     if cfg.instructions is not None:
         parts.append(_INSTRUCTIONS)
     parts += [
-        _HYPOTHESIS,
+        _HYPOTHESIS.replace("{bounds}", bounds_text()),  # it has JSON braces
         _QUOTING.format(who=", the task and the step-by-step instructions"
                         if cfg.instructions is not None else " and the task"),
         _OUTPUT,
