@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 from shapely import Polygon, union_all
 
 from clue.world.scene import (
@@ -52,7 +52,7 @@ class TaskError(ValueError):
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 class AnswerSuccess(_Strict):
@@ -89,14 +89,21 @@ _SUCCESS_KINDS = ("answer", "held", "placed")
 class Task(_Strict):
     """One benchmark task, as written in its YAML file."""
 
-    id: str = Field(pattern=r"^[a-z][a-z0-9_]*$")
-    instruction: str = Field(min_length=1)
+    id: str = Field(pattern=r"^[a-z][a-z0-9_]*$", max_length=80)
+    instruction: str = Field(min_length=1, max_length=2000)
     type: TaskType
     env: str = Field(min_length=1)  # built-in scene name or scene file path
     robot_start: RobotStart | None = None  # overrides the scene's start
     success: Success
     oracle_steps: list[Annotated[str, Field(min_length=1)]] = Field(min_length=1)
     notes: str = ""
+
+    @field_validator("instruction")
+    @classmethod
+    def _not_blank(cls, v: str) -> str:
+        if not v.strip():
+            raise ValueError("the instruction is blank")
+        return v
 
     def scene(self) -> Scene:
         """The task's environment with its robot start applied."""

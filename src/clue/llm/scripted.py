@@ -31,6 +31,8 @@ def load_replies(path: str | Path) -> list[str]:
         text = path.read_text(encoding="utf-8")
     except OSError as e:
         raise LLMError(f"cannot read scripted replies from {path} ({e.strerror})") from None
+    except UnicodeDecodeError as e:
+        raise LLMError(f"{path}: not UTF-8 text (byte {e.start}); save it as UTF-8") from None
     if path.suffix == ".jsonl":
         out = []
         for n, line in enumerate(text.splitlines(), 1):
@@ -41,11 +43,15 @@ def load_replies(path: str | Path) -> list[str]:
             except json.JSONDecodeError as e:
                 raise LLMError(f"{path}:{n}: not a JSON value ({e.msg}); each line of a "
                                ".jsonl script is one reply, e.g. a JSON string") from None
+            except RecursionError:
+                raise LLMError(f"{path}:{n}: nested too deeply") from None
         return out
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as e:
-        raise LLMError(f"{path}: not valid YAML ({e})") from None
+        raise LLMError(f"{path}: not valid YAML ({' '.join(str(e).split())[:200]})") from None
+    except (RecursionError, ValueError, OverflowError) as e:
+        raise LLMError(f"{path}: not usable YAML ({type(e).__name__})") from None
     if not isinstance(data, list):
         raise LLMError(f"{path}: a scripted-reply file must be a YAML list of replies "
                        "(or use .jsonl, one JSON value per line)")

@@ -9,6 +9,7 @@ that built it, so a map is always queried in the space it was built in.
 from __future__ import annotations
 
 import json
+import math
 import zipfile
 from collections.abc import Iterable
 from dataclasses import asdict, dataclass
@@ -28,6 +29,8 @@ from clue.types import Frame, Outcome
 
 FORMAT = "clue-map"
 VERSION = 1
+MAX_MEMBER_BYTES = 8_000_000_000  # of one array in a map file (a big real map is ~1 GB)
+_ARRAYS = ("coords", "features", "hits", "occ_origin", "occ_free", "occ_occupied")
 
 
 class MapFileError(ValueError):
@@ -118,16 +121,22 @@ class LanguageMap:
             if fh.read(4) != b"PK\x03\x04":  # every .npz is a zip archive
                 raise MapFileError(f"{path}: not a CLUE map file (not an .npz archive)")
         try:
+            _check_members(path)
             with np.load(path, allow_pickle=False) as z:
                 data = {k: z[k] for k in z.files}
-        except (OSError, ValueError, EOFError, zipfile.BadZipFile) as e:
+        except MapFileError:
+            raise
+        except (OSError, ValueError, EOFError, zipfile.BadZipFile, MemoryError) as e:
             raise MapFileError(f"{path}: not a CLUE map file (corrupt or truncated archive: "
-                               f"{e})") from None
+                               f"{type(e).__name__}: {' '.join(str(e).split())[:200]})") from None
         if "header" not in data:
             raise MapFileError(f"{path}: not a CLUE map file (no header)")
+        if data["header"].dtype != np.uint8 or data["header"].ndim != 1:
+            raise MapFileError(f"{path}: not a CLUE map file (header is {data['header'].dtype} "
+                               f"{data['header'].shape}, not bytes)")
         try:
             header = json.loads(data["header"].tobytes().decode())
-        except (UnicodeDecodeError, json.JSONDecodeError):
+        except (UnicodeDecodeError, json.JSONDecodeError, RecursionError):
             raise MapFileError(f"{path}: not a CLUE map file (header is not JSON)") from None
         if not isinstance(header, dict) or header.get("format") != FORMAT:
             raise MapFileError(f"{path}: not a CLUE map file (format is "
@@ -135,11 +144,25 @@ class LanguageMap:
         if header.get("version") != VERSION:
             raise MapFileError(f"{path}: map format version {header.get('version')!r}; this CLUE "
                                f"({__version__}) reads version {VERSION}: rebuild the map")
+        for name in _ARRAYS:
+            arr = data.get(name)
+            if arr is None:
+                raise MapFileError(f"{path}: corrupt CLUE map file (no {name!r} array)")
+            if arr.dtype.kind not in "iuf" or (arr.size and not np.isfinite(arr).all()):
+                raise MapFileError(f"{path}: corrupt CLUE map file ({name!r} holds "
+                                   f"{arr.dtype} values or NaN/inf, not finite numbers)")
         try:
+            if not isinstance(header.get("config"), dict) or not isinstance(
+                    header.get("encoder"), dict):
+                raise MapFileError(f"{path}: corrupt CLUE map file (header 'config' and "
+                                   "'encoder' must be objects)")
             config = MapConfig(**header["config"])
+            _check_config(config)
             dim = int(header["dim"])
+            if not 0 < dim <= 65536:
+                raise MapFileError(f"{path}: corrupt CLUE map file (feature dim {dim})")
             if encoder is None:
-                encoder = encoder_from_spec(header["encoder"])
+                encoder = _encoder(path, header["encoder"])
             if encoder.dim != dim:
                 raise MapFileError(f"{path}: map has {dim}-d features, encoder "
                                    f"{encoder.name!r} gives {encoder.dim}-d")
@@ -151,8 +174,50 @@ class LanguageMap:
             m.frames = int(header.get("frames", 0))
             last = header.get("last_xy")
             m.last_xy = None if last is None else (float(last[0]), float(last[1]))
+            if m.last_xy is not None and not all(math.isfinite(v) for v in m.last_xy):
+                raise ValueError("last_xy is not finite")
         except MapFileError:
             raise
-        except (KeyError, TypeError, ValueError) as e:
-            raise MapFileError(f"{path}: corrupt CLUE map file ({type(e).__name__}: {e})") from None
+        except (KeyError, TypeError, ValueError, AttributeError, IndexError, OverflowError,
+                MemoryError) as e:
+            raise MapFileError(f"{path}: corrupt CLUE map file ({type(e).__name__}: "
+                               f"{' '.join(str(e).split())[:200]})") from None
         return m
+
+
+def _check_members(path: Path) -> None:
+    """Refuse members whose header declares more data than the archive holds (a
+    10¹²-element array would be a MemoryError in ``np.load``), before reading any."""
+    with zipfile.ZipFile(path) as zf:
+        for info in zf.infolist():
+            if not info.filename.endswith(".npy"):
+                continue
+            with zf.open(info) as fh:
+                version = np.lib.format.read_magic(fh)
+                if version == (1, 0):
+                    shape, _, dtype = np.lib.format.read_array_header_1_0(fh)
+                else:
+                    shape, _, dtype = np.lib.format.read_array_header_2_0(fh)
+            n = math.prod(shape) * dtype.itemsize
+            if n > info.file_size or n > MAX_MEMBER_BYTES:
+                raise MapFileError(f"{path}: corrupt CLUE map file (member {info.filename!r} "
+                                   f"declares {n:.3g} bytes; the archive holds "
+                                   f"{info.file_size:.3g})")
+
+
+def _check_config(config: MapConfig) -> None:
+    for k, v in asdict(config).items():
+        if not isinstance(v, int | float) or isinstance(v, bool) or not math.isfinite(v) \
+                or v <= 0:
+            raise ValueError(f"config {k} is {v!r}, not a positive number")
+
+
+def _encoder(path: Path, spec: dict[str, Any]) -> Encoder:
+    """The encoder a map's header names, or a MapFileError saying why it cannot be built
+    (unknown, its optional package missing, its weights missing or unsafe)."""
+    try:
+        return encoder_from_spec(spec)
+    except (ImportError, OSError, ValueError, TypeError) as e:
+        raise MapFileError(f"{path}: cannot rebuild the map's encoder "
+                           f"{str(spec.get('name', '?'))[:40]!r}: "
+                           f"{' '.join(str(e).split())[:300]}") from None

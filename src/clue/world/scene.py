@@ -18,7 +18,7 @@ from typing import Annotated, Literal
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, StrictBool, ValidationError, field_validator
 from shapely import Polygon, box
 from shapely.affinity import rotate, translate
 
@@ -46,8 +46,19 @@ class SceneError(ValueError):
 Color = tuple[float, float, float]
 
 
+# What a scene may ask for. Far above any real scene, and low enough that a bad one
+# fails here with one line instead of in the world grid with a MemoryError.
+MAX_SIDE_M = 500.0  # of the bounds
+MAX_CELLS = 4_000_000  # of the occupancy grid (bounds / grid_resolution, squared)
+MAX_SIZE_M = 100.0  # of any part or wall
+MAX_ITEMS = 2000  # objects, walls, areas, parts
+MAX_TEXT = 2000  # characters of any description, appearance or detail
+MAX_FILE_BYTES = 2_000_000  # of a scene or task file (the built-in ones are ~10 KB)
+
+
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # NaN and inf are refused: they pass comparisons silently and break geometry later.
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 def _parse_color(value: object) -> Color:
@@ -83,6 +94,8 @@ class Box(_Strict):
     def _positive(cls, v: tuple[float, float, float]) -> tuple[float, float, float]:
         if min(v) <= 0:
             raise ValueError("all sizes must be > 0")
+        if max(v) > MAX_SIZE_M:
+            raise ValueError(f"sizes must be at most {MAX_SIZE_M:g} m")
         return v
 
     @field_validator("color", mode="before")
@@ -104,8 +117,8 @@ class Cylinder(_Strict):
     """An upright cylinder in the object's frame."""
 
     type: Literal["cylinder"] = "cylinder"
-    radius: float = Field(gt=0)
-    height: float = Field(gt=0)
+    radius: float = Field(gt=0, le=MAX_SIZE_M)
+    height: float = Field(gt=0, le=MAX_SIZE_M)
     offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
     color: Color | None = None
 
@@ -127,7 +140,7 @@ class Composite(_Strict):
     """Several primitives rigidly joined (a cart: deck, handle, wheels)."""
 
     type: Literal["composite"] = "composite"
-    parts: list[Primitive] = Field(min_length=1)
+    parts: list[Primitive] = Field(min_length=1, max_length=MAX_ITEMS)
 
 
 Shape = Annotated[Box | Cylinder | Composite, Field(discriminator="type")]
@@ -145,15 +158,16 @@ class SceneObject(_Strict):
     only a close, unoccluded look reveals."""
 
     name: str = Field(pattern=r"^[a-z][a-z0-9_]*$")
-    category: str = Field(min_length=1)
+    category: str = Field(min_length=1, max_length=200)
     shape: Shape
     pose: Pose
     color: Color = NAMED_COLORS["grey"]
-    appearance: str = Field(min_length=1)
-    details: str = ""
-    graspable: bool = False
-    movable: bool = False
-    supports: bool = False
+    appearance: str = Field(min_length=1, max_length=MAX_TEXT)
+    details: str = Field(default="", max_length=MAX_TEXT)
+    # Strict: YAML 1.2 reads `yes` as a string, and "yes" must not pass as true.
+    graspable: StrictBool = False
+    movable: StrictBool = False
+    supports: StrictBool = False
     covers: str | None = None
     on: str | None = None
 
@@ -175,8 +189,8 @@ class Wall(_Strict):
 
     start: tuple[float, float] = Field(alias="from")
     end: tuple[float, float] = Field(alias="to")
-    thickness: float = Field(default=0.15, gt=0)
-    height: float = Field(default=2.6, gt=0)
+    thickness: float = Field(default=0.15, gt=0, le=MAX_SIZE_M)
+    height: float = Field(default=2.6, gt=0, le=MAX_SIZE_M)
     color: Color | None = None
 
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
@@ -239,15 +253,15 @@ class RobotStart(_Strict):
 
 
 class Scene(_Strict):
-    name: str = Field(pattern=r"^[a-z][a-z0-9_]*$")
-    description: str = ""
-    outdoor: bool = False
+    name: str = Field(pattern=r"^[a-z][a-z0-9_]*$", max_length=80)
+    description: str = Field(default="", max_length=MAX_TEXT)
+    outdoor: StrictBool = False
     bounds: tuple[float, float, float, float]  # xmin, ymin, xmax, ymax of the navigable world
     grid_resolution: float = Field(default=0.1, gt=0.01, le=1.0)
     surfaces: Surfaces = Surfaces()
-    walls: list[Wall] = []
-    areas: list[Area] = []
-    objects: list[SceneObject] = Field(min_length=1)
+    walls: list[Wall] = Field(default=[], max_length=MAX_ITEMS)
+    areas: list[Area] = Field(default=[], max_length=MAX_ITEMS)
+    objects: list[SceneObject] = Field(min_length=1, max_length=MAX_ITEMS)
     robot_start: RobotStart
 
     @cached_property
@@ -336,13 +350,26 @@ def _check(scene: Scene, source: str) -> None:
     x0, y0, x1, y1 = scene.bounds
     if x1 <= x0 or y1 <= y0:
         raise SceneError(source, "bounds", "must be [xmin, ymin, xmax, ymax] with max > min")
+    if max(x1 - x0, y1 - y0) > MAX_SIDE_M or max(map(abs, scene.bounds)) > 10 * MAX_SIDE_M:
+        raise SceneError(source, "bounds", f"{list(scene.bounds)} is too large: at most "
+                         f"{MAX_SIDE_M:g} m a side, within {10 * MAX_SIDE_M:g} m of the origin")
+    cells = ((x1 - x0) / scene.grid_resolution) * ((y1 - y0) / scene.grid_resolution)
+    if cells > MAX_CELLS:
+        raise SceneError(source, "grid_resolution", f"{scene.grid_resolution:g} m gives "
+                         f"{cells:.3g} grid cells over the bounds; at most {MAX_CELLS:.3g}: "
+                         "use a coarser resolution")
     world = box(x0, y0, x1, y1)
+    near_world = world.buffer(1.0)  # walls may stand on the edge of the bounds
     wall_fps = []
     for i, w in enumerate(scene.walls):
         try:
-            wall_fps.append(w.footprint())
+            fp = w.footprint()
         except ValueError as e:
             raise SceneError(source, f"walls[{i}]", str(e)) from None
+        if not near_world.contains(fp):
+            raise SceneError(source, f"walls[{i}]", "lies (partly) outside the scene bounds "
+                             f"{list(scene.bounds)}")
+        wall_fps.append(fp)
 
     # object footprints with absolute z ranges
     solids: list[tuple[int, Polygon, float, float]] = []
@@ -444,20 +471,41 @@ def read_yaml(text: str) -> object:
     return yaml.load(text, Loader=_Yaml12Loader)
 
 
-def read_yaml_file(path: Path, error: Callable[[str, str, str], Exception]) -> object:
-    """A YAML file's data; an unreadable file or bad YAML raises ``error(file, where,
-    what)`` (SceneError, TaskError: the same one-line message either way)."""
+def read_yaml_file(path: Path, error: Callable[[str, str, str], Exception],
+                   max_bytes: int = MAX_FILE_BYTES) -> object:
+    """A YAML file's data; an unreadable, oversized, binary or non-UTF-8 file or bad
+    YAML raises ``error(file, where, what)`` (SceneError, TaskError: the same one-line
+    message either way)."""
     source = str(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        if path.exists() and not path.is_file():
+            raise error(source, "", "not a regular file")
+        with path.open("rb") as fh:  # read at most the cap: /dev/zero must not hang us
+            data = fh.read(max_bytes + 1)
     except OSError as e:
-        raise error(source, "", f"cannot read file ({e.strerror})") from None
+        raise error(source, "", f"cannot read file ({e.strerror or type(e).__name__})") from None
+    if len(data) > max_bytes:
+        raise error(source, "", f"file is larger than {max_bytes / 1e6:g} MB; a scene or task "
+                    "file is a few KB")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise error(source, "", f"not UTF-8 text (byte {e.start}: binary, or another "
+                    "encoding such as UTF-16); save it as UTF-8") from None
+    if "\x00" in text:
+        raise error(source, "", "not a text file (it contains NUL bytes)")
     try:
         return read_yaml(text)
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f"line {mark.line + 1}" if mark is not None else ""
-        raise error(source, where, f"not valid YAML ({getattr(e, 'problem', e)})") from None
+        problem = " ".join(str(getattr(e, "problem", None) or e).split())[:200]
+        raise error(source, where, f"not valid YAML ({problem})") from None
+    except RecursionError:
+        raise error(source, "", "not usable YAML (nested too deeply)") from None
+    except (ValueError, OverflowError, TypeError) as e:  # e.g. a date like 2024-13-45
+        raise error(source, "", f"not usable YAML ({type(e).__name__}: "
+                    f"{' '.join(str(e).split())[:200]})") from None
 
 
 def load_scene(path: str | Path) -> Scene:

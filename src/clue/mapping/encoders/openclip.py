@@ -23,6 +23,34 @@ from numpy.typing import NDArray
 from clue.mapping.encoders.base import Encoder, FeatureImage
 from clue.types import Frame
 
+PICKLE_SUFFIXES = (".pt", ".pth", ".bin", ".ckpt")
+
+
+def check_weights_only(path: Path) -> None:
+    """Refuse weights that could run code when loaded.
+
+    The path may come from a map file's header, i.e. from anyone who sent the map. A
+    safetensors file holds only tensors; a PyTorch pickle can hold anything, so each one
+    (the checkpoint, or the pickles in a folder) must load with ``weights_only=True``,
+    whose unpickler refuses every global that is not a tensor type. What passes that
+    check cannot execute code however OpenCLIP loads it afterwards.
+    """
+    files = sorted(p for p in path.iterdir() if p.suffix in PICKLE_SUFFIXES) \
+        if path.is_dir() else [path]
+    for f in files:
+        if f.suffix == ".safetensors":
+            continue
+        import pickle
+
+        import torch
+
+        try:
+            torch.load(f, map_location="cpu", weights_only=True)
+        except (pickle.UnpicklingError, RuntimeError, EOFError, OSError, ValueError) as e:
+            first = " ".join(str(e).split())[:160]
+            raise ValueError(f"{f} is not a weights-only checkpoint, so it is not loaded "
+                             f"(it could run code): {first}") from None
+
 
 class OpenClipEncoder(Encoder):
     name = "openclip"
@@ -37,6 +65,7 @@ class OpenClipEncoder(Encoder):
                 f"no OpenCLIP weights at {self.path}: give a local folder with "
                 "open_clip_config.json and weights, or a checkpoint file plus model_name "
                 "(CLUE never downloads weights)")
+        check_weights_only(self.path)  # before OpenCLIP sees it: it may unpickle freely
         os.environ.setdefault("HF_HUB_OFFLINE", "1")
         try:
             import open_clip
