@@ -164,6 +164,46 @@ def bench_grounding(
     console.print(t)
 
 
+@bench_app.command("faults")
+def bench_faults(
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    kills: Annotated[int, typer.Option(min=0, max=50, help="SIGKILLed runs")] = 3,
+    quick: Annotated[bool, typer.Option(help="skip the slow cases (a 30 s Retry-After)")
+                     ] = False,
+    out: Annotated[Path | None, typer.Option(
+        help="folder for the generated corpus and the runs' outputs (default: a temporary "
+             "one, removed afterwards)")] = None,
+    only: Annotated[str | None, typer.Option(help="only the cases whose name starts so, "
+                                                  "e.g. llm: or map:")] = None,
+) -> None:
+    """Faults from outside: a misbehaving LLM server, bad files, bad arguments, kills.
+    Goals: traceback 0, hang 0, lost_steps 0, secret_leaks 0, max_s under 60."""
+    import tempfile
+
+    from clue.bench.faults import run_faults
+
+    if out is None:
+        with tempfile.TemporaryDirectory(prefix="clue-faults-") as tmp:
+            report = run_faults(Path(tmp), kills=kills, slow=not quick, only=only)
+    else:
+        from clue.outputs import check_output_dir
+
+        report = run_faults(check_output_dir(out, "--out"), kills=kills, slow=not quick,
+                            only=only)
+    summary = report.summary()
+    if as_json:
+        print(json.dumps(summary))
+    else:
+        t = Table("case", "seconds", "clean", "why")
+        for o in report.outcomes:
+            t.add_row(o.name, f"{o.seconds:.1f}", "yes" if o.clean else "[red]no[/]",
+                      _shown(o.why, 200))
+        console.print(t)
+        console.print({k: v for k, v in summary.items() if k != "unclean"})
+    if summary["clean"] != summary["tried"]:
+        raise typer.Exit(1)
+
+
 def _trace(rec: StepRecord) -> None:
     """One step of the live trace: hypothesis, action, what came of it."""
     from rich.markup import escape
@@ -345,8 +385,9 @@ def _mount_subapps() -> None:
 _mount_subapps()
 
 
-def main() -> None:
-    """Entry point: user errors print one clear line, never a traceback."""
+def main(argv: list[str] | None = None) -> None:
+    """Entry point: user errors print one clear line, never a traceback. ``argv``
+    replaces ``sys.argv[1:]`` (the fault benchmark runs the CLI in-process)."""
     from clue.bench.tasks import TaskError
     from clue.llm.base import LLMError
     from clue.llm.factory import SpecError
@@ -361,7 +402,7 @@ def main() -> None:
     if not isinstance(sys.stderr, ScrubbingStream):
         sys.stderr = ScrubbingStream(sys.stderr)
     try:
-        app()
+        app(args=argv, prog_name="clue")
     except (SceneError, TaskError, MapFileError, SpecError, LLMError, OutputPathError) as e:
         _error_line(str(e))
         sys.exit(2)

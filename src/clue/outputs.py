@@ -54,6 +54,11 @@ def check_output_file(path: Path, option: str, suffixes: set[str] | None = None)
                               f"use one of {known}")
     if path.is_dir():
         raise OutputPathError(option, path, "is a folder, not a file")
+    for up in path.parents:  # the nearest existing folder above it must be a folder
+        if up.exists():
+            if not up.is_dir():
+                raise OutputPathError(option, path, f"{up} is a file, not a folder")
+            break
     check_output_dir(path.parent, option)
     if path.exists() and not os.access(path, os.W_OK):
         raise OutputPathError(option, path, "the file exists and is not writable")

@@ -13,6 +13,7 @@ Needs the optional extra: ``pip install 'clue[openclip]'``.
 from __future__ import annotations
 
 import os
+import warnings
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -45,7 +46,9 @@ def check_weights_only(path: Path) -> None:
         import torch
 
         try:
-            torch.load(f, map_location="cpu", weights_only=True)
+            with warnings.catch_warnings():  # torch warns about protocols: noise here
+                warnings.simplefilter("ignore")
+                torch.load(f, map_location="cpu", weights_only=True)
         except (pickle.UnpicklingError, RuntimeError, EOFError, OSError, ValueError) as e:
             first = " ".join(str(e).split())[:160]
             raise ValueError(f"{f} is not a weights-only checkpoint, so it is not loaded "
