@@ -305,3 +305,38 @@ def test_a_killed_run_loses_no_step(tmp_path: Path, fault_server: FaultServer) -
     scene = scene_files(tmp_path / "scenes")["good"]
     o = kill_case(0, tmp_path, scene, fault_server, KEY, random.Random(1))
     assert o.clean, o.why
+
+
+# ------------------------------------------------------------------ map headers and checkpoints
+def test_a_checkpoint_that_would_run_code_is_refused_before_loading(tmp_path: Path) -> None:
+    import pickle
+
+    import torch
+
+    from clue.bench.faults import _Evil
+    from clue.mapping.encoders.openclip import check_weights_only
+
+    marker = tmp_path / "code_ran.txt"
+    evil = tmp_path / "evil.pt"
+    evil.write_bytes(pickle.dumps(_Evil(marker)))
+    with pytest.raises(ValueError, match="not a weights-only checkpoint"):
+        check_weights_only(evil)
+    assert not marker.exists()
+    folder = tmp_path / "model"
+    folder.mkdir()
+    (folder / "open_clip_pytorch_model.bin").write_bytes(evil.read_bytes())
+    with pytest.raises(ValueError, match="not a weights-only checkpoint"):
+        check_weights_only(folder)
+    good = tmp_path / "good.pt"
+    torch.save({"w": torch.zeros(2)}, good)
+    check_weights_only(good)  # plain tensors pass
+    assert not marker.exists()
+
+
+def test_error_lines_keep_their_brackets(corpus: Corpus) -> None:
+    case = next(c for c in corpus[0] if c.name == "scene:bad_bounds_order")
+    r = run_cli(case.args)
+    assert r.stderr.count("\n") == 1
+    assert "bounds: must be [xmin, ymin, xmax, ymax] with max > min" in r.stderr
+    case = next(c for c in corpus[0] if c.name == "scene:markup_in_name")
+    assert "'^[a-z][a-z0-9_]*$'" in run_cli(case.args).stderr
