@@ -340,3 +340,16 @@ def test_error_lines_keep_their_brackets(corpus: Corpus) -> None:
     assert "bounds: must be [xmin, ymin, xmax, ymax] with max > min" in r.stderr
     case = next(c for c in corpus[0] if c.name == "scene:markup_in_name")
     assert "'^[a-z][a-z0-9_]*$'" in run_cli(case.args).stderr
+
+
+def test_benchmark_rows_and_error_logs_are_scrubbed(tmp_path: Path, key: str) -> None:
+    from clue.bench.harness import Job, _failed_record, _Sink
+    from clue.bench.tasks import load_tasks
+
+    job = Job("clue", load_tasks(["lab_hazardous_barrel"])[0], 0)
+    sink = _Sink(tmp_path)
+    sink.add(_failed_record(job, f"HTTP 500: Bearer {key}", 1.0, tmp_path / "x.jsonl", 20),
+             f"Traceback ...\nLLMError: Bearer {key}\n")
+    files = (tmp_path / "episodes.jsonl").read_text() + (tmp_path / "errors.log").read_text()
+    rows = json.dumps([vars(r) for r in sink.rows.values()])
+    assert key not in files + rows and REDACTED in files

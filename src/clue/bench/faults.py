@@ -65,7 +65,8 @@ LLM_MODES: dict[str, Expect] = {
     "503_retry_after": "failure", "hang": "failure", "drop": "failure",
 }
 VLM_MODES: dict[str, Expect] = {"echo_key_500": "failure", "hang": "failure",
-                                "content_int": "failure", "echo_key_reply": "recorded"}
+                                "content_int": "failure", "echo_key_reply": "recorded",
+                                "nested": "recorded", "huge_reply": "recorded"}
 CLIENT = ["--timeout", "1", "--tries", "2"]
 
 

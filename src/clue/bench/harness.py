@@ -23,7 +23,7 @@ import traceback
 from collections.abc import Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, Protocol
 
@@ -31,6 +31,7 @@ import typer
 
 from clue.baselines import DEFAULT_BUDGET, METHODS, REGISTRY
 from clue.bench.tasks import Task, TaskError, builtin_tasks, load_tasks
+from clue.redact import scrub_text
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -201,6 +202,11 @@ class _Sink:
         self.errors.write_text("", encoding="utf-8")
 
     def add(self, rec: EpisodeRecord, tb: str | None) -> None:
+        # The free-text fields carry servers' words (error bodies echo keys): scrubbed
+        # here, every table and file built from the rows is clean.
+        rec = replace(rec, reason=scrub_text(rec.reason),
+                      error=None if rec.error is None else scrub_text(rec.error))
+        tb = None if tb is None else scrub_text(tb)
         self.rows[(rec.method, rec.task_id, rec.seed)] = rec
         with self.jsonl.open("a", encoding="utf-8") as f:
             f.write(json.dumps(asdict(rec)) + "\n")
