@@ -281,7 +281,7 @@ def test_bad_files_and_arguments_give_one_clear_line(corpus: Corpus, name: str) 
 
 
 FAST_SERVER_CASES = ("llm:echo_key_reply", "llm:echo_key_500", "llm:content_int",
-                     "llm:hang", "llm:forged_region")
+                     "llm:hang", "llm:forged_region", "llm:markup_answer")
 
 
 @pytest.mark.parametrize("name", FAST_SERVER_CASES)

@@ -222,14 +222,16 @@ def _trace(rec: StepRecord) -> None:
 
 
 def _report(run: EpisodeRun) -> None:
+    """The result table. Cells are rich markup: text the LLM wrote (an answer holding
+    "[/x]" would raise MarkupError) or a server said is escaped and cut."""
     r = run.result
     t = Table(title="episode", show_header=False)
-    t.add_row("answer", r.answer_text or f"(none: {r.end_reason})")
-    t.add_row("answer refers to", (", ".join(r.answer_nodes) or "-")
+    t.add_row("answer", _shown(r.answer_text, 600) or f"(none: {_shown(r.end_reason)})")
+    t.add_row("answer refers to", (_shown(", ".join(r.answer_nodes)) or "-")
               + " (the robot's node names; the grader below uses the scene's)")
     if run.grade is not None:
         ok = "[green]success[/]" if run.grade.success else "[red]failure[/]"
-        t.add_row("graded", f"{ok} — {run.grade.reason}")
+        t.add_row("graded", f"{ok} — {_shown(run.grade.reason)}")
     else:
         t.add_row("graded", "n/a (free-form task: use --task ID for one with a success condition)")
     est = " (estimated: counted locally)"
@@ -241,9 +243,9 @@ def _report(run: EpisodeRun) -> None:
     t.add_row("VLM calls / tokens", f"{r.vlm_calls} / {r.vlm_tokens}"
               + (est if r.vlm_tokens_estimated else ""))
     if r.error:
-        t.add_row("error", r.error)
+        t.add_row("error", _shown(r.error, 600))
     if run.log_path:
-        t.add_row("log", str(run.log_path))
+        t.add_row("log", _shown(str(run.log_path)))
     console.print(t)
 
 

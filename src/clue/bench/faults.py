@@ -58,6 +58,7 @@ LLM_MODES: dict[str, Expect] = {
     "malformed": "recorded", "prose": "recorded", "nested": "recorded",
     "nested_lists": "recorded", "braces": "recorded", "huge_reply": "recorded",
     "huge_goal": "recorded", "forged_region": "recorded", "echo_key_reply": "recorded",
+    "markup_answer": "ok",
     "content_int": "failure", "content_list": "failure", "message_str": "failure",
     "no_choices": "failure", "not_json": "failure", "json_list": "failure",
     "echo_key_401": "failure", "echo_key_500": "failure", "429": "failure",
