@@ -391,6 +391,7 @@ def _cli_cases(root: Path, good: str, good_map: str, server: FaultServer) -> lis
         "map_query_nan_robot": ["map", "query", good_map, "barrel", "--robot", "nan,1"],
         "map_query_huge_robot": ["map", "query", good_map, "barrel", "--robot", "1e300,1"],
         "map_query_blank_concept": ["map", "query", good_map, "  "],
+        "map_query_huge_concept": ["map", "query", good_map, "barrel " * 1000],
         "map_query_png_under_file": ["map", "query", good_map, "barrel", "--png",
                                      str(a_file / "q.png")],
         "map_missing": ["map", "query", str(root / "none.map"), "barrel"],
@@ -401,6 +402,8 @@ def _cli_cases(root: Path, good: str, good_map: str, server: FaultServer) -> lis
     out.append(Case("cli:png_in_new_folder", ["run", "find the barrel", "--env", good,
                                               "--budget", "1", "--log", str(d),
                                               "--png", str(d / "new" / "ep.svg")], "ok"))
+    out.append(Case("cli:map_query_markup_concept", ["map", "query", good_map,
+                                                     "[/x] [bold]barrel["], "ok"))
     out.append(Case("cli:markup_in_instruction", ["run", "find the [red]barrel[/red] [/]",
                                                   "--env", good, "--budget", "1", "--log",
                                                   str(root / "runs" / "markup")], "ok"))

@@ -98,7 +98,7 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
     for c in [*result.candidates, *result.weak]:
         v = c.viewpoint_xy
         vp = f"- ({c.viewpoint_why})" if v is None else f"({v[0]:.2f}, {v[1]:.2f})"
-        t.add_row(str(c.id), c.name + (" (weak)" if c.weak else ""),
+        t.add_row(str(c.id), escape(c.name) + (" (weak)" if c.weak else ""),
                   "({:.2f}, {:.2f}, {:.2f})".format(*c.focus_xyz),
                   "{:.2f}×{:.2f}×{:.2f}".format(*c.extent), str(c.size),
                   f"{c.confidence:.2f}", vp)
@@ -108,9 +108,9 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
                       f"{' -> '.join(str(i) for i in result.tour_order)} "
                       f"({result.tour_length:.1f} m)")
     if result.broadened_hint:
-        console.print(f"[yellow]hint:[/] {result.broadened_hint}")
+        console.print(f"[yellow]hint:[/] {escape(result.broadened_hint)}", highlight=False)
     if png is not None:
         from clue.mapping.plot import save_grounding_png
 
         save_grounding_png(lmap, result, png)
-        console.print(f"-> [bold]{png}[/]")
+        console.print(f"-> [bold]{escape(str(png))}[/]")
