@@ -353,3 +353,14 @@ def test_benchmark_rows_and_error_logs_are_scrubbed(tmp_path: Path, key: str) ->
     files = (tmp_path / "episodes.jsonl").read_text() + (tmp_path / "errors.log").read_text()
     rows = json.dumps([vars(r) for r in sink.rows.values()])
     assert key not in files + rows and REDACTED in files
+
+
+def test_a_vlm_reply_with_nan_pixels_is_re_asked_not_a_crash() -> None:
+    from pydantic import ValidationError
+
+    from clue.vlm.openai_compat import _Reply
+
+    with pytest.raises(ValidationError):
+        _Reply.model_validate_json(
+            '{"marker_on": "object", "target": {"name": "barrel", "description": "x", '
+            '"u": NaN, "v": Infinity}, "answer": "a"}')

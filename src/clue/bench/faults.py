@@ -58,7 +58,7 @@ LLM_MODES: dict[str, Expect] = {
     "malformed": "recorded", "prose": "recorded", "nested": "recorded",
     "nested_lists": "recorded", "braces": "recorded", "huge_reply": "recorded",
     "huge_goal": "recorded", "forged_region": "recorded", "echo_key_reply": "recorded",
-    "markup_answer": "ok",
+    "markup_answer": "ok", "nan_pixels": "recorded",
     "content_int": "failure", "content_list": "failure", "message_str": "failure",
     "no_choices": "failure", "not_json": "failure", "json_list": "failure",
     "echo_key_401": "failure", "echo_key_500": "failure", "429": "failure",
@@ -67,7 +67,8 @@ LLM_MODES: dict[str, Expect] = {
 }
 VLM_MODES: dict[str, Expect] = {"echo_key_500": "failure", "hang": "failure",
                                 "content_int": "failure", "echo_key_reply": "recorded",
-                                "nested": "recorded", "huge_reply": "recorded"}
+                                "nested": "recorded", "huge_reply": "recorded",
+                                "nan_pixels": "recorded"}
 CLIENT = ["--timeout", "1", "--tries", "2"]
 
 
@@ -103,6 +104,7 @@ class Report:
                 "lost_steps": sum(x.lost_steps for x in o),
                 "secret_leaks": sum(x.secret_leaks for x in o),
                 "max_s": round(max((x.seconds for x in o), default=0.0), 1),
+                "slowest": max(o, key=lambda x: x.seconds).name if o else None,
                 "unclean": [f"{x.name}: {x.why}" for x in o if not x.clean]}
 
 

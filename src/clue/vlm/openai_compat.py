@@ -59,7 +59,8 @@ Text = Annotated[str, _clip(MAX_CHARS), Field(max_length=MAX_CHARS)]
 
 
 class _Object(BaseModel):
-    model_config = ConfigDict(extra="ignore", title="SeenObject")
+    # NaN/Infinity parse as JSON here; a NaN pixel would crash the depth lookup.
+    model_config = ConfigDict(extra="ignore", title="SeenObject", allow_inf_nan=False)
 
     name: Annotated[str, _clip(80), Field(min_length=1, max_length=80,
                                           description="short category noun, e.g. 'toolbox'")]
