@@ -398,6 +398,8 @@ def _cli_cases(root: Path, good: str, good_map: str, server: FaultServer) -> lis
                                      str(a_file / "q.png")],
         "map_missing": ["map", "query", str(root / "none.map"), "barrel"],
         "map_build_out_under_file": ["map", "build", good, "--out", str(a_file / "m.map")],
+        "bench_tasks_out_is_a_file": ["bench", "tasks", "--out", str(a_file)],
+        "bench_paths_out_under_file": ["bench", "paths", "--out", str(a_file / "p")],
     }
     out = [Case(f"cli:{k}", v, "error") for k, v in bad.items()]
     d = root / "runs" / "cli_png_new_folder"

@@ -426,9 +426,11 @@ def tasks_cmd(
     from rich.console import Console
 
     from clue.bench.tables import print_tables
+    from clue.outputs import check_output_dir
 
     method_list = _parse_methods(methods)
     task_list = _parse_tasks(tasks)
+    check_output_dir(out, "--out")  # before hours of episodes, not after
     n_workers = workers if workers is not None else default_workers()
     err = Console(stderr=True)
     if not as_json:

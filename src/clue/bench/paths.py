@@ -477,8 +477,11 @@ def paths_cmd(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from clue.llm.factory import SpecError, make_llm
+    from clue.outputs import check_output_dir
 
     console = Console(stderr=as_json)
+    if out is not None:
+        check_output_dir(out, "--out")  # before the trials, not after
     try:
         config = PathsConfig(trials, min_points, max_points, seed, llm)
         model = None
