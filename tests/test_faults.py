@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import logging
+import re
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -364,3 +365,17 @@ def test_a_vlm_reply_with_nan_pixels_is_re_asked_not_a_crash() -> None:
         _Reply.model_validate_json(
             '{"marker_on": "object", "target": {"name": "barrel", "description": "x", '
             '"u": NaN, "v": Infinity}, "answer": "a"}')
+
+
+def test_output_paths_are_checked_and_the_file_in_the_way_is_named(tmp_path: Path) -> None:
+    from clue.outputs import OutputPathError, check_image_file, check_output_dir
+
+    a_file = tmp_path / "notes.txt"
+    a_file.write_text("x")
+    with pytest.raises(OutputPathError, match=re.escape(f"{a_file} is a file, not a folder")):
+        check_output_dir(a_file / "logs" / "deeper", "--log")
+    with pytest.raises(OutputPathError, match=re.escape(f"{a_file} is a file, not a folder")):
+        check_image_file(a_file / "ep.png", "--png")
+    with pytest.raises(OutputPathError, match=r"unknown extension '\.xyz'"):
+        check_image_file(tmp_path / "ep.xyz", "--png")
+    assert check_image_file(tmp_path / "new" / "ep.svg", "--png").parent.is_dir()

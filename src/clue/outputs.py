@@ -32,6 +32,7 @@ def check_output_dir(path: Path, option: str) -> Path:
     in it."""
     if path.exists() and not path.is_dir():
         raise OutputPathError(option, path, "is a file, not a folder")
+    _no_file_above(path, option)
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as e:
@@ -54,11 +55,7 @@ def check_output_file(path: Path, option: str, suffixes: set[str] | None = None)
                               f"use one of {known}")
     if path.is_dir():
         raise OutputPathError(option, path, "is a folder, not a file")
-    for up in path.parents:  # the nearest existing folder above it must be a folder
-        if up.exists():
-            if not up.is_dir():
-                raise OutputPathError(option, path, f"{up} is a file, not a folder")
-            break
+    _no_file_above(path, option)
     check_output_dir(path.parent, option)
     if path.exists() and not os.access(path, os.W_OK):
         raise OutputPathError(option, path, "the file exists and is not writable")
@@ -68,6 +65,16 @@ def check_output_file(path: Path, option: str, suffixes: set[str] | None = None)
 def check_image_file(path: Path, option: str) -> Path:
     """:func:`check_output_file` for a picture matplotlib will write."""
     return check_output_file(path, option, image_suffixes())
+
+
+def _no_file_above(path: Path, option: str) -> None:
+    """The nearest existing path above ``path`` must be a folder: say which file is in
+    the way (mkdir would only say "Not a directory")."""
+    for up in path.parents:
+        if up.exists():
+            if not up.is_dir():
+                raise OutputPathError(option, path, f"{up} is a file, not a folder")
+            return
 
 
 def _why(e: OSError) -> str:
