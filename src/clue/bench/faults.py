@@ -398,8 +398,12 @@ def _cli_cases(root: Path, good: str, good_map: str, server: FaultServer) -> lis
                                      str(a_file / "q.png")],
         "map_missing": ["map", "query", str(root / "none.map"), "barrel"],
         "map_build_out_under_file": ["map", "build", good, "--out", str(a_file / "m.map")],
-        "bench_tasks_out_is_a_file": ["bench", "tasks", "--out", str(a_file)],
-        "bench_paths_out_under_file": ["bench", "paths", "--out", str(a_file / "p")],
+        # small runs, should the check ever regress
+        "bench_tasks_out_is_a_file": ["bench", "tasks", "--out", str(a_file), "--tasks",
+                                      "lab_hazardous_barrel", "--workers", "1", "--budget",
+                                      "1", "--methods", "clue"],
+        "bench_paths_out_under_file": ["bench", "paths", "--out", str(a_file / "p"),
+                                       "--trials", "1", "--max-points", "3"],
     }
     out = [Case(f"cli:{k}", v, "error") for k, v in bad.items()]
     d = root / "runs" / "cli_png_new_folder"
