@@ -37,6 +37,8 @@ def _parse_pose(text: str) -> tuple[float, float, float]:
         parts.append(0.0)
     if len(parts) != 3:
         raise typer.BadParameter("expected X,Y or X,Y,YAW_DEG")
+    if not all(math.isfinite(v) and abs(v) <= 1e4 for v in parts):
+        raise typer.BadParameter("X, Y and YAW_DEG must be finite numbers up to 10000")
     return parts[0], parts[1], parts[2]
 
 
@@ -55,12 +57,14 @@ def world_list() -> None:
 def world_show(env: Annotated[str, typer.Argument(help="built-in name or scene file")],
                out: Annotated[Path, typer.Option(help="PNG to write")] = Path("top.png")) -> None:
     """Top-down plan: walls, labelled objects, robot start. Also validates a scene file."""
+    from clue.outputs import check_image_file
     from clue.world.plot import save_plan
 
+    check_image_file(out, "--out")
     scene = resolve_scene(env)
     save_plan(scene, out)
     console.print(f"{scene.name}: {len(scene.objects)} objects, {scene.area_m2:.0f} m² "
-                  f"-> [bold]{out}[/]")
+                  f"-> [bold]{_shown(str(out))}[/]")
 
 
 @world_app.command("view")
@@ -68,12 +72,15 @@ def world_view(env: Annotated[str, typer.Argument(help="built-in name or scene f
                at: Annotated[str | None, typer.Option(
                    help="camera pose X,Y,YAW_DEG (default: robot start)")] = None,
                out: Annotated[Path, typer.Option(help="PNG to write")] = Path("view.png"),
-               width: int = 320, height: int = 240) -> None:
+               width: Annotated[int, typer.Option(min=16, max=4096)] = 320,
+               height: Annotated[int, typer.Option(min=16, max=4096)] = 240) -> None:
     """RGB, depth and instance images from a pose, side by side."""
+    from clue.outputs import check_image_file
     from clue.types import Pose2D
     from clue.world.plot import save_views
     from clue.world.sim import CameraConfig, SimWorld
 
+    check_image_file(out, "--out")
     scene = resolve_scene(env)
     if at is None:
         s = scene.robot_start
@@ -179,6 +186,46 @@ def bench_grounding(
     console.print(t)
 
 
+@bench_app.command("faults")
+def bench_faults(
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    kills: Annotated[int, typer.Option(min=0, max=50, help="SIGKILLed runs")] = 3,
+    quick: Annotated[bool, typer.Option(help="skip the slow cases (a 30 s Retry-After)")
+                     ] = False,
+    out: Annotated[Path | None, typer.Option(
+        help="folder for the generated corpus and the runs' outputs (default: a temporary "
+             "one, removed afterwards)")] = None,
+    only: Annotated[str | None, typer.Option(help="only the cases whose name starts so, "
+                                                  "e.g. llm: or map:")] = None,
+) -> None:
+    """Faults from outside: a misbehaving LLM server, bad files, bad arguments, kills.
+    Goals: traceback 0, hang 0, lost_steps 0, secret_leaks 0, max_s under 60."""
+    import tempfile
+
+    from clue.bench.faults import run_faults
+
+    if out is None:
+        with tempfile.TemporaryDirectory(prefix="clue-faults-") as tmp:
+            report = run_faults(Path(tmp), kills=kills, slow=not quick, only=only)
+    else:
+        from clue.outputs import check_output_dir
+
+        report = run_faults(check_output_dir(out, "--out"), kills=kills, slow=not quick,
+                            only=only)
+    summary = report.summary()
+    if as_json:
+        print(json.dumps(summary))
+    else:
+        t = Table("case", "seconds", "clean", "why")
+        for o in report.outcomes:
+            t.add_row(o.name, f"{o.seconds:.1f}", "yes" if o.clean else "[red]no[/]",
+                      _shown(o.why, 200))
+        console.print(t)
+        console.print({k: v for k, v in summary.items() if k != "unclean"})
+    if summary["clean"] != summary["tried"]:
+        raise typer.Exit(1)
+
+
 def _trace(rec: StepRecord) -> None:
     """One step of the live trace: hypothesis, action, what came of it."""
     from rich.markup import escape
@@ -197,14 +244,16 @@ def _trace(rec: StepRecord) -> None:
 
 
 def _report(run: EpisodeRun) -> None:
+    """The result table. Cells are rich markup: text the LLM wrote (an answer holding
+    "[/x]" would raise MarkupError) or a server said is escaped and cut."""
     r = run.result
     t = Table(title="episode", show_header=False)
-    t.add_row("answer", r.answer_text or f"(none: {r.end_reason})")
-    t.add_row("answer refers to", (", ".join(r.answer_nodes) or "-")
+    t.add_row("answer", _shown(r.answer_text, 600) or f"(none: {_shown(r.end_reason)})")
+    t.add_row("answer refers to", (_shown(", ".join(r.answer_nodes)) or "-")
               + " (the robot's node names; the grader below uses the scene's)")
     if run.grade is not None:
         ok = "[green]success[/]" if run.grade.success else "[red]failure[/]"
-        t.add_row("graded", f"{ok} — {run.grade.reason}")
+        t.add_row("graded", f"{ok} — {_shown(run.grade.reason)}")
     else:
         t.add_row("graded", "n/a (free-form task: use --task ID for one with a success condition)")
     est = " (estimated: counted locally)"
@@ -216,10 +265,38 @@ def _report(run: EpisodeRun) -> None:
     t.add_row("VLM calls / tokens", f"{r.vlm_calls} / {r.vlm_tokens}"
               + (est if r.vlm_tokens_estimated else ""))
     if r.error:
-        t.add_row("error", r.error)
+        t.add_row("error", _shown(r.error, 600))
     if run.log_path:
-        t.add_row("log", str(run.log_path))
+        t.add_row("log", _shown(str(run.log_path)))
     console.print(t)
+
+
+MAX_INSTRUCTION_CHARS = 2000  # a task is a sentence or a paragraph, never a document
+SHOWN_CHARS = 300  # of user text echoed on the terminal (rich wraps long text slowly)
+
+
+def _shown(text: str, limit: int = SHOWN_CHARS) -> str:
+    """User or model text for a terminal line: one line, cut, rich markup escaped."""
+    from rich.markup import escape
+
+    flat = " ".join(text.split())
+    return escape(flat if len(flat) <= limit else flat[: limit - 1] + "…")
+
+
+def _instruction(instruction: str | None, task: str | None) -> str | None:
+    """The positional INSTRUCTION, checked; None when ``--task`` gives it."""
+    if task is not None and instruction is not None:
+        raise typer.BadParameter("give INSTRUCTION or --task, not both (a task file or id "
+                                 "brings its own instruction)", param_hint="INSTRUCTION")
+    if task is not None:
+        return None
+    if instruction is None or not instruction.strip():
+        raise typer.BadParameter("give INSTRUCTION (a non-empty task in words) or --task",
+                                 param_hint="INSTRUCTION")
+    if len(instruction) > MAX_INSTRUCTION_CHARS:
+        raise typer.BadParameter(f"is {len(instruction)} characters; at most "
+                                 f"{MAX_INSTRUCTION_CHARS}", param_hint="INSTRUCTION")
+    return instruction.strip()
 
 
 @app.command("run")
@@ -231,7 +308,7 @@ def run_cmd(
     llm: Annotated[str, typer.Option(help="rule (offline) | openai:MODEL | URL#MODEL | "
                                           "openai:MODEL@URL | manual | scripted:PATH")] = "rule",
     vlm: Annotated[str, typer.Option(help="sim | openai:MODEL | URL#MODEL")] = "sim",
-    budget: Annotated[int, typer.Option(min=1, help="action budget N")] = 20,
+    budget: Annotated[int, typer.Option(min=1, max=1000, help="action budget N")] = 20,
     log: Annotated[Path, typer.Option(help="directory for the JSONL episode log")] = Path("runs"),
     png: Annotated[Path | None, typer.Option(help="top-down picture of the episode")] = None,
     rerun: Annotated[Path | None, typer.Option(
@@ -244,37 +321,52 @@ def run_cmd(
         help="write the episode's HTML report to this file")] = None,
     quiet: Annotated[bool, typer.Option(
         "--quiet", "-q", help="no live trace: only the summary at the end")] = False,
+    timeout: Annotated[float, typer.Option(
+        min=0.1, max=3600, help="seconds to wait for one LLM/VLM server reply")] = 120.0,
+    tries: Annotated[int, typer.Option(
+        min=1, max=20, help="tries per LLM/VLM call (timeouts, 429, 5xx are retried)")] = 4,
 ) -> None:
     """Hand the robot a task and watch it resolve it, step by step."""
     from clue.bench.tasks import load_tasks
+    from clue.outputs import check_image_file, check_output_dir, check_output_file
     from clue.run import run_episode
 
-    t = None
-    if task is not None:
-        t = load_tasks([task])[0]
-        instruction = t.instruction
-    if not instruction:
-        raise typer.BadParameter("give INSTRUCTION or --task")
-    log_path = _log_path(log, t.id if t else "run")
+    given = _instruction(instruction, task)
+    t = load_tasks([task])[0] if task is not None else None
+    text = t.instruction if t is not None else given
+    assert text is not None
+    # Outputs are checked before the episode runs: finding out afterwards loses it.
+    log_path = _log_path(check_output_dir(log, "--log"), t.id if t else "run")
+    if png is not None:
+        check_image_file(png, "--png")
+    if report is not None:
+        check_output_file(report, "--report", {".html", ".htm"})
+    if rerun is not None:
+        check_output_file(rerun, "--rerun", {".rrd"})
     if llm == "rule":
         console.print("[yellow]policy: offline rule-based policy (no LLM); pass --llm to use "
                       "a model[/]")
-    console.print(f"[bold]task:[/] {instruction}  [dim]({t.env if t else env})[/]")
+    console.print(f"[bold]task:[/] {_shown(text)}  [dim]({_shown(t.env if t else env, 80)})[/]")
     view = _rerun_view(rerun, rerun_spawn)
-    run = run_episode(instruction, env, llm=llm, vlm=vlm, budget=budget, task=t,
-                      log_path=log_path, on_step=None if quiet else _trace, view=view)
+    run = run_episode(text, env, llm=llm, vlm=vlm, budget=budget, task=t, log_path=log_path,
+                      on_step=None if quiet else _trace, view=view,
+                      client={"timeout_s": timeout, "max_tries": tries})
     _report(run)
     if png is not None:
         from clue.episode_plot import save_episode_plot
 
         save_episode_plot(run, png)
-        console.print(f"picture -> [bold]{png}[/]")
+        console.print(f"picture -> [bold]{_shown(str(png))}[/]")
     if rerun is not None:
-        console.print(f"recording -> [bold]{rerun}[/] (open it with: rerun {rerun})")
+        console.print(f"recording -> [bold]{_shown(str(rerun))}[/] "
+                      f"(open it with: rerun {_shown(str(rerun))})")
     if report is not None:
         from clue.viz.report import write_report
 
-        console.print(f"report -> [bold]{write_report(log_path, report)}[/]")
+        console.print(f"report -> [bold]{_shown(str(write_report(log_path, report)))}[/]")
+    if run.result.end_reason in ("llm error", "vlm error"):
+        _error_line(run.result.error or run.result.end_reason)
+        raise typer.Exit(1)
 
 
 def _rerun_view(path: Path | None, spawn: bool) -> EpisodeView | None:
@@ -298,14 +390,15 @@ def demo_cmd(out: Annotated[Path, typer.Option(help="directory for the log and p
 
     from clue.bench.tasks import load_tasks
     from clue.episode_log import asset_dir
+    from clue.outputs import check_output_dir
     from clue.run import run_episode
     from clue.viz.base import ViewerError
     from clue.viz.report import write_report
 
     t = load_tasks(["lab_hazardous_barrel"])[0]
-    out.mkdir(parents=True, exist_ok=True)
+    check_output_dir(out, "--out")
     log_path = out / "episode.jsonl"
-    log_path.unlink(missing_ok=True)  # logs append: a second demo must not mix two episodes
+    log_path.unlink(missing_ok=True)  # the demo's log is replaced on purpose, run by run
     console.print("[yellow]offline demo: rule-based policy and simulated VLM, no API key "
                   "needed[/]")
     console.print(f"[bold]task:[/] {t.instruction}  [dim]({t.env})[/]")
@@ -348,9 +441,29 @@ def report_cmd(
 
 
 def _log_path(directory: Path, stem: str) -> Path:
+    """A log name no other run can pick: the time to the second (so logs sort), the
+    process id and random bits (so two runs in one second differ). The log is then
+    created exclusively, so even a collision could not mix two episodes."""
+    import os
+    import secrets
     import time
 
-    return directory / f"{time.strftime('%Y%m%d-%H%M%S')}-{stem}.jsonl"
+    return directory / (f"{time.strftime('%Y%m%d-%H%M%S')}-{os.getpid()}-"
+                        f"{secrets.token_hex(4)}-{stem}.jsonl")
+
+
+MAX_ERROR_CHARS = 2000
+
+
+def _error_line(message: str) -> None:
+    """One error line on stderr, markup-safe: brackets in the message stay."""
+    from rich.markup import escape
+
+    text = " ".join(message.split())
+    if len(text) > MAX_ERROR_CHARS:
+        text = text[: MAX_ERROR_CHARS - 1] + "…"
+    Console(stderr=True).print(f"[red]error:[/] {escape(text)}", highlight=False,
+                               soft_wrap=True)
 
 
 def _mount_subapps() -> None:
@@ -366,20 +479,28 @@ def _mount_subapps() -> None:
 _mount_subapps()
 
 
-def main() -> None:
-    """Entry point: user errors print one clear line, never a traceback."""
+def main(argv: list[str] | None = None) -> None:
+    """Entry point: user errors print one clear line, never a traceback. ``argv``
+    replaces ``sys.argv[1:]`` (the fault benchmark runs the CLI in-process)."""
     from clue.bench.tasks import TaskError
     from clue.llm.base import LLMError
     from clue.llm.factory import SpecError
     from clue.mapping.language_map import MapFileError
+    from clue.outputs import OutputPathError
+    from clue.redact import ScrubbingStream
     from clue.viz.base import ViewerError
 
+    # Every byte the program prints goes through the scrubber: a key a server echoed
+    # cannot reach the terminal whichever path printed it.
+    if not isinstance(sys.stdout, ScrubbingStream):
+        sys.stdout = ScrubbingStream(sys.stdout)
+    if not isinstance(sys.stderr, ScrubbingStream):
+        sys.stderr = ScrubbingStream(sys.stderr)
     try:
-        app()
-    except (SceneError, TaskError, MapFileError, SpecError, LLMError, ViewerError) as e:
-        from rich.markup import escape  # "clue[rerun]" is not markup
-
-        Console(stderr=True).print(f"[red]error:[/] {escape(str(e))}", highlight=False)
+        app(args=argv, prog_name="clue")
+    except (SceneError, TaskError, MapFileError, SpecError, LLMError, OutputPathError,
+            ViewerError) as e:
+        _error_line(str(e))
         sys.exit(2)
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -29,7 +30,11 @@ console = Console()
 
 
 def _fail(message: str) -> typer.Exit:
-    Console(stderr=True).print(f"[red]error:[/] {message}")
+    from rich.markup import escape
+
+    # escaped: "[xmin, ymin, xmax, ymax]" in a message is text, not rich markup
+    Console(stderr=True).print(f"[red]error:[/] {escape(' '.join(message.split()))}",
+                               highlight=False, soft_wrap=True)
     return typer.Exit(2)
 
 
@@ -51,13 +56,15 @@ def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene fi
     from clue.mapping.encoders.sim import SimEncoder
     from clue.mapping.language_map import LanguageMap
     from clue.mapping.survey import survey
+    from clue.outputs import OutputPathError, check_output_file
     from clue.robot.sim import SimRobot
     from clue.world.scene import SceneError, resolve_scene
     from clue.world.sim import SimWorld
 
     try:
+        check_output_file(out, "--out")
         scene = resolve_scene(env)
-    except SceneError as e:
+    except (SceneError, OutputPathError) as e:
         raise _fail(str(e)) from None
     rec = _recording("map", rerun, rerun_spawn)
     with SimWorld(scene) as world, Progress(
@@ -101,13 +108,20 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
                   "--rerun-spawn", help="show it in a Rerun viewer")] = False) -> None:
     """Ground a concept: candidates, viewpoints and the suggested tour."""
     import numpy as np
+    from rich.markup import escape
 
     from clue.grounding import ground
     from clue.mapping.language_map import LanguageMap, MapFileError
+    from clue.outputs import OutputPathError, check_image_file
 
+    if not concept.strip() or len(concept) > 200:
+        raise typer.BadParameter("give a short noun phrase (1 to 200 characters)",
+                                 param_hint="CONCEPT")
     try:
+        if png is not None:
+            check_image_file(png, "--png")
         lmap = LanguageMap.load(mapfile)
-    except MapFileError as e:
+    except (MapFileError, OutputPathError) as e:
         raise _fail(str(e)) from None
     if robot is not None:
         try:
@@ -116,17 +130,20 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
             raise typer.BadParameter("expected X,Y", param_hint="--robot") from None
         if len(xy) != 2:
             raise typer.BadParameter("expected X,Y", param_hint="--robot")
+        if not all(math.isfinite(v) and abs(v) <= 1e4 for v in xy):
+            raise typer.BadParameter("X and Y must be finite numbers within 10 km of the "
+                                     "map's origin", param_hint="--robot")
     else:
         xy = list(lmap.last_xy or (0.0, 0.0))
     result = ground(lmap, concept, np.array(xy))
     t = Table("id", "name", "focus (x, y, z)", "extent w×d×h (m)", "voxels", "confidence",
               "viewpoint (x, y)",
-              title=f"{concept!r} in {mapfile.name}: {len(result.candidates)} candidates"
+              title=escape(f"{concept!r} in {mapfile.name}: {len(result.candidates)} candidates")
                     + (f", {len(result.weak)} weak" if result.weak else ""))
     for c in [*result.candidates, *result.weak]:
         v = c.viewpoint_xy
         vp = f"- ({c.viewpoint_why})" if v is None else f"({v[0]:.2f}, {v[1]:.2f})"
-        t.add_row(str(c.id), c.name + (" (weak)" if c.weak else ""),
+        t.add_row(str(c.id), escape(c.name) + (" (weak)" if c.weak else ""),
                   "({:.2f}, {:.2f}, {:.2f})".format(*c.focus_xyz),
                   "{:.2f}×{:.2f}×{:.2f}".format(*c.extent), str(c.size),
                   f"{c.confidence:.2f}", vp)
@@ -136,7 +153,7 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
                       f"{' -> '.join(str(i) for i in result.tour_order)} "
                       f"({result.tour_length:.1f} m)")
     if result.broadened_hint:
-        console.print(f"[yellow]hint:[/] {result.broadened_hint}")
+        console.print(f"[yellow]hint:[/] {escape(result.broadened_hint)}", highlight=False)
     rec = _recording("query", rerun, rerun_spawn)
     if rec is not None:
         rec.log_map(lmap, result.query.confidence if result.query is not None else None)
@@ -148,4 +165,4 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
         from clue.mapping.plot import save_grounding_png
 
         save_grounding_png(lmap, result, png)
-        console.print(f"-> [bold]{png}[/]")
+        console.print(f"-> [bold]{escape(str(png))}[/]")
