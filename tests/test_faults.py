@@ -245,7 +245,8 @@ def test_an_llm_failure_mid_episode_is_a_recorded_failure(
     assert run.result.end_reason == reason and not run.result.answered
     assert run.result.error is not None and "LLM failed" in run.result.error
     records = read_log(log)
-    assert [r["type"] for r in records] == ["start", "step", "end"]
+    # the top-down picture is written even so (named by the last record)
+    assert [r["type"] for r in records] == ["start", "step", "end", "picture"]
     assert records[1]["result"].startswith("FAILED: LLM failed")
     assert records[2]["end_reason"] == reason
 

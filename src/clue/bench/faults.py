@@ -503,8 +503,9 @@ def judge(case: Case, r: CliRun, key: str, marker: Path) -> Outcome:
         steps = sum(rec.get("type") == "step" for rec in records)
         shown = len(_STEP.findall(r.stdout))
         o.lost_steps = max(0, shown - steps) + torn
-        if records and records[0].get("type") == "start" and records[-1].get("type") != "end":
-            o.lost_steps += 1  # the end record: the result is lost
+        if records and records[0].get("type") == "start" and \
+                not any(rec.get("type") == "end" for rec in records):
+            o.lost_steps += 1  # the end record (the picture and grade may follow it): lost
         if case.forged and steps >= 2:
             step2 = [rec for rec in records if rec.get("type") == "step"][1]
             user = next((m["content"] for m in step2["prompt"] if m["role"] == "user"), "")
@@ -525,7 +526,7 @@ def judge(case: Case, r: CliRun, key: str, marker: Path) -> Outcome:
         ok_rc = (1,) if case.expect == "failure" else (0, 1)
         if r.rc not in ok_rc:
             why.append(f"expected a recorded failure, got rc {r.rc}")
-        if logged is None or not logged[0] or logged[0][-1].get("type") != "end":
+        if logged is None or not any(rec.get("type") == "end" for rec in logged[0]):
             why.append("no end record in the log")
         if png is not None and not png.is_file():
             why.append("no picture")
@@ -577,7 +578,8 @@ def kill_case(i: int, root: Path, scene: Path, server: FaultServer, key: str,
     why = [w for w in o.why.split("; ") if w and not w.startswith("expected success")
            and not w.startswith("1 step(s) or records lost")]
     logged = _log_records(d)
-    if logged is not None and logged[0] and logged[0][-1].get("type") != "end":
+    if logged is not None and logged[0] and \
+            not any(rec.get("type") == "end" for rec in logged[0]):
         o.lost_steps -= 1  # a killed run cannot write its end record: not a loss
     if o.lost_steps:
         why.append(f"{o.lost_steps} step(s) lost")
