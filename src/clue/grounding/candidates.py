@@ -33,7 +33,8 @@ class GroundingConfig:
     ``weak_min`` confident); ``camera_height`` and ``max_pitch_deg`` say from where and
     how steeply down the camera can look, for the line-of-sight test of a viewpoint."""
 
-    query: QueryConfig = field(default_factory=QueryConfig)
+    #: None: the map's own (its encoder's temperature and background concepts).
+    query: QueryConfig | None = None
     min_confidence: float = 0.75
     view_distance: float = 1.2
     max_view_distance: float = 3.0
@@ -45,6 +46,10 @@ class GroundingConfig:
     max_pitch_deg: float = 45.0
     max_up_deg: float = 28.0  # the camera cannot tilt up: keep a high target inside its view
     block_hits: float = 3.0  # a voxel seen by fewer pixels does not block a line of sight
+
+    def query_for(self, lmap: LanguageMap) -> QueryConfig:
+        """The query config to use on ``lmap``: this one's if set, else the map's."""
+        return self.query if self.query is not None else lmap.query_config()
 
 
 APPROACH = "approach point:"  # a viewpoint's reason when it is only the nearest place
@@ -108,7 +113,7 @@ def ground(lmap: LanguageMap, concept: str, robot_xy: ArrayLike,
     there failed); no viewpoint is placed within half a metre of one."""
     config = config or GroundingConfig()
     robot = np.asarray(robot_xy, np.float64).ravel()[:2]
-    result = lmap.query(concept, config.query)
+    result = lmap.query(concept, config.query_for(lmap))
     kept = [c for c in result.clusters if c.confidence > config.min_confidence]
     below = [c for c in result.clusters
              if config.weak_min <= c.confidence <= config.min_confidence]

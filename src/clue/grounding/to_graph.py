@@ -492,7 +492,8 @@ class GraphBuilder:
                                    shape=(int(inv.max()) + 1, len(inv)))
         sums = np.asarray(member @ f)  # one sparse product instead of a slow np.add.at
         means = sums / np.maximum(np.linalg.norm(sums, axis=1, keepdims=True), 1e-6)
-        background = self.config.query.background
+        qcfg = self.config.query_for(self.lmap)
+        background = qcfg.background
         words, emb = _vocabulary_embeddings(self.lmap, background)
         nw = len(words)
         sims = means @ emb.T  # (cells, words + background)
@@ -500,7 +501,7 @@ class GraphBuilder:
         s_best = sims[np.arange(len(sims)), best]
         # The query's own confidence (the best word against the background concepts):
         # a cell of bare floor or wall names no object.
-        z = np.exp((sims[:, nw:] - s_best[:, None]) / self.config.query.temperature)
+        z = np.exp((sims[:, nw:] - s_best[:, None]) / qcfg.temperature)
         kappa = 1.0 / (1.0 + z.sum(axis=1))
         # As sure as a query would have to be to report it, and seen in two places at
         # least, so that "that way: desk" means a query for "desk" can find one.

@@ -2,8 +2,9 @@
 
 Everything that grounding needs from what the robot has seen lives here: the fused
 features (to query) and the traversability grid (to place viewpoints). Saved maps are
-one ``.npz`` archive whose JSON header names the format, its version and the encoder
-that built it, so a map is always queried in the space it was built in.
+one ``.npz`` archive whose JSON header names the format, its version, the encoder
+that built it and that encoder's query settings, so a map is always queried in the
+space it was built in, with the temperature that space needs.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import numpy as np
 
 from clue import __version__
 from clue.mapping.encoders import Encoder, encoder_from_spec
-from clue.mapping.encoders.base import FeatureImage
+from clue.mapping.encoders.base import FeatureImage, QuerySettings
 from clue.mapping.occupancy import OccupancyMap
 from clue.mapping.query import QueryConfig, QueryResult, query_map, query_texts
 from clue.mapping.voxel_map import FusionStats, VoxelMap
@@ -61,6 +62,9 @@ class LanguageMap:
                                       config.occupancy_stride, config.max_depth)
         self.frames = 0
         self.last_xy: tuple[float, float] | None = None  # camera position of the last frame
+        # Kept apart from the encoder: a loaded map keeps the settings it was saved with
+        # even when queried through an encoder built otherwise.
+        self.query_settings: QuerySettings = encoder.query_defaults()
 
     def add_frame(self, frame: Frame) -> FusionStats:
         """Encode one frame and fuse it into the voxels and the grid."""
@@ -88,8 +92,13 @@ class LanguageMap:
     def grid(self) -> Grid2D:
         return self.occupancy.grid()
 
+    def query_config(self) -> QueryConfig:
+        """The query config for callers that bring none: the encoder's temperature and
+        background concepts (as recorded in the map file, for a loaded map)."""
+        return QueryConfig.for_encoder(self.query_settings)
+
     def query(self, concept: str, config: QueryConfig | None = None) -> QueryResult:
-        config = config or QueryConfig()
+        config = config or self.query_config()
         text = self.encoder.encode_text(query_texts(concept, config))
         return query_map(self.voxels, concept, text, config)
 
@@ -99,6 +108,7 @@ class LanguageMap:
         path = Path(path)
         header = {"format": FORMAT, "version": VERSION, "clue": __version__,
                   "dim": self.encoder.dim, "encoder": self.encoder.spec(),
+                  "query": self.query_settings.to_json(),
                   "config": asdict(self.config), "frames": self.frames, "last_xy": self.last_xy}
         arrays: dict[str, Any] = {"header": np.frombuffer(json.dumps(header).encode(), np.uint8)}
         arrays.update(self.voxels.arrays())
@@ -148,6 +158,8 @@ class LanguageMap:
                                             data["features"], data["hits"], stride=config.stride,
                                             max_depth=config.max_depth)
             m.occupancy.load_arrays(data["occ_origin"], data["occ_free"], data["occ_occupied"])
+            if "query" in header:  # maps saved before it was recorded: the encoder's
+                m.query_settings = QuerySettings.from_json(header["query"])
             m.frames = int(header.get("frames", 0))
             last = header.get("last_xy")
             m.last_xy = None if last is None else (float(last[0]), float(last[1]))

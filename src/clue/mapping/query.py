@@ -17,9 +17,9 @@ import numpy as np
 import torch
 from numpy.typing import NDArray
 
+from clue.mapping.encoders.base import DEFAULT_BACKGROUND, QuerySettings
 from clue.mapping.voxel_map import VoxelMap, one_torch_thread
 
-DEFAULT_BACKGROUND: tuple[str, ...] = ("object", "ground", "wall", "floor")
 _BLOCK = 256  # voxels converted to float32 at once: the block stays in L2 for the matmul
 _SLAB = 1 << 15  # voxels whose products are finished together (a worker's unit of work)
 
@@ -29,7 +29,8 @@ class QueryConfig:
     """Parameters of one query.
 
     ``temperature`` divides cosine similarities before the softmax: sentence
-    embeddings need ~0.1, CLIP-style models ~0.01 (their 100x logit scale).
+    embeddings need ~0.1, CLIP-style models ~0.01 (their 100x logit scale); callers
+    without a config of their own take the map's, :meth:`LanguageMap.query_config`.
     ``threshold`` is the confidence a voxel needs to be retained; ``eps`` (metres)
     and ``min_samples`` are DBSCAN's.
     """
@@ -45,6 +46,12 @@ class QueryConfig:
     hits_full: float = 30.0  # a voxel seen by this many pixels counts fully in min_samples
     split_cosine: float = 0.9  # two parts whose mean features differ more are two objects
     min_part: int = 6  # voxels each part of a feature split must have
+
+    @classmethod
+    def for_encoder(cls, settings: QuerySettings) -> QueryConfig:
+        """The defaults with an encoder's temperature and background concepts
+        (:meth:`clue.mapping.encoders.base.Encoder.query_defaults`)."""
+        return cls(background=settings.background, temperature=settings.temperature)
 
     def backgrounds_for(self, concept: str) -> list[str]:
         """Background concepts minus the concept itself (querying "floor" against

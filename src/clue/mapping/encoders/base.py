@@ -17,6 +17,28 @@ from numpy.typing import NDArray
 
 from clue.types import Frame
 
+#: What a query weighs a concept against unless told otherwise (§4.3's background set).
+DEFAULT_BACKGROUND: tuple[str, ...] = ("object", "ground", "wall", "floor")
+
+
+@dataclass(frozen=True)
+class QuerySettings:
+    """The query parameters that belong to an embedding space rather than to a query:
+    ``temperature`` divides cosine similarities before the softmax against the
+    ``background`` concepts. Sentence embeddings spread over cosines of ~0.1-0.9 and
+    need ~0.1; a CLIP's image-text cosines sit within a few hundredths of each other
+    (it was trained with a logit scale of ~100), so it needs ~0.01."""
+
+    temperature: float = 0.1
+    background: tuple[str, ...] = DEFAULT_BACKGROUND
+
+    def to_json(self) -> dict[str, Any]:
+        return {"temperature": self.temperature, "background": list(self.background)}
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> QuerySettings:
+        return cls(float(data["temperature"]), tuple(str(b) for b in data["background"]))
+
 
 @dataclass(frozen=True)
 class FeatureImage:
@@ -85,6 +107,11 @@ class Encoder(ABC):
     def encode_frame(self, frame: Frame) -> FeatureImage:
         """Dense features of one frame, one per pixel (ViT backends: each patch's
         feature over the pixels it covers, :meth:`FeatureImage.from_grid`)."""
+
+    def query_defaults(self) -> QuerySettings:
+        """Temperature and background concepts for querying this encoder's features
+        when the caller gives no explicit query config (a map file records them)."""
+        return QuerySettings()
 
     def spec(self) -> dict[str, Any]:
         """Constructor arguments that rebuild a text-capable encoder from a map file

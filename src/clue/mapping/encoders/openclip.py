@@ -5,7 +5,8 @@
 holds) or a checkpoint file together with a built-in architecture name. Nothing is
 ever downloaded: the hub is switched off before OpenCLIP loads. Dense features are
 the ViT's patch tokens through the final norm and projection (the plain MaskCLIP-free
-recipe); use ``temperature`` ~0.01 when querying maps built with it.
+recipe); queries default to the inverse of the model's logit scale as temperature
+(0.01 for the released models), :meth:`OpenClipEncoder.query_defaults`.
 
 Needs the optional extra: ``pip install 'clue[openclip]'``.
 """
@@ -20,7 +21,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from clue.mapping.encoders.base import Encoder, FeatureImage
+from clue.mapping.encoders.base import Encoder, FeatureImage, QuerySettings
 from clue.types import Frame
 
 
@@ -105,6 +106,12 @@ class OpenClipEncoder(Encoder):
         grid = tokens[0].reshape(gh, gw, -1).float().cpu().numpy()
         h, w = frame.depth.shape
         return FeatureImage.from_grid(grid, h, w)
+
+    def query_defaults(self) -> QuerySettings:
+        # The softmax then sees the logits CLIP was trained on.
+        scale = getattr(self._model, "logit_scale", None)
+        return QuerySettings(temperature=0.01 if scale is None
+                             else 1.0 / float(scale.detach().exp()))
 
     def spec(self) -> dict[str, Any]:
         return {"name": self.name, "path": str(self.path), "model_name": self.model_name,
