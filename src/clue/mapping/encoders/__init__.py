@@ -1,5 +1,5 @@
 """Encoder backends, registered by name and imported only when chosen, so that an
-optional dependency (OpenCLIP) loads only for the backend that needs it.
+optional dependency (OpenCLIP, a transformers model) loads only for the backend that needs it.
 
 Adding a backend: subclass :class:`~clue.mapping.encoders.base.Encoder` in a module
 here, give it a unique ``name`` and a ``spec()`` that rebuilds it, and add one line to
@@ -17,6 +17,7 @@ from clue.mapping.encoders.base import Encoder
 BACKENDS: dict[str, str] = {
     "sim": "clue.mapping.encoders.sim:SimEncoder",
     "openclip": "clue.mapping.encoders.openclip:OpenClipEncoder",
+    "clip": "clue.mapping.encoders.hf_clip:HFClipEncoder",
 }
 
 

@@ -1,0 +1,202 @@
+"""CLIP on ``transformers``: dense features for real images without torchvision.
+
+OpenCLIP imports torchvision, and no torchvision wheel loads beside the pinned CPU
+torch; ``transformers``' CLIP model is plain torch. ``path`` is a local folder as
+``save_pretrained`` writes it (``config.json``, weights, tokenizer files, and
+``preprocessor_config.json`` for the image mean and std); it is read with
+``local_files_only``, so nothing is ever downloaded.
+
+Dense features follow MaskCLIP (Zhou et al., ECCV 2022): a CLIP's patch tokens are not
+aligned with text, because its last block mixes every token with the class token, but
+the last block's *value* embeddings of each patch, through the attention's output
+projection, the final layernorm and the visual projection, are (the query-key mixing,
+the residual and the MLP of that block are skipped). The patch grid is upsampled
+bilinearly and unit-normalised.
+
+The frame is resized (aspect kept: the short side to the model's image size, the long
+side to whole patches, with interpolated position embeddings) and normalised here,
+with torch, so no image processor (PIL, torchvision) is involved.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from clue.mapping.encoders.base import DEFAULT_BACKGROUND, Encoder, FeatureImage, QuerySettings
+from clue.types import Frame
+
+# OpenAI CLIP's image statistics: what a folder without preprocessor_config.json was
+# trained with (every released CLIP checkpoint but a few uses them).
+_CLIP_MEAN = (0.48145466, 0.4578275, 0.40821073)
+_CLIP_STD = (0.26862954, 0.26130258, 0.27577711)
+
+
+class HFClipEncoder(Encoder):
+    """MaskCLIP dense features of a ``transformers`` CLIP model in a local folder.
+
+    ``temperature`` for queries defaults to the inverse of the model's learnt logit
+    scale (0.01 for the released CLIPs, whose scale is 100): the softmax then sees the
+    logits CLIP was trained on. ``cell`` is the size in px of one feature of the
+    upsampled grid (1: one per pixel, as the frame; larger: fewer table rows).
+    """
+
+    name = "clip"
+
+    def __init__(self, path: str | Path, device: str = "cpu", temperature: float | None = None,
+                 background: Sequence[str] | None = None, cell: int = 1) -> None:
+        self.path = Path(path).expanduser()
+        self.device = device
+        self.cell = int(cell)
+        if self.cell < 1:
+            raise ValueError("cell must be >= 1")
+        if not (self.path / "config.json").is_file():
+            raise FileNotFoundError(
+                f"no CLIP model folder at {self.path} (needs config.json, weights and "
+                "tokenizer files, as save_pretrained writes them; CLUE never downloads weights)")
+        os.environ.setdefault("HF_HUB_OFFLINE", "1")  # belt and braces to local_files_only
+        import torch
+        from transformers import AutoTokenizer, CLIPModel
+        from transformers.utils import logging as hf_logging
+
+        hf_logging.disable_progress_bar()  # a "Loading weights" bar per process is noise
+        kind = json.loads((self.path / "config.json").read_text()).get("model_type")
+        if kind != "clip":
+            raise ValueError(f"{self.path} holds a {kind!r} model; the 'clip' encoder "
+                             "reads CLIP models (model_type 'clip')")
+        try:
+            self._model = CLIPModel.from_pretrained(str(self.path), local_files_only=True)
+            self._tokenizer = AutoTokenizer.from_pretrained(str(self.path),
+                                                            local_files_only=True)
+        except OSError as e:
+            raise FileNotFoundError(f"cannot load the CLIP model in {self.path}: {e}") from None
+        self._model.eval().to(device)
+        cfg: Any = self._model.config  # typed as optional sub-configs; loaded, they are set
+        self._image_size = int(cfg.vision_config.image_size)
+        self._patch = int(cfg.vision_config.patch_size)
+        self._max_tokens = int(cfg.text_config.max_position_embeddings)
+        pre = self.path / "preprocessor_config.json"
+        stats = json.loads(pre.read_text()) if pre.is_file() else {}
+        self._mean = torch.tensor(stats.get("image_mean", _CLIP_MEAN), dtype=torch.float32)
+        self._std = torch.tensor(stats.get("image_std", _CLIP_STD), dtype=torch.float32)
+        self.temperature = temperature
+        self._temperature = float(temperature) if temperature is not None \
+            else 1.0 / float(self._model.logit_scale.detach().exp())
+        self.background = tuple(background) if background is not None else None
+        self.dim = int(cfg.projection_dim)
+
+    # ------------------------------------------------------------------ text
+    def encode_text(self, texts: Sequence[str]) -> NDArray[np.float32]:
+        import torch
+
+        if not texts:
+            return np.zeros((0, self.dim), np.float32)
+        tok = self._tokenizer(list(texts), padding=True, truncation=True,
+                              max_length=self._max_tokens, return_tensors="pt")
+        with torch.inference_mode():
+            out = self._model.get_text_features(input_ids=tok["input_ids"].to(self.device),
+                                                attention_mask=tok["attention_mask"]
+                                                .to(self.device))
+            # transformers 5 returns the model output, 4.x the projected tensor
+            emb = out if isinstance(out, torch.Tensor) else out.pooler_output
+            emb = torch.nn.functional.normalize(emb.float(), dim=-1)
+        return emb.cpu().numpy()
+
+    # ------------------------------------------------------------------ frames
+    def input_size(self, height: int, width: int) -> tuple[int, int]:
+        """The network's input size for a ``height x width`` frame: the short side at
+        the model's image size, the long side scaled alike to whole patches."""
+        s, p = self._image_size, self._patch
+        scale = s / min(height, width)
+        return (max(p, round(height * scale / p) * p), max(p, round(width * scale / p) * p))
+
+    def encode_frame(self, frame: Frame) -> FeatureImage:
+        import torch
+        import torch.nn.functional as F
+
+        h, w = frame.rgb.shape[:2]
+        ih, iw = self.input_size(h, w)
+        x = torch.from_numpy(np.ascontiguousarray(frame.rgb)).permute(2, 0, 1)[None].float()
+        # antialias: a plain bilinear downscale of a 640 px frame to 224 px aliases
+        x = F.interpolate(x / 255.0, size=(ih, iw), mode="bilinear", align_corners=False,
+                          antialias=True)
+        x = (x - self._mean[:, None, None]) / self._std[:, None, None]
+        with torch.inference_mode():
+            grid = self._dense(x.to(self.device), ih // self._patch, iw // self._patch)
+            gh, gw = -(-h // self.cell), -(-w // self.cell)
+            up = F.interpolate(grid, size=(gh, gw), mode="bilinear", align_corners=False)
+            up = F.normalize(up[0].permute(1, 2, 0), dim=-1)  # (gh, gw, dim)
+        table = up.float().cpu().numpy()
+        if self.cell == 1:  # one row per pixel, in raster order
+            index = np.arange(h * w, dtype=np.int32).reshape(h, w)
+            return FeatureImage(table.reshape(h * w, self.dim), index)
+        return FeatureImage.from_grid(table, h, w)
+
+    def _dense(self, x: Any, gh: int, gw: int) -> Any:
+        """MaskCLIP patch features, ``(1, dim, gh, gw)``, of a normalised image."""
+        vm = self._model.vision_model
+        hidden = vm.pre_layrnorm(vm.embeddings(x, interpolate_pos_encoding=True))
+        layers = vm.encoder.layers
+        for layer in layers[:-1]:
+            out = layer(hidden, attention_mask=None)
+            hidden = out[0] if isinstance(out, tuple) else out  # 4.x returns a tuple
+        last = layers[-1]
+        v = last.self_attn.out_proj(last.self_attn.v_proj(last.layer_norm1(hidden)))
+        tokens = self._model.visual_projection(vm.post_layernorm(v[:, 1:]))  # no class token
+        return tokens.reshape(1, gh, gw, -1).permute(0, 3, 1, 2)
+
+    # ------------------------------------------------------------------ settings
+    def query_defaults(self) -> QuerySettings:
+        return QuerySettings(self._temperature, self.background or DEFAULT_BACKGROUND)
+
+    def spec(self) -> dict[str, Any]:
+        return {"name": self.name, "path": str(self.path), "device": self.device,
+                "temperature": self.temperature,
+                "background": None if self.background is None else list(self.background),
+                "cell": self.cell}
+
+
+def tiny_clip(path: str | Path, seed: int = 0, image_size: int = 32, patch: int = 8,
+              dim: int = 16, layers: int = 2) -> Path:
+    """Write a tiny randomly initialised CLIP (model, tokenizer, image statistics) to
+    ``path``: what the tests and ``clue bench perf`` run the encoder on without weights.
+
+    Its tokenizer knows the byte-level alphabet only (no merges), which tokenises any
+    text; the model is a ``layers``-block ViT and a 1-block text tower.
+    """
+    import torch
+    from tokenizers import pre_tokenizers
+    from transformers import CLIPConfig, CLIPModel, CLIPTokenizer
+    from transformers.utils import logging as hf_logging
+
+    hf_logging.disable_progress_bar()
+
+    path = Path(path)
+    chars = sorted(pre_tokenizers.ByteLevel.alphabet())
+    vocab = {"<|startoftext|>": 0, "<|endoftext|>": 1}
+    for c in [*chars, *(c + "</w>" for c in chars)]:
+        vocab.setdefault(c, len(vocab))
+    CLIPTokenizer(vocab=vocab, merges=[]).save_pretrained(str(path))
+    width = 2 * dim
+    common = {"hidden_size": width, "intermediate_size": 2 * width, "num_attention_heads": 2}
+    cfg = CLIPConfig(
+        text_config={**common, "num_hidden_layers": 1, "vocab_size": len(vocab),
+                     "max_position_embeddings": 32, "bos_token_id": 0, "eos_token_id": 1,
+                     "pad_token_id": 1},
+        vision_config={**common, "num_hidden_layers": layers, "image_size": image_size,
+                       "patch_size": patch},
+        projection_dim=dim)
+    torch.manual_seed(seed)
+    CLIPModel(cfg).save_pretrained(str(path))
+    stats = {"image_mean": list(_CLIP_MEAN), "image_std": list(_CLIP_STD)}
+    (path / "preprocessor_config.json").write_text(json.dumps(stats))
+    return path
+
+
+__all__ = ["HFClipEncoder", "tiny_clip"]
