@@ -160,3 +160,12 @@ def test_the_sim_encoder_keeps_its_query_defaults(tmp_path: Path) -> None:
     assert lmap.query_config() == QueryConfig()
     back = LanguageMap.load(lmap.save(tmp_path / "sim.map"))
     assert back.query_config() == QueryConfig()
+
+
+def test_bench_perf_times_the_clip_encoder() -> None:
+    from clue.bench.perf import perf_sections
+    from clue.bench.perf_map import encoder_perf
+
+    assert encoder_perf in perf_sections()
+    out = encoder_perf(repeats=1)
+    assert set(out) == {"clip_encoder_ms_320x240"} and float(out["clip_encoder_ms_320x240"]) > 0

@@ -65,6 +65,6 @@ def world_perf(repeats: int = 5) -> dict[str, float | bool]:
 
 def perf_sections() -> list[Callable[[], dict[str, float | bool]]]:
     """The perf sections available in this install, in output order."""
-    from clue.bench.perf_map import map_perf
+    from clue.bench.perf_map import encoder_perf, map_perf
 
-    return [world_perf, map_perf]
+    return [world_perf, map_perf, encoder_perf]

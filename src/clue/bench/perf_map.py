@@ -2,7 +2,9 @@
 
 Synthetic inputs keep the figures about the map alone: ray-cast RGB-D frames and
 instance masks of a furnished box room, encoded by the simulated encoder and fused
-(the encoder is also timed on its own), and synthetic maps of 10^5 / 10^6 voxels for
+(the encoder is also timed on its own, and so is the CLIP encoder on a tiny random
+model: the cost of its resize, normalisation and upsampling around the network), and
+synthetic maps of 10^5 / 10^6 voxels for
 the query. Times are medians over repeats
 after a warm-up.
 """
@@ -106,6 +108,22 @@ def _fusion_fps(frames: list[Frame], repeats: int) -> float:
             lmap.add_frame(f)
         rates.append(len(frames) / (time.perf_counter() - t0))
     return float(np.median(rates))
+
+
+def encoder_perf(repeats: int = 10) -> dict[str, float | bool]:
+    """The transformers CLIP encoder on one 320 x 240 frame, with a tiny random model
+    written to a temporary folder (no weights are shipped or downloaded): the figure is
+    the encoder's own overhead; a real ViT-B adds its forward pass."""
+    import tempfile
+
+    from clue.mapping.encoders.hf_clip import HFClipEncoder, tiny_clip
+
+    frame = room_frame(_camera(4.0, 3.0, 0.0))
+    frame.rgb[:] = np.random.default_rng(0).integers(0, 256, frame.rgb.shape, np.uint8)
+    with tempfile.TemporaryDirectory(prefix="clue-tiny-clip-") as tmp:
+        enc = HFClipEncoder(tiny_clip(tmp))
+        ms = _median_ms(lambda: enc.encode_frame(frame), repeats)
+    return {"clip_encoder_ms_320x240": round(ms, 1)}
 
 
 def map_perf(repeats: int = 5) -> dict[str, float | bool]:
