@@ -169,3 +169,21 @@ def test_bench_perf_times_the_clip_encoder() -> None:
     assert encoder_perf in perf_sections()
     out = encoder_perf(repeats=1)
     assert set(out) == {"clip_encoder_ms_320x240"} and float(out["clip_encoder_ms_320x240"]) > 0
+
+
+def test_clue_map_query_uses_the_maps_recorded_temperature(enc: HFClipEncoder,
+                                                           tmp_path: Path) -> None:
+    from typer.testing import CliRunner
+
+    from clue.cli import app
+
+    lmap = LanguageMap(make_encoder("clip", path=enc.path, temperature=0.03))
+    lmap.add_frame(_frame(48, 64))
+    path = lmap.save(tmp_path / "clip.map")
+    res = CliRunner().invoke(app, ["map", "query", str(path), "barrel"])
+    assert res.exit_code == 0, res.output
+    assert "clip encoder, temperature 0.03, against object, ground, wall, floor" in res.output
+    bad = CliRunner().invoke(app, ["map", "build", str(TINY), "--clip", str(tmp_path / "none"),
+                                   "--out", str(tmp_path / "x.map")])
+    assert bad.exit_code == 2 and "no CLIP model folder" in bad.output
+    assert not (tmp_path / "x.map").exists()

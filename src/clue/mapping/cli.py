@@ -39,13 +39,17 @@ def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene fi
               spacing: Annotated[float | None, typer.Option(
                   help="survey waypoint spacing in m (default: ~12 waypoints, >= 3 m)")] = None,
               seed: Annotated[int, typer.Option(help="encoder noise seed")] = 0,
+              clip: Annotated[Path | None, typer.Option(
+                  help="encode with the transformers CLIP model in this local folder "
+                       "(save_pretrained layout) instead of the simulated encoder")] = None,
               rerun: Annotated[Path | None, typer.Option(
                   "--rerun", help="write a Rerun recording (.rrd) of the survey")] = None,
               rerun_spawn: Annotated[bool, typer.Option(
                   "--rerun-spawn", help="stream the survey to a Rerun viewer")] = False,
               quiet: Annotated[bool, typer.Option("--quiet", "-q", help="no progress bar")] =
               False) -> None:
-    """Look around, then survey the free space (simulated robot, simulated encoder)."""
+    """Look around, then survey the free space (simulated robot; simulated encoder,
+    or a CLIP model from a local folder)."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from clue.mapping.encoders.sim import SimEncoder
@@ -59,13 +63,21 @@ def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene fi
         scene = resolve_scene(env)
     except SceneError as e:
         raise _fail(str(e)) from None
+    clip_encoder = None
+    if clip is not None:  # loaded before the survey: a wrong folder fails at once
+        from clue.mapping.encoders import make_encoder
+
+        try:
+            clip_encoder = make_encoder("clip", path=clip)
+        except (FileNotFoundError, ValueError) as e:
+            raise _fail(str(e)) from None
     rec = _recording("map", rerun, rerun_spawn)
     with SimWorld(scene) as world, Progress(
             TextColumn("[bold]survey"), BarColumn(), MofNCompleteColumn(),
             TextColumn("waypoints, {task.fields[frames]} frames"),
             console=Console(stderr=True), disable=quiet, transient=True) as bar:
         robot = SimRobot(world)
-        lmap = LanguageMap(SimEncoder(world.truth, seed=seed))
+        lmap = LanguageMap(clip_encoder or SimEncoder(world.truth, seed=seed))
         job = bar.add_task("survey", total=None, frames=0)
         n_frames = 0
 
@@ -118,11 +130,14 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
             raise typer.BadParameter("expected X,Y", param_hint="--robot")
     else:
         xy = list(lmap.last_xy or (0.0, 0.0))
-    result = ground(lmap, concept, np.array(xy))
+    result = ground(lmap, concept, np.array(xy))  # with the map's own query settings
+    q = lmap.query_config()
     t = Table("id", "name", "focus (x, y, z)", "extent w×d×h (m)", "voxels", "confidence",
               "viewpoint (x, y)",
               title=f"{concept!r} in {mapfile.name}: {len(result.candidates)} candidates"
-                    + (f", {len(result.weak)} weak" if result.weak else ""))
+                    + (f", {len(result.weak)} weak" if result.weak else ""),
+              caption=f"{lmap.encoder.name} encoder, temperature {q.temperature:g}, "
+                      f"against {', '.join(q.backgrounds_for(concept))}")
     for c in [*result.candidates, *result.weak]:
         v = c.viewpoint_xy
         vp = f"- ({c.viewpoint_why})" if v is None else f"({v[0]:.2f}, {v[1]:.2f})"
