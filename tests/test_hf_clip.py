@@ -97,6 +97,37 @@ def test_maskclip_skips_the_last_blocks_token_mixing(tmp_path: Path) -> None:
         assert np.allclose(a[far], b[far], atol=1e-5) != mixes
 
 
+def test_siglip_dense_features_are_its_attention_pooling_per_patch(tmp_path: Path) -> None:
+    """SigLIP pools with a probe that attends to the patches; the dense feature is the
+    head applied as if the probe attended to one patch alone. On a one-patch image the
+    probe can only attend to that patch, so the dense feature is the pooled image
+    embedding exactly; the text side is the model's, over texts padded to full length."""
+    import torch
+    from transformers import AutoTokenizer, SiglipModel
+
+    path = tiny_clip(tmp_path / "siglip", kind="siglip", image_size=8, patch=8)
+    enc = HFClipEncoder(path)
+    assert enc.kind == "siglip" and enc.dim == 16
+    f = _frame(8, 8)
+    dense = enc.encode_frame(f)
+    assert dense.shape == (8, 8) and np.allclose(dense.table, dense.table[0], atol=1e-6)
+    model = SiglipModel.from_pretrained(str(path), local_files_only=True).eval()
+    x = torch.from_numpy(f.rgb).permute(2, 0, 1)[None].float() / 255.0
+    with torch.no_grad():
+        pooled = model.get_image_features(pixel_values=(x - 0.5) / 0.5).pooler_output[0].numpy()
+    assert np.allclose(dense.table[0], pooled / np.linalg.norm(pooled), atol=1e-5)
+    tok = AutoTokenizer.from_pretrained(str(path), local_files_only=True)
+    texts = ["a barrel", "floor"]
+    with torch.no_grad():
+        ids = tok(texts, padding="max_length", max_length=32, return_tensors="pt")["input_ids"]
+        ref = model.get_text_features(input_ids=ids).pooler_output.numpy()
+    assert np.allclose(enc.encode_text(texts), ref / np.linalg.norm(ref, axis=1, keepdims=True),
+                       atol=1e-5)
+    # Larger frames: a patch grid, upsampled to the frame.
+    big = enc.encode_frame(_frame(24, 40))
+    assert big.shape == (24, 40) and np.unique(big.table.round(4), axis=0).shape[0] > 20
+
+
 def test_a_map_built_with_the_tiny_model_answers_a_query(enc: HFClipEncoder) -> None:
     from clue.world.scene import load_scene
     from clue.world.sim import SimWorld

@@ -1,7 +1,7 @@
-"""CLIP on ``transformers``: dense features for real images without torchvision.
+"""CLIP and SigLIP on ``transformers``: dense features for real images without torchvision.
 
 OpenCLIP imports torchvision, and no torchvision wheel loads beside the pinned CPU
-torch; ``transformers``' CLIP model is plain torch. ``path`` is a local folder as
+torch; ``transformers``' CLIP and SigLIP models are plain torch. ``path`` is a local folder as
 ``save_pretrained`` writes it (``config.json``, weights, tokenizer files, and
 ``preprocessor_config.json`` for the image mean and std); it is read with
 ``local_files_only``, so nothing is ever downloaded.
@@ -10,8 +10,11 @@ Dense features follow MaskCLIP (Zhou et al., ECCV 2022): a CLIP's patch tokens a
 aligned with text, because its last block mixes every token with the class token, but
 the last block's *value* embeddings of each patch, through the attention's output
 projection, the final layernorm and the visual projection, are (the query-key mixing,
-the residual and the MLP of that block are skipped). The patch grid is upsampled
-bilinearly and unit-normalised.
+the residual and the MLP of that block are skipped). SigLIP pools not in its last block
+but in an attention-pooling head (a learnt probe attends to the patches); the same
+idea is applied there: every patch token goes through the head's value and output
+projections, then the head's residual MLP, as if the probe attended to it alone. The
+patch grid is upsampled bilinearly and unit-normalised.
 
 The frame is resized (aspect kept: the short side to the model's image size, the long
 side to whole patches, with interpolated position embeddings) and normalised here,
@@ -32,14 +35,16 @@ from numpy.typing import NDArray
 from clue.mapping.encoders.base import DEFAULT_BACKGROUND, Encoder, FeatureImage, QuerySettings
 from clue.types import Frame
 
-# OpenAI CLIP's image statistics: what a folder without preprocessor_config.json was
-# trained with (every released CLIP checkpoint but a few uses them).
+# Image statistics for a folder without preprocessor_config.json: OpenAI's for CLIP
+# (every released CLIP checkpoint but a few uses them), 0.5 for SigLIP (all of Google's).
 _CLIP_MEAN = (0.48145466, 0.4578275, 0.40821073)
 _CLIP_STD = (0.26862954, 0.26130258, 0.27577711)
+_STATS = {"clip": (_CLIP_MEAN, _CLIP_STD), "siglip": ((0.5,) * 3, (0.5,) * 3)}
 
 
 class HFClipEncoder(Encoder):
-    """MaskCLIP dense features of a ``transformers`` CLIP model in a local folder.
+    """MaskCLIP dense features of a ``transformers`` CLIP or SigLIP model in a local
+    folder (``model_type`` "clip" or "siglip" in its ``config.json``).
 
     ``temperature`` for queries defaults to the inverse of the model's learnt logit
     scale (0.01 for the released CLIPs, whose scale is 100): the softmax then sees the
@@ -62,16 +67,18 @@ class HFClipEncoder(Encoder):
                 "tokenizer files, as save_pretrained writes them; CLUE never downloads weights)")
         os.environ.setdefault("HF_HUB_OFFLINE", "1")  # belt and braces to local_files_only
         import torch
-        from transformers import AutoTokenizer, CLIPModel
+        from transformers import AutoTokenizer, CLIPModel, SiglipModel
         from transformers.utils import logging as hf_logging
 
         hf_logging.disable_progress_bar()  # a "Loading weights" bar per process is noise
         kind = json.loads((self.path / "config.json").read_text()).get("model_type")
-        if kind != "clip":
+        if kind not in _STATS:
             raise ValueError(f"{self.path} holds a {kind!r} model; the 'clip' encoder "
-                             "reads CLIP models (model_type 'clip')")
+                             "reads CLIP and SigLIP models (model_type 'clip' or 'siglip')")
+        self.kind = str(kind)
+        model_cls = CLIPModel if kind == "clip" else SiglipModel
         try:
-            self._model = CLIPModel.from_pretrained(str(self.path), local_files_only=True)
+            self._model = model_cls.from_pretrained(str(self.path), local_files_only=True)
             self._tokenizer = AutoTokenizer.from_pretrained(str(self.path),
                                                             local_files_only=True)
         except OSError as e:
@@ -83,13 +90,14 @@ class HFClipEncoder(Encoder):
         self._max_tokens = int(cfg.text_config.max_position_embeddings)
         pre = self.path / "preprocessor_config.json"
         stats = json.loads(pre.read_text()) if pre.is_file() else {}
-        self._mean = torch.tensor(stats.get("image_mean", _CLIP_MEAN), dtype=torch.float32)
-        self._std = torch.tensor(stats.get("image_std", _CLIP_STD), dtype=torch.float32)
+        mean, std = _STATS[self.kind]
+        self._mean = torch.tensor(stats.get("image_mean", mean), dtype=torch.float32)
+        self._std = torch.tensor(stats.get("image_std", std), dtype=torch.float32)
         self.temperature = temperature
         self._temperature = float(temperature) if temperature is not None \
             else 1.0 / float(self._model.logit_scale.detach().exp())
         self.background = tuple(background) if background is not None else None
-        self.dim = int(cfg.projection_dim)
+        self.dim = int(self.encode_text(["object"]).shape[1])
 
     # ------------------------------------------------------------------ text
     def encode_text(self, texts: Sequence[str]) -> NDArray[np.float32]:
@@ -97,12 +105,15 @@ class HFClipEncoder(Encoder):
 
         if not texts:
             return np.zeros((0, self.dim), np.float32)
-        tok = self._tokenizer(list(texts), padding=True, truncation=True,
-                              max_length=self._max_tokens, return_tensors="pt")
+        siglip = self.kind == "siglip"
+        # SigLIP pools its last token and was trained on texts padded to full length
+        # without an attention mask; CLIP pools the end-of-text token, masked padding.
+        tok = self._tokenizer(list(texts), padding="max_length" if siglip else True,
+                              truncation=True, max_length=self._max_tokens, return_tensors="pt")
+        mask = None if siglip else tok["attention_mask"].to(self.device)
         with torch.inference_mode():
             out = self._model.get_text_features(input_ids=tok["input_ids"].to(self.device),
-                                                attention_mask=tok["attention_mask"]
-                                                .to(self.device))
+                                                attention_mask=mask)
             # transformers 5 returns the model output, 4.x the projected tensor
             emb = out if isinstance(out, torch.Tensor) else out.pooler_output
             emb = torch.nn.functional.normalize(emb.float(), dim=-1)
@@ -140,7 +151,20 @@ class HFClipEncoder(Encoder):
 
     def _dense(self, x: Any, gh: int, gw: int) -> Any:
         """MaskCLIP patch features, ``(1, dim, gh, gw)``, of a normalised image."""
-        vm = self._model.vision_model
+        model: Any = self._model  # CLIP or SigLIP: their submodules are told apart by kind
+        vm = model.vision_model
+        if self.kind == "siglip":
+            import torch.nn.functional as F
+
+            hidden = vm.post_layernorm(vm.encoder(
+                inputs_embeds=vm.embeddings(x, interpolate_pos_encoding=True)).last_hidden_state)
+            head = vm.head
+            e = hidden.shape[-1]
+            attn = head.attention  # nn.MultiheadAttention: q, k, v stacked in in_proj
+            v = F.linear(hidden, attn.in_proj_weight[2 * e:], attn.in_proj_bias[2 * e:])
+            a = attn.out_proj(v)
+            tokens = a + head.mlp(head.layernorm(a))  # no class token in SigLIP
+            return tokens.reshape(1, gh, gw, -1).permute(0, 3, 1, 2)
         hidden = vm.pre_layrnorm(vm.embeddings(x, interpolate_pos_encoding=True))
         layers = vm.encoder.layers
         for layer in layers[:-1]:
@@ -148,7 +172,7 @@ class HFClipEncoder(Encoder):
             hidden = out[0] if isinstance(out, tuple) else out  # 4.x returns a tuple
         last = layers[-1]
         v = last.self_attn.out_proj(last.self_attn.v_proj(last.layer_norm1(hidden)))
-        tokens = self._model.visual_projection(vm.post_layernorm(v[:, 1:]))  # no class token
+        tokens = model.visual_projection(vm.post_layernorm(v[:, 1:]))  # no class token
         return tokens.reshape(1, gh, gw, -1).permute(0, 3, 1, 2)
 
     # ------------------------------------------------------------------ settings
@@ -163,38 +187,45 @@ class HFClipEncoder(Encoder):
 
 
 def tiny_clip(path: str | Path, seed: int = 0, image_size: int = 32, patch: int = 8,
-              dim: int = 16, layers: int = 2) -> Path:
-    """Write a tiny randomly initialised CLIP (model, tokenizer, image statistics) to
-    ``path``: what the tests and ``clue bench perf`` run the encoder on without weights.
+              dim: int = 16, layers: int = 2, kind: str = "clip") -> Path:
+    """Write a tiny randomly initialised CLIP (or ``kind="siglip"``: SigLIP) with its
+    tokenizer and image statistics to ``path``: what the tests and ``clue bench perf``
+    run the encoder on without weights.
 
     Its tokenizer knows the byte-level alphabet only (no merges), which tokenises any
     text; the model is a ``layers``-block ViT and a 1-block text tower.
     """
     import torch
     from tokenizers import pre_tokenizers
-    from transformers import CLIPConfig, CLIPModel, CLIPTokenizer
+    from transformers import CLIPConfig, CLIPModel, CLIPTokenizer, SiglipConfig, SiglipModel
     from transformers.utils import logging as hf_logging
 
     hf_logging.disable_progress_bar()
 
+    if kind not in _STATS:
+        raise ValueError(f"kind is 'clip' or 'siglip', not {kind!r}")
     path = Path(path)
     chars = sorted(pre_tokenizers.ByteLevel.alphabet())
     vocab = {"<|startoftext|>": 0, "<|endoftext|>": 1}
     for c in [*chars, *(c + "</w>" for c in chars)]:
         vocab.setdefault(c, len(vocab))
     CLIPTokenizer(vocab=vocab, merges=[]).save_pretrained(str(path))
-    width = 2 * dim
+    width = 2 * dim if kind == "clip" else dim  # SigLIP has no projection: width is dim
     common = {"hidden_size": width, "intermediate_size": 2 * width, "num_attention_heads": 2}
-    cfg = CLIPConfig(
-        text_config={**common, "num_hidden_layers": 1, "vocab_size": len(vocab),
-                     "max_position_embeddings": 32, "bos_token_id": 0, "eos_token_id": 1,
-                     "pad_token_id": 1},
-        vision_config={**common, "num_hidden_layers": layers, "image_size": image_size,
-                       "patch_size": patch},
-        projection_dim=dim)
+    text = {**common, "num_hidden_layers": 1, "vocab_size": len(vocab),
+            "max_position_embeddings": 32, "bos_token_id": 0, "eos_token_id": 1,
+            "pad_token_id": 1}
+    vision = {**common, "num_hidden_layers": layers, "image_size": image_size,
+              "patch_size": patch}
     torch.manual_seed(seed)
-    CLIPModel(cfg).save_pretrained(str(path))
-    stats = {"image_mean": list(_CLIP_MEAN), "image_std": list(_CLIP_STD)}
+    if kind == "clip":
+        CLIPModel(CLIPConfig(text_config=text, vision_config=vision, projection_dim=dim)
+                  ).save_pretrained(str(path))
+    else:
+        SiglipModel(SiglipConfig(text_config=text, vision_config=vision)
+                    ).save_pretrained(str(path))
+    mean, std = _STATS[kind]
+    stats = {"image_mean": list(mean), "image_std": list(std)}
     (path / "preprocessor_config.json").write_text(json.dumps(stats))
     return path
 
