@@ -586,6 +586,13 @@ def test_corrupt_or_foreign_files_give_a_clear_error(tmp_path: Path) -> None:
         LanguageMap.load(rewrite("shape.map", features=np.zeros((3, 384), np.float16)))
     with pytest.raises(MapFileError, match="corrupt"):
         LanguageMap.load(rewrite("nohits.map", drop="hits"))
+    # the query settings a map records: a zero or NaN temperature would divide by zero
+    for i, bad in enumerate([{"temperature": 0.0, "background": ["wall"]},
+                             {"temperature": float("nan"), "background": ["wall"]},
+                             {"temperature": 0.1, "background": "wall"},
+                             {"temperature": 0.1, "background": ["x" * 1000]}]):
+        with pytest.raises(MapFileError, match="corrupt.*(temperature|background)"):
+            LanguageMap.load(rewrite(f"query{i}.map", {"query": bad}))
 
 
 # --------------------------------------------------------------------------- pipeline

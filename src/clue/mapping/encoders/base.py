@@ -7,6 +7,7 @@ class beside this file plus one line in :data:`clue.mapping.encoders.BACKENDS`.
 
 from __future__ import annotations
 
+import math
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -37,7 +38,17 @@ class QuerySettings:
 
     @classmethod
     def from_json(cls, data: dict[str, Any]) -> QuerySettings:
-        return cls(float(data["temperature"]), tuple(str(b) for b in data["background"]))
+        """Settings a map file recorded; a file may be corrupt or hostile, so a
+        temperature that would divide by zero or overflow, or a background list no
+        encoder writes, is a ``ValueError``."""
+        t = float(data["temperature"])
+        if not (math.isfinite(t) and 1e-4 <= t <= 10.0):
+            raise ValueError(f"query temperature {t!r} is not in [0.0001, 10]")
+        bg = data["background"]
+        if not isinstance(bg, list) or not 0 < len(bg) <= 64 or \
+                not all(isinstance(b, str) and 0 < len(b) <= 200 for b in bg):
+            raise ValueError("query background must be 1-64 texts of at most 200 characters")
+        return cls(t, tuple(bg))
 
 
 @dataclass(frozen=True)
