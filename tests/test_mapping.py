@@ -591,7 +591,7 @@ def test_corrupt_or_foreign_files_give_a_clear_error(tmp_path: Path) -> None:
                              {"temperature": float("nan"), "background": ["wall"]},
                              {"temperature": 0.1, "background": "wall"},
                              {"temperature": 0.1, "background": ["x" * 1000]}]):
-        with pytest.raises(MapFileError, match="corrupt.*(temperature|background)"):
+        with pytest.raises(MapFileError, match=r"corrupt.*(temperature|background)"):
             LanguageMap.load(rewrite(f"query{i}.map", {"query": bad}))
 
 
