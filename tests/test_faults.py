@@ -251,6 +251,29 @@ def test_an_llm_failure_mid_episode_is_a_recorded_failure(
     assert records[2]["end_reason"] == reason
 
 
+def test_an_llm_failure_in_the_daaam_baseline_is_a_recorded_failure(tmp_path: Path) -> None:
+    """The baseline's one retrieval call fails: the log still ends with its end record,
+    picture and grade, and the result says why."""
+    from clue.baselines.daaam import run_daaam
+    from clue.bench.tasks import load_task
+    from clue.episode_log import read_log
+    from clue.llm.base import LLMError, Message, Reply
+
+    class Down:
+        name = "down"
+
+        def complete(self, messages: list[Message], schema: dict | None = None) -> Reply:
+            raise LLMError("server answered 503 after 4 tries")
+
+    log = tmp_path / "daaam.jsonl"
+    run = run_daaam(load_task(DATA / "tiny_task.yaml"), llm=Down(), log_path=log, max_moves=1)
+    assert run.result.end_reason == "llm error" and not run.result.answered
+    assert run.result.error is not None and "503" in run.result.error
+    assert run.grade is not None and not run.grade.success
+    types = [r["type"] for r in read_log(log)]
+    assert types[0] == "start" and types[-3:] == ["end", "picture", "grade"]
+
+
 # ------------------------------------------------------------------ the benchmark's cases
 Corpus = tuple[list[Case], Path]  # the cases, and the file no case may create
 

@@ -28,7 +28,7 @@ from clue.bench.tasks import Task, grade
 from clue.episode import EpisodeResult, StepRecord, StepRecorder
 from clue.episode_log import EpisodeLog
 from clue.graph import Graph, quote_scene_text
-from clue.llm.base import LLM, Message, Usage
+from clue.llm.base import LLM, LLMError, Message, Usage
 from clue.mapping.frontiers import find_frontiers
 from clue.policy.llm_policy import extract_json
 from clue.policy.rule import read_task, similarity
@@ -147,23 +147,38 @@ def run_daaam(task: Task, *, llm: LLM | None, vlm: VLM | str = "sim",
                 absorb(robot.look_around())
         # 2. Caption every object once, from its best view; build the scene graph.
         graph = Graph()
-        for k, (_, seg, frame) in enumerate(sorted(best.values(), key=lambda b: b[1].track)):
-            shown = highlight(frame, seg.track)
-            assert shown.instance is not None
-            reply = vlm_b.inspect(shown, pixel_on(shown.instance == seg.track), CAPTION_QUESTION)
-            rec.vlm(reply.usage)
-            graph.add_object(f"object_{k + 1}", seg.centroid[:2],
-                             f"caption {quote_scene_text(reply.text)}")
-        graph.flush_ops()
-        scene_graph = graph.render_state()
-        # 3. Retrieval from the whole graph, once.
-        answer, objects, usage, calls, prompt, reply_text = _retrieve(task.instruction, graph,
-                                                                      scene_graph, llm)
+        answer, usage, calls = "", Usage(), 0
+        objects: list[str] = []
+        prompt: list[Message] = []
+        reply_text = ""
+        stage = "VLM"
+        try:
+            for k, (_, seg, frame) in enumerate(sorted(best.values(),
+                                                       key=lambda b: b[1].track)):
+                shown = highlight(frame, seg.track)
+                assert shown.instance is not None
+                reply = vlm_b.inspect(shown, pixel_on(shown.instance == seg.track),
+                                      CAPTION_QUESTION)
+                rec.vlm(reply.usage)
+                graph.add_object(f"object_{k + 1}", seg.centroid[:2],
+                                 f"caption {quote_scene_text(reply.text)}")
+            graph.flush_ops()
+            scene_graph = graph.render_state()
+            # 3. Retrieval from the whole graph, once.
+            stage = "LLM"
+            answer, objects, usage, calls, prompt, reply_text = _retrieve(
+                task.instruction, graph, scene_graph, llm)
+        except LLMError as e:
+            # a backend fault ends the episode as a recorded failure, as in CLUE's loop
+            res.error = f"{stage} failed: {e}"
+            scene_graph = graph.render_state()
         rec.llm(usage, calls)
         objects = [o for o in objects if o in graph]
         res.actions += 1
-        res.answered = True
-        res.end_reason = "answered"
+        res.answered = res.error is None
+        res.end_reason = "answered" if res.error is None else f"{stage.lower()} error"
+        if res.error is not None:
+            answer = f"FAILED: {res.error}"
         res.answer_text = answer
         res.answer_nodes = objects
         res.answer_points = [graph[o].xy for o in objects]
