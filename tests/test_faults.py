@@ -257,7 +257,7 @@ def test_an_llm_failure_in_the_daaam_baseline_is_a_recorded_failure(tmp_path: Pa
     from clue.baselines.daaam import run_daaam
     from clue.bench.tasks import load_task
     from clue.episode_log import read_log
-    from clue.llm.base import LLMError, Message, Reply
+    from clue.llm.base import LLMError, Reply
 
     class Down:
         name = "down"
