@@ -21,8 +21,10 @@ import threading
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from http.server import BaseHTTPRequestHandler
 from typing import Any
+
+from clue.bench.fault_server import LoopbackServer
 
 Responder = Callable[[dict[str, Any]], str]
 
@@ -37,7 +39,7 @@ class Failure:
     headers: dict[str, str] = field(default_factory=dict)
 
 
-class FakeChatServer:
+class FakeChatServer(LoopbackServer):
     """``/v1/chat/completions`` and ``/v1/models`` with scripted behaviour.
 
     * ``replies``: consumed in order; each is a string or ``f(request_body) -> str``.
@@ -50,6 +52,9 @@ class FakeChatServer:
     * ``requests``: every JSON body received on chat completions, in order;
       ``responses``: every body sent back.
     """
+
+    thread_name = "fake-chat-server"
+    poll_s = 0.02
 
     def __init__(self, replies: Iterable[str | Responder] = (), *, usage: bool = True,
                  models: Iterable[str] = ("test-model",),
@@ -64,16 +69,9 @@ class FakeChatServer:
         self.responses: list[dict[str, Any]] = []
         self.headers: list[dict[str, str]] = []  # request headers, names lower-case
         self._lock = threading.Lock()
-        self._httpd = ThreadingHTTPServer(("127.0.0.1", 0), _handler(self))
-        self._httpd.daemon_threads = True
-        self._thread: threading.Thread | None = None
+        super().__init__(_handler(self))
 
     # ------------------------------------------------------------------ control
-
-    @property
-    def url(self) -> str:
-        """The base URL to give a client: ``http://127.0.0.1:PORT/v1``."""
-        return f"http://127.0.0.1:{self._httpd.server_address[1]}/v1"
 
     def add(self, *replies: str | Responder) -> None:
         with self._lock:
@@ -84,24 +82,6 @@ class FakeChatServer:
         with self._lock:
             self.failures.extend(Failure(status, message, stall_s, dict(headers or {}))
                                  for _ in range(times))
-
-    def start(self) -> FakeChatServer:
-        self._thread = threading.Thread(target=self._httpd.serve_forever, args=(0.02,),
-                                        daemon=True, name="fake-chat-server")
-        self._thread.start()
-        return self
-
-    def stop(self) -> None:
-        self._httpd.shutdown()
-        self._httpd.server_close()
-        if self._thread is not None:
-            self._thread.join(timeout=5)
-
-    def __enter__(self) -> FakeChatServer:
-        return self.start()
-
-    def __exit__(self, *exc: object) -> None:
-        self.stop()
 
     # ------------------------------------------------------------------ behaviour
 

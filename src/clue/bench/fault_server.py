@@ -17,7 +17,7 @@ import threading
 import time
 from collections.abc import Callable
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
-from typing import Any
+from typing import Any, Self
 
 _EMPTY = {"goal": "find it", "confirmed": {"objects": [], "regions": []},
           "hypothesized": {"entities": [], "ruled_out": []}, "uncertainties": []}
@@ -93,23 +93,55 @@ HANG_S = 120.0  # far past any timeout a case sets; the server stops sooner when
 SLOW_S = 0.5  # "slow_ok": a valid reply after this long (for kills mid-episode)
 
 
-class FaultServer:
-    """Serves ``/v1/chat/completions`` (fault by model name) and ``/v1/models``.
+class LoopbackServer:
+    """An HTTP server on 127.0.0.1 (a free port) served from a thread: start and stop,
+    or use as a context manager. Subclasses give the request handler."""
 
-    ``requests`` counts the chat requests per mode. Use as a context manager.
-    """
+    thread_name = "loopback-server"
+    poll_s = 0.05  # how often serve_forever checks for shutdown
 
-    def __init__(self) -> None:
-        self.requests: dict[str, int] = {}
-        self._closing = threading.Event()
-        self._lock = threading.Lock()
-        self._httpd = ThreadingHTTPServer(("127.0.0.1", 0), _handler(self))
+    def __init__(self, handler: type[BaseHTTPRequestHandler]) -> None:
+        self._httpd = ThreadingHTTPServer(("127.0.0.1", 0), handler)
         self._httpd.daemon_threads = True
         self._thread: threading.Thread | None = None
 
     @property
     def url(self) -> str:
+        """The base URL to give a client: ``http://127.0.0.1:PORT/v1``."""
         return f"http://127.0.0.1:{self._httpd.server_address[1]}/v1"
+
+    def start(self) -> Self:
+        self._thread = threading.Thread(target=self._httpd.serve_forever, args=(self.poll_s,),
+                                        daemon=True, name=self.thread_name)
+        self._thread.start()
+        return self
+
+    def stop(self) -> None:
+        self._httpd.shutdown()
+        self._httpd.server_close()
+        if self._thread is not None:
+            self._thread.join(timeout=5)
+
+    def __enter__(self) -> Self:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop()
+
+
+class FaultServer(LoopbackServer):
+    """Serves ``/v1/chat/completions`` (fault by model name) and ``/v1/models``.
+
+    ``requests`` counts the chat requests per mode. Use as a context manager.
+    """
+
+    thread_name = "fault-server"
+
+    def __init__(self) -> None:
+        self.requests: dict[str, int] = {}
+        self._closing = threading.Event()
+        self._lock = threading.Lock()
+        super().__init__(_handler(self))
 
     def spec(self, mode: str) -> str:
         """The ``--llm`` / ``--vlm`` spec that gets ``mode``."""
@@ -117,24 +149,9 @@ class FaultServer:
             raise ValueError(f"unknown fault mode {mode!r}; have {', '.join(MODES)}")
         return f"openai:{mode}@{self.url}"
 
-    def start(self) -> FaultServer:
-        self._thread = threading.Thread(target=self._httpd.serve_forever, args=(0.05,),
-                                        daemon=True, name="fault-server")
-        self._thread.start()
-        return self
-
     def stop(self) -> None:
         self._closing.set()  # hung handlers wake and close their connections
-        self._httpd.shutdown()
-        self._httpd.server_close()
-        if self._thread is not None:
-            self._thread.join(timeout=5)
-
-    def __enter__(self) -> FaultServer:
-        return self.start()
-
-    def __exit__(self, *exc: object) -> None:
-        self.stop()
+        super().stop()
 
     def _count(self, mode: str) -> None:
         with self._lock:

@@ -184,6 +184,11 @@ def scene_files(d: Path) -> dict[str, Path]:
         "long_word_description": _yaml(_scene(description="w" * 100_000)),
         "markup_in_name": _yaml(_scene(name="[bold]x[/bold]")),
     }
+    return _write_all(d, texts)
+
+
+def _write_all(d: Path, texts: dict[str, bytes]) -> dict[str, Path]:
+    """Each text as ``d/<name>.yaml``; the paths by name."""
     out = {}
     for name, data in texts.items():
         p = d / f"{name}.yaml"
@@ -211,12 +216,7 @@ def task_files(d: Path, scenes: dict[str, Path]) -> dict[str, Path]:
         "utf16": _yaml(good).decode().encode("utf-16"),
         "nested": b"id: " + b"{a: " * 5000 + b"1" + b"}" * 5000 + b"\n",
     }
-    out = {}
-    for name, data in texts.items():
-        p = d / f"{name}.yaml"
-        p.write_bytes(data)
-        out[name] = p
-    return out
+    return _write_all(d, texts)
 
 
 def _npy(arr: np.ndarray, allow_pickle: bool = False) -> bytes:
