@@ -113,6 +113,17 @@ def run(policy: RulePolicy, obs: Observation, task: str = BARREL_TASK,
     return step.action
 
 
+def first_cover_query(policy: RulePolicy, obs: Observation) -> str:
+    """The first concept asked after the barrel task's own (barrel, drum): every step
+    until then must be a query."""
+    for _ in range(4):
+        a = run(policy, obs)
+        assert isinstance(a, Query)
+        if a.concept not in ("barrel", "drum"):
+            return a.concept
+    raise AssertionError("only the task's own concepts were asked")
+
+
 def answered(action: Action) -> list[str]:
     assert isinstance(action, Answer), action
     return action.objects
@@ -273,14 +284,7 @@ def test_a_covering_the_robot_has_seen_is_looked_under_first() -> None:
     p = RulePolicy(explore_rounds=0)
     crate = obj("crate_1", (3.0, 4.0), role="seen", label="upside-down black plastic crate",
                 read=(("an upside-down black plastic crate on the lawn", False),))
-    asked = []
-    for _ in range(4):
-        a = run(p, observe(crate))
-        assert isinstance(a, Query)
-        asked.append(a.concept)
-        if a.concept not in ("barrel", "drum"):
-            break
-    assert asked[-1] == "crate"
+    assert first_cover_query(p, observe(crate)) == "crate"
 
 
 def test_a_purpose_asks_each_kind_once_before_exploring() -> None:
@@ -655,14 +659,7 @@ def test_a_covering_the_map_shows_beyond_a_frontier_is_looked_for_before_others(
     p = RulePolicy(explore_rounds=0)
     front = region("frontier_1", (10.0, 0.0), beyond=("sofa", "cover"), unexplored_m=3.0,
                    distance_m=10.0)
-    asked = []
-    for _ in range(4):
-        a = run(p, observe(front))
-        assert isinstance(a, Query)
-        asked.append(a.concept)
-        if a.concept not in ("barrel", "drum"):
-            break
-    assert asked[-1] == "cover"
+    assert first_cover_query(p, observe(front)) == "cover"
 
 
 def test_a_purpose_with_a_plausible_fit_looks_one_frontier_further_then_settles() -> None:

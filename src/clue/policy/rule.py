@@ -653,15 +653,14 @@ class RulePolicy:
 
         def value(f: NodeView) -> float:
             sim = max((similarity(b, c) for b in f.beyond for c in want), default=0.0)
-            # coverings that way may hide the target: worth half as much as the target
             hid = max((similarity(b, c) for b in f.beyond for c in covers), default=0.0)
-            sim = max(sim, _BEYOND_FLOOR + 0.5 * (hid - _BEYOND_FLOOR))
             # Unrelated words score 0.2-0.35 against anything ("chair" and "bin" against
             # "hand truck"): below the floor a "that way" word is noise, and choosing by
-            # it would send the robot across the map past the room next door.
-            sim = max(0.0, sim - _BEYOND_FLOOR)
+            # it would send the robot across the map past the room next door. Coverings
+            # that way may hide the target: worth half as much as the target itself.
+            gain = max(0.0, sim - _BEYOND_FLOOR, 0.5 * (hid - _BEYOND_FLOOR))
             room = math.log1p(f.unexplored_m or 0.0) / 20  # a tie-breaker, not the rule
-            return sim - obs.distance(f) / _DIST_SCALE + room
+            return gain - obs.distance(f) / _DIST_SCALE + room
 
         f = max(pool, key=value)
         self.visited.append(f.xy)
