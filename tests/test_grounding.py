@@ -20,9 +20,9 @@ from clue.mapping.voxel_map import VoxelMap
 from clue.types import Frame, Intrinsics
 from clue.vlm.base import Inspection, SeenObject
 
-D = 8
+D = 12
 WORDS = {"bag": 0, "object": 1, "ground": 2, "wall": 3, "floor": 4, "duffel bag": 5,
-         "backpack": 6, "box": 7}
+         "backpack": 6, "box": 7, "chair": 8, "shelf": 9, "jacket": 10, "bin": 11}
 
 
 class WordEncoder(Encoder):
@@ -46,14 +46,17 @@ def _blob(lo: tuple[int, int, int], size: tuple[int, int, int]) -> np.ndarray:
     return g + np.asarray(lo)
 
 
-def _map(parts: list[tuple[np.ndarray, np.ndarray]], free: tuple[int, int] = (100, 100),
+def _map(parts: Sequence[tuple[np.ndarray, np.ndarray] | tuple[np.ndarray, np.ndarray, float]],
+         free: tuple[int, int] = (100, 100),
          walls: Sequence[tuple[slice, slice]] = ()) -> LanguageMap:
-    """A map from (voxel coords, feature) parts, with a free 10 m x 10 m grid (minus
-    ``walls`` cells, marked occupied)."""
+    """A map from (voxel coords, feature[, hits]) parts (50 hits unless given), with a
+    free 10 m x 10 m grid (minus ``walls`` cells, marked occupied)."""
     lmap = LanguageMap(WordEncoder())
-    coords = np.vstack([c for c, _ in parts]).astype(np.int32)
-    feats = np.vstack([np.repeat(f[None].astype(np.float16), len(c), 0) for c, f in parts])
-    lmap.voxels = VoxelMap.from_arrays(D, 0.1, coords, feats, np.full(len(coords), 50, np.float32))
+    coords = np.vstack([p[0] for p in parts]).astype(np.int32)
+    feats = np.vstack([np.repeat(p[1][None].astype(np.float16), len(p[0]), 0) for p in parts])
+    hits = np.concatenate([np.full(len(p[0]), p[2] if len(p) > 2 else 50.0, np.float32)
+                           for p in parts])
+    lmap.voxels = VoxelMap.from_arrays(D, 0.1, coords, feats, hits)
     fv = np.ones(free, np.float32)
     ov = np.zeros(free, np.float32)
     for w in walls:
@@ -86,6 +89,45 @@ def test_two_adjacent_objects_split_into_two_candidates() -> None:
         assert c.extent == pytest.approx((0.4, 0.4, 0.4), abs=0.05)
     # the focus lies on a voxel of its own object
     assert xs[:2] == [pytest.approx(1.2, abs=0.2), pytest.approx(1.7, abs=0.2)]
+
+
+def test_parts_of_one_object_that_the_map_cut_apart_are_one_candidate() -> None:
+    chair, shelf, bin_ = _unit(("chair", 1.0)), _unit(("shelf", 1.0)), _unit(("bin", 1.0))
+    # A chair whose column was never resolved: a base on the floor, a seat 0.3 m above it,
+    # nothing in the map between them.
+    stacked = _map([(_blob((10, 10, 0), (5, 5, 1)), chair), (_blob((11, 11, 4), (3, 3, 1)), chair)])
+    (c,) = ground(stacked, "chair", (5.0, 5.0)).candidates
+    assert c.extent[2] == pytest.approx(0.5, abs=0.06)  # base to seat
+    # A thin back seen by few pixels where it meets the seat: DBSCAN cuts it off there
+    # (the junction voxels are no core); touching the seat, it is the seat's chair.
+    thin = _map([(_blob((60, 60, 4), (4, 4, 1)), chair),
+                 (_blob((60, 64, 4), (4, 1, 1)), chair, 1.0),  # the junction: 1 hit
+                 (_blob((60, 65, 3), (4, 1, 5)), chair)])
+    assert len(ground(thin, "chair", (5.0, 5.0)).candidates) == 1
+    # Two bins one above the other on a shelf: the board between them holds the upper
+    # one up, so they stay two.
+    shelved = _map([(_blob((40, 40, 0), (3, 3, 3)), bin_), (_blob((38, 38, 4), (7, 7, 1)), shelf),
+                    (_blob((40, 40, 5), (3, 3, 3)), bin_)])
+    assert len(ground(shelved, "bin", (5.0, 5.0)).candidates) == 2
+    # Two broad boxes side by side, one voxel apart, stay two (as before).
+    box = _unit(("box", 1.0))
+    apart = _map([(_blob((10, 10, 0), (4, 4, 4)), box), (_blob((15, 10, 0), (4, 4, 4)), box)])
+    assert len(ground(apart, "box", (5.0, 5.0)).candidates) == 2
+
+
+def test_something_else_lying_on_the_object_blocks_the_view_from_its_side() -> None:
+    chair, jacket = _unit(("chair", 1.0)), _unit(("jacket", 1.0))
+    # A chair seat, with a jacket lying over its east half; the robot is to the east.
+    seat = _blob((50, 50, 3), (6, 6, 1))
+    lmap = _map([(seat, chair), (_blob((53, 50, 4), (3, 6, 2)), jacket)])
+    (c,) = ground(lmap, "chair", (8.0, 5.3)).candidates
+    assert c.viewpoint_xy is not None and not c.approach
+    fx = c.focus_xyz[0]
+    assert fx < 5.3, c.focus_xyz  # the focus is on the seat's open half ...
+    assert c.viewpoint_xy[0] < fx + 0.3, (c.viewpoint_xy, c.focus_xyz)  # ... not seen past it
+    # Without the jacket the robot's own side is best.
+    (c2,) = ground(_map([(seat, chair)]), "chair", (8.0, 5.3)).candidates
+    assert c2.viewpoint_xy is not None and c2.viewpoint_xy[0] > 6.0
 
 
 def test_focus_is_not_pulled_off_the_object_by_bleeding() -> None:

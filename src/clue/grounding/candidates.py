@@ -46,6 +46,9 @@ class GroundingConfig:
     max_pitch_deg: float = 45.0
     max_up_deg: float = 28.0  # the camera cannot tilt up: keep a high target inside its view
     block_hits: float = 3.0  # a voxel seen by fewer pixels does not block a line of sight
+    # Near the target, a voxel whose feature is this alike to the candidate's is part of
+    # it and does not block the view of it.
+    alike_cosine: float = 0.8
 
     def query_for(self, lmap: LanguageMap) -> QueryConfig:
         """The query config to use on ``lmap``: this one's if set, else the map's."""
@@ -230,8 +233,10 @@ class ViewpointPlanner:
     def clear_lines(self, stands: NDArray[np.float64], target: NDArray[np.float64],
                     half: float, own_rows: NDArray[np.intp]) -> NDArray[np.bool_]:
         """For each standing point, whether the camera there sees ``target`` past every
-        voxel of the map (the object's own voxels, and anything within its radius of
-        the target, do not block)."""
+        voxel of the map. The object's own voxels do not block. Nor, within its radius
+        of the target, do voxels that look like it (its parts that the query did not
+        retain); something else there does (a jacket hung over a chair's back hides the
+        seat from behind)."""
         vmap = self.lmap.voxels
         cam = np.c_[stands, np.full(len(stands), self.config.camera_height)]
         vec = target[None, :] - cam
@@ -239,10 +244,12 @@ class ViewpointPlanner:
         step = vmap.voxel_size / 2
         n = int(np.ceil(length.max() / step)) + 1
         t = np.arange(n) * step  # metres along each ray
-        keep_to = np.maximum(length - max(half, 0.25), 0.0)
+        margin_from = np.maximum(length - max(half, 0.25), 0.0)
+        keep_to = np.maximum(length - vmap.voxel_size, 0.0)  # short of the target's voxel
         pts = cam[:, None, :] + (t[None, :, None] / np.maximum(length, 1e-9)[:, None, None]) \
             * vec[:, None, :]
         valid = (t[None, :] >= 0.3) & (t[None, :] <= keep_to[:, None])
+        in_margin = (t[None, :] > margin_from[:, None])[valid]
         ijk = np.floor(pts[valid] / vmap.voxel_size).astype(np.int64)
         rows = vmap.rows_of(ijk) if len(ijk) else np.zeros(0, np.intp)
         hit = rows >= 0
@@ -250,7 +257,15 @@ class ViewpointPlanner:
             r = rows[hit]
             strong = vmap.hits[r] >= self.config.block_hits
             own = np.isin(r, own_rows)
-            hit[np.flatnonzero(hit)] = strong & ~own
+            other = np.ones(len(r), bool)
+            near = in_margin[hit]
+            if near.any() and len(own_rows):
+                mean = vmap.features[own_rows].astype(np.float32).mean(axis=0)
+                mean /= max(float(np.linalg.norm(mean)), 1e-9)
+                rn = r[near]
+                cos = (vmap.features[rn].astype(np.float32) @ mean) * vmap.inv_norm[rn]
+                other[near] = cos < self.config.alike_cosine
+            hit[np.flatnonzero(hit)] = strong & ~own & other
         blocked = np.zeros(valid.shape, bool)
         blocked[valid] = hit
         return np.asarray(~blocked.any(axis=1), dtype=bool)

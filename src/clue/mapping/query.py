@@ -46,6 +46,9 @@ class QueryConfig:
     hits_full: float = 30.0  # a voxel seen by this many pixels counts fully in min_samples
     split_cosine: float = 0.9  # two parts whose mean features differ more are two objects
     min_part: int = 6  # voxels each part of a feature split must have
+    # Parts one above the other with nothing in the map between them, at most this far
+    # apart, are one object (a chair's seat over its base: the column was never seen).
+    stack_gap: float = 0.45
 
     @classmethod
     def for_encoder(cls, settings: QuerySettings) -> QueryConfig:
@@ -182,7 +185,9 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
                    rows: NDArray[np.intp], eps: float, min_samples: int,
                    hits: NDArray[np.floating] | None = None, hits_full: float = 30.0,
                    features: NDArray[np.floating] | None = None,
-                   split_cosine: float = 0.9, min_part: int = 6) -> list[Cluster]:
+                   split_cosine: float = 0.9, min_part: int = 6,
+                   occupied: Callable[[NDArray[np.float64]], NDArray[np.bool_]] | None = None,
+                   stack_gap: float = 0.45, voxel_size: float = 0.1) -> list[Cluster]:
     """Retained voxels into object-sized clusters, most confident first.
 
     1. DBSCAN over voxel centres with each voxel weighted by how well it was seen
@@ -194,6 +199,10 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
        duffel bag, both retained for "bag") is split in two by 2-means on the unit
        features, when the two means differ (cosine < ``split_cosine``) and both parts
        are spatially coherent, repeatedly.
+    3. With ``occupied`` (does the map hold a voxel at these points?): parts of one
+       kind stacked with empty map between them, or a thin part touching another,
+       are joined
+       (:func:`_join_parts`).
     """
     if len(points) == 0:
         return []
@@ -209,10 +218,96 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
     if features is not None:
         groups = [part for g in groups
                   for part in _split_by_features(g, pts, features, eps, split_cosine, min_part)]
-    groups = _absorb_fragments([g for g in groups if len(g)], pts)
+    groups = [g for g in groups if len(g)]
+    if occupied is not None:
+        groups = _join_parts(groups, pts, occupied, stack_gap, features, split_cosine, eps,
+                             voxel_size)
+    groups = _absorb_fragments(groups, pts)
     clusters = [_describe(g, pts, kap, w, rows) for g in groups]
     clusters.sort(key=lambda c: -c.confidence)
     return clusters
+
+
+def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
+                occupied: Callable[[NDArray[np.float64]], NDArray[np.bool_]], max_gap: float,
+                features: NDArray[np.floating] | None, split_cosine: float, eps: float,
+                voxel: float = 0.1) -> list[NDArray[np.intp]]:
+    """Join the parts of one object that DBSCAN cut apart.
+
+    Two cases, both for parts of one kind (mean features as alike as a feature split
+    requires to keep them together):
+
+    * **Stacked, nothing between.** Something holds up every object. When one part
+      lies right above another and the map holds no voxel at all (of any kind) between
+      them where they overlap, what holds the upper one is a part the camera never
+      resolved: a chair's thin column between seat and base. Two objects of one kind
+      stacked apart have their support between them (a shelf board), so they stay two.
+      Parts over one place whose heights overlap are one object too (a chair's base
+      reaching up into the layer of its seat): two things cannot fill one space.
+    * **A thin part touching.** A part at most two voxels thick (a chair's back, a
+      rail, a leg) seen by few pixels has too few neighbours to be a DBSCAN core, so
+      it comes off the object it is attached to even where their voxels touch. Broad
+      objects that touch (two tarps side by side) are left to DBSCAN and the feature
+      split.
+    """
+    if len(groups) < 2:
+        return groups
+    from scipy.spatial import cKDTree
+
+    cols = [{(int(a), int(b)) for a, b in np.floor(pts[g, :2] / voxel)} for g in groups]
+    lo = [float(pts[g, 2].min()) for g in groups]
+    hi = [float(pts[g, 2].max()) for g in groups]
+    span = [pts[g, :2].max(axis=0) - pts[g, :2].min(axis=0) for g in groups]
+    thin = [float(s.min()) <= voxel * 1.5 for s in span]  # centres: two voxels wide
+    trees = [cKDTree(pts[g]) for g in groups]
+    unit = None
+    if features is not None:
+        means = np.stack([np.asarray(features[g], np.float32).mean(axis=0) for g in groups])
+        unit = means / np.maximum(np.linalg.norm(means, axis=1, keepdims=True), 1e-9)
+    parent = list(range(len(groups)))
+
+    def root(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    mid = [np.median(pts[g, :2], axis=0) for g in groups]
+    box = [(pts[g, :2].min(axis=0) - voxel / 2, pts[g, :2].max(axis=0) + voxel / 2)
+           for g in groups]
+
+    def inside(i: int, j: int) -> bool:  # i's middle within j's outline
+        return bool(np.all(mid[i] >= box[j][0]) and np.all(mid[i] <= box[j][1]))
+
+    def stacked(i: int, j: int) -> bool:  # i starts below j
+        gap = lo[j] - hi[i] - voxel  # empty metres between them (< 0: they interleave)
+        if lo[i] > lo[j] or gap > max_gap + 1e-6:
+            return False
+        # Over one place: they share columns, and one's middle lies within the other's
+        # outline (a table top over its legs shares only the legs' columns).
+        both = cols[i] & cols[j]
+        if not both or not (inside(i, j) or inside(j, i)):
+            return False
+        zs = np.arange(hi[i] + voxel, lo[j] - voxel / 2, voxel)  # none if touching
+        probe = np.array([((a + 0.5) * voxel, (b + 0.5) * voxel, z)
+                          for a, b in both for z in zs], np.float64).reshape(-1, 3)
+        return len(probe) == 0 or not bool(occupied(probe).any())
+
+    def touching(i: int, j: int) -> bool:
+        return (thin[i] or thin[j]) and trees[i].count_neighbors(trees[j], eps) > 0
+
+    for i in range(len(groups)):
+        for j in range(len(groups)):
+            if i == j or root(i) == root(j):
+                continue
+            if unit is not None and float(unit[i] @ unit[j]) < split_cosine:
+                continue
+            if stacked(i, j) or (i < j and touching(i, j)):
+                parent[root(j)] = root(i)
+    joined: dict[int, list[NDArray[np.intp]]] = {}
+    for i, g in enumerate(groups):
+        joined.setdefault(root(i), []).append(g)
+    return [np.concatenate(parts) if len(parts) > 1 else parts[0] for parts in joined.values()]
 
 
 def _absorb_fragments(groups: list[NDArray[np.intp]], pts: NDArray[np.float64]
@@ -338,7 +433,10 @@ def query_map(vmap: VoxelMap, concept: str, text: NDArray[np.floating],
     clusters = cluster_voxels(vmap.centers(retained), kappa[retained], retained, config.eps,
                               config.min_samples, hits=vmap.hits[retained],
                               hits_full=config.hits_full, features=vmap.features[retained],
-                              split_cosine=config.split_cosine, min_part=config.min_part)
+                              split_cosine=config.split_cosine, min_part=config.min_part,
+                              occupied=lambda p: vmap.rows_of(
+                                  np.floor(p / vmap.voxel_size).astype(np.int64)) >= 0,
+                              stack_gap=config.stack_gap, voxel_size=vmap.voxel_size)
     return QueryResult(concept=concept, confidence=kappa, retained=retained, clusters=clusters)
 
 
