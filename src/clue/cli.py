@@ -97,6 +97,31 @@ def world_view(env: Annotated[str, typer.Argument(help="built-in name or scene f
     console.print(f"visible: {', '.join(seen) or 'no objects'} -> [bold]{out}[/]")
 
 
+@world_app.command("record")
+def world_record(
+    env: Annotated[str, typer.Argument(help="built-in name or scene file")],
+    out: Annotated[Path, typer.Option(help="TUM folder or bag to write")],
+    fmt: Annotated[str | None, typer.Option(
+        "--format", help="tum | rosbag2 | rosbag1 (default: rosbag1 for a .bag name, else a "
+                         "TUM folder)")] = None,
+    spacing: Annotated[float | None, typer.Option(
+        help="survey waypoint spacing in m (as clue map build)")] = None,
+) -> None:
+    """Record the survey that 'clue map build ENV' runs: every frame (RGB, depth,
+    intrinsics, camera pose, stamps, instance masks) to a TUM folder or a ROS bag."""
+    from clue.world.record import RecordError, pick_format, record_survey
+
+    try:
+        stats = record_survey(env, out, pick_format(out, fmt), spacing=spacing)
+    except RecordError as e:
+        _error_line(str(e))
+        raise typer.Exit(2) from None
+    far = f"; {stats.too_far} depth returns beyond 13.1 m written as none" \
+        if stats.too_far else ""
+    console.print(f"{stats.frames} frames from {stats.reached}/{stats.waypoints} waypoints, "
+                  f"{stats.duration_s:.1f} s, {stats.format}{far} -> [bold]{_shown(str(out))}[/]")
+
+
 @bench_app.command("perf")
 def bench_perf(
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
@@ -325,6 +350,9 @@ def run_cmd(
         min=0.1, max=3600, help="seconds to wait for one LLM/VLM server reply")] = 120.0,
     tries: Annotated[int, typer.Option(
         min=1, max=20, help="tries per LLM/VLM call (timeouts, 429, 5xx are retried)")] = 4,
+    prior: Annotated[Path | None, typer.Option(
+        "--map", help="start from this map (clue map build, simulated encoder) instead of "
+                      "an empty one")] = None,
 ) -> None:
     """Hand the robot a task and watch it resolve it, step by step."""
     from clue.bench.tasks import load_tasks
@@ -350,7 +378,7 @@ def run_cmd(
     view = _rerun_view(rerun, rerun_spawn)
     run = run_episode(text, env, llm=llm, vlm=vlm, budget=budget, task=t, log_path=log_path,
                       on_step=None if quiet else _trace, view=view,
-                      client={"timeout_s": timeout, "max_tries": tries})
+                      client={"timeout_s": timeout, "max_tries": tries}, prior_map=prior)
     _report(run)
     if png is not None:
         from clue.episode_plot import save_episode_plot

@@ -16,7 +16,7 @@ from clue.bench.tasks import Grade, Task, grade
 from clue.episode import Episode, EpisodeConfig, EpisodeResult, StepRecord
 from clue.episode_log import EpisodeLog, asset_name
 from clue.mapping.encoders.sim import SimEncoder
-from clue.mapping.language_map import LanguageMap, MapConfig
+from clue.mapping.language_map import LanguageMap, MapConfig, MapFileError
 from clue.planning.grid import Grid2D
 from clue.policy.base import Policy
 from clue.robot.sim import SimRobot
@@ -69,17 +69,31 @@ def sim_language_map(world: SimWorld, seed: int = 0) -> LanguageMap:
                                  max_depth=world.camera_config.max_depth))
 
 
+def prior_language_map(path: Path, world: SimWorld, seed: int = 0) -> LanguageMap:
+    """A saved map as an episode's M0 (``clue run --map``): read with the simulated
+    encoder that encodes the episode's own frames, so it must have been built with it
+    (``clue map build ENV``, also from a recording of ENV); its settings are the file's."""
+    try:
+        return LanguageMap.load(path, encoder=SimEncoder(world.truth, seed=seed))
+    except MapFileError as e:
+        raise MapFileError(f"--map {e}; a simulated episode needs a map built with the "
+                           "simulated encoder: clue map build ENV [--tum DIR | --rosbag BAG]"
+                           ) from None
+
+
 def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = None,
                 llm: str = "rule", vlm: str = "sim", budget: int = 20,
                 task: Task | None = None, log_path: Path | None = None,
                 on_step: Callable[[StepRecord], None] | None = None,
                 seed: int = 0, view: EpisodeView | None = None,
-                client: dict[str, Any] | None = None) -> EpisodeRun:
+                client: dict[str, Any] | None = None,
+                prior_map: Path | None = None) -> EpisodeRun:
     """Run ``instruction`` in ``env``; grade it when ``task`` gives a success condition.
     ``seed`` > 0 jitters the start pose and reseeds the simulated encoder's noise;
     ``client`` goes to the LLM and VLM server clients (``timeout_s``, ``max_tries``).
     ``view`` shows the episode live (it is closed at the end); with ``log_path`` the log
-    ends with the top-down picture beside it, so ``clue report`` needs nothing else."""
+    ends with the top-down picture beside it, so ``clue report`` needs nothing else.
+    ``prior_map`` starts the episode from a saved map instead of an empty one."""
     from clue.llm.factory import make_vlm
 
     scene = task.scene() if task is not None else (
@@ -88,11 +102,14 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
     with SimWorld(scene) as world:
         robot_start = episode_start(world, seed)
         robot = SimRobot(world, start=robot_start)
-        lmap = sim_language_map(world, seed=seed)
+        lmap = sim_language_map(world, seed=seed) if prior_map is None else \
+            prior_language_map(prior_map, world, seed)
         vlm_backend = make_vlm(vlm, truth=world.truth,
                                **((client or {}) if vlm.strip() != "sim" else {}))
-        log = EpisodeLog(log_path, setup_fields(scene, task, seed, vlm)) \
-            if log_path is not None else None
+        fields = setup_fields(scene, task, seed, vlm)
+        if prior_map is not None:
+            fields["prior_map"] = str(prior_map)
+        log = EpisodeLog(log_path, fields) if log_path is not None else None
         try:
             episode = Episode(instruction, robot, lmap, policy, vlm_backend,
                               EpisodeConfig(budget=budget), log=log, on_step=on_step,

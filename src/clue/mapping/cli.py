@@ -39,7 +39,9 @@ def _fail(message: str) -> typer.Exit:
 
 
 @map_app.command("build")
-def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene file")],
+def map_build(env: Annotated[str | None, typer.Argument(
+                  help="built-in name or scene file to survey; with a recording: the "
+                       "simulated scene it was recorded in (simulated encoder)")] = None,
               out: Annotated[Path, typer.Option(help="map file to write")] = Path("lab.map"),
               spacing: Annotated[float | None, typer.Option(
                   help="survey waypoint spacing in m (default: ~12 waypoints, >= 3 m)")] = None,
@@ -52,23 +54,65 @@ def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene fi
               rerun_spawn: Annotated[bool, typer.Option(
                   "--rerun-spawn", help="stream the survey to a Rerun viewer")] = False,
               quiet: Annotated[bool, typer.Option("--quiet", "-q", help="no progress bar")] =
-              False) -> None:
+              False,
+              tum: Annotated[Path | None, typer.Option(
+                  help="build from a TUM RGB-D folder instead of surveying",
+                  rich_help_panel="Recordings")] = None,
+              rosbag: Annotated[Path | None, typer.Option(
+                  help="build from a ROS 1 (.bag) or ROS 2 (folder) bag instead of surveying",
+                  rich_help_panel="Recordings")] = None,
+              intrinsics: Annotated[str | None, typer.Option(
+                  help="fx,fy,cx,cy in px (TUM; default: camera.yaml in the folder)",
+                  rich_help_panel="Recordings")] = None,
+              color_topic: Annotated[str, typer.Option(
+                  help="sensor_msgs/Image colour topic", rich_help_panel="Recordings")] =
+              "/camera/color/image_raw",
+              depth_topic: Annotated[str | None, typer.Option(
+                  help="depth registered to colour, 16UC1 mm or 32FC1 m (default: "
+                       "/camera/aligned_depth_to_color/image_raw, else "
+                       "/camera/depth/image_raw)", rich_help_panel="Recordings")] = None,
+              info_topic: Annotated[str, typer.Option(
+                  help="sensor_msgs/CameraInfo topic", rich_help_panel="Recordings")] =
+              "/camera/color/camera_info",
+              fixed_frame: Annotated[str, typer.Option(
+                  help="/tf frame that becomes the map frame (z up, floor at 0)",
+                  rich_help_panel="Recordings")] = "map",
+              camera_frame: Annotated[str | None, typer.Option(
+                  help="the camera's optical frame (default: the colour images' frame_id)",
+                  rich_help_panel="Recordings")] = None,
+              odom: Annotated[str | None, typer.Option(
+                  help="nav_msgs/Odometry topic for the poses instead of /tf",
+                  rich_help_panel="Recordings")] = None,
+              max_dt: Annotated[float, typer.Option(
+                  help="seconds between a colour image and its depth image / pose at most",
+                  rich_help_panel="Recordings")] = 0.02) -> None:
     """Look around, then survey the free space (simulated robot; simulated encoder,
-    or a CLIP model from a local folder)."""
+    or a CLIP model from a local folder); or fuse a recording (--tum, --rosbag)."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from clue.mapping.encoders.sim import SimEncoder
     from clue.mapping.language_map import LanguageMap
     from clue.mapping.survey import survey
     from clue.outputs import OutputPathError, check_output_file
+    from clue.recordings import RecordingError
     from clue.robot.sim import SimRobot
     from clue.world.scene import SceneError, resolve_scene
     from clue.world.sim import SimWorld
 
+    recorded = tum is not None or rosbag is not None
     try:
         check_output_file(out, "--out")
-        scene = resolve_scene(env)
-    except (SceneError, OutputPathError) as e:
+        if recorded:
+            from clue.recordings.build import BagOptions, open_recording
+
+            recording = open_recording(tum, rosbag, max_dt, intrinsics, BagOptions(
+                color_topic, depth_topic, info_topic, fixed_frame, camera_frame, odom))
+        elif env is None:
+            raise RecordingError("give ENV (a built-in name or scene file) to survey, or a "
+                                 "recording: --tum DIR or --rosbag BAG")
+        else:
+            scene = resolve_scene(env)
+    except (SceneError, OutputPathError, RecordingError) as e:
         raise _fail(str(e)) from None
     clip_encoder = None
     if clip is not None:  # loaded before the survey: a wrong folder fails at once
@@ -79,6 +123,15 @@ def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene fi
         except (FileNotFoundError, ValueError) as e:
             raise _fail(str(e)) from None
     rec = _recording("map", rerun, rerun_spawn)
+    if recorded:
+        from clue.recordings.build import map_from_recording
+
+        try:
+            line = map_from_recording(env, out, recording, clip_encoder, seed, quiet, rec)
+        except (SceneError, RecordingError) as e:
+            raise _fail(str(e)) from None
+        console.print(line, highlight=False)
+        return
     with SimWorld(scene) as world, Progress(
             TextColumn("[bold]survey"), BarColumn(), MofNCompleteColumn(),
             TextColumn("waypoints, {task.fields[frames]} frames"),

@@ -123,7 +123,8 @@ class LanguageMap:
     @classmethod
     def load(cls, path: str | Path, encoder: Encoder | None = None) -> LanguageMap:
         """Read a map. Without ``encoder`` the one named in the file is rebuilt (text
-        side only for the simulated encoder, which is all a query needs)."""
+        side only for the simulated encoder, which is all a query needs); an ``encoder``
+        given must be of the kind named in the file."""
         path = Path(path)
         if not path.is_file():
             raise MapFileError(f"{path}: no such map file")
@@ -173,6 +174,11 @@ class LanguageMap:
                 raise MapFileError(f"{path}: corrupt CLUE map file (feature dim {dim})")
             if encoder is None:
                 encoder = _encoder(path, header["encoder"])
+            elif header["encoder"].get("name") != encoder.name:
+                raise MapFileError(f"{path}: the map was built with the "
+                                   f"{str(header['encoder'].get('name'))[:40]!r} encoder, not "
+                                   f"{encoder.name!r} (a map is read in the feature space it "
+                                   "was built in)")
             if encoder.dim != dim:
                 raise MapFileError(f"{path}: map has {dim}-d features, encoder "
                                    f"{encoder.name!r} gives {encoder.dim}-d")

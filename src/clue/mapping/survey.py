@@ -10,17 +10,24 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.ndimage import label
 from scipy.spatial import cKDTree
 
-from clue.mapping.language_map import LanguageMap
 from clue.planning.grid import FREE, Grid2D
 from clue.planning.tour import plan_tour
 from clue.robot.base import Robot
 from clue.types import Outcome
+
+
+class OutcomeSink(Protocol):
+    """Where a survey's frames go: a :class:`~clue.mapping.language_map.LanguageMap`
+    fuses them; ``clue world record`` writes them to a recording."""
+
+    def add_outcome(self, outcome: Outcome) -> int: ...
 
 
 @dataclass(frozen=True)
@@ -65,7 +72,7 @@ def survey_waypoints(grid: Grid2D, start_xy: ArrayLike, spacing: float | None = 
     return pts[plan_tour(start, pts).order]
 
 
-def survey(robot: Robot, lmap: LanguageMap, grid: Grid2D,
+def survey(robot: Robot, lmap: OutcomeSink, grid: Grid2D,
            spacing: float | None = None,
            on_outcome: Callable[[Outcome, int, int], None] | None = None) -> SurveyStats:
     """Look around, then visit every waypoint and look around there, fusing all frames

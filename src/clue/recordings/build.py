@@ -1,0 +1,142 @@
+"""``clue map build --tum DIR`` / ``--rosbag BAG``: a map from a recording, fused frame
+by frame with :meth:`LanguageMap.add_frame`, the code live mapping uses.
+
+The encoder is the user's choice: ``--clip DIR`` for a real recording, or the simulated
+encoder of the scene ENV for a recording of a simulated survey (``clue world record``),
+which then needs the instance masks that recording carries.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from clue.recordings import RecordingError
+from clue.recordings.common import ReadStats
+
+if TYPE_CHECKING:
+    from clue.mapping.encoders.base import Encoder
+    from clue.mapping.language_map import LanguageMap
+    from clue.recordings.rosbag import BagRecording
+    from clue.recordings.tum import TumRecording
+    from clue.types import Frame
+    from clue.viz.rerun_view import RerunRecording
+
+
+@dataclass(frozen=True)
+class BagOptions:
+    color_topic: str
+    depth_topic: str | None
+    info_topic: str
+    fixed_frame: str
+    camera_frame: str | None
+    odom: str | None
+
+
+def open_recording(tum: Path | None, rosbag: Path | None, max_dt: float,
+                   intrinsics: str | None = None, bag: BagOptions | None = None
+                   ) -> TumRecording | BagRecording:
+    """The recording named by ``--tum`` or ``--rosbag`` (exactly one), checked."""
+    if (tum is None) == (rosbag is None):
+        raise RecordingError("give one recording: --tum DIR or --rosbag BAG")
+    if not (0 < max_dt <= 10):
+        raise RecordingError(f"--max-dt {max_dt:g}: seconds, above 0 and at most 10")
+    if tum is not None:
+        from clue.recordings.tum import TumRecording
+
+        return TumRecording(tum, intrinsics=intrinsics, max_dt=max_dt)
+    from clue.recordings.rosbag import COLOR_TOPIC, INFO_TOPIC, BagRecording
+
+    assert rosbag is not None
+    if intrinsics is not None:
+        raise RecordingError("--intrinsics is for TUM folders; a bag's intrinsics come from "
+                             "its camera_info topic (--info-topic)")
+    b = bag or BagOptions(COLOR_TOPIC, None, INFO_TOPIC, "map", None, None)
+    return BagRecording(rosbag, color_topic=b.color_topic, depth_topic=b.depth_topic,
+                        info_topic=b.info_topic, fixed_frame=b.fixed_frame,
+                        camera_frame=b.camera_frame, odom_topic=b.odom, max_dt=max_dt)
+
+
+def fuse_recording(lmap: LanguageMap, rec: TumRecording | BagRecording,
+                   on_frame: Callable[[Frame, int], None] | None = None) -> ReadStats:
+    """Fuse every frame of ``rec`` into ``lmap``; the reader's tally of used and
+    skipped frames. A recording with no usable frame is an error that says why."""
+    encoder = lmap.encoder.name
+    for n, frame in enumerate(rec.frames(), 1):
+        try:
+            lmap.add_frame(frame)
+        except ValueError as e:
+            if encoder == "sim":  # the only encoder with requirements beyond RGB-D
+                why = ("carries no instance masks; the simulated encoder needs the ones a "
+                       "recording of a simulated survey (clue world record) carries; for "
+                       "a real recording pass --clip DIR" if frame.instance is None else
+                       "has instance ids the scene does not know: it was recorded in "
+                       "another scene than ENV")
+                raise RecordingError(f"{rec.describe()}: frame at {frame.timestamp:.3f} s "
+                                     f"{why}") from None
+            raise RecordingError(f"{rec.describe()}: frame at {frame.timestamp:.3f} s: "
+                                 f"{e}") from None
+        if on_frame is not None:
+            on_frame(frame, n)
+    s = rec.stats
+    if s.frames == 0:
+        raise RecordingError(f"{rec.describe()}: no usable frame ({s.summary(rec.max_dt)}); "
+                             "check the pose source (--fixed-frame, --camera-frame, --odom) "
+                             "or widen --max-dt")
+    return s
+
+
+def map_from_recording(env: str | None, out: Path, rec: TumRecording | BagRecording,
+                       clip: Encoder | None = None, seed: int = 0, quiet: bool = False,
+                       rerun: RerunRecording | None = None) -> str:
+    """Build and save the map of ``rec`` (``clue map build``'s recording branch); the
+    summary line to print. The encoder: ``clip`` when given, else the simulated
+    encoder of the scene ``env`` (a recording of a simulated survey)."""
+    from contextlib import ExitStack
+
+    from rich.console import Console
+    from rich.progress import Progress, TextColumn
+
+    from clue.mapping.language_map import LanguageMap
+
+    with ExitStack() as stack:
+        if clip is not None:
+            if env is not None:
+                raise RecordingError("with --clip the map is encoded by the CLIP model; ENV "
+                                     "(the simulated scene, for the simulated encoder) goes")
+            encoder: Encoder = clip
+        elif env is None:
+            raise RecordingError("how should the frames be encoded? pass --clip DIR (a CLIP "
+                                 "model folder) for a real recording, or ENV (the simulated "
+                                 "scene it was recorded in) for the simulated encoder")
+        else:
+            from clue.mapping.encoders.sim import SimEncoder
+            from clue.world.scene import resolve_scene
+            from clue.world.sim import SimWorld
+
+            world = stack.enter_context(SimWorld(resolve_scene(env)))
+            encoder = SimEncoder(world.truth, seed=seed)  # a simulated sensor: it reads truth
+        lmap = LanguageMap(encoder)
+        bar = stack.enter_context(Progress(TextColumn("[bold]fusing[/] {task.fields[n]} frames"),
+                                           console=Console(stderr=True), disable=quiet,
+                                           transient=True))
+        job = bar.add_task("fuse", total=None, n=0)
+
+        def heard(frame: Frame, n: int) -> None:
+            bar.update(job, n=n)
+            if rerun is not None:
+                rerun.set_time("frame", sequence=n)
+                rerun.log_frame(frame)
+                if n % 10 == 0:
+                    rerun.log_map(lmap)
+
+        stats = fuse_recording(lmap, rec, heard)
+    if rerun is not None:
+        rerun.log_map(lmap)
+        rerun.close()
+    lmap.save(out)
+    notes = "".join(f"; note: {n}" for n in getattr(rec, "notes", []))
+    return (f"{rec.describe()}: {stats.summary(rec.max_dt)} fused, {len(lmap.voxels)} voxels, "
+            f"{lmap.encoder.name} encoder, {out.stat().st_size / 1e6:.1f} MB -> {out}{notes}")
