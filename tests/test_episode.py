@@ -217,7 +217,8 @@ _ROBOT_SIDE = ["graph.py", "grounding", "episode", "episode_log.py", "policy",
                "mapping/language_map.py", "mapping/voxel_map.py", "mapping/occupancy.py",
                "mapping/query.py", "mapping/frontiers.py", "planning", "llm/base.py",
                "llm/openai_compat.py", "llm/scripted.py", "llm/manual.py", "llm/tokens.py",
-               "robot/base.py", "baselines/nlmaps.py"]
+               "robot/base.py", "baselines/nlmaps.py", "recordings/tum.py",
+               "recordings/rosbag.py", "recordings/poses.py", "recordings/common.py"]
 _TRUTH = ("clue.world.sim", "clue.world.truth", "clue.world.scene", "clue.bench.tasks",
           "clue.robot.sim", "clue.run")
 

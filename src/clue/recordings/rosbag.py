@@ -278,6 +278,8 @@ class BagRecording:
                ) -> NDArray[np.intp]:
         """For each ``src`` stamp the index of the nearest ``dst`` stamp, -1 if farther
         than ``max_dt``."""
+        if not len(dst):
+            return np.full(len(src), -1, np.intp)
         order = np.argsort(dst, kind="stable")
         s = dst[order]
         i = np.clip(np.searchsorted(s, src), 1, max(len(s) - 1, 1))
@@ -442,7 +444,9 @@ class BagWriter:
                 else self.ts.serialize_cdr(msg, conn.msgtype))
         self._w.write(conn, round(stamp * 1e9), data)
 
-    def write(self, frame: Frame, stamp: float) -> None:
+    def write(self, frame: Frame, stamp: float, with_pose: bool = True) -> None:
+        """One frame at ``stamp`` s; ``with_pose=False`` leaves out its /tf and /odom
+        messages (a frame the pose source missed, as on a real robot)."""
         cam = frame.cam_to_world
         fwd = cam[:3, 2]
         yaw = float(np.arctan2(fwd[1], fwd[0]))
@@ -450,10 +454,11 @@ class BagWriter:
         c, s = np.cos(yaw), np.sin(yaw)
         base[:3, :3] = [[c, -s, 0], [s, c, 0], [0, 0, 1]]
         base[:2, 3] = cam[:2, 3]
-        self._put("/tf", stamp, self._t(_TF)(transforms=[
-            self._tf(stamp, FIXED_FRAME, BASE_FRAME, base),
-            self._tf(stamp, BASE_FRAME, CAMERA_FRAME, invert(base) @ cam)]))
-        self._put(ODOM_TOPIC, stamp, self._odom(stamp, base))
+        if with_pose:
+            self._put("/tf", stamp, self._t(_TF)(transforms=[
+                self._tf(stamp, FIXED_FRAME, BASE_FRAME, base),
+                self._tf(stamp, BASE_FRAME, CAMERA_FRAME, invert(base) @ cam)]))
+            self._put(ODOM_TOPIC, stamp, self._odom(stamp, base))
         self._put(INFO_TOPIC, stamp, self._info(stamp, frame.intrinsics))
         self._put(COLOR_TOPIC, stamp, self._image(stamp, frame.rgb, "rgb8"))
         self._put(DEPTH_TOPICS[1], stamp, self._image(stamp, frame.depth.astype(np.float32),

@@ -59,7 +59,8 @@ class _Entry:
     line: int
 
 
-def _read_list(path: Path, fields: int) -> list[tuple[float, list[str], int]]:
+def _read_list(path: Path, fields: int, may_be_empty: bool = False
+               ) -> list[tuple[float, list[str], int]]:
     """Non-comment lines of a TUM list: (timestamp, the other fields, line number)."""
     if not path.is_file():
         raise RecordingError(f"{path}: no such file (a TUM folder has rgb.txt, depth.txt "
@@ -87,7 +88,7 @@ def _read_list(path: Path, fields: int) -> list[tuple[float, list[str], int]]:
         if not math.isfinite(stamp):
             raise RecordingError(f"{path} line {n}: timestamp {parts[0]!r} is not finite")
         out.append((stamp, parts[1:], n))
-    if not out:
+    if not out and not may_be_empty:
         raise RecordingError(f"{path}: no entries")
     return out
 
@@ -113,7 +114,7 @@ class TumRecording:
         self._depth = sorted(depth, key=lambda e: e.stamp)
         self._depth_t = np.array([e.stamp for e in self._depth])
         inst_path = folder / "instance.txt"
-        inst = [_Entry(t, v[0], n) for t, v, n in _read_list(inst_path, 2)] \
+        inst = [_Entry(t, v[0], n) for t, v, n in _read_list(inst_path, 2, True)] \
             if inst_path.is_file() else []
         self._inst = sorted(inst, key=lambda e: e.stamp)
         self._inst_t = np.array([e.stamp for e in self._inst])
@@ -127,6 +128,8 @@ class TumRecording:
                 raise RecordingError(f"{gt} line {n}: {e}") from None
         self._camera = self._camera_file()
         self._intrinsics_text = intrinsics
+        if intrinsics is not None:  # a typo fails now, not after the first image is read
+            parse_intrinsics(intrinsics, 0, 0, "--intrinsics")
         self.depth_scale = float(self._camera.get("depth_scale", DEPTH_SCALE))
         if not (math.isfinite(self.depth_scale) and self.depth_scale > 0):
             raise RecordingError(f"{folder / CAMERA_FILE}: depth_scale must be a positive "
@@ -239,15 +242,14 @@ class TumWriter:
 
     def __init__(self, folder: Path, meta: dict[str, Any] | None = None) -> None:
         self.folder = Path(folder)
-        for sub in ("rgb", "depth", "instance"):
+        for sub in ("rgb", "depth"):
             (self.folder / sub).mkdir(parents=True, exist_ok=True)
         self._lists = {name: (self.folder / f"{name}.txt").open("w", encoding="utf-8")
-                       for name in ("rgb", "depth", "groundtruth", "instance")}
-        head = "# written by clue world record\n"
+                       for name in ("rgb", "depth", "groundtruth")}
+        head = self._head = "# written by clue world record\n"
         self._lists["rgb"].write(head + "# timestamp filename\n")
         self._lists["depth"].write(head + f"# timestamp filename (16-bit, {DEPTH_SCALE:g} "
                                           "per metre)\n")
-        self._lists["instance"].write(head + "# timestamp filename (16-bit, instance id + 1)\n")
         self._lists["groundtruth"].write(head + "# timestamp tx ty tz qx qy qz qw "
                                                 "(colour camera's optical frame in the map)\n")
         self._meta = dict(meta or {})
@@ -270,6 +272,11 @@ class TumWriter:
         # repr: every digit, so the pose reads back as written
         self._lists["groundtruth"].write(" ".join([ts, *(repr(v) for v in [*t, *q])]) + "\n")
         if frame.instance is not None:
+            if "instance" not in self._lists:  # only recordings of the simulator have them
+                (self.folder / "instance").mkdir(exist_ok=True)
+                fh = self._lists["instance"] = (self.folder / "instance.txt").open(
+                    "w", encoding="utf-8")
+                fh.write(self._head + "# timestamp filename (16-bit, instance id + 1)\n")
             ids = (frame.instance.astype(np.int64) + 1).astype(np.uint16)
             Image.fromarray(ids).save(self.folder / "instance" / name)
             self._lists["instance"].write(f"{ts} instance/{name}\n")
