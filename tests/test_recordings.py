@@ -209,8 +209,8 @@ def test_frames_without_a_pose_are_skipped_and_counted_or_an_error(tmp_path: Pat
         r = _bag(bag, odom)
         got = list(r.frames())
         assert len(got) == 2 and r.stats.no_pose == 2 and r.stats.images == 4
-        assert "2/4 frames; skipped 2 without a pose (nearest 1 s away) within 0.02 s" \
-            == r.stats.summary(r.max_dt)
+        assert r.stats.summary(r.max_dt) \
+            == "2/4 frames; skipped 2 without a pose (nearest 1 s away) within 0.02 s"
     tum = _small_tum(tmp_path / "t", n=2)  # poses 10 s after every image: none usable
     gt = tum / "groundtruth.txt"
     gt.write_text("".join(f"{float(ln.split()[0]) + 10} {ln.split(' ', 1)[1]}\n"
