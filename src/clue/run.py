@@ -16,7 +16,7 @@ from clue.bench.tasks import Grade, Task, grade
 from clue.episode import Episode, EpisodeConfig, EpisodeResult, StepRecord
 from clue.episode_log import EpisodeLog, asset_name
 from clue.mapping.encoders.sim import SimEncoder
-from clue.mapping.language_map import LanguageMap, MapConfig, MapFileError
+from clue.mapping.language_map import LanguageMap, MapConfig, MapEncoderError, MapFileError
 from clue.planning.grid import Grid2D
 from clue.policy.base import Policy
 from clue.robot.sim import SimRobot
@@ -75,10 +75,12 @@ def prior_language_map(path: Path, world: SimWorld, seed: int = 0) -> LanguageMa
     (``clue map build ENV``, also from a recording of ENV); its settings are the file's."""
     try:
         return LanguageMap.load(path, encoder=SimEncoder(world.truth, seed=seed))
+    except MapEncoderError as e:
+        raise MapEncoderError(f"--map {e}; a simulated episode needs a map built with the "
+                              "simulated encoder: clue map build ENV [--tum DIR | --rosbag "
+                              "BAG]") from None
     except MapFileError as e:
-        raise MapFileError(f"--map {e}; a simulated episode needs a map built with the "
-                           "simulated encoder: clue map build ENV [--tum DIR | --rosbag BAG]"
-                           ) from None
+        raise MapFileError(f"--map {e}") from None
 
 
 def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = None,

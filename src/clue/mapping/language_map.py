@@ -38,6 +38,10 @@ class MapFileError(ValueError):
     """A map file that cannot be read: missing, corrupt, foreign or of another version."""
 
 
+class MapEncoderError(MapFileError):
+    """A map built with another kind of encoder than the one it is to be read with."""
+
+
 @dataclass(frozen=True)
 class MapConfig:
     """How frames are fused. ``stride`` subsamples pixels for the voxel map,
@@ -175,7 +179,7 @@ class LanguageMap:
             if encoder is None:
                 encoder = _encoder(path, header["encoder"])
             elif header["encoder"].get("name") != encoder.name:
-                raise MapFileError(f"{path}: the map was built with the "
+                raise MapEncoderError(f"{path}: the map was built with the "
                                    f"{str(header['encoder'].get('name'))[:40]!r} encoder, not "
                                    f"{encoder.name!r} (a map is read in the feature space it "
                                    "was built in)")
