@@ -104,8 +104,9 @@ def map_from_recording(env: str | None, out: Path, rec: TumRecording | BagRecord
     with ExitStack() as stack:
         if clip is not None:
             if env is not None:
-                raise RecordingError("with --clip the map is encoded by the CLIP model; ENV "
-                                     "(the simulated scene, for the simulated encoder) goes")
+                raise RecordingError("with --clip the CLIP model encodes the frames: leave "
+                                     "ENV out (it names the simulated scene, for the simulated "
+                                     "encoder)")
             encoder: Encoder = clip
         elif env is None:
             raise RecordingError("how should the frames be encoded? pass --clip DIR (a CLIP "
