@@ -38,6 +38,10 @@ class MapFileError(ValueError):
     """A map file that cannot be read: missing, corrupt, foreign or of another version."""
 
 
+class MapEncoderError(MapFileError):
+    """A map built with another kind of encoder than the one it is to be read with."""
+
+
 @dataclass(frozen=True)
 class MapConfig:
     """How frames are fused. ``stride`` subsamples pixels for the voxel map,
@@ -123,7 +127,8 @@ class LanguageMap:
     @classmethod
     def load(cls, path: str | Path, encoder: Encoder | None = None) -> LanguageMap:
         """Read a map. Without ``encoder`` the one named in the file is rebuilt (text
-        side only for the simulated encoder, which is all a query needs)."""
+        side only for the simulated encoder, which is all a query needs); an ``encoder``
+        given must be of the kind named in the file."""
         path = Path(path)
         if not path.is_file():
             raise MapFileError(f"{path}: no such map file")
@@ -173,6 +178,11 @@ class LanguageMap:
                 raise MapFileError(f"{path}: corrupt CLUE map file (feature dim {dim})")
             if encoder is None:
                 encoder = _encoder(path, header["encoder"])
+            elif header["encoder"].get("name") != encoder.name:
+                raise MapEncoderError(f"{path}: the map was built with the "
+                                   f"{str(header['encoder'].get('name'))[:40]!r} encoder, not "
+                                   f"{encoder.name!r} (a map is read in the feature space it "
+                                   "was built in)")
             if encoder.dim != dim:
                 raise MapFileError(f"{path}: map has {dim}-d features, encoder "
                                    f"{encoder.name!r} gives {encoder.dim}-d")
