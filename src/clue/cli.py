@@ -306,8 +306,12 @@ def run_cmd(
     task: Annotated[str | None, typer.Option(help="a benchmark task id or task file instead "
                                                   "of INSTRUCTION (graded)")] = None,
     llm: Annotated[str, typer.Option(help="rule (offline) | openai:MODEL | URL#MODEL | "
-                                          "openai:MODEL@URL | manual | scripted:PATH")] = "rule",
-    vlm: Annotated[str, typer.Option(help="sim | openai:MODEL | URL#MODEL")] = "sim",
+                                          "openai:MODEL@URL | manual | scripted:PATH | "
+                                          "record:SPEC:FILE.jsonl (FILE after the last colon) "
+                                          "| replay:FILE.jsonl | replay:strict:FILE.jsonl")
+               ] = "rule",
+    vlm: Annotated[str, typer.Option(help="sim | openai:MODEL | URL#MODEL | record:SPEC:FILE.jsonl "
+                                          "| replay:FILE.jsonl")] = "sim",
     budget: Annotated[int, typer.Option(min=1, max=1000, help="action budget N")] = 20,
     log: Annotated[Path, typer.Option(help="directory for the JSONL episode log")] = Path("runs"),
     png: Annotated[Path | None, typer.Option(help="top-down picture of the episode")] = None,

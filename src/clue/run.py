@@ -80,7 +80,7 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
     ``client`` goes to the LLM and VLM server clients (``timeout_s``, ``max_tries``).
     ``view`` shows the episode live (it is closed at the end); with ``log_path`` the log
     ends with the top-down picture beside it, so ``clue report`` needs nothing else."""
-    from clue.llm.factory import make_vlm
+    from clue.llm.factory import make_vlm, vlm_is_sim
 
     scene = task.scene() if task is not None else (
         env if isinstance(env, Scene) else resolve_scene(env))
@@ -90,7 +90,7 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
         robot = SimRobot(world, start=robot_start)
         lmap = sim_language_map(world, seed=seed)
         vlm_backend = make_vlm(vlm, truth=world.truth,
-                               **((client or {}) if vlm.strip() != "sim" else {}))
+                               **((client or {}) if not vlm_is_sim(vlm) else {}))
         log = EpisodeLog(log_path, setup_fields(scene, task, seed, vlm)) \
             if log_path is not None else None
         try:

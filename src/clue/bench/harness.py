@@ -375,6 +375,18 @@ def _parse_methods(text: str) -> list[str]:
     return list(dict.fromkeys(names))
 
 
+def _one_file_per_episode(spec: str, option: str) -> None:
+    """A recording holds one episode's calls in order; a benchmark runs many, in parallel
+    workers, so recording or replaying one is refused rather than interleaved."""
+    from clue.llm.record import is_recorded
+
+    if is_recorded(spec):
+        raise typer.BadParameter(
+            "record:/replay: keep one episode per file and a benchmark runs many; record "
+            "the episodes one by one with `clue run --task ID " + option + " record:SPEC:FILE`",
+            param_hint=option)
+
+
 def _parse_tasks(text: str | None) -> list[Task]:
     if text is None:
         return builtin_tasks()
@@ -430,6 +442,8 @@ def tasks_cmd(
 
     method_list = _parse_methods(methods)
     task_list = _parse_tasks(tasks)
+    _one_file_per_episode(llm, "--llm")
+    _one_file_per_episode(vlm, "--vlm")
     check_output_dir(out, "--out")  # before hours of episodes, not after
     n_workers = workers if workers is not None else default_workers()
     err = Console(stderr=True)

@@ -14,6 +14,13 @@ Spec syntax (the same for LLMs and VLMs where it applies):
 ``scripted:PATH``               LLM only: replay replies from a .jsonl or YAML file
 ``manual``                      LLM only: type each reply at the terminal
 ``sim``                         VLM only: the simulated VLM (needs the ground truth)
+``record:SPEC:FILE``            SPEC, every call kept in FILE (``.jsonl``), e.g.
+                                ``record:openai:gpt-5.1:run.jsonl``; FILE is what
+                                follows the *last* colon, so SPEC may hold colons
+                                (``record:http://localhost:8000/v1#qwen:run.jsonl``)
+                                and FILE may not
+``replay:FILE``                 replay a recording offline, warning where the run
+                                diverges; ``replay:strict:FILE`` stops there instead
 ==============================  ======================================================
 
 A URL without a path gets ``/v1`` appended. ``rule`` (the offline policy) is a policy,
@@ -32,8 +39,10 @@ if TYPE_CHECKING:
     from clue.vlm.base import VLM
     from clue.world.truth import GroundTruth
 
-LLM_FORMS = ("openai:MODEL", "openai:MODEL@URL", "URL#MODEL", "URL", "scripted:PATH", "manual")
-VLM_FORMS = ("sim", "openai:MODEL", "openai:MODEL@URL", "URL#MODEL", "URL")
+LLM_FORMS = ("openai:MODEL", "openai:MODEL@URL", "URL#MODEL", "URL", "scripted:PATH", "manual",
+             "record:SPEC:FILE", "replay:FILE")
+VLM_FORMS = ("sim", "openai:MODEL", "openai:MODEL@URL", "URL#MODEL", "URL", "record:SPEC:FILE",
+             "replay:FILE")
 
 _URL = re.compile(r"^https?://[^/\s#]+[^\s#]*$")
 _AT_URL = re.compile(r"^(?P<model>[^@\s]+)@(?P<url>https?://\S+)$")
@@ -84,6 +93,10 @@ def make_llm(spec: str, **options: Any) -> LLM:
     have no such settings and ignore them.
     """
     spec = spec.strip()
+    if spec.startswith(("record:", "replay:")):
+        from clue.llm.record import make_recorded_llm
+
+        return make_recorded_llm(spec, LLM_FORMS, **options)
     if spec == "manual":
         from clue.llm.manual import ManualLLM
 
@@ -106,12 +119,27 @@ def make_llm(spec: str, **options: Any) -> LLM:
     return OpenAICompatLLM(endpoint.model, endpoint.base_url, **options)
 
 
+def vlm_is_sim(spec: str) -> bool:
+    """Whether ``spec`` runs the simulated VLM (alone or recorded), which takes no
+    server-client options."""
+    spec = spec.strip()
+    if spec.startswith("record:"):
+        from clue.llm.record import split_record
+
+        spec = split_record(spec, "VLM", VLM_FORMS)[0]
+    return spec == "sim"
+
+
 def make_vlm(spec: str, truth: GroundTruth | None = None, **options: Any) -> VLM:
     """A VLM from a spec; ``sim`` needs the simulator's ``truth``.
 
     ``options`` go to the backend's constructor (``SimVLM`` or ``OpenAICompatVLM``).
     """
     spec = spec.strip()
+    if spec.startswith(("record:", "replay:")):
+        from clue.vlm.record import make_recorded_vlm
+
+        return make_recorded_vlm(spec, VLM_FORMS, truth, **options)
     if spec == "sim":
         if truth is None:
             raise SpecError(spec, "VLM", VLM_FORMS,
