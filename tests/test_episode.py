@@ -217,7 +217,7 @@ _ROBOT_SIDE = ["graph.py", "grounding", "episode", "episode_log.py", "policy",
                "mapping/language_map.py", "mapping/voxel_map.py", "mapping/occupancy.py",
                "mapping/query.py", "mapping/frontiers.py", "planning", "llm/base.py",
                "llm/openai_compat.py", "llm/scripted.py", "llm/manual.py", "llm/tokens.py",
-               "robot/base.py", "baselines/nlmaps.py"]
+               "llm/record.py", "vlm/record.py", "robot/base.py", "baselines/nlmaps.py"]
 _TRUTH = ("clue.world.sim", "clue.world.truth", "clue.world.scene", "clue.bench.tasks",
           "clue.robot.sim", "clue.run")
 

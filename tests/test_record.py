@@ -238,7 +238,7 @@ def test_bad_recordings_are_clear_errors(tmp_path: Path) -> None:
         with pytest.raises(LLMError) as e:
             make_llm(f"replay:{target}")
         assert why in str(e.value) and str(target) in str(e.value), (content, e.value)
-    with pytest.raises(LLMError, match=r"a recording of a 'llm' backend.*--llm replay:"):
+    with pytest.raises(LLMError, match=r"of an LLM, not of a VLM; replay it with --llm replay:"):
         make_vlm(f"replay:{path}")
     # A last line cut by a crash is dropped; the calls before it stand.
     bad.write_text(text + text.splitlines()[1][:20])

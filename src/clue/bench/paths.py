@@ -465,7 +465,8 @@ def paths_cmd(
     seed: Annotated[int, typer.Option(min=0, help="seed of the sampled instances")] = 0,
     llm: Annotated[str | None, typer.Option(
         help="also run path_llm, clue_hint, clue_no_hint with this LLM: openai:MODEL | "
-             "URL#MODEL | openai:MODEL@URL | scripted:PATH | manual")] = None,
+             "URL#MODEL | openai:MODEL@URL | scripted:PATH | manual | record:SPEC:FILE | "
+             "replay:FILE")] = None,
     temperature: Annotated[float | None, typer.Option(
         help="LLM sampling temperature (server default if unset)")] = None,
     out: Annotated[Path | None, typer.Option(

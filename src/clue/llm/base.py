@@ -1,8 +1,9 @@
 """The LLM seam: chat messages in, text and usage out.
 
 Backends live beside this file: ``openai_compat`` (any OpenAI-compatible server:
-OpenAI, vLLM, Ollama, llama.cpp), ``scripted`` (replays recorded replies, for tests)
-and ``manual`` (a person types the reply).
+OpenAI, vLLM, Ollama, llama.cpp), ``scripted`` (replays recorded replies, for tests),
+``manual`` (a person types the reply) and ``record`` (keeps a run's calls in a file, or
+replays them offline).
 """
 
 from __future__ import annotations

@@ -93,10 +93,16 @@ def make_llm(spec: str, **options: Any) -> LLM:
     have no such settings and ignore them.
     """
     spec = spec.strip()
-    if spec.startswith(("record:", "replay:")):
-        from clue.llm.record import make_recorded_llm
+    if spec.startswith("replay:"):
+        from clue.llm.record import ReplayLLM, split_replay
 
-        return make_recorded_llm(spec, LLM_FORMS, **options)
+        return ReplayLLM(*split_replay(spec, "LLM", LLM_FORMS))
+    if spec.startswith("record:"):
+        from clue.llm.record import RecordingLLM, split_record
+
+        inner, file = split_record(spec, "LLM", LLM_FORMS)
+        # The recorded backend first: a bad SPEC fails before the file is checked.
+        return RecordingLLM(make_llm(inner, **options), file, inner)
     if spec == "manual":
         from clue.llm.manual import ManualLLM
 
@@ -136,10 +142,17 @@ def make_vlm(spec: str, truth: GroundTruth | None = None, **options: Any) -> VLM
     ``options`` go to the backend's constructor (``SimVLM`` or ``OpenAICompatVLM``).
     """
     spec = spec.strip()
-    if spec.startswith(("record:", "replay:")):
-        from clue.vlm.record import make_recorded_vlm
+    if spec.startswith("replay:"):  # needs neither the truth nor the options
+        from clue.llm.record import split_replay
+        from clue.vlm.record import ReplayVLM
 
-        return make_recorded_vlm(spec, VLM_FORMS, truth, **options)
+        return ReplayVLM(*split_replay(spec, "VLM", VLM_FORMS))
+    if spec.startswith("record:"):
+        from clue.llm.record import split_record
+        from clue.vlm.record import RecordingVLM
+
+        inner, file = split_record(spec, "VLM", VLM_FORMS)
+        return RecordingVLM(make_vlm(inner, truth, **options), file, inner)
     if spec == "sim":
         if truth is None:
             raise SpecError(spec, "VLM", VLM_FORMS,

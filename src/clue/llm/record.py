@@ -215,8 +215,10 @@ def load_recording(path: Path, kind: str, rebuild: Callable[[Any], Any]
     header = records[0]
     if header.get("kind") != kind:
         other = header.get("kind")
-        raise LLMError(f"{path} is a recording of a {other!r} backend, not of a {kind!r}; "
-                       f"replay it with --{other} replay:{path}")
+        if other not in ("llm", "vlm"):
+            raise LLMError(f"{path}: the header's 'kind' is {other!r}, not 'llm' or 'vlm'")
+        raise LLMError(f"{path} is a recording of an {str(other).upper()}, not of a "
+                       f"{kind.upper()}; replay it with --{other} replay:{path}")
     if header.get("format") != FORMAT:
         raise LLMError(f"{path}: recording format {header.get('format')!r}; this clue reads "
                        f"format {FORMAT}")
@@ -386,14 +388,3 @@ class ReplayLLM:
         # A copy: the caller adds usages up and must not change the recorded one.
         return Reply(reply.text, Usage(**asdict(reply.usage)))
 
-
-def make_recorded_llm(spec: str, forms: tuple[str, ...], **options: Any) -> LLM:
-    """The LLM of a ``record:`` or ``replay:`` spec (``options`` go to the recorded one)."""
-    if spec.strip().startswith(REPLAY):
-        path, strict = split_replay(spec, "LLM", forms)
-        return ReplayLLM(path, strict)
-    from clue.llm.factory import make_llm
-
-    inner_spec, path = split_record(spec, "LLM", forms)
-    inner = make_llm(inner_spec, **options)  # first: a bad SPEC leaves no file behind
-    return RecordingLLM(inner, path, inner_spec)

@@ -15,17 +15,14 @@ from __future__ import annotations
 import hashlib
 from dataclasses import asdict
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from clue.llm.base import LLMError
-from clue.llm.record import Recording, Replay, split_record, split_replay, usage_of
+from clue.llm.record import Recording, Replay, usage_of
 from clue.types import Frame
 from clue.vlm.base import VLM, Inspection, SeenObject
-
-if TYPE_CHECKING:
-    from clue.world.truth import GroundTruth
 
 
 def fingerprint(frame: Frame, marker: tuple[float, float] | None,
@@ -108,16 +105,3 @@ class ReplayVLM:
                                              describe_vlm)
         return reply
 
-
-def make_recorded_vlm(spec: str, forms: tuple[str, ...], truth: GroundTruth | None,
-                      **options: Any) -> VLM:
-    """The VLM of a ``record:`` or ``replay:`` spec (``options`` go to the recorded one;
-    a replay needs neither them nor the simulator's truth)."""
-    if spec.strip().startswith("replay:"):
-        path, strict = split_replay(spec, "VLM", forms)
-        return ReplayVLM(path, strict)
-    from clue.llm.factory import make_vlm
-
-    inner_spec, path = split_record(spec, "VLM", forms)
-    inner = make_vlm(inner_spec, truth, **options)
-    return RecordingVLM(inner, path, inner_spec)
