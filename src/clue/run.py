@@ -96,7 +96,7 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
     ``view`` shows the episode live (it is closed at the end); with ``log_path`` the log
     ends with the top-down picture beside it, so ``clue report`` needs nothing else.
     ``prior_map`` starts the episode from a saved map instead of an empty one."""
-    from clue.llm.factory import make_vlm
+    from clue.llm.factory import make_vlm, vlm_is_sim
 
     scene = task.scene() if task is not None else (
         env if isinstance(env, Scene) else resolve_scene(env))
@@ -107,7 +107,7 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
         lmap = sim_language_map(world, seed=seed) if prior_map is None else \
             prior_language_map(prior_map, world, seed)
         vlm_backend = make_vlm(vlm, truth=world.truth,
-                               **((client or {}) if vlm.strip() != "sim" else {}))
+                               **((client or {}) if not vlm_is_sim(vlm) else {}))
         fields = setup_fields(scene, task, seed, vlm)
         if prior_map is not None:
             fields["prior_map"] = str(prior_map)

@@ -14,6 +14,13 @@ Spec syntax (the same for LLMs and VLMs where it applies):
 ``scripted:PATH``               LLM only: replay replies from a .jsonl or YAML file
 ``manual``                      LLM only: type each reply at the terminal
 ``sim``                         VLM only: the simulated VLM (needs the ground truth)
+``record:SPEC:FILE``            SPEC, every call kept in FILE (``.jsonl``), e.g.
+                                ``record:openai:gpt-5.1:run.jsonl``; FILE is what
+                                follows the *last* colon, so SPEC may hold colons
+                                (``record:http://localhost:8000/v1#qwen:run.jsonl``)
+                                and FILE may not
+``replay:FILE``                 replay a recording offline, warning where the run
+                                diverges; ``replay:strict:FILE`` stops there instead
 ==============================  ======================================================
 
 A URL without a path gets ``/v1`` appended. ``rule`` (the offline policy) is a policy,
@@ -32,8 +39,10 @@ if TYPE_CHECKING:
     from clue.vlm.base import VLM
     from clue.world.truth import GroundTruth
 
-LLM_FORMS = ("openai:MODEL", "openai:MODEL@URL", "URL#MODEL", "URL", "scripted:PATH", "manual")
-VLM_FORMS = ("sim", "openai:MODEL", "openai:MODEL@URL", "URL#MODEL", "URL")
+LLM_FORMS = ("openai:MODEL", "openai:MODEL@URL", "URL#MODEL", "URL", "scripted:PATH", "manual",
+             "record:SPEC:FILE", "replay:FILE")
+VLM_FORMS = ("sim", "openai:MODEL", "openai:MODEL@URL", "URL#MODEL", "URL", "record:SPEC:FILE",
+             "replay:FILE")
 
 _URL = re.compile(r"^https?://[^/\s#]+[^\s#]*$")
 _AT_URL = re.compile(r"^(?P<model>[^@\s]+)@(?P<url>https?://\S+)$")
@@ -84,6 +93,16 @@ def make_llm(spec: str, **options: Any) -> LLM:
     have no such settings and ignore them.
     """
     spec = spec.strip()
+    if spec.startswith("replay:"):
+        from clue.llm.record import ReplayLLM, split_replay
+
+        return ReplayLLM(*split_replay(spec, "LLM", LLM_FORMS))
+    if spec.startswith("record:"):
+        from clue.llm.record import RecordingLLM, split_record
+
+        inner, file = split_record(spec, "LLM", LLM_FORMS)
+        # The recorded backend first: a bad SPEC fails before the file is checked.
+        return RecordingLLM(make_llm(inner, **options), file, inner)
     if spec == "manual":
         from clue.llm.manual import ManualLLM
 
@@ -106,12 +125,34 @@ def make_llm(spec: str, **options: Any) -> LLM:
     return OpenAICompatLLM(endpoint.model, endpoint.base_url, **options)
 
 
+def vlm_is_sim(spec: str) -> bool:
+    """Whether ``spec`` runs the simulated VLM (alone or recorded), which takes no
+    server-client options."""
+    spec = spec.strip()
+    if spec.startswith("record:"):
+        from clue.llm.record import split_record
+
+        spec = split_record(spec, "VLM", VLM_FORMS)[0]
+    return spec == "sim"
+
+
 def make_vlm(spec: str, truth: GroundTruth | None = None, **options: Any) -> VLM:
     """A VLM from a spec; ``sim`` needs the simulator's ``truth``.
 
     ``options`` go to the backend's constructor (``SimVLM`` or ``OpenAICompatVLM``).
     """
     spec = spec.strip()
+    if spec.startswith("replay:"):  # needs neither the truth nor the options
+        from clue.llm.record import split_replay
+        from clue.vlm.record import ReplayVLM
+
+        return ReplayVLM(*split_replay(spec, "VLM", VLM_FORMS))
+    if spec.startswith("record:"):
+        from clue.llm.record import split_record
+        from clue.vlm.record import RecordingVLM
+
+        inner, file = split_record(spec, "VLM", VLM_FORMS)
+        return RecordingVLM(make_vlm(inner, truth, **options), file, inner)
     if spec == "sim":
         if truth is None:
             raise SpecError(spec, "VLM", VLM_FORMS,
