@@ -235,8 +235,8 @@ class ViewpointPlanner:
         """For each standing point, whether the camera there sees ``target`` past every
         voxel of the map. The object's own voxels do not block. Nor, within its radius
         of the target, do voxels that look like it (its parts that the query did not
-        retain); something else there does (a jacket hung over a chair's back hides the
-        seat from behind)."""
+        retain) or that lie below it (what it stands on); something else above it does
+        (a jacket hung over a chair's back hides the seat from behind)."""
         vmap = self.lmap.voxels
         cam = np.c_[stands, np.full(len(stands), self.config.camera_height)]
         vec = target[None, :] - cam
@@ -259,13 +259,19 @@ class ViewpointPlanner:
             own = np.isin(r, own_rows)
             other = np.ones(len(r), bool)
             near = in_margin[hit]
+            # Of what lies within that radius, only what is above the target's voxel
+            # may cover it: the table under a pair of scissors is no obstacle, though a
+            # ray grazing down to them crosses its top beside them.
+            above = ijk[hit][:, 2] > int(np.floor(target[2] / vmap.voxel_size))
+            hit_near = near & ~above
+            near = near & above
             if near.any() and len(own_rows):
                 mean = vmap.features[own_rows].astype(np.float32).mean(axis=0)
                 mean /= max(float(np.linalg.norm(mean)), 1e-9)
                 rn = r[near]
                 cos = (vmap.features[rn].astype(np.float32) @ mean) * vmap.inv_norm[rn]
                 other[near] = cos < self.config.alike_cosine
-            hit[np.flatnonzero(hit)] = strong & ~own & other
+            hit[np.flatnonzero(hit)] = strong & ~own & other & ~hit_near
         blocked = np.zeros(valid.shape, bool)
         blocked[valid] = hit
         return np.asarray(~blocked.any(axis=1), dtype=bool)

@@ -572,6 +572,9 @@ class RulePolicy:
         """The map has grown (explored, an occluder lifted): ask it again."""
         if self.requery:
             c = self.requery.pop(0)
+            assert self.reading is not None
+            if c not in self.reading.primary:
+                return Query(name="query", concept=c), f"a {c} was seen that way: is it over it?"
             return Query(name="query", concept=c), f"look again for {c}"
         return None
 
@@ -666,6 +669,13 @@ class RulePolicy:
         self.visited.append(f.xy)
         self.explored += 1
         self.requery = self._asked_again()
+        # Chosen for a covering that way: once there, and the target still not found,
+        # ask for that covering (the map's own word for it) before driving on.
+        hid = max(((similarity(b, c), b) for b in f.beyond for c in covers), default=(0.0, ""))
+        sim = max((similarity(b, c) for b in f.beyond for c in want), default=0.0)
+        if hid[1] and 0.5 * (hid[0] - _BEYOND_FLOOR) > max(sim - _BEYOND_FLOOR, 0.0) \
+                and hid[1] not in self.queried:
+            self.requery.append(hid[1])
         that_way = f" (that way: {', '.join(f.beyond[:3])})" if f.beyond else ""
         return Goto(name="goto", region=f.name), f"explore towards {f.name}{that_way}"
 

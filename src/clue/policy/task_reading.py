@@ -379,6 +379,14 @@ def _purpose(text: str, trigger: re.Match[str]) -> str:
 # ------------------------------------------------------------------ the reading
 
 
+# "somewhere on this floor", "in this building": where the robot already is, said to
+# place the task, not to tell the target from others of its kind (a notice about the
+# training does not read "floor"). "by the compost heap" does tell it apart, and stays.
+_DEICTIC = re.compile(
+    r"\bsomewhere(?:\s+(?:on|in|at|around|inside|within|near)\s+(?:this|the|our)\s+[a-z]+)?"
+    r"|\b(?:on|in|at|around|inside|within)\s+this\s+[a-z]+", re.I)
+
+
 def read_task(task: str) -> TaskReading:
     """Concepts, qualifier and intent from the task text alone."""
     text = task.strip()
@@ -412,7 +420,7 @@ def read_task(task: str) -> TaskReading:
         kind_m = None
     functional = trigger is not None
     # the qualifier is what the target is like, not what to do with it ("put", "cross")
-    content = [w for w in (_bare(t) for t, _ in _tokens(main))
+    content = [w for w in (_bare(t) for t, _ in _tokens(_DEICTIC.sub(" ", main)))
                if w not in _STOP and w not in verbs]
     occ = _occluders(text)
     context: list[str] = []
