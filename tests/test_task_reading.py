@@ -265,3 +265,14 @@ def test_instructions_that_say_what_it_looks_like_query_that_first() -> None:
     r = read_instructions(read_task("Find the lab's van."), [
         'Query the map for "van".', "There is a white van in each row of the car park."])
     assert r.primary == ["white van", "van"]
+
+
+def test_where_the_robot_already_is_does_not_qualify_the_target() -> None:
+    """"Somewhere on this floor" places the task; a notice about the training does not
+    read "floor". A place that tells the target apart ("by the compost heap") stays."""
+    r = read_task("There is a notice somewhere on this floor about today's safety training. "
+                  "Find it and tell me where the training is.")
+    assert "floor" not in r.qualifier.split() and "training" in r.qualifier.split()
+    assert "compost" in read_task("Find the mop by the compost heap.").qualifier
+    assert "lab" not in read_task("Bring me the toolbox with metric tools in this lab."
+                                  ).qualifier
