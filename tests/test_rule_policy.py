@@ -692,27 +692,19 @@ def test_a_purpose_with_a_plausible_fit_looks_one_frontier_further_then_settles(
     assert a == Goto(region="near_trolley_1") or answered(a) == ["trolley_1"]
 
 
-def test_at_a_frontier_chosen_for_a_covering_that_way_the_covering_is_asked_for() -> None:
-    """The robot drove towards "that way: cover" and the barrel is still not in the map:
-    before the next frontier it asks for the covering it came for (it may be over it)."""
+
+def test_what_was_read_on_an_object_seen_beside_the_marked_one_can_confirm_it() -> None:
+    """The VLM, asked about something else, also read the target's label in passing:
+    that reading confirms it, as an inspection of it would."""
     p = RulePolicy()
-    f1 = region("frontier_1", (5.0, 0.0), beyond=("sofa", "cover"), unexplored_m=3.0,
-                distance_m=5.0)
-    f2 = region("frontier_2", (-5.0, 0.0), beyond=("desk",), unexplored_m=3.0, distance_m=5.0)
-    none = ActionOutcome('query("barrel")', "query", False, summary="nothing found")
-    assert run(p, observe(f1, f2)) == Query(concept="barrel")
-    assert run(p, observe(f1, f2, last=none)) == Goto(region="frontier_1")
-    there = region("frontier_1", (5.0, 0.0), status="visited", distance_m=0.0)
-    f2_far = region("frontier_2", (-5.0, 0.0), beyond=("desk",), unexplored_m=3.0,
-                    distance_m=10.0)
-    arrived = ActionOutcome("goto(frontier_1)", "goto", True, summary="arrived")
-    assert run(p, observe(there, f2_far, at="frontier_1", last=arrived)) == \
-        Query(concept="barrel")  # the map has grown: the target first
-    assert run(p, observe(there, f2_far, at="frontier_1", last=none)) == Query(concept="cover")
-    # Chosen for what lies that way of the target's own kind, no covering is asked for.
+    seen = obj("barrel_2", (3.0, 0.0), role="seen",
+               read=(("a label reads: HAZARDOUS CONTENT, corrosive", False),))
+    other = obj("crate_1", (2.0, 0.0), status="inspected", label="crate",
+                read=(("a wooden crate", False),))
+    a = run(p, observe(seen, other, at="near_crate_1", last=inspected("crate_1")))
+    assert answered(a) == ["barrel_2"]
+    # Read in passing and not what the task asks for: not ruled out on that alone.
     q = RulePolicy()
-    g1 = region("frontier_1", (5.0, 0.0), beyond=("barrels", "cover"), unexplored_m=3.0,
-                distance_m=5.0)
-    assert run(q, observe(g1, f2)) == Query(concept="barrel")
-    assert run(q, observe(g1, f2, last=none)) == Goto(region="frontier_1")
-    assert q.requery == ["barrel"]
+    plain = obj("barrel_3", (3.0, 0.0), role="seen", read=(("a label reads: tap water", False),))
+    run(q, observe(plain, other, at="near_crate_1", last=inspected("crate_1")))
+    assert "barrel_3" not in q.ruled

@@ -226,6 +226,15 @@ class RulePolicy:
                 self.ruled.setdefault(n.name, n.reason or n.status.replace("_", " "))
             elif n.status == "inspected":
                 self._judge(obs, n)
+            elif n.role == "seen" and any(e.source == "vlm" and e.scene_text
+                                          for e in n.shown_evidence):
+                # Read in passing, beside the marked object ("also in view: a poster
+                # that reads ..."): what was read can confirm it, as an inspection's
+                # would. Seen from aside it is never ruled out on that alone.
+                was = self.ruled.get(n.name)
+                self._judge(obs, n)
+                if was is None:
+                    self.ruled.pop(n.name, None)
 
     def _moved_on(self, obs: Observation, last: ActionOutcome) -> bool:
         """A failed drive whose goal the runner moved to the next best spot (a viewpoint
@@ -572,9 +581,6 @@ class RulePolicy:
         """The map has grown (explored, an occluder lifted): ask it again."""
         if self.requery:
             c = self.requery.pop(0)
-            assert self.reading is not None
-            if c not in self.reading.primary:
-                return Query(name="query", concept=c), f"a {c} was seen that way: is it over it?"
             return Query(name="query", concept=c), f"look again for {c}"
         return None
 
@@ -669,13 +675,6 @@ class RulePolicy:
         self.visited.append(f.xy)
         self.explored += 1
         self.requery = self._asked_again()
-        # Chosen for a covering that way: once there, and the target still not found,
-        # ask for that covering (the map's own word for it) before driving on.
-        hid = max(((similarity(b, c), b) for b in f.beyond for c in covers), default=(0.0, ""))
-        sim = max((similarity(b, c) for b in f.beyond for c in want), default=0.0)
-        if hid[1] and 0.5 * (hid[0] - _BEYOND_FLOOR) > max(sim - _BEYOND_FLOOR, 0.0) \
-                and hid[1] not in self.queried:
-            self.requery.append(hid[1])
         that_way = f" (that way: {', '.join(f.beyond[:3])})" if f.beyond else ""
         return Goto(name="goto", region=f.name), f"explore towards {f.name}{that_way}"
 
