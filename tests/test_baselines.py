@@ -12,6 +12,7 @@ import pytest
 
 from clue.baselines import METHODS, REGISTRY, run_method
 from clue.bench.tasks import load_task
+from clue.config import ClueConfig, from_dict
 from clue.episode_log import read_log
 
 TASK = Path(__file__).parent / "data" / "tiny_task.yaml"
@@ -69,25 +70,27 @@ class _Recorder:
 
 
 @pytest.mark.parametrize("method", ["clue", "oracle", "nlmaps"])
-def test_budget_and_seed_reach_the_episode(method: str, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_the_config_reaches_the_episode(method: str, monkeypatch: pytest.MonkeyPatch) -> None:
     # Stand-ins for the runner module and NLMaps' policy: this checks only what
     # run_method passes on, not the episode itself (the end-to-end test does that).
     episode = _Recorder()
     run = types.ModuleType("clue.run")
     run.run_episode = episode  # type: ignore[attr-defined]
-    run.make_policy = lambda *a, **k: types.SimpleNamespace(name="p")  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "clue.run", run)
+    monkeypatch.setattr("clue.factory.make_policy",
+                        lambda *a, **k: types.SimpleNamespace(name="p"))
     nlmaps = types.ModuleType("clue.baselines.nlmaps")
     nlmaps.NLMapsPolicy = lambda llm: types.SimpleNamespace(name="nlmaps")  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "clue.baselines.nlmaps", nlmaps)
     task = load_task(TASK)
     log = Path("x.jsonl")
-    assert run_method(method, task, budget=3, seed=2, log_path=log) == "ran"
+    config = from_dict({"episode": {"budget": 3}, "seed": 2})
+    assert run_method(method, task, config=config, log_path=log) == "ran"
     (kw,) = episode.calls
-    assert kw["budget"] == 3 and kw["seed"] == 2 and kw["task"] is task
-    assert kw["log_path"] == log and kw["vlm"] == "sim"
+    assert kw["config"] is config and kw["task"] is task and kw["log_path"] == log
     run_method(method, task)
-    assert episode.calls[1]["budget"] == 20 and episode.calls[1]["seed"] == 0
+    assert kw["config"].vlm.spec == "sim"
+    assert episode.calls[1]["config"] == ClueConfig()  # the defaults: budget 20, seed 0
 
 
 def test_seed_reaches_daaam(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -95,13 +98,14 @@ def test_seed_reaches_daaam(monkeypatch: pytest.MonkeyPatch) -> None:
     survey = _Recorder()
     daaam.run_daaam = survey  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "clue.baselines.daaam", daaam)
-    run_method("daaam", load_task(TASK), seed=4)
-    assert survey.calls[0]["seed"] == 4 and survey.calls[0]["llm"] is None
+    run_method("daaam", load_task(TASK), config=ClueConfig(seed=4))
+    assert survey.calls[0]["config"].seed == 4 and survey.calls[0]["llm"] is None
 
 
 @pytest.mark.slow
 def test_a_short_budget_ends_the_episode(tmp_path: Path) -> None:
-    run = run_method("clue", load_task(TASK), budget=2, seed=1, log_path=tmp_path / "e.jsonl")
+    config = from_dict({"episode": {"budget": 2}, "seed": 1})
+    run = run_method("clue", load_task(TASK), config=config, log_path=tmp_path / "e.jsonl")
     assert run.result.actions <= 2
     assert run.result.answered or run.result.end_reason != "answered"
 

@@ -27,6 +27,7 @@ from clue.bench.tables import (
     wilson_interval,
 )
 from clue.bench.tasks import Grade, Task, load_tasks
+from clue.config import BenchConfig, ClueConfig, from_dict
 
 if TYPE_CHECKING:
     # Not imported at run time: they pull in torch, and spawned workers import this
@@ -227,12 +228,12 @@ def _start_line(budget: int, seed: int) -> str:
     return json.dumps({"type": "start", "budget": budget, "seed": seed}) + "\n"
 
 
-def fake_runner(method: str, task: Task, *, llm: str, vlm: str, log_path: Path | None,
-                budget: int, seed: int) -> EpisodeRun:
+def fake_runner(method: str, task: Task, *, config: ClueConfig,
+                log_path: Path | None) -> EpisodeRun:
     """Top level, so spawned workers can unpickle it. Raises on one pair; runs out of
     budget on another. Its log says which budget and seed reached it."""
     if log_path is not None:
-        log_path.write_text(_start_line(budget, seed), encoding="utf-8")
+        log_path.write_text(_start_line(config.episode.budget, config.seed), encoding="utf-8")
     if (method, task.type) == ("oracle", "occlusion"):
         raise RuntimeError(f"simulated crash on {task.id}")
     if method == "nlmaps":
@@ -240,13 +241,13 @@ def fake_runner(method: str, task: Task, *, llm: str, vlm: str, log_path: Path |
     return _fake_run(True)
 
 
-def shim_runner(method: str, task: Task, *, llm: str, vlm: str, log_path: Path | None,
-                budget: int, seed: int) -> EpisodeRun:
+def shim_runner(method: str, task: Task, *, config: ClueConfig,
+                log_path: Path | None) -> EpisodeRun:
     """CLUE's own episode for every method."""
     from clue.run import run_episode
 
-    return run_episode(task.instruction, task.env, task=task, llm=llm, vlm=vlm,
-                       log_path=log_path, budget=budget, seed=seed)
+    return run_episode(task.instruction, task.env, config=config, task=task,
+                       log_path=log_path)
 
 
 TASK_IDS = ["lab_jansport_bag", "lab_field_cart", "lab_hazardous_barrel", "office_dana_mug"]
@@ -312,8 +313,8 @@ def test_worker_pool_records_failures_too(tmp_path: Path) -> None:
     _check_run(res, tmp_path)
 
 
-def dying_runner(method: str, task: Task, *, llm: str, vlm: str, log_path: Path | None,
-                 budget: int, seed: int) -> EpisodeRun:
+def dying_runner(method: str, task: Task, *, config: ClueConfig,
+                 log_path: Path | None) -> EpisodeRun:
     """Kills its worker process (as a segfault in native code would) on one task."""
     if task.id == "lab_field_cart":
         import os
@@ -321,8 +322,7 @@ def dying_runner(method: str, task: Task, *, llm: str, vlm: str, log_path: Path 
 
         time.sleep(0.5)  # let the other episode finish first
         os._exit(1)
-    return fake_runner(method, task, llm=llm, vlm=vlm, log_path=log_path, budget=budget,
-                       seed=seed)
+    return fake_runner(method, task, config=config, log_path=log_path)
 
 
 def test_a_dead_worker_is_a_failed_episode(tmp_path: Path) -> None:
@@ -348,7 +348,8 @@ def test_rerun_replaces_old_logs(tmp_path: Path) -> None:
 def test_seeds_give_k_rows_per_pair_with_their_own_logs(tmp_path: Path, workers: int) -> None:
     tasks = load_tasks(["office_dana_mug", "lab_field_cart"])
     res = run_benchmark(["clue", "nlmaps"], tasks, workers=workers, out_dir=tmp_path,
-                        runner=fake_runner, progress=False, budget=7, seeds=3)
+                        runner=fake_runner, progress=False,
+                        config=from_dict({"episode": {"budget": 7}, "bench": {"seeds": 3}}))
     keys = [(r.method, r.task_id, r.seed) for r in res.episodes]
     assert keys == [(m, t.id, k) for m in ("clue", "nlmaps") for t in tasks for k in range(3)]
     logs = [Path(r.log) for r in res.episodes]
@@ -365,6 +366,7 @@ def test_seeds_give_k_rows_per_pair_with_their_own_logs(tmp_path: Path, workers:
     assert len((tmp_path / "episodes.jsonl").read_text().splitlines()) == 12
     doc = json.loads((tmp_path / "results.json").read_text())
     assert doc["meta"]["budget"] == 7 and doc["meta"]["seeds"] == 3
+    assert doc["meta"]["config"]["episode"]["budget"] == 7  # the whole config, for the record
     assert "(3 seeds per task)" in (tmp_path / "table1.md").read_text()
 
 
@@ -372,7 +374,7 @@ def test_budget_and_seeds_must_be_positive(tmp_path: Path) -> None:
     tasks = load_tasks(["office_dana_mug"])
     with pytest.raises(ValueError, match="at least 1"):
         run_benchmark(["clue"], tasks, out_dir=tmp_path, runner=fake_runner, progress=False,
-                      seeds=0)
+                      config=ClueConfig(bench=BenchConfig(seeds=0)))
 
 
 # --------------------------------------------------------------------------- starts

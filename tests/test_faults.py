@@ -235,13 +235,15 @@ def test_log_names_never_collide_and_logs_are_created_exclusively(tmp_path: Path
 # ------------------------------------------------------------------ D1: failures are recorded
 def test_an_llm_failure_mid_episode_is_a_recorded_failure(
         tmp_path: Path, fault_server: FaultServer) -> None:
+    from clue.config import from_dict
     from clue.episode_log import read_log
     from clue.run import run_episode
 
     log = tmp_path / "ep.jsonl"
     reason = "llm error"
-    run = run_episode("find the barrel", str(DATA / "tiny.yaml"), llm=fault_server.spec("500"),
-                      log_path=log, budget=3, client={"timeout_s": 1.0, "max_tries": 1})
+    config = from_dict({"llm": {"spec": fault_server.spec("500"), "timeout_s": 1.0,
+                                "max_tries": 1}, "episode": {"budget": 3}})
+    run = run_episode("find the barrel", str(DATA / "tiny.yaml"), config=config, log_path=log)
     assert run.result.end_reason == reason and not run.result.answered
     assert run.result.error is not None and "LLM failed" in run.result.error
     records = read_log(log)

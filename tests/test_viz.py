@@ -137,8 +137,8 @@ def test_the_chromium_check_sees_console_errors_and_blank_pages(tmp_path) -> Non
 def test_benchmark_index_in_chromium(episode, tmp_path) -> None:
     run, log, _ = episode
 
-    def replay(method: str, task: Task, *, llm: str, vlm: str, log_path: Path | None,
-               budget: int, seed: int) -> EpisodeRun:
+    def replay(method: str, task: Task, *, config: object,
+               log_path: Path | None) -> EpisodeRun:
         """The recorded episode again, its log and pictures copied to where asked."""
         assert log_path is not None
         shutil.copyfile(log, log_path)

@@ -12,6 +12,8 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
+from clue.config_cli import ConfigFile, SetItems
+from clue.config_cli import resolve as resolve_config
 from clue.world.scene import SceneError, builtin_scene_names, resolve_scene
 
 if TYPE_CHECKING:
@@ -120,11 +122,14 @@ def bench_perf(
 def bench_map(
     env: Annotated[str, typer.Option(help="comma-separated environments")] = "lab,office,outdoor",
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    config: ConfigFile = None,
+    sets: SetItems = None,
 ) -> None:
     """Map quality: precision and recall of every category's candidates after a survey."""
     from clue.bench.map_quality import evaluate_map
 
-    results = {e: evaluate_map(e) for e in env.split(",") if e}
+    cfg = resolve_config(config, sets)
+    results = {e: evaluate_map(e, config=cfg) for e in env.split(",") if e}
     if as_json:
         print(json.dumps(results))
         return
@@ -142,16 +147,20 @@ def bench_grounding(
     env: Annotated[list[str] | None, typer.Option(
         help="a built-in environment or a scene file; repeat for several "
              "(default: lab, office, outdoor)")] = None,
-    seed: Annotated[int, typer.Option(help="encoder noise seed")] = 0,
+    seed: Annotated[int | None, typer.Option(
+        min=0, help="encoder noise seed (config seed; default 0)")] = None,
     out: Annotated[Path | None, typer.Option(
         help="directory for grounding.json and index.html (a figure per environment)")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    config: ConfigFile = None,
+    sets: SetItems = None,
 ) -> None:
     """Do candidates stand for objects? Recall, purity, twins, viewpoints, focus, per scene."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from clue.bench.grounding import evaluate_grounding
 
+    cfg = resolve_config(config, sets, {"seed": seed})
     envs = env or ["lab", "office", "outdoor"]
     results: dict[str, dict[str, Any]] = {}
     names: dict[str, str] = {}
@@ -161,7 +170,7 @@ def bench_grounding(
         job = bar.add_task("", total=len(envs))
         for e in envs:
             bar.update(job, description=e)
-            r = evaluate_grounding(e, seed=seed)
+            r = evaluate_grounding(e, config=cfg)
             results[str(r["scene"])] = r
             names[str(r["scene"])] = e
             bar.advance(job)
@@ -305,10 +314,16 @@ def run_cmd(
     env: Annotated[str, typer.Option(help="built-in environment or scene file")] = "lab",
     task: Annotated[str | None, typer.Option(help="a benchmark task id or task file instead "
                                                   "of INSTRUCTION (graded)")] = None,
-    llm: Annotated[str, typer.Option(help="rule (offline) | openai:MODEL | URL#MODEL | "
-                                          "openai:MODEL@URL | manual | scripted:PATH")] = "rule",
-    vlm: Annotated[str, typer.Option(help="sim | openai:MODEL | URL#MODEL")] = "sim",
-    budget: Annotated[int, typer.Option(min=1, max=1000, help="action budget N")] = 20,
+    llm: Annotated[str | None, typer.Option(
+        help="rule (offline) | openai:MODEL | URL#MODEL | openai:MODEL@URL | manual | "
+             "scripted:PATH (config llm.spec; default rule)")] = None,
+    vlm: Annotated[str | None, typer.Option(
+        help="sim | openai:MODEL | URL#MODEL (config vlm.spec; default sim)")] = None,
+    budget: Annotated[int | None, typer.Option(
+        min=1, max=1000, help="action budget N (config episode.budget; default 20)")] = None,
+    seed: Annotated[int | None, typer.Option(
+        min=0, help="start jitter and encoder noise; 0: the task as written (config "
+                    "seed)")] = None,
     log: Annotated[Path, typer.Option(help="directory for the JSONL episode log")] = Path("runs"),
     png: Annotated[Path | None, typer.Option(help="top-down picture of the episode")] = None,
     rerun: Annotated[Path | None, typer.Option(
@@ -321,16 +336,24 @@ def run_cmd(
         help="write the episode's HTML report to this file")] = None,
     quiet: Annotated[bool, typer.Option(
         "--quiet", "-q", help="no live trace: only the summary at the end")] = False,
-    timeout: Annotated[float, typer.Option(
-        min=0.1, max=3600, help="seconds to wait for one LLM/VLM server reply")] = 120.0,
-    tries: Annotated[int, typer.Option(
-        min=1, max=20, help="tries per LLM/VLM call (timeouts, 429, 5xx are retried)")] = 4,
+    timeout: Annotated[float | None, typer.Option(
+        min=0.1, max=3600, help="seconds to wait for one LLM/VLM server reply (config "
+                                "llm.timeout_s and vlm.timeout_s; default 120)")] = None,
+    tries: Annotated[int | None, typer.Option(
+        min=1, max=20, help="tries per LLM/VLM call (timeouts, 429, 5xx are retried; config "
+                            "llm.max_tries and vlm.max_tries; default 4)")] = None,
+    config: ConfigFile = None,
+    sets: SetItems = None,
 ) -> None:
     """Hand the robot a task and watch it resolve it, step by step."""
     from clue.bench.tasks import load_tasks
     from clue.outputs import check_image_file, check_output_dir, check_output_file
     from clue.run import run_episode
 
+    cfg = resolve_config(config, sets, {
+        "llm.spec": llm, "vlm.spec": vlm, "episode.budget": budget, "seed": seed,
+        "llm.timeout_s": timeout, "vlm.timeout_s": timeout, "llm.max_tries": tries,
+        "vlm.max_tries": tries})
     given = _instruction(instruction, task)
     t = load_tasks([task])[0] if task is not None else None
     text = t.instruction if t is not None else given
@@ -343,14 +366,13 @@ def run_cmd(
         check_output_file(report, "--report", {".html", ".htm"})
     if rerun is not None:
         check_output_file(rerun, "--rerun", {".rrd"})
-    if llm == "rule":
+    if cfg.llm.spec == "rule":
         console.print("[yellow]policy: offline rule-based policy (no LLM); pass --llm to use "
                       "a model[/]")
     console.print(f"[bold]task:[/] {_shown(text)}  [dim]({_shown(t.env if t else env, 80)})[/]")
     view = _rerun_view(rerun, rerun_spawn)
-    run = run_episode(text, env, llm=llm, vlm=vlm, budget=budget, task=t, log_path=log_path,
-                      on_step=None if quiet else _trace, view=view,
-                      client={"timeout_s": timeout, "max_tries": tries})
+    run = run_episode(text, env, config=cfg, task=t, log_path=log_path,
+                      on_step=None if quiet else _trace, view=view)
     _report(run)
     if png is not None:
         from clue.episode_plot import save_episode_plot
@@ -381,7 +403,9 @@ def _rerun_view(path: Path | None, spawn: bool) -> EpisodeView | None:
 def demo_cmd(out: Annotated[Path, typer.Option(help="directory for the log and picture")] =
              Path("demo"),
              quiet: Annotated[bool, typer.Option("--quiet", "-q", help="no live trace")] =
-             False) -> None:
+             False,
+             config: ConfigFile = None,
+             sets: SetItems = None) -> None:
     """Offline demo: "locate the barrel with the hazardous content" in the lab.
 
     Writes the log, the top-down picture, the HTML report and, where the optional Rerun
@@ -395,19 +419,23 @@ def demo_cmd(out: Annotated[Path, typer.Option(help="directory for the log and p
     from clue.viz.base import ViewerError
     from clue.viz.report import write_report
 
+    cfg = resolve_config(config, sets)
     t = load_tasks(["lab_hazardous_barrel"])[0]
     check_output_dir(out, "--out")
     log_path = out / "episode.jsonl"
     log_path.unlink(missing_ok=True)  # the demo's log is replaced on purpose, run by run
-    console.print("[yellow]offline demo: rule-based policy and simulated VLM, no API key "
-                  "needed[/]")
+    if (cfg.llm.spec, cfg.vlm.spec) == ("rule", "sim"):
+        console.print("[yellow]offline demo: rule-based policy and simulated VLM, no API key "
+                      "needed[/]")
+    else:
+        console.print(f"demo with llm={_shown(cfg.llm.spec, 80)}, vlm={_shown(cfg.vlm.spec, 80)}")
     console.print(f"[bold]task:[/] {t.instruction}  [dim]({t.env})[/]")
     try:
         view = _rerun_view(out / "episode.rrd", spawn=False)
     except ViewerError as e:  # the demo still runs without the optional viewer
         console.print(f"[yellow]no recording: {e}[/]")
         view = None
-    run = run_episode(t.instruction, t.env, task=t, log_path=log_path,
+    run = run_episode(t.instruction, t.env, config=cfg, task=t, log_path=log_path,
                       on_step=None if quiet else _trace, view=view)
     _report(run)
     shutil.copyfile(asset_dir(log_path) / "topdown.png", out / "episode.png")
@@ -469,9 +497,11 @@ def _error_line(message: str) -> None:
 def _mount_subapps() -> None:
     from clue.bench.harness import tasks_cmd
     from clue.bench.paths import paths_cmd
+    from clue.config_cli import config_app
     from clue.mapping.cli import map_app
 
     app.add_typer(map_app, name="map")
+    app.add_typer(config_app, name="config")
     bench_app.command("tasks")(tasks_cmd)
     bench_app.command("paths")(paths_cmd)
 
@@ -483,6 +513,7 @@ def main(argv: list[str] | None = None) -> None:
     """Entry point: user errors print one clear line, never a traceback. ``argv``
     replaces ``sys.argv[1:]`` (the fault benchmark runs the CLI in-process)."""
     from clue.bench.tasks import TaskError
+    from clue.config import ConfigError
     from clue.llm.base import LLMError
     from clue.llm.factory import SpecError
     from clue.mapping.language_map import MapFileError
@@ -499,7 +530,7 @@ def main(argv: list[str] | None = None) -> None:
     try:
         app(args=argv, prog_name="clue")
     except (SceneError, TaskError, MapFileError, SpecError, LLMError, OutputPathError,
-            ViewerError) as e:
+            ViewerError, ConfigError) as e:
         _error_line(str(e))
         sys.exit(2)
 

@@ -9,14 +9,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from clue.bench.starts import episode_start
 from clue.bench.tasks import Grade, Task, grade
-from clue.episode import Episode, EpisodeConfig, EpisodeResult, StepRecord
+from clue.config import ClueConfig, to_dict
+from clue.episode import Episode, EpisodeResult, StepRecord
 from clue.episode_log import EpisodeLog, asset_name
-from clue.mapping.encoders.sim import SimEncoder
-from clue.mapping.language_map import LanguageMap, MapConfig
+from clue.factory import make_map, make_policy, make_vlm
 from clue.planning.grid import Grid2D
 from clue.policy.base import Policy
 from clue.robot.sim import SimRobot
@@ -40,63 +40,33 @@ class EpisodeRun:
     log_path: Path | None
 
 
-def make_policy(llm: str = "rule", instructions: list[str] | None = None,
-                tour_hint: bool = True, client: dict[str, Any] | None = None) -> Policy:
-    """``rule`` (the offline policy) or any LLM spec of :func:`clue.llm.factory.make_llm`.
-    ``instructions`` makes it the Oracle variant; ``tour_hint=False`` the ablation;
-    ``client`` are server-client options (``timeout_s``, ``max_tries``)."""
-    if llm == "rule":
-        from clue.policy.rule import RulePolicy
-
-        rp = RulePolicy()
-        rp.instructions = instructions
-        return rp
-    from clue.llm.factory import make_llm
-    from clue.policy.llm_policy import LLMPolicy
-    from clue.policy.prompts import PromptConfig
-
-    text = "\n".join(f"{i}. {s}" for i, s in enumerate(instructions, 1)) if instructions else None
-    return LLMPolicy(make_llm(llm, **(client or {})),
-                     config=PromptConfig(tour_hint=tour_hint, instructions=text))
-
-
-def sim_language_map(world: SimWorld, seed: int = 0) -> LanguageMap:
-    """An empty map for a simulated robot: the simulated encoder, the scene's grid
-    resolution and the camera's range."""
-    assert world.camera_config.max_depth is not None
-    return LanguageMap(SimEncoder(world.truth, seed=seed),
-                       MapConfig(grid_resolution=world.scene.grid_resolution,
-                                 max_depth=world.camera_config.max_depth))
-
-
-def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = None,
-                llm: str = "rule", vlm: str = "sim", budget: int = 20,
-                task: Task | None = None, log_path: Path | None = None,
+def run_episode(instruction: str, env: str | Scene, *, config: ClueConfig | None = None,
+                policy: Policy | None = None, task: Task | None = None,
+                log_path: Path | None = None,
                 on_step: Callable[[StepRecord], None] | None = None,
-                seed: int = 0, view: EpisodeView | None = None,
-                client: dict[str, Any] | None = None) -> EpisodeRun:
+                view: EpisodeView | None = None) -> EpisodeRun:
     """Run ``instruction`` in ``env``; grade it when ``task`` gives a success condition.
-    ``seed`` > 0 jitters the start pose and reseeds the simulated encoder's noise;
-    ``client`` goes to the LLM and VLM server clients (``timeout_s``, ``max_tries``).
-    ``view`` shows the episode live (it is closed at the end); with ``log_path`` the log
-    ends with the top-down picture beside it, so ``clue report`` needs nothing else."""
-    from clue.llm.factory import make_vlm
-
+    ``config`` says what to build (:mod:`clue.factory`): its ``seed`` > 0 jitters the
+    start pose and reseeds the simulated encoder's noise; ``policy`` replaces the one
+    ``llm`` names. ``view`` shows the episode live (it is closed at the end); with
+    ``log_path`` the log ends with the top-down picture beside it, so ``clue report``
+    needs nothing else."""
+    config = config or ClueConfig()
+    seed = config.seed
     scene = task.scene() if task is not None else (
         env if isinstance(env, Scene) else resolve_scene(env))
-    policy = policy or make_policy(llm, client=client)
+    policy = policy or make_policy(config)
     with SimWorld(scene) as world:
         robot_start = episode_start(world, seed)
         robot = SimRobot(world, start=robot_start)
-        lmap = sim_language_map(world, seed=seed)
-        vlm_backend = make_vlm(vlm, truth=world.truth,
-                               **((client or {}) if vlm.strip() != "sim" else {}))
-        log = EpisodeLog(log_path, setup_fields(scene, task, seed, vlm)) \
+        lmap = make_map(world, config)
+        vlm_backend = make_vlm(config, world.truth)
+        log = EpisodeLog(log_path, setup_fields(scene, task, config)) \
             if log_path is not None else None
         try:
             episode = Episode(instruction, robot, lmap, policy, vlm_backend,
-                              EpisodeConfig(budget=budget), log=log, on_step=on_step,
-                              view=view)
+                              config.episode, log=log, on_step=on_step,
+                              grounding=config.grounding, view=view)
             result = episode.run()
             g = None
             if task is not None:
@@ -118,10 +88,12 @@ def run_episode(instruction: str, env: str | Scene, *, policy: Policy | None = N
         return run
 
 
-def setup_fields(scene: Scene, task: Task | None, seed: int, vlm: str) -> dict[str, object]:
-    """What the episode was run on, for the log's ``start`` record (the report's header)."""
+def setup_fields(scene: Scene, task: Task | None, config: ClueConfig) -> dict[str, object]:
+    """What the episode was run on, for the log's ``start`` record (the report's header):
+    the scene, the task and the whole effective config."""
     return {"env": scene.name, "task_id": task.id if task else None,
-            "task_type": task.type if task else None, "seed": seed, "vlm": vlm}
+            "task_type": task.type if task else None, "seed": config.seed,
+            "vlm": config.vlm.spec, "config": to_dict(config)}
 
 
 def write_picture(run: EpisodeRun, log: EpisodeLog) -> None:

@@ -20,17 +20,19 @@ from typing import TYPE_CHECKING, Protocol
 from clue.bench.tasks import Task
 
 if TYPE_CHECKING:
+    from clue.config import ClueConfig
     from clue.llm.base import LLM
     from clue.run import EpisodeRun
 
-DEFAULT_BUDGET = 20  # the paper's action budget N
+DEFAULT_BUDGET = 20  # the paper's action budget N (EpisodeConfig's default)
 
 
 class MethodRunner(Protocol):
-    """Runs one graded episode of a method on a task."""
+    """Runs one graded episode of a method on a task, built from ``config`` (its
+    ``llm``, ``vlm``, ``episode.budget``, ``seed``, map and grounding settings)."""
 
-    def __call__(self, task: Task, *, llm: str, vlm: str, log_path: Path | None,
-                 budget: int, seed: int) -> EpisodeRun: ...
+    def __call__(self, task: Task, *, config: ClueConfig,
+                 log_path: Path | None) -> EpisodeRun: ...
 
 
 @dataclass(frozen=True)
@@ -41,42 +43,38 @@ class Method:
     run: MethodRunner
 
 
-def _run_clue(task: Task, *, llm: str, vlm: str, log_path: Path | None, budget: int,
-              seed: int) -> EpisodeRun:
-    from clue.run import make_policy, run_episode
+def _run_clue(task: Task, *, config: ClueConfig, log_path: Path | None) -> EpisodeRun:
+    from clue.run import run_episode
 
-    return run_episode(task.instruction, task.env, policy=make_policy(llm), vlm=vlm,
-                       budget=budget, task=task, log_path=log_path, seed=seed)
+    return run_episode(task.instruction, task.env, config=config, task=task,
+                       log_path=log_path)
 
 
-def _run_oracle(task: Task, *, llm: str, vlm: str, log_path: Path | None, budget: int,
-                seed: int) -> EpisodeRun:
-    from clue.run import make_policy, run_episode
+def _run_oracle(task: Task, *, config: ClueConfig, log_path: Path | None) -> EpisodeRun:
+    from clue.factory import make_policy
+    from clue.run import run_episode
 
-    policy = make_policy(llm, instructions=list(task.oracle_steps))
+    policy = make_policy(config, instructions=list(task.oracle_steps))
     policy.name = f"oracle:{policy.name}"
-    return run_episode(task.instruction, task.env, policy=policy, vlm=vlm, budget=budget,
-                       task=task, log_path=log_path, seed=seed)
+    return run_episode(task.instruction, task.env, config=config, policy=policy, task=task,
+                       log_path=log_path)
 
 
-def _run_nlmaps(task: Task, *, llm: str, vlm: str, log_path: Path | None, budget: int,
-                seed: int) -> EpisodeRun:
+def _run_nlmaps(task: Task, *, config: ClueConfig, log_path: Path | None) -> EpisodeRun:
     from clue.baselines.nlmaps import NLMapsPolicy
     from clue.run import run_episode
 
-    policy = NLMapsPolicy(None if llm == "rule" else _llm(llm))
-    return run_episode(task.instruction, task.env, policy=policy, vlm=vlm, budget=budget,
-                       task=task, log_path=log_path, seed=seed)
+    policy = NLMapsPolicy(_llm(config))
+    return run_episode(task.instruction, task.env, config=config, policy=policy, task=task,
+                       log_path=log_path)
 
 
-def _run_daaam(task: Task, *, llm: str, vlm: str, log_path: Path | None, budget: int,
-               seed: int) -> EpisodeRun:
+def _run_daaam(task: Task, *, config: ClueConfig, log_path: Path | None) -> EpisodeRun:
     # DAAAM's survey has its own fixed length and one retrieval; the action budget
     # does not apply (the paper runs it the same way).
     from clue.baselines.daaam import run_daaam
 
-    return run_daaam(task, llm=None if llm == "rule" else _llm(llm), vlm=vlm,
-                     log_path=log_path, seed=seed)
+    return run_daaam(task, llm=_llm(config), config=config, log_path=log_path)
 
 
 REGISTRY: dict[str, Method] = {m.name: m for m in (
@@ -96,18 +94,23 @@ REGISTRY: dict[str, Method] = {m.name: m for m in (
 METHODS: tuple[str, ...] = tuple(REGISTRY)  # in the order of the paper's tables
 
 
-def run_method(method: str, task: Task, *, llm: str = "rule", vlm: str = "sim",
-               log_path: Path | None = None, budget: int = DEFAULT_BUDGET,
-               seed: int = 0) -> EpisodeRun:
-    """One graded episode of ``method`` on ``task``. ``seed`` 0 is the task as written;
-    k > 0 reseeds the simulated encoder and jitters the start pose."""
+def run_method(method: str, task: Task, *, config: ClueConfig | None = None,
+               log_path: Path | None = None) -> EpisodeRun:
+    """One graded episode of ``method`` on ``task``, built from ``config`` (default: the
+    defaults). Its ``seed`` 0 is the task as written; k > 0 reseeds the simulated
+    encoder and jitters the start pose."""
     entry = REGISTRY.get(method)
     if entry is None:
         raise ValueError(f"unknown method {method!r}; choose from {', '.join(METHODS)}")
-    return entry.run(task, llm=llm, vlm=vlm, log_path=log_path, budget=budget, seed=seed)
+    from clue.config import ClueConfig
+
+    return entry.run(task, config=config or ClueConfig(), log_path=log_path)
 
 
-def _llm(spec: str) -> LLM:
-    from clue.llm.factory import make_llm
+def _llm(config: ClueConfig) -> LLM | None:
+    """The LLM of a method that also runs without one (``llm.spec`` ``rule``)."""
+    if config.llm.spec == "rule":
+        return None
+    from clue.factory import make_llm
 
-    return make_llm(spec)
+    return make_llm(config)

@@ -25,17 +25,18 @@ import numpy as np
 
 from clue.bench.starts import episode_start
 from clue.bench.tasks import Task, grade
+from clue.config import ClueConfig
 from clue.episode import EpisodeResult, StepRecord, StepRecorder
 from clue.episode_log import EpisodeLog
+from clue.factory import make_map, make_vlm
 from clue.graph import Graph, quote_scene_text
 from clue.llm.base import LLM, LLMError, Message, Usage
 from clue.mapping.frontiers import find_frontiers
 from clue.policy.llm_policy import extract_json
 from clue.policy.rule import read_task, similarity
 from clue.robot.sim import SimRobot
-from clue.run import EpisodeRun, setup_fields, sim_language_map, write_picture
+from clue.run import EpisodeRun, setup_fields, write_picture
 from clue.types import Frame, Outcome
-from clue.vlm.base import VLM
 from clue.vlm.sim import pixel_on
 from clue.world.sim import SimWorld
 from clue.world.truth import GroundTruth
@@ -102,25 +103,26 @@ def highlight(frame: Frame, track: int) -> Frame:
                  cam_to_world=frame.cam_to_world, timestamp=frame.timestamp, instance=inst)
 
 
-def run_daaam(task: Task, *, llm: LLM | None, vlm: VLM | str = "sim",
-              log_path: Path | None = None, max_moves: int = 12, seed: int = 0) -> EpisodeRun:
+def run_daaam(task: Task, *, llm: LLM | None, config: ClueConfig | None = None,
+              log_path: Path | None = None, max_moves: int = 12) -> EpisodeRun:
     """Survey, caption, build the scene graph, retrieve; graded like any episode.
-    ``seed`` as for :func:`clue.run.run_episode`: start jitter and encoder noise."""
-    from clue.llm.factory import make_vlm
-
+    ``config`` as for :func:`clue.run.run_episode` (map, VLM, seed: start jitter and
+    encoder noise); ``llm`` None retrieves without one."""
+    config = config or ClueConfig()
+    seed = config.seed
     t_wall = time.perf_counter()
     scene = task.scene()
     res = EpisodeResult(task=task.instruction, policy="daaam" if llm is None
                         else f"daaam:{llm.name}")
-    setup = setup_fields(scene, task, seed, vlm if isinstance(vlm, str) else vlm.name)
+    setup = setup_fields(scene, task, config)
     log = EpisodeLog(log_path, setup) if log_path is not None else None
     rec = StepRecorder(res, log)  # the same records and totals as CLUE's own episodes
     rec.start(budget=max_moves)
     with SimWorld(scene) as world:
         start = episode_start(world, seed)
         robot = SimRobot(world, start=start)
-        lmap = sim_language_map(world, seed=seed)
-        vlm_b = make_vlm(vlm, truth=world.truth) if isinstance(vlm, str) else vlm
+        lmap = make_map(world, config)
+        vlm_b = make_vlm(config, world.truth)
         segmenter = SimSegmenter(world.truth)
         best: dict[int, tuple[int, Segment, Frame]] = {}
 

@@ -32,12 +32,13 @@ from typing import Any
 import numpy as np
 import shapely
 
+from clue.config import ClueConfig
+from clue.factory import make_map
 from clue.grounding import Candidate, GroundingConfig, ground
 from clue.mapping.language_map import LanguageMap
 from clue.mapping.survey import survey
 from clue.planning.astar import plan_path
 from clue.robot.sim import SimRobot
-from clue.run import sim_language_map
 from clue.types import Frame, Outcome, Pose2D
 from clue.vlm.marker import marker_radius, project
 from clue.vlm.sim import SimVLM
@@ -116,21 +117,23 @@ def _on_objects(xyz: tuple[float, float, float], boxes: dict[str, tuple[shapely.
     return [n for _, n in sorted(hits)]
 
 
-def evaluate_grounding(env: str, *, seed: int = 0, match_radius: float = 0.5,
-                       near_m: float = 2.5, config: GroundingConfig | None = None,
+def evaluate_grounding(env: str, *, config: ClueConfig | None = None,
+                       match_radius: float = 0.5, near_m: float = 2.5,
                        spacing: float | None = None,
                        prebuilt: tuple[LanguageMap, dict[str, float], tuple[float, float]]
                        | None = None) -> dict[str, Any]:
-    """Survey ``env`` (a built-in name or a scene file), query every category, score.
+    """Survey ``env`` (a built-in name or a scene file) into the map of ``config`` (its
+    map, encoder and seed), query every category with its grounding settings, score.
     ``prebuilt`` (map, nearest camera distance per object, robot position) skips the
     survey, for tuning on a saved map."""
+    config = config or ClueConfig()
     scene = resolve_scene(env)
     t0 = time.perf_counter()
     with SimWorld(scene) as world:
         robot = SimRobot(world)
         if prebuilt is None:
             seen = _Seen.empty()
-            lmap = sim_language_map(world, seed=seed)
+            lmap = make_map(world, config)
             stats = survey(_Recorder(robot, seen, world.truth.instance_names,
                                      world.truth.n_objects), lmap, world.occupancy(), spacing)
             nearest, start, frames = seen.nearest, robot.pose().xy, stats.frames
@@ -138,8 +141,7 @@ def evaluate_grounding(env: str, *, seed: int = 0, match_radius: float = 0.5,
             lmap, nearest, xy = prebuilt
             start, frames = np.asarray(xy, np.float64), lmap.frames
         build_s = time.perf_counter() - t0
-        out = _score(world, lmap, nearest, start, config or GroundingConfig(), match_radius,
-                     near_m)
+        out = _score(world, lmap, nearest, start, config.grounding, match_radius, near_m)
     out.update({"frames": frames, "voxels": len(lmap.voxels), "build_s": round(build_s, 1)})
     return out
 

@@ -31,11 +31,13 @@ import typer
 
 from clue.baselines import DEFAULT_BUDGET, METHODS, REGISTRY
 from clue.bench.tasks import Task, TaskError, builtin_tasks, load_tasks
+from clue.config_cli import ConfigFile, SetItems, resolve
 from clue.redact import scrub_text
 
 if TYPE_CHECKING:
     from rich.console import Console
 
+    from clue.config import ClueConfig
     from clue.run import EpisodeRun
 
 # The registry in :mod:`clue.baselines` is the one list of methods (and their order).
@@ -44,18 +46,18 @@ MAX_POOL_ATTEMPTS = 2  # a pair whose worker died this many times is recorded as
 
 
 class Runner(Protocol):
-    """What runs one episode: :func:`clue.baselines.run_method` or a test double."""
+    """What runs one episode: :func:`clue.baselines.run_method` or a test double.
+    ``config`` is the run's, with the episode's ``seed``."""
 
-    def __call__(self, method: str, task: Task, *, llm: str, vlm: str,
-                 log_path: Path | None, budget: int, seed: int) -> EpisodeRun: ...
+    def __call__(self, method: str, task: Task, *, config: ClueConfig,
+                 log_path: Path | None) -> EpisodeRun: ...
 
 
-def _default_runner(method: str, task: Task, *, llm: str, vlm: str,
-                    log_path: Path | None, budget: int, seed: int) -> EpisodeRun:
+def _default_runner(method: str, task: Task, *, config: ClueConfig,
+                    log_path: Path | None) -> EpisodeRun:
     from clue.baselines import run_method
 
-    return run_method(method, task, llm=llm, vlm=vlm, log_path=log_path, budget=budget,
-                      seed=seed)
+    return run_method(method, task, config=config, log_path=log_path)
 
 
 def known_methods() -> tuple[str, ...]:
@@ -169,9 +171,10 @@ def _failed_record(job: Job, error: str, wall_s: float, log: Path,
         vlm_tokens_estimated=False, error=error, wall_s=wall_s, log=str(log), budget=budget)
 
 
-def run_one(job: Job, llm: str, vlm: str, out_dir: Path, runner: Runner | None = None,
-            budget: int = DEFAULT_BUDGET) -> tuple[EpisodeRecord, str | None]:
-    """One episode, never raising: its row and, if it raised, the formatted traceback.
+def run_one(job: Job, config: ClueConfig, out_dir: Path, runner: Runner | None = None
+            ) -> tuple[EpisodeRecord, str | None]:
+    """One episode of ``config`` with the job's seed, never raising: its row and, if it
+    raised, the formatted traceback.
 
     Top-level (picklable) so the spawn pool can call it; only the small row travels
     back, not the world or the map.
@@ -179,10 +182,11 @@ def run_one(job: Job, llm: str, vlm: str, out_dir: Path, runner: Runner | None =
     log = log_path_for(out_dir, job.method, job.task.id, job.seed)
     log.parent.mkdir(parents=True, exist_ok=True)
     log.unlink(missing_ok=True)  # episode logs append; a rerun must not mix two episodes
+    budget = config.episode.budget
     t0 = time.perf_counter()
     try:
-        run = (runner or _default_runner)(job.method, job.task, llm=llm, vlm=vlm,
-                                          log_path=log, budget=budget, seed=job.seed)
+        run = (runner or _default_runner)(job.method, job.task,
+                                          config=replace(config, seed=job.seed), log_path=log)
     except Exception as e:
         msg = f"{type(e).__name__}: {e}".strip()
         return _failed_record(job, msg, time.perf_counter() - t0, log, budget), \
@@ -220,19 +224,20 @@ def _jobs(methods: Sequence[str], tasks: Sequence[Task], seeds: int) -> list[Job
     return [Job(m, t, k) for m in methods for t in tasks for k in range(seeds)]
 
 
-def _run_serial(jobs: list[Job], llm: str, vlm: str, out_dir: Path, runner: Runner | None,
-                budget: int, sink: _Sink) -> Iterator[EpisodeRecord]:
+def _run_serial(jobs: list[Job], config: ClueConfig, out_dir: Path, runner: Runner | None,
+                sink: _Sink) -> Iterator[EpisodeRecord]:
     for job in jobs:
-        rec, tb = run_one(job, llm, vlm, out_dir, runner, budget)
+        rec, tb = run_one(job, config, out_dir, runner)
         sink.add(rec, tb)
         yield rec
 
 
-def _run_pool(jobs: list[Job], llm: str, vlm: str, out_dir: Path, runner: Runner | None,
-              budget: int, workers: int, sink: _Sink) -> Iterator[EpisodeRecord]:
+def _run_pool(jobs: list[Job], config: ClueConfig, out_dir: Path, runner: Runner | None,
+              workers: int, sink: _Sink) -> Iterator[EpisodeRecord]:
     """Run in a spawn pool; when a worker dies (a segfault in native code), start a
     new pool for what was unfinished, giving up on a job after MAX_POOL_ATTEMPTS."""
     ctx = multiprocessing.get_context("spawn")
+    budget = config.episode.budget
     attempts = {j.key: 0 for j in jobs}
     todo = list(jobs)
     while todo:
@@ -241,7 +246,7 @@ def _run_pool(jobs: list[Job], llm: str, vlm: str, out_dir: Path, runner: Runner
         pool = ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=ctx)
         try:
             futures: dict[Future[tuple[EpisodeRecord, str | None]], Job] = {
-                pool.submit(run_one, j, llm, vlm, out_dir, runner, budget): j for j in todo}
+                pool.submit(run_one, j, config, out_dir, runner): j for j in todo}
             pending = set(futures)
             while pending:
                 done, pending = wait(pending, return_when=FIRST_COMPLETED)
@@ -278,17 +283,21 @@ def _run_pool(jobs: list[Job], llm: str, vlm: str, out_dir: Path, runner: Runner
                 yield rec
 
 
-def run_benchmark(methods: Sequence[str], tasks: Sequence[Task], *, llm: str = "rule",
-                  vlm: str = "sim", workers: int = 1, out_dir: Path = Path("bench_out"),
-                  runner: Runner | None = None, progress: bool = True,
-                  console: Console | None = None, budget: int = DEFAULT_BUDGET,
-                  seeds: int = 1) -> BenchResults:
-    """Run every (method, task) pair with seeds 0..``seeds``-1 under the action
-    ``budget`` and write logs, tables, CSV and JSON to ``out_dir``. ``runner`` replaces
-    :func:`clue.baselines.run_method` (it must be a top-level function when
+def run_benchmark(methods: Sequence[str], tasks: Sequence[Task], *,
+                  config: ClueConfig | None = None, workers: int = 1,
+                  out_dir: Path = Path("bench_out"), runner: Runner | None = None,
+                  progress: bool = True, console: Console | None = None) -> BenchResults:
+    """Run every (method, task) pair with seeds 0..``bench.seeds``-1 of ``config``
+    (default: the defaults; its ``llm``, ``vlm``, ``episode.budget``, map and grounding
+    reach every episode) and write logs, tables, CSV and JSON to ``out_dir``. ``runner``
+    replaces :func:`clue.baselines.run_method` (it must be a top-level function when
     ``workers > 1``, to reach the spawned workers)."""
     from clue.bench.tables import write_outputs
+    from clue.config import ClueConfig, to_dict
 
+    config = config or ClueConfig()
+    budget, seeds = config.episode.budget, config.bench.seeds
+    llm, vlm = config.llm.spec, config.vlm.spec
     if budget < 1 or seeds < 1:
         raise ValueError(f"budget and seeds must be at least 1 (got {budget}, {seeds})")
     out_dir = Path(out_dir)
@@ -304,9 +313,9 @@ def run_benchmark(methods: Sequence[str], tasks: Sequence[Task], *, llm: str = "
     sink = _Sink(out_dir)
     t0 = time.perf_counter()
     if pool:
-        stream = _run_pool(jobs, llm, vlm, out_dir, runner, budget, workers, sink)
+        stream = _run_pool(jobs, config, out_dir, runner, workers, sink)
     else:
-        stream = _run_serial(jobs, llm, vlm, out_dir, runner, budget, sink)
+        stream = _run_serial(jobs, config, out_dir, runner, sink)
 
     def collect(interrupted: bool) -> BenchResults:
         order = {j.key: i for i, j in enumerate(jobs)}
@@ -316,7 +325,8 @@ def run_benchmark(methods: Sequence[str], tasks: Sequence[Task], *, llm: str = "
                                llm=llm, vlm=vlm, workers=max(1, workers),
                                wall_s=time.perf_counter() - t0, out_dir=out_dir,
                                meta={"interrupted": interrupted, "planned": len(jobs),
-                                     "budget": budget, "seeds": seeds})
+                                     "budget": budget, "seeds": seeds,
+                                     "config": to_dict(config)})
         write_outputs(results, out_dir)
         return results
 
@@ -405,22 +415,28 @@ def _methods_help() -> str:
 
 def tasks_cmd(
     methods: Annotated[str, typer.Option(help=_methods_help())] = ",".join(DEFAULT_METHODS),
-    llm: Annotated[str, typer.Option(help="rule (offline) or an LLM spec, as for `clue run`")] =
-        "rule",
-    vlm: Annotated[str, typer.Option(help="sim | openai:MODEL | URL#MODEL")] = "sim",
+    llm: Annotated[str | None, typer.Option(
+        help="rule (offline) or an LLM spec, as for `clue run` (config llm.spec; default "
+             "rule)")] = None,
+    vlm: Annotated[str | None, typer.Option(
+        help="sim | openai:MODEL | URL#MODEL (config vlm.spec; default sim)")] = None,
     tasks: Annotated[str | None, typer.Option(
         help="comma-separated task ids or task files (default: all built-in)")] = None,
     workers: Annotated[int | None, typer.Option(
-        min=1, help="worker processes (default: min(4, CPUs))")] = None,
+        min=1, help="worker processes (config bench.workers; default: min(4, CPUs))")] = None,
     out: Annotated[Path, typer.Option(help="directory for logs, tables, CSV and JSON")] =
         Path("bench_out"),
-    budget: Annotated[int, typer.Option(min=1, help="action budget N per episode")] =
-        DEFAULT_BUDGET,
-    seeds: Annotated[int, typer.Option(
+    budget: Annotated[int | None, typer.Option(
+        min=1, help=f"action budget N per episode (config episode.budget; default "
+                    f"{DEFAULT_BUDGET})")] = None,
+    seeds: Annotated[int | None, typer.Option(
         min=1, help="episodes per (method, task): seed 0 is the task as written, later "
-                    "seeds reseed the encoder noise and jitter the start pose")] = 1,
+                    "seeds reseed the encoder noise and jitter the start pose (config "
+                    "bench.seeds; default 1)")] = None,
     as_json: Annotated[bool, typer.Option(
         "--json", help="print only the aggregate JSON object")] = False,
+    config: ConfigFile = None,
+    sets: SetItems = None,
 ) -> None:
     """Tables 1 and 2 of the paper: every method on every task, SEEDS episodes each."""
     from rich.console import Console
@@ -428,19 +444,21 @@ def tasks_cmd(
     from clue.bench.tables import print_tables
     from clue.outputs import check_output_dir
 
+    cfg = resolve(config, sets, {"llm.spec": llm, "vlm.spec": vlm, "bench.workers": workers,
+                                 "episode.budget": budget, "bench.seeds": seeds})
     method_list = _parse_methods(methods)
     task_list = _parse_tasks(tasks)
     check_output_dir(out, "--out")  # before hours of episodes, not after
-    n_workers = workers if workers is not None else default_workers()
+    n_workers = cfg.bench.workers or default_workers()
+    n_seeds = cfg.bench.seeds
     err = Console(stderr=True)
     if not as_json:
-        err.print(f"[bold]{len(method_list)} methods × {len(task_list)} tasks × {seeds} "
-                  f"seeds[/] = {len(method_list) * len(task_list) * seeds} episodes, "
-                  f"budget {budget}, {n_workers} workers, llm={llm}, vlm={vlm} -> {out}",
-                  highlight=False)
-    results = run_benchmark(method_list, task_list, llm=llm, vlm=vlm, workers=n_workers,
-                            out_dir=out, progress=not as_json, console=err, budget=budget,
-                            seeds=seeds)
+        err.print(f"[bold]{len(method_list)} methods × {len(task_list)} tasks × {n_seeds} "
+                  f"seeds[/] = {len(method_list) * len(task_list) * n_seeds} episodes, "
+                  f"budget {cfg.episode.budget}, {n_workers} workers, llm={cfg.llm.spec}, "
+                  f"vlm={cfg.vlm.spec} -> {out}", highlight=False)
+    results = run_benchmark(method_list, task_list, config=cfg, workers=n_workers,
+                            out_dir=out, progress=not as_json, console=err)
     if as_json:
         print(json.dumps(results.aggregate(), indent=2))
         return

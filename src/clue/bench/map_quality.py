@@ -17,10 +17,11 @@ from typing import Any
 import numpy as np
 import shapely
 
-from clue.grounding import GroundingConfig, ground
+from clue.config import ClueConfig
+from clue.factory import make_map
+from clue.grounding import ground
 from clue.mapping.survey import survey
 from clue.robot.sim import SimRobot
-from clue.run import sim_language_map
 from clue.world.scene import resolve_scene
 from clue.world.sim import SimWorld
 
@@ -34,15 +35,17 @@ BROADER: dict[str, tuple[str, ...]] = {
 
 
 def evaluate_map(scene_name: str, spacing: float | None = None, match_radius: float = 1.0,
-                 config: GroundingConfig | None = None, seed: int = 0) -> dict[str, Any]:
-    """Build a map of ``scene_name`` by survey, ground every category and broader
-    concept from where the survey ended, and score the candidates. Totals are over
-    the categories; ``false_positives_by_category`` reads "queried->found"."""
+                 config: ClueConfig | None = None) -> dict[str, Any]:
+    """Build a map of ``scene_name`` by survey (the map, encoder and seed of ``config``),
+    ground every category and broader concept from where the survey ended with its
+    grounding settings, and score the candidates. Totals are over the categories;
+    ``false_positives_by_category`` reads "queried->found"."""
+    config = config or ClueConfig()
     scene = resolve_scene(scene_name)
     t0 = time.perf_counter()
     with SimWorld(scene) as world:
         robot = SimRobot(world)
-        lmap = sim_language_map(world, seed=seed)
+        lmap = make_map(world, config)
         stats = survey(robot, lmap, world.occupancy(), spacing)
         names = [o.name for o in scene.objects]
         footprints = np.array([world.footprint(n) for n in names], dtype=object)
@@ -58,7 +61,7 @@ def evaluate_map(scene_name: str, spacing: float | None = None, match_radius: fl
     fp_by: Counter[str] = Counter()
     tot = Counter[str]()  # over categories only: broader concepts overlap them
     for kind, concept, members in queries:
-        res = ground(lmap, concept, robot.pose().xy, config)
+        res = ground(lmap, concept, robot.pose().xy, config.grounding)
         target = np.isin(cats, members)
         if res.candidates:
             pts = shapely.points([c.centroid_xyz[:2] for c in res.candidates])

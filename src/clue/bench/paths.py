@@ -49,6 +49,7 @@ import numpy as np
 import typer
 from numpy.typing import NDArray
 
+from clue.config_cli import ConfigFile, SetItems, resolve
 from clue.llm.base import LLM, LLMError, Message, Usage
 from clue.planning.tour import EXACT_LIMIT, Tour, plan_tour, tour_length
 from clue.policy.hypothesis import Hypothesis
@@ -462,32 +463,38 @@ def paths_cmd(
     min_points: Annotated[int, typer.Option(min=1, help="fewest waypoints")] = 2,
     max_points: Annotated[int, typer.Option(min=1, max=EXACT_LIMIT,
                                             help="most waypoints")] = 10,
-    seed: Annotated[int, typer.Option(min=0, help="seed of the sampled instances")] = 0,
+    seed: Annotated[int | None, typer.Option(
+        min=0, help="seed of the sampled instances (config seed; default 0)")] = None,
     llm: Annotated[str | None, typer.Option(
         help="also run path_llm, clue_hint, clue_no_hint with this LLM: openai:MODEL | "
-             "URL#MODEL | openai:MODEL@URL | scripted:PATH | manual")] = None,
+             "URL#MODEL | openai:MODEL@URL | scripted:PATH | manual (config llm.spec; "
+             "rule: offline methods only)")] = None,
     temperature: Annotated[float | None, typer.Option(
-        help="LLM sampling temperature (server default if unset)")] = None,
+        help="LLM sampling temperature (config llm.temperature; server default if "
+             "unset)")] = None,
     out: Annotated[Path | None, typer.Option(
         help="directory for paths.json, paths.png and index.html")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print the JSON object")] = False,
+    config_file: ConfigFile = None,
+    sets: SetItems = None,
 ) -> None:
     """§5.4: path length of TSP, heuristics and LLM orders relative to the optimal tour."""
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
-    from clue.llm.factory import SpecError, make_llm
+    from clue.factory import make_llm
+    from clue.llm.factory import SpecError
     from clue.outputs import check_output_dir
 
+    cfg = resolve(config_file, sets, {"seed": seed, "llm.spec": llm,
+                                      "llm.temperature": temperature})
+    spec = None if cfg.llm.spec == "rule" else cfg.llm.spec
     console = Console(stderr=as_json)
     if out is not None:
         check_output_dir(out, "--out")  # before the trials, not after
     try:
-        config = PathsConfig(trials, min_points, max_points, seed, llm)
-        model = None
-        if llm is not None:
-            opts = {"temperature": temperature} if temperature is not None else {}
-            model = make_llm(llm, **opts)
+        config = PathsConfig(trials, min_points, max_points, cfg.seed, spec)
+        model = make_llm(cfg) if spec is not None else None
     except (ValueError, SpecError, LLMError) as e:
         raise typer.BadParameter(str(e)) from None
     try:
@@ -525,6 +532,6 @@ def paths_cmd(
         calls = sum(v["calls"] for v in u.values())
         tokens = sum(v["total_tokens"] for v in u.values())
         est = any(v["tokens_estimated"] for v in u.values())
-        console.print(f"LLM {getattr(model, 'name', llm)}: {calls} calls, {tokens} tokens"
+        console.print(f"LLM {getattr(model, 'name', spec)}: {calls} calls, {tokens} tokens"
                       + (" (estimated: counted locally)" if est else ""))
     console.print(f"[dim]{result['config']['wall_s']:.1f} s[/]")

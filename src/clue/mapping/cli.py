@@ -10,6 +10,8 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
+from clue.config_cli import ConfigFile, SetItems, resolve
+
 if TYPE_CHECKING:
     from clue.types import Outcome
     from clue.viz.rerun_view import RerunRecording
@@ -43,22 +45,27 @@ def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene fi
               out: Annotated[Path, typer.Option(help="map file to write")] = Path("lab.map"),
               spacing: Annotated[float | None, typer.Option(
                   help="survey waypoint spacing in m (default: ~12 waypoints, >= 3 m)")] = None,
-              seed: Annotated[int, typer.Option(help="encoder noise seed")] = 0,
+              seed: Annotated[int | None, typer.Option(
+                  min=0, help="encoder noise seed (config seed; default 0)")] = None,
               clip: Annotated[Path | None, typer.Option(
                   help="encode with the transformers CLIP model in this local folder "
-                       "(save_pretrained layout) instead of the simulated encoder")] = None,
+                       "(save_pretrained layout) instead of the simulated encoder (config "
+                       "encoder.name=clip, encoder.path)")] = None,
               rerun: Annotated[Path | None, typer.Option(
                   "--rerun", help="write a Rerun recording (.rrd) of the survey")] = None,
               rerun_spawn: Annotated[bool, typer.Option(
                   "--rerun-spawn", help="stream the survey to a Rerun viewer")] = False,
               quiet: Annotated[bool, typer.Option("--quiet", "-q", help="no progress bar")] =
-              False) -> None:
+              False,
+              config: ConfigFile = None,
+              sets: SetItems = None) -> None:
     """Look around, then survey the free space (simulated robot; simulated encoder,
-    or a CLIP model from a local folder)."""
+    or a CLIP model from a local folder). The map is the one an episode with the same
+    config builds."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
-    from clue.mapping.encoders.sim import SimEncoder
-    from clue.mapping.language_map import LanguageMap
+    from clue.config import ConfigError
+    from clue.factory import make_encoder, make_map
     from clue.mapping.survey import survey
     from clue.outputs import OutputPathError, check_output_file
     from clue.robot.sim import SimRobot
@@ -66,17 +73,17 @@ def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene fi
     from clue.world.sim import SimWorld
 
     try:
+        cfg = resolve(config, sets, {"seed": seed, "encoder.name": "clip" if clip else None,
+                                     "encoder.path": str(clip) if clip else None})
         check_output_file(out, "--out")
         scene = resolve_scene(env)
-    except (SceneError, OutputPathError) as e:
+    except (SceneError, OutputPathError, ConfigError) as e:
         raise _fail(str(e)) from None
-    clip_encoder = None
-    if clip is not None:  # loaded before the survey: a wrong folder fails at once
-        from clue.mapping.encoders import make_encoder
-
+    encoder = None
+    if cfg.encoder.name != "sim":  # loaded before the survey: a wrong folder fails at once
         try:
-            clip_encoder = make_encoder("clip", path=clip)
-        except (FileNotFoundError, ValueError) as e:
+            encoder = make_encoder(cfg)
+        except (FileNotFoundError, ValueError, ImportError) as e:
             raise _fail(str(e)) from None
     rec = _recording("map", rerun, rerun_spawn)
     with SimWorld(scene) as world, Progress(
@@ -84,7 +91,7 @@ def map_build(env: Annotated[str, typer.Argument(help="built-in name or scene fi
             TextColumn("waypoints, {task.fields[frames]} frames"),
             console=Console(stderr=True), disable=quiet, transient=True) as bar:
         robot = SimRobot(world)
-        lmap = LanguageMap(clip_encoder or SimEncoder(world.truth, seed=seed))
+        lmap = make_map(world, cfg, encoder)
         job = bar.add_task("survey", total=None, frames=0)
         n_frames = 0
 
@@ -117,11 +124,15 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
                   "--rerun", help="write a Rerun recording (.rrd): the map coloured by "
                                   "relevancy, candidates, viewpoints, tour")] = None,
               rerun_spawn: Annotated[bool, typer.Option(
-                  "--rerun-spawn", help="show it in a Rerun viewer")] = False) -> None:
-    """Ground a concept: candidates, viewpoints and the suggested tour."""
+                  "--rerun-spawn", help="show it in a Rerun viewer")] = False,
+              config: ConfigFile = None,
+              sets: SetItems = None) -> None:
+    """Ground a concept: candidates, viewpoints and the suggested tour (the config's
+    grounding settings; the map keeps the rest as it was built)."""
     import numpy as np
     from rich.markup import escape
 
+    from clue.config import ConfigError
     from clue.grounding import ground
     from clue.mapping.language_map import LanguageMap, MapFileError
     from clue.outputs import OutputPathError, check_image_file
@@ -130,10 +141,11 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
         raise typer.BadParameter("give a short noun phrase (1 to 200 characters)",
                                  param_hint="CONCEPT")
     try:
+        cfg = resolve(config, sets)
         if png is not None:
             check_image_file(png, "--png")
         lmap = LanguageMap.load(mapfile)
-    except (MapFileError, OutputPathError) as e:
+    except (MapFileError, OutputPathError, ConfigError) as e:
         raise _fail(str(e)) from None
     if robot is not None:
         try:
@@ -147,8 +159,8 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
                                      "map's origin", param_hint="--robot")
     else:
         xy = list(lmap.last_xy or (0.0, 0.0))
-    result = ground(lmap, concept, np.array(xy))  # with the map's own query settings
-    q = lmap.query_config()
+    result = ground(lmap, concept, np.array(xy), cfg.grounding)
+    q = cfg.grounding.query_for(lmap)  # the map's own query settings unless set
     t = Table("id", "name", "focus (x, y, z)", "extent w×d×h (m)", "voxels", "confidence",
               "viewpoint (x, y)",
               title=escape(f"{concept!r} in {mapfile.name}: {len(result.candidates)} candidates")

@@ -13,7 +13,7 @@ import json
 import math
 import zipfile
 from collections.abc import Iterable
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +31,8 @@ from clue.types import Frame, Outcome
 FORMAT = "clue-map"
 VERSION = 1
 MAX_MEMBER_BYTES = 8_000_000_000  # of one array in a map file (a big real map is ~1 GB)
+DEFAULT_MAX_DEPTH = 10.0  # m: an indoor RGB-D camera's range
+DEFAULT_GRID_RESOLUTION = 0.1  # m per occupancy cell
 _ARRAYS = ("coords", "features", "hits", "occ_origin", "occ_free", "occ_occupied")
 
 
@@ -41,16 +43,25 @@ class MapFileError(ValueError):
 @dataclass(frozen=True)
 class MapConfig:
     """How frames are fused. ``stride`` subsamples pixels for the voxel map,
-    ``occupancy_stride`` for the (costlier per ray) occupancy rays."""
+    ``occupancy_stride`` for the (costlier per ray) occupancy rays. ``max_depth`` and
+    ``grid_resolution`` None: the camera's range and the scene's grid resolution where
+    the builder knows them (:func:`clue.factory.make_map`), else 10 m and 0.1 m."""
 
     voxel_size: float = 0.1
     stride: int = 1
-    max_depth: float = 10.0
-    grid_resolution: float = 0.1
+    max_depth: float | None = None
+    grid_resolution: float | None = None
     occupancy_stride: int = 4
     floor_max: float = 0.1
     robot_height: float = 1.2
     robot_radius: float = 0.35
+
+    def resolved(self, max_depth: float = DEFAULT_MAX_DEPTH,
+                 grid_resolution: float = DEFAULT_GRID_RESOLUTION) -> MapConfig:
+        """This config with its unset fields (None) given these values."""
+        return replace(self, max_depth=self.max_depth if self.max_depth is not None
+                       else max_depth, grid_resolution=self.grid_resolution
+                       if self.grid_resolution is not None else grid_resolution)
 
 
 class LanguageMap:
@@ -58,11 +69,15 @@ class LanguageMap:
 
     def __init__(self, encoder: Encoder, config: MapConfig | None = None) -> None:
         self.encoder = encoder
-        self.config = config = config or MapConfig()
+        self.config = config = (config or MapConfig()).resolved()
+        assert config.max_depth is not None and config.grid_resolution is not None
         self.voxels = VoxelMap(encoder.dim, config.voxel_size, config.stride, config.max_depth)
         self.occupancy = OccupancyMap(config.grid_resolution, config.floor_max,
                                       config.robot_height, config.robot_radius,
                                       config.occupancy_stride, config.max_depth)
+        # The whole configuration the map was built from (a ClueConfig as plain values),
+        # kept in the file's header; None for maps built without one and older files.
+        self.settings: dict[str, Any] | None = None
         self.frames = 0
         self.last_xy: tuple[float, float] | None = None  # camera position of the last frame
         # Kept apart from the encoder: a loaded map keeps the settings it was saved with
@@ -113,6 +128,8 @@ class LanguageMap:
                   "dim": self.encoder.dim, "encoder": self.encoder.spec(),
                   "query": self.query_settings.to_json(),
                   "config": asdict(self.config), "frames": self.frames, "last_xy": self.last_xy}
+        if self.settings is not None:
+            header["settings"] = self.settings
         arrays: dict[str, Any] = {"header": np.frombuffer(json.dumps(header).encode(), np.uint8)}
         arrays.update(self.voxels.arrays())
         arrays.update(self.occupancy.arrays())
@@ -179,10 +196,15 @@ class LanguageMap:
             m = cls(encoder, config)
             m.voxels = VoxelMap.from_arrays(dim, config.voxel_size, data["coords"],
                                             data["features"], data["hits"], stride=config.stride,
-                                            max_depth=config.max_depth)
+                                            max_depth=m.voxels.max_depth)
             m.occupancy.load_arrays(data["occ_origin"], data["occ_free"], data["occ_occupied"])
             if "query" in header:  # maps saved before it was recorded: the encoder's
                 m.query_settings = QuerySettings.from_json(header["query"])
+            settings = header.get("settings")  # absent in maps saved before it was kept
+            if settings is not None and not isinstance(settings, dict):
+                raise MapFileError(f"{path}: corrupt CLUE map file (header 'settings' must "
+                                   "be an object)")
+            m.settings = settings
             m.frames = int(header.get("frames", 0))
             last = header.get("last_xy")
             m.last_xy = None if last is None else (float(last[0]), float(last[1]))

@@ -1,0 +1,52 @@
+# The defaults of every configuration key (`clue config show` prints them; `clue config
+# keys` lists their types). Copy this file, keep the keys you change, and pass it with
+# --config FILE; `--set KEY=VALUE` and the commands' options override it.
+# null for map.max_depth / map.grid_resolution: the camera's range and the scene's grid;
+# null for grounding.query: the map encoder's own query settings.
+seed: 0
+map:
+  voxel_size: 0.1
+  stride: 1
+  max_depth: null
+  grid_resolution: null
+  occupancy_stride: 4
+  floor_max: 0.1
+  robot_height: 1.2
+  robot_radius: 0.35
+grounding:
+  query: null
+  min_confidence: 0.75
+  view_distance: 1.2
+  max_view_distance: 3.0
+  robot_radius: 0.35
+  clearance: 0.1
+  max_weak: 3
+  weak_min: 0.6
+  camera_height: 1.0
+  max_pitch_deg: 45.0
+  max_up_deg: 28.0
+  block_hits: 3.0
+episode:
+  budget: 20
+  inspect_s: 3.0
+  grasp_range: 2.4
+  place_range: 2.0
+  max_frontiers: 4
+  min_frontier_cells: 10
+  look_around_first: true
+llm:
+  spec: rule
+  timeout_s: 120.0
+  max_tries: 4
+  temperature: null
+  tour_hint: true
+vlm:
+  spec: sim
+  timeout_s: 120.0
+  max_tries: 4
+encoder:
+  name: sim
+  path: null
+bench:
+  seeds: 1
+  workers: null
