@@ -310,8 +310,9 @@ def parse_set(item: str) -> tuple[str, Any]:
 def with_values(cfg: ClueConfig, values: Mapping[str, Any]) -> ClueConfig:
     """``cfg`` with dotted keys set (a command's options, ``--set``), each checked."""
     known = {k for k, _, _ in config_keys()}
+    known |= {k.rsplit(".", 1)[0] for k in known if "." in k}  # sections: map=..., too
     for key, value in values.items():
-        if key not in known:
+        if key not in known:  # the whole dotted key, for the nearest-key hint
             raise _unknown(key)
         cfg = from_dict(_nest(key, value), cfg)
     return cfg
