@@ -471,8 +471,11 @@ def test_command_sets_budget_and_seeds(tmp_path: Path,
 def test_command_defaults_are_the_papers() -> None:
     import inspect
 
+    # The options default to "not given": the paper's N = 20 and one seed are the
+    # config's defaults, which a file or --set may change.
     params = inspect.signature(harness.tasks_cmd).parameters
-    assert params["budget"].default == 20 and params["seeds"].default == 1
+    assert params["budget"].default is None and params["seeds"].default is None
+    assert ClueConfig().episode.budget == 20 and ClueConfig().bench.seeds == 1
 
 
 def test_command_prints_tables(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
