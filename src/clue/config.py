@@ -204,11 +204,6 @@ def _merge(obj: D, data: Mapping[str, Any], prefix: str) -> D:
         raise ConfigError(f"{prefix.rstrip('.') or 'config'}: {e}") from None
 
 
-def _nest(key: str, value: Any) -> dict[str, Any]:
-    head, _, rest = key.partition(".")
-    return {head: _nest(rest, value) if rest else value}
-
-
 # --------------------------------------------------------------------------- values
 
 
@@ -311,11 +306,19 @@ def with_values(cfg: ClueConfig, values: Mapping[str, Any]) -> ClueConfig:
     """``cfg`` with dotted keys set (a command's options, ``--set``), each checked."""
     known = {k for k, _, _ in config_keys()}
     known |= {k.rsplit(".", 1)[0] for k in known if "." in k}  # sections: map=..., too
+    tree: dict[str, Any] = {}
     for key, value in values.items():
         if key not in known:  # the whole dotted key, for the nearest-key hint
             raise _unknown(key)
-        cfg = from_dict(_nest(key, value), cfg)
-    return cfg
+        *heads, leaf = key.split(".")
+        node = tree
+        for h in heads:
+            if not isinstance(node.get(h), dict):  # a later key within a section wins
+                node[h] = {}
+            node = node[h]
+        node[leaf] = value
+    # all at once: encoder.name=clip is only valid together with its encoder.path
+    return from_dict(tree, cfg)
 
 
 def load_config(path: Path | None = None, sets: Iterable[str] = (),
