@@ -233,5 +233,8 @@ def test_command_table_and_llm(tmp_path: Path, llm_server: FakeChatServer) -> No
                                       f"{llm_server.url}#test-model"])
     assert res.exit_code == 0, res.output
     assert "clue_no_hint" in res.stdout and "LLM" in res.stdout and "6 calls" in res.stdout
-    bad = CliRunner().invoke(_app(), ["--llm", "rule"])
+    # "rule" is llm.spec's default, as for every command: the offline methods only
+    offline = CliRunner().invoke(_app(), ["--trials", "1", "--max-points", "3", "--llm", "rule"])
+    assert offline.exit_code == 0 and "offline methods only" in offline.stdout, offline.output
+    bad = CliRunner().invoke(_app(), ["--llm", "nonsense"])
     assert bad.exit_code != 0

@@ -299,16 +299,17 @@ def test_quiet_turns_the_live_trace_off(episode, monkeypatch, tmp_path) -> None:
 def test_query_recording_has_candidates_viewpoints_tour_and_relevancy(tmp_path) -> None:
     """What ``clue map query --rerun`` writes, on a map of one look around the tiny room."""
     rr = pytest.importorskip("rerun")
+    from clue.config import ClueConfig
+    from clue.factory import make_map
     from clue.grounding import ground
     from clue.robot.sim import SimRobot
-    from clue.run import sim_language_map
     from clue.viz.rerun_view import RerunRecording
     from clue.world.scene import load_scene
     from clue.world.sim import SimWorld
 
     with SimWorld(load_scene(DATA / "tiny.yaml")) as world:
         robot = SimRobot(world)
-        lmap = sim_language_map(world)
+        lmap = make_map(world, ClueConfig())
         lmap.add_outcome(robot.look_around())
         g = ground(lmap, "barrel", robot.pose().xy)
     assert g.candidates and g.query is not None
