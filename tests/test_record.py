@@ -13,6 +13,7 @@ from typing import Any
 import pytest
 
 from clue.bench.tasks import Task, load_task
+from clue.config import ClueConfig, load_config
 from clue.episode_log import read_log
 from clue.llm.base import LLMError, Message
 from clue.llm.factory import SpecError, make_llm, make_vlm, vlm_is_sim
@@ -62,10 +63,15 @@ def recorded(tiny_task: Task, tmp_path_factory: pytest.TempPathFactory
     with pytest.MonkeyPatch.context() as mp, FakeChatServer(brain.replies) as server:
         mp.setenv("OPENAI_API_KEY", KEY)  # sent as a header: must not reach the file
         run = run_episode(tiny_task.instruction, tiny_task.env, task=tiny_task,
-                          llm=f"record:{server.url}#test-model:{llm_file}",
-                          vlm=f"record:sim:{vlm_file}")
+                          config=_specs(llm=f"record:{server.url}#test-model:{llm_file}",
+                                        vlm=f"record:sim:{vlm_file}"))
         served = len(server.responses)
     return run, llm_file, vlm_file, served
+
+
+def _specs(llm: str | None = None, vlm: str | None = None) -> ClueConfig:
+    """The default config with these ``llm.spec`` / ``vlm.spec`` (as --llm / --vlm set)."""
+    return load_config(options={"llm.spec": llm, "vlm.spec": vlm})
 
 
 def _lines(path: Path) -> list[dict[str, Any]]:
@@ -96,7 +102,8 @@ def test_recorded_loopback_episode_replays_offline(recorded, tiny_task: Task,
 
     with caplog.at_level(logging.WARNING, logger="clue.llm.record"):
         again = run_episode(tiny_task.instruction, tiny_task.env, task=tiny_task,
-                            llm=f"replay:{llm_file}", vlm=f"replay:strict:{vlm_file}")
+                            config=_specs(llm=f"replay:{llm_file}",
+                                          vlm=f"replay:strict:{vlm_file}"))
     a = again.result
     assert [s.action for s in a.steps] == [s.action for s in r.steps]
     assert [s.result for s in a.steps] == [s.result for s in r.steps]
@@ -113,7 +120,8 @@ def test_a_changed_instruction_is_reported_at_call_1(recorded, tiny_task: Task,
     _, llm_file, _, _ = recorded
     changed = tiny_task.instruction.replace("corrosive acid", "strong acid")
     with caplog.at_level(logging.WARNING, logger="clue.llm.record"):
-        run = run_episode(changed, tiny_task.env, task=tiny_task, llm=f"replay:{llm_file}")
+        run = run_episode(changed, tiny_task.env, task=tiny_task,
+                          config=_specs(llm=f"replay:{llm_file}"))
     warnings = [r.getMessage() for r in caplog.records if "diverges" in r.getMessage()]
     assert len(warnings) == 1, warnings  # the first difference only
     w = warnings[0]
@@ -123,7 +131,7 @@ def test_a_changed_instruction_is_reported_at_call_1(recorded, tiny_task: Task,
     assert run.result.end_reason == "answered"  # it went on with the recorded replies
 
     strict = run_episode(changed, tiny_task.env, task=tiny_task,
-                         llm=f"replay:strict:{llm_file}")
+                         config=_specs(llm=f"replay:strict:{llm_file}"))
     s = strict.result
     assert s.end_reason == "llm error" and s.actions == 0 and not s.answered
     assert "diverges at LLM call 1" in (s.error or "") and "strict replay" in (s.error or "")
@@ -135,7 +143,7 @@ def test_a_short_recording_ends_the_episode_as_a_recorded_llm_failure(
     short = tmp_path / "short.jsonl"
     short.write_text("".join(llm_file.read_text().splitlines(keepends=True)[:3]))  # 2 calls
     run = run_episode(tiny_task.instruction, tiny_task.env, task=tiny_task,
-                      llm=f"replay:{short}", log_path=tmp_path / "ep.jsonl")
+                      config=_specs(llm=f"replay:{short}"), log_path=tmp_path / "ep.jsonl")
     r = run.result
     assert r.end_reason == "llm error" and r.actions == 2 and not r.answered
     assert "ran out: call 3 asked for a reply" in (r.error or "")
@@ -276,6 +284,11 @@ def test_a_benchmark_refuses_record_and_replay(tmp_path: Path) -> None:
     app.command("other")(lambda: None)
     for option in ("--llm", "--vlm"):
         r = CliRunner().invoke(app, ["tasks-cmd", option, f"replay:{tmp_path / 'x.jsonl'}",
+                                     "--out", str(tmp_path)])
+        assert r.exit_code == 2 and "one episode per file" in r.output, r.output
+    # the effective spec is checked: one given by --set (or a config file) is refused too
+    for key in ("llm.spec", "vlm.spec"):
+        r = CliRunner().invoke(app, ["tasks-cmd", "--set", f"{key}=replay:{tmp_path / 'x.jsonl'}",
                                      "--out", str(tmp_path)])
         assert r.exit_code == 2 and "one episode per file" in r.output, r.output
 

@@ -1,0 +1,120 @@
+"""Build the parts of a run from one :class:`~clue.config.ClueConfig`: the encoder, the
+map, the policy and the VLM. Episodes (:func:`clue.run.run_episode`, also from a prior map
+with ``clue run --map``), the baselines, ``clue map build`` (survey and recordings) and
+the benchmarks all build through these functions, so a map built by ``clue map build`` is
+the map an episode would build with the same config. LLM and VLM specs (record/replay
+included) are parsed in one place, :mod:`clue.llm.factory`; these functions add the
+config's client options.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from clue.config import ClueConfig, ConfigError, to_dict
+
+if TYPE_CHECKING:
+    from clue.llm.base import LLM
+    from clue.mapping.encoders.base import Encoder
+    from clue.mapping.language_map import LanguageMap
+    from clue.policy.base import Policy
+    from clue.vlm.base import VLM
+    from clue.world.sim import SimWorld
+    from clue.world.truth import GroundTruth
+
+
+def make_encoder(config: ClueConfig, truth: GroundTruth | None = None) -> Encoder:
+    """``encoder.name`` with its weights folder ``encoder.path``; the simulated encoder
+    reads ``truth`` and draws its noise from ``config.seed``. A folder or backend that
+    cannot be loaded is a :class:`~clue.config.ConfigError`."""
+    from clue.mapping.encoders import make_encoder as backend
+
+    enc = config.encoder
+    if enc.name == "sim":
+        return backend("sim", truth=truth, seed=config.seed)
+    try:
+        return backend(enc.name, path=enc.path)
+    except (FileNotFoundError, ImportError, ValueError) as e:
+        # A folder that holds no such model, or a backend that is not installed: the
+        # config named them, so every command reports it as a config error (one line)
+        # rather than a traceback from deep inside an episode or a map build.
+        raise ConfigError(f"encoder {enc.name!r} (encoder.path {enc.path}): "
+                          f"{' '.join(str(e).split())}") from None
+
+
+def make_map(world: SimWorld | None, config: ClueConfig, encoder: Encoder | None = None
+             ) -> LanguageMap:
+    """An empty map with the ``map`` settings and the whole config in its header.
+
+    For a simulated robot (``world``), unset ``max_depth`` / ``grid_resolution`` are the
+    camera's range and the scene's grid resolution, so a recording of a simulated survey
+    fused with its ``world`` is the map the survey fuses live. Without a world (a real
+    recording) they are :class:`MapConfig`'s defaults, and the encoder must be one that
+    needs no ground truth. ``encoder`` is built from the config unless given (a command
+    may load it first, to fail before the survey)."""
+    from clue.mapping.language_map import LanguageMap
+
+    if world is None:
+        if encoder is None and config.encoder.name == "sim":
+            # The simulated encoder reads the scene's instance masks and appearances; with
+            # no world it could only encode text, and the first frame would fail.
+            raise ValueError("the simulated encoder needs the simulated scene it encodes")
+        map_config = config.map.resolved()
+        encoder = encoder or make_encoder(config)
+    else:
+        assert world.camera_config.max_depth is not None
+        map_config = config.map.resolved(max_depth=world.camera_config.max_depth,
+                                         grid_resolution=world.scene.grid_resolution)
+        encoder = encoder or make_encoder(config, world.truth)
+    lmap = LanguageMap(encoder, map_config)
+    lmap.settings = to_dict(config)
+    return lmap
+
+
+def client_options(config: ClueConfig, part: str) -> dict[str, Any]:
+    """The server-client options of the ``llm`` or ``vlm`` section."""
+    section = config.llm if part == "llm" else config.vlm
+    opts: dict[str, Any] = {"timeout_s": section.timeout_s, "max_tries": section.max_tries}
+    if part == "llm" and config.llm.temperature is not None:
+        opts["temperature"] = config.llm.temperature
+    return opts
+
+
+def make_policy(config: ClueConfig, instructions: list[str] | None = None) -> Policy:
+    """``llm.spec`` ``rule`` (the offline policy) or an LLM policy on that spec.
+    ``instructions`` makes it the Oracle variant; ``llm.tour_hint=False`` the ablation."""
+    spec = config.llm.spec
+    if spec == "rule":
+        from clue.policy.rule import RulePolicy
+
+        rp = RulePolicy()
+        rp.instructions = instructions
+        return rp
+    from clue.policy.llm_policy import LLMPolicy
+    from clue.policy.prompts import PromptConfig
+
+    text = "\n".join(f"{i}. {s}" for i, s in enumerate(instructions, 1)) if instructions else None
+    return LLMPolicy(make_llm(config),
+                     config=PromptConfig(tour_hint=config.llm.tour_hint, instructions=text))
+
+
+def make_llm(config: ClueConfig) -> LLM:
+    """The LLM backend of ``llm.spec`` (not ``rule``, which is a policy) with the
+    section's client options (the offline backends ignore them)."""
+    from clue.llm.factory import make_llm as backend
+
+    return backend(config.llm.spec, **client_options(config, "llm"))
+
+
+def make_vlm(config: ClueConfig, truth: GroundTruth | None = None) -> VLM:
+    """``vlm.spec``: the simulated VLM answers from ``truth``; a server gets the
+    section's client options. The spec is parsed by :func:`clue.llm.factory.make_vlm`
+    (record/replay wrappers included); :func:`~clue.llm.factory.vlm_is_sim` says whether
+    it is the simulated VLM (``sim``, ``record:sim:FILE``), which takes no client options."""
+    from clue.llm.factory import make_vlm as backend
+    from clue.llm.factory import vlm_is_sim
+
+    spec = config.vlm.spec
+    if vlm_is_sim(spec):
+        return backend(spec, truth=truth)
+    return backend(spec, truth=truth, **client_options(config, "vlm"))
