@@ -13,6 +13,8 @@ import pytest
 from typer.testing import CliRunner
 
 from clue.cli import app
+from clue.config import ClueConfig
+from clue.episode_log import read_log
 from clue.mapping.encoders.sim import SimEncoder
 from clue.mapping.language_map import LanguageMap, MapFileError
 from clue.mapping.survey import survey
@@ -337,8 +339,59 @@ def test_clue_world_record_then_map_build_then_run_from_the_map(rec: Recorded,
 
     from clue.run import prior_language_map
 
-    m0 = prior_language_map(out, rec.world)
+    m0 = prior_language_map(out, rec.world, ClueConfig())
     assert len(m0.voxels) == len(LanguageMap.load(live).voxels) and m0.frames == 12
+
+    # The episode from that map, through the CLI: the map is M0 and the log says so.
+    res = runner.invoke(app, ["run", "find a barrel", "--env", str(TINY), "--map", str(out),
+                              "--budget", "2", "--log", str(tmp_path / "runs"), "-q"])
+    assert res.exit_code == 0, res.output  # a budget that runs out is no error
+    start = read_log(next((tmp_path / "runs").glob("*.jsonl")))[0]
+    assert start["type"] == "start" and start["prior_map"] == str(out)
+    assert start["config"]["episode"]["budget"] == 2
+
+
+def test_a_map_from_a_recording_is_built_from_the_config(rec: Recorded,
+                                                          tmp_path: Path) -> None:
+    """--set map.* reaches a map from a recording as it does a surveyed one, and the
+    config is kept in its header; the bag map with the settings of the live map is it."""
+    out = tmp_path / "coarse.map"
+    res = CliRunner().invoke(app, ["map", "build", str(TINY), "--rosbag", str(rec.bag1),
+                                   "--set", "map.voxel_size=0.2", "--seed", "3",
+                                   "--out", str(out), "-q"])
+    assert res.exit_code == 0, res.output
+    m = LanguageMap.load(out)
+    assert m.config.voxel_size == 0.2 and m.settings is not None
+    assert m.settings["map"]["voxel_size"] == 0.2 and m.settings["seed"] == 3
+    assert m.encoder.name == "sim" and m.settings["encoder"]["name"] == "sim"
+    # the scene's camera range and grid fill the unset map settings, as live
+    assert m.config.max_depth == rec.world.camera_config.max_depth
+    assert len(m.voxels) < len(rec.live.voxels)  # 0.2 m voxels: fewer than at 0.1 m
+    res = CliRunner().invoke(app, ["map", "build", str(TINY), "--rosbag", str(rec.bag1),
+                                   "--set", "map.voxl_size=0.2", "--out", str(out), "-q"])
+    assert res.exit_code == 2 and "did you mean 'map.voxel_size'" in res.output
+    assert "Traceback" not in res.output
+
+
+def test_a_map_from_a_real_recording_takes_the_config_encoder(tmp_path: Path) -> None:
+    """A recording without ENV is encoded by the config's encoder (--clip DIR, or
+    encoder.name/encoder.path by --set); ENV with a real encoder is one clear error."""
+    from clue.mapping.encoders.hf_clip import tiny_clip
+
+    clip = tiny_clip(tmp_path / "clip")
+    tum = _small_tum(tmp_path / "t")
+    out = tmp_path / "real.map"
+    res = CliRunner().invoke(app, ["map", "build", "--tum", str(tum), "--set",
+                                   "encoder.name=clip", "--set", f"encoder.path={clip}",
+                                   "--set", "map.voxel_size=0.25", "--out", str(out), "-q"])
+    assert res.exit_code == 0, res.output
+    m = LanguageMap.load(out)
+    assert m.encoder.name == "clip" and m.config.voxel_size == 0.25
+    assert m.config.max_depth == 10.0 and m.config.grid_resolution == 0.1  # no scene
+    assert m.settings is not None and m.settings["encoder"]["path"] == str(clip)
+    res = CliRunner().invoke(app, ["map", "build", str(TINY), "--tum", str(tum), "--clip",
+                                   str(clip), "--out", str(tmp_path / "x.map"), "-q"])
+    assert res.exit_code == 2 and "leave ENV out" in " ".join(res.output.split())
 
 
 def test_clue_run_map_refuses_a_map_of_another_encoder(rec: Recorded, tmp_path: Path) -> None:
@@ -349,7 +402,7 @@ def test_clue_run_map_refuses_a_map_of_another_encoder(rec: Recorded, tmp_path: 
     path = LanguageMap(enc).save(tmp_path / "clip.map")
     with pytest.raises(MapFileError, match=r"--map .*built with the 'clip' encoder, not 'sim'.*"
                                            r"clue map build ENV"):
-        prior_language_map(path, rec.world)
+        prior_language_map(path, rec.world, ClueConfig())
     res = CliRunner().invoke(app, ["run", "find a barrel", "--env", str(TINY), "--map", str(path),
                                    "--log", str(tmp_path / "runs"), "-q"])
     assert res.exit_code != 0 and isinstance(res.exception, MapFileError)

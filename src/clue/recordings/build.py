@@ -1,9 +1,11 @@
 """``clue map build --tum DIR`` / ``--rosbag BAG``: a map from a recording, fused frame
 by frame with :meth:`LanguageMap.add_frame`, the code live mapping uses.
 
-The encoder is the user's choice: ``--clip DIR`` for a real recording, or the simulated
-encoder of the scene ENV for a recording of a simulated survey (``clue world record``),
-which then needs the instance masks that recording carries.
+The map and its encoder come from the config through :func:`clue.factory.make_map`, as a
+surveyed map's do (``--set map.voxel_size=...`` applies alike). The encoder is the
+user's choice: ``--clip DIR`` (``encoder.name``/``encoder.path``) for a real recording,
+or the simulated encoder of the scene ENV for a recording of a simulated survey
+(``clue world record``), which then needs the instance masks that recording carries.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from clue.recordings import RecordingError
 from clue.recordings.common import ReadStats
 
 if TYPE_CHECKING:
+    from clue.config import ClueConfig
     from clue.mapping.encoders.base import Encoder
     from clue.mapping.language_map import LanguageMap
     from clue.recordings.rosbag import BagRecording
@@ -89,37 +92,41 @@ def fuse_recording(lmap: LanguageMap, rec: TumRecording | BagRecording,
 
 
 def map_from_recording(env: str | None, out: Path, rec: TumRecording | BagRecording,
-                       clip: Encoder | None = None, seed: int = 0, quiet: bool = False,
-                       rerun: RerunRecording | None = None) -> str:
+                       config: ClueConfig, encoder: Encoder | None = None,
+                       quiet: bool = False, rerun: RerunRecording | None = None) -> str:
     """Build and save the map of ``rec`` (``clue map build``'s recording branch); the
-    summary line to print. The encoder: ``clip`` when given, else the simulated
-    encoder of the scene ``env`` (a recording of a simulated survey)."""
+    summary line to print. The map comes from :func:`clue.factory.make_map` with
+    ``config`` (its ``map.*`` settings, and the config in the file's header), as a
+    surveyed map does. The encoder is the config's: a real one (``encoder.name``, e.g.
+    ``--clip DIR``; ``encoder`` when the caller loaded it already), or the simulated
+    encoder of the scene ``env`` (a recording of a simulated survey), whose camera range
+    and grid resolution then fill the unset ``map`` settings as they do live."""
     from contextlib import ExitStack
 
     from rich.console import Console
     from rich.progress import Progress, TextColumn
 
-    from clue.mapping.language_map import LanguageMap
+    from clue.factory import make_map
 
     with ExitStack() as stack:
-        if clip is not None:
+        if config.encoder.name != "sim":
             if env is not None:
-                raise RecordingError("with --clip the CLIP model encodes the frames: leave "
-                                     "ENV out (it names the simulated scene, for the simulated "
+                raise RecordingError(f"with the {config.encoder.name!r} encoder (--clip DIR or "
+                                     "encoder.name) the model encodes the frames: leave ENV "
+                                     "out (it names the simulated scene, for the simulated "
                                      "encoder)")
-            encoder: Encoder = clip
+            lmap = make_map(None, config, encoder)
         elif env is None:
             raise RecordingError("how should the frames be encoded? pass --clip DIR (a CLIP "
                                  "model folder) for a real recording, or ENV (the simulated "
                                  "scene it was recorded in) for the simulated encoder")
         else:
-            from clue.mapping.encoders.sim import SimEncoder
             from clue.world.scene import resolve_scene
             from clue.world.sim import SimWorld
 
+            # a simulated sensor: the encoder reads the scene's truth, as it does live
             world = stack.enter_context(SimWorld(resolve_scene(env)))
-            encoder = SimEncoder(world.truth, seed=seed)  # a simulated sensor: it reads truth
-        lmap = LanguageMap(encoder)
+            lmap = make_map(world, config, encoder)
         bar = stack.enter_context(Progress(TextColumn("[bold]fusing[/] {task.fields[n]} frames"),
                                            console=Console(stderr=True), disable=quiet,
                                            transient=True))
