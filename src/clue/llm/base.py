@@ -9,6 +9,7 @@ replays them offline).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Literal, Protocol
 
 
@@ -61,3 +62,15 @@ class LLM(Protocol):
     name: str
 
     def complete(self, messages: list[Message], schema: dict[str, Any] | None = None) -> Reply: ...
+
+
+def read_text(path: Path, what: str, not_text: str) -> str:
+    """A UTF-8 file an LLM backend reads (scripted replies, a recording), or an
+    :class:`LLMError` that names it: "cannot read {what} {path}" or, for bytes that are
+    not UTF-8, ``not_text`` after the path."""
+    try:
+        return path.read_text(encoding="utf-8")
+    except OSError as e:
+        raise LLMError(f"cannot read {what} {path} ({e.strerror})") from None
+    except UnicodeDecodeError as e:
+        raise LLMError(f"{path}: not UTF-8 text (byte {e.start}); {not_text}") from None

@@ -35,7 +35,7 @@ from pathlib import Path
 from typing import Any
 from urllib.parse import urlsplit, urlunsplit
 
-from clue.llm.base import LLM, LLMError, Message, Reply, Usage
+from clue.llm.base import LLM, LLMError, Message, Reply, Usage, read_text
 from clue.redact import REDACTED, scrub
 
 log = logging.getLogger(__name__)
@@ -187,12 +187,7 @@ def load_recording(path: Path, kind: str, rebuild: Callable[[Any], Any]
                    ) -> tuple[dict[str, Any], list[Call]]:
     """The header and calls of a recording; ``rebuild`` makes a reply from its JSON and
     raises ``TypeError``/``KeyError``/``ValueError`` on a misshapen one."""
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise LLMError(f"cannot read the recording {path} ({e.strerror})") from None
-    except UnicodeDecodeError as e:
-        raise LLMError(f"{path}: not UTF-8 text (byte {e.start}); not a recording") from None
+    text = read_text(path, "the recording", "not a recording")
     lines = text.splitlines()
     records: list[dict[str, Any]] = []
     for n, line in enumerate(lines, 1):

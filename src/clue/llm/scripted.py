@@ -16,7 +16,7 @@ from typing import Any
 
 import yaml
 
-from clue.llm.base import LLMError, Message, Reply, Usage
+from clue.llm.base import LLMError, Message, Reply, Usage, read_text
 from clue.llm.tokens import count_messages, count_tokens
 
 
@@ -27,12 +27,7 @@ def _as_text(value: object) -> str:
 def load_replies(path: str | Path) -> list[str]:
     """Read a script file; ``.jsonl`` is JSON lines, anything else a YAML list."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise LLMError(f"cannot read scripted replies from {path} ({e.strerror})") from None
-    except UnicodeDecodeError as e:
-        raise LLMError(f"{path}: not UTF-8 text (byte {e.start}); save it as UTF-8") from None
+    text = read_text(path, "scripted replies from", "save it as UTF-8")
     if path.suffix == ".jsonl":
         out = []
         for n, line in enumerate(text.splitlines(), 1):
