@@ -78,19 +78,15 @@ class Frame:
         Returns the (n, 3) points and the flat pixel indices they came from, so that
         per-pixel data (features, instance ids) can be gathered alongside.
         """
-        w = self.depth.shape[1]
-        # A strided view and the flat indices of its valid pixels: no (h, w) index grids
-        # and no fancy-indexed gather (they were most of this function's time).
-        d_all = self.depth[::stride, ::stride]
-        sub_w = d_all.shape[1]
-        flat = np.flatnonzero(d_all > 0)
-        d = d_all.ravel()[flat].astype(np.float64)
-        vs, us = (flat // sub_w) * stride, (flat % sub_w) * stride
+        h, w = self.depth.shape
+        vs, us = np.mgrid[0:h:stride, 0:w:stride]
+        d = self.depth[vs, us]
+        ok = d > 0
+        us, vs, d = us[ok], vs[ok], d[ok]
         k = self.intrinsics
-        pts_cam = np.empty((len(d), 3))
-        np.multiply((us - k.cx) / k.fx, d, out=pts_cam[:, 0])
-        np.multiply((vs - k.cy) / k.fy, d, out=pts_cam[:, 1])
-        pts_cam[:, 2] = d
+        x = (us - k.cx) / k.fx * d
+        y = (vs - k.cy) / k.fy * d
+        pts_cam = np.stack([x, y, d], axis=1)
         rot = self.cam_to_world[:3, :3]
         trans = self.cam_to_world[:3, 3]
         pts = pts_cam @ rot.T + trans

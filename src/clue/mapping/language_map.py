@@ -94,12 +94,8 @@ class LanguageMap:
 
     def fuse(self, frame: Frame, feats: FeatureImage) -> FusionStats:
         """Fuse a frame whose features are already computed."""
-        # Back-projected once for both: the occupancy's pixels are a subset when its
-        # stride is a multiple of the voxels' (the default: 4 and 1).
-        points = frame.points_world(self.voxels.stride)
-        stats = self.voxels.integrate(frame, feats, points)
-        shared = self.occupancy.stride % self.voxels.stride == 0
-        self.occupancy.integrate(frame, points if shared else None)
+        stats = self.voxels.integrate(frame, feats)
+        self.occupancy.integrate(frame)
         self.frames += 1
         self.last_xy = (float(frame.cam_to_world[0, 3]), float(frame.cam_to_world[1, 3]))
         return stats

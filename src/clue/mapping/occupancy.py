@@ -38,19 +38,9 @@ class OccupancyMap:
         self.occ_votes = np.zeros((0, 0), np.float32)
 
     # ------------------------------------------------------------------ fusion
-    def integrate(self, frame: Frame,
-                  points: tuple[NDArray[np.float32], NDArray[np.intp]] | None = None) -> None:
-        """Vote with the rays of every ``stride``-th pixel of one frame. ``points`` is
-        ``frame.points_world(s)`` for a stride ``s`` that divides this one, when the
-        caller already has it (the voxel map's fusion does): its pixels on this stride's
-        lattice are the same points."""
-        if points is None:
-            p32, pix = frame.points_world(self.stride)
-        else:
-            p32, pix = points
-            w = frame.depth.shape[1]
-            on = ((pix // w) % self.stride == 0) & ((pix % w) % self.stride == 0)
-            p32, pix = p32[on], pix[on]
+    def integrate(self, frame: Frame) -> None:
+        """Vote with the rays of every ``stride``-th pixel of one frame."""
+        p32, pix = frame.points_world(self.stride)
         cam = frame.cam_to_world[:3, 3].astype(np.float64)
         pts = p32[frame.depth.ravel()[pix] <= self.max_depth].astype(np.float64)
         z = pts[:, 2]
