@@ -133,7 +133,8 @@ class HFClipEncoder(Encoder):
 
         h, w = frame.rgb.shape[:2]
         ih, iw = self.input_size(h, w)
-        x = torch.from_numpy(np.ascontiguousarray(frame.rgb)).permute(2, 0, 1)[None].float()
+        # a copy: frames decoded from a recording can be read-only, which torch rejects
+        x = torch.from_numpy(np.array(frame.rgb, np.uint8)).permute(2, 0, 1)[None].float()
         # antialias: a plain bilinear downscale of a 640 px frame to 224 px aliases
         x = F.interpolate(x / 255.0, size=(ih, iw), mode="bilinear", align_corners=False,
                           antialias=True)
