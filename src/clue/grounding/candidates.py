@@ -211,9 +211,10 @@ class ViewpointPlanner:
             else np.ones(len(xy))
         score = np.abs(d - max(ideal, near)) + 0.5 * ideal * (1.0 - facing) / 2.0
         order = np.argsort(score, kind="stable")
+        own_mean = self._unit_mean(own_rows)
         for start in range(0, len(order), 64):
             batch = order[start:start + 64]
-            clear = self.clear_lines(xy[batch], f, half, own_rows)
+            clear = self.clear_lines(xy[batch], f, half, own_rows, own_mean)
             if clear.any():
                 best = xy[batch[int(np.argmax(clear))]]
                 return (float(best[0]), float(best[1])), ""
@@ -230,13 +231,22 @@ class ViewpointPlanner:
         return xy, (f"{APPROACH} {d[i]:.1f} m from it, the nearest place the robot can reach "
                     f"({why}); a viewpoint is planned once the robot sees more from there")
 
+    def _unit_mean(self, rows: NDArray[np.intp]) -> NDArray[np.float32] | None:
+        """The unit mean feature of an object's voxels (None for none)."""
+        if len(rows) == 0:
+            return None
+        mean = self.lmap.voxels.features[rows].astype(np.float32).mean(axis=0)
+        return mean / max(float(np.linalg.norm(mean)), 1e-9)
+
     def clear_lines(self, stands: NDArray[np.float64], target: NDArray[np.float64],
-                    half: float, own_rows: NDArray[np.intp]) -> NDArray[np.bool_]:
+                    half: float, own_rows: NDArray[np.intp],
+                    own_mean: NDArray[np.float32] | None) -> NDArray[np.bool_]:
         """For each standing point, whether the camera there sees ``target`` past every
         voxel of the map. The object's own voxels do not block. Nor, within its radius
         of the target, do voxels that look like it (its parts that the query did not
         retain) or that lie below it (what it stands on); something else above it does
-        (a jacket hung over a chair's back hides the seat from behind)."""
+        (a jacket hung over a chair's back hides the seat from behind). ``own_mean`` is
+        the unit mean feature of ``own_rows`` (:meth:`_unit_mean`)."""
         vmap = self.lmap.voxels
         cam = np.c_[stands, np.full(len(stands), self.config.camera_height)]
         vec = target[None, :] - cam
@@ -257,21 +267,19 @@ class ViewpointPlanner:
             r = rows[hit]
             strong = vmap.hits[r] >= self.config.block_hits
             own = np.isin(r, own_rows)
-            other = np.ones(len(r), bool)
+            # Within the object's radius of the target: what lies at or below the
+            # target's voxel is what it stands on (the table under a pair of scissors,
+            # whose top a ray grazing down to them crosses); above it, what looks like
+            # the object is a part of it. Anything else there covers it.
             near = in_margin[hit]
-            # Of what lies within that radius, only what is above the target's voxel
-            # may cover it: the table under a pair of scissors is no obstacle, though a
-            # ray grazing down to them crosses its top beside them.
-            above = ijk[hit][:, 2] > int(np.floor(target[2] / vmap.voxel_size))
-            hit_near = near & ~above
-            near = near & above
-            if near.any() and len(own_rows):
-                mean = vmap.features[own_rows].astype(np.float32).mean(axis=0)
-                mean /= max(float(np.linalg.norm(mean)), 1e-9)
-                rn = r[near]
-                cos = (vmap.features[rn].astype(np.float32) @ mean) * vmap.inv_norm[rn]
-                other[near] = cos < self.config.alike_cosine
-            hit[np.flatnonzero(hit)] = strong & ~own & other & ~hit_near
+            below = ijk[hit][:, 2] <= int(np.floor(target[2] / vmap.voxel_size))
+            exempt = own | (near & below)
+            above = near & ~below
+            if above.any() and own_mean is not None:
+                ra = r[above]
+                cos = (vmap.features[ra].astype(np.float32) @ own_mean) * vmap.inv_norm[ra]
+                exempt[above] |= cos >= self.config.alike_cosine
+            hit[np.flatnonzero(hit)] = strong & ~exempt
         blocked = np.zeros(valid.shape, bool)
         blocked[valid] = hit
         return np.asarray(~blocked.any(axis=1), dtype=bool)

@@ -201,8 +201,7 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
        are spatially coherent, repeatedly.
     3. With ``occupied`` (does the map hold a voxel at these points?): parts of one
        kind stacked with empty map between them, or a thin part touching another,
-       are joined
-       (:func:`_join_parts`).
+       are joined (:func:`_join_parts`).
     """
     if len(points) == 0:
         return []
@@ -264,13 +263,6 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
     if features is not None:
         means = np.stack([np.asarray(features[g], np.float32).mean(axis=0) for g in groups])
         unit = means / np.maximum(np.linalg.norm(means, axis=1, keepdims=True), 1e-9)
-    parent = list(range(len(groups)))
-
-    def root(i: int) -> int:
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
 
     mid = [np.median(pts[g, :2], axis=0) for g in groups]
     box = [(pts[g, :2].min(axis=0) - voxel / 2, pts[g, :2].max(axis=0) + voxel / 2)
@@ -296,18 +288,13 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
     def touching(i: int, j: int) -> bool:
         return (thin[i] or thin[j]) and trees[i].count_neighbors(trees[j], eps) > 0
 
-    for i in range(len(groups)):
-        for j in range(len(groups)):
-            if i == j or root(i) == root(j):
-                continue
-            if unit is not None and float(unit[i] @ unit[j]) < split_cosine:
-                continue
-            if stacked(i, j) or (i < j and touching(i, j)):
-                parent[root(j)] = root(i)
-    joined: dict[int, list[NDArray[np.intp]]] = {}
-    for i, g in enumerate(groups):
-        joined.setdefault(root(i), []).append(g)
-    return [np.concatenate(parts) if len(parts) > 1 else parts[0] for parts in joined.values()]
+    alike = [(i, j) for i in range(len(groups)) for j in range(len(groups)) if i != j
+             and (unit is None or float(unit[i] @ unit[j]) >= split_cosine)]
+    pairs = np.array([(i, j) for i, j in alike if stacked(i, j) or (i < j and touching(i, j))],
+                     np.intp).reshape(-1, 2)
+    lab = _label_pairs(pairs, len(groups))
+    return [np.concatenate([g for g, k in zip(groups, lab, strict=True) if k == c])
+            for c in dict.fromkeys(lab.tolist())]
 
 
 def _absorb_fragments(groups: list[NDArray[np.intp]], pts: NDArray[np.float64]
@@ -374,13 +361,17 @@ def _split_by_features(idx: NDArray[np.intp], pts: NDArray[np.float64],
 
 def _components(pts: NDArray[np.float64], eps: float) -> NDArray[np.intp]:
     """Connected-component label of each point, neighbours within ``eps``."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
     from scipy.spatial import cKDTree
 
-    pairs = cKDTree(pts).query_pairs(eps, output_type="ndarray")
-    adj = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])),
-                     shape=(len(pts), len(pts)))
+    return _label_pairs(cKDTree(pts).query_pairs(eps, output_type="ndarray"), len(pts))
+
+
+def _label_pairs(pairs: NDArray[np.intp], n: int) -> NDArray[np.intp]:
+    """Connected-component label of each of ``n`` nodes joined by ``pairs`` (k, 2)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    adj = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
     _, lab = connected_components(adj, directed=False)
     return np.asarray(lab, np.intp)
 
