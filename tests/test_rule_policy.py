@@ -287,6 +287,23 @@ def test_a_covering_the_robot_has_seen_is_looked_under_first() -> None:
     assert first_cover_query(p, observe(crate)) == "crate"
 
 
+def test_a_covering_in_view_is_asked_after_two_fruitless_rounds_not_after_all() -> None:
+    """Nothing of the kind after two frontiers, and the map shows a cover that way: ask
+    for the cover before driving to the remaining frontiers (it may hide the target)."""
+    fronts = [region(f"frontier_{i}", (4.0 * i, 6.0), beyond=("sofa", "cover") if i == 1
+                     else ("desk",), unexplored_m=10.0, distance_m=4.0 * i) for i in range(1, 5)]
+    p = RulePolicy()
+    empty = ActionOutcome('query("barrel")', "query", False, summary="nothing found")
+    acts = [run(p, observe(fronts, last=empty)) for _ in range(8)]
+    drives = [a for a in acts if isinstance(a, Goto)]
+    asked = [a.concept for a in acts if isinstance(a, Query)]
+    first_cover = next(i for i, a in enumerate(acts)
+                       if isinstance(a, Query) and a.concept not in ("barrel", "drum"))
+    assert acts[first_cover] == Query(concept="cover")  # the one in view, not "tarp"
+    assert sum(isinstance(a, Goto) for a in acts[:first_cover]) == 2, acts
+    assert len(drives) < len(fronts) and "tarp" not in asked[:first_cover + 1]
+
+
 def test_a_purpose_asks_each_kind_once_before_exploring() -> None:
     """For a purpose any ranked kind may do: each is asked once (a query costs one
     action, a frontier two); with step-by-step instructions only what they name."""
@@ -310,9 +327,7 @@ def test_lifts_an_occluder_then_looks_under_it() -> None:
                read=(("a green canvas tarp draped over something", False),), covers=shape)
     water = obj("barrel_1", (0.6, 9.3), status="inspected", read=((WATER, False),))
     a = run(p, observe(water, tarp, at="near_barrel_1", last=inspected("barrel_1")))
-    assert a == Goto(region="near_barrel_2")
-    a = run(p, observe(water, tarp, at="near_barrel_2"))
-    assert a == Grasp(object="barrel_2")
+    assert a == Grasp(object="barrel_2")  # within reach of where it stands: no drive first
     held = obj("barrel_2", (1.6, 9.3), status="held", label="green canvas tarp", covers=shape)
     drop = region("drop_1", (1.6, 8.0), role="drop_spot")
     a = run(p, observe(water, held, drop, at="near_barrel_2", holding="barrel_2",
@@ -328,6 +343,24 @@ def test_lifts_an_occluder_then_looks_under_it() -> None:
     assert a == Goto(region="near_barrel_3")
     a = run(p, observe(water, placed, drop, under, at="near_barrel_3"))
     assert isinstance(a, Inspect) and a.object == "barrel_3"
+
+
+def test_a_grasp_out_of_reach_or_that_failed_from_aside_drives_to_the_viewpoint() -> None:
+    shape = "a cylindrical shape about 1 m tall"
+    far = obj("barrel_2", (6.6, 9.3), status="inspected", label="green canvas tarp",
+              read=(("a green canvas tarp draped over something", False),), covers=shape)
+    water = obj("barrel_1", (0.6, 9.3), status="inspected", read=((WATER, False),))
+    a = run(RulePolicy(), observe(water, far, at="near_barrel_1", last=inspected("barrel_1")))
+    assert a == Goto(region="near_barrel_2")
+    near = obj("barrel_2", (1.6, 9.3), status="inspected", label="green canvas tarp",
+               read=(("a green canvas tarp draped over something", False),), covers=shape)
+    p = RulePolicy()
+    assert run(p, observe(water, near, at="near_barrel_1",
+                          last=inspected("barrel_1"))) == Grasp(object="barrel_2")
+    failed = ActionOutcome("grasp(barrel_2)", "grasp", False, target="barrel_2",
+                           summary="grasp failed: could not reach it")
+    a = run(p, observe(water, near, at="near_barrel_1", last=failed))
+    assert a == Goto(region="near_barrel_2")  # from its own viewpoint instead
 
 
 def test_weak_and_seen_objects_are_used_when_no_candidate_is_left() -> None:

@@ -128,8 +128,9 @@ class RulePolicy:
     name = "rule"
 
     def __init__(self, explore_rounds: int = 5, occluder_queries: int = 3,
-                 instructions: list[str] | None = None) -> None:
+                 instructions: list[str] | None = None, covers_after: int = 2) -> None:
         self.explore_rounds = explore_rounds
+        self.covers_after = covers_after  # fruitless rounds before covers in view are asked
         self.occluder_queries = occluder_queries  # covers worth a query, likeliest first
         self.instructions = instructions  # the Oracle's step-by-step instructions
         self.reset("")
@@ -154,6 +155,8 @@ class RulePolicy:
         self.map_covers: list[str] = []  # likely coverings the map shows beyond frontiers
         self.failed: set[str] = set()  # actions that failed or were rejected: not repeated
         self.retried: set[str] = set()  # drives tried again after their goal was moved
+        self.from_aside: set[str] = set()  # grasps / places tried from close by, off the viewpoint
+        self.aside_failed: set[str] = set()  # ... that failed there: from the viewpoint next
         self.tour: tuple[TourLeg, ...] = ()
         self.note = ""
 
@@ -164,7 +167,8 @@ class RulePolicy:
         # The last call first: with one action left, answering beats any other step.
         return [self._last_call, self._put_aside, self._deliver, self._take_chosen,
                 self._lift, self._inspect_open, self._requery, self._query_primary,
-                self._query_named_cover, self._inspect_weak, self._explore, self._settle,
+                self._query_named_cover, self._inspect_weak, self._query_covers_in_view,
+                self._explore, self._settle,
                 self._query_occluders, self._query_secondary, self._give_up]
 
     def step(self, observation: Observation, hypothesis: Hypothesis, task: str) -> PolicyStep:
@@ -198,9 +202,15 @@ class RulePolicy:
         if last is not None and (last.rejected or (not last.ok and last.kind != "query")) \
                 and not self._moved_on(obs, last):
             # not a query that found nothing: once the map has grown it may find something
-            self.failed.add(last.action)
+            if last.action in self.from_aside:
+                # tried from where the robot stood, not from the viewpoint: try it there
+                self.from_aside.discard(last.action)
+                self.aside_failed.add(last.action)
+            else:
+                self.failed.add(last.action)
+                if last.kind == "grasp" and last.target == self.lifting:
+                    self.lifted.add(last.target)  # it will not come up: leave it
             if last.kind == "grasp" and last.target == self.lifting:
-                self.lifted.add(last.target)  # it will not come up: leave it
                 self.lifting = None
         if (last is not None and last.ok and last.kind == "place" and self.lifting is not None
                 and obs.holding is None):  # the outcome's target may be the place, not it
@@ -401,6 +411,14 @@ class RulePolicy:
         to that viewpoint (None if there is none and the robot is far)."""
         vp = self._viewpoint(obs, n)
         if self._at(obs, vp):
+            self.from_aside.discard(str(action))
+            return action
+        # Taking or putting down needs no line of sight, only reach: from close by the
+        # behaviour steps up to it itself (a drive first would be an action spent).
+        # Once that failed, the viewpoint is the way.
+        if isinstance(action, Grasp | Place) and obs.distance(n) <= _CLOSE \
+                and str(action) not in self.aside_failed:
+            self.from_aside.add(str(action))
             return action
         if obs.distance(n) <= _CLOSE and (vp is None or f"goto({vp.name})" in self.failed):
             return action
@@ -631,6 +649,18 @@ class RulePolicy:
         pool = list(dict.fromkeys([*self.seen_covers, *self.map_covers,
                                    *self.reading.occluders[: self.occluder_queries]]))
         return self._query_next(pool, "the target may be hidden: look for a {c} over it")
+
+    def _query_covers_in_view(self, obs: Observation) -> tuple[Action, str] | None:
+        """A few rounds of exploring found nothing of the kind, while coverings are in
+        view (the VLM named one, or the map shows one that way): the target may be
+        under one of those, and asking costs one action where the remaining frontiers
+        cost two each. Coverings nobody saw wait until the place is explored."""
+        assert self.reading is not None
+        if self.reading.functional or self.verdicts or self.explored < self.covers_after:
+            return None
+        pool = list(dict.fromkeys([*self.seen_covers, *self.map_covers]))
+        return self._query_next(pool, "nothing found yet, and a {c} is in view: "
+                                      "the target may be under it")
 
     def _query_secondary(self, obs: Observation) -> tuple[Action, str] | None:
         assert self.reading is not None
