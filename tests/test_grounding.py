@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,6 +20,8 @@ from clue.mapping.language_map import LanguageMap
 from clue.mapping.voxel_map import VoxelMap
 from clue.types import Frame, Intrinsics
 from clue.vlm.base import Inspection, SeenObject
+
+DATA = Path(__file__).parent / "data"
 
 D = 12
 WORDS = {"bag": 0, "object": 1, "ground": 2, "wall": 3, "floor": 4, "duffel bag": 5,
@@ -311,3 +314,20 @@ def test_two_things_reported_side_by_side_are_two_nodes() -> None:
                         SeenObject("box", "a taped-shut box", k.cx + 20, k.cy)], "text")
     seen = b.apply_inspection(box.name, f, reply, step=2)
     assert len({s.node for s in seen}) == 2 and len(graph.objects()) == 3
+
+
+def test_the_grounding_bench_tells_a_word_that_misses_the_look_from_a_miss(
+        tmp_path: Path) -> None:
+    """On a small room: everything seen closely is found by its category, except an
+    object whose category word shares nothing with its appearance; that one is reported
+    as a near miss found again by its appearance (it is in the map)."""
+    from clue.bench.grounding import evaluate_grounding
+
+    text = (DATA / "tiny.yaml").read_text()
+    assert text.count("category: table\n") == 1
+    path = tmp_path / "tiny_renamed.yaml"  # nothing a camera-level encoder sees on a table:
+    path.write_text(text.replace("category: table\n", "category: tax return\n"))
+    out = evaluate_grounding(str(path))
+    assert out["missed_near"] == ["table_1"], out["missed_near"]
+    assert out["missed_near_by_look"] == ["table_1"]
+    assert out["purity"] is not None and out["viewpoint_ok"] == 1.0

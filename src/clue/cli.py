@@ -218,6 +218,11 @@ def bench_grounding(
     for name, r in results.items():
         t.add_row(name, *(str(r[k]) for k in keys), ", ".join(map(str, r["missed"]))[:60])
     console.print(t)
+    for name, r in results.items():
+        if r["missed_near"]:
+            look = set(r["missed_near_by_look"])
+            console.print(f"{name}: missed near the camera: " + ", ".join(
+                f"{o} (found by its appearance)" if o in look else o for o in r["missed_near"]))
 
 
 @bench_app.command("faults")

@@ -18,6 +18,11 @@ the grader, may read it):
 * ``focus_ok``: inspections from those viewpoints whose marked object (the simulated
   VLM's reply) is the candidate's object.
 
+``missed_near_by_look`` tells the two kinds of near miss apart: each object missed by
+its category is queried again by its own appearance text ("grey metal post with a small
+screen" for a "pay station"); those found so are in the map, and only their category
+word does not match how they look (the simulated encoder embeds appearance).
+
 ``--env FILE`` runs any scene file, so the figures can be taken on scenes nobody tuned to.
 """
 
@@ -152,6 +157,7 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
     scene = world.scene
     boxes = _object_boxes(world, scene)
     cats = {o.name: o.category for o in scene.objects}
+    looks = {o.name: o.appearance for o in scene.objects}
     covered = {o.name for o in scene.objects if world.truth.covered_by(o.name) is not None}
     small = {o.name for o in scene.objects if _largest_extent(world, o.name) < SMALL_M}
     true_grid = world.occupancy()
@@ -222,11 +228,23 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
         "candidates": n_cand,
         "missed": sorted(o for o in visible if o not in found),
         "missed_near": sorted(o for o in near_objs if o not in found),
+        "missed_near_by_look": [o for o in sorted(near_objs) if o not in found
+                                and _found_by(lmap, looks[o], boxes[o][0], start, cfg,
+                                              match_radius)],
         "bad_views": bad_views[:10],
         "twin_objects": {o: n for o, n in per_object.items() if n > 1},
         "confusions": dict(confusions.most_common(8)),
         "candidate_points": points,
     }
+
+
+def _found_by(lmap: LanguageMap, concept: str, footprint: shapely.Geometry,
+              start: np.ndarray, cfg: GroundingConfig, match_radius: float) -> bool:
+    """Whether a query for ``concept`` gives a candidate within ``match_radius`` of
+    ``footprint``."""
+    res = ground(lmap, concept, start, cfg)
+    return any(footprint.distance(shapely.Point(c.focus_xy)) <= match_radius
+               for c in res.candidates)
 
 
 def _check_view(world: SimWorld, cand: Candidate, targets: list[str], grid: Any,
