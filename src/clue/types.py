@@ -78,19 +78,22 @@ class Frame:
         Returns the (n, 3) points and the flat pixel indices they came from, so that
         per-pixel data (features, instance ids) can be gathered alongside.
         """
-        h, w = self.depth.shape
-        vs, us = np.mgrid[0:h:stride, 0:w:stride]
-        d = self.depth[vs, us]
-        ok = d > 0
-        us, vs, d = us[ok], vs[ok], d[ok]
+        w = self.depth.shape[1]
+        sub = self.depth[::stride, ::stride]
+        ok = sub > 0
+        vs, us = np.nonzero(ok)  # row-major, as the pixels are numbered
+        vs, us, d = vs * stride, us * stride, sub[ok]
         k = self.intrinsics
         x = (us - k.cx) / k.fx * d
         y = (vs - k.cy) / k.fy * d
-        pts_cam = np.stack([x, y, d], axis=1)
-        rot = self.cam_to_world[:3, :3]
-        trans = self.cam_to_world[:3, 3]
-        pts = pts_cam @ rot.T + trans
-        return pts.astype(np.float32), (vs * w + us).astype(np.intp)
+        # The rotation as three scaled sums per axis, not a (n, 3) @ (3, 3) matmul:
+        # BLAS takes ~3x as long on so thin a product (and wakes its threads for it).
+        rot = self.cam_to_world[:3, :3].astype(np.float64)
+        trans = self.cam_to_world[:3, 3].astype(np.float64)
+        pts = np.empty((len(d), 3), np.float32)
+        for i in range(3):
+            pts[:, i] = rot[i, 0] * x + rot[i, 1] * y + rot[i, 2] * d + trans[i]
+        return pts, (vs * w + us).astype(np.intp)
 
 
 @dataclass

@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from clue.mapping.kernels import mark_ray_cells
 from clue.planning.grid import FREE, OCCUPIED, UNKNOWN, Grid2D
 from clue.types import Frame
 
@@ -48,20 +49,20 @@ class OccupancyMap:
         obstacle = ~floor & (z < self.robot_height)
         self._ensure(np.vstack([pts[:, :2], cam[None, :2]]), margin=self.robot_radius + 1.0)
 
-        free_xy = self._ray_free_samples(cam, pts, obstacle)
         shape = self.free_votes.shape
         free = np.zeros(shape[0] * shape[1], bool)
         occ = np.zeros_like(free)
-        free[self._flat(np.vstack([free_xy, pts[floor, :2], self._footprint(cam[:2])]))] = True
+        self._mark_ray_free(free, cam, pts, obstacle)
+        free[self._flat(np.vstack([pts[floor, :2], self._footprint(cam[:2])]))] = True
         occ[self._flat(pts[obstacle, :2])] = True
         free &= ~occ  # an obstacle seen in this frame outweighs rays grazing its cell
         self.free_votes += free.reshape(shape)
         self.occ_votes += occ.reshape(shape)
 
-    def _ray_free_samples(self, cam: NDArray[np.float64], pts: NDArray[np.float64],
-                          obstacle: NDArray[np.bool_]) -> NDArray[np.float64]:
-        """XY of samples along every ray, at 0.7-cell spacing, below robot height and
-        short of an obstacle's own cell."""
+    def _mark_ray_free(self, free: NDArray[np.bool_], cam: NDArray[np.float64],
+                       pts: NDArray[np.float64], obstacle: NDArray[np.bool_]) -> None:
+        """Mark in ``free`` (the flat grid) the cells of samples along every ray, at
+        0.7-cell spacing, below robot height and short of an obstacle's own cell."""
         delta = pts - cam
         length = np.hypot(delta[:, 0], delta[:, 1])
         step = self.resolution * 0.7  # dense enough that a ray skips no cell it crosses
@@ -74,16 +75,10 @@ class OccupancyMap:
         t_end = np.where(obstacle, np.maximum(t_end - self.resolution / np.maximum(length, 1e-9),
                                               0.0), t_end)
         n = np.ceil(length * t_end / step).astype(np.intp)
-        total = int(n.sum())
-        if total == 0:
-            return np.zeros((0, 2))
-        ray = np.repeat(np.arange(len(pts)), n)
-        first = np.cumsum(n) - n
-        k = np.arange(total) - np.repeat(first, n)
-        t = (k / np.repeat(np.maximum(n, 1), n)) * np.repeat(t_end, n)
         # Only where the ray runs close to the floor does it show the whole column free.
-        low = cam[2] + t * delta[ray, 2] <= self.floor_max + self.free_band
-        return cam[None, :2] + t[low, None] * delta[ray[low], :2]
+        # The samples are many (~40 per ray): marked where they are made, not gathered.
+        mark_ray_cells(free, cam, delta, n, t_end, self.floor_max + self.free_band,
+                       self.origin, self.resolution, self.free_votes.shape)
 
     def _footprint(self, xy: NDArray[np.float64]) -> NDArray[np.float64]:
         r = self.robot_radius

@@ -2,9 +2,10 @@
 concepts, threshold, DBSCAN.
 
 The confidence pass is the hot loop of grounding (every voxel, every query), so it
-reads the float16 features once, a cache-sized block at a time converted to float32 for
-a float32 matmul (torch's CPU half-precision matmul is ~3x slower than conversion plus
-matmul, and rounds its output to float16), scaled by the map's cached inverse norms.
+reads the float16 features once, through a compiled kernel that converts them to float32
+in registers on their way into the dot products (:mod:`clue.mapping.kernels`; torch's
+CPU half-precision matmul is slower than conversion plus matmul, and a float32 copy of
+the map costs as much time as the products), scaled by the map's cached inverse norms.
 """
 
 from __future__ import annotations
@@ -20,7 +21,6 @@ from numpy.typing import NDArray
 from clue.mapping.encoders.base import DEFAULT_BACKGROUND, QuerySettings
 from clue.mapping.voxel_map import VoxelMap, one_torch_thread
 
-_BLOCK = 256  # voxels converted to float32 at once: the block stays in L2 for the matmul
 _SLAB = 1 << 15  # voxels whose products are finished together (a worker's unit of work)
 
 
@@ -102,33 +102,30 @@ def _blockwise(features: NDArray[np.float16], q: NDArray[np.float32],
     """Call ``finish(z, i, j)`` on consecutive slabs of voxels ``i..j-1``, where ``z``
     holds the ``(k, j - i)`` float32 dot products of their features with the rows of ``q``.
 
-    A buffer reused across blocks takes the float32 conversion (a fresh one per block
-    costs page faults; one for the whole map, twice the map's memory). The slabs are
-    shared out to as many Python threads as torch would use, each running torch on one
-    thread: torch's own threads meet at a barrier after every op, and over thousands of
-    small ops that costs more than it saves, far more when another process holds a core.
+    The products come from :func:`~clue.mapping.kernels.half_dots`, which converts the
+    float16 features in registers (the map is read once, no float32 copy is written).
+    The slabs are shared out to as many Python threads as torch would use (the kernel
+    releases the GIL), each running ``finish`` on one torch thread: torch's own threads
+    meet at a barrier after every op, and over many small ops that costs more than it
+    saves, far more when another process holds a core.
     """
-    f = torch.from_numpy(np.ascontiguousarray(features))
-    qt = torch.from_numpy(np.ascontiguousarray(q, np.float32))
-    n, d = f.shape
+    from clue.mapping.kernels import ROWS, half_dots  # numba loads on the first query
+
+    f = np.ascontiguousarray(features)
+    k, d = q.shape
+    # The kernel takes rows four at a time: zero rows pad q, their products are dropped.
+    qp = np.zeros((-(-k // ROWS) * ROWS, d), np.float32)
+    qp[:k] = q
+    n = len(f)
     slabs = [(i, min(i + _SLAB, n)) for i in range(0, n, _SLAB)]
 
     def work(part: list[tuple[int, int]]) -> None:
-        buf = torch.empty((_BLOCK, d), dtype=torch.float32)
-        buf_t = buf.T  # made once: a view per block costs a quarter of the loop
-        z = torch.empty((len(qt), _SLAB), dtype=torch.float32)
+        z = np.empty((len(qp), _SLAB), np.float32)  # stays in L2 for finish
+        zt = torch.from_numpy(z)
         with torch.inference_mode():  # thread-local: set in each worker
             for i, j in part:
-                zs = z[:, : j - i]
-                for src, dst in zip(f[i:j].split(_BLOCK), zs.split(_BLOCK, dim=1), strict=True):
-                    if len(src) == _BLOCK:
-                        buf.copy_(src)
-                        torch.mm(qt, buf_t, out=dst)
-                    else:
-                        b = buf[: len(src)]
-                        b.copy_(src)
-                        torch.mm(qt, b.T, out=dst)
-                finish(zs, i, j)
+                half_dots(f, qp, z, i, j)
+                finish(zt[:k, : j - i], i, j)
 
     workers = min(torch.get_num_threads(), len(slabs))
     with one_torch_thread():

@@ -6,9 +6,9 @@ and the features' cached inverse norms, so a query is a single matmul with no
 per-voxel normalisation. A sorted array of packed coordinate keys is the hash from
 voxel to row. Fusion is vectorised: a frame's features arrive as a small table plus a
 per-pixel row index (:class:`~clue.mapping.encoders.base.FeatureImage`); round points to
-voxels, one ``unique`` over (voxel, feature row) pairs, and a sparse (voxel x row) count
-matrix times the table gives every voxel's sum; the stored mean is then updated
-hit-weighted.
+voxels, one ``unique`` over (voxel, feature row) pairs gives every voxel's (row, pixel
+count) list; a compiled pass per voxel sums those rows of the table and updates the
+stored mean hit-weighted (:func:`~clue.mapping.kernels.fuse_rows`).
 """
 
 from __future__ import annotations
@@ -20,9 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 from numpy.typing import NDArray
-from scipy import sparse
 
 from clue.mapping.encoders.base import FeatureImage
+from clue.mapping.kernels import fuse_rows
 from clue.types import Frame
 
 _BITS = 21  # per axis: +-2^20 voxels (+-104 km at 0.1 m)
@@ -37,6 +37,17 @@ def pack_keys(ijk: NDArray[np.int64]) -> NDArray[np.int64]:
     if u.size and (u.min() < 0 or u.max() > _MASK):
         raise ValueError("voxel index out of the map's range (+-2^20 voxels per axis)")
     return (u[:, 0] << (2 * _BITS)) | (u[:, 1] << _BITS) | u[:, 2]
+
+
+@dataclass(frozen=True)
+class _Pixels:
+    """A frame's pixels per touched voxel, in CSR form: voxel ``u`` holds ``counts[k]``
+    pixels of feature ``table[cols[k]]`` for ``k`` in ``indptr[u]..indptr[u+1]``."""
+
+    indptr: NDArray[np.intp]
+    cols: NDArray[np.intp]
+    counts: NDArray[np.float32]
+    table: NDArray[np.float32]
 
 
 @dataclass(frozen=True)
@@ -157,21 +168,22 @@ class VoxelMap:
                                 return_counts=True)
         vox = pair // n_feat
         starts = np.flatnonzero(np.r_[True, vox[1:] != vox[:-1]])
-        counts = sparse.csr_matrix((count.astype(np.float32), pair - vox * n_feat,
-                                    np.r_[starts, len(pair)]), shape=(len(starts), n_feat))
-        # One sparse matmul sums every voxel's pixel features.
-        sums = np.asarray(counts @ feats.table.astype(np.float32, copy=False))
+        # Each voxel's pixels in CSR form: (voxel x feature row) pixel counts.
+        indptr = np.r_[starts, len(pair)].astype(np.intp)
+        cols = (pair - vox * n_feat).astype(np.intp)
         n_hit = np.add.reduceat(count, starts).astype(np.float32)
         uloc = vox[starts]
         yz = ext[1] * ext[2]
         uijk = np.stack([uloc // yz, (uloc % yz) // ext[2], uloc % ext[2]], axis=1) + lo
         ukeys = pack_keys(uijk)  # sorted: the local order is the packed keys' order
-        return self._accumulate(ukeys, sums, n_hit)
+        pixels = _Pixels(indptr, cols, count.astype(np.float32),
+                         np.ascontiguousarray(feats.table, np.float32))
+        return self._accumulate(ukeys, pixels, n_hit)
 
-    def _accumulate(self, ukeys: NDArray[np.int64], sums: NDArray[np.float32],
+    def _accumulate(self, ukeys: NDArray[np.int64], pixels: _Pixels,
                     n_hit: NDArray[np.float32]) -> FusionStats:
         """Weighted running mean for known voxels, new rows for unseen ones
-        (``ukeys`` sorted and unique)."""
+        (``ukeys`` sorted and unique, ``pixels`` theirs in the same order)."""
         pos = np.searchsorted(self._skeys, ukeys)
         found = pos < self._n
         found[found] = self._skeys[pos[found]] == ukeys[found]
@@ -188,30 +200,21 @@ class VoxelMap:
             self._feats[self._n:self._n + n_new] = 0
             self._hits[self._n:self._n + n_new] = 0  # a zero weight: the mean is the new sum
             self._n += n_new
-        # The running mean in torch (its float16 <-> float32 casts are ~10x numpy's), a
-        # block of rows at a time through two reused buffers: whole-frame temporaries
-        # (megabytes, fresh each frame) cost more in page faults and cache misses than
-        # the arithmetic.
-        feats = torch.from_numpy(self._feats)  # shares memory with the array
-        idx = torch.from_numpy(rows)
-        old_h = torch.from_numpy(self._hits[rows])
-        new_h = old_h + torch.from_numpy(n_hit)
-        old_w, new_w, sums_t = old_h[:, None], new_h[:, None], torch.from_numpy(sums)
+        old_h = self._hits[rows]
+        new_h = old_h + n_hit
+        # The pixel sums and the running mean in one compiled pass per voxel, a block of
+        # rows at a time: the block's new features (as float32) stay in L2 for the norms.
         norm = torch.empty(len(rows), dtype=torch.float32)
-        buf32 = torch.empty((min(_ROWS, len(rows)), self.dim), dtype=torch.float32)
-        buf16 = torch.empty(buf32.shape, dtype=torch.float16)
+        buf = np.empty((min(_ROWS, len(rows)), self.dim), np.float32)
+        buf_t = torch.from_numpy(buf)
         with torch.inference_mode(), one_torch_thread():
             for a in range(0, len(rows), _ROWS):
                 b = min(a + _ROWS, len(rows))
-                r, mean, half = idx[a:b], buf32[: b - a], buf16[: b - a]
-                torch.index_select(feats, 0, r, out=half)
-                mean.copy_(half)
-                mean.mul_(old_w[a:b]).add_(sums_t[a:b]).div_(new_w[a:b])
-                half.copy_(mean)
-                self._feats[rows[a:b]] = half.numpy()  # ~5x torch's index_copy_
-                _norm_into(half, mean, norm[a:b])
+                fuse_rows(self._feats, rows, old_h, new_h, pixels.indptr, pixels.cols,
+                          pixels.counts, pixels.table, buf, a, b)
+                _norm_of(buf_t[: b - a], norm[a:b])
             self._inv_norm[rows] = _inverse(norm)
-        self._hits[rows] = new_h.numpy()
+        self._hits[rows] = new_h
         return FusionStats(int(n_hit.sum()), len(ukeys), n_new)
 
     def _reserve(self, n: int) -> None:
@@ -282,12 +285,11 @@ def one_torch_thread() -> Iterator[None]:
         torch.set_num_threads(n)
 
 
-def _norm_into(half: torch.Tensor, buf: torch.Tensor, out: torch.Tensor) -> None:
-    """Norms of a block of stored (float16) features into ``out``, through ``buf``
-    (float32, as many rows). One function for fusion and loading, so a loaded map
-    scores exactly like the one saved."""
-    buf.copy_(half)
-    torch.linalg.vector_norm(buf, dim=1, out=out)
+def _norm_of(feats32: torch.Tensor, out: torch.Tensor) -> None:
+    """Norms of a block of stored features (their float16 values as float32) into
+    ``out``. One function for fusion and loading, so a loaded map scores exactly like
+    the one saved."""
+    torch.linalg.vector_norm(feats32, dim=1, out=out)
 
 
 def _inverse(norm: torch.Tensor) -> NDArray[np.float32]:
@@ -302,5 +304,7 @@ def _inv_norm(feats: NDArray[np.float16]) -> NDArray[np.float32]:
     buf = torch.empty((_ROWS, f.shape[1]), dtype=torch.float32)
     with torch.inference_mode(), one_torch_thread():
         for src, dst in zip(f.split(_ROWS), norm.split(_ROWS), strict=True):
-            _norm_into(src, buf[: len(src)], dst)
+            b = buf[: len(src)]
+            b.copy_(src)
+            _norm_of(b, dst)
         return _inverse(norm)

@@ -1,0 +1,215 @@
+"""Compiled kernels of the map: its query and its running mean, over float16 features.
+
+The query reads every voxel's float16 feature once per query. Converting them to
+float32 first (what torch and numpy offer) writes and re-reads a float32 copy, which
+costs as much as the matmul itself; torch's float16 matmul is slower still on CPUs
+without native half arithmetic. This kernel converts in registers (``fpext`` from half,
+one ``vcvtph2ps`` per 8 values with F16C, exact for every half including subnormals)
+straight into the multiply-adds, so the map is streamed from memory once and nothing is
+written back but the dot products.
+
+Fusion updates a few thousand voxels per frame. Summing their pixels' features,
+updating the running mean and rounding it back to float16 took eight array passes in
+torch and scipy; :func:`fuse_rows` does it in one pass per voxel, with the same float32
+operations in the same order (no fast-math: the stored features are bit for bit those
+of the passes it replaces). The occupancy grid's free-space votes walk every ray in
+samples; :func:`mark_ray_cells` marks the cells of those samples without materialising
+them (the same float64 arithmetic as the numpy it replaces, sample by sample).
+
+Compiled by numba on first use; ``cache=True`` keeps the machine code beside this file
+(or in numba's per-user cache when the install is read-only), so later processes load
+it instead of compiling.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from llvmlite import ir
+from numba import njit, types
+from numba.core import cgutils
+from numba.extending import intrinsic
+from numpy.typing import NDArray
+
+ROWS = 4  # rows of q taken together (4 rows x 2 voxels: 8 sums, 16 vector accumulators)
+
+# Reassociation lets LLVM vectorise the sums (lanes add up in another order: float32
+# rounding differs, nothing else); no nnan/ninf assumptions, so nan and inf propagate.
+_FAST = {"reassoc", "contract", "nsz"}
+
+
+def _half_to_float_typing(typingctx: Any, bits: Any) -> Any:
+    """The float16 whose bit pattern is ``bits`` (uint16), as float32 (exact)."""
+    sig = types.float32(types.uint16)
+
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        return builder.fpext(builder.bitcast(args[0], ir.HalfType()), ir.FloatType())
+
+    return sig, codegen
+
+
+_half_to_float: Any = intrinsic(_half_to_float_typing)  # Any: mypy cannot type the intrinsic
+
+
+def _float_to_half_typing(typingctx: Any, x: Any) -> Any:
+    """The bit pattern (uint16) of float32 ``x`` rounded to float16 (to nearest even)."""
+    sig = types.uint16(types.float32)
+
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        return builder.bitcast(builder.fptrunc(args[0], ir.HalfType()), ir.IntType(16))
+
+    return sig, codegen
+
+
+_float_to_half: Any = intrinsic(_float_to_half_typing)  # Any: mypy cannot type the intrinsic
+
+
+def _prefetch_typing(typingctx: Any, arr: Any, index: Any) -> Any:
+    """Ask for the cache line of flat element ``index`` of C-contiguous ``arr`` (a hint:
+    never faults, so it may point past the end)."""
+    sig = types.void(arr, index)
+
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        data = context.make_array(signature.args[0])(context, builder, args[0]).data
+        ptr = builder.bitcast(builder.gep(data, [args[1]]), ir.IntType(8).as_pointer())
+        i32 = ir.IntType(32)
+        fnty = ir.FunctionType(ir.VoidType(), [ptr.type, i32, i32, i32])
+        fn = cgutils.get_or_insert_function(builder.module, fnty, "llvm.prefetch.p0i8")
+        # read, keep in all cache levels, data cache
+        builder.call(fn, [ptr, ir.Constant(i32, 0), ir.Constant(i32, 3), ir.Constant(i32, 1)])
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+_prefetch: Any = intrinsic(_prefetch_typing)  # Any: mypy cannot type the intrinsic
+
+
+@njit(nogil=True, fastmath=_FAST, cache=True)
+def _pair_dots(f: Any, a: int, b: int, q: Any, g: int, out: Any, oa: int, ob: int) -> None:
+    """Rows ``g..g+3`` of ``q`` dotted with voxels ``a`` and ``b``, into ``out`` columns
+    ``oa`` and ``ob``. Two voxels at once: each q value loaded serves two products (four
+    voxels at once measured slower: more registers, no fewer conversions)."""
+    s0 = s1 = s2 = s3 = t0 = t1 = t2 = t3 = np.float32(0.0)
+    for c in range(f.shape[1]):
+        x = _half_to_float(f[a, c])
+        y = _half_to_float(f[b, c])
+        q0, q1, q2, q3 = q[g, c], q[g + 1, c], q[g + 2, c], q[g + 3, c]
+        s0 += x * q0
+        s1 += x * q1
+        s2 += x * q2
+        s3 += x * q3
+        t0 += y * q0
+        t1 += y * q1
+        t2 += y * q2
+        t3 += y * q3
+    # Written second first: an odd last voxel paired with itself gets its own sums.
+    out[g, ob], out[g + 1, ob], out[g + 2, ob], out[g + 3, ob] = t0, t1, t2, t3
+    out[g, oa], out[g + 1, oa], out[g + 2, oa], out[g + 3, oa] = s0, s1, s2, s3
+
+
+_AHEAD = 16  # voxels: the features are requested this far ahead of the multiply-adds
+
+
+@njit(nogil=True, fastmath=_FAST, cache=True)
+def _half_dots(f: Any, q: Any, out: Any, lo: int, hi: int) -> None:
+    d = f.shape[1]
+    for j in range(lo, hi, 2):
+        # The hardware prefetcher alone leaves the loop waiting on memory part of the
+        # time: the two voxels _AHEAD on are asked for now (one hint per 64-byte line).
+        for off in range(0, 2 * d, 32):
+            _prefetch(f, (j + _AHEAD) * d + off)
+        k = min(j + 1, hi - 1)  # an odd last voxel is paired with itself
+        for g in range(0, q.shape[0], ROWS):
+            _pair_dots(f, j, k, q, g, out, j - lo, k - lo)
+
+
+def half_dots(features: NDArray[np.float16], q: NDArray[np.float32], out: NDArray[np.float32],
+              lo: int, hi: int) -> None:
+    """``out[:, :hi - lo] = q @ features[lo:hi].T`` in float32, without the GIL.
+
+    ``features`` must be C-contiguous ``(n, d)`` float16; ``q`` C-contiguous ``(k, d)``
+    float32 with ``k`` a multiple of :data:`ROWS` (pad with zero rows); ``out`` at
+    least ``(k, hi - lo)``.
+    """
+    if q.shape[0] % ROWS or q.shape[1] != features.shape[1] or out.shape[0] < q.shape[0]:
+        raise ValueError("q must have a multiple of 4 rows of the features' width")
+    if not 0 <= lo <= hi <= len(features) or out.shape[1] < hi - lo:
+        raise ValueError("voxels lo..hi must lie in the map and fit in out")
+    if lo < hi:
+        _half_dots(features.view(np.uint16), q, out, lo, hi)
+
+
+@njit(nogil=True, cache=True)
+def _fuse_rows(f: Any, rows: Any, old_w: Any, new_w: Any, indptr: Any, cols: Any,
+               counts: Any, table: Any, out: Any, a: int, b: int) -> None:
+    for u in range(a, b):
+        r, o, n, acc = rows[u], old_w[u], new_w[u], out[u - a]
+        acc[:] = 0.0
+        for k in range(indptr[u], indptr[u + 1]):  # the pixel sum, as scipy's csr @ dense
+            w, t = counts[k], cols[k]
+            for c in range(acc.shape[0]):
+                acc[c] += w * table[t, c]
+        for c in range(acc.shape[0]):
+            m = _half_to_float(f[r, c]) * o  # mul, add, div: each rounded, as in torch
+            m = m + acc[c]
+            h = _float_to_half(m / n)
+            f[r, c] = h
+            acc[c] = _half_to_float(h)
+
+
+def fuse_rows(features: NDArray[np.float16], rows: NDArray[np.intp], old_w: NDArray[np.float32],
+              new_w: NDArray[np.float32], indptr: NDArray[np.intp], cols: NDArray[np.intp],
+              counts: NDArray[np.float32], table: NDArray[np.float32], out: NDArray[np.float32],
+              a: int, b: int) -> None:
+    """Running mean of voxels ``a..b-1`` of a frame, in place in ``features``.
+
+    Voxel ``u`` lives in row ``rows[u]``; its pixels are the CSR entries
+    ``indptr[u]..indptr[u+1]``: ``counts`` pixels with feature ``table[cols]``. Its
+    feature becomes ``(feature * old_w[u] + pixel sum) / new_w[u]`` rounded to float16,
+    and ``out[u - a]`` receives that float16 value as float32 (for its norm).
+    """
+    d = features.shape[1]
+    if table.shape[1] != d or out.shape[1] != d or out.shape[0] < b - a:
+        raise ValueError("features, table and out must be as wide, out b - a rows deep")
+    if not 0 <= a <= b <= len(rows) or len(indptr) <= b:
+        raise ValueError("voxels a..b must lie in rows and indptr")
+    if b == a:
+        return
+    # The kernel does not check its indices (numba does not by default): check them here.
+    r, k = rows[a:b], cols[indptr[a]:indptr[b]]
+    if (r.min() < 0 or r.max() >= len(features)
+            or (len(k) and (k.min() < 0 or k.max() >= len(table)))):
+        raise IndexError("a row or feature index lies outside features or table")
+    _fuse_rows(features.view(np.uint16), rows, old_w, new_w, indptr, cols, counts, table, out,
+               a, b)
+
+
+@njit(nogil=True, cache=True)
+def _mark_ray_cells(free: Any, cam: Any, delta: Any, n: Any, t_end: Any, z_max: float,
+                    origin: Any, inv: float, nx: int, ny: int) -> None:
+    for i in range(len(n)):
+        steps = max(n[i], 1)
+        for k in range(n[i]):
+            t = (k / steps) * t_end[i]
+            if cam[2] + t * delta[i, 2] <= z_max:
+                ix = int((cam[0] + t * delta[i, 0] - origin[0]) * inv)
+                iy = int((cam[1] + t * delta[i, 1] - origin[1]) * inv)
+                if not (0 <= ix < nx and 0 <= iy < ny):
+                    raise IndexError("a ray sample lies outside the grid")
+                free[iy * nx + ix] = True
+
+
+def mark_ray_cells(free: NDArray[np.bool_], cam: NDArray[np.float64],
+                   delta: NDArray[np.float64], n: NDArray[np.intp], t_end: NDArray[np.float64],
+                   z_max: float, origin: NDArray[np.float64], resolution: float,
+                   shape: tuple[int, int]) -> None:
+    """Mark in ``free`` (a flat ``shape`` grid of cells ``resolution`` wide from
+    ``origin``) the cell of each of ray ``i``'s samples ``cam + t * delta[i]``,
+    ``t = k / n[i] * t_end[i]`` for ``k < n[i]``, that lie at most ``z_max`` high."""
+    if free.shape != (shape[0] * shape[1],) or delta.shape != (len(n), 3) or len(t_end) != len(n):
+        raise ValueError("free must be the flat grid, delta (n, 3), t_end (n,)")
+    _mark_ray_cells(free, np.asarray(cam, np.float64), np.ascontiguousarray(delta, np.float64),
+                    np.asarray(n, np.intp), np.asarray(t_end, np.float64), float(z_max),
+                    np.asarray(origin, np.float64), 1.0 / resolution, shape[1], shape[0])

@@ -1,0 +1,102 @@
+"""The map's compiled kernels against the numpy / torch / scipy passes they replace."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from scipy import sparse
+
+from clue.mapping.kernels import fuse_rows, half_dots, mark_ray_cells
+
+
+@pytest.mark.parametrize(("n", "k"), [(1, 4), (2, 4), (7, 4), (1001, 4), (33, 8)])
+def test_half_dots_equal_float32_products(n: int, k: int) -> None:
+    rng = np.random.default_rng(n)
+    f = rng.standard_normal((n, 48)).astype(np.float16)
+    q = rng.standard_normal((k, 48)).astype(np.float32)
+    out = np.full((k, n + 3), -7.0, np.float32)
+    half_dots(f, q, out, 0, n)
+    ref = q.astype(np.float64) @ f.astype(np.float64).T
+    assert np.abs(out[:, :n] - ref).max() < 1e-5 * np.abs(ref).max()
+    assert (out[:, n:] == -7.0).all()  # nothing written past the voxels asked for
+    if n > 2:  # a slab in the middle lands at column 0
+        part = np.zeros((k, n), np.float32)
+        half_dots(f, q, part, 1, n - 1)
+        assert np.allclose(part[:, : n - 2], out[:, 1 : n - 1], rtol=1e-6, atol=1e-6)
+
+
+def test_half_dots_convert_every_half_exactly() -> None:
+    # Subnormal halves (the smallest is 2^-24), zeros of both signs, the largest finite.
+    vals = np.array([2.0**-24, -(2.0**-24), 3 * 2.0**-20, 6.1e-5, 0.0, -0.0, 65504.0, -1.5],
+                    np.float16)
+    f = np.diag(vals).astype(np.float16)  # voxel i holds vals[i] in column i
+    q = np.ones((4, len(vals)), np.float32)
+    out = np.zeros((4, len(vals)), np.float32)
+    half_dots(f, q, out, 0, len(vals))
+    assert np.array_equal(out[0], vals.astype(np.float32))
+
+
+def test_half_dots_reject_bad_shapes() -> None:
+    f = np.zeros((4, 8), np.float16)
+    with pytest.raises(ValueError):
+        half_dots(f, np.zeros((3, 8), np.float32), np.zeros((3, 4), np.float32), 0, 4)
+    with pytest.raises(ValueError):
+        half_dots(f, np.zeros((4, 8), np.float32), np.zeros((4, 2), np.float32), 0, 4)
+
+
+def test_fuse_rows_is_bit_identical_to_scipy_and_torch() -> None:
+    rng = np.random.default_rng(3)
+    n_vox, d, n_feat, m = 300, 40, 25, 120
+    feats = (rng.standard_normal((n_vox, d)) * 0.3).astype(np.float16)
+    rows = np.sort(rng.choice(n_vox, m, replace=False)).astype(np.intp)
+    old_w = rng.integers(0, 40, m).astype(np.float32)
+    nnz = rng.integers(1, 5, m)
+    indptr = np.r_[0, np.cumsum(nnz)].astype(np.intp)
+    cols = np.concatenate([np.sort(rng.choice(n_feat, c, replace=False)) for c in nnz])
+    counts = rng.integers(1, 30, indptr[-1]).astype(np.float32)
+    table = rng.standard_normal((n_feat, d)).astype(np.float32)
+    new_w = old_w + np.add.reduceat(counts, indptr[:-1])
+    # The passes fuse_rows replaces: scipy's sparse sum, torch's running mean.
+    sums = torch.from_numpy(np.asarray(
+        sparse.csr_matrix((counts, cols, indptr), shape=(m, n_feat)) @ table))
+    mean = torch.from_numpy(feats[rows]).float()
+    mean.mul_(torch.from_numpy(old_w)[:, None]).add_(sums).div_(torch.from_numpy(new_w)[:, None])
+    ref = mean.half().numpy()
+
+    got = feats.copy()
+    buf = np.empty((50, d), np.float32)
+    for a in range(0, m, 50):
+        b = min(a + 50, m)
+        fuse_rows(got, rows, old_w, new_w, indptr, cols.astype(np.intp), counts, table, buf, a, b)
+        assert np.array_equal(buf[: b - a], ref[a:b].astype(np.float32))
+    assert np.array_equal(got[rows].view(np.uint16), ref.view(np.uint16))
+    untouched = np.setdiff1d(np.arange(n_vox), rows)
+    assert np.array_equal(got[untouched].view(np.uint16), feats[untouched].view(np.uint16))
+    with pytest.raises(IndexError):
+        fuse_rows(got, rows + n_vox, old_w, new_w, indptr, cols.astype(np.intp), counts, table,
+                  buf, 0, 10)
+
+
+def test_mark_ray_cells_matches_the_samples() -> None:
+    rng = np.random.default_rng(4)
+    cam = np.array([2.0, 2.5, 1.0])
+    delta = rng.uniform(-1.8, 1.8, (60, 3))
+    n = rng.integers(0, 30, 60).astype(np.intp)
+    t_end = rng.uniform(0, 1, 60)
+    origin, res, shape = np.array([-0.3, 0.2]), 0.1, (60, 55)
+    free = np.zeros(shape[0] * shape[1], bool)
+    mark_ray_cells(free, cam, delta, n, t_end, 0.4, origin, res, shape)
+    # The samples as numpy would make them.
+    ray = np.repeat(np.arange(60), n)
+    k = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
+    t = (k / np.repeat(np.maximum(n, 1), n)) * np.repeat(t_end, n)
+    low = cam[2] + t * delta[ray, 2] <= 0.4
+    xy = cam[None, :2] + t[low, None] * delta[ray[low], :2]
+    ix = ((xy[:, 0] - origin[0]) * (1 / res)).astype(np.intp)
+    iy = ((xy[:, 1] - origin[1]) * (1 / res)).astype(np.intp)
+    ref = np.zeros_like(free)
+    ref[iy * shape[1] + ix] = True
+    assert ref.any() and np.array_equal(free, ref)
+    with pytest.raises(IndexError):
+        mark_ray_cells(free, cam, delta * 100, n + 1, np.ones(60), 100.0, origin, res, shape)
