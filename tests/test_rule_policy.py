@@ -304,6 +304,22 @@ def test_a_covering_in_view_is_asked_after_two_fruitless_rounds_not_after_all() 
     assert len(drives) < len(fronts) and "tarp" not in asked[:first_cover + 1]
 
 
+def test_a_purpose_looks_at_what_is_in_view_before_lifting_covers() -> None:
+    """For a purpose, a tarp the VLM saw draped over something waits: the candidate
+    not yet inspected comes first; with nothing left in view or to explore, it is
+    lifted."""
+    shape = "a cylindrical shape about 1 m tall"
+    tarp = obj("tarp_1", (1.6, 9.3), role="seen", label="green canvas tarp", covers=shape)
+    cart = obj("cart_1", (6.0, 2.0), label="cart", concepts=(("cart", 0.8),))
+    a = run(RulePolicy(), observe(tarp, cart, at="near_tarp_1"), task=FIELD_TASK)
+    assert a == Goto(region="near_cart_1")
+    p = RulePolicy(explore_rounds=0)
+    empty = ActionOutcome('query("cart")', "query", False, summary="nothing found")
+    acts = [run(p, observe(tarp, at="near_tarp_1", last=empty), task=FIELD_TASK)
+            for _ in range(8)]
+    assert Grasp(object="tarp_1") in acts, acts
+
+
 def test_a_purpose_asks_each_kind_once_before_exploring() -> None:
     """For a purpose any ranked kind may do: each is asked once (a query costs one
     action, a frontier two); with step-by-step instructions only what they name."""

@@ -550,11 +550,14 @@ class RulePolicy:
     def _lift(self, obs: Observation) -> tuple[Action, str] | None:
         """Something inspected covers something: lift it (go, grasp; ``_put_aside``
         places it)."""
+        assert self.reading is not None
         if obs.holding is not None:
             return None
         if any(n.name in self.reinspect and self._usable(obs, n) and n.status not in _GONE
                for n in obs.objects()):
             return None  # what the last lift uncovered first: it may be the one
+        if self.reading.functional and self._more_in_plain_view(obs):
+            return None  # a purpose is served by what is in view first: covers come last
         pool = [n for n in obs.objects() if n.covers and n.name not in self.lifted
                 and n.status not in _OUT_OF_USE + _GONE
                 and (n.status == "inspected" or n.role == "seen")]
@@ -569,6 +572,19 @@ class RulePolicy:
         if act is grasp:
             self.lifting = n.name
         return act, f"{n.name} covers something ({n.covers}): lift it"
+
+    def _more_in_plain_view(self, obs: Observation) -> bool:
+        """A fit for the purpose in hand, a candidate not yet looked at, or a frontier
+        still to explore."""
+        best = self._best(obs)
+        if best is not None and self.verdicts[best.name].score >= _FIT_LOW:
+            return True
+        if any(n.status == "unverified" and n.role == "candidate" and self._usable(obs, n)
+               for n in obs.objects()):
+            return True
+        return self.explored < self.explore_rounds and any(
+            not self._was_visited(f) and f.status not in ("visited", "unreachable")
+            for f in obs.with_role("frontier"))
 
     def _visit(self, obs: Observation, pool: list[NodeView], why: str
                ) -> tuple[Action, str] | None:
