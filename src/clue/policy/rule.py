@@ -582,9 +582,7 @@ class RulePolicy:
         if any(n.status == "unverified" and n.role == "candidate" and self._usable(obs, n)
                for n in obs.objects()):
             return True
-        return self.explored < self.explore_rounds and any(
-            not self._was_visited(f) and f.status not in ("visited", "unreachable")
-            for f in obs.with_role("frontier"))
+        return self.explored < self.explore_rounds and bool(self._frontiers_left(obs))
 
     def _visit(self, obs: Observation, pool: list[NodeView], why: str
                ) -> tuple[Action, str] | None:
@@ -662,7 +660,7 @@ class RulePolicy:
             return None  # nothing of the kind seen yet: more of the place first, not covers
         # coverings the robot has seen first: the target is likelier under a crate seen
         # on the lawn than under a canvas nobody saw
-        pool = list(dict.fromkeys([*self.seen_covers, *self.map_covers,
+        pool = list(dict.fromkeys([*self._covers_in_view(),
                                    *self.reading.occluders[: self.occluder_queries]]))
         return self._query_next(pool, "the target may be hidden: look for a {c} over it")
 
@@ -674,9 +672,9 @@ class RulePolicy:
         assert self.reading is not None
         if self.reading.functional or self.verdicts or self.explored < self.covers_after:
             return None
-        pool = list(dict.fromkeys([*self.seen_covers, *self.map_covers]))
-        return self._query_next(pool, "nothing found yet, and a {c} is in view: "
-                                      "the target may be under it")
+        return self._query_next(self._covers_in_view(),
+                                "nothing found yet, and a {c} is in view: the target may "
+                                "be under it")
 
     def _query_secondary(self, obs: Observation) -> tuple[Action, str] | None:
         assert self.reading is not None
@@ -699,8 +697,7 @@ class RulePolicy:
                     return None
         want = list(dict.fromkeys(self.reading.primary + self.reading.secondary
                                   + self.reading.place_target))
-        pool = [f for f in obs.with_role("frontier") if not self._was_visited(f)
-                and f.status not in ("visited", "unreachable") and f.name != obs.robot_region]
+        pool = [f for f in self._frontiers_left(obs) if f.name != obs.robot_region]
         if not pool:
             return None
 
@@ -723,6 +720,15 @@ class RulePolicy:
         self.requery = self._asked_again()
         that_way = f" (that way: {', '.join(f.beyond[:3])})" if f.beyond else ""
         return Goto(name="goto", region=f.name), f"explore towards {f.name}{that_way}"
+
+    def _frontiers_left(self, obs: Observation) -> list[NodeView]:
+        """Frontiers neither driven to nor found unreachable."""
+        return [f for f in obs.with_role("frontier") if not self._was_visited(f)
+                and f.status not in ("visited", "unreachable")]
+
+    def _covers_in_view(self) -> list[str]:
+        """Kinds of covering seen as objects, then those the map shows beyond frontiers."""
+        return list(dict.fromkeys([*self.seen_covers, *self.map_covers]))
 
     def _was_visited(self, f: NodeView) -> bool:
         return any(math.dist(f.xy, xy) < _VISITED for xy in self.visited)
