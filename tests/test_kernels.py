@@ -7,7 +7,7 @@ import pytest
 import torch
 from scipy import sparse
 
-from clue.mapping.kernels import fuse_rows, half_dots, mark_ray_cells
+from clue.mapping.kernels import block_dots, fuse_rows, half_dots, mark_ray_cells, vec_dots
 
 
 @pytest.mark.parametrize(("n", "k"), [(1, 4), (2, 4), (7, 4), (1001, 4), (33, 8)])
@@ -43,6 +43,41 @@ def test_half_dots_reject_bad_shapes() -> None:
         half_dots(f, np.zeros((3, 8), np.float32), np.zeros((3, 4), np.float32), 0, 4)
     with pytest.raises(ValueError):
         half_dots(f, np.zeros((4, 8), np.float32), np.zeros((4, 2), np.float32), 0, 4)
+
+
+@pytest.mark.parametrize("n", [1, 2, 37, 1001])
+def test_vec_dots_equal_float32_products(n: int) -> None:
+    rng = np.random.default_rng(n)
+    f = rng.standard_normal((n, 48)).astype(np.float16)
+    q = rng.standard_normal(48).astype(np.float32)
+    out = np.full(n + 2, -7.0, np.float32)
+    vec_dots(f, q, out, 0, n)
+    ref = f.astype(np.float64) @ q.astype(np.float64)
+    assert np.abs(out[:n] - ref).max() < 1e-5 * np.abs(ref).max()
+    assert (out[n:] == -7.0).all()
+    if n > 2:  # a slab in the middle lands at 0
+        part = np.zeros(n, np.float32)
+        vec_dots(f, q, part, 1, n - 1)
+        assert np.allclose(part[: n - 2], out[1 : n - 1], rtol=1e-6, atol=1e-6)
+    with pytest.raises(ValueError):
+        vec_dots(f, np.zeros(47, np.float32), out, 0, n)
+
+
+def test_block_dots_are_products_summed_alike_in_any_block() -> None:
+    rng = np.random.default_rng(5)
+    x = rng.standard_normal((300, 40)).astype(np.float32)
+    p = np.zeros((8, 40), np.float32)
+    p[:5] = rng.standard_normal((5, 40))
+    whole = np.empty((8, 300), np.float32)
+    block_dots(x, p, whole)
+    assert np.abs(whole - p @ x.T).max() < 1e-4
+    assert (whole[5:] == 0).all()  # zero rows pad
+    # A row's products do not depend on which rows share its block.
+    part = np.empty((8, 3), np.float32)
+    block_dots(np.ascontiguousarray(x[[299, 7, 150]]), p, part)
+    assert np.array_equal(part, whole[:, [299, 7, 150]])
+    with pytest.raises(ValueError):
+        block_dots(x, p[:5], whole)
 
 
 def test_fuse_rows_is_bit_identical_to_scipy_and_torch() -> None:

@@ -232,6 +232,51 @@ def test_softmax_against_background_matches_hand_computation() -> None:
     assert np.abs(confidence(big.features, big.inv_norm, txt, t) - ref).max() < 1e-3
 
 
+def test_background_products_kept_by_the_map_give_the_same_confidence() -> None:
+    # A map that keeps its voxels' products with the background concepts (as a
+    # LanguageMap does from its first query) scores like one that computes them all.
+    rng = np.random.default_rng(4)
+    m = VoxelMap(384)
+    room = _room_frame()
+    m.integrate(room, _spread(rng.standard_normal((6, 8, 384)).astype(np.float32), room))
+    text = rng.standard_normal((5, 384)).astype(np.float32)
+    cfg = QueryConfig(threshold=0.0)
+    slow = query_map(m, "c", text, cfg).confidence
+    m.set_probes(text[1:] * 3.0)  # any length: probes are directions
+    assert m.probe_columns(text[1:]).tolist() == [0, 1, 2, 3]
+    assert m.probe_columns(text[[3, 1]]).tolist() == [2, 0]  # "floor" left out of its own
+    assert m.probe_columns(text[:2]) is None  # the concept is not a probe
+    fast = query_map(m, "c", text, cfg).confidence
+    assert np.abs(fast - slow).max() < 1e-5 and not np.array_equal(fast, np.ones_like(fast))
+    assert np.abs(query_map(m, "c", text[[0, 2]], cfg).confidence
+                  - confidence(m.features, m.inv_norm, text[[0, 2]], cfg.temperature)
+                  ).max() < 1e-5
+    # Fusion keeps the products current (new voxels and updated ones), exactly as
+    # computing them afresh does, so a map loaded later scores like this one.
+    wall = _wall_frame()
+    m.integrate(wall, _spread(rng.standard_normal((6, 8, 384)).astype(np.float32), wall))
+    m.integrate(room, _spread(rng.standard_normal((6, 8, 384)).astype(np.float32), room))
+    kept = m.probe_dots.copy()
+    m.set_probes(text[1:] * 3.0)
+    assert kept.shape == (4, len(m)) and np.array_equal(kept, m.probe_dots)
+    assert np.abs(query_map(m, "c", text, cfg).confidence
+                  - confidence(m.features, m.inv_norm, text, cfg.temperature)).max() < 1e-5
+
+
+def test_a_language_map_keeps_its_background_products_from_its_first_query() -> None:
+    m = _small_map()
+    assert len(m.voxels.probes) == 0
+    first = m.query("barrel", QueryConfig(threshold=0.0)).confidence
+    bg = m.encoder.encode_text(list(m.query_config().background))
+    assert m.voxels.probe_columns(bg) is not None
+    probes = m.voxels.probes
+    text = m.encoder.encode_text(["barrel", *m.query_config().background])
+    assert np.abs(first - confidence(m.voxels.features, m.voxels.inv_norm, text,
+                                     m.query_config().temperature)).max() < 1e-5
+    m.query("floor")  # its backgrounds are a subset of the probes: kept as they are
+    assert m.voxels.probes is probes
+
+
 def test_background_excludes_the_concept_itself() -> None:
     cfg = QueryConfig()
     assert cfg.backgrounds_for("Floor") == ["object", "ground", "wall"]

@@ -98,10 +98,13 @@ def _synthetic_map(n: int, rng: np.random.Generator) -> VoxelMap:
 
 
 def _fusion_fps(frames: list[Frame], repeats: int) -> float:
-    """Frames per second through encoder and fusion (``LanguageMap.add_frame``)."""
+    """Frames per second through encoder and fusion (``LanguageMap.add_frame``), into a
+    map that keeps its products with the background concepts, as a map does once it
+    has been queried."""
     rates = []
     for _ in range(repeats):
         lmap = LanguageMap(SimEncoder(_Appearances()))
+        lmap.voxels.set_probes(lmap.encoder.encode_text(list(lmap.query_config().background)))
         lmap.add_frame(frames[0])  # warm-up
         t0 = time.perf_counter()
         for f in frames:
@@ -141,11 +144,13 @@ def map_perf(repeats: int = 5) -> dict[str, float | bool]:
     out["sim_encoder_rows"] = round(float(np.mean([len(enc.encode_frame(f).table)
                                                    for f in frames])), 1)
 
-    # Query: similarity to concept + 4 backgrounds, softmax, threshold.
+    # Query: similarity to concept + 4 backgrounds, softmax, threshold. The map keeps
+    # its products with the backgrounds, as a LanguageMap does from its first query.
     text = rng.standard_normal((5, DIM)).astype(np.float32)
     cfg = QueryConfig()
     for n, key in ((100_000, "query_ms_100k"), (1_000_000, "query_ms_1m")):
         vmap = _synthetic_map(n, rng)
+        vmap.set_probes(text[1:])
 
         def run(v: VoxelMap = vmap) -> object:
             return relevant_voxels(v, text, cfg)

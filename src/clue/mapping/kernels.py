@@ -1,6 +1,8 @@
 """Compiled kernels of the map: its query and its running mean, over float16 features.
 
-The query reads every voxel's float16 feature once per query. Converting them to
+The query reads every voxel's float16 feature once per query (:func:`half_dots`, or
+:func:`vec_dots` when the map keeps each voxel's products with the background
+concepts, :func:`block_dots`, and only the concept's is left to compute). Converting them to
 float32 first (what torch and numpy offer) writes and re-reads a float32 copy, which
 costs as much as the matmul itself; torch's float16 matmul is slower still on CPUs
 without native half arithmetic. This kernel converts in registers (``fpext`` from half,
@@ -139,6 +141,61 @@ def half_dots(features: NDArray[np.float16], q: NDArray[np.float32], out: NDArra
         raise ValueError("voxels lo..hi must lie in the map and fit in out")
     if lo < hi:
         _half_dots(features.view(np.uint16), q, out, lo, hi)
+
+
+@njit(nogil=True, fastmath=_FAST, cache=True)
+def _vec_dots(f: Any, q: Any, out: Any, lo: int, hi: int) -> None:
+    d = f.shape[1]
+    for j in range(lo, hi):
+        for off in range(0, d, 32):  # one hint per 64-byte line of the voxel _AHEAD on
+            _prefetch(f, (j + _AHEAD) * d + off)
+        s = np.float32(0.0)
+        for c in range(d):
+            s += _half_to_float(f[j, c]) * q[c]
+        out[j - lo] = s
+
+
+def vec_dots(features: NDArray[np.float16], q: NDArray[np.float32], out: NDArray[np.float32],
+             lo: int, hi: int) -> None:
+    """``out[:hi - lo] = features[lo:hi] @ q`` in float32 for one vector ``q`` (d,),
+    without the GIL: :func:`half_dots` for a single row, which streams the features with
+    one multiply-add per value (the query when the map keeps its products with the
+    background concepts, :meth:`~clue.mapping.voxel_map.VoxelMap.set_probes`)."""
+    if q.shape != (features.shape[1],) or not 0 <= lo <= hi <= len(features) \
+            or out.shape[0] < hi - lo:
+        raise ValueError("q must be (d,), voxels lo..hi lie in the map and fit in out")
+    if lo < hi:
+        _vec_dots(features.view(np.uint16), q, out, lo, hi)
+
+
+@njit(nogil=True, fastmath=_FAST, cache=True)
+def _block_dots(x: Any, p: Any, out: Any) -> None:
+    for u in range(x.shape[0]):
+        for g in range(0, p.shape[0], ROWS):  # four probes per pass over the row
+            s0 = s1 = s2 = s3 = np.float32(0.0)
+            for c in range(x.shape[1]):
+                v = x[u, c]
+                s0 += v * p[g, c]
+                s1 += v * p[g + 1, c]
+                s2 += v * p[g + 2, c]
+                s3 += v * p[g + 3, c]
+            out[g, u], out[g + 1, u], out[g + 2, u], out[g + 3, u] = s0, s1, s2, s3
+
+
+def block_dots(rows: NDArray[np.float32], probes: NDArray[np.float32],
+               out: NDArray[np.float32]) -> None:
+    """``out[:, :m] = probes @ rows.T`` for a block of ``m`` float32 feature rows.
+
+    Each product is summed in one fixed order whatever the other rows are, so the
+    products a map keeps up to date frame by frame, block by block, equal those it
+    computes for all its voxels at once (a loaded map). ``probes`` (k, d) must have a
+    multiple of 4 rows (pad with zero rows); ``out`` at least (k, m).
+    """
+    if probes.shape[0] % ROWS or probes.shape[1] != rows.shape[1] \
+            or out.shape[0] < probes.shape[0] or out.shape[1] < rows.shape[0]:
+        raise ValueError("probes must be a multiple of 4 rows as wide as rows, out (k, m)")
+    if len(rows) and len(probes):
+        _block_dots(rows, probes, out)
 
 
 @njit(nogil=True, cache=True)

@@ -122,6 +122,11 @@ class LanguageMap:
     def query(self, concept: str, config: QueryConfig | None = None) -> QueryResult:
         config = config or self.query_config()
         text = self.encoder.encode_text(query_texts(concept, config))
+        if len(text) > 1 and self.voxels.probe_columns(text[1:]) is None:
+            # The map keeps every voxel's products with the background concepts from
+            # now on (fusion updates them), so each later query computes one product per
+            # voxel, not one per concept; once per map and background set.
+            self.voxels.set_probes(self.encoder.encode_text(list(config.background)))
         return query_map(self.voxels, concept, text, config)
 
     # ------------------------------------------------------------------ files

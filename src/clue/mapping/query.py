@@ -178,6 +178,53 @@ def confidence(features: NDArray[np.float16], inv_norm: NDArray[np.float32],
     return out.numpy()
 
 
+def probe_confidence(vmap: VoxelMap, text: NDArray[np.floating], cols: NDArray[np.intp],
+                     temperature: float) -> NDArray[np.float32]:
+    """:func:`confidence` of every voxel of ``vmap`` to ``text[0]`` against the
+    backgrounds ``text[1:]``, which are the map's probes ``cols``: their products are
+    kept by the map, so one product per voxel is left to compute
+    (:func:`~clue.mapping.kernels.vec_dots`, in slabs over threads as in
+    :func:`_blockwise`). Equal to :func:`confidence` up to float32 rounding."""
+    from clue.mapping.kernels import vec_dots  # numba loads on the first query
+
+    if temperature <= 0:
+        raise ValueError("temperature must be > 0")
+    n = len(vmap)
+    if len(cols) == 0:
+        return np.ones(n, np.float32)  # nothing to compete with
+    f = np.ascontiguousarray(vmap.features)
+    q = np.ascontiguousarray(_unit_rows(text)[0])
+    dots = torch.from_numpy(vmap.probe_dots)  # (k, n): one contiguous run per probe
+    scale = torch.from_numpy(np.ascontiguousarray(vmap.inv_norm, np.float32)) / temperature
+    out = torch.empty(n, dtype=torch.float32)
+    slabs = [(i, min(i + _SLAB, n)) for i in range(0, n, _SLAB)]
+
+    def work(part: list[tuple[int, int]]) -> None:
+        s = np.empty(_SLAB, np.float32)
+        st, z = torch.from_numpy(s), torch.empty(_SLAB, dtype=torch.float32)
+        with torch.inference_mode():
+            for i, j in part:
+                vec_dots(f, q, s, i, j)
+                # kappa = 1 / (1 + sum_b e^((s_b - s) / T)), one background at a time
+                # over contiguous runs (torch's vectorised exp: a scalar exp per product
+                # costs as much as the products).
+                acc, zz, sc = out[i:j], z[: j - i], scale[i:j]
+                acc.fill_(1.0)
+                for b in cols.tolist():
+                    torch.sub(dots[b, i:j], st[: j - i], out=zz)
+                    acc.add_(zz.mul_(sc).exp_())
+                acc.reciprocal_()
+
+    workers = min(torch.get_num_threads(), len(slabs))
+    with one_torch_thread():
+        if workers <= 1:
+            work(slabs)
+        else:
+            with ThreadPoolExecutor(workers) as pool:
+                list(pool.map(work, [slabs[w::workers] for w in range(workers)]))
+    return out.numpy()
+
+
 def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
                    rows: NDArray[np.intp], eps: float, min_samples: int,
                    hits: NDArray[np.floating] | None = None, hits_full: float = 30.0,
@@ -408,8 +455,13 @@ def _weighted_median(v: NDArray[np.float64], w: NDArray[np.float64]) -> float:
 def relevant_voxels(vmap: VoxelMap, text: NDArray[np.floating], config: QueryConfig
                     ) -> tuple[NDArray[np.float32], NDArray[np.intp]]:
     """Confidence of every voxel and the rows above the threshold (the query minus
-    clustering)."""
-    kappa = confidence(vmap.features, vmap.inv_norm, text, config.temperature)
+    clustering). When the map keeps its voxels' products with the background concepts
+    (``text[1:]`` are among its probes), only the concept's are computed."""
+    cols = vmap.probe_columns(text[1:]) if len(text) > 1 else None
+    if cols is not None:
+        kappa = probe_confidence(vmap, text, cols, config.temperature)
+    else:
+        kappa = confidence(vmap.features, vmap.inv_norm, text, config.temperature)
     return kappa, np.flatnonzero(kappa > config.threshold)
 
 

@@ -9,6 +9,11 @@ per-pixel row index (:class:`~clue.mapping.encoders.base.FeatureImage`); round p
 voxels, one ``unique`` over (voxel, feature row) pairs gives every voxel's (row, pixel
 count) list; a compiled pass per voxel sums those rows of the table and updates the
 stored mean hit-weighted (:func:`~clue.mapping.kernels.fuse_rows`).
+
+A map can also keep, for a few fixed *probe* vectors (a query's background concepts:
+"object", "wall", ...), every voxel's product with each, updated as voxels are fused
+(:meth:`VoxelMap.set_probes`). A query then computes one product per voxel instead of
+one per concept: the query streams the features from memory, and that is its cost.
 """
 
 from __future__ import annotations
@@ -22,7 +27,8 @@ import torch
 from numpy.typing import NDArray
 
 from clue.mapping.encoders.base import FeatureImage
-from clue.mapping.kernels import fuse_rows
+from clue.mapping.kernels import ROWS as PROBE_PAD
+from clue.mapping.kernels import block_dots, fuse_rows
 from clue.types import Frame
 
 _BITS = 21  # per axis: +-2^20 voxels (+-104 km at 0.1 m)
@@ -76,6 +82,11 @@ class VoxelMap:
         self._inv_norm = np.zeros(0, np.float32)
         self._skeys = np.zeros(0, np.int64)  # sorted packed keys ...
         self._srows = np.zeros(0, np.int32)  # ... and the row each one lives in
+        self._probes = np.zeros((0, dim), np.float32)  # unit probe vectors (k, dim) ...
+        self._probes_pad = self._probes  # ... padded with zero rows for the kernel
+        # ... and each voxel's products, probe-major (k, cap): a query reads each probe's
+        # products as one contiguous run.
+        self._pdots = np.zeros((0, 0), np.float32)
 
     # ------------------------------------------------------------------ views
     def __len__(self) -> int:
@@ -101,6 +112,51 @@ class VoxelMap:
         """(n,) 1/||feature||, kept current so a query needs no normalisation pass."""
         return self._inv_norm[: self._n]
 
+    @property
+    def probes(self) -> NDArray[np.float32]:
+        """(k, dim) unit vectors whose products with every feature the map keeps."""
+        return self._probes
+
+    @property
+    def probe_dots(self) -> NDArray[np.float32]:
+        """(k, n) each probe dotted with each voxel's stored feature (not normalised)."""
+        return self._pdots[:, : self._n]
+
+    def set_probes(self, vectors: NDArray[np.floating]) -> None:
+        """Keep every voxel's product with each of ``vectors`` (normalised here), from
+        now on: computed once for the voxels there are, then kept up to date by fusion."""
+        p = np.atleast_2d(np.asarray(vectors, np.float32))
+        if p.shape[1] != self.dim or not np.isfinite(p).all():
+            raise ValueError(f"probes must be finite {self.dim}-d vectors, got {p.shape}")
+        self._probes = np.ascontiguousarray(
+            p / np.maximum(np.linalg.norm(p, axis=1, keepdims=True), 1e-12))
+        self._probes_pad = np.zeros((-(-len(p) // PROBE_PAD) * PROBE_PAD, self.dim), np.float32)
+        self._probes_pad[: len(p)] = self._probes
+        self._pdots = np.zeros((len(p), len(self._hits)), np.float32)
+        f = torch.from_numpy(self._feats[: self._n])
+        buf = np.empty((_ROWS, self.dim), np.float32)
+        buf_t = torch.from_numpy(buf)
+        out = np.empty((len(self._probes_pad), _ROWS), np.float32)
+        with torch.inference_mode(), one_torch_thread():
+            for a in range(0, self._n, _ROWS):  # as fusion does: float32 blocks of rows
+                b = min(a + _ROWS, self._n)
+                buf_t[: b - a].copy_(f[a:b])  # exact: every float16 is a float32
+                block_dots(buf[: b - a], self._probes_pad, out)
+                self._pdots[:, a:b] = out[: len(p), : b - a]
+
+    def probe_columns(self, vectors: NDArray[np.floating]) -> NDArray[np.intp] | None:
+        """The probe that each of ``vectors`` is (same direction), or None if one of them
+        is not a probe."""
+        v = np.atleast_2d(np.asarray(vectors, np.float32))
+        if len(self._probes) == 0 or v.shape[1] != self.dim:
+            return None
+        u = v / np.maximum(np.linalg.norm(v, axis=1, keepdims=True), 1e-12)
+        cos = u @ self._probes.T
+        cols = np.argmax(cos, axis=1)
+        if not bool(np.all(cos[np.arange(len(u)), cols] >= 1.0 - 1e-6)):
+            return None
+        return cols.astype(np.intp)
+
     def centers(self, rows: NDArray[np.intp] | None = None) -> NDArray[np.float32]:
         """Map-frame centres of all voxels (or of ``rows``)."""
         c = self.coords if rows is None else self._coords[rows]
@@ -110,7 +166,8 @@ class VoxelMap:
     def nbytes(self) -> int:
         """Bytes held for the voxels in use (index included, spare capacity excluded)."""
         per = (self._coords.itemsize * 3 + self._feats.itemsize * self.dim + self._hits.itemsize
-               + self._inv_norm.itemsize + self._skeys.itemsize + self._srows.itemsize)
+               + self._inv_norm.itemsize + self._skeys.itemsize + self._srows.itemsize
+               + self._pdots.itemsize * self._pdots.shape[0])
         return per * self._n
 
     def rows_of(self, ijk: NDArray[np.int64]) -> NDArray[np.intp]:
@@ -207,13 +264,20 @@ class VoxelMap:
         norm = torch.empty(len(rows), dtype=torch.float32)
         buf = np.empty((min(_ROWS, len(rows)), self.dim), np.float32)
         buf_t = torch.from_numpy(buf)
+        # The probes' products with the new features, as set_probes computes them.
+        k = len(self._probes)
+        pdots = np.empty((len(self._probes_pad), len(rows)), np.float32)
         with torch.inference_mode(), one_torch_thread():
             for a in range(0, len(rows), _ROWS):
                 b = min(a + _ROWS, len(rows))
                 fuse_rows(self._feats, rows, old_h, new_h, pixels.indptr, pixels.cols,
                           pixels.counts, pixels.table, buf, a, b)
                 _norm_of(buf_t[: b - a], norm[a:b])
+                if k:
+                    block_dots(buf[: b - a], self._probes_pad, pdots[:, a:b])
             self._inv_norm[rows] = _inverse(norm)
+        if k:
+            self._pdots[:, rows] = pdots[:k]
         self._hits[rows] = new_h
         return FusionStats(int(n_hit.sum()), len(ukeys), n_new)
 
@@ -232,6 +296,9 @@ class VoxelMap:
         self._feats = grow(self._feats)  # type: ignore[assignment]
         self._hits = grow(self._hits)  # type: ignore[assignment]
         self._inv_norm = grow(self._inv_norm)  # type: ignore[assignment]
+        pdots = np.zeros((len(self._pdots), new_cap), np.float32)
+        pdots[:, : self._n] = self._pdots[:, : self._n]
+        self._pdots = pdots
 
     # ------------------------------------------------------------------ persistence
     def arrays(self) -> dict[str, NDArray[np.generic]]:
