@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
 
 from clue.planning.grid import FREE, UNKNOWN, Grid2D
 
@@ -13,6 +12,8 @@ def find_frontiers(grid: Grid2D, robot_radius: float,
     """Frontier clusters as (size in cells, a standable point near their middle),
     largest first. A point is standable when it is clear of obstacles by the robot's
     radius; clusters with no such cell are dropped."""
+    from scipy import ndimage  # loaded when first used (`clue --help` need not)
+
     free = grid.data == FREE
     unknown = grid.data == UNKNOWN
     near_unknown = ndimage.binary_dilation(unknown, structure=np.ones((3, 3), bool))

@@ -16,7 +16,6 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from clue.mapping.kernels import mark_ray_cells
 from clue.planning.grid import FREE, OCCUPIED, UNKNOWN, Grid2D
 from clue.types import Frame
 
@@ -63,6 +62,8 @@ class OccupancyMap:
                        pts: NDArray[np.float64], obstacle: NDArray[np.bool_]) -> None:
         """Mark in ``free`` (the flat grid) the cells of samples along every ray, at
         0.7-cell spacing, below robot height and short of an obstacle's own cell."""
+        from clue.mapping.kernels import mark_ray_cells  # numba: loaded when first used
+
         delta = pts - cam
         length = np.hypot(delta[:, 0], delta[:, 1])
         step = self.resolution * 0.7  # dense enough that a ray skips no cell it crosses

@@ -13,13 +13,18 @@ from __future__ import annotations
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import torch
 from numpy.typing import NDArray
 
 from clue.mapping.encoders.base import DEFAULT_BACKGROUND, QuerySettings
 from clue.mapping.voxel_map import VoxelMap, one_torch_thread
+
+# torch (and numba, through the kernels) are imported where used: a command that never
+# queries a map (`clue --help`, `clue config show`) does not wait seconds to load them.
+if TYPE_CHECKING:
+    import torch
 
 _SLAB = 1 << 15  # voxels whose products are finished together (a worker's unit of work)
 
@@ -109,6 +114,8 @@ def _blockwise(features: NDArray[np.float16], q: NDArray[np.float32],
     meet at a barrier after every op, and over many small ops that costs more than it
     saves, far more when another process holds a core.
     """
+    import torch
+
     from clue.mapping.kernels import ROWS, half_dots  # numba loads on the first query
 
     f = np.ascontiguousarray(features)
@@ -139,6 +146,7 @@ def _blockwise(features: NDArray[np.float16], q: NDArray[np.float32],
 def similarities(features: NDArray[np.float16], inv_norm: NDArray[np.float32],
                  text: NDArray[np.floating]) -> NDArray[np.float32]:
     """Cosine similarity of every voxel to every text embedding, ``(k, n)``."""
+    import torch
     q = _unit_rows(text)
     inv = torch.from_numpy(np.ascontiguousarray(inv_norm, np.float32))
     out = torch.empty((len(q), len(features)), dtype=torch.float32)
@@ -160,6 +168,7 @@ def confidence(features: NDArray[np.float16], inv_norm: NDArray[np.float32],
     the unit text vectors gives every s_b - s directly (the map is read once, and e^x
     cannot overflow into nan: a huge x gives kappa = 0, as it should).
     """
+    import torch
     if temperature <= 0:
         raise ValueError("temperature must be > 0")
     q = _unit_rows(text)
@@ -185,6 +194,8 @@ def probe_confidence(vmap: VoxelMap, text: NDArray[np.floating], cols: NDArray[n
     kept by the map, so one product per voxel is left to compute
     (:func:`~clue.mapping.kernels.vec_dots`, in slabs over threads as in
     :func:`_blockwise`). Equal to :func:`confidence` up to float32 rounding."""
+    import torch
+
     from clue.mapping.kernels import vec_dots  # numba loads on the first query
 
     if temperature <= 0:

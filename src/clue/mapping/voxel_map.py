@@ -21,15 +21,18 @@ from __future__ import annotations
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import torch
 from numpy.typing import NDArray
 
 from clue.mapping.encoders.base import FeatureImage
-from clue.mapping.kernels import ROWS as PROBE_PAD
-from clue.mapping.kernels import block_dots, fuse_rows
 from clue.types import Frame
+
+# torch and the compiled kernels (numba) are imported where used: a command that never
+# fuses or queries a map (`clue --help`) does not wait seconds to load them.
+if TYPE_CHECKING:
+    import torch
 
 _BITS = 21  # per axis: +-2^20 voxels (+-104 km at 0.1 m)
 _OFFSET = 1 << (_BITS - 1)
@@ -125,12 +128,16 @@ class VoxelMap:
     def set_probes(self, vectors: NDArray[np.floating]) -> None:
         """Keep every voxel's product with each of ``vectors`` (normalised here), from
         now on: computed once for the voxels there are, then kept up to date by fusion."""
+        import torch
+
+        from clue.mapping.kernels import ROWS, block_dots
+
         p = np.atleast_2d(np.asarray(vectors, np.float32))
         if p.shape[1] != self.dim or not np.isfinite(p).all():
             raise ValueError(f"probes must be finite {self.dim}-d vectors, got {p.shape}")
         self._probes = np.ascontiguousarray(
             p / np.maximum(np.linalg.norm(p, axis=1, keepdims=True), 1e-12))
-        self._probes_pad = np.zeros((-(-len(p) // PROBE_PAD) * PROBE_PAD, self.dim), np.float32)
+        self._probes_pad = np.zeros((-(-len(p) // ROWS) * ROWS, self.dim), np.float32)
         self._probes_pad[: len(p)] = self._probes
         self._pdots = np.zeros((len(p), len(self._hits)), np.float32)
         f = torch.from_numpy(self._feats[: self._n])
@@ -241,6 +248,10 @@ class VoxelMap:
                     n_hit: NDArray[np.float32]) -> FusionStats:
         """Weighted running mean for known voxels, new rows for unseen ones
         (``ukeys`` sorted and unique, ``pixels`` theirs in the same order)."""
+        import torch
+
+        from clue.mapping.kernels import block_dots, fuse_rows
+
         pos = np.searchsorted(self._skeys, ukeys)
         found = pos < self._n
         found[found] = self._skeys[pos[found]] == ukeys[found]
@@ -341,6 +352,8 @@ def _unpack(keys: NDArray[np.int64]) -> NDArray[np.int32]:
 def one_torch_thread() -> Iterator[None]:
     """Run small torch ops on one thread (a frame's fusion, a query's blocks): waking
     a second worker for each costs more than it saves, far more when a core is busy."""
+    import torch
+
     n = torch.get_num_threads()
     if n == 1:
         yield
@@ -356,16 +369,22 @@ def _norm_of(feats32: torch.Tensor, out: torch.Tensor) -> None:
     """Norms of a block of stored features (their float16 values as float32) into
     ``out``. One function for fusion and loading, so a loaded map scores exactly like
     the one saved."""
+    import torch
+
     torch.linalg.vector_norm(feats32, dim=1, out=out)
 
 
 def _inverse(norm: torch.Tensor) -> NDArray[np.float32]:
     """1/norm; 0 for a zero feature."""
+    import torch
+
     return torch.where(norm > 0, 1.0 / norm.clamp_min(1e-12), torch.zeros_like(norm)).numpy()
 
 
 def _inv_norm(feats: NDArray[np.float16]) -> NDArray[np.float32]:
     """1/norm of stored (float16) features, a block at a time (bounded temporaries)."""
+    import torch
+
     f = torch.from_numpy(np.ascontiguousarray(feats))
     norm = torch.empty(len(f), dtype=torch.float32)
     buf = torch.empty((_ROWS, f.shape[1]), dtype=torch.float32)
