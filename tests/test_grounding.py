@@ -330,4 +330,8 @@ def test_the_grounding_bench_tells_a_word_that_misses_the_look_from_a_miss(
     out = evaluate_grounding(str(path))
     assert out["missed_near"] == ["table_1"], out["missed_near"]
     assert out["missed_near_by_look"] == ["table_1"]
+    # No map finds it by that word: even its exact appearance feature scores under
+    # lambda for "tax return"; everything else seen closely is found.
+    assert list(out["unrecognisable"]) == ["table_1"] and out["unrecognisable"]["table_1"] < 0.5
+    assert out["recall_near_recognisable"] == 1.0
     assert out["purity"] is not None and out["viewpoint_ok"] == 1.0

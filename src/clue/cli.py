@@ -220,9 +220,16 @@ def bench_grounding(
     console.print(t)
     for name, r in results.items():
         if r["missed_near"]:
-            look = set(r["missed_near_by_look"])
-            console.print(f"{name}: missed near the camera: " + ", ".join(
-                f"{o} (found by its appearance)" if o in look else o for o in r["missed_near"]))
+            look, beyond = set(r["missed_near_by_look"]), r.get("unrecognisable") or {}
+            items = []
+            for o in r["missed_near"]:
+                why = ([f"its look scores {beyond[o]:.2f} for its category"]
+                       if o in beyond else []) + (["found by its appearance"] if o in look else [])
+                items.append(o + (f" ({'; '.join(why)})" if why else ""))
+            console.print(f"{name}: missed near the camera: " + ", ".join(items))
+            if r.get("recall_near_recognisable") is not None:
+                console.print(f"{name}: recall_near over the objects their category can "
+                              f"find: {r['recall_near_recognisable']}")
 
 
 @bench_app.command("faults")

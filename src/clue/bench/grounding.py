@@ -23,6 +23,13 @@ its category is queried again by its own appearance text ("grey metal post with 
 screen" for a "pay station"); those found so are in the map, and only their category
 word does not match how they look (the simulated encoder embeds appearance).
 
+``unrecognisable`` (simulated encoder only) names the objects whose category no map
+can find them by: even their exact appearance feature, with no noise, no blur and no
+neighbour mixed in, scores at most lambda for it against the background concepts (the
+confidence it would get is given). ``recall_near_recognisable`` is ``recall_near`` over
+the others: what the map and grounding lose, apart from what the scene's description
+of an object's look leaves out.
+
 ``--env FILE`` runs any scene file, so the figures can be taken on scenes nobody tuned to.
 """
 
@@ -41,6 +48,7 @@ from clue.config import ClueConfig
 from clue.factory import make_map
 from clue.grounding import Candidate, GroundingConfig, ground
 from clue.mapping.language_map import LanguageMap
+from clue.mapping.query import confidence, query_texts
 from clue.mapping.survey import survey
 from clue.planning.astar import plan_path
 from clue.robot.sim import SimRobot
@@ -213,12 +221,16 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
     visible = [o for o in objects if o not in covered]
     near_objs = [o for o in objects if nearest.get(o, math.inf) <= near_m]
     small_objs = [o for o in objects if o in small]
+    beyond = _unrecognisable(lmap, scene, cfg)
+    recognisable = [o for o in near_objs if o not in (beyond or {})]
     return {
         "scene": scene.name, "objects": len(objects), "categories": len(set(cats.values())),
         "query_s": round(query_s, 1),
         "recall": _ratio(sum(o in found for o in objects), len(objects)),
         "recall_visible": _ratio(sum(o in found for o in visible), len(visible)),
         "recall_near": _ratio(sum(o in found for o in near_objs), len(near_objs)),
+        "recall_near_recognisable": None if beyond is None else _ratio(
+            sum(o in found for o in recognisable), len(recognisable)),
         "recall_small": _ratio(sum(o in found for o in small_objs), len(small_objs)),
         "purity": _ratio(n_pure, n_cand),
         "twins": round(sum(per_object.values()) / len(per_object), 3) if per_object else None,
@@ -231,11 +243,31 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
         "missed_near_by_look": [o for o in sorted(near_objs) if o not in found
                                 and _found_by(lmap, looks[o], boxes[o][0], start, cfg,
                                               match_radius)],
+        "unrecognisable": beyond,
         "bad_views": bad_views[:10],
         "twin_objects": {o: n for o, n in per_object.items() if n > 1},
         "confusions": dict(confusions.most_common(8)),
         "candidate_points": points,
     }
+
+
+def _unrecognisable(lmap: LanguageMap, scene: Scene, cfg: GroundingConfig
+                    ) -> dict[str, float] | None:
+    """Objects whose category scores at most lambda even on their exact appearance
+    feature (the simulated encoder's noiseless feature of a pixel well inside them),
+    with that confidence; None for another encoder, whose features are not text."""
+    if lmap.encoder.name != "sim":
+        return None
+    qc = cfg.query_for(lmap)
+    out: dict[str, float] = {}
+    for o in scene.objects:
+        look = lmap.encoder.encode_text([o.appearance]).astype(np.float16)
+        inv = 1.0 / np.linalg.norm(look.astype(np.float32), axis=1)
+        text = lmap.encoder.encode_text(query_texts(o.category, qc))
+        k = float(confidence(look, inv.astype(np.float32), text, qc.temperature)[0])
+        if k <= cfg.min_confidence:
+            out[o.name] = round(k, 3)
+    return out
 
 
 def _found_by(lmap: LanguageMap, concept: str, footprint: shapely.Geometry,
