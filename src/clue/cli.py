@@ -109,8 +109,9 @@ def world_record(
     spacing: Annotated[float | None, typer.Option(
         help="survey waypoint spacing in m (as clue map build)")] = None,
 ) -> None:
-    """Record the survey that 'clue map build ENV' runs: every frame (RGB, depth,
-    intrinsics, camera pose, stamps, instance masks) to a TUM folder or a ROS bag."""
+    """Record the survey that 'clue map build ENV' runs, to a TUM folder or a ROS bag.
+
+    Every frame: RGB, depth, intrinsics, camera pose, stamps, instance masks."""
     from clue.world.record import RecordError, pick_format, record_survey
 
     try:
@@ -245,6 +246,7 @@ def bench_faults(
                                                   "e.g. llm: or map:")] = None,
 ) -> None:
     """Faults from outside: a misbehaving LLM server, bad files, bad arguments, kills.
+
     Goals: traceback 0, hang 0, lost_steps 0, secret_leaks 0, max_s under 60."""
     import tempfile
 

@@ -34,8 +34,9 @@ def resolve(path: Path | None, sets: list[str] | None,
 
 @config_app.command("show")
 def show(config: ConfigFile = None, sets: SetItems = None) -> None:
-    """Print the effective config as YAML (a file to start from: clue config show >
-    my.yaml)."""
+    """Print the effective config as YAML.
+
+    A file to start from: clue config show > my.yaml"""
     from clue.config import to_yaml
 
     print(to_yaml(resolve(config, sets)), end="")

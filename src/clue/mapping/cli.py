@@ -92,10 +92,11 @@ def map_build(env: Annotated[str | None, typer.Argument(
                   rich_help_panel="Recordings")] = 0.02,
               config: ConfigFile = None,
               sets: SetItems = None) -> None:
-    """Look around, then survey the free space (simulated robot; simulated encoder,
-    or a CLIP model from a local folder); or fuse a recording (--tum, --rosbag). Either
-    way the map is built from the config (map.*, encoder.*, seed) and is the one an
-    episode with the same config builds."""
+    """Survey a simulated scene into a map file, or fuse a recording (--tum, --rosbag).
+
+    The simulated robot looks around, then surveys the free space (simulated encoder,
+    or a CLIP model from a local folder). Either way the map is built from the config
+    (map.*, encoder.*, seed) and is the one an episode with the same config builds."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from clue.config import ConfigError
@@ -181,8 +182,9 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
                   "--rerun-spawn", help="show it in a Rerun viewer")] = False,
               config: ConfigFile = None,
               sets: SetItems = None) -> None:
-    """Ground a concept: candidates, viewpoints and the suggested tour (the config's
-    grounding settings; the map keeps the rest as it was built)."""
+    """Ground a concept: candidates, viewpoints and the suggested tour.
+
+    With the config's grounding settings; the map keeps the rest as it was built."""
     import numpy as np
     from rich.markup import escape
 
