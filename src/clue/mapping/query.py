@@ -123,8 +123,6 @@ def _blockwise(features: NDArray[np.float16], q: NDArray[np.float32],
     # The kernel takes rows four at a time: zero rows pad q, their products are dropped.
     qp = np.zeros((-(-k // ROWS) * ROWS, d), np.float32)
     qp[:k] = q
-    n = len(f)
-    slabs = [(i, min(i + _SLAB, n)) for i in range(0, n, _SLAB)]
 
     def work(part: list[tuple[int, int]]) -> None:
         z = np.empty((len(qp), _SLAB), np.float32)  # stays in L2 for finish
@@ -134,6 +132,15 @@ def _blockwise(features: NDArray[np.float16], q: NDArray[np.float32],
                 half_dots(f, qp, z, i, j)
                 finish(zt[:k, : j - i], i, j)
 
+    _over_slabs(len(f), work)
+
+
+def _over_slabs(n: int, work: Callable[[list[tuple[int, int]]], None]) -> None:
+    """Share the slabs of ``n`` voxels out to as many Python threads as torch would use,
+    each running ``work`` on its slabs (every ``workers``-th) with torch on one thread."""
+    import torch
+
+    slabs = [(i, min(i + _SLAB, n)) for i in range(0, n, _SLAB)]
     workers = min(torch.get_num_threads(), len(slabs))
     with one_torch_thread():
         if workers <= 1:
@@ -208,7 +215,6 @@ def probe_confidence(vmap: VoxelMap, text: NDArray[np.floating], cols: NDArray[n
     dots = torch.from_numpy(vmap.probe_dots)  # (k, n): one contiguous run per probe
     scale = torch.from_numpy(np.ascontiguousarray(vmap.inv_norm, np.float32)) / temperature
     out = torch.empty(n, dtype=torch.float32)
-    slabs = [(i, min(i + _SLAB, n)) for i in range(0, n, _SLAB)]
 
     def work(part: list[tuple[int, int]]) -> None:
         s = np.empty(_SLAB, np.float32)
@@ -226,13 +232,7 @@ def probe_confidence(vmap: VoxelMap, text: NDArray[np.floating], cols: NDArray[n
                     acc.add_(zz.mul_(sc).exp_())
                 acc.reciprocal_()
 
-    workers = min(torch.get_num_threads(), len(slabs))
-    with one_torch_thread():
-        if workers <= 1:
-            work(slabs)
-        else:
-            with ThreadPoolExecutor(workers) as pool:
-                list(pool.map(work, [slabs[w::workers] for w in range(workers)]))
+    _over_slabs(n, work)
     return out.numpy()
 
 
