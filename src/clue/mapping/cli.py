@@ -7,8 +7,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
 import typer
+from rich import box
 from rich.console import Console
-from rich.table import Table
+from rich.table import Column, Table
 
 from clue.config_cli import ConfigFile, SetItems, resolve
 
@@ -217,20 +218,24 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
         xy = list(lmap.last_xy or (0.0, 0.0))
     result = ground(lmap, concept, np.array(xy), cfg.grounding)
     q = cfg.grounding.query_for(lmap)  # the map's own query settings unless set
-    t = Table("id", "name", "focus (x, y, z)", "extent w×d×h (m)", "voxels", "confidence",
-              "viewpoint (x, y)",
+    # Compact, and folded rather than cut where a terminal is narrow: a node's name and
+    # coordinates are what the reader copies.
+    t = Table(*(Column(h, overflow="fold") for h in (
+              "id", "name", "focus x,y,z", "extent w×d×h", "vox", "conf", "viewpoint")),
+              box=box.SIMPLE_HEAD, collapse_padding=True, pad_edge=False,
               title=escape(f"{concept!r} in {mapfile.name}: {len(result.candidates)} candidates")
-                    + (f", {len(result.weak)} weak" if result.weak else ""),
-              caption=escape(f"{lmap.encoder.name} encoder, temperature {q.temperature:g}, "
-                             f"against {', '.join(q.backgrounds_for(concept))}"))
+                    + (f", {len(result.weak)} weak" if result.weak else ""))
     for c in [*result.candidates, *result.weak]:
         v = c.viewpoint_xy
-        vp = f"- ({c.viewpoint_why})" if v is None else f"({v[0]:.2f}, {v[1]:.2f})"
+        vp = f"- ({c.viewpoint_why})" if v is None else f"{v[0]:.2f},{v[1]:.2f}"
         t.add_row(str(c.id), escape(c.name) + (" (weak)" if c.weak else ""),
-                  "({:.2f}, {:.2f}, {:.2f})".format(*c.focus_xyz),
+                  "{:.2f},{:.2f},{:.2f}".format(*c.focus_xyz),
                   "{:.2f}×{:.2f}×{:.2f}".format(*c.extent), str(c.size),
                   f"{c.confidence:.2f}", vp)
     console.print(t)
+    # Below the table, not its caption: a caption wraps to the table's width.
+    console.print(escape(f"{lmap.encoder.name} encoder, temperature {q.temperature:g}, against "
+                         f"{', '.join(q.backgrounds_for(concept))}"), highlight=False)
     if result.candidates:
         console.print(f"tour from ({xy[0]:.2f}, {xy[1]:.2f}): "
                       f"{' -> '.join(str(i) for i in result.tour_order)} "
