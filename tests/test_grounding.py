@@ -316,6 +316,35 @@ def test_two_things_reported_side_by_side_are_two_nodes() -> None:
     assert len({s.node for s in seen}) == 2 and len(graph.objects()) == 3
 
 
+def test_a_large_thing_seen_among_small_ones_does_not_take_their_node() -> None:
+    """One reply: a shelving unit whose image point lands 0.1 m from a paint can's node,
+    and that paint can, reading what the node was read to say. The can is that node;
+    the shelving unit a node of its own; no second node for the can."""
+    from clue.policy.observation import Evidence
+
+    lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    for name, xy in (("paint_1", (3.0, 1.0)), ("paint_2", (3.0, 2.0))):
+        graph.add_object(name, xy)
+        graph.set(name, role="candidate", status="unverified", label="paint",
+                  focus=(xy[0], xy[1], 1.0))
+    graph.add_evidence("paint_1", Evidence(1, "vlm", "inspected:", scene_text=(
+        "white metal paint can; up close: a label reads: INTERIOR MATT")))
+    f = _east_frame(2.0)  # at (1, 2, 1) facing +x: 16 px right of centre is y = 1.0
+    k = f.intrinsics
+    reply = Inspection("object", SeenObject("paint can", "a white metal paint can", k.cx, k.cy),
+                       "a paint can",
+                       [SeenObject("shelving unit", "grey steel shelving", k.cx + 14.4, k.cy),
+                        SeenObject("paint can", "a white metal paint can", k.cx + 16, k.cy,
+                                   text="a label reads: INTERIOR MATT")], "text")
+    seen = b.apply_inspection("paint_2", f, reply, step=2)
+    assert [s.node for s in seen][1] == "paint_1"
+    shelf = graph[seen[0].node]
+    assert seen[0].node not in ("paint_1", "paint_2") and shelf.label == "shelving unit"
+    assert len(graph.objects()) == 3
+
+
 def test_the_grounding_bench_tells_a_word_that_misses_the_look_from_a_miss(
         tmp_path: Path) -> None:
     """On a small room: everything seen closely is found by its category, except an

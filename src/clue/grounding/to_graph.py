@@ -266,12 +266,12 @@ class GraphBuilder:
                 suspicious=is_suspicious(reply.answer)))
             self.graph.set(obj, status=_keep(node.status, "inspected"),
                            reason=f"no object at its position ({where})")
+        placed = [(other, xyz) for other in reply.others[:8]
+                  if (xyz := back_project(frame, other.u, other.v)) is not None]
+        matches = self._match_seen(placed, exclude={obj})
         seen: list[SeenView] = []
-        for other in reply.others[:8]:
-            xyz = back_project(frame, other.u, other.v)
-            if xyz is None:
-                continue
-            name = self._seen_node(other, xyz, step, exclude={obj, *(v.node for v in seen)})
+        for (other, xyz), match in zip(placed, matches, strict=True):
+            name = self._seen_node(other, xyz, step, match)
             seen.append(SeenView(name, other.name[:60], other.text[:200]))
         return seen
 
@@ -295,27 +295,46 @@ class GraphBuilder:
         return (f"details not readable from {dist:.1f} m ({why}); {vp} moved closer, "
                 f"{math.dist(xy, focus[:2]):.1f} m from it")
 
+    def _match_seen(self, placed: list[tuple[SeenObject, NDArray[np.float64]]],
+                    exclude: set[str]) -> list[str | None]:
+        """The existing node each object of one reply is (None: a new one), decided for
+        the whole reply at once, best pairs first: a node whose evidence holds the same
+        reading, then one known by the same word, then the nearest. Each node is matched
+        at most once (two things the VLM reports side by side are two nodes), so a large
+        thing whose image point lands among small ones (a shelving unit around its paint
+        cans) cannot take the node of one of them before the can that node is.
+        ``exclude``: the inspected object."""
+        pairs: list[tuple[bool, bool, float, int, str]] = []
+        for i, (s, xyz) in enumerate(placed):
+            for node in self.graph.objects():
+                if node.name in exclude or node.status == "held":
+                    continue
+                f = node.focus or (node.xy[0], node.xy[1], xyz[2])
+                d = float(np.hypot(f[0] - xyz[0], f[1] - xyz[1]))
+                same = _same_kind(s.name, node)
+                reach = 0.45 if not node.extent else max(0.45, 0.5 * max(node.extent[:2]))
+                if not same:  # two things named differently, side by side (a bench, an
+                    reach = 0.2  # extinguisher): one only where they are all but one point
+                if d < reach:
+                    read = bool(s.text) and any(s.text in e.scene_text for e in node.evidence)
+                    pairs.append((not read, not same, d, i, node.name))
+        out: list[str | None] = [None] * len(placed)
+        used: set[str] = set()
+        for *_, i, name in sorted(pairs):
+            if out[i] is None and name not in used:
+                out[i] = name
+                used.add(name)
+        return out
+
     def _seen_node(self, s: SeenObject, xyz: NDArray[np.float64], step: int,
-                   exclude: set[str]) -> str:
-        """The node for an object the VLM reported: an existing one near it, else new.
-        ``exclude``: the inspected object and what this reply has already placed (two
-        things the VLM reports side by side are two nodes, not one)."""
+                   match: str | None) -> str:
+        """The node for an object the VLM reported: ``match`` (an existing node, see
+        :meth:`_match_seen`) with this sighting as evidence, else a new one."""
         read = _seen_text(s)
         ev = Evidence(step, "vlm", "seen by the VLM beside the inspected object:",
                       scene_text=read, suspicious=is_suspicious(read))
-        best: tuple[float, str] | None = None
-        for node in self.graph.objects():
-            if node.name in exclude or node.status == "held":
-                continue
-            f = node.focus or (node.xy[0], node.xy[1], xyz[2])
-            d = float(np.hypot(f[0] - xyz[0], f[1] - xyz[1]))
-            reach = 0.45 if not node.extent else max(0.45, 0.5 * max(node.extent[:2]))
-            if not _same_kind(s.name, node):
-                reach = 0.2  # two things named differently, side by side (a bench, an extinguisher)
-            if d < reach and (best is None or d < best[0]):
-                best = (d, node.name)
-        if best is not None:
-            name = best[1]
+        if match is not None:
+            name = match
             old = [e.scene_text for e in self.graph[name].evidence]
             if read not in old:
                 self.graph.add_evidence(name, ev)
