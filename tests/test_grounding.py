@@ -364,3 +364,20 @@ def test_the_grounding_bench_tells_a_word_that_misses_the_look_from_a_miss(
     assert list(out["unrecognisable"]) == ["table_1"] and out["unrecognisable"]["table_1"] < 0.5
     assert out["recall_near_recognisable"] == 1.0
     assert out["purity"] is not None and out["viewpoint_ok"] == 1.0
+
+
+def test_the_grounding_bench_counts_what_a_look_at_a_candidate_shows(tmp_path: Path) -> None:
+    """Two identical crates stacked are one candidate (nothing in the map parts them);
+    inspecting it, the simulated VLM reports the other crate, at its own height, so
+    after a look at each candidate every object seen closely is found."""
+    from clue.bench.grounding import evaluate_grounding
+
+    path = tmp_path / "tiny_crates.yaml"
+    crate = ("  - name: crate_{i}\n    category: crate\n"
+             "    shape: {{type: box, size: [0.5, 0.5, 0.4]}}\n"
+             "    pose: {{x: 2.5, y: 3.4}}\n    color: brown\n    appearance: wooden crate\n")
+    path.write_text((DATA / "tiny.yaml").read_text() + crate.format(i=1)
+                    + "    supports: true\n" + crate.format(i=2) + "    on: crate_1\n")
+    out = evaluate_grounding(str(path))
+    assert len(out["missed_near"]) == 1 and out["missed_near"][0].startswith("crate_")
+    assert out["recall_near_after_look"] == 1.0

@@ -231,6 +231,8 @@ def bench_grounding(
             if r.get("recall_near_recognisable") is not None:
                 console.print(f"{name}: recall_near over the objects their category can "
                               f"find: {r['recall_near_recognisable']}")
+            console.print(f"{name}: recall_near once each candidate is inspected (what the "
+                          f"VLM sees beside it counts): {r['recall_near_after_look']}")
 
 
 @bench_app.command("faults")

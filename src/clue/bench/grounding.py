@@ -30,6 +30,13 @@ confidence it would get is given). ``recall_near_recognisable`` is ``recall_near
 the others: what the map and grounding lose, apart from what the scene's description
 of an object's look leaves out.
 
+``recall_near_after_look`` is ``recall_near`` once every candidate with a good viewpoint
+has been inspected, as a robot does: an object also counts as found when the simulated
+VLM, looking at a candidate of its category, reports an object of that category beside
+it whose image point back-projects (through the frame's depth, as the robot's graph
+does) to within ``match_radius`` of it. Two identical boxes stacked are one candidate;
+the look at it names the other one.
+
 ``--env FILE`` runs any scene file, so the figures can be taken on scenes nobody tuned to.
 """
 
@@ -47,6 +54,7 @@ import shapely
 from clue.config import ClueConfig
 from clue.factory import make_map
 from clue.grounding import Candidate, GroundingConfig, ground
+from clue.grounding.to_graph import back_project
 from clue.mapping.language_map import LanguageMap
 from clue.mapping.query import confidence, query_texts
 from clue.mapping.survey import survey
@@ -120,6 +128,22 @@ def _object_boxes(world: SimWorld, scene: Scene) -> dict[str, tuple[shapely.Geom
     return out
 
 
+def _meant(xyz: tuple[float, float, float] | np.ndarray, members: list[str],
+           boxes: dict[str, tuple[shapely.Geometry, float, float]], match_radius: float
+           ) -> str | None:
+    """The object of ``members`` a point stands for: one whose footprint lies within
+    ``match_radius`` of it, the nearest in 3D (of two boxes stacked, the one at its
+    height), or None."""
+    pt = shapely.Point(float(xyz[0]), float(xyz[1]))
+    near = []
+    for m in members:
+        fp, z0, z1 = boxes[m]
+        d = fp.distance(pt)
+        if d <= match_radius:
+            near.append((math.hypot(d, max(z0 - float(xyz[2]), float(xyz[2]) - z1, 0.0)), m))
+    return min(near)[1] if near else None
+
+
 def _on_objects(xyz: tuple[float, float, float], boxes: dict[str, tuple[shapely.Geometry,
                                                                          float, float]],
                 margin: float = 0.1) -> list[str]:
@@ -172,6 +196,7 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
     blocked = true_grid.inflated(ROBOT_RADIUS)
     vlm = SimVLM(world.truth)
     found: set[str] = set()
+    looked: set[str] = set()  # found by a look at a candidate of their category
     per_object: Counter[str] = Counter()
     n_cand = n_pure = n_vp = n_vp_ok = n_vp_missing = n_focus = n_focus_ok = 0
     confusions: Counter[str] = Counter()
@@ -194,22 +219,24 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
                 n_pure += 1
             else:
                 confusions[f"{category}->{cats[on[0]] if on else 'nothing'}"] += 1
-            pt = shapely.Point(cand.focus_xy)
-            near = [(boxes[m][0].distance(pt), m) for m in members]
-            near = [t for t in near if t[0] <= match_radius]
-            if near:
-                obj = min(near)[1]
+            obj = _meant(cand.focus_xyz, members, boxes, match_radius)
+            if obj is not None:
                 found.add(obj)
                 per_object[obj] += 1
             # What the camera must see at the focus: the object it lies on (for a
             # confusion, any of them: a "coat rack" focus on a tarp means the tarp).
-            targets = on or ([min(near)[1]] if near else [])
+            targets = on or ([obj] if obj is not None else [])
             target = targets[0] if targets else None
             if cand.viewpoint_xy is None or cand.approach:  # only a place to go and look from
                 n_vp_missing += 1
                 continue
             n_vp += 1
-            ok_vp, marked = _check_view(world, cand, targets, true_grid, blocked, start, vlm)
+            ok_vp, marked, beside = _check_view(world, cand, targets, true_grid, blocked, start,
+                                                vlm)
+            for xyz in (b for name, b in beside if name == category.strip().lower()):
+                other = _meant(xyz, members, boxes, match_radius)
+                if other is not None:
+                    looked.add(other)
             n_vp_ok += ok_vp
             if not ok_vp:
                 bad_views.append(f"{category}:{target}")
@@ -231,6 +258,8 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
         "recall_near": _ratio(sum(o in found for o in near_objs), len(near_objs)),
         "recall_near_recognisable": None if beyond is None else _ratio(
             sum(o in found for o in recognisable), len(recognisable)),
+        "recall_near_after_look": _ratio(sum(o in found or o in looked for o in near_objs),
+                                         len(near_objs)),
         "recall_small": _ratio(sum(o in found for o in small_objs), len(small_objs)),
         "purity": _ratio(n_pure, n_cand),
         "twins": round(sum(per_object.values()) / len(per_object), 3) if per_object else None,
@@ -280,13 +309,16 @@ def _found_by(lmap: LanguageMap, concept: str, footprint: shapely.Geometry,
 
 
 def _check_view(world: SimWorld, cand: Candidate, targets: list[str], grid: Any,
-                blocked: np.ndarray, start: np.ndarray, vlm: SimVLM) -> tuple[bool, bool]:
+                blocked: np.ndarray, start: np.ndarray, vlm: SimVLM
+                ) -> tuple[bool, bool, list[tuple[str, np.ndarray]]]:
     """(viewpoint reachable and one of the targets visible at the focus pixel, the
-    simulated VLM's marked object is that target), checked on the simulator's truth."""
+    simulated VLM's marked object is that target, the other objects it reports in view:
+    (its name, the map point its image point back-projects to)), checked on the
+    simulator's truth."""
     assert cand.viewpoint_xy is not None
     vp = np.asarray(cand.viewpoint_xy, np.float64)
     if plan_path(grid, blocked, start, vp) is None:
-        return False, False
+        return False, False, []
     f = np.asarray(cand.focus_xyz, np.float64)
     yaw = math.atan2(f[1] - vp[1], f[0] - vp[0])
     cam_h = world.camera_config.mount_height
@@ -294,18 +326,20 @@ def _check_view(world: SimWorld, cand: Candidate, targets: list[str], grid: Any,
     frame = world.render(Pose2D(float(vp[0]), float(vp[1]), yaw), pitch=min(pitch, 0.87))
     uv = project(frame, f)
     if uv is None or not targets or frame.instance is None:
-        return False, False
+        return False, False, []
     u, v = round(uv[0]), round(uv[1])
     k = marker_radius(*frame.instance.shape)  # what the drawn marker ring encircles
     win = frame.instance[max(v - k, 0):v + k + 1, max(u - k, 0):u + k + 1]
     names = world.truth.instance_names
     visible = [names[i] for i in np.unique(win) if 0 <= i < len(names) and names[i] in targets]
     if not visible:
-        return False, False
+        return False, False, []
     reply = vlm.inspect(frame, uv, "What is the marked object?")
     marked = reply.target is not None and reply.marker_on == "object" and \
         any(_same(world, reply.target.name, t) for t in visible)
-    return True, marked
+    beside = [(o.name.strip().lower(), xyz) for o in reply.others
+              if (xyz := back_project(frame, o.u, o.v)) is not None]
+    return True, marked, beside
 
 
 def _same(world: SimWorld, vlm_name: str, target: str) -> bool:

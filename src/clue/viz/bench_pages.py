@@ -146,8 +146,9 @@ def paths_index(result: dict[str, Any], out_dir: Path) -> Path:
     return path
 
 
-GROUNDING_KEYS = ("recall", "recall_visible", "recall_near", "recall_small", "purity", "twins",
-                  "viewpoint_ok", "focus_ok", "candidates")
+GROUNDING_KEYS = ("recall", "recall_visible", "recall_near", "recall_near_recognisable",
+                  "recall_near_after_look", "recall_small", "purity", "twins", "viewpoint_ok",
+                  "focus_ok", "candidates")
 
 
 def grounding_figure(env: str, r: dict[str, Any]) -> Any:
