@@ -195,14 +195,18 @@ def grounding_index(results: dict[str, dict[str, Any]], envs: dict[str, str],
                     out_dir: Path) -> Path:
     """``index.html`` of ``clue bench grounding``; ``envs`` maps each result's scene name
     to the environment argument it was run with (a name or a scene file)."""
-    rows = [[name, *("–" if r.get(k) is None else esc(r[k]) for k in GROUNDING_KEYS),
-             esc(", ".join(map(str, r.get("missed", []))) or "-")]
-            for name, r in results.items()]
+    # A figure per row, a scene per column: a dozen figures stay readable side by side.
+    rows = [[esc(k), *("–" if r.get(k) is None else esc(r[k]) for r in results.values())]
+            for k in GROUNDING_KEYS]
+    missed = "".join(f"<li><b>{esc(name)}</b>: "
+                     f"{esc(', '.join(map(str, r.get('missed', []))) or 'none')}</li>"
+                     for name, r in results.items())
     body = ["<h1>CLUE benchmark: grounding</h1>",
             '<p class="sub">Do candidates stand for objects the robot can act on? Goals: '
             "recall ≥ 0.9, recall_near ≥ 0.95, purity ≥ 0.8, twins ≤ 1.1, viewpoint_ok = 1, "
             "focus_ok ≥ 0.95.</p>",
-            table(["scene", *GROUNDING_KEYS, "missed"], rows, raw=True),
+            table(["figure", *results], rows, raw=True),
+            f"<p>Objects no candidate found:</p><ul>{missed}</ul>",
             "<h2>Per environment</h2><div class=\"cols\">"]
     for name, r in results.items():
         body.append("<div>" + img_figure(grounding_figure(envs.get(name, name), r),
