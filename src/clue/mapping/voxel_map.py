@@ -128,8 +128,6 @@ class VoxelMap:
     def set_probes(self, vectors: NDArray[np.floating]) -> None:
         """Keep every voxel's product with each of ``vectors`` (normalised here), from
         now on: computed once for the voxels there are, then kept up to date by fusion."""
-        import torch
-
         from clue.mapping.kernels import ROWS, block_dots
 
         p = np.atleast_2d(np.asarray(vectors, np.float32))
@@ -140,16 +138,10 @@ class VoxelMap:
         self._probes_pad = np.zeros((-(-len(p) // ROWS) * ROWS, self.dim), np.float32)
         self._probes_pad[: len(p)] = self._probes
         self._pdots = np.zeros((len(p), len(self._hits)), np.float32)
-        f = torch.from_numpy(self._feats[: self._n])
-        buf = np.empty((_ROWS, self.dim), np.float32)
-        buf_t = torch.from_numpy(buf)
         out = np.empty((len(self._probes_pad), _ROWS), np.float32)
-        with torch.inference_mode(), one_torch_thread():
-            for a in range(0, self._n, _ROWS):  # as fusion does: float32 blocks of rows
-                b = min(a + _ROWS, self._n)
-                buf_t[: b - a].copy_(f[a:b])  # exact: every float16 is a float32
-                block_dots(buf[: b - a], self._probes_pad, out)
-                self._pdots[:, a:b] = out[: len(p), : b - a]
+        for a, b, block in _float32_blocks(self._feats[: self._n]):  # as fusion does
+            block_dots(block, self._probes_pad, out)
+            self._pdots[:, a:b] = out[: len(p), : b - a]
 
     def probe_columns(self, vectors: NDArray[np.floating]) -> NDArray[np.intp] | None:
         """The probe that each of ``vectors`` is (same direction), or None if one of them
@@ -381,16 +373,28 @@ def _inverse(norm: torch.Tensor) -> NDArray[np.float32]:
     return torch.where(norm > 0, 1.0 / norm.clamp_min(1e-12), torch.zeros_like(norm)).numpy()
 
 
-def _inv_norm(feats: NDArray[np.float16]) -> NDArray[np.float32]:
-    """1/norm of stored (float16) features, a block at a time (bounded temporaries)."""
+def _float32_blocks(feats: NDArray[np.float16]
+                    ) -> Iterator[tuple[int, int, NDArray[np.float32]]]:
+    """``(a, b, rows a..b-1 as float32)`` over stored features, ``_ROWS`` at a time
+    through one reused buffer (bounded temporaries; exact: every float16 is a float32),
+    as fusion hands its blocks on. The buffer is overwritten by the next block."""
     import torch
 
     f = torch.from_numpy(np.ascontiguousarray(feats))
-    norm = torch.empty(len(f), dtype=torch.float32)
-    buf = torch.empty((_ROWS, f.shape[1]), dtype=torch.float32)
+    buf = np.empty((_ROWS, f.shape[1]), np.float32)
+    buf_t = torch.from_numpy(buf)
     with torch.inference_mode(), one_torch_thread():
-        for src, dst in zip(f.split(_ROWS), norm.split(_ROWS), strict=True):
-            b = buf[: len(src)]
-            b.copy_(src)
-            _norm_of(b, dst)
-        return _inverse(norm)
+        for a in range(0, len(f), _ROWS):
+            b = min(a + _ROWS, len(f))
+            buf_t[: b - a].copy_(f[a:b])
+            yield a, b, buf[: b - a]
+
+
+def _inv_norm(feats: NDArray[np.float16]) -> NDArray[np.float32]:
+    """1/norm of stored (float16) features, a block at a time."""
+    import torch
+
+    norm = torch.empty(len(feats), dtype=torch.float32)
+    for a, b, block in _float32_blocks(feats):
+        _norm_of(torch.from_numpy(block), norm[a:b])
+    return _inverse(norm)
