@@ -69,6 +69,34 @@ def world_show(env: Annotated[str, typer.Argument(help="built-in name or scene f
                   f"-> [bold]{_shown(str(out))}[/]")
 
 
+@world_app.command("check")
+def world_check(env: Annotated[str, typer.Argument(help="built-in name or scene file")],
+                as_json: Annotated[bool, typer.Option("--json", help="print JSON")] = False,
+                strict: Annotated[bool, typer.Option(
+                    help="exit 1 when there is any warning")] = False) -> None:
+    """What the robot can't find, tell apart or reach in a scene, object by object."""
+    from clue.world.check import check_scene
+
+    scene = resolve_scene(env)
+    found = check_scene(scene)
+    if as_json:
+        print(json.dumps([{"level": f.level, "kind": f.kind, "objects": list(f.objects),
+                           "message": f.message} for f in found], indent=2))
+    else:
+        t = Table("", "kind", "objects", "what it means", box=None, padding=(0, 1, 0, 0))
+        for f in found:
+            mark = "[yellow]warning[/]" if f.level == "warning" else "note"
+            names = ", ".join(f.objects[:4]) + (" …" if len(f.objects) > 4 else "")
+            t.add_row(mark, f.kind, names, f.message)
+        if found:
+            console.print(t)
+        n_warn = sum(f.level == "warning" for f in found)
+        console.print(f"{scene.name}: {len(scene.objects)} objects, {n_warn} warnings, "
+                      f"{len(found) - n_warn} notes")
+    if strict and any(f.level == "warning" for f in found):
+        raise typer.Exit(1)
+
+
 @world_app.command("view")
 def world_view(env: Annotated[str, typer.Argument(help="built-in name or scene file")],
                at: Annotated[str | None, typer.Option(

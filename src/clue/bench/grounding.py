@@ -56,13 +56,13 @@ from clue.factory import make_map
 from clue.grounding import Candidate, GroundingConfig, ground
 from clue.grounding.to_graph import back_project
 from clue.mapping.language_map import LanguageMap
-from clue.mapping.query import confidence, query_texts
 from clue.mapping.survey import survey
 from clue.planning.astar import plan_path
 from clue.robot.sim import SimRobot
 from clue.types import Frame, Outcome, Pose2D
 from clue.vlm.marker import marker_radius, project
 from clue.vlm.sim import SimVLM
+from clue.world.check import unrecognisable
 from clue.world.scene import ROBOT_RADIUS, Scene, resolve_scene
 from clue.world.sim import SimWorld
 
@@ -282,21 +282,11 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
 
 def _unrecognisable(lmap: LanguageMap, scene: Scene, cfg: GroundingConfig
                     ) -> dict[str, float] | None:
-    """Objects whose category scores at most lambda even on their exact appearance
-    feature (the simulated encoder's noiseless feature of a pixel well inside them),
-    with that confidence; None for another encoder, whose features are not text."""
+    """:func:`clue.world.check.unrecognisable` with this map's query settings; None for
+    another encoder than the simulated one, whose features are not text."""
     if lmap.encoder.name != "sim":
         return None
-    qc = cfg.query_for(lmap)
-    out: dict[str, float] = {}
-    for o in scene.objects:
-        look = lmap.encoder.encode_text([o.appearance]).astype(np.float16)
-        inv = 1.0 / np.linalg.norm(look.astype(np.float32), axis=1)
-        text = lmap.encoder.encode_text(query_texts(o.category, qc))
-        k = float(confidence(look, inv.astype(np.float32), text, qc.temperature)[0])
-        if k <= cfg.min_confidence:
-            out[o.name] = round(k, 3)
-    return out
+    return unrecognisable(scene, cfg.min_confidence, cfg.query_for(lmap))
 
 
 def _found_by(lmap: LanguageMap, concept: str, footprint: shapely.Geometry,
