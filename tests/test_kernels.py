@@ -135,3 +135,40 @@ def test_mark_ray_cells_matches_the_samples() -> None:
     assert ref.any() and np.array_equal(free, ref)
     with pytest.raises(IndexError):
         mark_ray_cells(free, cam, delta * 100, n + 1, np.ones(60), 100.0, origin, res, shape)
+
+
+@pytest.mark.parametrize("stride", [1, 3])
+def test_pixel_voxels_are_the_floored_points_of_points_world(stride: int) -> None:
+    """The voxel of each kept pixel is floor(point / voxel) of ``Frame.points_world``,
+    bit for bit; pixels without a return, beyond range or without a feature are left out."""
+    from clue.mapping.kernels import local_keys, pixel_voxels
+    from clue.types import Frame, Intrinsics
+
+    rng = np.random.default_rng(stride)
+    h, w = 37, 53
+    depth = rng.uniform(0.2, 12.0, (h, w)).astype(np.float32)
+    depth[rng.random((h, w)) < 0.1] = 0.0
+    depth[0, 0], depth[1, 1] = np.nan, np.inf
+    index = rng.integers(-1, 9, (h, w)).astype(np.int32)
+    ang = 0.7
+    pose = np.eye(4)
+    pose[:3, :3] = [[np.cos(ang), 0, np.sin(ang)], [np.sin(ang), 0, -np.cos(ang)], [0, 1, 0]]
+    pose[:3, 3] = [-3.3, 2.1, 1.0]  # negative coordinates: floor, not truncation
+    k = Intrinsics(fx=30.5, fy=29.5, cx=26.2, cy=18.7, width=w, height=h)
+    frame = Frame(rgb=np.zeros((h, w, 3), np.uint8), depth=depth, intrinsics=k,
+                  cam_to_world=pose)
+    ijk, rows = pixel_voxels(depth, index, stride, (k.fx, k.fy, k.cx, k.cy), pose, 0.1, 10.0)
+
+    with np.errstate(invalid="ignore"):
+        pts, pix = frame.points_world(stride)
+        keep = (depth.ravel()[pix] <= 10.0) & (index.ravel()[pix] >= 0)
+    want = np.floor(np.ascontiguousarray(pts[keep].T) / np.float32(0.1)).astype(np.int64)
+    assert np.array_equal(ijk, want)
+    assert np.array_equal(rows, index.ravel()[pix[keep]])
+    assert (want < 0).any() and len(rows) < depth[::stride, ::stride].size
+
+    lo, ext = ijk.min(axis=1), ijk.max(axis=1) - ijk.min(axis=1) + 1
+    rel = ijk - lo[:, None]
+    flat = ((rel[0] * ext[1] + rel[1]) * ext[2] + rel[2]) * 9 + rows
+    assert np.array_equal(local_keys(ijk, rows, lo, ext, 9, np.int64), flat)
+    assert np.array_equal(local_keys(ijk, rows, lo, ext, 9, np.int32), flat.astype(np.int32))

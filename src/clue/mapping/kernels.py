@@ -14,7 +14,10 @@ Fusion updates a few thousand voxels per frame. Summing their pixels' features,
 updating the running mean and rounding it back to float16 took eight array passes in
 torch and scipy; :func:`fuse_rows` does it in one pass per voxel, with the same float32
 operations in the same order (no fast-math: the stored features are bit for bit those
-of the passes it replaces). The occupancy grid's free-space votes walk every ray in
+of the passes it replaces). Before that, each pixel's voxel: :func:`pixel_voxels`
+back-projects and floors in one pass (``Frame.points_world``'s arithmetic, bit for bit)
+without materialising points or pixel indices, a fifth of a frame's fusion time in
+numpy. The occupancy grid's free-space votes walk every ray in
 samples; :func:`mark_ray_cells` marks the cells of those samples without materialising
 them (the same float64 arithmetic as the numpy it replaces, sample by sample).
 
@@ -270,3 +273,89 @@ def mark_ray_cells(free: NDArray[np.bool_], cam: NDArray[np.float64],
     _mark_ray_cells(free, np.asarray(cam, np.float64), np.ascontiguousarray(delta, np.float64),
                     np.asarray(n, np.intp), np.asarray(t_end, np.float64), float(z_max),
                     np.asarray(origin, np.float64), 1.0 / resolution, shape[1], shape[0])
+
+
+@njit(nogil=True, cache=True)
+def _pixel_voxels(depth: Any, index: Any, stride: int, cols: Any, rows_y: Any, rot: Any,
+                  trans: Any, voxel: Any, max_depth: float, ijk: Any, rows: Any) -> int:
+    h, w = depth.shape
+    r00, r01, r02 = rot[0, 0], rot[0, 1], rot[0, 2]
+    r10, r11, r12 = rot[1, 0], rot[1, 1], rot[1, 2]
+    r20, r21, r22 = rot[2, 0], rot[2, 1], rot[2, 2]
+    t0, t1, t2 = trans[0], trans[1], trans[2]
+    n = 0
+    for v in range(0, h, stride):
+        fy = rows_y[v]
+        for u in range(0, w, stride):
+            d = depth[v, u]
+            if not (d > 0 and d <= max_depth):  # no return (0, nan) or beyond range
+                continue
+            r = index[v, u]
+            if r < 0:  # no feature there (sky)
+                continue
+            x = cols[u] * d
+            y = fy * d
+            # Per axis: the float64 sum rounded to float32, then a float32 division.
+            q0 = np.float32(r00 * x + r01 * y + r02 * d + t0) / voxel
+            q1 = np.float32(r10 * x + r11 * y + r12 * d + t1) / voxel
+            q2 = np.float32(r20 * x + r21 * y + r22 * d + t2) / voxel
+            i0, i1, i2 = np.int64(q0), np.int64(q1), np.int64(q2)  # truncated; floor below
+            ijk[0, n] = i0 - 1 if q0 < i0 else i0
+            ijk[1, n] = i1 - 1 if q1 < i1 else i1
+            ijk[2, n] = i2 - 1 if q2 < i2 else i2
+            rows[n] = r
+            n += 1
+    return n
+
+
+@njit(nogil=True, cache=True)
+def _local_keys(ijk: Any, rows: Any, lo0: int, lo1: int, lo2: int, e1: int, e2: int,
+                n_feat: int, out: Any) -> None:
+    for k in range(len(rows)):
+        local = ((ijk[0, k] - lo0) * e1 + (ijk[1, k] - lo1)) * e2 + (ijk[2, k] - lo2)
+        out[k] = local * n_feat + rows[k]
+
+
+def pixel_voxels(depth: NDArray[np.float32], index: NDArray[np.integer], stride: int,
+                 intrinsics: tuple[float, float, float, float], cam_to_world: NDArray[np.floating],
+                 voxel_size: float, max_depth: float
+                 ) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """The voxel of every ``stride``-th pixel with a depth return within ``max_depth``
+    and a feature row (``index >= 0``): ``(3, n)`` voxel indices and the ``n`` rows.
+
+    The same arithmetic as :meth:`clue.types.Frame.points_world` followed by the voxel
+    map's flooring (float64 back-projection rounded to float32, then a float32 division
+    by the voxel size), in one pass that materialises neither the points nor the pixel
+    indices of the pixels it drops."""
+    if depth.shape != index.shape or depth.ndim != 2:
+        raise ValueError(f"depth {depth.shape} and index {index.shape} must be one (h, w)")
+    if stride < 1:
+        raise ValueError("stride must be >= 1")
+    fx, fy, cx, cy = (float(v) for v in intrinsics)
+    h, w = depth.shape
+    cap = len(range(0, h, stride)) * len(range(0, w, stride))
+    ijk = np.empty((3, cap), np.int64)
+    rows = np.empty(cap, np.int64)
+    m = np.asarray(cam_to_world, np.float64)
+    # (u - cx) / fx per column and (v - cy) / fy per row: the values points_world
+    # computes per pixel, computed once.
+    cols = (np.arange(w) - cx) / fx
+    rows_y = (np.arange(h) - cy) / fy
+    n = _pixel_voxels(np.ascontiguousarray(depth, np.float32), np.ascontiguousarray(index),
+                      int(stride), cols, rows_y, np.ascontiguousarray(m[:3, :3]),
+                      np.ascontiguousarray(m[:3, 3]), np.float32(voxel_size), float(max_depth),
+                      ijk, rows)
+    return ijk[:, :n], rows[:n]
+
+
+def local_keys(ijk: NDArray[np.int64], rows: NDArray[np.int64], lo: NDArray[np.int64],
+               ext: NDArray[np.int64], n_feat: int, dtype: type[np.int32] | type[np.int64]
+               ) -> NDArray[np.integer]:
+    """``(local voxel index) * n_feat + row`` per pixel, the voxel index relative to the
+    box from ``lo`` of extent ``ext`` that holds ``ijk`` (x slowest, z fastest), as
+    ``dtype`` (int32 when the caller knows that ``ext.prod() * n_feat`` fits)."""
+    out = np.empty(len(rows), dtype)
+    if len(rows):
+        _local_keys(ijk, rows, int(lo[0]), int(lo[1]), int(lo[2]), int(ext[1]), int(ext[2]),
+                    int(n_feat), out)
+    return out

@@ -180,13 +180,12 @@ class VoxelMap:
         return out
 
     # ------------------------------------------------------------------ fusion
-    def integrate(self, frame: Frame, feats: FeatureImage,
-                  points: tuple[NDArray[np.float32], NDArray[np.intp]] | None = None
-                  ) -> FusionStats:
+    def integrate(self, frame: Frame, feats: FeatureImage) -> FusionStats:
         """Fuse one frame. Each back-projected pixel carries its feature-table row
         (pixels without one are skipped); each voxel's feature is the hit-weighted mean
-        of all its pixels over all frames. ``points`` is ``frame.points_world(self.stride)``
-        when the caller already has it."""
+        of all its pixels over all frames."""
+        from clue.mapping.kernels import local_keys, pixel_voxels
+
         if not isinstance(feats, FeatureImage):
             raise TypeError("integrate takes a FeatureImage (FeatureImage.from_grid for a "
                             f"patch grid), got {type(feats).__name__}")
@@ -195,33 +194,24 @@ class VoxelMap:
         h, w = frame.depth.shape
         if feats.shape != (h, w):
             raise ValueError(f"feature image is {feats.shape}, the frame {(h, w)}")
-        pts, pix = points if points is not None else frame.points_world(self.stride)
-        if len(pts) and frame.depth.max() > self.max_depth:
-            keep = frame.depth.ravel()[pix] <= self.max_depth
-            pts, pix = pts[keep], pix[keep]
-        row = feats.index.ravel()[pix].astype(np.int64)
-        if len(row) and row.min() < 0:
-            keep = row >= 0
-            pts, row = pts[keep], row[keep]
-        if len(pts) == 0:
+        k = frame.intrinsics
+        # (3, n): per-axis reductions over contiguous rows are ~10x faster than axis 0.
+        ijk, row = pixel_voxels(frame.depth, feats.index, self.stride, (k.fx, k.fy, k.cx, k.cy),
+                                frame.cam_to_world, self.voxel_size, self.max_depth)
+        if len(row) == 0:
             return FusionStats(0, 0, 0)
         n_feat = len(feats.table)
         # Voxel indices relative to this frame's bounding box are small enough to pair
         # with the feature row in one int64, so a single sort yields both the unique
         # voxels and their (voxel, row) pixel counts, already in CSR order.
-        # (3, n): per-axis reductions over contiguous rows are ~10x faster than axis 0.
-        ijk = np.floor(np.ascontiguousarray(pts.T) / np.float32(self.voxel_size)).astype(np.int64)
         lo = ijk.min(axis=1)
         ext = ijk.max(axis=1) - lo + 1
         span = int(ext.prod()) * n_feat
         if span >= 1 << 62:
             raise ValueError("frame spans too many voxels; lower max_depth")
-        rel = ijk - lo[:, None]
-        local = (rel[0] * ext[1] + rel[1]) * ext[2] + rel[2]
-        key = local * n_feat + row
         # A frame's keys nearly always fit int32, which the SIMD sort sorts in half the time.
-        pair, count = np.unique(key.astype(np.int32) if span < 1 << 31 else key,
-                                return_counts=True)
+        key = local_keys(ijk, row, lo, ext, n_feat, np.int32 if span < 1 << 31 else np.int64)
+        pair, count = np.unique(key, return_counts=True)
         vox = pair // n_feat
         starts = np.flatnonzero(np.r_[True, vox[1:] != vox[:-1]])
         # Each voxel's pixels in CSR form: (voxel x feature row) pixel counts.
