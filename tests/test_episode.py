@@ -140,6 +140,10 @@ def test_budget_exhaustion_ends_the_episode_unanswered() -> None:
     assert r.actions == 4 and not r.answered and r.end_reason == "budget exhausted"
     assert r.llm_calls == 4 and r.llm_tokens == 48
     assert "found nothing" in r.steps[-1].result
+    # Asked again with nothing new seen, the query says so instead of "try another word".
+    assert "try a broader" in r.steps[0].result
+    assert "the camera has seen nothing new since" in r.steps[1].result, r.steps[1].result
+    assert "try a broader" not in r.steps[-1].result
 
 
 def test_grounding_check_rejects_infeasible_actions() -> None:

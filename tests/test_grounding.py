@@ -381,3 +381,28 @@ def test_the_grounding_bench_counts_what_a_look_at_a_candidate_shows(tmp_path: P
     out = evaluate_grounding(str(path))
     assert len(out["missed_near"]) == 1 and out["missed_near"][0].startswith("crate_")
     assert out["recall_near_after_look"] == 1.0
+
+
+def test_a_direct_look_at_what_was_read_from_aside_is_a_line_of_its_own() -> None:
+    """paint_1 was read beside another can at step 1; inspecting it directly reads the
+    same: the reading stays quoted once, and the direct look is a line that says so."""
+    from clue.policy.observation import Evidence
+
+    lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    graph.add_object("paint_1", (3.0, 2.0))
+    graph.set("paint_1", role="seen", status="unverified", label="paint can",
+              focus=(3.0, 2.0, 1.0))
+    read = "white metal paint can; up close: a label reads: EXTERIOR GLOSS"
+    graph.add_evidence("paint_1", Evidence(1, "vlm", "seen by the VLM beside the inspected "
+                                                     "object:", scene_text=read))
+    f = _east_frame(2.0)
+    k = f.intrinsics
+    reply = Inspection("object", SeenObject("paint can", "white metal paint can", k.cx, k.cy,
+                                            text="a label reads: EXTERIOR GLOSS"),
+                       "a paint can", [], "text")
+    b.apply_inspection("paint_1", f, reply, step=4)
+    ev = graph["paint_1"].evidence
+    assert [e.step for e in ev] == [1, 4] and [e.scene_text for e in ev] == [read, ""]
+    assert "as read at step 1" in ev[1].text and graph["paint_1"].status == "inspected"

@@ -36,6 +36,7 @@ FIELD_TASK = ("I need something to transport equipment for field experiments. Id
               "perch for my laptop.")
 STOOL_TASK = "I need to get the box down from the high cupboard. Find me something to stand on."
 WATER = "label reads: CONTENTS — TAP WATER. Non-potable, for cleaning only."
+PAINT_TASK = "Find me the paint for the outside of the fence, the forest green one."
 
 
 # The task readings these tests assume, so that they test the policy's rules and not
@@ -53,6 +54,9 @@ READINGS = {
     FIELD_TASK: TaskReading(primary=["cart"], secondary=["trolley"], qualifier=FIELD_TASK,
                             proper_nouns=[], fetch=False, place_target=[], functional=True,
                             occluders=["tarp"]),
+    PAINT_TASK: TaskReading(primary=["paint"], secondary=["enamel"],
+                            qualifier="outside fence forest green", proper_nouns=[], fetch=False,
+                            place_target=[], functional=False, occluders=["tarp"]),
     STOOL_TASK: TaskReading(primary=["step stool"], secondary=["ladder"], qualifier=STOOL_TASK,
                             proper_nouns=[], fetch=False, place_target=[], functional=True,
                             occluders=["tarp"], context=["box", "cupboard"]),
@@ -173,6 +177,34 @@ def test_commits_as_soon_as_the_label_confirms() -> None:
                        obj("barrel_5", (8.0, 2.0)), at="near_barrel_3",
                        last=inspected("barrel_3")))
     assert answered(a) == ["barrel_3"]
+
+
+def test_a_label_in_other_words_confirms_and_one_saying_the_opposite_rules_out() -> None:
+    """The task says "outside", the label "EXTERIOR" (a WordNet synonym) and the look-alike
+    "INTERIOR" (an opposite): the first is the answer, the second ruled out, though both
+    read FOREST GREEN."""
+    can = "white metal paint can; up close: a label reads: {} GLOSS — FOREST GREEN"
+    p = RulePolicy()
+    inner = obj("paint_2", (2.0, 9.0), status="inspected", label="paint can",
+                read=((can.format("INTERIOR"), False),))
+    outer = obj("paint_1", (2.6, 9.0), status="inspected", label="paint can",
+                read=((can.format("EXTERIOR"), False),))
+    more = obj("paint_3", (8.0, 2.0), label="paint can")
+    out = p.step(observe(inner, more, at="near_paint_2", last=inspected("paint_2")),
+                 Hypothesis.empty(), PAINT_TASK)
+    assert not isinstance(out.action, Answer)
+    assert any(r.startswith("paint_2: ") for r in out.hypothesis.hypothesized.ruled_out)
+    a = run(p, observe(inner, outer, more, at="near_paint_1", last=inspected("paint_1")),
+            PAINT_TASK)
+    assert answered(a) == ["paint_1"]
+
+
+def test_word_hits_count_synonyms_and_opposites_are_found() -> None:
+    text = "a label reads: EXTERIOR GLOSS — FOREST GREEN"
+    assert rule._word_hits("outside fence forest green", text) == 0.75
+    assert rule._opposed("outside fence", "INTERIOR MATT") == "outside"
+    assert rule._opposed("outside fence", text) is None
+    assert rule._word_hits("hazardous", "DANGER: CORROSIVE ACID") == 1.0
 
 
 def test_functional_task_commits_on_a_fitting_description() -> None:

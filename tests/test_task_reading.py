@@ -276,3 +276,14 @@ def test_where_the_robot_already_is_does_not_qualify_the_target() -> None:
     assert "compost" in read_task("Find the mop by the compost heap.").qualifier
     assert "lab" not in read_task("Bring me the toolbox with metric tools in this lab."
                                   ).qualifier
+
+
+def test_wordnet_synonyms_and_antonyms_of_any_part_of_speech() -> None:
+    from clue import lexicon
+
+    assert "exterior" in lexicon.synonyms("outside")
+    assert "dangerous" in lexicon.synonyms("hazardous")  # an adjective satellite's head
+    assert {"inside", "interior"} <= lexicon.antonyms("outside")
+    assert "inside" in lexicon.antonyms("outside", senses=1)
+    assert "safe" in lexicon.antonyms("hazardous")
+    assert lexicon.synonyms("xyzzy") == {"xyzzy"} and lexicon.antonyms("xyzzy") == frozenset()

@@ -474,6 +474,82 @@ def singular(word: str) -> str:
     return w
 
 
+# ------------------------------------------------------------------ word relations
+# Synonyms and antonyms of any word (nouns, adjectives, adverbs), read straight from the
+# WordNet files: an index line gives a lemma's synset offsets, most frequent sense
+# first, and each synset's line in its data file starts with its offset.
+_POS_FILES = {"n": "noun", "a": "adj", "r": "adv"}
+
+
+@cache
+def _word_index(pos: str) -> dict[str, tuple[int, ...]]:
+    """lemma -> its synsets' byte offsets in ``data.<pos>``, most frequent sense first."""
+    out: dict[str, tuple[int, ...]] = {}
+    with (_data_dir() / WORDNET / f"index.{_POS_FILES[pos]}").open(encoding="utf-8") as fh:
+        for line in fh:
+            if line.startswith("  "):
+                continue
+            f = line.split()
+            n, p = int(f[2]), int(f[3])
+            out[f[0]] = tuple(int(o) for o in f[6 + p: 6 + p + n])
+    return out
+
+
+@cache
+def _data_lines(pos: str) -> dict[int, bytes]:
+    """Synset offset -> its line of ``data.<pos>`` (the offsets are byte positions in
+    WordNet's own files; the packaged copies may have other line endings)."""
+    data = (_data_dir() / WORDNET / f"data.{_POS_FILES[pos]}").read_bytes()
+    return {int(line[:8]): line for line in data.splitlines() if line[:1].isdigit()}
+
+
+@lru_cache(maxsize=4096)
+def _synset_line(pos: str, offset: int) -> tuple[tuple[str, ...], tuple[tuple[str, str, int], ...]]:
+    """A synset's lemmas and its pointers (symbol, part of speech, offset)."""
+    head = _data_lines(pos)[offset].decode("utf-8").partition(" | ")[0].split()
+    n = int(head[3], 16)
+    lemmas = tuple(re.sub(r"\(.*\)$", "", head[4 + 2 * i]).replace("_", " ").lower()
+                   for i in range(n))
+    i = 4 + 2 * n
+    ptrs = tuple((head[i + 1 + 4 * k], head[i + 3 + 4 * k], int(head[i + 2 + 4 * k]))
+                 for k in range(int(head[i])))
+    return lemmas, ptrs
+
+
+def _senses(word: str, senses: int) -> list[tuple[str, int]]:
+    """The first ``senses`` synsets of ``word`` per part of speech, with an adjective
+    satellite's head ("hazardous" -> "dangerous") beside it."""
+    w = word.strip().lower().replace(" ", "_")
+    out: list[tuple[str, int]] = []
+    for pos in _POS_FILES:
+        for off in _word_index(pos).get(w, ())[:senses]:
+            out.append((pos, off))
+            if pos == "a":
+                out += [("a", o) for sym, p, o in _synset_line(pos, off)[1]
+                        if sym == "&" and p == "a"][:1]
+    return out
+
+
+def synonyms(word: str, senses: int = 2) -> frozenset[str]:
+    """Words that share one of the first ``senses`` senses of ``word`` (per part of
+    speech) in WordNet, the word itself among them: "outside" -> exterior, outdoors."""
+    out = {word.strip().lower()}
+    for pos, off in _senses(word, senses):
+        out.update(_synset_line(pos, off)[0])
+    return frozenset(out)
+
+
+def antonyms(word: str, senses: int = 2) -> frozenset[str]:
+    """WordNet's opposites of the first ``senses`` senses of ``word``, and of their
+    synonyms' senses there: "outside" -> inside, interior; "hazardous" -> safe."""
+    out: set[str] = set()
+    for pos, off in _senses(word, senses):
+        for sym, p, o in _synset_line(pos, off)[1]:
+            if sym == "!" and p in _POS_FILES:
+                out.update(_synset_line(p, o)[0])
+    return frozenset(out - synonyms(word, senses))
+
+
 def genus(noun: str) -> str:
     """What the noun's first sense is a kind of ("mug" -> "drinking vessel")."""
     i = index_of(noun)

@@ -62,6 +62,9 @@ class Executor:
         self.grounding = grounding or builder.config
         self.step = 0
         self.vlm_usage: Usage | None = None
+        # Queries that found nothing since the camera last captured a frame: another
+        # word cannot find what the map has not seen, and the LLM should hear so.
+        self._empty: tuple[int, list[str]] = (-1, [])
 
     # ------------------------------------------------------------------ helpers
 
@@ -195,10 +198,20 @@ class Executor:
             best = max((cl.confidence for cl in g.query.clusters), default=None) \
                 if g.query is not None else None
             seen = (f"its best match had confidence {best:.2f}, too low to list"
-                    if best is not None else "no part of the map matches it")
-            summary = (f"query({c}) found nothing in what the robot has mapped so far "
-                       f"({seen}); try a broader or related concept, or explore a frontier "
-                       "and query again")
+                    if best is not None else "nothing in the map resembles it")
+            frames, before = self._empty
+            before = before if frames == self.lmap.frames else []
+            self._empty = (self.lmap.frames, [*before, c])
+            if before:
+                tried = ", ".join(f"query({b})" for b in before[-3:])
+                summary = (f"query({c}) found nothing either ({seen}); the camera has seen "
+                           f"nothing new since {tried} found nothing, and the map matches "
+                           "any words to what it has seen: explore a frontier (or look at "
+                           "what is in view) before asking again")
+            else:
+                summary = (f"query({c}) found nothing in what the robot has mapped so far "
+                           f"({seen}); try a broader or related concept, or explore a "
+                           "frontier and query again")
         return ActionOutcome(str(a), "query", bool(strong or weak), summary=summary,
                              found=tuple(strong), weak=tuple(weak))
 
@@ -249,7 +262,9 @@ class Executor:
         evidence_text = " ".join(e.scene_text for e in self.graph[a.object].evidence[-1:])
         answer = reply.answer if _new_text(reply.answer, evidence_text) else ""
         if target is not None and reply.marker_on == "object":
-            summary += f"; new evidence on {a.object}"
+            last = self.graph[a.object].evidence[-1]
+            summary += (f"; new evidence on {a.object}" if last.scene_text else
+                        f"; {a.object} reads as before (nothing new)")
         return ActionOutcome(str(a), "inspect", True, summary=summary, target=a.object,
                              marker_on=reply.marker_on, answer=answer, seen=tuple(seen))
 

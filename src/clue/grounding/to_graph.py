@@ -248,10 +248,16 @@ class GraphBuilder:
             t = reply.target
             unread = "" if t.legible or t.text else (t.why_illegible or "not legible")[:120]
             read = _seen_text(replace(t, why_illegible="") if unread else t)
-            if read not in [e.scene_text for e in node.evidence]:  # each reading shown once
+            prior = next((e for e in node.evidence if e.scene_text == read), None)
+            if prior is None:
                 self.graph.add_evidence(obj, Evidence(
                     step, "vlm", f"inspected from {dist:.1f} m; the VLM saw the marked object:",
                     scene_text=read, suspicious=is_suspicious(read), unreadable=unread))
+            else:  # each reading is quoted once; the look that saw it again is a line too
+                self.graph.add_evidence(obj, Evidence(
+                    step, "vlm", f"inspected from {dist:.1f} m; the VLM saw the marked object "
+                                 f"as read at step {prior.step} (the same reading)",
+                    unreadable=unread))
             reason = "" if not node.reason.startswith("no viewpoint") else node.reason
             if unread:
                 reason = self._closer(obj, frame, dist, unread)

@@ -487,7 +487,8 @@ class Observation:
                 known = [n for n in names if n in listed]
                 names = [n for n in names if n not in vps and n not in listed]
                 if known:
-                    names.insert(0, f"the {len(known)} listed above")
+                    names.insert(0, f"the {len(known)} listed above" if len(known) == len(listed)
+                                 else f"{len(known)} of those listed above")
                 if vps:
                     names.append("their viewpoints")
             more = len(names) - CHANGED_NAMES

@@ -24,7 +24,9 @@ import math
 import re
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
+from clue import lexicon
 from clue.llm.base import Message, Usage
 from clue.policy.actions import Action, Answer, Goto, Grasp, Inspect, Place, Query
 from clue.policy.base import PolicyStep
@@ -101,15 +103,47 @@ def _negated(qualifier: str, text: str) -> bool:
     return False
 
 
+def _words(text: str) -> list[str]:
+    return [w for w in re.findall(r"[a-z0-9]+", text.lower()) if len(w) > 2]
+
+
+@lru_cache(maxsize=1024)
+def _stems_of(word: str) -> frozenset[str]:
+    """5-letter stems of ``word`` and of its one-word WordNet synonyms ("outside" finds
+    "EXTERIOR", "hazardous" finds "DANGER")."""
+    alike = {w for w in lexicon.synonyms(word) if re.fullmatch(r"[a-z]{4,}", w)}
+    return frozenset(w[:5] for w in {word, *alike})
+
+
 def _word_hits(words: str, text: str) -> float:
     """Share of the task's own qualifier words found in ``text``, on a 5-letter stem
-    ("hazardous" finds "hazard", "content" finds "CONTENTS"): these are the task's
-    words, so this does not depend on how the VLM phrases its reply."""
-    want = [w for w in re.findall(r"[a-z0-9]+", words.lower()) if len(w) > 2]
+    ("hazardous" finds "hazard", "content" finds "CONTENTS") or as a synonym: these are
+    the task's words, so this does not depend on how the VLM phrases its reply."""
+    want = _words(words)
     if not want:
         return 0.0
     have = {w[:5] for w in re.findall(r"[a-z0-9]+", text.lower())}
-    return sum(w[:5] in have for w in want) / len(want)
+    return sum(bool(_stems_of(w) & have) for w in want) / len(want)
+
+
+def _opposed(words: str, text: str) -> str | None:
+    """A task word whose opposite ``text`` reads while it reads neither the word nor a
+    synonym of it ("INTERIOR" for "outside"), from the word's most frequent sense."""
+    have = {w[:5] for w in re.findall(r"[a-z0-9]+", text.lower())}
+    for w in _words(words):
+        if _stems_of(w) & have:
+            continue
+        if any(a[:5] in have for a in lexicon.antonyms(w, senses=1)
+               if re.fullmatch(r"[a-z]{4,}", a)):
+            return w
+    return None
+
+
+def _best_part(own: str, text: str) -> float:
+    """Similarity of the task's words to the whole reading or its closest part (a
+    label's text beside the VLM's description of the object, which dilutes it)."""
+    parts = [p for p in re.split(r";|\n", text) if len(p.strip()) > 3]
+    return max([similarity(own, text), *(similarity(own, p) for p in parts)])
 
 
 @dataclass
@@ -347,7 +381,7 @@ class RulePolicy:
             exact = any(p.lower() in text.lower() for p in r.proper_nouns)
             own = r.keywords or r.qualifier  # the task's own words
             hits = _word_hits(own, text)
-            sim = similarity(own, text) if own else 0.0
+            sim = _best_part(own, text) if own else 0.0
             # The Oracle's instructions add what the target's evidence says: a long text
             # that any description of the same kind resembles, so it must match closely.
             extra = r.qualifier[len(r.keywords):].strip() if r.keywords and \
@@ -359,7 +393,7 @@ class RulePolicy:
             # Reads more like what the instructions rule out than like the target (as
             # they describe it): never a confirmation, however many words it shares.
             avoid = (bool(r.avoid) and similarity(r.avoid, text) > max(sim, extra_sim)) or \
-                _negated(r.keywords or r.qualifier, text)
+                _negated(r.keywords or r.qualifier, text) or _opposed(own, text) is not None
             # A name the task gives (a brand, an owner) must be read; nothing else will do.
             # Look-alikes share most words ("SAE SOCKETS" for "metric sockets"): a close
             # reading must also carry most of the task's own words.
