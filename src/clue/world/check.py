@@ -35,6 +35,9 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
+from clue.grounding.candidates import GroundingConfig
+from clue.mapping.language_map import MapConfig
+from clue.robot.sim import RobotConfig
 from clue.world.scene import ROBOT_RADIUS, Scene
 from clue.world.sim import SimWorld
 
@@ -66,12 +69,13 @@ class CheckConfig:
     ``view_m`` the farthest a robot may stand to see an object, ``arm_reach`` the
     simulated arm's (from the robot centre to the object)."""
 
-    min_confidence: float = 0.75
+    # The defaults are those of the grounding, the map and the simulated robot.
+    min_confidence: float = GroundingConfig.min_confidence
     margin: float = 0.05
-    voxel_size: float = 0.1
+    voxel_size: float = MapConfig.voxel_size
     alike_cosine: float = 0.95
-    view_m: float = 3.0
-    arm_reach: float = 1.1
+    view_m: float = GroundingConfig.max_view_distance
+    arm_reach: float = RobotConfig.arm_reach
     robot_radius: float = ROBOT_RADIUS
 
 
