@@ -107,3 +107,13 @@ def test_the_command_prints_the_findings_and_strict_fails_on_a_warning(
     assert res.exit_code == code, res.output
     assert "unrecognisable" in res.output and "table_1" in res.output
     assert "1 warnings" in res.output
+
+
+@pytest.mark.parametrize("env", ["lab", "office", "outdoor"])
+def test_every_object_of_the_built_in_scenes_is_reachable(env: str) -> None:
+    """A scene edit that walls something in, or puts a graspable thing out of the
+    arm's reach from everywhere, fails here rather than in a benchmark run."""
+    from clue.world.scene import resolve_scene
+
+    found = check_scene(resolve_scene(env))
+    assert [f for f in found if f.kind in ("unreachable", "out-of-reach")] == []
