@@ -457,3 +457,18 @@ def test_zero_reasks() -> None:
     with pytest.raises(PolicyError):
         policy.step(OBS, Hypothesis.empty(), "t")
     assert len(llm.requests) == 1
+
+
+def test_what_an_inspection_saw_beside_says_which_nodes_are_new() -> None:
+    from clue.policy.observation import SeenView
+
+    out = ActionOutcome('inspect(paint_can_1, "which paint?")', "inspect", True,
+                        target="paint_can_1", marker_on="object",
+                        seen=(SeenView("shelving_unit_1", "shelving unit"),
+                              SeenView("helmet_1", "hard hat"),
+                              SeenView("paint_can_2", "paint can", new=False)))
+    assert ('  also seen: shelving_unit_1, helmet_1 ("hard hat") (new object nodes); '
+            'paint_can_2 (object nodes already)') in out.render()
+    only_new = ActionOutcome(out.action, "inspect", True, target="paint_can_1",
+                             marker_on="object", seen=out.seen[:1])
+    assert only_new.render().endswith("  also seen: shelving_unit_1 (new object nodes)")

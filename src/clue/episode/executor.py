@@ -206,8 +206,8 @@ class Executor:
                 tried = ", ".join(f"query({b})" for b in before[-3:])
                 summary = (f"query({c}) found nothing either ({seen}); the camera has seen "
                            f"nothing new since {tried} found nothing, and the map matches "
-                           "any words to what it has seen: explore a frontier (or look at "
-                           "what is in view) before asking again")
+                           "any words to what it has seen: explore a frontier before asking "
+                           "again")
             else:
                 summary = (f"query({c}) found nothing in what the robot has mapped so far "
                            f"({seen}); try a broader or related concept, or explore a "

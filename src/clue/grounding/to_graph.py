@@ -278,7 +278,7 @@ class GraphBuilder:
         seen: list[SeenView] = []
         for (other, xyz), match in zip(placed, matches, strict=True):
             name = self._seen_node(other, xyz, step, match)
-            seen.append(SeenView(name, other.name[:60], other.text[:200]))
+            seen.append(SeenView(name, other.name[:60], other.text[:200], new=match is None))
         return seen
 
     def _closer(self, obj: str, frame: Frame, dist: float, why: str) -> str:

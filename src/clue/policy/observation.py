@@ -282,6 +282,7 @@ class SeenView:
     node: str  # the object node it became or updated
     name: str  # the VLM's word for it
     text: str = ""  # text read on it
+    new: bool = True  # this inspection made the node (else it was one already)
 
 
 @dataclass(frozen=True)
@@ -314,9 +315,11 @@ class ActionOutcome:
             if self.answer and not repeats(self.answer, evidence):
                 lines.append(f"  VLM answer: {quote(self.answer)}")
             if self.seen:
-                lines.append("  also seen (object nodes now): " + ", ".join(
-                    s.node + ("" if stem(s.node) == s.name.lower() else f" ({quote(s.name, 60)})")
-                    for s in self.seen))
+                new = [_seen_name(s) for s in self.seen if s.new]
+                old = [_seen_name(s) for s in self.seen if not s.new]
+                parts = ([", ".join(new) + " (new object nodes)"] if new else []) + (
+                    [", ".join(old) + " (object nodes already)"] if old else [])
+                lines.append("  also seen: " + "; ".join(parts))
         if self.found and self.kind == "query":
             lines.append("  candidates: " + ", ".join(self.found))
         if self.weak:
@@ -496,6 +499,11 @@ class Observation:
                 names = [*names[:CHANGED_NAMES], f"+{more} more"]
             out.append(f"{word} {', '.join(names)}" if names else word)
         return out
+
+
+def _seen_name(s: SeenView) -> str:
+    """A reported object's node, with the VLM's word for it where the name differs."""
+    return s.node + ("" if stem(s.node) == s.name.lower() else f" ({quote(s.name, 60)})")
 
 
 def _num(v: float) -> str:
