@@ -406,3 +406,36 @@ def test_a_direct_look_at_what_was_read_from_aside_is_a_line_of_its_own() -> Non
     ev = graph["paint_1"].evidence
     assert [e.step for e in ev] == [1, 4] and [e.scene_text for e in ev] == [read, ""]
     assert "as read at step 1" in ev[1].text and graph["paint_1"].status == "inspected"
+
+
+def test_a_frontier_that_goes_and_comes_back_keeps_its_name() -> None:
+    """The map's edge by a door moves (the frontier goes), then is back where it was:
+    the region there is the same frontier, under the same name; a new one elsewhere
+    gets a fresh name."""
+    from types import SimpleNamespace
+
+    from clue.planning.grid import FREE, OCCUPIED, UNKNOWN, Grid2D
+
+    data = np.full((40, 80), UNKNOWN, np.int8)
+    data[1:39, 1:40] = FREE  # a 4 x 4 m room, seen, its east side open onto the unknown
+    data[0, :41] = data[39, :41] = OCCUPIED
+    data[:, 0] = OCCUPIED
+    grid = Grid2D(data, (0.0, 0.0), 0.1)
+    lmap = SimpleNamespace(grid=lambda: grid, config=SimpleNamespace(robot_radius=0.35),
+                           voxels=[])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)  # type: ignore[arg-type]
+    robot = np.array([1.5, 2.0])
+    b.update_frontiers(robot)
+    (first,) = b.frontiers
+    spot = graph[first].xy
+    data[:, 40] = OCCUPIED  # a wall is seen there: no frontier
+    b.update_frontiers(robot)
+    assert b.frontiers == [] and first not in graph
+    data[:, 40] = UNKNOWN  # ... and it was a mistake, the edge is back
+    b.update_frontiers(robot)
+    assert b.frontiers == [first] and graph[first].xy == spot
+    data[:, 40] = OCCUPIED
+    data[1:39, 0] = UNKNOWN  # a frontier on the other side: a name of its own
+    b.update_frontiers(robot)
+    assert len(b.frontiers) == 1 and b.frontiers[0] != first

@@ -72,6 +72,7 @@ class GraphBuilder:
         self.failed_spots: list[tuple[float, float]] = []
         self.visited_spots: list[tuple[float, float]] = []
         self.frontiers: list[str] = []
+        self.past_frontiers: dict[str, tuple[float, float]] = {}  # every frontier's last spot
         self.drop_spots: list[str] = []
         self.ruled_out: dict[str, str] = {}  # from the policy's hypothesis
         self.tour_objects: list[str] = []  # the last query's candidates, for the tour hint
@@ -474,8 +475,13 @@ class GraphBuilder:
                 if math.dist(self.graph[name].xy, xy) > 0.3:
                     self.graph.update_node(name, xy=xy)
             else:
-                name = self.graph.next_name("frontier")
+                # One that was here before and went (the map's edge moved, then came back)
+                # gets its old name again: a policy may have planned with that name.
+                back = [n for n, p in self.past_frontiers.items()
+                        if n not in self.graph and math.dist(p, xy) < 0.5]
+                name = back[0] if back else self.graph.next_name("frontier")
                 self.graph.add_region(name, xy)
+            self.past_frontiers[name] = xy
             keep.append(name)
             self.graph.set(name, role="frontier", status="open",
                            unexplored_m=round(size * grid.resolution, 1),
