@@ -83,23 +83,31 @@ def _data_dir() -> Path:
     return Path(next(iter(spec.submodule_search_locations))) / "data"
 
 
+def _parse_synset(line: str) -> tuple[list[str], tuple[str, ...],
+                                       tuple[tuple[str, str, str], ...], str]:
+    """One line of a ``data.<pos>`` file: its fields, its lemmas (as written, markers such
+    as "(a)" cut), its pointers (symbol, offset, part of speech) and its gloss."""
+    head, _, gloss = line.partition(" | ")
+    f = head.split()
+    n = int(f[3], 16)
+    lemmas = tuple(re.sub(r"\(.*\)$", "", f[4 + 2 * i]) for i in range(n))
+    i = 4 + 2 * n
+    ptrs = tuple((f[i + 1 + 4 * k], f[i + 2 + 4 * k], f[i + 3 + 4 * k])
+                 for k in range(int(f[i])))
+    return f, lemmas, ptrs, gloss.strip()
+
+
 def _read_synsets(path: Path) -> dict[str, _Synset]:
     out: dict[str, _Synset] = {}
     with path.open(encoding="utf-8") as fh:
         for line in fh:
             if line.startswith("  "):  # licence header
                 continue
-            head, _, gloss = line.partition(" | ")
-            f = head.split()
-            n = int(f[3], 16)
-            lemmas = tuple(re.sub(r"\(.*\)$", "", f[4 + 2 * i]) for i in range(n))
-            i = 4 + 2 * n
-            hyper = tuple(f[i + 2 + 4 * k] for k in range(int(f[i]))
-                          if f[i + 1 + 4 * k] == "@")
-            inst = any(f[i + 1 + 4 * k] == "@i" for k in range(int(f[i])))
-            if inst:  # named individuals ("Eiffel Tower") are not kinds of thing
-                continue
-            out[f[0]] = _Synset(int(f[1]), lemmas, hyper, gloss.strip())
+            f, lemmas, ptrs, gloss = _parse_synset(line)
+            if any(sym == "@i" for sym, _, _ in ptrs):
+                continue  # named individuals ("Eiffel Tower") are not kinds of thing
+            hyper = tuple(off for sym, off, _ in ptrs if sym == "@")
+            out[f[0]] = _Synset(int(f[1]), lemmas, hyper, gloss)
     return out
 
 
@@ -482,45 +490,33 @@ _POS_FILES = {"n": "noun", "a": "adj", "r": "adv"}
 
 
 @cache
-def _word_index(pos: str) -> dict[str, tuple[int, ...]]:
-    """lemma -> its synsets' byte offsets in ``data.<pos>``, most frequent sense first."""
-    out: dict[str, tuple[int, ...]] = {}
-    with (_data_dir() / WORDNET / f"index.{_POS_FILES[pos]}").open(encoding="utf-8") as fh:
-        for line in fh:
-            if line.startswith("  "):
-                continue
-            f = line.split()
-            n, p = int(f[2]), int(f[3])
-            out[f[0]] = tuple(int(o) for o in f[6 + p: 6 + p + n])
-    return out
+def _word_index(pos: str) -> dict[str, list[str]]:
+    """lemma -> its synset offsets in ``data.<pos>``, most frequent sense first."""
+    return _read_index(_data_dir() / WORDNET / f"index.{_POS_FILES[pos]}")
 
 
 @cache
-def _data_lines(pos: str) -> dict[int, bytes]:
+def _data_lines(pos: str) -> dict[str, str]:
     """Synset offset -> its line of ``data.<pos>`` (the offsets are byte positions in
     WordNet's own files; the packaged copies may have other line endings)."""
-    data = (_data_dir() / WORDNET / f"data.{_POS_FILES[pos]}").read_bytes()
-    return {int(line[:8]): line for line in data.splitlines() if line[:1].isdigit()}
+    with (_data_dir() / WORDNET / f"data.{_POS_FILES[pos]}").open(encoding="utf-8") as fh:
+        return {line[:8]: line for line in fh if line[:1].isdigit()}
 
 
 @lru_cache(maxsize=4096)
-def _synset_line(pos: str, offset: int) -> tuple[tuple[str, ...], tuple[tuple[str, str, int], ...]]:
-    """A synset's lemmas and its pointers (symbol, part of speech, offset)."""
-    head = _data_lines(pos)[offset].decode("utf-8").partition(" | ")[0].split()
-    n = int(head[3], 16)
-    lemmas = tuple(re.sub(r"\(.*\)$", "", head[4 + 2 * i]).replace("_", " ").lower()
-                   for i in range(n))
-    i = 4 + 2 * n
-    ptrs = tuple((head[i + 1 + 4 * k], head[i + 3 + 4 * k], int(head[i + 2 + 4 * k]))
-                 for k in range(int(head[i])))
-    return lemmas, ptrs
+def _synset_line(pos: str, offset: str) -> tuple[tuple[str, ...], tuple[tuple[str, str, str], ...]]:
+    """A synset's lemmas (lower case, spaced) and its pointers (symbol, part of speech,
+    offset)."""
+    _, lemmas, ptrs, _ = _parse_synset(_data_lines(pos)[offset])
+    return (tuple(w.replace("_", " ").lower() for w in lemmas),
+            tuple((sym, p, off) for sym, off, p in ptrs))
 
 
-def _senses(word: str, senses: int) -> list[tuple[str, int]]:
+def _senses(word: str, senses: int) -> list[tuple[str, str]]:
     """The first ``senses`` synsets of ``word`` per part of speech, with an adjective
     satellite's head ("hazardous" -> "dangerous") beside it."""
     w = word.strip().lower().replace(" ", "_")
-    out: list[tuple[str, int]] = []
+    out: list[tuple[str, str]] = []
     for pos in _POS_FILES:
         for off in _word_index(pos).get(w, ())[:senses]:
             out.append((pos, off))
