@@ -259,10 +259,10 @@ class Executor:
                    else "the marked point is out of the camera's view; the VLM looked at the "
                         "centre of the image")
         target = reply.target
-        evidence_text = " ".join(e.scene_text for e in self.graph[a.object].evidence[-1:])
-        answer = reply.answer if _new_text(reply.answer, evidence_text) else ""
+        # apply_inspection always leaves a line of evidence: what this look saw
+        last = self.graph[a.object].evidence[-1]
+        answer = reply.answer if _new_text(reply.answer, last.scene_text) else ""
         if target is not None and reply.marker_on == "object":
-            last = self.graph[a.object].evidence[-1]
             summary += (f"; new evidence on {a.object}" if last.scene_text else
                         f"; {a.object} reads as before (nothing new)")
         return ActionOutcome(str(a), "inspect", True, summary=summary, target=a.object,

@@ -97,14 +97,18 @@ def _negated(qualifier: str, text: str) -> bool:
     if not words:
         return False
     for clause in re.split(r"[.;!?\u2014]|\s-\s", text):
-        have = {w[:5] for w in re.findall(r"[a-z0-9]+", clause.lower())}
-        if words & have and _NEGATION.search(clause):
+        if words & _stems(clause) and _NEGATION.search(clause):
             return True
     return False
 
 
 def _words(text: str) -> list[str]:
     return [w for w in re.findall(r"[a-z0-9]+", text.lower()) if len(w) > 2]
+
+
+def _stems(text: str) -> set[str]:
+    """The 5-letter stems of every word of ``text``: what a task word is matched on."""
+    return {w[:5] for w in re.findall(r"[a-z0-9]+", text.lower())}
 
 
 @lru_cache(maxsize=1024)
@@ -122,14 +126,14 @@ def _word_hits(words: str, text: str) -> float:
     want = _words(words)
     if not want:
         return 0.0
-    have = {w[:5] for w in re.findall(r"[a-z0-9]+", text.lower())}
+    have = _stems(text)
     return sum(bool(_stems_of(w) & have) for w in want) / len(want)
 
 
 def _opposed(words: str, text: str) -> str | None:
     """A task word whose opposite ``text`` reads while it reads neither the word nor a
     synonym of it ("INTERIOR" for "outside"), from the word's most frequent sense."""
-    have = {w[:5] for w in re.findall(r"[a-z0-9]+", text.lower())}
+    have = _stems(text)
     for w in _words(words):
         if _stems_of(w) & have:
             continue
@@ -393,7 +397,7 @@ class RulePolicy:
             # Reads more like what the instructions rule out than like the target (as
             # they describe it): never a confirmation, however many words it shares.
             avoid = (bool(r.avoid) and similarity(r.avoid, text) > max(sim, extra_sim)) or \
-                _negated(r.keywords or r.qualifier, text) or _opposed(own, text) is not None
+                _negated(own, text) or _opposed(own, text) is not None
             # A name the task gives (a brand, an owner) must be read; nothing else will do.
             # Look-alikes share most words ("SAE SOCKETS" for "metric sockets"): a close
             # reading must also carry most of the task's own words.
