@@ -121,11 +121,7 @@ class _Recorder:
 
 def _object_boxes(world: SimWorld, scene: Scene) -> dict[str, tuple[shapely.Geometry, float,
                                                                     float]]:
-    out = {}
-    for o in scene.objects:
-        z = world.object_position(o.name)[2]
-        out[o.name] = (world.footprint(o.name), float(z), float(z + o.height))
-    return out
+    return {o.name: world.box(o.name) for o in scene.objects}
 
 
 def _meant(xyz: tuple[float, float, float] | np.ndarray, members: list[str],

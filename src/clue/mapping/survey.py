@@ -38,6 +38,20 @@ class SurveyStats:
     distance_m: float
 
 
+def reachable_cells(grid: Grid2D, start_xy: ArrayLike, robot_radius: float = 0.35
+                    ) -> NDArray[np.float64]:
+    """Centres ``(k, 2)`` of the free cells a robot of ``robot_radius`` can stand on and
+    reach from ``start_xy`` (none when it cannot stand there)."""
+    clear = ~grid.inflated(robot_radius) & (grid.data == FREE)
+    labels, _ = label(clear, structure=np.ones((3, 3), bool))
+    sy, sx = grid.to_cell(np.asarray(start_xy, np.float64)[:2])
+    if not grid.inside((sy, sx)) or labels[sy, sx] == 0:
+        return np.zeros((0, 2))
+    cells = np.argwhere(labels == labels[sy, sx])
+    return np.c_[grid.origin[0] + (cells[:, 1] + 0.5) * grid.resolution,
+                 grid.origin[1] + (cells[:, 0] + 0.5) * grid.resolution]
+
+
 def survey_waypoints(grid: Grid2D, start_xy: ArrayLike, spacing: float | None = None,
                      robot_radius: float = 0.35) -> NDArray[np.float64]:
     """Lattice points ``spacing`` apart, each snapped to the nearest cell the robot
@@ -45,16 +59,11 @@ def survey_waypoints(grid: Grid2D, start_xy: ArrayLike, spacing: float | None = 
     shortest-tour order from the start, ``(k, 2)``. The default spacing gives about
     a dozen waypoints (at least 3 m apart) whatever the size of the scene."""
     start = np.asarray(start_xy, np.float64)[:2]
-    clear = ~grid.inflated(robot_radius) & (grid.data == FREE)
-    labels, _ = label(clear, structure=np.ones((3, 3), bool))
-    sy, sx = grid.to_cell(start)
-    if not grid.inside((sy, sx)) or labels[sy, sx] == 0:
+    xy = reachable_cells(grid, start, robot_radius)
+    if len(xy) == 0:
         return np.zeros((0, 2))
-    cells = np.argwhere(labels == labels[sy, sx])
     if spacing is None:
-        spacing = max(3.0, float(np.sqrt(len(cells) * grid.resolution**2 / 12)))
-    xy = np.c_[grid.origin[0] + (cells[:, 1] + 0.5) * grid.resolution,
-               grid.origin[1] + (cells[:, 0] + 0.5) * grid.resolution]
+        spacing = max(3.0, float(np.sqrt(len(xy) * grid.resolution**2 / 12)))
     lo, hi = xy.min(axis=0), xy.max(axis=0)
     gx = np.arange(lo[0] + spacing / 2, hi[0] + 1e-9, spacing)
     gy = np.arange(lo[1] + spacing / 2, hi[1] + 1e-9, spacing)

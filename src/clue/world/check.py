@@ -99,15 +99,20 @@ def category_confidence(scene: Scene, categories: list[str] | None = None,
     return out
 
 
+def _own(scene: Scene, cats: list[str], k: NDArray[np.float64]) -> list[float]:
+    """Each object's confidence for its own category, from :func:`category_confidence`."""
+    col = {c: j for j, c in enumerate(cats)}
+    return [float(k[i, col[o.category]]) for i, o in enumerate(scene.objects)]
+
+
 def unrecognisable(scene: Scene, min_confidence: float, query: QueryConfig | None = None
                    ) -> dict[str, float]:
     """Objects whose own category scores at most ``min_confidence`` on their exact
     appearance feature, with that confidence."""
     cats = scene.categories()
-    k = category_confidence(scene, cats, query)
-    col = {c: j for j, c in enumerate(cats)}
-    return {o.name: round(float(k[i, col[o.category]]), 3)
-            for i, o in enumerate(scene.objects) if k[i, col[o.category]] <= min_confidence}
+    own = _own(scene, cats, category_confidence(scene, cats, query))
+    return {o.name: round(s, 3) for o, s in zip(scene.objects, own, strict=True)
+            if s <= min_confidence}
 
 
 def check_scene(scene: Scene, config: CheckConfig | None = None) -> list[Finding]:
@@ -124,11 +129,9 @@ def check_scene(scene: Scene, config: CheckConfig | None = None) -> list[Finding
 def _recognition(scene: Scene, cfg: CheckConfig) -> list[Finding]:
     cats = scene.categories()
     k = category_confidence(scene, cats)
-    col = {c: j for j, c in enumerate(cats)}
     lam = cfg.min_confidence
     out: list[Finding] = []
-    for i, o in enumerate(scene.objects):
-        own = float(k[i, col[o.category]])
+    for o, own in zip(scene.objects, _own(scene, cats, k), strict=True):
         if own <= lam:
             out.append(Finding("unrecognisable", (o.name,),
                                f"'{o.category}' scores its look '{o.appearance}' {own:.2f} "
@@ -153,10 +156,7 @@ def _geometry(scene: Scene, world: SimWorld, cfg: CheckConfig) -> list[Finding]:
 
     objs = scene.objects
     emb = embed_sentences([o.appearance for o in objs])
-    boxes = []
-    for o in objs:
-        z = float(world.object_position(o.name)[2])
-        boxes.append((world.footprint(o.name), z, z + o.height))
+    boxes = [world.box(o.name) for o in objs]
     out: list[Finding] = []
     for i, o in enumerate(objs):
         fp, z0, z1 = boxes[i]
@@ -184,21 +184,15 @@ def _geometry(scene: Scene, world: SimWorld, cfg: CheckConfig) -> list[Finding]:
 
 def _reach(scene: Scene, world: SimWorld, cfg: CheckConfig) -> list[Finding]:
     """Standing cells reachable from the start, and each object's distance to them."""
-    from scipy.ndimage import label
     from scipy.spatial import cKDTree
 
-    from clue.planning.grid import FREE
+    from clue.mapping.survey import reachable_cells
 
     grid = world.occupancy()
-    clear = ~grid.inflated(cfg.robot_radius) & (grid.data == FREE)
-    labels, _ = label(clear, structure=np.ones((3, 3), bool))
-    sy, sx = grid.to_cell((scene.robot_start.x, scene.robot_start.y))
-    if not grid.inside((sy, sx)) or labels[sy, sx] == 0:
+    xy = reachable_cells(grid, (scene.robot_start.x, scene.robot_start.y), cfg.robot_radius)
+    if len(xy) == 0:
         return [Finding("unreachable", tuple(o.name for o in scene.objects),
                         "the robot cannot move from its start: nothing is reachable")]
-    cells = np.argwhere(labels == labels[sy, sx])
-    xy = np.c_[grid.origin[0] + (cells[:, 1] + 0.5) * grid.resolution,
-               grid.origin[1] + (cells[:, 0] + 0.5) * grid.resolution]
     tree = cKDTree(xy)
     covered = {o.covers for o in scene.objects if o.covers}
     out: list[Finding] = []

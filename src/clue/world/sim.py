@@ -109,6 +109,11 @@ class SimWorld:
     def footprint(self, name: str) -> Polygon:
         return shapely.union_all([fp for fp, _, _ in self.footprints(name)])
 
+    def box(self, name: str) -> tuple[Polygon, float, float]:
+        """An object's footprint now, with the heights of its base and its top."""
+        z = float(self._now[name].position[2])
+        return self.footprint(name), z, z + self.scene.by_name[name].height
+
     def occupancy(self) -> Grid2D:
         """The true occupancy grid: walls and everything (not held) below robot height."""
         if self._grid is None:
