@@ -146,6 +146,42 @@ def test_budget_exhaustion_ends_the_episode_unanswered() -> None:
     assert "try a broader" not in r.steps[-1].result
 
 
+def test_queries_are_asked_again_when_the_camera_has_seen_more() -> None:
+    """A query that found nothing is asked again by the runner after a drive that let
+    the camera see more; one whose find is still unchecked is not."""
+    ep, world = _episode(_Querier(), look_around_first=False)
+    with world:
+        ex, g = ep.executor, ep.graph
+        g.add_region("start", (1.0, 2.0))
+        g.add_region("spot", (2.6, 2.0))
+        g.set_robot((1.0, 2.0), "start")
+        for concept in ("barrel", "unicorn"):  # the map is empty: nothing yet
+            out = ex.execute(Query(name="query", concept=concept))
+            assert not out.ok and not out.found
+        out = ex.execute(Goto(name="goto", region="spot"))
+        assert out.ok
+        again = dict(out.rechecked)
+        assert set(again) == {"barrel", "unicorn"}, out.rechecked
+        assert again["unicorn"] == ()
+        barrels = again["barrel"]
+        assert barrels and all(g[n].role == "candidate" for n in barrels)
+        text = out.render()
+        assert "asked the map again with the new view" in text
+        assert 'query("unicorn") -> nothing yet' in text and barrels[0] in text
+        # an explicit repeat hears that the runner asked it with this very view
+        repeat = ex.execute(Query(name="query", concept="unicorn"))
+        assert "the camera has seen nothing new since" in repeat.summary, repeat.summary
+        # the barrels are still to be checked: only the query that found nothing is re-asked
+        g.add_region("back", (1.2, 2.0))
+        out = ex.execute(Goto(name="goto", region="back"))
+        assert out.ok and [c for c, _ in out.rechecked] == ["unicorn"], out.rechecked
+        # once the policy has ruled them all out, "barrel" is asked again too
+        ep.builder.set_ruled_out([f"{n}: not it" for n in barrels])
+        out = ex.execute(Goto(name="goto", region="spot"))
+        assert [c for c, _ in out.rechecked] == ["unicorn", "barrel"], out.rechecked
+        assert not set(dict(out.rechecked)["barrel"]) & set(barrels)  # ruled out: not offered
+
+
 def test_grounding_check_rejects_infeasible_actions() -> None:
     ep, world = _episode(_Querier())
     with world:

@@ -128,6 +128,16 @@ def first_cover_query(policy: RulePolicy, obs: Observation) -> str:
     raise AssertionError("only the task's own concepts were asked")
 
 
+def first_goto(policy: RulePolicy, obs: Observation) -> Action | None:
+    """The first drive the policy chooses on ``obs`` (queries of the task's own
+    concepts come first), within six steps."""
+    for _ in range(6):
+        a = run(policy, obs)
+        if isinstance(a, Goto):
+            return a
+    return None
+
+
 def answered(action: Action) -> list[str]:
     assert isinstance(action, Answer), action
     return action.objects
@@ -236,12 +246,7 @@ def test_frontier_choice_follows_what_lies_beyond_not_size() -> None:
                      unexplored_m=150.0, distance_m=12.0)
     store = region("frontier_2", (0.0, 12.0), beyond=("barrels", "shelves", "boxes"),
                    unexplored_m=20.0, distance_m=12.0)
-    a = None
-    for _ in range(6):  # query what the task names first, then explore
-        a = run(p, observe(offices, store))
-        if isinstance(a, Goto):
-            break
-    assert a == Goto(region="frontier_2")
+    assert first_goto(p, observe(offices, store)) == Goto(region="frontier_2")
     visited = region("frontier_2", (0.0, 12.0), status="visited", beyond=store.beyond,
                      unexplored_m=20.0, distance_m=0.0)
     empty = ActionOutcome('query("barrel")', "query", False, summary="nothing found")
@@ -254,17 +259,29 @@ def test_frontier_choice_follows_what_lies_beyond_not_size() -> None:
     assert a == Goto(region="frontier_1")
 
 
+def test_a_query_the_runner_asked_again_after_a_drive_is_not_repeated() -> None:
+    """The goto's result says the runner asked "barrel" again with the new view and it
+    found nothing yet: the policy drives on instead of spending an action on it."""
+    p = RulePolicy()
+    offices = region("frontier_1", (12.0, 0.0), beyond=("desks",), unexplored_m=150.0,
+                     distance_m=12.0)
+    store = region("frontier_2", (0.0, 12.0), beyond=("barrels",), unexplored_m=20.0,
+                   distance_m=12.0)
+    assert first_goto(p, observe(offices, store)) == Goto(region="frontier_2")
+    visited = region("frontier_2", (0.0, 12.0), status="visited", unexplored_m=20.0,
+                     distance_m=0.0)
+    drove = ActionOutcome("goto(frontier_2)", "goto", True, summary="looked around",
+                          target="frontier_2", rechecked=(("barrel", ()),))
+    assert run(p, observe(offices, visited, at="frontier_2", last=drove)) \
+        == Goto(region="frontier_1")
+
+
 def test_a_renamed_frontier_at_a_visited_spot_is_not_driven_to_again() -> None:
     """Frontier names change as the map grows; where the robot has been counts."""
     p = RulePolicy()
     far = region("frontier_1", (0.0, 12.0), beyond=("barrels",), unexplored_m=20.0,
                  distance_m=12.0)
-    a = None
-    for _ in range(6):
-        a = run(p, observe(far))
-        if isinstance(a, Goto):
-            break
-    assert a == Goto(region="frontier_1")
+    assert first_goto(p, observe(far)) == Goto(region="frontier_1")
     renamed = region("frontier_7", (0.4, 12.2), beyond=("barrels",), unexplored_m=20.0,
                      distance_m=0.5)
     other = region("frontier_8", (9.0, 3.0), beyond=("desks",), unexplored_m=20.0,
@@ -703,12 +720,7 @@ def test_that_way_words_unrelated_to_the_task_do_not_pull_the_robot_away() -> No
                   distance_m=3.0)  # "office chair" ~0.26 against "barrel"
     far = region("frontier_2", (0.0, 8.0), beyond=("printer",), unexplored_m=3.0,
                  distance_m=8.0)  # "printer" ~0.38: more like it, and as meaningless
-    a = None
-    for _ in range(6):
-        a = run(p, observe(near, far))
-        if isinstance(a, Goto):
-            break
-    assert a == Goto(region="frontier_1")
+    assert first_goto(p, observe(near, far)) == Goto(region="frontier_1")
 
 
 def test_what_a_lift_uncovered_is_looked_at_before_the_next_cover_is_lifted() -> None:

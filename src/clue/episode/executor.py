@@ -10,7 +10,7 @@ updates (through :class:`~clue.grounding.to_graph.GraphBuilder`) and a typed
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -51,6 +51,9 @@ class EpisodeConfig:
     look_around_first: bool = True  # Alg. 1 starts from an empty map; look before acting
 
 
+RECHECK = 3  # latest queries asked again when the camera has seen more
+
+
 class Executor:
     """Checks and runs actions for one episode."""
 
@@ -65,6 +68,10 @@ class Executor:
         # Queries that found nothing since the camera last captured a frame: another
         # word cannot find what the map has not seen, and the LLM should hear so.
         self._empty: tuple[int, list[str]] = (-1, [])
+        # The latest queries, asked again once the camera has seen more (after a goto,
+        # grasp or place) when they found nothing, or only what was ruled out since: a
+        # policy then need not spend an action on a re-query after each frontier.
+        self._watch: list[str] = []
 
     # ------------------------------------------------------------------ helpers
 
@@ -185,6 +192,7 @@ class Executor:
         strong = [n for n in strong if n not in done]
         weak = [n for n in weak if n not in done]
         c = quote(a.concept, 80)
+        self._watch = [*(w for w in self._watch if w != a.concept), a.concept][-RECHECK:]
         again = f" ({', '.join(done)} again, already ruled out)" if done else ""
         if strong:
             summary = f"query({c}) found {len(strong)} candidate(s) in the map{again}"
@@ -206,19 +214,55 @@ class Executor:
                 tried = ", ".join(f"query({b})" for b in before[-3:])
                 summary = (f"query({c}) found nothing either ({seen}); the camera has seen "
                            f"nothing new since {tried} found nothing, and the map matches "
-                           "any words to what it has seen: explore a frontier before asking "
-                           "again")
+                           "any words to what it has seen: explore a frontier (the runner asks "
+                           "this query again there)")
             else:
                 summary = (f"query({c}) found nothing in what the robot has mapped so far "
                            f"({seen}); try a broader or related concept, or explore a "
-                           "frontier and query again")
+                           "frontier (the runner asks this query again there)")
         return ActionOutcome(str(a), "query", bool(strong or weak), summary=summary,
                              found=tuple(strong), weak=tuple(weak))
+
+    def _recheck(self, frames_before: int) -> tuple[tuple[str, tuple[str, ...]], ...]:
+        """The latest queries asked again, if the camera has captured frames since
+        ``frames_before``, each that found nothing or only what has since been ruled out
+        (a query whose find is still to be checked, or was taken, has done its work):
+        (concept, new candidates) each, newest query first. What they find becomes
+        object nodes as an explicit query's would; weak matches do not (a policy asks
+        for those itself when nothing better is left)."""
+        if self.lmap.frames == frames_before:
+            return ()
+        out: list[tuple[str, tuple[str, ...]]] = []
+        for concept in reversed(self._watch):
+            if any(not self._out(n.name) for n in self.graph.objects()
+                   if concept in n.concepts and n.role != "weak_candidate"):
+                continue
+            g = ground(self.lmap, concept, self.robot_xy(), self.grounding,
+                       avoid=self.builder.failed_spots)
+            found: list[str] = []
+            if g.candidates:
+                tour = self.builder.tour_objects
+                strong, _ = self.builder.apply_grounding(replace(g, weak=[]), self.step)
+                found = [n for n in strong if not self._out(n)]
+                # the tour hint goes on over the policy's own query's candidates too
+                self.builder.tour_objects = list(dict.fromkeys([*tour, *found]))
+                self.rec.grounding(g)
+            out.append((concept, tuple(found)))
+        empty = [quote(c, 80) for c, found in reversed(out) if not found]
+        if empty:
+            # asked with this view already: an explicit repeat hears that nothing is new
+            self._empty = (self.lmap.frames, empty)
+        return tuple(out)
+
+    def _out(self, name: str) -> bool:
+        """An object node ruled out (by the policy or the runner) or out of reach."""
+        return name in self.builder.ruled_out or self.graph[name].status == "unreachable"
 
     def _goto(self, a: Goto) -> ActionOutcome:
         node = self.graph[a.region]
         obj = self.builder.object_of(a.region)
         face = self._focus(obj) if obj is not None and node.role == "viewpoint" else None
+        frames = self.lmap.frames
         out = self.robot.goto(self._xy(a.region), face=face)
         self.absorb(out)
         self.update_robot(arrived_at=a.region if out.success else None)
@@ -227,7 +271,7 @@ class Executor:
             what = self.builder.replan_viewpoint(a.region, out.reason, self.robot_xy())
             self.builder.update_frontiers(self.robot_xy())
             return ActionOutcome(str(a), "goto", False, summary=f"{summary}; {what}",
-                                 target=a.region)
+                                 target=a.region, rechecked=self._recheck(frames))
         if node.role == "frontier":
             # A frontier is there to see what lies beyond: look all the way round.
             self.absorb(self.robot.look_around())
@@ -236,7 +280,8 @@ class Executor:
             self.graph.set(a.region, status="visited", unexplored_m=None, beyond=())
         self.builder.update_frontiers(self.robot_xy())
         self.builder.plan_missing_viewpoints(self.robot_xy())
-        return ActionOutcome(str(a), "goto", True, summary=summary, target=a.region)
+        return ActionOutcome(str(a), "goto", True, summary=summary, target=a.region,
+                             rechecked=self._recheck(frames))
 
     def _inspect(self, a: Inspect) -> ActionOutcome:
         focus = self._focus(a.object)
@@ -272,6 +317,7 @@ class Executor:
         uncovered: str | None = None
         xy = self._xy(a.object)
         focus = self._focus(a.object)
+        frames = self.lmap.frames
         out = self.robot.grasp(np.array([focus[0], focus[1], focus[2]]))
         self.absorb(out)
         if out.success:
@@ -294,7 +340,8 @@ class Executor:
         if out.success and uncovered is not None:
             summary += f"; what it covered is uncovered now: {uncovered}"
         return ActionOutcome(str(a), "grasp", out.success, summary=summary, target=a.object,
-                             found=(uncovered,) if uncovered else ())
+                             found=(uncovered,) if uncovered else (),
+                             rechecked=self._recheck(frames))
 
     def _place(self, a: Place) -> ActionOutcome:
         target = self.graph[a.target]
@@ -303,6 +350,7 @@ class Executor:
             return ActionOutcome(str(a), "place", False, target=a.target,
                                  summary=f"place failed: the map shows no free spot within "
                                          f"reach next to {a.target}")
+        frames = self.lmap.frames
         out = self.robot.place(spot)
         self.absorb(out)
         if out.success:
@@ -318,7 +366,7 @@ class Executor:
             self._add_drop_spot(np.asarray(target.xy))
         self.update_robot()
         return ActionOutcome(str(a), "place", out.success, summary=out.summary(),
-                             target=a.target)
+                             target=a.target, rechecked=self._recheck(frames))
 
     # ------------------------------------------------------------------ free space
 

@@ -300,6 +300,9 @@ class ActionOutcome:
     marker_on: str = ""  # inspect: what the marker landed on (object, wall, floor, nothing)
     answer: str = ""  # inspect: the VLM's answer to the question (scene text)
     seen: tuple[SeenView, ...] = ()  # inspect: other objects the VLM reported
+    # goto, grasp, place: the latest fruitless queries the runner asked again once the
+    # camera had seen more, each with the candidates it found now (none: still nothing)
+    rechecked: tuple[tuple[str, tuple[str, ...]], ...] = ()
 
     def render(self, evidence: tuple[Evidence, ...] = ()) -> str:
         """The outcome, said once. ``evidence`` is the target's rendered evidence: a VLM
@@ -324,6 +327,10 @@ class ActionOutcome:
             lines.append("  candidates: " + ", ".join(self.found))
         if self.weak:
             lines.append("  weak matches (below the threshold): " + ", ".join(self.weak))
+        if self.rechecked:
+            said = [f"query({quote(c, 80)}) -> " + (", ".join(found) if found else "nothing yet")
+                    for c, found in self.rechecked]
+            lines.append("  asked the map again with the new view: " + "; ".join(said))
         return "\n".join(lines)
 
 

@@ -96,7 +96,8 @@ listed with their objects.
 - The last action and its outcome: success, failure and why, or the rejection; for a \
 query, the candidates and weak matches; for an inspect, what the marker landed on, \
 whose evidence is new (the VLM's answer is in it; shown apart only where it adds \
-something) and the other objects it reported (now object nodes too).{hint}
+something) and the other objects it reported (now object nodes too); for a goto, grasp \
+or place, what your earlier queries match once the runner has asked them again.{hint}
 - What changed since the last step."""
 
 _OBSERVATION_HINT = """
@@ -139,9 +140,13 @@ the end or has placed it at the person.
 - {{"name": "query", "concept": C}}: search the language-embedded map for concept C, a \
 short noun phrase. Each matching object becomes (or, if already known, updates) one \
 object node with a viewpoint{query_hint}; when nothing passes the confidence threshold \
-the best few matches are listed as weak. The map has coarse semantics only: it knows \
+the best few matches are listed as weak, unless even those are too faint (the result \
+then gives the best confidence). The map has coarse semantics only: it knows \
 "bag" but not brands or fine attributes, it gives false positives among similar \
-things, and it contains only what the camera has seen so far.
+things, and it contains only what the camera has seen so far. After a goto, grasp or \
+place the runner asks the map again for those of your latest three queries that found \
+nothing, or only what you have since ruled out, and the result lists what they match \
+now: you need not repeat those queries yourself.
 - {{"name": "answer", "text": A, "objects": [...]}}: end the episode with answer A to the \
 person, listing in "objects" the graph node(s) the answer refers to (the object found, \
 the object delivered, the place meant). If nothing satisfies the task after a real \
@@ -159,9 +164,9 @@ candidate locations. Query what the map can recognise (the object's category), n
 fine detail.
 - If a query finds nothing, broaden the concept step by step, e.g. "Jansport backpack" \
 -> "backpack" -> "bag". If broad queries still find nothing, the robot has probably not \
-seen the object yet: go to the frontier whose "that way" fits the task \
-best and is not too far, then query again. Check weak matches only when nothing better \
-is left.
+seen the object yet: go to the frontier whose "that way" fits the task best and is not \
+too far; the result of the goto says what your queries match then. Check weak matches \
+only when nothing better is left.
 - Map candidates are unverified guesses and often wrong. Verify with inspect from close \
 by before you rely on a candidate; answer only with what an observation has confirmed.
 - If an object of interest may be covered or hidden (e.g. the VLM reports a tarp or a \

@@ -255,6 +255,10 @@ class RulePolicy:
             self._uncovered(obs, self.lifting)
         if last is not None and last.kind == "inspect" and last.ok:
             self.reinspect.discard(last.target)
+        if last is not None and last.rechecked:
+            # the runner asked these again with the new view: no action spent on them
+            asked = {c for c, _ in last.rechecked}
+            self.requery = [c for c in self.requery if c not in asked]
         # coverings the map shows beyond a frontier: the map's guesses, so only those the
         # task's reading already counts as likely covers (asked after those seen as objects)
         assert self.reading is not None
