@@ -345,6 +345,38 @@ def test_a_large_thing_seen_among_small_ones_does_not_take_their_node() -> None:
     assert len(graph.objects()) == 3
 
 
+def test_a_sighting_reading_word_for_word_what_a_node_read_is_that_node() -> None:
+    """A ladder whose map node is only its top (0.8 m off where the VLM's image point
+    lands) is the node the VLM read the same sticker on, not a twin; a ladder reading
+    something else there is a second ladder."""
+    from clue.policy.observation import Evidence
+
+    lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    graph.add_object("ladder_1", (3.0, 1.8))
+    graph.set("ladder_1", role="candidate", status="inspected", label="ladder",
+              focus=(3.0, 1.8, 1.0), extent=(0.2, 0.2, 0.4))
+    graph.add_object("shelf_1", (3.0, 3.0))
+    graph.set("shelf_1", role="candidate", status="unverified", label="shelf",
+              focus=(3.0, 3.0, 1.0))
+    sticker = 'sticker reads "MAX LOAD 150 kg"'
+    graph.add_evidence("ladder_1", Evidence(1, "vlm", "inspected:",
+                                            scene_text=f"a step ladder; up close: {sticker}"))
+    f = _east_frame(2.0)  # at (1, 2, 1) facing +x: 16 px right of centre is y = 1.0
+    k = f.intrinsics
+
+    def reply(text: str) -> Inspection:
+        return Inspection("object", SeenObject("shelf", "a metal shelf", k.cx - 16, k.cy),
+                          "a shelf", [SeenObject("ladder", "a step ladder", k.cx + 16, k.cy,
+                                                 text=text)], "text")
+
+    (seen,) = b.apply_inspection("shelf_1", f, reply(sticker), step=2)
+    assert seen.node == "ladder_1" and not seen.new
+    (other,) = b.apply_inspection("shelf_1", f, reply('sticker reads "MAX LOAD 90 kg"'), step=3)
+    assert other.new and other.node != "ladder_1"
+
+
 def test_the_grounding_bench_tells_a_word_that_misses_the_look_from_a_miss(
         tmp_path: Path) -> None:
     """On a small room: everything seen closely is found by its category, except an

@@ -319,11 +319,16 @@ class GraphBuilder:
                 f = node.focus or (node.xy[0], node.xy[1], xyz[2])
                 d = float(np.hypot(f[0] - xyz[0], f[1] - xyz[1]))
                 same = _same_kind(s.name, node)
+                read = bool(s.text) and any(s.text in e.scene_text for e in node.evidence)
                 reach = 0.45 if not node.extent else max(0.45, 0.5 * max(node.extent[:2]))
+                if same and read:
+                    # Word for word what was read on it: the same thing even where the
+                    # map holds only part of it (the top of a ladder whose rails it
+                    # missed), so the node's extent and focus undersell it.
+                    reach = max(reach, 1.0)
                 if not same:  # two things named differently, side by side (a bench, an
                     reach = 0.2  # extinguisher): one only where they are all but one point
                 if d < reach:
-                    read = bool(s.text) and any(s.text in e.scene_text for e in node.evidence)
                     pairs.append((not read, not same, d, i, node.name))
         out: list[str | None] = [None] * len(placed)
         used: set[str] = set()
