@@ -57,7 +57,8 @@ class FakeTruth:
 
     def state(self, name: str) -> ObjectState:
         o = self.scene.by_name[name]
-        return ObjectState(name, o.category, np.array([o.pose.x, o.pose.y, 0.0]),
+        z = self.scene.by_name[o.on].height if o.on else (o.pose.z or 0.0)  # on its support
+        return ObjectState(name, o.category, np.array([o.pose.x, o.pose.y, z]),
                            np.deg2rad(o.pose.yaw_deg), False, self.covered_by.get(name))
 
     def held_object(self) -> str | None:
@@ -159,6 +160,23 @@ def test_close_uncovered_object_shows_its_details_verbatim(truth: FakeTruth) -> 
     assert 'The label reads: "CONTENTS: TAP WATER".' in seen.answer
     assert "CONTENTS: TAP WATER" in seen.text
     assert "CORROSIVE" not in seen.text  # the other barrel is not in view
+    # in full view: how big it is and what it stands on, as one would say it
+    assert "It is about 0.9 m tall and 0.6 m across, standing on the floor." in seen.answer
+
+
+def test_the_size_and_support_of_the_marked_object_are_said_when_judgeable(
+        truth: FakeTruth) -> None:
+    mug = SimVLM(truth).inspect(View(truth, (0.5, 0.6)).background().paint("mug_1", 2.0)
+                                .frame(), None, "What is it?").answer
+    assert "It is about 10 cm tall and 10 cm across, on a wooden table." in mug, mug
+    # covered: only the cover's outline is known, so no size of its own
+    tarp = SimVLM(truth).inspect(View(truth, (3.4, 3.0)).background().paint("tarp_1", 1.1)
+                                 .frame(), None, "").answer
+    assert "covers a cylindrical shape" in tarp and "standing on the floor" in tarp
+    truth.covered_by["barrel_1"] = "tarp_1"
+    hidden = SimVLM(truth).inspect(View(truth, (3.3, 1.0)).background().paint("barrel_1", 1.2)
+                                   .frame(), None, "").answer
+    assert "tall and" not in hidden, hidden
 
 
 def test_far_object_gives_no_details(truth: FakeTruth) -> None:

@@ -253,7 +253,7 @@ class NodeView:
             # where it is: how far, or (not known) its coordinates; the name is what to drive to
             where = f"{'approach via' if approach else 'view from'} {v.name}"
             if form != "brief":
-                where += f" ({v.distance_m:.1f} m away)" if v.distance_m is not None \
+                where += f" ({v.distance_m:.1f} m from the robot)" if v.distance_m is not None \
                     else f" [{_num(v.xy[0])}, {_num(v.xy[1])}]"
             if v.status == "unreachable":
                 where += f", UNREACHABLE ({v.reason})"

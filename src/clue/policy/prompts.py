@@ -80,8 +80,10 @@ the robot placed it from the image and depth).
   - status: "not inspected yet", "inspected", "RULED OUT" (by your own hypothesis, \
 with your reason), "HELD by the robot", "placed by the robot", "UNREACHABLE" (with why).
   - map: the query concepts that matched it with the map's confidence (0-1); its size \
-w×d×h and the height of its base above the floor (when it is off the floor); its \
-distance from the robot; "view from near_x": its viewpoint region, from which the \
+w×d×h and the height of its base above the floor (when it is off the floor), of the \
+part the map matched (of a thin or open frame, such as a ladder or a cart, that can \
+be a part only: the VLM's size, seen up close, is the better one); its distance from \
+the robot; "view from near_x": its viewpoint region, from which the \
 robot can reach it and has a clear line of sight to it ("approach via near_x" when no \
 such place is known yet: the nearest reachable place, to go and see more from; the \
 viewpoint follows).

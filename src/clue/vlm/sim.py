@@ -21,6 +21,8 @@ of a real camera:
   ("covers a cylindrical shape about 0.9 m tall"), never what is underneath.
 * The other objects clearly in view are listed, largest first, each with a pixel that
   lies on it (not its centroid, which can fall off a cart or a table).
+* The marked object's size and what it stands on are said when enough of it is in
+  view to judge ("about 1.2 m tall and 0.5 m across, standing on the floor").
 * It cannot reason: the question only steers its attention, and the answer is a
   description. Each question and reply is kept in ``history``.
 
@@ -143,7 +145,9 @@ class SimVLM:
             d = _depth_or(depth, point, focus.depth)
             head = ("The marked object is" if marker is not None
                     else f"{_where(focus.u, w, capital=True)} is")
-            answer = " ".join([f"{head} {_a(obj.appearance)}, about {d:.1f} m away.", *about])
+            size = self._size(focus, obj, frame, target)
+            answer = " ".join([f"{head} {_a(obj.appearance)}, about {d:.1f} m away.",
+                               *([size] if size else []), *about])
         elif marker is None:
             answer = self._nothing_in_view(inst, min_px) if not seen else ""
         else:
@@ -314,6 +318,24 @@ class SimVLM:
                               why_illegible=why)
         return seen_obj, out
 
+    def _size(self, s: _Seen, obj: SceneObject, frame: Frame, seen: SeenObject) -> str:
+        """How big the marked object looks and what it stands on, as a person glancing
+        at it would say, when the view shows enough of it to judge: not while it is
+        covered (its cover's outline is all there is) or only partly in view."""
+        h, w = frame.depth.shape
+        if seen.covered_by or (self._visible_share(s, obj, frame) < self.min_visible
+                               and s.pixels < self.big_fraction * h * w):
+            return ""
+        _, tall, across = _outline(obj)
+        base = float(self.truth.state(obj.name).position[2])
+        if base < 0.05:
+            where = "standing on the floor"
+        elif obj.on is not None and not self.truth.state(obj.on).held:
+            where = f"on {_a(self.truth.object(obj.on).appearance)}"
+        else:
+            where = f"its base about {_length(base)} above the floor"
+        return f"It is about {_length(tall)} tall and {_length(across)} across, {where}."
+
     def _readable_within(self, obj: SceneObject) -> float:
         """``detail_range`` for things up to a metre across; big things carry big
         lettering (a van's side), readable proportionally further, up to 2.5x."""
@@ -380,6 +402,11 @@ def _outline(obj: SceneObject) -> tuple[str, float, float]:
         xs += [p.offset[0] - hx, p.offset[0] + hx]
         ys += [p.offset[1] - hy, p.offset[1] + hy]
     return shape, obj.height, max(max(xs) - min(xs), max(ys) - min(ys))
+
+
+def _length(m: float) -> str:
+    """A length as one would say it: centimetres for small things, else metres."""
+    return f"{max(round(m * 100), 1)} cm" if m < 0.3 else f"{m:.1f} m"
 
 
 def _where(u: float, w: int, capital: bool = False) -> str:
