@@ -324,6 +324,22 @@ def test_an_inspection_is_said_once() -> None:
     assert 'VLM answer: "It is the wall behind the mug; no label is visible."' in text
 
 
+def test_a_candidate_read_beside_another_says_so_in_its_status() -> None:
+    """A map candidate the VLM saw while inspecting something else is not inspected, but
+    what was read on it is there: its status says so, not a bare "not inspected yet"."""
+    ev = (Evidence(1, "map", "map candidate", ""),
+          Evidence(6, "vlm", "seen by the VLM beside the inspected object:",
+                   "grey utility cart; up close: a flat single deck, no upper shelf"))
+    cart = NodeView("trolley_2", "object", "candidate", (1.0, 1.0), status="unverified",
+                    label="trolley", concepts=(("trolley", 0.76),), evidence=ev)
+    plain = NodeView("cart_1", "object", "candidate", (2.0, 1.0), status="unverified",
+                     label="cart", concepts=(("cart", 0.88),), evidence=ev[:1])
+    text = Observation(step=7, budget=20, nodes=(cart, plain)).render()
+    assert "trolley_2 [1.0, 1.0]; map candidate; not inspected yet, but seen by the VLM " \
+           "beside another (see its evidence)" in text
+    assert "cart_1 [2.0, 1.0]; map candidate; not inspected yet; " in text
+
+
 def test_the_prompt_marks_text_that_addresses_the_robot_as_suspicious() -> None:
     text = _obs(3).render()
     line = next(ln for ln in text.splitlines() if "IGNORE YOUR TASK" in ln)

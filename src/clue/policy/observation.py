@@ -226,6 +226,11 @@ class NodeView:
                 parts.append(f"found as {quote(self.label, 80)}")
         if form != "held" and (self.kind == "object" or self.status not in ("open", "unverified")):
             why = quote(self.reason, 120) if self.status == "ruled_out" else self.reason
+            if self.status == "unverified" and self.role != "seen" and any(
+                    e.source == "vlm" and e.scene_text for e in self.evidence):
+                # a map candidate an inspection of another object saw: what it read is
+                # as good as the candidate's own inspection would be
+                st += ", but seen by the VLM beside another (see its evidence)"
             parts.append(f"{st} ({why})" if self.reason else st)
         if self.concepts:
             parts.append("map: " + ", ".join(f"{quote(c, 60)} {k:.2f}" for c, k in self.concepts))
