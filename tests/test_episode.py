@@ -175,10 +175,15 @@ def test_queries_are_asked_again_when_the_camera_has_seen_more() -> None:
         g.add_region("back", (1.2, 2.0))
         out = ex.execute(Goto(name="goto", region="back"))
         assert out.ok and [c for c, _ in out.rechecked] == ["unicorn"], out.rechecked
+        # queries whose finds are still open take no place among the three asked again
+        for concept in ("table", "barrel", "tarp"):
+            ex.execute(Query(name="query", concept=concept))
+        out = ex.execute(Goto(name="goto", region="spot"))
+        assert [c for c, _ in out.rechecked] == ["unicorn"], out.rechecked
         # once the policy has ruled them all out, "barrel" is asked again too
         ep.builder.set_ruled_out([f"{n}: not it" for n in barrels])
         out = ex.execute(Goto(name="goto", region="spot"))
-        assert [c for c, _ in out.rechecked] == ["unicorn", "barrel"], out.rechecked
+        assert [c for c, _ in out.rechecked] == ["barrel", "unicorn"], out.rechecked
         assert not set(dict(out.rechecked)["barrel"]) & set(barrels)  # ruled out: not offered
 
 

@@ -51,7 +51,7 @@ class EpisodeConfig:
     look_around_first: bool = True  # Alg. 1 starts from an empty map; look before acting
 
 
-RECHECK = 3  # latest queries asked again when the camera has seen more
+RECHECK = 3  # queries asked again when the camera has seen more: the latest that qualify
 
 
 class Executor:
@@ -192,7 +192,7 @@ class Executor:
         strong = [n for n in strong if n not in done]
         weak = [n for n in weak if n not in done]
         c = quote(a.concept, 80)
-        self._watch = [*(w for w in self._watch if w != a.concept), a.concept][-RECHECK:]
+        self._watch = [*(w for w in self._watch if w != a.concept), a.concept][-2 * RECHECK:]
         again = f" ({', '.join(done)} again, already ruled out)" if done else ""
         if strong:
             summary = f"query({c}) found {len(strong)} candidate(s) in the map{again}"
@@ -224,16 +224,18 @@ class Executor:
                              found=tuple(strong), weak=tuple(weak))
 
     def _recheck(self, frames_before: int) -> tuple[tuple[str, tuple[str, ...]], ...]:
-        """The latest queries asked again, if the camera has captured frames since
-        ``frames_before``, each that found nothing or only what has since been ruled out
-        (a query whose find is still to be checked, or was taken, has done its work):
-        (concept, new candidates) each, newest query first. What they find becomes
-        object nodes as an explicit query's would; weak matches do not (a policy asks
-        for those itself when nothing better is left)."""
+        """The latest ``RECHECK`` queries (of the last twice as many) that found nothing
+        or only what has since been ruled out, asked again if the camera has captured
+        frames since ``frames_before`` (a query whose find is still to be checked, or
+        was taken, has done its work): (concept, new candidates) each, newest first.
+        What they find becomes object nodes as an explicit query's would; weak matches
+        do not (a policy asks for those itself when nothing better is left)."""
         if self.lmap.frames == frames_before:
             return ()
         out: list[tuple[str, tuple[str, ...]]] = []
         for concept in reversed(self._watch):
+            if len(out) == RECHECK:
+                break
             if any(not self._out(n.name) for n in self.graph.objects()
                    if concept in n.concepts and n.role != "weak_candidate"):
                 continue
