@@ -175,6 +175,10 @@ def test_queries_are_asked_again_when_the_camera_has_seen_more() -> None:
         g.add_region("back", (1.2, 2.0))
         out = ex.execute(Goto(name="goto", region="back"))
         assert out.ok and [c for c, _ in out.rechecked] == ["unicorn"], out.rechecked
+        # a node another query found, matching "unicorn" only faintly, is no find of it
+        g.set(barrels[0], concepts={**g[barrels[0]].concepts, "unicorn": 0.61})
+        out = ex.execute(Goto(name="goto", region="spot"))
+        assert [c for c, _ in out.rechecked] == ["unicorn"], out.rechecked
         # queries whose finds are still open take no place among the three asked again
         for concept in ("table", "barrel", "tarp"):
             ex.execute(Query(name="query", concept=concept))

@@ -4,6 +4,7 @@ LLM policy's parse / re-ask loop against a fake LLM."""
 from __future__ import annotations
 
 import json
+import re
 from typing import Any
 
 import pytest
@@ -281,6 +282,7 @@ def test_a_big_scene_renders_compact_with_every_name_to_act_on() -> None:
     # far or unrelated VLM-seen objects: names only, and no repeated evidence
     seen = next(ln for ln in lines if ln.startswith("- also seen, not yet relevant"))
     assert all(n in seen for n in ("van_1", "dumpster_1", "tree_1", "chair_1"))
+    assert re.search(r"van_1 \[-?[0-9.]+, -?[0-9.]+\]", seen), seen  # with where it is
     assert "swivel" not in text
     # what addresses the robot stays in full, marked, wherever it is
     assert "[SUSPICIOUS" in text and "note_1 [30.0, 30.0]" in text

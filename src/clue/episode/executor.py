@@ -236,8 +236,9 @@ class Executor:
         for concept in reversed(self._watch):
             if len(out) == RECHECK:
                 break
+            lam = self.grounding.min_confidence  # a find: above lambda for this concept
             if any(not self._out(n.name) for n in self.graph.objects()
-                   if concept in n.concepts and n.role != "weak_candidate"):
+                   if n.concepts.get(concept, 0.0) > lam):
                 continue
             g = ground(self.lmap, concept, self.robot_xy(), self.grounding,
                        avoid=self.builder.failed_spots)

@@ -472,8 +472,9 @@ class Observation:
                  for n in objects if n.name not in skip]
         lines += [n.render(views, "brief") for n in brief]
         if later:
-            names = [n.name + ("" if not n.label or stem(n.name) == n.label.lower()
-                               else f" ({quote(n.label, 40)})")
+            names = [n.name + f" [{_num(n.xy[0])}, {_num(n.xy[1])}]"
+                     + ("" if not n.label or stem(n.name) == n.label.lower()
+                        else f" ({quote(n.label, 40)})")
                      + ("" if f"near_{n.name}" in views else " (no viewpoint yet)")
                      for n in later]
             lines.append("- also seen, not yet relevant (far or unlike any query; viewpoints "
