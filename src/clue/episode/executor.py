@@ -187,8 +187,7 @@ class Executor:
         strong, weak = self.builder.apply_grounding(g, self.step)
         self.rec.grounding(g)
         # what was already ruled out is said once, not offered again as a candidate
-        done = [n for n in (*strong, *weak) if n in self.builder.ruled_out
-                or self.graph[n].status == "unreachable"]
+        done = [n for n in (*strong, *weak) if self._out(n)]
         strong = [n for n in strong if n not in done]
         weak = [n for n in weak if n not in done]
         c = quote(a.concept, 80)
@@ -232,11 +231,11 @@ class Executor:
         do not (a policy asks for those itself when nothing better is left)."""
         if self.lmap.frames == frames_before:
             return ()
+        lam = self.grounding.min_confidence  # a find: a node above lambda for the concept
         out: list[tuple[str, tuple[str, ...]]] = []
         for concept in reversed(self._watch):
             if len(out) == RECHECK:
                 break
-            lam = self.grounding.min_confidence  # a find: above lambda for this concept
             if any(not self._out(n.name) for n in self.graph.objects()
                    if n.concepts.get(concept, 0.0) > lam):
                 continue

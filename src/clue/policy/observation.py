@@ -305,8 +305,9 @@ class ActionOutcome:
     marker_on: str = ""  # inspect: what the marker landed on (object, wall, floor, nothing)
     answer: str = ""  # inspect: the VLM's answer to the question (scene text)
     seen: tuple[SeenView, ...] = ()  # inspect: other objects the VLM reported
-    # goto, grasp, place: the latest fruitless queries the runner asked again once the
-    # camera had seen more, each with the candidates it found now (none: still nothing)
+    # goto, grasp, place: the queries the runner asked again once the camera had seen
+    # more (those with no open find), each with the candidates it found now (none: still
+    # nothing)
     rechecked: tuple[tuple[str, tuple[str, ...]], ...] = ()
 
     def render(self, evidence: tuple[Evidence, ...] = ()) -> str:

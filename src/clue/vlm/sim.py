@@ -295,7 +295,6 @@ class SimVLM:
             visible = any(o.name == cover for o in seen)
             covered_by = _a(self.truth.object(cover).category) if visible else "something"
         d = _depth_or(frame.depth, point, s.depth)
-        h, w = frame.depth.shape
         if covered_by:
             why = f"partly covered by {covered_by}"
             out.append(f"It is partly covered by {covered_by}, so no markings or labels "
@@ -303,8 +302,7 @@ class SimVLM:
         elif d > self._readable_within(obj):
             why = "too far away"
             out.append("It is too far away to make out any markings, labels or fine details.")
-        elif (self._visible_share(s, obj, frame) < self.min_visible
-              and s.pixels < self.big_fraction * h * w):
+        elif self._partly_in_view(s, obj, frame):
             why = "only part of it is in view"
             out.append("Only part of it is in view, so no markings or labels can be made out.")
         else:
@@ -322,9 +320,7 @@ class SimVLM:
         """How big the marked object looks and what it stands on, as a person glancing
         at it would say, when the view shows enough of it to judge: not while it is
         covered (its cover's outline is all there is) or only partly in view."""
-        h, w = frame.depth.shape
-        if seen.covered_by or (self._visible_share(s, obj, frame) < self.min_visible
-                               and s.pixels < self.big_fraction * h * w):
+        if seen.covered_by or self._partly_in_view(s, obj, frame):
             return ""
         _, tall, across = _outline(obj)
         base = float(self.truth.state(obj.name).position[2])
@@ -335,6 +331,13 @@ class SimVLM:
         else:
             where = f"its base about {_length(base)} above the floor"
         return f"It is about {_length(tall)} tall and {_length(across)} across, {where}."
+
+    def _partly_in_view(self, s: _Seen, obj: SceneObject, frame: Frame) -> bool:
+        """Too little of its silhouette in view to judge it (details, size), unless it
+        is too big to fit the frame and fills a good share of it (a truck, a shelf)."""
+        h, w = frame.depth.shape
+        return (self._visible_share(s, obj, frame) < self.min_visible
+                and s.pixels < self.big_fraction * h * w)
 
     def _readable_within(self, obj: SceneObject) -> float:
         """``detail_range`` for things up to a metre across; big things carry big
