@@ -37,6 +37,7 @@ FIELD_TASK = ("I need something to transport equipment for field experiments. Id
 STOOL_TASK = "I need to get the box down from the high cupboard. Find me something to stand on."
 WATER = "label reads: CONTENTS — TAP WATER. Non-potable, for cleaning only."
 PAINT_TASK = "Find me the paint for the outside of the fence, the forest green one."
+WASTE_TASK = "I've just taken off a dressing soaked with blood. Where does it go?"
 
 
 # The task readings these tests assume, so that they test the policy's rules and not
@@ -57,6 +58,10 @@ READINGS = {
     PAINT_TASK: TaskReading(primary=["paint"], secondary=["enamel"],
                             qualifier="outside fence forest green", proper_nouns=[], fetch=False,
                             place_target=[], functional=False, occluders=["tarp"]),
+    # a bin is both what the task needs and a kind of covering worth lifting
+    WASTE_TASK: TaskReading(primary=["bin"], secondary=["bucket"], qualifier=WASTE_TASK,
+                            proper_nouns=[], fetch=False, place_target=[], functional=True,
+                            occluders=["cover", "bin"]),
     STOOL_TASK: TaskReading(primary=["step stool"], secondary=["ladder"], qualifier=STOOL_TASK,
                             proper_nouns=[], fetch=False, place_target=[], functional=True,
                             occluders=["tarp"], context=["box", "cupboard"]),
@@ -207,6 +212,42 @@ def test_a_label_in_other_words_confirms_and_one_saying_the_opposite_rules_out()
     a = run(p, observe(inner, outer, more, at="near_paint_1", last=inspected("paint_1")),
             PAINT_TASK)
     assert answered(a) == ["paint_1"]
+
+
+def test_the_label_the_instructions_quote_settles_it_and_a_ruled_out_one_does_not() -> None:
+    """The Oracle's steps quote both lids: the one reading all of the target's quote is
+    the answer, though a purpose (not a qualifier) is what the task asks; the look-alike
+    reading the ruled-out quote is ruled out, and a bin, which the task needs, is never
+    dismissed as a mere cover."""
+    steps = ['Query the map for "bin".',
+             "The black one reads GENERAL WASTE — NO CLINICAL ITEMS, so rule it out.",
+             "The yellow one reads CLINICAL WASTE — INFECTIOUS; so it is the one."]
+    p = RulePolicy(instructions=steps)
+    black = obj("bin_2", (2.0, 9.0), status="inspected", label="bin", concepts=(("bin", 0.8),),
+                read=(("black plastic pedal bin; up close: the lid reads: GENERAL WASTE — NO "
+                       "CLINICAL ITEMS", False),))
+    yellow = obj("bin_1", (2.6, 9.0), status="inspected", label="bin", concepts=(("bin", 0.8),),
+                 read=(("yellow plastic pedal bin; up close: the lid reads: CLINICAL WASTE — "
+                        "INFECTIOUS", False),))
+    out = p.step(observe(black, obj("bin_3", (8.0, 2.0), label="bin"), at="near_bin_2",
+                         last=inspected("bin_2")), Hypothesis.empty(), WASTE_TASK)
+    assert not isinstance(out.action, Answer)
+    assert any(r.startswith("bin_2: read") for r in out.hypothesis.hypothesized.ruled_out)
+    a = run(p, observe(black, yellow, at="near_bin_1", last=inspected("bin_1")), WASTE_TASK)
+    assert answered(a) == ["bin_1"]
+
+
+def test_the_oracle_explores_the_way_its_instructions_point() -> None:
+    """Sent to "the room north of the corridor at its west end", the Oracle drives to the
+    north-western frontier, though another is much nearer; without a heading, the
+    nearer one."""
+    steps = ['Query the map for "barrel".',
+             "Go to the store, north of the corridor at its west end, and inspect the barrels."]
+    west = region("frontier_1", (-9.0, 1.0), unexplored_m=15.0, distance_m=9.1)
+    east = region("frontier_2", (1.5, -1.0), unexplored_m=5.0, distance_m=1.8)
+    assert first_goto(RulePolicy(instructions=steps), observe(west, east)) == \
+        Goto(region="frontier_1")
+    assert first_goto(RulePolicy(), observe(west, east)) == Goto(region="frontier_2")
 
 
 def test_word_hits_count_synonyms_and_opposites_are_found() -> None:
@@ -408,6 +449,35 @@ def test_lifts_an_occluder_then_looks_under_it() -> None:
     assert a == Goto(region="near_barrel_3")
     a = run(p, observe(water, placed, drop, under, at="near_barrel_3"))
     assert isinstance(a, Inspect) and a.object == "barrel_3"
+
+
+def test_the_oracle_lifts_only_what_its_instructions_say_to_lift() -> None:
+    """Instructions that never say to lift anything mean the target is in plain view: the
+    Oracle leaves a tarp in view alone; told to lift it, it does."""
+    shape = "a cylindrical shape about 1 m tall"
+    tarp = obj("barrel_2", (1.6, 9.3), status="inspected", label="green canvas tarp",
+               read=(("a green canvas tarp draped over something", False),), covers=shape)
+    water = obj("barrel_1", (0.6, 9.3), status="inspected", read=((WATER, False),))
+    other = obj("barrel_4", (6.0, 2.0))
+    seen = observe(water, tarp, other, at="near_barrel_1", last=inspected("barrel_1"))
+    plain = ['Query the map for "barrel".', "Inspect the barrels by the north wall."]
+    assert run(RulePolicy(instructions=plain), seen) == Goto(region="near_barrel_4")
+    lift = [*plain, "Grasp the tarp and place it on the floor."]
+    assert run(RulePolicy(instructions=lift), seen) == Grasp(object="barrel_2")
+
+
+def test_candidates_of_two_queries_are_visited_on_one_tour_from_the_robot() -> None:
+    """The tour hint covers the last query's candidates only; with another query's still
+    open the policy plans one tour over all from where it stands, rather than finishing
+    the hint's across the map and coming back."""
+    west, further = obj("barrel_1", (-4.0, 0.0)), obj("barrel_2", (-8.0, 0.0))
+    near = obj("drum_1", (1.0, 0.0))  # the other way: 1 + 5 + 4 m, not 4 + 4 + 9 m
+    tour = (TourLeg("near_barrel_1", 4.0, "barrel_1"), TourLeg("near_barrel_2", 4.0, "barrel_2"))
+    obs = observe(west, further, near, tour=tour)
+    pool = [n for n in obs.objects()]
+    assert rule.next_candidate(obs, pool, tour).name == "drum_1"
+    assert rule.next_candidate(obs, pool[:2], tour).name == "barrel_1"  # the hint's order
+    assert rule.next_candidate(obs, pool).name == "drum_1"  # no hint: the nearest
 
 
 def test_a_grasp_out_of_reach_or_that_failed_from_aside_drives_to_the_viewpoint() -> None:

@@ -9,7 +9,14 @@ import sys
 import pytest
 
 from clue import lexicon
-from clue.policy.task_reading import read_instructions, read_task, similarity, vocabulary
+from clue.policy.task_reading import (
+    quoted_reading,
+    read_instructions,
+    read_task,
+    reads_as,
+    similarity,
+    vocabulary,
+)
 
 # Tools that cut, as WordNet files them: any of these among the first concepts will do.
 _CUTTING = ("edge_tool.n.01", "cutter.n.06", "knife.n.01", "knife.n.02", "cutting_implement.n.01")
@@ -265,6 +272,42 @@ def test_instructions_that_say_what_it_looks_like_query_that_first() -> None:
     r = read_instructions(read_task("Find the lab's van."), [
         'Query the map for "van".', "There is a white van in each row of the car park."])
     assert r.primary == ["white van", "van"]
+
+
+def test_instructions_quote_the_labels_of_the_target_and_of_the_look_alikes() -> None:
+    """What a step quotes of a label (capitals, quotes) is what the target's evidence
+    must read, all of it; a clause about the others or a step that rules something out
+    quotes what the target does not read."""
+    r = read_instructions(read_task("Could you bring me a box of medium gloves?"), [
+        'Query the map for "glove box".',
+        "The box whose label reads SIZE M (MEDIUM) is the one; the others are SIZE S and "
+        "SIZE L.",
+        "Inspect the bins; the black one reads GENERAL WASTE, so rule it out.",
+        "Its tag reads BED 1, so it is in use; rule it out.",
+        'A sticker says "dry use only" and A red box stands there.'])
+    assert r.reads == [["size", "m", "medium"], ["dry", "use", "only"]]
+    assert r.reads_not == [["general", "waste"], ["bed", "1"]]
+    assert reads_as(r.reads[0], "label reads: NITRILE GLOVES — SIZE M (MEDIUM) — 100 PCS")
+    assert not reads_as(r.reads[0], "label reads: NITRILE GLOVES — SIZE S (SMALL) — 100 PCS")
+    assert quoted_reading("I think A red van and the word LISBOA") == ["lisboa"]
+    assert not reads_as([], "anything")
+
+
+def test_instructions_that_send_the_robot_by_compass_give_a_heading() -> None:
+    """x is east and y north; the first step that sends the robot somewhere and rules
+    nothing out gives the heading, its earlier compass words weighing more."""
+    def heading(*steps: str) -> tuple[float, float] | None:
+        return read_instructions(read_task("Find the gloves."), list(steps)).heading
+
+    h = heading('Query the map for "glove box".',
+                "Inspect the box by the south wall; it reads SIZE S, so rule it out.",
+                "Go to the supply room, north of the corridor at its west end; on its east "
+                "side a sheet lies.",
+                "Then drive to the bench on the east side.")
+    assert h is not None and h[1] > 0.8 and h[0] < -0.4  # north first, then west
+    assert heading("Go to the north-east corner.") == pytest.approx((2 ** -0.5, 2 ** -0.5))
+    assert heading("Go to the shelf in the kitchen.", "Then go to the west wall.") is None
+    assert heading("Inspect the shelf in the western room.") is None  # sends it nowhere
 
 
 def test_where_the_robot_already_is_does_not_qualify_the_target() -> None:

@@ -28,6 +28,7 @@ from functools import lru_cache
 
 from clue import lexicon
 from clue.llm.base import Message, Usage
+from clue.planning.tour import plan_tour
 from clue.policy.actions import Action, Answer, Goto, Grasp, Inspect, Place, Query
 from clue.policy.base import PolicyStep
 from clue.policy.hypothesis import Confirmed, Hypothesis, Hypothesized
@@ -44,6 +45,7 @@ from clue.policy.task_reading import (
     cover_word,
     read_instructions,
     read_task,
+    reads_as,
     similarity,
 )
 
@@ -66,6 +68,7 @@ _UNDER = 1.0  # metres: objects this close to a lifted occluder were under it
 _VISITED = 2.0  # metres: a frontier this near one driven to is that one again
 _BEYOND_FLOOR = 0.45  # frontier choice: what lies beyond counts from this similarity on
 _DIST_SCALE = 40.0  # frontier choice: every 40 m of driving costs 1.0 of similarity
+_AHEAD = 0.3  # frontier choice: the frontier furthest the way the instructions point
 _OUT_OF_USE = ("ruled_out", "unreachable")
 _GONE = ("held", "placed")
 
@@ -75,14 +78,21 @@ Rule = Callable[[Observation], "tuple[Action, str] | None"]
 def next_candidate(obs: Observation, nodes: Iterable[NodeView],
                    tour: Sequence[TourLeg] = ()) -> NodeView | None:
     """Which of ``nodes`` to visit next: the earliest in the tour (a leg names the
-    object it is the viewpoint of, or the object itself), ties and nodes off the tour
-    by straight-line distance from the robot. The path experiment measures this."""
+    object it is the viewpoint of, or the object itself), ties by straight-line distance
+    from the robot; with no tour, the nearest; when only some are on the tour (the
+    candidates of another query), the first of a shortest tour over all of them from
+    the robot. The path experiment measures this."""
     rank: dict[str, int] = {}
     for i, leg in enumerate(tour):
         rank.setdefault(leg.object or leg.node, i)
     pool = list(nodes)
     if not pool:
         return None
+    if rank and not all(n.name in rank for n in pool) and len(pool) > 1:
+        # Candidates of several queries, the tour only some: one tour over all of them
+        # from here, so the robot does not cross the place and back between two tours.
+        order = plan_tour(obs.robot_xy, [n.xy for n in pool]).order
+        return pool[order[0]]
     return min(pool, key=lambda n: (rank.get(n.name, len(rank)), obs.distance(n)))
 
 
@@ -367,7 +377,14 @@ class RulePolicy:
             return
         concepts = list(dict.fromkeys(r.primary + r.secondary)) or [n.label or "object"]
         kind = max(similarity(c, text) for c in concepts)
-        if r.functional:
+        # The Oracle's instructions quote the target's label: reading all of it settles
+        # it, reading what they quote of a ruled-out one rules it out.
+        if any(reads_as(q, text) for q in r.reads):
+            v.score, v.confirmed = 2.0, True
+        elif any(reads_as(q, text) for q in r.reads_not):
+            self.ruled[n.name] = f"read {text[:80]!r}: what the instructions rule out"
+            return
+        elif r.functional:
             # Fitting the purpose, or plainly being one of the kinds the task reading chose
             # first for that purpose (a pair of scissors, when scissors would cut it); the
             # secondary kinds are guesses further off, not evidence of fit.
@@ -424,7 +441,8 @@ class RulePolicy:
     def _only_occluder(self, n: NodeView) -> bool:
         """A candidate only occluder queries found (it was looked for as a cover)."""
         assert self.reading is not None
-        occ = set(self.reading.occluders)
+        # A kind the task looks for is never only a cover ("bin" for where waste goes).
+        occ = set(self.reading.occluders) - set(self.reading.primary)
         return bool(n.concepts) and all(c in occ for c, _ in n.concepts)
 
     def _usable(self, obs: Observation, n: NodeView) -> bool:
@@ -499,6 +517,13 @@ class RulePolicy:
             if c not in self.queried:
                 return Query(name="query", concept=c), why.format(c=c)
         return None
+
+    @property
+    def _nothing_to_lift(self) -> bool:
+        """Step-by-step instructions that never say to lift anything: the target is in
+        plain view, and a cover is not worth an action."""
+        assert self.reading is not None
+        return bool(self.instructions) and not self.reading.lift_named
 
     @property
     def _wants_object(self) -> bool:
@@ -593,7 +618,7 @@ class RulePolicy:
         """Something inspected covers something: lift it (go, grasp; ``_put_aside``
         places it)."""
         assert self.reading is not None
-        if obs.holding is not None:
+        if obs.holding is not None or self._nothing_to_lift:
             return None
         if any(n.name in self.reinspect and self._usable(obs, n) and n.status not in _GONE
                for n in obs.objects()):
@@ -695,7 +720,7 @@ class RulePolicy:
     def _query_occluders(self, obs: Observation) -> tuple[Action, str] | None:
         """Nothing matched: the target may be hidden under something."""
         assert self.reading is not None
-        if self.reading.functional:
+        if self.reading.functional or self._nothing_to_lift:
             return None
         if not self.verdicts and self.explored < self.explore_rounds and any(
                 not self._was_visited(f) for f in obs.with_role("frontier")):
@@ -712,7 +737,8 @@ class RulePolicy:
         under one of those, and asking costs one action where the remaining frontiers
         cost two each. Coverings nobody saw wait until the place is explored."""
         assert self.reading is not None
-        if self.reading.functional or self.verdicts or self.explored < self.covers_after:
+        if self.reading.functional or self.verdicts or self.explored < self.covers_after \
+                or self._nothing_to_lift:
             return None
         return self._query_next(self._covers_in_view(),
                                 "nothing found yet, and a {c} is in view: the target may "
@@ -744,6 +770,16 @@ class RulePolicy:
             return None
 
         covers = [] if self.reading.functional else self.reading.occluders[:self.occluder_queries]
+        # The way the instructions point (north, the west end): how far along it each
+        # frontier lies, 0 for the hindmost to 1 for the foremost, outweighs 12 m of
+        # driving, so the robot heads where it was sent rather than to the room next door.
+        ahead: dict[str, float] = {}
+        if self.reading.heading is not None and len(pool) > 1:
+            hx, hy = self.reading.heading
+            along = {f.name: f.xy[0] * hx + f.xy[1] * hy for f in pool}
+            lo, hi = min(along.values()), max(along.values())
+            if hi - lo > _AT:
+                ahead = {k: (v - lo) / (hi - lo) for k, v in along.items()}
 
         def value(f: NodeView) -> float:
             sim = max((similarity(b, c) for b in f.beyond for c in want), default=0.0)
@@ -754,7 +790,7 @@ class RulePolicy:
             # that way may hide the target: worth half as much as the target itself.
             gain = max(0.0, sim - _BEYOND_FLOOR, 0.5 * (hid - _BEYOND_FLOOR))
             room = math.log1p(f.unexplored_m or 0.0) / 20  # a tie-breaker, not the rule
-            return gain - obs.distance(f) / _DIST_SCALE + room
+            return gain - obs.distance(f) / _DIST_SCALE + room + _AHEAD * ahead.get(f.name, 0.0)
 
         f = max(pool, key=value)
         self.visited.append(f.xy)

@@ -94,6 +94,12 @@ class TaskReading:
     # shelf", "the storage box" when a ladder would get the box down)
     context: list[str] = field(default_factory=list)
     lift_named: bool = False  # the instructions name what to lift (the occluders)
+    # The instructions' own words for what the target's label reads ("SIZE M (MEDIUM)"),
+    # and for what the ruled-out ones' read: each entry the words one step quotes.
+    reads: list[list[str]] = field(default_factory=list)
+    reads_not: list[list[str]] = field(default_factory=list)
+    # Which way the instructions send the robot (unit x east, y north), if they say.
+    heading: tuple[float, float] | None = None
 
 
 def vocabulary() -> tuple[str, ...]:
@@ -550,6 +556,11 @@ def _occluders(task: str, k: int = 8) -> list[str]:
 _QUERY_STEP = re.compile(r'query[^"]*"([^"]+)"', re.I)
 _MOVE_STEP = re.compile(r"\b(grasp|lift|remove)\b.*\b(place|put|set)\b", re.I)
 _NEGATIVE = re.compile(r"\brule (it|them) out\b|\bnot\b", re.I)
+# A clause about what the target is not: the look-alikes ("the others are ..."), a thing
+# to rule out, a thing no good for the purpose.
+_NOT_IT = re.compile(r"\b(others?|rule (it|them) out|not|no good|never|wrong)\b", re.I)
+_CLAUSE = re.compile(r";|(?<=[a-z)])\.\s")
+_IS_IT = re.compile(r"\b(is|as) the one\b|\bthe right one\b|\bthat is it\b", re.I)
 # "A red hand truck stands in ...", "Two grey posts with small screens stand at ...",
 # "There is a white van in ...": a step that says what the thing looks like where it is.
 # What it looks like is what a map of appearance matches, where a category ("charging
@@ -561,8 +572,70 @@ _DESCRIBED = (
     re.compile(rf"\bthere (?:is|are)\s+(?:{_COUNT})?([a-z][a-z -]{{2,60}}?)\s+"
                r"(?:in|on|at|along|near|by)\b", re.I),
 )
-_EVIDENCE = re.compile(r"\b(reads?|says?|label|logo|sticker|printed|lettering|confirm|has|is a)\b",
+_EVIDENCE = re.compile(r"\b(reads?|says?|label|logo|sticker|printed|print|prints|lettering|"
+                       r"written|shows?|tag|word|words|marked|engraved|confirm|has|is a)\b",
                        re.I)
+# What a step quotes of a label: a run of capitals ("CLINICAL WASTE — INFECTIOUS", "SIZE M
+# (MEDIUM)", "LISBOA") or a quoted phrase. A lone capital ("A red box", "I") is no quote.
+_CAPS = re.compile(r"\b[A-Z0-9][A-Z0-9'&%./-]*[A-Z0-9%]\b|\b[A-Z0-9]\b")
+_QUOTE = re.compile(r"['\u2018\u201c\"]([^'\u2019\u201d\"]{2,80})['\u2019\u201d\"]")
+
+
+def quoted_reading(step: str) -> list[str]:
+    """The words ``step`` quotes from a label, lower case: its runs of capitals (a lone
+    capital letter only beside a capital word, as in "SIZE M") and quoted phrases."""
+    words: list[str] = []
+    for m in _QUOTE.finditer(step):
+        words += re.findall(r"[a-z0-9%]+", m.group(1).lower())
+    toks = list(_CAPS.finditer(step))
+    for i, m in enumerate(toks):
+        t = m.group(0)
+        if len(t) == 1 and not any(
+                len(o.group(0)) > 1 and (o.start() - m.end() if o.start() > m.start()
+                                         else m.start() - o.end()) <= 3
+                for o in toks[max(0, i - 1):i + 2] if o is not m):
+            continue  # "A red box", "I": a capital at a sentence's start, not a label
+        words += re.findall(r"[a-z0-9%]+", t.lower())
+    return list(dict.fromkeys(words))
+
+
+# An order to go somewhere: the verb opens the step or a clause ("If nothing is found,
+# drive ...", "... and stand in front of"); "White mugs stand on the desk" is no order.
+_GO = re.compile(r"(?:^|[;,.]\s*|\b(?:then|and)\s+)(go|drive|head|walk|travel|stand|move)\b",
+                 re.I)
+_COMPASS = re.compile(r"\b(north|south)?[- ]?(east|west)?(?:ern)?\b", re.I)
+_UNIT = {"north": (0.0, 1.0), "south": (0.0, -1.0), "east": (1.0, 0.0), "west": (-1.0, 0.0)}
+
+
+def heading(steps: list[str]) -> tuple[float, float] | None:
+    """Which way the first step that sends the robot somewhere (and rules nothing out)
+    points it by compass, if it does (the map frame: x east, y north), from its first
+    clause, earlier words weighing more: "the room north of the corridor at its west
+    end" is north first, then west."""
+    for st in steps:
+        if not _GO.search(st) or _NEGATIVE.search(st):
+            continue
+        clause = _CLAUSE.split(st)[0]
+        v = np.zeros(2)
+        weight = 1.0
+        for m in _COMPASS.finditer(clause):
+            parts = [p.lower() for p in m.groups() if p]
+            if not parts:
+                continue
+            for part in parts:
+                v += weight * np.asarray(_UNIT[part]) / len(parts) ** 0.5
+            weight /= 2
+        norm = float(np.linalg.norm(v))
+        # Only the first such step: later ones lead on from there (to where to put it).
+        return (float(v[0] / norm), float(v[1] / norm)) if norm > 1e-9 else None
+    return None
+
+
+def reads_as(quoted: list[str], text: str) -> bool:
+    """Whether ``text`` carries every word of a step's ``quoted`` reading, each as a
+    whole word: "size m medium" in "... SIZE M (MEDIUM) ..." but not in "SIZE S"."""
+    have = set(re.findall(r"[a-z0-9%]+", text.lower()))
+    return bool(quoted) and all(w in have for w in quoted)
 
 
 def _nouns_in(text: str) -> list[str]:
@@ -605,6 +678,17 @@ def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
     positive = [st for st in steps if _EVIDENCE.search(st) and not _NEGATIVE.search(st)
                 and not _QUERY_STEP.search(st)]
     negative = [st for st in steps if _NEGATIVE.search(st)]
+    # Per clause: "... reads SIZE M (MEDIUM) is the one; the others are SIZE S and SIZE L"
+    # quotes the target in its first clause and the look-alikes in its second.
+    # A clause of a step that rules something out is about that thing, unless it says
+    # the target is the one ("... BED 1, so it is in use; rule it out").
+    clauses = [(c, bool(_NOT_IT.search(c)) or (bool(_NEGATIVE.search(st))
+                                              and not _IS_IT.search(c)))
+               for st in steps if not _QUERY_STEP.search(st) for c in _CLAUSE.split(st)]
+    reads = [q for c, no in clauses if _EVIDENCE.search(c) and not no
+             and (q := quoted_reading(c))]
+    reads_not = [q for c, no in clauses if _EVIDENCE.search(c) and no
+                 and (q := quoted_reading(c))]
     # The concepts the instructions say to query are the target; the task's own reading
     # only backs them up (queried after exploring, like any secondary concept).
     primary = list(dict.fromkeys(queries)) or reading.primary
@@ -625,4 +709,5 @@ def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
                        occluders=list(dict.fromkeys(occluders)) or reading.occluders,
                        keywords=reading.qualifier, avoid=" ".join(negative),
                        context=[c for c in reading.context if c not in primary],
-                       lift_named=bool(occluders))
+                       lift_named=bool(occluders), reads=reads, reads_not=reads_not,
+                       heading=heading(steps))
