@@ -19,7 +19,7 @@ from PIL import Image
 from clue.llm.tokens import IMAGE_TOKENS_ESTIMATE, count_tokens
 from clue.types import Frame, Intrinsics, Pose2D
 from clue.vlm.base import SeenObject
-from clue.vlm.marker import draw_marker, marker_radius, project
+from clue.vlm.marker import aim, draw_marker, marker_radius, project
 from clue.vlm.openai_compat import OpenAICompatVLM, inspection_prompt
 from clue.vlm.sim import SimVLM, quote_details
 from clue.world.scene import Cylinder, Scene, SceneObject, load_scene, parse_scene
@@ -504,3 +504,60 @@ def test_openai_vlm_without_marker_sends_the_frame_and_estimates_usage(
     prompt = inspection_prompt("What is this?", None, W, H)
     assert seen.usage.prompt_tokens == count_tokens(prompt) + IMAGE_TOKENS_ESTIMATE
     assert [m["role"] for m in body["messages"]] == ["user"]
+
+
+SOFA: dict[str, Any] = {
+    "name": "sofa",
+    "bounds": [0, 0, 6, 4],
+    "surfaces": {"floor": "grey concrete floor", "wall": "white painted wall"},
+    "walls": [{"from": [0, 0], "to": [6, 0]}, {"from": [6, 0], "to": [6, 4]},
+              {"from": [6, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]}],
+    "robot_start": {"x": 1.0, "y": 2.0},
+    "objects": [
+        {"name": "sofa_1", "category": "sofa", "shape": {"type": "box", "size": [0.9, 2.0, 0.45]},
+         "pose": {"x": 3.2, "y": 2.0}, "color": "darkgrey", "appearance": "grey fabric sofa",
+         "supports": True},
+        {"name": "remote_1", "category": "remote control",
+         "shape": {"type": "box", "size": [0.05, 0.18, 0.02]}, "pose": {"x": 3.0, "y": 2.0},
+         "on": "sofa_1", "color": "black", "appearance": "black remote control"},
+    ],
+}
+
+
+@pytest.fixture(scope="module")
+def sofa() -> Iterator[SimWorld]:
+    with SimWorld(parse_scene(SOFA)) as world:
+        yield world
+
+
+def _instance_at(frame: Frame, uv: tuple[float, float] | None, world: SimWorld) -> str:
+    assert uv is not None and frame.instance is not None
+    return world.truth.instance_names[int(frame.instance[round(uv[1]), round(uv[0])])]
+
+
+def test_aim_moves_a_marker_a_few_centimetres_off_a_small_thing_onto_it(sofa: SimWorld) -> None:
+    """A map point 4 cm above a remote lying on a sofa projects onto the sofa behind it;
+    aimed through the depth image, the marker lands on the remote. A point on a surface
+    keeps its own pixel."""
+    frame = sofa.render(Pose2D(1.4, 2.0, 0.0), pitch=0.35)
+    above = (3.0, 2.0, 0.51)
+    assert _instance_at(frame, project(frame, above), sofa) == "sofa_1"
+    assert _instance_at(frame, aim(frame, above), sofa) == "remote_1"
+    on_sofa = (3.4, 2.6, 0.45)
+    assert aim(frame, on_sofa) == project(frame, on_sofa)
+    assert aim(frame, (3.0, 2.0, 3.5)) == project(frame, (3.0, 2.0, 3.5))  # nothing near it
+
+
+def test_a_small_thing_the_question_names_is_reported_beside_the_marked_one(
+        sofa: SimWorld) -> None:
+    """The remote is too small to be listed among the things in view, until the question
+    asks about remotes: then the VLM mentions it, with a pixel on it."""
+    frame = sofa.render(Pose2D(1.4, 2.0, 0.0), pitch=0.35)  # 70 px of remote: seen, small
+    vlm = SimVLM(sofa.truth)
+    marker = project(frame, (3.4, 2.6, 0.45))
+    plain = vlm.inspect(frame, marker, "What is this?")
+    assert plain.target is not None and plain.target.name == "sofa"
+    assert "remote control" not in [o.name for o in plain.others]
+    asked = vlm.inspect(frame, marker, "Where did the remote go?")
+    remote = next(o for o in asked.others if o.name == "remote control")
+    assert _instance_at(frame, (remote.u, remote.v), sofa) == "remote_1"

@@ -37,7 +37,7 @@ from clue.policy.observation import ActionOutcome, quote
 from clue.robot.base import Robot
 from clue.types import Outcome
 from clue.vlm.base import VLM
-from clue.vlm.marker import project
+from clue.vlm.marker import aim
 
 
 @dataclass(frozen=True)
@@ -291,7 +291,7 @@ class Executor:
         self.absorb(out)
         self.rec.result.behaviour_time_s += self.config.inspect_s
         frame = out.frames[-1] if out.frames else self.robot.capture()
-        marker = project(frame, focus)
+        marker = aim(frame, focus)
         reply = self.vlm.inspect(frame, marker, a.question)
         self.rec.vlm(reply.usage)
         self.rec.inspection(frame, marker, a.question, reply)

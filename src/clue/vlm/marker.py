@@ -35,6 +35,44 @@ def project(frame: Frame, xyz: NDArray[np.floating] | tuple[float, float, float]
     return float(u), float(v)
 
 
+def aim(frame: Frame, xyz: NDArray[np.floating] | tuple[float, float, float],
+        near: float = 0.05, reach: float = 0.1, max_px: int = 48
+        ) -> tuple[float, float] | None:
+    """The pixel to mark for a map point: its projection, or, where the surface seen
+    there lies more than ``near`` from the point, the pixel whose surface (back-projected
+    through the frame's depth) lies nearest it, if within ``reach``.
+
+    A map point is only as exact as a voxel: one a few centimetres above a remote
+    lying on a sofa projects onto the sofa behind it, and the VLM, asked about the marked
+    object, would describe the sofa. None where :func:`project` gives None."""
+    uv = project(frame, xyz)
+    if uv is None or frame.depth is None:
+        return uv
+    p = np.asarray(xyz, np.float64)[:3]
+    rot, trans = frame.cam_to_world[:3, :3], frame.cam_to_world[:3, 3]
+    k = frame.intrinsics
+    depth_of_point = float((rot.T @ (p - trans))[2])
+    r = min(max_px, int(np.ceil(k.fx * reach / max(depth_of_point, 1e-3))))
+    h, w = frame.depth.shape
+    u0, v0 = round(uv[0]), round(uv[1])
+    c0, c1, r0, r1 = max(u0 - r, 0), min(u0 + r + 1, w), max(v0 - r, 0), min(v0 + r + 1, h)
+    vs, us = np.mgrid[r0:r1, c0:c1]
+    z = np.asarray(frame.depth[r0:r1, c0:c1], np.float64)
+    ok = np.isfinite(z) & (z > 0)
+    if not ok.any():
+        return uv
+    cam = np.stack([(us - k.cx) / k.fx * z, (vs - k.cy) / k.fy * z, z], axis=-1)
+    dist = np.linalg.norm(cam @ rot.T + trans - p, axis=-1)
+    dist[~ok] = np.inf
+    here = dist[v0 - r0, u0 - c0]
+    if here <= near:
+        return uv
+    best = np.unravel_index(int(np.argmin(dist)), dist.shape)
+    if dist[best] > reach or dist[best] >= here:
+        return uv
+    return float(us[best]), float(vs[best])
+
+
 def marker_radius(height: int, width: int) -> int:
     """Ring radius in pixels: about 3.5 % of the short side (8 px at 320x240)."""
     return max(5, round(0.035 * min(height, width)))

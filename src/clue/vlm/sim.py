@@ -20,7 +20,8 @@ of a real camera:
 * An occluder still covering something says so, with the outline's shape and size
   ("covers a cylindrical shape about 0.9 m tall"), never what is underneath.
 * The other objects clearly in view are listed, largest first, each with a pixel that
-  lies on it (not its centroid, which can fall off a cart or a table).
+  lies on it (not its centroid, which can fall off a cart or a table); a smaller one
+  only when the question names its kind ("where did the remote go?").
 * The marked object's size and what it stands on are said when enough of it is in
   view to judge ("about 1.2 m tall and 0.5 m across, standing on the floor").
 * It cannot reason: the question only steers its attention, and the answer is a
@@ -49,6 +50,12 @@ from clue.world.truth import FLOOR_ID, WALL_ID, GroundTruth
 
 _STOP = {"the", "and", "any", "what", "does", "there", "this", "that", "with", "for", "are",
          "you", "can", "see", "its", "has", "have", "which", "how", "from", "into", "about"}
+
+
+def _question_words(question: str) -> set[str]:
+    """The content words of a question, singular too ("barrels" names a barrel)."""
+    words = {t for t in re.findall(r"[a-z]+", question.lower()) if len(t) > 2} - _STOP
+    return words | {t[:-1] for t in words if t.endswith("s")}
 
 
 @dataclass(frozen=True)
@@ -153,8 +160,12 @@ class SimVLM:
         else:
             answer = self._off_object(marker_on, marker, seen, depth, w)
         clear = max(min_px, round(self.clear_fraction * h * w))
+        # Something small the question asks about is reported once it is seen at all:
+        # a VLM asked where the remote went mentions the remote on the sofa.
+        asked = _question_words(question)
         others = [self._seen_object(s, s.anchor, frame, seen)[0]
-                  for s in sorted((s for s in seen if s is not focus and s.pixels >= clear),
+                  for s in sorted((s for s in seen if s is not focus and
+                                   (s.pixels >= clear or self._asked_about(s, asked))),
                                   key=lambda s: -s.pixels)[: self.max_others]]
         text = render_text(frame, marker_on, target, answer, others)
         self.history.append((question, text))
@@ -236,8 +247,7 @@ class SimVLM:
             # The robot yaws to face a target but does not tilt: weigh rows less.
             return math.hypot((s.u - (w - 1) / 2) / w, 0.5 * (s.v - (h - 1) / 2) / h)
 
-        words = {t for t in re.findall(r"[a-z]+", question.lower()) if len(t) > 2} - _STOP
-        words |= {t[:-1] for t in words if t.endswith("s")}  # "barrels" names a barrel
+        words = _question_words(question)
 
         def named(s: _Seen) -> int:
             obj = self.truth.object(s.name)
@@ -249,6 +259,11 @@ class SimVLM:
         best = min(off_centre(s) for s in seen)
         close = [s for s in seen if off_centre(s) <= best + 0.04]
         return min(close, key=lambda s: (-named(s), off_centre(s)))
+
+    def _asked_about(self, s: _Seen, words: set[str]) -> bool:
+        """Whether the question names the kind of thing ``s`` is (a word of its category)."""
+        own = set(re.findall(r"[a-z]+", self.truth.object(s.name).category.lower()))
+        return bool(words & (own - _STOP))
 
     # ------------------------------------------------------------------ wording of a reply
 
@@ -287,7 +302,7 @@ class SimVLM:
         covers = ""
         if obj.covers is not None and self.truth.state(obj.covers).covered_by == obj.name:
             shape, tall, across = _outline(self.truth.object(obj.covers))
-            covers = f"{_a(shape)} shape about {tall:.1f} m tall and {across:.1f} m across"
+            covers = f"{_a(shape)} shape about {_length(tall)} tall and {_length(across)} across"
             out.append(f"It covers {covers}; what that is cannot be seen.")
         covered_by = ""
         cover = self.truth.state(obj.name).covered_by
@@ -398,7 +413,7 @@ def _outline(obj: SceneObject) -> tuple[str, float, float]:
         return math.pi * p.radius**2 * p.height
 
     main = max(parts, key=volume)
-    shape = "cylindrical" if isinstance(main, Cylinder) else "box-shaped"
+    shape = "cylindrical" if isinstance(main, Cylinder) else "box"
     xs, ys = [], []
     for p in parts:
         hx, hy = (p.radius, p.radius) if isinstance(p, Cylinder) else (p.size[0] / 2, p.size[1] / 2)
