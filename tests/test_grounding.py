@@ -118,6 +118,22 @@ def test_parts_of_one_object_that_the_map_cut_apart_are_one_candidate() -> None:
     assert len(ground(apart, "box", (5.0, 5.0)).candidates) == 2
 
 
+def test_the_floor_under_an_object_where_their_features_mixed_is_part_of_it() -> None:
+    """A bin's body from 0.1 m up, and the floor's layer of voxels under its footprint
+    where the bin's features mixed with the floor's: a feature split cuts that layer off,
+    but it is the bin's base, not a second bin. A bin-like patch of floor far from any
+    bin stays a candidate of its own."""
+    bin_, base = _unit(("bin", 1.0)), _unit(("bin", 1.0), ("floor", 0.6))
+    body = _blob((30, 30, 1), (5, 5, 8))
+    under = np.array([(x, y, 0) for x in range(29, 36) for y in range(29, 36)
+                      if x in (29, 35) or y in (29, 35) or (x + y) % 3 == 0])
+    lmap = _map([(body, bin_), (under, base)])
+    (c,) = ground(lmap, "bin", (1.0, 1.0)).candidates
+    assert c.base_z == pytest.approx(0.0, abs=0.01)
+    apart = _map([(body, bin_), (_blob((60, 60, 0), (4, 4, 1)), base)])
+    assert len(ground(apart, "bin", (1.0, 1.0)).candidates) == 2
+
+
 def test_something_else_lying_on_the_object_blocks_the_view_from_its_side() -> None:
     chair, jacket = _unit(("chair", 1.0)), _unit(("jacket", 1.0))
     # A chair seat, with a jacket lying over its east half; the robot is to the east.
@@ -471,3 +487,14 @@ def test_a_frontier_that_goes_and_comes_back_keeps_its_name() -> None:
     data[1:39, 0] = UNKNOWN  # a frontier on the other side: a name of its own
     b.update_frontiers(robot)
     assert len(b.frontiers) == 1 and b.frontiers[0] != first
+
+
+def test_purity_counts_a_kind_of_the_queried_category() -> None:
+    """A "cabinet" candidate on a filing cabinet, or a "chair" one on an armchair, is on
+    the kind of thing asked for; a "cabin" is no bin, and a plain chair no armchair."""
+    from clue.bench.grounding import _kind_of
+
+    assert _kind_of("filing cabinet", "cabinet") and _kind_of("armchair", "chair")
+    assert _kind_of("bin", "bin") and _kind_of("bookshelf", "shelf")
+    assert not _kind_of("cabin", "bin") and not _kind_of("chair", "armchair")
+    assert not _kind_of("backpack", "bag") and not _kind_of("table", "hall table")

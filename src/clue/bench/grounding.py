@@ -10,7 +10,10 @@ the grader, may read it):
   ``recall_visible`` leaves out objects something covers (no camera sees a barrel under
   a tarp); ``recall_near`` is over objects the camera saw from at most ``near_m`` (2.5 m);
   ``recall_small`` over objects under 0.3 m;
-* ``purity``: candidates whose focus lies on exactly one object, of the queried category;
+* ``purity``: candidates whose focus lies on exactly one object, of the queried kind:
+  its category, or a compound with that head (a "filing cabinet" or an "armchair" for
+  "cabinet" or "chair", as whoever asked would count it); ``purity_exact`` counts only
+  the category itself;
 * ``twins``: candidates per object found (1.0: no object got two nodes);
 * ``viewpoint_ok``: offered viewpoints that the robot can really reach (A* on the true
   grid) and from which the camera, turned and tilted to the focus, really sees the
@@ -51,6 +54,7 @@ from typing import Any
 import numpy as np
 import shapely
 
+from clue import lexicon
 from clue.config import ClueConfig
 from clue.factory import make_map
 from clue.grounding import Candidate, GroundingConfig, ground
@@ -60,7 +64,7 @@ from clue.mapping.survey import survey
 from clue.planning.astar import plan_path
 from clue.robot.sim import SimRobot
 from clue.types import Frame, Outcome, Pose2D
-from clue.vlm.marker import marker_radius, project
+from clue.vlm.marker import aim, marker_radius
 from clue.vlm.sim import SimVLM
 from clue.world.check import unrecognisable
 from clue.world.scene import ROBOT_RADIUS, Scene, resolve_scene
@@ -194,7 +198,7 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
     found: set[str] = set()
     looked: set[str] = set()  # found by a look at a candidate of their category
     per_object: Counter[str] = Counter()
-    n_cand = n_pure = n_vp = n_vp_ok = n_vp_missing = n_focus = n_focus_ok = 0
+    n_cand = n_pure = n_exact = n_vp = n_vp_ok = n_vp_missing = n_focus = n_focus_ok = 0
     confusions: Counter[str] = Counter()
     bad_views: list[str] = []
     points: list[dict[str, Any]] = []  # every candidate's focus, for the index's figure
@@ -207,8 +211,10 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
             on = _on_objects(cand.focus_xyz, boxes)
             # A focus on a tarp lies inside the barrel's box too: the object of the
             # queried kind, if the focus is on one, is the one it means.
-            on = sorted(on, key=lambda o: cats[o] != category)
-            pure = bool(on) and cats[on[0]] == category
+            on = sorted(on, key=lambda o: (cats[o] != category, not _kind_of(cats[o], category)))
+            exact = bool(on) and cats[on[0]] == category
+            pure = bool(on) and _kind_of(cats[on[0]], category)
+            n_exact += exact
             points.append({"xy": [round(cand.focus_xy[0], 2), round(cand.focus_xy[1], 2)],
                            "category": category, "pure": pure})
             if pure:
@@ -258,6 +264,7 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
                                          len(near_objs)),
         "recall_small": _ratio(sum(o in found for o in small_objs), len(small_objs)),
         "purity": _ratio(n_pure, n_cand),
+        "purity_exact": _ratio(n_exact, n_cand),
         "twins": round(sum(per_object.values()) / len(per_object), 3) if per_object else None,
         "viewpoint_ok": _ratio(n_vp_ok, n_vp),
         "viewpoint_missing": n_vp_missing,
@@ -310,7 +317,7 @@ def _check_view(world: SimWorld, cand: Candidate, targets: list[str], grid: Any,
     cam_h = world.camera_config.mount_height
     pitch = max(0.0, math.atan2(cam_h - f[2], max(float(np.linalg.norm(f[:2] - vp)), 1e-3)))
     frame = world.render(Pose2D(float(vp[0]), float(vp[1]), yaw), pitch=min(pitch, 0.87))
-    uv = project(frame, f)
+    uv = aim(frame, f)
     if uv is None or not targets or frame.instance is None:
         return False, False, []
     u, v = round(uv[0]), round(uv[1])
@@ -326,6 +333,17 @@ def _check_view(world: SimWorld, cand: Candidate, targets: list[str], grid: Any,
     beside = [(o.name.strip().lower(), xyz) for o in reply.others
               if (xyz := back_project(frame, o.u, o.v)) is not None]
     return True, marked, beside
+
+
+def _kind_of(category: str, queried: str) -> bool:
+    """Whether an object of ``category`` is one of the ``queried`` kind: the same, or a
+    compound whose head it is ("filing cabinet" and "bedside cabinet" are cabinets, an
+    "armchair" is a chair), as a person asking for that kind would count it."""
+    c, q = category.strip().lower(), queried.strip().lower()
+    if c == q or c.endswith(" " + q):
+        return True
+    head = c.rsplit(" ", 1)[-1]
+    return head != q and head.endswith(q) and lexicon.index_of(head[: -len(q)]) is not None
 
 
 def _same(world: SimWorld, vlm_name: str, target: str) -> bool:

@@ -276,7 +276,7 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
     if occupied is not None:
         groups = _join_parts(groups, pts, occupied, stack_gap, features, split_cosine, eps,
                              voxel_size)
-    groups = _absorb_fragments(groups, pts)
+    groups = _absorb_fragments(groups, pts, voxel_size)
     clusters = [_describe(g, pts, kap, w, rows) for g in groups]
     clusters.sort(key=lambda c: -c.confidence)
     return clusters
@@ -352,19 +352,30 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
             for c in dict.fromkeys(lab.tolist())]
 
 
-def _absorb_fragments(groups: list[NDArray[np.intp]], pts: NDArray[np.float64]
-                      ) -> list[NDArray[np.intp]]:
+def _absorb_fragments(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
+                      voxel: float = 0.1) -> list[NDArray[np.intp]]:
     """A small group lying inside a much larger one's box is a fragment of it (a patch
-    of the desk top where a laptop's features mixed in), not an object of its own."""
+    of the desk top where a laptop's features mixed in), not an object of its own; so
+    is one lying only in the floor's layer of voxels under such a group's footprint
+    (the floor around a cabinet's base, where its features mixed with the floor's and a
+    feature split cut them off)."""
     groups = sorted(groups, key=len, reverse=True)
     boxes = [(pts[g].min(axis=0) - 0.05, pts[g].max(axis=0) + 0.05) for g in groups]
     keep: list[list[NDArray[np.intp]]] = []
     owner: list[int] = []
+
+    def inside(c: NDArray[np.float64], k: int, floor: bool) -> bool:
+        lo, hi = boxes[k]
+        if floor:  # under the host: its footprint (a voxel of slack), down to the floor
+            return bool(np.all(c[:2] >= lo[:2] - voxel) and np.all(c[:2] <= hi[:2] + voxel)
+                        and lo[2] <= 2.5 * voxel)
+        return bool(np.all(c >= lo) and np.all(c <= hi))
+
     for i, g in enumerate(groups):
         c = np.median(pts[g], axis=0)
+        floor = bool(pts[g][:, 2].max() < voxel)
         host = next((j for j, k in enumerate(owner)
-                     if len(g) * 3 < len(groups[k])
-                     and np.all(c >= boxes[k][0]) and np.all(c <= boxes[k][1])), None)
+                     if len(g) * 3 < len(groups[k]) and inside(c, k, floor)), None)
         if host is None:
             keep.append([g])
             owner.append(i)
