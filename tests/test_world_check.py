@@ -57,7 +57,7 @@ def test_two_alike_objects_a_hand_apart_are_one_in_the_map() -> None:
 
     found = check_scene(_scene(move))
     assert _kinds(found, "one-in-the-map") == [("barrel_1", "barrel_2")]
-    assert "0.05 m apart" in next(f.message for f in found if f.kind == "one-in-the-map")
+    assert "a gap of 0.05 m" in next(f.message for f in found if f.kind == "one-in-the-map")
 
 
 def test_an_object_in_a_sealed_room_is_unreachable() -> None:

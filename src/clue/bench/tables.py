@@ -389,11 +389,12 @@ def rich_table(agg: dict[str, Any], columns: Sequence[str], title: str, caption:
     from rich.table import Table
 
     t = Table(title=title, caption=caption, caption_justify="left")
-    t.add_column("Method", style="bold")
+    t.add_column("Method", style="bold", no_wrap=True)
     for col in columns:
         head = f"Success\n{HEADERS[col]}" if col in SUCCESS_KEYS or col == "all" \
             else HEADERS[col].replace(" (", "\n(")
-        t.add_column(head, justify="right")
+        # Too narrow a terminal folds a figure onto two lines, never cuts it to "0.…".
+        t.add_column(head, justify="right", overflow="fold")
     for cells in table_cells(agg, columns, rows):
         t.add_row(*cells)
     return t

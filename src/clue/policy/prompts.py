@@ -66,7 +66,8 @@ after N actions.
 - The robot: where it is, the region node it is at (if any), what it holds; and how \
 much it has explored so far.
 - Objects: every object node the robot knows, one line each: name, coordinates \
-[x, y] in metres (map frame), role, status and further facts. What matters less is \
+[x, y] in metres (map frame; in the simulator x points east and y north, so "the \
+north wall" has the largest y), role, status and further facts. What matters less is \
 shortened: the objects still to look at beyond the first six (in tour order, then \
 nearest) get one line without size or evidence; objects the VLM saw far away or \
 unlike anything queried are one list of names ("also seen, not yet relevant"; each \

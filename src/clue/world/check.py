@@ -163,8 +163,8 @@ def _geometry(scene: Scene, world: SimWorld, cfg: CheckConfig) -> list[Finding]:
         x0, y0, x1, y1 = fp.bounds
         if max(x1 - x0, y1 - y0, z1 - z0) < cfg.voxel_size:
             out.append(Finding("tiny", (o.name,),
-                               f"under a voxel ({cfg.voxel_size:.2f} m) every way: it shares "
-                               "voxels with what is around it"))
+                               f"smaller than a voxel ({cfg.voxel_size:.2f} m) every way: it "
+                               "shares voxels with what is around it"))
     covered = {o.covers for o in objs if o.covers}
     gap_max = 2 * cfg.voxel_size
     for i in range(len(objs)):
@@ -175,10 +175,11 @@ def _geometry(scene: Scene, world: SimWorld, cfg: CheckConfig) -> list[Finding]:
             (fa, a0, a1), (fb, b0, b1) = boxes[i], boxes[j]
             gap = max(float(fa.distance(fb)), b0 - a1, a0 - b1, 0.0)
             if gap < gap_max:
-                how = "one on the other" if fa.intersects(fb) else f"{gap:.2f} m apart"
+                how = ("one on the other" if fa.intersects(fb)
+                       else f"a gap of {gap:.2f} m between them")
                 out.append(Finding("one-in-the-map", (a.name, b.name),
-                                   f"alike and {how}: one object in the map (under "
-                                   f"{gap_max:.1f} m apart) until a look tells them apart"))
+                                   f"alike and {how}: one object in the map (a gap under "
+                                   f"{gap_max:.1f} m) until a look tells them apart"))
     return out
 
 
@@ -211,6 +212,6 @@ def _reach(scene: Scene, world: SimWorld, cfg: CheckConfig) -> list[Finding]:
                                f"{cfg.view_m:.1f} m): barely seen, never touched"))
         elif o.graspable and o.name not in covered and d > cfg.arm_reach:
             out.append(Finding("out-of-reach", (o.name,),
-                               f"graspable, but the robot can stand no nearer than {d:.1f} m "
-                               f"(arm's reach {cfg.arm_reach:.1f} m)"))
+                               f"graspable, but the robot can stand no nearer than {d:.2f} m "
+                               f"to it, beyond the arm's reach of {cfg.arm_reach:.2f} m"))
     return out
