@@ -140,8 +140,9 @@ def test_budget_exhaustion_ends_the_episode_unanswered() -> None:
     assert r.actions == 4 and not r.answered and r.end_reason == "budget exhausted"
     assert r.llm_calls == 4 and r.llm_tokens == 48
     assert "found nothing" in r.steps[-1].result
-    # Asked again with nothing new seen, the query says so instead of "try another word".
-    assert "try a broader" in r.steps[0].result
+    # Nothing in the map like it: the camera has not seen it, so exploring comes first;
+    # asked again with nothing new seen, the query says so instead of "try another word".
+    assert "probably not seen it yet, so explore a frontier first" in r.steps[0].result
     assert "the camera has seen nothing new since" in r.steps[1].result, r.steps[1].result
     assert "try a broader" not in r.steps[-1].result
 
@@ -189,6 +190,31 @@ def test_queries_are_asked_again_when_the_camera_has_seen_more() -> None:
         out = ex.execute(Goto(name="goto", region="spot"))
         assert [c for c, _ in out.rechecked] == ["barrel", "unicorn"], out.rechecked
         assert not set(dict(out.rechecked)["barrel"]) & set(barrels)  # ruled out: not offered
+
+
+def test_a_wall_hit_from_an_approach_point_does_not_call_the_candidate_false() -> None:
+    """Marker on the wall: from the candidate's own viewpoint that makes it a false
+    match; from an approach point (a place only to get nearer) the reply says something
+    may stand between, so the policy does not drop it for that."""
+    from clue.grounding.candidates import APPROACH
+    from clue.policy.actions import Inspect
+
+    ep, world = _episode(_Querier(), look_around_first=False)
+    with world:
+        g, ex = ep.graph, ep.executor
+        for name, reason in (("seen_vp", "clear line of sight to the focus"),
+                             ("approach_vp", f"{APPROACH} the nearest reachable place")):
+            obj = f"thing_{name}"
+            g.add_object(obj, (5.9, 2.0))
+            g.set(obj, role="candidate", status="unverified", focus=(5.95, 2.0, 1.5))
+            g.add_region(name, (3.0, 2.0))
+            g.set(name, role="viewpoint", status="open", reason=reason)
+            g.add_edge(obj, name)
+            assert ex.execute(Goto(name="goto", region=name)).ok
+            out = ex.execute(Inspect(name="inspect", object=obj, question="What is this?"))
+            assert out.marker_on == "wall", out.summary
+            blocked = "this does not show" in out.summary
+            assert blocked == (name == "approach_vp"), out.summary
 
 
 def test_grounding_check_rejects_infeasible_actions() -> None:

@@ -18,6 +18,7 @@ from numpy.typing import NDArray
 from clue.episode.recorder import StepRecorder
 from clue.graph import Graph
 from clue.grounding import GroundingConfig, ground
+from clue.grounding.candidates import APPROACH
 from clue.grounding.to_graph import PERSON, GraphBuilder
 from clue.llm.base import Usage
 from clue.mapping.language_map import LanguageMap
@@ -215,6 +216,13 @@ class Executor:
                            f"nothing new since {tried} found nothing, and the map matches "
                            "any words to what it has seen: explore a frontier (the runner asks "
                            "this query again there)")
+            elif best is None:
+                # Not one voxel like it: most likely the camera has not seen it yet, and
+                # another word asked now would cost an action for the same nothing.
+                summary = (f"query({c}) found nothing in what the robot has mapped so far "
+                           f"({seen}): the camera has probably not seen it yet, so explore "
+                           "a frontier first (the runner asks this query again there); a "
+                           "broader word (its category) helps once the map has seen more")
             else:
                 summary = (f"query({c}) found nothing in what the robot has mapped so far "
                            f"({seen}); try a broader or related concept, or explore a "
@@ -312,8 +320,20 @@ class Executor:
         if target is not None and reply.marker_on == "object":
             summary += (f"; new evidence on {a.object}" if last.scene_text else
                         f"; {a.object} reads as before (nothing new)")
+        elif reply.marker_on != "object" and marker is not None and not self._in_sight(a.object):
+            # A wall hit from a place chosen only to get nearer says nothing of the object.
+            summary += (f"; the robot did not look from a viewpoint with a clear line of sight "
+                        f"to {a.object} (an approach point or elsewhere), so something may "
+                        f"stand between: this does not show {a.object} is a false match")
         return ActionOutcome(str(a), "inspect", True, summary=summary, target=a.object,
                              marker_on=reply.marker_on, answer=answer, seen=tuple(seen))
+
+    def _in_sight(self, obj: str) -> bool:
+        """Whether the robot stands at ``obj``'s viewpoint, one planned with a clear line
+        of sight (not an approach point)."""
+        vp = self.builder.viewpoint_of(obj)
+        return vp is not None and self.graph.robot.region == vp and \
+            not self.graph[vp].reason.startswith(APPROACH)
 
     def _grasp(self, a: Grasp) -> ActionOutcome:
         uncovered: str | None = None

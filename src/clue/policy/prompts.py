@@ -130,8 +130,10 @@ mark O in the image and ask a vision-language model question Q about the marked 
 object, e.g. "is there a hazard label on it?". The VLM sees only what the camera sees: \
 fine details (labels, text, brands) are readable only from close by (about 2.5 m) and \
 only if nothing covers the object, so go to O's viewpoint first. The reply says what \
-the marker landed on (an object, a wall, the floor or nothing: then the candidate was \
-a false match), what the marked object is and reads, and the other objects in view.
+the marker landed on (an object, a wall, the floor or nothing: seen from the \
+candidate's viewpoint, it was then a false match; the reply says when the robot looked \
+from elsewhere, where something may stand between), what the marked object is and \
+reads, and the other objects in view.
 - {{"name": "grasp", "object": O}}: pick up object O. The robot must be at a region near \
 O, O must be graspable and the robot's hand must be empty.
 - {{"name": "place", "object": O, "target": T}}: put the held object O down at region \
@@ -139,7 +141,7 @@ T or next to object T (the robot must be near T). Use it to put something where 
 task says, to hand it to the person (target "person"; this works while standing \
 there), or to clear an occlusion: grasp the occluder (e.g. a tarp), then place it at a \
 drop spot, not onto another candidate. "Bring me X" is done when the robot holds X at \
-the end or has placed it at the person.
+the end (wherever it stands) or has placed it at the person.
 - {{"name": "query", "concept": C}}: search the language-embedded map for concept C, a \
 short noun phrase. Each matching object becomes (or, if already known, updates) one \
 object node with a viewpoint{query_hint}; when nothing passes the confidence threshold \
