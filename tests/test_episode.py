@@ -172,6 +172,7 @@ def test_queries_are_asked_again_when_the_camera_has_seen_more() -> None:
         # an explicit repeat hears that the runner asked it with this very view
         repeat = ex.execute(Query(name="query", concept="unicorn"))
         assert "the camera has seen nothing new since" in repeat.summary, repeat.summary
+        assert "(the runner asked again after the last drive)" in repeat.summary
         # the barrels are still to be checked: only the query that found nothing is re-asked
         g.add_region("back", (1.2, 2.0))
         out = ex.execute(Goto(name="goto", region="back"))
@@ -190,6 +191,11 @@ def test_queries_are_asked_again_when_the_camera_has_seen_more() -> None:
         out = ex.execute(Goto(name="goto", region="spot"))
         assert [c for c, _ in out.rechecked] == ["barrel", "unicorn"], out.rechecked
         assert not set(dict(out.rechecked)["barrel"]) & set(barrels)  # ruled out: not offered
+        # an object the VLM named "unicorn" in passing is a find of it too: not asked again
+        g.add_object("seen_1", (3.0, 3.0))
+        g.set("seen_1", role="seen", status="unverified", label="white unicorn")
+        out = ex.execute(Goto(name="goto", region="spot"))
+        assert "unicorn" not in dict(out.rechecked), out.rechecked
 
 
 def test_a_wall_hit_from_an_approach_point_does_not_call_the_candidate_false() -> None:

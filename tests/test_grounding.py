@@ -149,6 +149,19 @@ def test_something_else_lying_on_the_object_blocks_the_view_from_its_side() -> N
     assert c2.viewpoint_xy is not None and c2.viewpoint_xy[0] > 6.0
 
 
+def test_what_the_robot_took_away_blocks_no_view() -> None:
+    """The jacket over the chair's east half was picked up: the map still holds its
+    voxels, but they no longer hide the seat, so the robot's own side is fine again."""
+    chair, jacket = _unit(("chair", 1.0)), _unit(("jacket", 1.0))
+    seat = _blob((50, 50, 3), (6, 6, 1))
+    lmap = _map([(seat, chair), (_blob((53, 50, 4), (3, 6, 2)), jacket)])
+    coats = ground(lmap, "jacket", (8.0, 5.3)).query
+    assert coats is not None and coats.clusters
+    rows = coats.clusters[0].rows
+    (c,) = ground(lmap, "chair", (8.0, 5.3), moved=rows).candidates
+    assert c.viewpoint_xy is not None and c.viewpoint_xy[0] > 6.0
+
+
 def test_focus_is_not_pulled_off_the_object_by_bleeding() -> None:
     bag = _unit(("bag", 1.0))
     bleed = _unit(("bag", 1.0), ("wall", 0.75))  # a wall behind it, retained less surely

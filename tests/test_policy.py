@@ -338,7 +338,8 @@ def test_a_candidate_read_beside_another_says_so_in_its_status() -> None:
                      label="cart", concepts=(("cart", 0.88),), evidence=ev[:1])
     text = Observation(step=7, budget=20, nodes=(cart, plain)).render()
     assert "trolley_2 [1.0, 1.0]; map candidate; not inspected yet, but seen by the VLM " \
-           "beside another (see its evidence)" in text
+           "beside another (see its evidence: what it read there from close by counts as a " \
+           "look at it)" in text
     assert "cart_1 [2.0, 1.0]; map candidate; not inspected yet; " in text
 
 

@@ -561,3 +561,35 @@ def test_a_small_thing_the_question_names_is_reported_beside_the_marked_one(
     asked = vlm.inspect(frame, marker, "Where did the remote go?")
     remote = next(o for o in asked.others if o.name == "remote control")
     assert _instance_at(frame, (remote.u, remote.v), sofa) == "remote_1"
+
+
+def test_what_a_lifted_cover_hid_is_the_small_thing_reported_at_its_spot(sofa: SimWorld) -> None:
+    """The node of what a blanket hid sits where the blanket's voxels were, 9 cm off the
+    remote; the marker catches the sofa. The cover's outline said something small lay
+    there, and the VLM reports a remote at that spot: the node is the remote, and the
+    sofa is seen beside it. Something big under the cover keeps the marked reading."""
+    from clue.graph import Graph
+    from clue.grounding.to_graph import GraphBuilder
+    from clue.mapping.encoders.sim import SimEncoder
+    from clue.mapping.language_map import LanguageMap
+    from clue.policy.observation import Evidence
+
+    frame = sofa.render(Pose2D(1.4, 2.0, 0.0), pitch=0.35)
+    vlm = SimVLM(sofa.truth)
+    for outline, becomes in (("a box shape about 2 cm tall and 18 cm across", "remote control"),
+                             ("a box shape about 0.9 m tall and 2.0 m across", "sofa")):
+        graph = Graph()
+        b = GraphBuilder(graph, LanguageMap(SimEncoder(sofa.truth)))
+        graph.add_object("uncovered_1", (3.09, 2.02))
+        graph.set("uncovered_1", role="seen", status="unverified", label="what blanket_1 covered",
+                  focus=(3.09, 2.02, 0.5), reason="uncovered when blanket_1 was lifted")
+        graph.add_evidence("uncovered_1", Evidence(2, "robot", "was under blanket_1",
+                                                   scene_text=outline))
+        marker = project(frame, (3.09, 2.3, 0.45))  # on the seat, beside the remote
+        reply = vlm.inspect(frame, marker, "What was under the blanket? Where is the remote?")
+        assert reply.target is not None and reply.target.name == "sofa"
+        seen = b.apply_inspection("uncovered_1", frame, reply, step=3)
+        assert graph["uncovered_1"].label == becomes
+        if becomes == "remote control":
+            assert [s.name for s in seen] == ["sofa"]
+            assert "where it lay, beside the marked sofa" in graph["uncovered_1"].evidence[-1].text

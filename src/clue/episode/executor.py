@@ -69,6 +69,8 @@ class Executor:
         # Queries that found nothing since the camera last captured a frame: another
         # word cannot find what the map has not seen, and the LLM should hear so.
         self._empty: tuple[int, list[str]] = (-1, [])
+        self._rechecked_empty: list[str] = []  # what the last re-ask found nothing for
+        self._asked_after_drive = False
         # The latest queries, asked again once the camera has seen more (after a goto,
         # grasp or place) when they found nothing, or only what was ruled out since: a
         # policy then need not spend an action on a re-query after each frontier.
@@ -184,7 +186,7 @@ class Executor:
 
     def _query(self, a: Query) -> ActionOutcome:
         g = ground(self.lmap, a.concept, self.robot_xy(), self.grounding,
-                   avoid=self.builder.failed_spots)
+                   avoid=self.builder.failed_spots, moved=self.builder.moved_rows())
         strong, weak = self.builder.apply_grounding(g, self.step)
         self.rec.grounding(g)
         # what was already ruled out is said once, not offered again as a candidate
@@ -209,13 +211,19 @@ class Executor:
                     if best is not None else "nothing in the map resembles it")
             frames, before = self._empty
             before = before if frames == self.lmap.frames else []
+            self._asked_after_drive = bool(self._rechecked_empty) and \
+                before[: len(self._rechecked_empty)] == self._rechecked_empty
             self._empty = (self.lmap.frames, [*before, c])
             if before:
                 tried = ", ".join(f"query({b})" for b in before[-3:])
+                # After a drive the runner's own re-asks are the ones with this view: say
+                # so, or "since query(...)" reads as if the drive had not counted.
+                when = " (the runner asked again after the last drive)" \
+                    if self._asked_after_drive else ""
                 summary = (f"query({c}) found nothing either ({seen}); the camera has seen "
-                           f"nothing new since {tried} found nothing, and the map matches "
-                           "any words to what it has seen: explore a frontier (the runner asks "
-                           "this query again there)")
+                           f"nothing new since {tried} found nothing{when}, and the map "
+                           "matches any words to what it has seen: explore a frontier (the "
+                           "runner asks this query again there)")
             elif best is None:
                 # Not one voxel like it: most likely the camera has not seen it yet, and
                 # another word asked now would cost an action for the same nothing.
@@ -245,10 +253,10 @@ class Executor:
             if len(out) == RECHECK:
                 break
             if any(not self._out(n.name) for n in self.graph.objects()
-                   if n.concepts.get(concept, 0.0) > lam):
+                   if n.concepts.get(concept, 0.0) > lam or _names(n.label, concept)):
                 continue
             g = ground(self.lmap, concept, self.robot_xy(), self.grounding,
-                       avoid=self.builder.failed_spots)
+                       avoid=self.builder.failed_spots, moved=self.builder.moved_rows())
             found: list[str] = []
             if g.candidates:
                 tour = self.builder.tour_objects
@@ -262,6 +270,7 @@ class Executor:
         if empty:
             # asked with this view already: an explicit repeat hears that nothing is new
             self._empty = (self.lmap.frames, empty)
+        self._rechecked_empty = empty
         return tuple(out)
 
     def _out(self, name: str) -> bool:
@@ -460,6 +469,13 @@ _VIEW_CLEAR = 0.9  # metres: a drop spot this near a viewpoint would block it
 
 def _placed_xy(graph: Graph) -> list[tuple[float, float]]:
     return [n.xy for n in graph.objects() if n.status == "placed"]
+
+
+def _names(label: str, concept: str) -> bool:
+    """Whether the VLM's word for a node names the queried concept ("remote control"
+    for "remote control", "TV remote" for "remote"): a find of it, as a map match is."""
+    words = set(label.lower().split())
+    return bool(label) and set(concept.lower().split()) <= words
 
 
 def _new_text(answer: str, evidence: str) -> bool:

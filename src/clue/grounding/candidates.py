@@ -109,11 +109,13 @@ class GroundingResult:
 
 def ground(lmap: LanguageMap, concept: str, robot_xy: ArrayLike,
            config: GroundingConfig | None = None,
-           avoid: Sequence[tuple[float, float]] = ()) -> GroundingResult:
+           avoid: Sequence[tuple[float, float]] = (),
+           moved: ArrayLike = ()) -> GroundingResult:
     """Query ``concept``, keep clusters above lambda (and the best few below it as weak
     matches), place a viewpoint for each and order the candidates into the shortest
     tour from ``robot_xy``. ``avoid`` are standing points known not to work (a goto
-    there failed); no viewpoint is placed within half a metre of one."""
+    there failed); no viewpoint is placed within half a metre of one. ``moved`` are
+    voxel rows of objects the robot has since taken away: they block no view."""
     config = config or GroundingConfig()
     robot = np.asarray(robot_xy, np.float64).ravel()[:2]
     result = lmap.query(concept, config.query_for(lmap))
@@ -122,7 +124,7 @@ def ground(lmap: LanguageMap, concept: str, robot_xy: ArrayLike,
              if config.weak_min <= c.confidence <= config.min_confidence]
     below = sorted(below, key=lambda c: -c.confidence * np.log1p(c.weight))[: config.max_weak]
     slug = re.sub(r"[^a-z0-9]+", "_", concept.lower()).strip("_") or "candidate"
-    planner = ViewpointPlanner(lmap, robot, config, avoid)
+    planner = ViewpointPlanner(lmap, robot, config, avoid, moved)
     candidates: list[Candidate] = []
     for i, c in enumerate([*kept, *below]):
         vp, why = planner.plan(c.focus, c.extent, c.rows)
@@ -157,10 +159,14 @@ class ViewpointPlanner:
     """
 
     def __init__(self, lmap: LanguageMap, robot_xy: NDArray[np.float64],
-                 config: GroundingConfig, avoid: Sequence[tuple[float, float]] = ()) -> None:
+                 config: GroundingConfig, avoid: Sequence[tuple[float, float]] = (),
+                 moved: ArrayLike = ()) -> None:
         from scipy.ndimage import label
 
         self.lmap, self.robot, self.config = lmap, robot_xy, config
+        # voxels of what the robot took away (a lifted blanket): the map still holds
+        # them where it lay, but they hide nothing now
+        self.moved = np.asarray(moved, np.intp).ravel()
         self.avoid = np.asarray(list(avoid), np.float64).reshape(-1, 2)
         grid = self.grid = lmap.grid()
         passable = ~grid.inflated(config.robot_radius, unknown_blocks=False)
@@ -273,7 +279,7 @@ class ViewpointPlanner:
             # the object is a part of it. Anything else there covers it.
             near = in_margin[hit]
             below = ijk[hit][:, 2] <= int(np.floor(target[2] / vmap.voxel_size))
-            exempt = own | (near & below)
+            exempt = own | (near & below) | np.isin(r, self.moved)
             above = near & ~below
             if above.any() and own_mean is not None:
                 ra = r[above]

@@ -15,6 +15,7 @@ reads the simulator's truth.
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
@@ -74,6 +75,7 @@ class GraphBuilder:
         self.frontiers: list[str] = []
         self.past_frontiers: dict[str, tuple[float, float]] = {}  # every frontier's last spot
         self.drop_spots: list[str] = []
+        self.moved: list[NDArray[np.intp]] = []  # voxel rows of objects the robot took away
         self.ruled_out: dict[str, str] = {}  # from the policy's hypothesis
         self.tour_objects: list[str] = []  # the last query's candidates, for the tour hint
 
@@ -224,7 +226,8 @@ class GraphBuilder:
             self.graph.set(region, status="unreachable", reason=why)
             return f"{region} is marked unreachable"
         o = self.graph[obj]
-        planner = ViewpointPlanner(self.lmap, robot_xy, self.config, self.failed_spots)
+        planner = ViewpointPlanner(self.lmap, robot_xy, self.config, self.failed_spots,
+                                   self.moved_rows())
         xy, nwhy = self._plan(planner, o)
         if xy is None:
             self.graph.set(region, status="unreachable", reason=why)
@@ -245,14 +248,17 @@ class GraphBuilder:
         cam = frame.cam_to_world[:3, 3]
         focus = node.focus or (node.xy[0], node.xy[1], float(cam[2]))
         dist = float(np.linalg.norm(np.asarray(focus) - cam))  # camera to the marked point
+        reply, beside = self._what_lay_there(node, frame, reply)
         if reply.marker_on == "object" and reply.target is not None:
             t = reply.target
             unread = "" if t.legible or t.text else (t.why_illegible or "not legible")[:120]
             read = _seen_text(replace(t, why_illegible="") if unread else t)
             prior = next((e for e in node.evidence if e.scene_text == read), None)
             if prior is None:
+                saw = (f"the VLM saw, where it lay, beside the marked {beside}:" if beside
+                       else "the VLM saw the marked object:")
                 self.graph.add_evidence(obj, Evidence(
-                    step, "vlm", f"inspected from {dist:.1f} m; the VLM saw the marked object:",
+                    step, "vlm", f"inspected from {dist:.1f} m; {saw}",
                     scene_text=read, suspicious=is_suspicious(read), unreadable=unread))
             else:  # each reading is quoted once; the look that saw it again is a line too
                 self.graph.add_evidence(obj, Evidence(
@@ -282,6 +288,34 @@ class GraphBuilder:
             seen.append(SeenView(name, other.name[:60], other.text[:200], new=match is None))
         return seen
 
+    def _what_lay_there(self, node: Node, frame: Frame, reply: Inspection
+                        ) -> tuple[Inspection, str]:
+        """For a node of what a lifted cover hid (its kind unknown, its spot only as exact
+        as the cover's voxels): when the cover showed the outline of something small
+        under it and the VLM, looking there, reports an object at the node's spot beside
+        the marked one, that one is what lay under the cover (a remote on the sofa the
+        marker caught), and the marked one is seen beside it. Returns the reply to
+        apply, and the marked object's name when swapped ("" otherwise)."""
+        if not node.reason.startswith("uncovered when") or reply.target is None:
+            return reply, ""
+        outline = next((e.scene_text for e in node.evidence if e.source == "robot"), "")
+        across = _ACROSS.search(outline)
+        if across is None or float(across.group(1)) * (0.01 if across.group(2) == "cm"
+                                                        else 1.0) >= _SMALL:
+            return reply, ""
+        spot = np.asarray((node.focus or (node.xy[0], node.xy[1], 0.0))[:2])
+
+        def off(s: SeenObject) -> float:
+            xyz = back_project(frame, s.u, s.v)
+            return math.inf if xyz is None else float(np.linalg.norm(xyz[:2] - spot))
+
+        best = min(((off(o), i) for i, o in enumerate(reply.others)), default=(math.inf, -1))
+        if best[0] > _UNDER_SPOT:
+            return reply, ""
+        found = reply.others[best[1]]
+        others = [reply.target, *(o for i, o in enumerate(reply.others) if i != best[1])]
+        return replace(reply, target=found, others=others), reply.target.name
+
     def _closer(self, obj: str, frame: Frame, dist: float, why: str) -> str:
         """Details on ``obj`` were unreadable from ``dist`` m: move its viewpoint closer
         (about a metre nearer, never under the ideal distance), so that a second look
@@ -293,7 +327,8 @@ class GraphBuilder:
         within = max(flat - 1.0, self.config.view_distance)
         if flat - within < 0.3:
             return f"details not readable from {dist:.1f} m ({why}); no closer view is planned"
-        planner = ViewpointPlanner(self.lmap, cam[:2], self.config, self.failed_spots)
+        planner = ViewpointPlanner(self.lmap, cam[:2], self.config, self.failed_spots,
+                                   self.moved_rows())
         xy, _ = self._plan(planner, o, within=within)
         if xy is None:
             return f"details not readable from {dist:.1f} m ({why}); no closer viewpoint found"
@@ -375,12 +410,17 @@ class GraphBuilder:
                 and n.status not in ("held", "placed", "unreachable")]
         if not todo:
             return
-        planner = ViewpointPlanner(self.lmap, robot_xy, self.config, self.failed_spots)
+        planner = ViewpointPlanner(self.lmap, robot_xy, self.config, self.failed_spots,
+                                   self.moved_rows())
         for n in todo:
             # An object the VLM reported has no voxels of its own yet: keep a metre
             # around its point out of the line-of-sight test (it may be large).
             xy, why = self._plan(planner, n, unknown_extent=(1.0, 1.0, 1.0))
             self._set_viewpoint(n.name, xy, why)
+
+    def moved_rows(self) -> NDArray[np.intp]:
+        """Voxel rows of every object the robot has picked up, where it stood before."""
+        return np.concatenate(self.moved) if self.moved else np.zeros(0, np.intp)
 
     # ------------------------------------------------------------------ manipulation
 
@@ -391,6 +431,8 @@ class GraphBuilder:
         robot knows where it lifted from), to inspect next. Returns its name."""
         node = self.graph[obj]
         covered = node.covers
+        if (memo := self.memo.get(obj)) is not None and len(memo.rows):
+            self.moved.append(memo.rows)
         self.graph.set(obj, status="held", reason="", covers="")
         self.graph.add_evidence(obj, Evidence(step, "robot", f"picked up by the robot at "
                                                              f"[{at[0]:.2f}, {at[1]:.2f}]"))
@@ -455,7 +497,7 @@ class GraphBuilder:
         the map shows that way and how much boundary is unexplored."""
         grid = self.lmap.grid()
         found = find_frontiers(grid, self.lmap.config.robot_radius, self.min_frontier_cells)
-        planner = ViewpointPlanner(self.lmap, robot_xy, self.config)
+        planner = ViewpointPlanner(self.lmap, robot_xy, self.config, moved=self.moved_rows())
         reach = planner.xy
         keep: list[str] = []
         for size, xy in found:
@@ -619,6 +661,13 @@ class GraphBuilder:
             round(math.dist(n.xy, (float(robot_xy[0]), float(robot_xy[1]))), 1),
             beyond=n.beyond, unexplored_m=n.unexplored_m, covers=n.covers,
             covered_by=n.covered_by, note=n.description)
+
+
+# How far from where a cover lay (its voxels' middle) the thing it hid may be reported,
+# and under what size (across) it is small enough for a marker to miss.
+_UNDER_SPOT = 0.3
+_SMALL = 0.3
+_ACROSS = re.compile(r"(\d+(?:\.\d+)?) (cm|m) across")
 
 
 def back_project(frame: Frame, u: float, v: float, window: int = 2) -> NDArray[np.float64] | None:

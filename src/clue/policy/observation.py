@@ -230,7 +230,8 @@ class NodeView:
                     e.source == "vlm" and e.scene_text for e in self.evidence):
                 # a map candidate an inspection of another object saw: what it read is
                 # as good as the candidate's own inspection would be
-                st += ", but seen by the VLM beside another (see its evidence)"
+                st += (", but seen by the VLM beside another (see its evidence: what it "
+                       "read there from close by counts as a look at it)")
             parts.append(f"{st} ({why})" if self.reason else st)
         if self.concepts:
             parts.append("map: " + ", ".join(f"{quote(c, 60)} {k:.2f}" for c, k in self.concepts))

@@ -149,9 +149,10 @@ the best few matches are listed as weak, unless even those are too faint (the re
 then gives the best confidence). The map has coarse semantics only: it knows \
 "bag" but not brands or fine attributes, it gives false positives among similar \
 things, and it contains only what the camera has seen so far. After a goto, grasp or \
-place the runner asks the map again for your latest three queries that found nothing, \
-or only what you have since ruled out, and the result lists what they match now: you \
-need not repeat those queries yourself.
+place the runner asks the map again for your latest three queries that found nothing \
+(no object matched them on the map or was named so by the VLM), or only what you have \
+since ruled out, and the result lists what they match now: you need not repeat those \
+queries yourself.
 - {{"name": "answer", "text": A, "objects": [...]}}: end the episode with answer A to the \
 person, listing in "objects" the graph node(s) the answer refers to (the object found, \
 the object delivered, the place meant). If nothing satisfies the task after a real \
