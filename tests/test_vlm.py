@@ -592,4 +592,6 @@ def test_what_a_lifted_cover_hid_is_the_small_thing_reported_at_its_spot(sofa: S
         assert graph["uncovered_1"].label == becomes
         if becomes == "remote control":
             assert [s.name for s in seen] == ["sofa"]
+            x, y = graph["uncovered_1"].xy  # moved onto the remote, where the VLM saw it
+            assert math.hypot(x - 3.0, y - 2.0) < 0.06, (x, y)
             assert "where it lay, beside the marked sofa" in graph["uncovered_1"].evidence[-1].text

@@ -313,6 +313,11 @@ class GraphBuilder:
         if best[0] > _UNDER_SPOT:
             return reply, ""
         found = reply.others[best[1]]
+        xyz = back_project(frame, found.u, found.v)
+        if xyz is not None:  # it lies where the VLM saw it, not at the cover's middle
+            self.graph.update_node(node.name, xy=(round(float(xyz[0]), 2),
+                                                  round(float(xyz[1]), 2)))
+            self.graph.set(node.name, focus=(float(xyz[0]), float(xyz[1]), float(xyz[2])))
         others = [reply.target, *(o for i, o in enumerate(reply.others) if i != best[1])]
         return replace(reply, target=found, others=others), reply.target.name
 
