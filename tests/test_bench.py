@@ -160,6 +160,27 @@ def test_wilson_interval_known_values() -> None:
         wilson_interval(4, 3)
 
 
+@pytest.mark.parametrize("width", [80, 200])
+def test_a_narrow_terminal_gets_the_main_columns_uncut(tmp_path: Path, width: int) -> None:
+    """At 80 columns the tables keep the success and action columns whole (no "0.…")
+    and say where the rest are; a wide terminal shows them all."""
+    import io
+
+    from rich.console import Console
+
+    from clue.bench.tables import print_tables
+
+    res = BenchResults(episodes=sample_rows(), methods=["clue", "oracle"],
+                       task_ids=["a", "b", "c", "d"], llm="rule", vlm="sim", workers=1,
+                       wall_s=1.0, out_dir=tmp_path, meta={"budget": 7, "seeds": 1})
+    buf = io.StringIO()
+    print_tables(res, Console(file=buf, width=width, color_system=None))
+    text = " ".join(buf.getvalue().split())  # the caption wraps at the width
+    assert "…" not in text and "Actions" in text
+    assert ("Time" in text) == (width == 200)
+    assert ("more columns in the files" in text) == (width == 80)
+
+
 def test_table_csv_has_intervals_and_token_split(tmp_path: Path) -> None:
     from clue.bench.tables import write_outputs
 

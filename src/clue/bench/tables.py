@@ -74,6 +74,8 @@ LLM_TOKEN_COLUMNS = ("llm_tokens_k", "llm_split_k")  # what the estimate mark ap
 VLM_TOKEN_COLUMNS = ("vlm_tokens_k", "vlm_split_k")
 Z95 = 1.959963984540054  # the normal quantile of 0.975
 TABLE2_METHODS: tuple[str, ...] = ("clue", "daaam")
+NARROW = 150  # terminal columns under which the tables show only NARROW_COLUMNS
+NARROW_COLUMNS = ("dis", "func", "occl", "all", "actions", "llm_tokens_k", "vlm_calls")
 LAB_ENV = "lab"  # Table 2 uses the tasks of this environment only, as in the paper
 NONE_MARK = "–"
 EST_MARK = "†"
@@ -413,6 +415,11 @@ def print_tables(results: BenchResults, console: Console) -> None:
             continue
         note = (f"{_episode_counts(agg)} episodes per method; success with its 95 % Wilson "
                 "interval in brackets; mean ± std; prompt / completion tokens as means")
+        if console.width < NARROW:
+            # A terminal too narrow for every column gets the ones a reader looks for
+            # first; the files (Markdown, CSV, JSON) always hold them all.
+            cols = tuple(c for c in cols if c in NARROW_COLUMNS)
+            note += f"; more columns in the files, or at {NARROW}+ columns"
         if _any_estimated(agg):
             note += "\n" + ESTIMATE_NOTE
         console.print(rich_table(agg, cols, title, note, rows))
