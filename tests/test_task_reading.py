@@ -290,6 +290,11 @@ def test_instructions_quote_the_labels_of_the_target_and_of_the_look_alikes() ->
     assert reads_as(r.reads[0], "label reads: NITRILE GLOVES — SIZE M (MEDIUM) — 100 PCS")
     assert not reads_as(r.reads[0], "label reads: NITRILE GLOVES — SIZE S (SMALL) — 100 PCS")
     assert quoted_reading("I think A red van and the word LISBOA") == ["lisboa"]
+    # a label's own NOT is no negation of the step
+    water = read_instructions(read_task("Find the water."), [
+        "The bottle whose label reads STERILE WATER — NOT FOR INJECTION is the one."])
+    assert water.reads == [["sterile", "water", "not", "for", "injection"]]
+    assert water.reads_not == []
     assert not reads_as([], "anything")
 
 

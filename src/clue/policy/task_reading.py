@@ -682,8 +682,12 @@ def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
     # quotes the target in its first clause and the look-alikes in its second.
     # A clause of a step that rules something out is about that thing, unless it says
     # the target is the one ("... BED 1, so it is in use; rule it out").
-    clauses = [(c, bool(_NOT_IT.search(c)) or (bool(_NEGATIVE.search(st))
-                                              and not _IS_IT.search(c)))
+    # What a label reads ("NOT FOR INJECTION") is not the step's own negation.
+    def own(text: str) -> str:
+        return _CAPS.sub(" ", _QUOTE.sub(" ", text))
+
+    clauses = [(c, bool(_NOT_IT.search(own(c))) or (bool(_NEGATIVE.search(own(st)))
+                                                   and not _IS_IT.search(c)))
                for st in steps if not _QUERY_STEP.search(st) for c in _CLAUSE.split(st)]
     reads = [q for c, no in clauses if _EVIDENCE.search(c) and not no
              and (q := quoted_reading(c))]
