@@ -17,8 +17,7 @@ from numpy.typing import NDArray
 
 from clue.episode.recorder import StepRecorder
 from clue.graph import Graph
-from clue.grounding import GroundingConfig, ground
-from clue.grounding.candidates import APPROACH
+from clue.grounding import GroundingConfig, GroundingResult, ground
 from clue.grounding.to_graph import PERSON, GraphBuilder
 from clue.llm.base import Usage
 from clue.mapping.language_map import LanguageMap
@@ -70,7 +69,6 @@ class Executor:
         # word cannot find what the map has not seen, and the LLM should hear so.
         self._empty: tuple[int, list[str]] = (-1, [])
         self._rechecked_empty: list[str] = []  # what the last re-ask found nothing for
-        self._asked_after_drive = False
         # The latest queries, asked again once the camera has seen more (after a goto,
         # grasp or place) when they found nothing, or only what was ruled out since: a
         # policy then need not spend an action on a re-query after each frontier.
@@ -185,8 +183,7 @@ class Executor:
         return ActionOutcome(str(a), "answer", True, summary=f"answered {quote(a.text, 300)}")
 
     def _query(self, a: Query) -> ActionOutcome:
-        g = ground(self.lmap, a.concept, self.robot_xy(), self.grounding,
-                   avoid=self.builder.failed_spots, moved=self.builder.moved_rows())
+        g = self._ground(a.concept)
         strong, weak = self.builder.apply_grounding(g, self.step)
         self.rec.grounding(g)
         # what was already ruled out is said once, not offered again as a candidate
@@ -211,7 +208,7 @@ class Executor:
                     if best is not None else "nothing in the map resembles it")
             frames, before = self._empty
             before = before if frames == self.lmap.frames else []
-            self._asked_after_drive = bool(self._rechecked_empty) and \
+            after_drive = bool(self._rechecked_empty) and \
                 before[: len(self._rechecked_empty)] == self._rechecked_empty
             self._empty = (self.lmap.frames, [*before, c])
             if before:
@@ -219,7 +216,7 @@ class Executor:
                 # After a drive the runner's own re-asks are the ones with this view: say
                 # so, or "since query(...)" reads as if the drive had not counted.
                 when = " (the runner asked again after the last drive)" \
-                    if self._asked_after_drive else ""
+                    if after_drive else ""
                 summary = (f"query({c}) found nothing either ({seen}); the camera has seen "
                            f"nothing new since {tried} found nothing{when}, and the map "
                            "matches any words to what it has seen: explore a frontier (the "
@@ -238,6 +235,12 @@ class Executor:
         return ActionOutcome(str(a), "query", bool(strong or weak), summary=summary,
                              found=tuple(strong), weak=tuple(weak))
 
+    def _ground(self, concept: str) -> GroundingResult:
+        """Ground ``concept`` from where the robot stands, keeping off the spots where a
+        goto failed and seeing past what the robot has taken away."""
+        return ground(self.lmap, concept, self.robot_xy(), self.grounding,
+                      avoid=self.builder.failed_spots, moved=self.builder.moved_rows())
+
     def _recheck(self, frames_before: int) -> tuple[tuple[str, tuple[str, ...]], ...]:
         """The latest ``RECHECK`` queries (of the last twice as many) that found nothing
         or only what has since been ruled out, asked again if the camera has captured
@@ -255,8 +258,7 @@ class Executor:
             if any(not self._out(n.name) for n in self.graph.objects()
                    if n.concepts.get(concept, 0.0) > lam or _names(n.label, concept)):
                 continue
-            g = ground(self.lmap, concept, self.robot_xy(), self.grounding,
-                       avoid=self.builder.failed_spots, moved=self.builder.moved_rows())
+            g = self._ground(concept)
             found: list[str] = []
             if g.candidates:
                 tour = self.builder.tour_objects
@@ -340,9 +342,8 @@ class Executor:
     def _in_sight(self, obj: str) -> bool:
         """Whether the robot stands at ``obj``'s viewpoint, one planned with a clear line
         of sight (not an approach point)."""
-        vp = self.builder.viewpoint_of(obj)
-        return vp is not None and self.graph.robot.region == vp and \
-            not self.graph[vp].reason.startswith(APPROACH)
+        vp = self.builder.sight_viewpoint(obj)
+        return vp is not None and self.graph.robot.region == vp
 
     def _grasp(self, a: Grasp) -> ActionOutcome:
         uncovered: str | None = None

@@ -92,6 +92,18 @@ class GraphBuilder:
                 return n
         return None
 
+    def sight_viewpoint(self, obj: str) -> str | None:
+        """``obj``'s viewpoint if it was planned with a clear line of sight to it; None
+        when it has none or only an approach point (a place to get nearer from)."""
+        vp = self.viewpoint_of(obj)
+        return None if vp is None or self.graph[vp].reason.startswith(APPROACH) else vp
+
+    def _planner(self, robot_xy: NDArray[np.float64], avoid: bool = True) -> ViewpointPlanner:
+        """A viewpoint planner on the current map, keeping off the spots where a goto
+        failed (``avoid``) and seeing past what the robot has taken away."""
+        return ViewpointPlanner(self.lmap, robot_xy, self.config,
+                                self.failed_spots if avoid else (), self.moved_rows())
+
     def object_of(self, region: str) -> str | None:
         for n in self.graph.neighbors(region):
             if self.graph[n].kind == "object":
@@ -226,8 +238,7 @@ class GraphBuilder:
             self.graph.set(region, status="unreachable", reason=why)
             return f"{region} is marked unreachable"
         o = self.graph[obj]
-        planner = ViewpointPlanner(self.lmap, robot_xy, self.config, self.failed_spots,
-                                   self.moved_rows())
+        planner = self._planner(robot_xy)
         xy, nwhy = self._plan(planner, o)
         if xy is None:
             self.graph.set(region, status="unreachable", reason=why)
@@ -248,7 +259,10 @@ class GraphBuilder:
         cam = frame.cam_to_world[:3, 3]
         focus = node.focus or (node.xy[0], node.xy[1], float(cam[2]))
         dist = float(np.linalg.norm(np.asarray(focus) - cam))  # camera to the marked point
-        reply, beside = self._what_lay_there(node, frame, reply)
+        reply, beside, lay = self._what_lay_there(node, frame, reply)
+        if lay is not None:  # it lies where the VLM saw it, not at the cover's middle
+            self.graph.update_node(obj, xy=(round(float(lay[0]), 2), round(float(lay[1]), 2)))
+            self.graph.set(obj, focus=(float(lay[0]), float(lay[1]), float(lay[2])))
         if reply.marker_on == "object" and reply.target is not None:
             t = reply.target
             unread = "" if t.legible or t.text else (t.why_illegible or "not legible")[:120]
@@ -289,37 +303,34 @@ class GraphBuilder:
         return seen
 
     def _what_lay_there(self, node: Node, frame: Frame, reply: Inspection
-                        ) -> tuple[Inspection, str]:
+                        ) -> tuple[Inspection, str, NDArray[np.float64] | None]:
         """For a node of what a lifted cover hid (its kind unknown, its spot only as exact
         as the cover's voxels): when the cover showed the outline of something small
         under it and the VLM, looking there, reports an object at the node's spot beside
         the marked one, that one is what lay under the cover (a remote on the sofa the
         marker caught), and the marked one is seen beside it. Returns the reply to
-        apply, and the marked object's name when swapped ("" otherwise)."""
+        apply, the marked object's name and where the found one lies, when swapped
+        (else the reply as it came, "" and None)."""
+        unchanged = reply, "", None
         if not node.reason.startswith("uncovered when") or reply.target is None:
-            return reply, ""
+            return unchanged
         outline = next((e.scene_text for e in node.evidence if e.source == "robot"), "")
         across = _ACROSS.search(outline)
         if across is None or float(across.group(1)) * (0.01 if across.group(2) == "cm"
                                                         else 1.0) >= _SMALL:
-            return reply, ""
+            return unchanged
         spot = np.asarray((node.focus or (node.xy[0], node.xy[1], 0.0))[:2])
-
-        def off(s: SeenObject) -> float:
-            xyz = back_project(frame, s.u, s.v)
-            return math.inf if xyz is None else float(np.linalg.norm(xyz[:2] - spot))
-
-        best = min(((off(o), i) for i, o in enumerate(reply.others)), default=(math.inf, -1))
-        if best[0] > _UNDER_SPOT:
-            return reply, ""
-        found = reply.others[best[1]]
-        xyz = back_project(frame, found.u, found.v)
-        if xyz is not None:  # it lies where the VLM saw it, not at the cover's middle
-            self.graph.update_node(node.name, xy=(round(float(xyz[0]), 2),
-                                                  round(float(xyz[1]), 2)))
-            self.graph.set(node.name, focus=(float(xyz[0]), float(xyz[1]), float(xyz[2])))
-        others = [reply.target, *(o for i, o in enumerate(reply.others) if i != best[1])]
-        return replace(reply, target=found, others=others), reply.target.name
+        near = [(float(np.linalg.norm(xyz[:2] - spot)), i, xyz)
+                for i, o in enumerate(reply.others)
+                if (xyz := back_project(frame, o.u, o.v)) is not None]
+        if not near:
+            return unchanged
+        d, best, lay = min(near, key=lambda t: t[0])
+        if d > _UNDER_SPOT:
+            return unchanged
+        others = [reply.target, *(o for i, o in enumerate(reply.others) if i != best)]
+        return (replace(reply, target=reply.others[best], others=others), reply.target.name,
+                lay)
 
     def _closer(self, obj: str, frame: Frame, dist: float, why: str) -> str:
         """Details on ``obj`` were unreadable from ``dist`` m: move its viewpoint closer
@@ -332,8 +343,7 @@ class GraphBuilder:
         within = max(flat - 1.0, self.config.view_distance)
         if flat - within < 0.3:
             return f"details not readable from {dist:.1f} m ({why}); no closer view is planned"
-        planner = ViewpointPlanner(self.lmap, cam[:2], self.config, self.failed_spots,
-                                   self.moved_rows())
+        planner = self._planner(cam[:2])
         xy, _ = self._plan(planner, o, within=within)
         if xy is None:
             return f"details not readable from {dist:.1f} m ({why}); no closer viewpoint found"
@@ -407,16 +417,11 @@ class GraphBuilder:
     def plan_missing_viewpoints(self, robot_xy: NDArray[np.float64]) -> None:
         """Viewpoints for objects that have none yet (objects the VLM reported), or only
         an approach point (the map may now show a place that sees them)."""
-        def lacking(n: Node) -> bool:
-            vp = self.viewpoint_of(n.name)
-            return vp is None or self.graph[vp].reason.startswith(APPROACH)
-
-        todo = [n for n in self.graph.objects() if lacking(n)
+        todo = [n for n in self.graph.objects() if self.sight_viewpoint(n.name) is None
                 and n.status not in ("held", "placed", "unreachable")]
         if not todo:
             return
-        planner = ViewpointPlanner(self.lmap, robot_xy, self.config, self.failed_spots,
-                                   self.moved_rows())
+        planner = self._planner(robot_xy)
         for n in todo:
             # An object the VLM reported has no voxels of its own yet: keep a metre
             # around its point out of the line-of-sight test (it may be large).
@@ -502,7 +507,7 @@ class GraphBuilder:
         the map shows that way and how much boundary is unexplored."""
         grid = self.lmap.grid()
         found = find_frontiers(grid, self.lmap.config.robot_radius, self.min_frontier_cells)
-        planner = ViewpointPlanner(self.lmap, robot_xy, self.config, moved=self.moved_rows())
+        planner = self._planner(robot_xy, avoid=False)
         reach = planner.xy
         keep: list[str] = []
         for size, xy in found:

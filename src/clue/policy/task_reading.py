@@ -603,7 +603,8 @@ def quoted_reading(step: str) -> list[str]:
 # drive ...", "... and stand in front of"); "White mugs stand on the desk" is no order.
 _GO = re.compile(r"(?:^|[;,.]\s*|\b(?:then|and)\s+)(go|drive|head|walk|travel|stand|move)\b",
                  re.I)
-_COMPASS = re.compile(r"\b(north|south)?[- ]?(east|west)?(?:ern)?\b", re.I)
+# "north", "north-west", "south east", "western": one point or two, one match each.
+_COMPASS = re.compile(r"\b(?:(north|south)(?:[- ]?(east|west))?|(east|west))(?:ern)?\b", re.I)
 _UNIT = {"north": (0.0, 1.0), "south": (0.0, -1.0), "east": (1.0, 0.0), "west": (-1.0, 0.0)}
 
 
@@ -620,8 +621,6 @@ def heading(steps: list[str]) -> tuple[float, float] | None:
         weight = 1.0
         for m in _COMPASS.finditer(clause):
             parts = [p.lower() for p in m.groups() if p]
-            if not parts:
-                continue
             for part in parts:
                 v += weight * np.asarray(_UNIT[part]) / len(parts) ** 0.5
             weight /= 2
