@@ -27,6 +27,7 @@ grounding:
   max_up_deg: 28.0
   block_hits: 3.0
   alike_cosine: 0.8
+  relative_margin: 0.12
 episode:
   budget: 20
   inspect_s: 3.0

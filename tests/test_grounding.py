@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from clue.graph import Graph
-from clue.grounding import ground
+from clue.grounding import GroundingConfig, ground
 from clue.grounding.to_graph import GraphBuilder, back_project
 from clue.mapping.encoders.base import Encoder, FeatureImage
 from clue.mapping.language_map import LanguageMap
@@ -179,6 +179,21 @@ def test_weak_matches_are_reported_when_nothing_passes_lambda() -> None:
     (w,) = r.weak
     assert w.weak and 0.6 <= w.confidence <= 0.75
     assert w.viewpoint_xy is not None
+
+
+def test_a_look_alike_far_below_the_best_match_is_weak() -> None:
+    """Office chairs at 0.76 for "desk" beside desks at 0.92: the chairs are look-alikes,
+    listed as weak, not candidates to drive to; without the margin lambda alone decides."""
+    bag = _unit(("bag", 1.0))
+    alike = _unit(("bag", 1.0), ("object", 0.8))  # kappa about 0.83, the bag 1.0
+    lmap = _map([(_blob((20, 20, 0), (4, 4, 4)), bag), (_blob((60, 60, 0), (4, 4, 4)), alike)])
+    r = ground(lmap, "bag", (1.0, 1.0))
+    (best,) = r.candidates
+    (w,) = r.weak
+    assert best.confidence - w.confidence > 0.12 and w.confidence > 0.75
+    assert w.focus_xy[0] > 5.0 and best.focus_xy[0] < 3.0
+    loose = ground(lmap, "bag", (1.0, 1.0), GroundingConfig(relative_margin=None))
+    assert len(loose.candidates) == 2 and loose.weak == []
 
 
 def test_no_twin_after_a_requery_or_another_concept() -> None:

@@ -332,7 +332,8 @@ def test_clue_world_record_then_map_build_then_run_from_the_map(rec: Recorded,
     res = runner.invoke(app, ["map", "build", str(TINY), "--rosbag", str(bag), "--odom", "/odom",
                               "--out", str(out), "-q"])
     assert res.exit_code == 0, res.output
-    assert "12/12 frames fused" in res.output
+    # rich wraps the line where the tmp path is long: compare the words
+    assert "12/12 frames fused" in " ".join(res.output.split())
     _same_map(LanguageMap.load(live), LanguageMap.load(out))
     res = runner.invoke(app, ["map", "query", str(out), "barrel"])
     assert res.exit_code == 0 and "barrel" in res.output

@@ -274,6 +274,47 @@ def test_instructions_that_say_what_it_looks_like_query_that_first() -> None:
     assert r.primary == ["white van", "van"]
 
 
+def test_a_count_that_stands_for_the_things_is_no_look() -> None:
+    """"two stand side by side" says how many, not what they look like: no query "two"."""
+    r = read_instructions(read_task("Which toolbox has the imperial sockets?"), [
+        'Query the map for "toolbox".',
+        "Go to the red toolboxes on the workbench and inspect them; two stand side by side.",
+        "Three lie on the shelf; the others sit behind."])
+    assert r.primary == ["toolbox"]
+
+
+def test_instructions_say_where_to_put_the_target() -> None:
+    """"Place the ladle on the dish rack" makes the rack where it goes, not a rival
+    target; a cover put aside on the floor or a table is no destination."""
+    r = read_instructions(read_task("That ladle's been washed, put it where things dry."), [
+        'Query the map for "ladle".', "Go to the ladle on the prep table. Grasp it.",
+        'Query the map for "dish rack"; the dining tables are not it.',
+        "Place the ladle on the dish rack and answer with the ladle."])
+    assert r.primary == ["ladle"] and r.place_target == ["dish rack", "rack"]
+    cover = read_instructions(read_task("Find the probe."), [
+        'Query the map for "thermometer".',
+        "Grasp the tea towel and place it on the prep table beside where it lay.",
+        "Place it on the floor."])
+    assert cover.place_target == []
+    # the task's own destination stands
+    own = read_instructions(read_task("Put a fire extinguisher next to the bench."), [
+        'Query the map for "fire extinguisher".', "Place it on the shelf."])
+    assert own.place_target[-1] == "bench"
+
+
+def test_instructions_name_landmarks_to_look_for() -> None:
+    """"Go to the grey steel shelving unit against the south wall" names something a map
+    finds from afar; the target, its cover, where it goes and rooms are no landmarks."""
+    r = read_instructions(read_task("What do I use to neutralise the acid?"), [
+        'Query the map for "jar".',
+        "Go to the grey steel shelving unit against the south wall of the prep room and "
+        "inspect the jars on its bottom shelf.",
+        "Go to the supply room, north of the corridor.",
+        "Go to the white jars; grasp the tea towel draped over them and place it aside.",
+        "Go to the tea towel draped over the bench."])
+    assert r.landmarks == ["grey steel shelving unit"]
+
+
 def test_instructions_quote_the_labels_of_the_target_and_of_the_look_alikes() -> None:
     """What a step quotes of a label (capitals, quotes) is what the target's evidence
     must read, all of it; a clause about the others or a step that rules something out

@@ -84,7 +84,9 @@ class FakeTruth:
     def held_object(self) -> str | None:
         return self.held
 
-    def object_near(self, xy: NDArray[np.float64], radius: float = 1.0) -> str | None:
+    def object_near(self, xy: NDArray[np.float64], radius: float = 1.0,
+                    z: float | None = None) -> str | None:
+        # z is not needed: nothing in the tiny scene stands above something else
         pt = shapely.Point(float(xy[0]), float(xy[1]))
         fps = {o.name: self._footprint(o.name) for o in self.scene.objects}
         hits = [(pt.distance(fp), fp.area, n) for n, fp in fps.items()
@@ -311,6 +313,19 @@ def test_grade_held(truth: FakeTruth) -> None:
     truth.held = "mug_1"
     assert grade(task, truth, answered=True, referents=[truth.xy("table_1")]).success
     assert not grade(task, truth, answered=False, referents=[]).success
+
+
+def test_grade_an_answer_naming_what_the_robot_holds(truth: FakeTruth) -> None:
+    """A node the robot holds refers to what is in its hand, not to the spot where it
+    picked the thing up (where something else may stand now)."""
+    task = tiny_task({"kind": "answer", "objects": ["mug_1"]})
+    truth.held = "mug_1"
+    picked_at = truth.xy("barrel_1")  # its node's old coordinates, by something else
+    g = grade(task, truth, answered=True, referents=[picked_at], held=[True])
+    assert g.success and g.resolved == ["mug_1"], g.reason
+    assert not grade(task, truth, answered=True, referents=[picked_at], held=[False]).success
+    truth.held = None  # put down again: the node's coordinates decide
+    assert not grade(task, truth, answered=True, referents=[picked_at], held=[True]).success
 
 
 def test_a_delivery_to_the_person_is_graded_a_success(truth: FakeTruth) -> None:

@@ -64,7 +64,8 @@ class FakeTruth:
     def held_object(self) -> str | None:
         return None
 
-    def object_near(self, xy: np.ndarray, radius: float = 1.0) -> str | None:
+    def object_near(self, xy: np.ndarray, radius: float = 1.0,
+                    z: float | None = None) -> str | None:
         return None
 
 

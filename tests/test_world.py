@@ -173,3 +173,93 @@ def test_where_a_lifted_cover_lay_the_uncovered_object_is_meant(world: SimWorld)
     x0 = world.footprint("barrel_2").bounds[0]
     edge = np.array([x0 - 0.1, 3.0])  # just off the barrel, inside where the tarp lay
     assert world.truth.object_near(edge) == "barrel_2"
+
+
+SHELF_AND_PENS = """
+  - name: shelf_1
+    category: shelving unit
+    shape:
+      type: composite
+      parts:
+        - {type: box, size: [0.8, 0.4, 0.03], offset: [0, 0, 0.1]}
+        - {type: box, size: [0.8, 0.4, 0.03], offset: [0, 0, 0.9]}
+    pose: {x: 1.5, y: 3.6}
+    color: grey
+    appearance: grey steel shelving unit
+    supports: true
+  - name: jar_1
+    category: jar
+    shape: {type: cylinder, radius: 0.06, height: 0.15}
+    pose: {x: 1.5, y: 3.6, z: 0.13}
+    on: shelf_1
+    color: white
+    appearance: white plastic jar
+    graspable: true
+    movable: true
+  - name: bottle_1
+    category: bottle
+    shape: {type: cylinder, radius: 0.04, height: 0.2}
+    pose: {x: 1.5, y: 3.6, z: 0.93}
+    on: shelf_1
+    color: brown
+    appearance: brown glass bottle
+    graspable: true
+    movable: true
+  - name: pen_1
+    category: pen
+    shape: {type: box, size: [0.14, 0.02, 0.02]}
+    pose: {x: 2.3, y: 0.6}
+    on: table_1
+    color: black
+    appearance: black marker pen
+    graspable: true
+    movable: true
+  - name: pen_2
+    category: pen
+    shape: {type: box, size: [0.14, 0.02, 0.02]}
+    pose: {x: 2.3, y: 0.7}
+    on: table_1
+    color: black
+    appearance: black marker pen
+    graspable: true
+    movable: true
+"""
+
+
+@pytest.fixture()
+def shelf_world(tmp_path: Path) -> SimWorld:
+    p = tmp_path / "shelf.yaml"
+    p.write_text(TINY.read_text() + SHELF_AND_PENS)
+    w = SimWorld(load_scene(p))
+    yield w
+    w.close()
+
+
+def test_grasp_takes_the_thing_at_the_aimed_height(shelf_world: SimWorld) -> None:
+    robot = SimRobot(shelf_world)
+    assert robot.goto(np.array([1.5, 2.6])).success
+    # The jar on the bottom shelf, not the bottle on the shelf right above it.
+    out = robot.grasp(np.array([1.5, 3.6, 0.2]))
+    assert out.success and shelf_world.truth.held_object() == "jar_1", out.reason
+
+
+def test_a_pen_lying_beside_another_does_not_rest_on_it(shelf_world: SimWorld) -> None:
+    robot = SimRobot(shelf_world)
+    assert robot.goto(np.array([2.3, 1.5])).success
+    out = robot.grasp(np.array([2.3, 0.7, 0.75]))
+    assert out.success and shelf_world.truth.held_object() == "pen_2", out.reason
+
+
+def test_what_rests_on_an_object_overlaps_it_from_above(shelf_world: SimWorld) -> None:
+    robot = SimRobot(shelf_world)
+    assert set(robot._resting_on("table_1")) == {"mug_1", "pen_1", "pen_2"}
+    assert robot._resting_on("shelf_1") == ["bottle_1"]  # the jar is inside, on its board
+    assert robot._resting_on("pen_1") == []
+
+
+def test_a_referent_resolves_at_its_height(shelf_world: SimWorld) -> None:
+    truth = shelf_world.truth
+    assert truth.object_near(np.array([1.5, 3.6]), z=0.2) == "jar_1"
+    assert truth.object_near(np.array([1.5, 3.6]), z=1.0) == "bottle_1"
+    # without a height, the smallest footprint as before
+    assert truth.object_near(np.array([1.5, 3.6])) == "bottle_1"

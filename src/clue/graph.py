@@ -135,6 +135,12 @@ class Node:
     covers: str = ""
     covered_by: str = ""
 
+    @property
+    def point(self) -> tuple[float, ...]:
+        """x, y and, where the robot has a point to look at on it, z: what an answer
+        naming this node points at."""
+        return self.xy if self.focus is None else (*self.xy, self.focus[2])
+
 
 @dataclass
 class RobotState:

@@ -98,7 +98,7 @@ def run_episode(instruction: str, env: str | Scene, *, config: ClueConfig | None
             if task is not None:
                 start = robot_start.x, robot_start.y  # where the person waits
                 g = grade(task, world.truth, result.answered, result.answer_points,
-                          person_xy=start)
+                          person_xy=start, held=result.answer_held)
             run = EpisodeRun(result=result, grade=g, scene=scene, grid=lmap.grid(),
                              log_path=log_path)
             if log is not None:

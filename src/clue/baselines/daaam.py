@@ -183,7 +183,7 @@ def run_daaam(task: Task, *, llm: LLM | None, config: ClueConfig | None = None,
             answer = f"FAILED: {res.error}"
         res.answer_text = answer
         res.answer_nodes = objects
-        res.answer_points = [graph[o].xy for o in objects]
+        res.answer_points = [graph[o].point for o in objects]
         res.final_graph = graph.to_dict()
         res.wall_time_s = time.perf_counter() - t_wall
         rec.step(StepRecord(step=1, observation=scene_graph, action=f"answer({objects})",

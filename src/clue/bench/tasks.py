@@ -225,14 +225,16 @@ class Grade:
     resolved: list[str | None]
 
 
-def resolve_referent(truth: GroundTruth, xy: tuple[float, float]) -> str | None:
-    """The object an answered node's coordinates refer to.
+def resolve_referent(truth: GroundTruth, point: Sequence[float]) -> str | None:
+    """The object an answered node's coordinates (x, y[, z]) refer to.
 
     An object that is still covered at the end is not what the robot could have
     pointed at: the node refers to its cover. So guessing which tarp hides the
     hazardous barrel, without lifting it, does not count as locating the barrel.
     """
-    name = truth.object_near(np.asarray(xy, dtype=np.float64), radius=REFERENT_RADIUS)
+    z = float(point[2]) if len(point) > 2 else None
+    name = truth.object_near(np.asarray(point[:2], dtype=np.float64), radius=REFERENT_RADIUS,
+                             z=z)
     if name is None:
         return None
     cover = truth.state(name).covered_by
@@ -261,11 +263,14 @@ def _one_of(names: Sequence[str]) -> str:
 
 
 def grade(task: Task, truth: GroundTruth, answered: bool,
-          referents: Sequence[tuple[float, float]],
-          person_xy: tuple[float, float] | None = None) -> Grade:
+          referents: Sequence[Sequence[float]],
+          person_xy: tuple[float, float] | None = None,
+          held: Sequence[bool] = ()) -> Grade:
     """Check an episode's end state against the task's success condition.
 
-    ``referents`` are the map-frame x, y of the graph nodes the answer names. An
+    ``referents`` are the map-frame x, y (and, where known, z) of the graph nodes the
+    answer names; ``held`` says which of them the robot holds (its status): such a node
+    refers to what is in the robot's hand, not to the spot it was picked from. An
     ``answer`` task succeeds iff there is at least one referent and every referent
     resolves to a listed object; ``held`` and ``placed`` tasks look at the world (the
     answer must still have been given, but where its nodes point does not matter: a
@@ -273,7 +278,9 @@ def grade(task: Task, truth: GroundTruth, answered: bool,
     waits (the robot's start): a ``held`` task also succeeds when the object was put
     down there.
     """
-    resolved = [resolve_referent(truth, xy) for xy in referents]
+    in_hand = truth.held_object()
+    resolved = [in_hand if in_hand is not None and i < len(held) and held[i]
+                else resolve_referent(truth, p) for i, p in enumerate(referents)]
     s = task.success
     if not answered:
         return Grade(False, "the episode ended without an answer", resolved)
@@ -281,7 +288,7 @@ def grade(task: Task, truth: GroundTruth, answered: bool,
         if not referents:
             return Grade(False, "the answer names no graph node, so it refers to no object",
                          resolved)
-        for (x, y), name in zip(referents, resolved, strict=True):
+        for (x, y, *_), name in zip(referents, resolved, strict=True):
             if name is None:
                 return Grade(False, f"the answer names a node at ({x:.2f}, {y:.2f}), which is "
                              f"not within {REFERENT_RADIUS:g} m of any object", resolved)
@@ -291,9 +298,8 @@ def grade(task: Task, truth: GroundTruth, answered: bool,
         named = ", ".join(n for n in dict.fromkeys(resolved) if n is not None)
         return Grade(True, f"the answer refers to {named}", resolved)
     if isinstance(s, HeldSuccess):
-        held = truth.held_object()
-        if held in s.objects:
-            return Grade(True, f"the robot holds {held}", resolved)
+        if in_hand in s.objects:
+            return Grade(True, f"the robot holds {in_hand}", resolved)
         if person_xy is not None:
             for name in s.objects:
                 st = truth.state(name)
@@ -301,7 +307,7 @@ def grade(task: Task, truth: GroundTruth, answered: bool,
                 if not st.held and d <= s.radius and _moved(truth, name):
                     return Grade(True, f"{name} was handed over: it rests {d:.2f} m from the "
                                        "person", resolved)
-        what = "nothing" if held is None else held
+        what = "nothing" if in_hand is None else in_hand
         return Grade(False, f"the robot holds {what}, not {_one_of(s.objects)}", resolved)
     # placed
     best: tuple[float, str] | None = None

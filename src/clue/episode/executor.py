@@ -179,7 +179,9 @@ class Executor:
         r = self.rec.result
         r.answer_text = a.text
         r.answer_nodes = list(a.objects)
-        r.answer_points = [self.graph[n].xy for n in a.objects]
+        nodes = [self.graph[n] for n in a.objects]
+        r.answer_points = [n.point for n in nodes]
+        r.answer_held = [n.status == "held" for n in nodes]
         return ActionOutcome(str(a), "answer", True, summary=f"answered {quote(a.text, 300)}")
 
     def _query(self, a: Query) -> ActionOutcome:

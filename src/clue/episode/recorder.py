@@ -52,7 +52,10 @@ class EpisodeResult:
     answered: bool = False
     answer_text: str = ""
     answer_nodes: list[str] = field(default_factory=list)
-    answer_points: list[tuple[float, float]] = field(default_factory=list)
+    # x, y[, z] of each answered node (z: where the robot looked at it), and whether the
+    # robot held it when it answered
+    answer_points: list[tuple[float, ...]] = field(default_factory=list)
+    answer_held: list[bool] = field(default_factory=list)
     actions: int = 0
     behaviour_time_s: float = 0.0
     model_time_s: float = 0.0

@@ -29,7 +29,8 @@ class GroundingConfig:
     it (bigger objects get up to ``max_view_distance``, so they fit in view);
     ``clearance`` is kept between a standing robot and anything occupied or unseen on
     top of its radius, as the map's grid is an estimate of the real one.
-    ``max_weak`` clusters below lambda are reported as weak matches (at least
+    ``max_weak`` clusters below lambda, or more than ``relative_margin`` below the
+    query's most confident cluster, are reported as weak matches (at least
     ``weak_min`` confident); ``camera_height`` and ``max_pitch_deg`` say from where and
     how steeply down the camera can look, for the line-of-sight test of a viewpoint."""
 
@@ -49,6 +50,10 @@ class GroundingConfig:
     # Near the target, a voxel whose feature is this alike to the candidate's is part of
     # it and does not block the view of it.
     alike_cosine: float = 0.8
+    # A cluster this much less confident than the query's best one is a look-alike
+    # (office chairs for "desk" at 0.76 beside desks at 0.92), listed as weak, not as a
+    # candidate to drive to; None: lambda alone decides.
+    relative_margin: float | None = 0.12
 
     def query_for(self, lmap: LanguageMap) -> QueryConfig:
         """The query config to use on ``lmap``: this one's if set, else the map's."""
@@ -71,7 +76,7 @@ class Candidate:
     focus_xyz: tuple[float, float, float] = (0.0, 0.0, 0.0)  # on the object, to look at
     extent: tuple[float, float, float] = (0.0, 0.0, 0.0)  # w x d x h, metres
     base_z: float = 0.0  # height of its lowest voxel above the floor
-    weak: bool = False  # below lambda: reported so that a policy may choose to check it
+    weak: bool = False  # below lambda or far below the best: a policy may choose to check it
     rows: NDArray[np.intp] = field(default_factory=lambda: np.zeros(0, np.intp), repr=False,
                                    compare=False)
     viewpoint_why: str = ""  # why there is no viewpoint, or why it is only an approach point
@@ -111,17 +116,22 @@ def ground(lmap: LanguageMap, concept: str, robot_xy: ArrayLike,
            config: GroundingConfig | None = None,
            avoid: Sequence[tuple[float, float]] = (),
            moved: ArrayLike = ()) -> GroundingResult:
-    """Query ``concept``, keep clusters above lambda (and the best few below it as weak
-    matches), place a viewpoint for each and order the candidates into the shortest
-    tour from ``robot_xy``. ``avoid`` are standing points known not to work (a goto
-    there failed); no viewpoint is placed within half a metre of one. ``moved`` are
-    voxel rows of objects the robot has since taken away: they block no view."""
+    """Query ``concept``, keep clusters above lambda and within ``relative_margin`` of
+    the best one (and the best few of the rest as weak matches), place a viewpoint for
+    each and order the candidates into the shortest tour from ``robot_xy``. ``avoid``
+    are standing points known not to work (a goto there failed); no viewpoint is placed
+    within half a metre of one. ``moved`` are voxel rows of objects the robot has since
+    taken away: they block no view."""
     config = config or GroundingConfig()
     robot = np.asarray(robot_xy, np.float64).ravel()[:2]
     result = lmap.query(concept, config.query_for(lmap))
     kept = [c for c in result.clusters if c.confidence > config.min_confidence]
     below = [c for c in result.clusters
              if config.weak_min <= c.confidence <= config.min_confidence]
+    if kept and config.relative_margin is not None:
+        floor = max(c.confidence for c in kept) - config.relative_margin
+        below = [c for c in kept if c.confidence < floor] + below
+        kept = [c for c in kept if c.confidence >= floor]
     below = sorted(below, key=lambda c: -c.confidence * np.log1p(c.weight))[: config.max_weak]
     slug = re.sub(r"[^a-z0-9]+", "_", concept.lower()).strip("_") or "candidate"
     planner = ViewpointPlanner(lmap, robot, config, avoid, moved)
@@ -141,7 +151,8 @@ def ground(lmap: LanguageMap, concept: str, robot_xy: ArrayLike,
                            tour_order=[strong[i].id for i in tour.order],
                            tour_length=tour.length, broadened_hint=hint,
                            robot_xy=(float(robot[0]), float(robot[1])),
-                           below_threshold=len(result.clusters) - len(kept),
+                           below_threshold=sum(c.confidence <= config.min_confidence
+                                               for c in result.clusters),
                            weak=[c for c in candidates if c.weak], query=result)
 
 

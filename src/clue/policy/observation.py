@@ -333,7 +333,8 @@ class ActionOutcome:
         if self.found and self.kind == "query":
             lines.append("  candidates: " + ", ".join(self.found))
         if self.weak:
-            lines.append("  weak matches (below the threshold): " + ", ".join(self.weak))
+            lines.append("  weak matches (below the threshold, or far below the best): "
+                         + ", ".join(self.weak))
         if self.rechecked:
             said = [f"query({quote(c, 80)}) -> " + (", ".join(found) if found else "nothing yet")
                     for c, found in self.rechecked]

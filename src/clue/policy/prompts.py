@@ -75,8 +75,9 @@ viewed from near_<name>); ruled-out and unreachable objects one short line each,
 when there are several ruled out, one line of their names (your hypothesis has why); \
 a held object is shown in the hand, without its old spot:
   - role: "map candidate" (the language-embedded map matched a query concept), "weak \
-map match" (the best matches below the confidence threshold: check them only when \
-nothing better is left), "seen by the VLM" (an object a VLM reply reported in view; \
+map match" (matches below the confidence threshold, or far weaker than the query's \
+best match, often a look-alike kind: check them only when nothing better is left), \
+"seen by the VLM" (an object a VLM reply reported in view; \
 the robot placed it from the image and depth).
   - status: "not inspected yet", "inspected", "RULED OUT" (by your own hypothesis, \
 with your reason), "HELD by the robot", "placed by the robot", "UNREACHABLE" (with why).
@@ -144,9 +145,10 @@ drop spot, not onto another candidate. "Bring me X" is done when the robot holds
 the end (wherever it stands) or has placed it at the person.
 - {{"name": "query", "concept": C}}: search the language-embedded map for concept C, a \
 short noun phrase. Each matching object becomes (or, if already known, updates) one \
-object node with a viewpoint{query_hint}; when nothing passes the confidence threshold \
-the best few matches are listed as weak, unless even those are too faint (the result \
-then gives the best confidence). The map has coarse semantics only: it knows \
+object node with a viewpoint{query_hint}; matches far weaker than the best one are \
+listed as weak, and when nothing passes the confidence threshold the best few matches \
+are, unless even those are too faint (the result then gives the best confidence). \
+The map has coarse semantics only: it knows \
 "bag" but not brands or fine attributes, it gives false positives among similar \
 things, and it contains only what the camera has seen so far. After a goto, grasp or \
 place the runner asks the map again for your latest three queries that found nothing \

@@ -69,6 +69,7 @@ _VISITED = 2.0  # metres: a frontier this near one driven to is that one again
 _BEYOND_FLOOR = 0.45  # frontier choice: what lies beyond counts from this similarity on
 _DIST_SCALE = 40.0  # frontier choice: every 40 m of driving costs 1.0 of similarity
 _AHEAD = 0.3  # frontier choice: the frontier furthest the way the instructions point
+_LANDMARK_VISITS = 2  # drives to what the instructions send the robot to, at most
 _OUT_OF_USE = ("ruled_out", "unreachable")
 _GONE = ("held", "placed")
 
@@ -206,6 +207,7 @@ class RulePolicy:
         self.from_aside: set[str] = set()  # grasps / places tried from close by, off the viewpoint
         self.aside_failed: set[str] = set()  # ... that failed there: from the viewpoint next
         self.tour: tuple[TourLeg, ...] = ()
+        self.landmark_visits: set[str] = set()  # landmark nodes driven to
         self.note = ""
 
     # ------------------------------------------------------------------ the loop
@@ -216,7 +218,7 @@ class RulePolicy:
         return [self._last_call, self._put_aside, self._deliver, self._take_chosen,
                 self._lift, self._inspect_open, self._requery, self._query_primary,
                 self._query_named_cover, self._inspect_weak, self._query_covers_in_view,
-                self._explore, self._settle,
+                self._query_landmark, self._explore, self._settle,
                 self._query_occluders, self._query_secondary, self._give_up]
 
     def step(self, observation: Observation, hypothesis: Hypothesis, task: str) -> PolicyStep:
@@ -424,6 +426,12 @@ class RulePolicy:
             # reading must also carry most of the task's own words.
             v.confirmed = (exact if r.proper_nouns else
                            (hits >= 1.0 or (sim >= _MATCH and hits >= 0.6))) and not avoid
+            # Instructions that quote no label for it and describe what it looks like: the
+            # look is what to go by ("the soup ladle on the prep table; it has no label"),
+            # not the task's own words ("been washed"), which no camera sees.
+            if self.instructions and not r.reads and not r.proper_nouns and not avoid \
+                    and extra_sim >= _MATCH + 0.15 and kind >= _KIND_OK:
+                v.confirmed = True
             if not v.confirmed and (avoid or (hits == 0.0 and kind < _KIND)):
                 self.ruled[n.name] = f"read {text[:80]!r}: not what the task asks for"
             elif not v.confirmed and sim < _MATCH - 0.15:
@@ -670,6 +678,7 @@ class RulePolicy:
         """Candidates not yet inspected, objects the VLM saw that look like the target,
         and objects that were under a lifted occluder: in tour order."""
         pool = [n for n in obs.objects() if self._usable(obs, n) and n.status not in _GONE
+                and not self._landmark_only(n)
                 and (n.name in self.reinspect
                      or (n.status == "unverified"
                          and (n.role == "candidate"
@@ -714,7 +723,7 @@ class RulePolicy:
     def _inspect_weak(self, obs: Observation) -> tuple[Action, str] | None:
         """No candidate left: check the map's near misses."""
         pool = [n for n in obs.with_role("weak_candidate") if n.status == "unverified"
-                and self._usable(obs, n)]
+                and self._usable(obs, n) and not self._landmark_only(n)]
         return self._visit(obs, pool, "a weak match: is {n} the one?")
 
     def _query_occluders(self, obs: Observation) -> tuple[Action, str] | None:
@@ -743,6 +752,35 @@ class RulePolicy:
         return self._query_next(self._covers_in_view(),
                                 "nothing found yet, and a {c} is in view: the target may "
                                 "be under it")
+
+    def _landmark_only(self, n: NodeView) -> bool:
+        """A node only landmark queries found: a place to go to, not a candidate."""
+        assert self.reading is not None
+        marks = set(self.reading.landmarks)
+        return bool(marks) and bool(n.concepts) and all(c in marks for c, _ in n.concepts)
+
+    def _query_landmark(self, obs: Observation) -> tuple[Action, str] | None:
+        """A round of exploring found no target: look for what the instructions send the
+        robot to (a shelf the jars stand on), and drive to it once (at most twice in
+        all); from there the runner asks the map for the target again."""
+        assert self.reading is not None
+        if self.explored < 1:
+            return None
+        q = self._query_next(self.reading.landmarks, "the instructions send me to a {c}")
+        if q is not None or len(self.landmark_visits) >= _LANDMARK_VISITS:
+            return q
+        pool = [n for n in obs.objects() if self._landmark_only(n) and self._usable(obs, n)
+                and n.name not in self.landmark_visits]
+        while pool:
+            n = next_candidate(obs, pool, self.tour)
+            assert n is not None
+            pool.remove(n)
+            self.landmark_visits.add(n.name)
+            vp = self._viewpoint(obs, n)
+            if vp is not None and vp.status != "unreachable" and not self._at(obs, vp) \
+                    and f"goto({vp.name})" not in self.failed:
+                return Goto(name="goto", region=vp.name), f"go to {n.name}, where it should be"
+        return None
 
     def _query_secondary(self, obs: Observation) -> tuple[Action, str] | None:
         assert self.reading is not None

@@ -100,6 +100,9 @@ class TaskReading:
     reads_not: list[list[str]] = field(default_factory=list)
     # Which way the instructions send the robot (unit x east, y north), if they say.
     heading: tuple[float, float] | None = None
+    # What they send it to besides the target ("go to the grey steel shelving unit"):
+    # things a map finds from afar, near which a small target comes into view.
+    landmarks: list[str] = field(default_factory=list)
 
 
 def vocabulary() -> tuple[str, ...]:
@@ -566,6 +569,10 @@ _IS_IT = re.compile(r"\b(is|as) the one\b|\bthe right one\b|\bthat is it\b", re.
 # What it looks like is what a map of appearance matches, where a category ("charging
 # station") may match nothing.
 _COUNT = r"(?:an?|the|both|all|two|three|four|five|several|some)\s+"
+# Words that stand for the things rather than say what they look like ("two lie side by
+# side", "the others sit behind").
+_NOT_A_LOOK = frozenset("""a an the both all two three four five six several some one ones
+each it they them these those this that other others another rest""".split())  # noqa: SIM905
 _DESCRIBED = (
     re.compile(rf"(?:^|[.;]\s+)(?:{_COUNT})?([a-z][a-z -]{{2,60}}?)\s+"
                r"(?:stands?|lies?|sits?|hangs?)\b", re.I),
@@ -649,9 +656,11 @@ def _described(steps: list[str]) -> list[str]:
     out = []
     for st in steps:
         for m in (m for rx in _DESCRIBED for m in rx.finditer(st)):
-            phrase = " ".join(m.group(1).lower().split())
-            if 0 < len(phrase.split()) <= 6:
-                out.append(phrase)
+            words = m.group(1).lower().split()
+            while words and words[0] in _NOT_A_LOOK:  # "two stand side by side": a count
+                words = words[1:]
+            if 0 < len(words) <= 6:
+                out.append(" ".join(words))
     return out
 
 
@@ -665,6 +674,55 @@ def _moved(step: str, named: set[str]) -> str | None:
     if not _PRONOUN.match(after) and (nouns := _nouns_in(after)):
         return nouns[0]  # what the verb names, even a concept also queried (a crate)
     return next((n for n in _nouns_in(step) if n not in named), None)
+
+
+def _destination(step: str, target: set[str]) -> list[str]:
+    """Where a step says to put the target: "Place the ladle on the dish rack and answer"
+    gives ["dish rack", "rack"]. Nothing for a cover put aside ("grasp the sheet and
+    place it on the floor"): what a grasp-and-place step moves is not the target, and
+    the floor is where anything goes."""
+    m = _PLACE.search(step)
+    if m is None:
+        return []
+    if _MOVE_STEP.search(step) and (moved := _moved(step, set())) is not None \
+            and moved not in target:
+        return []
+    where = re.split(r"\band\b|[;,.]", m.group(4), maxsplit=1)[0]
+    phrases, _ = _phrases(where)
+    heads = [p for p in phrases if p.head not in target]
+    if not heads or heads[0].head in ("floor", "ground"):
+        return []
+    return list(dict.fromkeys((heads[0].concept, heads[0].head)))
+
+
+_GO_TO = re.compile(r"\bgo (?:over |back )?to\b(.+)", re.I)
+# Parts of a floor plan, not things a map of objects finds.
+_SPATIAL = frozenset("""room corridor hallway hall area corner end side wall floor ground
+kitchen bay yard lot entrance door doorway way middle centre center half part front back
+person start north south east west""".split())  # noqa: SIM905
+
+
+def _landmarks(steps: list[str], skip: set[str]) -> list[str]:
+    """What "go to the X" steps send the robot to, leaving out what ``skip`` names (the
+    target, its covers, where it goes) and parts of the floor plan ("the supply room")."""
+    skip = {lexicon.singular(w) for w in skip}
+    out: list[str] = []
+    for st in steps:
+        for m in _GO_TO.finditer(st):
+            # the words up to the first that says where it is: "the grey steel shelving
+            # unit against the south wall" gives "grey steel shelving unit"
+            words = re.split(r"[;,.()]|\b(?:and|then|on|in|at|against|by|near|nearer|nearest|"
+                             r"closer|beside|next|under|with|of|north|south|east|west|to|"
+                             r"from|where|which|that|there|here|along|across|behind|beyond|"
+                             r"past|around|outside|inside|into|onto|over|up|down|just|right|"
+                             r"\w{3,}ed)\b",
+                             m.group(1).lower(), maxsplit=1)[0].split()
+            while words and words[0] in _NOT_A_LOOK:
+                words = words[1:]
+            head = lexicon.singular(words[-1]) if words else ""
+            if 0 < len(words) <= 5 and head not in _SPATIAL and head not in skip:
+                out.append(" ".join(words))
+    return list(dict.fromkeys(out))
 
 
 def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
@@ -692,9 +750,14 @@ def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
              and (q := quoted_reading(c))]
     reads_not = [q for c, no in clauses if _EVIDENCE.search(c) and no
                  and (q := quoted_reading(c))]
-    # The concepts the instructions say to query are the target; the task's own reading
-    # only backs them up (queried after exploring, like any secondary concept).
-    primary = list(dict.fromkeys(queries)) or reading.primary
+    # Where the instructions say to put the target, unless the task says so itself.
+    target = {w for c in reading.primary for w in c.split()}
+    place_target = reading.place_target or next(
+        (d for st in steps if (d := _destination(st, target))), [])
+    # The concepts the instructions say to query are the target (not where it goes); the
+    # task's own reading only backs them up (queried after exploring, like any
+    # secondary concept).
+    primary = [q for q in dict.fromkeys(queries) if q not in place_target] or reading.primary
     # What a step says the thing looks like comes first: an appearance is what a map
     # matches best. Not what a step says to move aside: that is a cover, not the target.
     # Only the first look: later steps describe parts seen up close ("a cable hangs
@@ -707,10 +770,13 @@ def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
                        secondary=[c for c in dict.fromkeys(reading.primary + reading.secondary)
                                   if c not in primary],
                        qualifier=qualifier, proper_nouns=reading.proper_nouns,
-                       fetch=reading.fetch, place_target=reading.place_target,
+                       fetch=reading.fetch, place_target=place_target,
                        functional=reading.functional,
                        occluders=list(dict.fromkeys(occluders)) or reading.occluders,
                        keywords=reading.qualifier, avoid=" ".join(negative),
                        context=[c for c in reading.context if c not in primary],
                        lift_named=bool(occluders), reads=reads, reads_not=reads_not,
-                       heading=heading(steps))
+                       heading=heading(steps),
+                       landmarks=_landmarks(steps, {w for c in (*primary, *occluders,
+                                                                *place_target, *target)
+                                                    for w in c.split()}))

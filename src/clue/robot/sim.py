@@ -19,6 +19,10 @@ from clue.types import Frame, Outcome, Pose2D
 from clue.world.scene import ROBOT_RADIUS
 from clue.world.sim import SimWorld
 
+# A gripper aimed at a height takes first what lies within this of it: a map point of
+# an object is on its surface, give or take a voxel.
+_AT_HEIGHT = 0.15
+
 
 @dataclass(frozen=True)
 class RobotConfig:
@@ -173,9 +177,12 @@ class SimRobot:
                        frames=frames)
 
     def _grasp_target(self, point: NDArray[np.float64]) -> str | None:
-        """What a gripper closing at ``point`` would get: something it can lift, the
-        outermost first (a tarp before the barrel under it, a mug before its table)."""
+        """What a gripper closing at ``point`` (x, y[, z]) would get: something it can
+        lift, at the point's height when it has one (the jar on the bottom shelf, not
+        the bottle above it), the outermost first (a tarp before the barrel under it, a
+        mug before its table), then the nearest (of two pens side by side)."""
         pt = Point(float(point[0]), float(point[1]))
+        z = float(point[2]) if len(point) > 2 else None
         cands = []
         for o in self.world.scene.objects:
             if o.name == self.world.held:
@@ -184,10 +191,24 @@ class SimRobot:
             # the hand closes within a small radius; it finds something it can lift
             # a little further than something it cannot
             if d <= (0.45 if o.graspable else 0.3):
-                top = self.world.object_position(o.name)[2] + o.height
+                base = float(self.world.object_position(o.name)[2])
+                top = base + o.height
+                off = 0.0 if z is None else max(base - z, z - top, 0.0)
                 # a hand closing there takes what it can lift, the outermost first
-                cands.append((not o.graspable, d > 0.05, -top, o.name))
+                cands.append((not o.graspable, d > 0.05, off > _AT_HEIGHT, -top, d, o.name))
         return min(cands)[-1] if cands else None
+
+    def _resting_on(self, name: str) -> list[str]:
+        """Objects that rest on top of ``name``: their footprint overlaps its own and they
+        start where its top is (not a pen lying beside it at the same height, nor a
+        bottle on the shelf board above a jar)."""
+        fp = self.world.footprint(name)
+        top = float(self.world.object_position(name)[2]) + self.world.scene.by_name[name].height
+        tol = min(0.02, 0.5 * self.world.scene.by_name[name].height)
+        return [x.name for x in self.world.scene.objects
+                if x.name not in (name, self.world.held)
+                and top - tol <= float(self.world.object_position(x.name)[2]) <= top + 0.05
+                and self.world.footprint(x.name).intersection(fp).area > 1e-4]
 
     def grasp(self, target: NDArray[np.float64]) -> Outcome:
         t = np.asarray(target, dtype=np.float64)
@@ -223,12 +244,7 @@ class SimRobot:
         if cover is not None:
             return Outcome(name, False, reason="the object is covered by something; "
                                                "remove what covers it first")
-        on_top = [x.name for x in self.world.scene.objects
-                  if x.name != obj and x.name != self.world.held
-                  and np.linalg.norm(self.world.object_position(x.name)[:2]
-                                     - self.world.object_position(obj)[:2]) < 0.3
-                  and self.world.object_position(x.name)[2]
-                  >= self.world.object_position(obj)[2] + o.height - 0.02]
+        on_top = self._resting_on(obj)
         if on_top:
             return Outcome(name, False, reason="something rests on top of the object")
         self.world.held = obj

@@ -216,29 +216,36 @@ class SimTruth:
     def held_object(self) -> str | None:
         return self._w.held
 
-    def object_near(self, xy: NDArray[np.float64], radius: float = 1.0) -> str | None:
+    def object_near(self, xy: NDArray[np.float64], radius: float = 1.0,
+                    z: float | None = None) -> str | None:
         """The object a map coordinate refers to.
 
         Distances are to an object's footprint now and where it started (a node made
         before an object was moved still refers to it), except for a cover lifted off
         what it covered: where it lay, the thing uncovered is what is there now. Among
-        objects equally close (a point inside a tarp and the barrel under it), the
-        smallest footprint wins: it is the most specific referent.
+        objects equally close (a point inside a tarp and the barrel under it), one at
+        the point's height ``z``, when it has one (a jar on a shelf, not the bottle on
+        the shelf above), then the smallest footprint wins: it is the most specific
+        referent.
         """
         pt = Point(float(xy[0]), float(xy[1]))
-        best: list[tuple[float, float, str]] = []
+        best: list[tuple[float, float, float, str]] = []
         for o in self._w.scene.objects:
             now = self._w.footprint(o.name)
             d = pt.distance(now)
+            zs = [float(self._w.object_position(o.name)[2])]
             init = self._w.initial_position(o.name)
             lifted_cover = o.covers is not None and self.covered_by(o.covers) != o.name
             if not lifted_cover and not np.allclose(init, self._w.object_position(o.name)):
                 start_fp = shapely.union_all([fp for fp, _, _ in part_footprints(o)])
                 d = min(d, pt.distance(start_fp))
+                zs.append(float(init[2]))
             if d <= radius:
-                best.append((d, now.area, o.name))
+                dz = 0.0 if z is None else min(max(b - z, z - b - o.height, 0.0) for b in zs)
+                best.append((d, dz, now.area, o.name))
         if not best:
             return None
         dmin = min(b[0] for b in best)
         close = [b for b in best if b[0] <= dmin + 0.05]
-        return min(close, key=lambda b: b[1])[2]
+        # a map point lies on an object's surface, give or take a voxel or two
+        return min(close, key=lambda b: (b[1] > 0.15, b[2]))[3]

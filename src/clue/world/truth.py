@@ -51,6 +51,8 @@ class GroundTruth(Protocol):
 
     def held_object(self) -> str | None: ...
 
-    def object_near(self, xy: NDArray[np.float64], radius: float = 1.0) -> str | None:
-        """The object whose footprint is nearest to ``xy`` within ``radius`` metres."""
+    def object_near(self, xy: NDArray[np.float64], radius: float = 1.0,
+                    z: float | None = None) -> str | None:
+        """The object whose footprint is nearest to ``xy`` within ``radius`` metres (of
+        several about as near, the one nearest the height ``z``)."""
         ...
