@@ -271,6 +271,8 @@ class RulePolicy:
             # the runner asked these again with the new view: no action spent on them
             asked = {c for c, _ in last.rechecked}
             self.requery = [c for c in self.requery if c not in asked]
+        elif last is not None and last.kind == "goto" and not last.ok:
+            self.requery = []  # the drive failed where it stood: the map has seen nothing new
         # coverings the map shows beyond a frontier: the map's guesses, so only those the
         # task's reading already counts as likely covers (asked after those seen as objects)
         assert self.reading is not None
@@ -760,11 +762,12 @@ class RulePolicy:
         return bool(marks) and bool(n.concepts) and all(c in marks for c, _ in n.concepts)
 
     def _query_landmark(self, obs: Observation) -> tuple[Action, str] | None:
-        """A round of exploring found no target: look for what the instructions send the
-        robot to (a shelf the jars stand on), and drive to it once (at most twice in
-        all); from there the runner asks the map for the target again."""
+        """Two rounds of exploring found no target: look for what the instructions send
+        the robot to (a shelf the jars stand on), and drive to it once (at most twice in
+        all); from there the runner asks the map for the target again. (After one round
+        the map has seen too little: "the teacher's desk" finds the pupils' desks.)"""
         assert self.reading is not None
-        if self.explored < 1:
+        if self.explored < 2:
             return None
         q = self._query_next(self.reading.landmarks, "the instructions send me to a {c}")
         if q is not None or len(self.landmark_visits) >= _LANDMARK_VISITS:
