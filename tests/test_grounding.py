@@ -229,6 +229,21 @@ def test_no_viewpoint_behind_a_wall() -> None:
     assert c2.approach and c2.viewpoint_xy is not None and c2.viewpoint_xy[0] < 3.0
 
 
+def test_no_viewpoint_behind_the_wall_a_wide_shelf_stands_against() -> None:
+    """A 2 m shelf against a wall (x = 3.0 m), its boards 0.9-1.1 m up, level with the
+    camera: the wall behind it lies within the shelf's radius of the focus and in the
+    focus's layer of voxels, but it has wall above it, so it is no surface the shelf
+    stands on: it blocks the view from the far side."""
+    shelf = _unit(("shelf", 1.0))
+    wall = _unit(("wall", 1.0))
+    wall_vox = _blob((30, 0, 0), (1, 80, 25))
+    lmap = _map([(_blob((31, 30, 9), (4, 20, 2)), shelf), (wall_vox, wall)],
+                walls=[(slice(0, 80), slice(30, 31))])
+    (c,) = ground(lmap, "shelf", (1.0, 4.0)).candidates
+    assert c.viewpoint_xy is not None
+    assert c.viewpoint_xy[0] > 3.2, c.viewpoint_xy  # on the shelf's side, via the door
+
+
 def _east_frame(depth: float) -> Frame:
     k = Intrinsics.from_fov(64, 48, 90.0)
     t = np.eye(4)
