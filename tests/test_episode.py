@@ -223,6 +223,33 @@ def test_a_wall_hit_from_an_approach_point_does_not_call_the_candidate_false() -
             assert blocked == (name == "approach_vp"), out.summary
 
 
+def test_an_inspection_from_elsewhere_that_names_another_kind_says_so() -> None:
+    """Looked at from another object's viewpoint, the marker may land on what stands in
+    front: when the VLM then names none of the node's map concepts, the reply says the
+    look came from elsewhere; from the node's own viewpoint it does not."""
+    from clue.policy.actions import Inspect
+
+    ep, world = _episode(_Querier(), look_around_first=False)
+    with world:
+        g, ex = ep.graph, ep.executor
+        g.add_object("jar_1", (4.5, 1.0))  # where barrel_1 stands
+        g.set("jar_1", role="candidate", status="unverified", focus=(4.3, 1.0, 0.5),
+              concepts={"jar": 0.8})
+        g.add_region("near_jar_1", (3.4, 2.0))
+        g.set("near_jar_1", role="viewpoint", status="open",
+              reason="clear line of sight to the focus")
+        g.add_edge("jar_1", "near_jar_1")
+        g.add_region("elsewhere", (3.4, 2.3))
+        g.set("elsewhere", role="viewpoint", status="open")
+        notes = {}
+        for spot in ("near_jar_1", "elsewhere"):
+            assert ex.execute(Goto(name="goto", region=spot)).ok
+            out = ex.execute(Inspect(name="inspect", object="jar_1", question="What is it?"))
+            assert out.marker_on == "object", out.summary
+            notes[spot] = "looked from elsewhere" in out.summary
+        assert notes == {"near_jar_1": False, "elsewhere": True}, notes
+
+
 def test_grounding_check_rejects_infeasible_actions() -> None:
     ep, world = _episode(_Querier())
     with world:

@@ -265,6 +265,26 @@ def _big_scene(ruled: int = 4) -> Observation:
                                           found=tuple(f"car_{i}" for i in range(1, 15))))
 
 
+def test_what_the_vlm_read_in_passing_and_what_was_asked_stay_in_view() -> None:
+    """A label read beside the marked object is shown in full, however far or unlike
+    the queries the object is (reading it again would cost an inspection); an object
+    named like a query that found nothing before it was seen is no "unlike any query"."""
+    def seen(name: str, xy: tuple[float, float], label: str, read: str) -> NodeView:
+        return NodeView(name, "object", "seen", xy, label=label, distance_m=abs(xy[0]),
+                        links=(f"near_{name}",),
+                        evidence=(Evidence(4, "vlm", "seen by the VLM beside the inspected "
+                                           "object:", read, read_text=bool(read)),))
+    nodes = (seen("jar_1", (20.0, 0.0), "white plastic jar",
+                  "white plastic jar; up close: label reads: CITRIC ACID"),
+             seen("marker_1", (2.0, 1.0), "black marker pen", ""),
+             seen("tree_1", (25.0, 0.0), "tree", ""))
+    text = Observation(step=5, budget=20, nodes=nodes, asked=("pen",)).render()
+    lines = text.splitlines()
+    later = next(ln for ln in lines if ln.startswith("- also seen, not yet relevant"))
+    assert "tree_1" in later and "jar_1" not in later and "marker_1" not in later
+    assert "CITRIC ACID" in text and any(ln.startswith("- marker_1 [") for ln in lines)
+
+
 def test_a_big_scene_renders_compact_with_every_name_to_act_on() -> None:
     from clue.llm.tokens import count_tokens
 

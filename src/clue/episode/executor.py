@@ -73,6 +73,7 @@ class Executor:
         # grasp or place) when they found nothing, or only what was ruled out since: a
         # policy then need not spend an action on a re-query after each frontier.
         self._watch: list[str] = []
+        self.asked: list[str] = []  # every concept the policy queried, in order, once
 
     # ------------------------------------------------------------------ helpers
 
@@ -194,6 +195,8 @@ class Executor:
         weak = [n for n in weak if n not in done]
         c = quote(a.concept, 80)
         self._watch = [*(w for w in self._watch if w != a.concept), a.concept][-2 * RECHECK:]
+        if a.concept not in self.asked:
+            self.asked.append(a.concept)
         again = f" ({', '.join(done)} again, already ruled out)" if done else ""
         if strong:
             summary = f"query({c}) found {len(strong)} candidate(s) in the map{again}"
@@ -333,6 +336,13 @@ class Executor:
         if target is not None and reply.marker_on == "object":
             summary += (f"; new evidence on {a.object}" if last.scene_text else
                         f"; {a.object} reads as before (nothing new)")
+            concepts = list(self.graph[a.object].concepts)
+            if concepts and not any(_names(target.name, c) for c in concepts) \
+                    and not self._in_sight(a.object):
+                # From another spot the marker may land on what stands in front of it.
+                summary += (f"; the robot looked from elsewhere than {a.object}'s viewpoint, "
+                            f"and the VLM names no {' or '.join(concepts[:2])}: what the "
+                            f"marker landed on may stand in front of or behind {a.object}")
         elif reply.marker_on != "object" and marker is not None and not self._in_sight(a.object):
             # A wall hit from a place chosen only to get nearer says nothing of the object.
             summary += (f"; the robot did not look from a viewpoint with a clear line of sight "

@@ -60,7 +60,7 @@ class Episode:
     def _observe(self, i: int, last: ActionOutcome | None) -> Observation:
         ops = self.graph.flush_ops()
         return self.builder.observation(i, self.config.budget, self.robot.pose().xy, last,
-                                        _changes(ops))
+                                        _changes(ops), asked=self.executor.asked)
 
     def run(self) -> EpisodeResult:
         t_wall = time.perf_counter()

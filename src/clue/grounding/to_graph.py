@@ -394,7 +394,7 @@ class GraphBuilder:
         :meth:`_match_seen`) with this sighting as evidence, else a new one."""
         read = _seen_text(s)
         ev = Evidence(step, "vlm", "seen by the VLM beside the inspected object:",
-                      scene_text=read, suspicious=is_suspicious(read))
+                      scene_text=read, suspicious=is_suspicious(read), read_text=bool(s.text))
         if match is not None:
             name = match
             old = [e.scene_text for e in self.graph[name].evidence]
@@ -644,14 +644,16 @@ class GraphBuilder:
         return tuple(legs)
 
     def observation(self, step: int, budget: int, robot_xy: NDArray[np.float64],
-                    last: ActionOutcome | None, changes: Sequence[str] = ()) -> Observation:
+                    last: ActionOutcome | None, changes: Sequence[str] = (),
+                    asked: Sequence[str] = ()) -> Observation:
         g = self.graph
         views = [self._view(n, robot_xy) for n in g]
         return Observation(step=step, budget=budget,
                            robot_xy=(round(float(robot_xy[0]), 2), round(float(robot_xy[1]), 2)),
                            robot_region=g.robot.region, holding=g.robot.holding,
                            nodes=tuple(views), last=last, tour=self.tour(robot_xy),
-                           explored=self.explored(), changes=tuple(changes))
+                           explored=self.explored(), changes=tuple(changes),
+                           asked=tuple(asked))
 
     def _view(self, n: Node, robot_xy: NDArray[np.float64]) -> NodeView:
         status = n.status or ("unverified" if n.kind == "object" else "open")

@@ -86,6 +86,7 @@ class Evidence:
     scene_text: str = ""
     suspicious: bool = False
     unreadable: str = ""  # why the VLM could not read details (too far, covered, cut off)
+    read_text: bool = False  # the VLM read text on it (a label, a sticker, a display)
 
     def render(self) -> str:
         s = f"step {self.step} {self.text}"
@@ -364,6 +365,8 @@ class Observation:
     explored: str = ""  # "explored so far" in words
     changes: tuple[str, ...] = ()  # "added toolbox_1", "updated cabinet_1", ...
     notes: tuple[str, ...] = field(default_factory=tuple)
+    # every concept queried so far, those that found nothing too: what is relevant
+    asked: tuple[str, ...] = ()
 
     @property
     def actions_left(self) -> int:
@@ -439,7 +442,7 @@ class Observation:
 
     def _asked(self) -> set[str]:
         """The words of every concept queried so far (as far as the graph shows)."""
-        asked = [c for n in self.nodes for c, _ in n.concepts]
+        asked = [*self.asked, *(c for n in self.nodes for c, _ in n.concepts)]
         if self.last is not None and self.last.kind == "query":
             m = re.match(r'query\("(.*)"\)$', self.last.action)
             if m:
@@ -447,10 +450,12 @@ class Observation:
         return _words(" ".join(asked)) - _FILLER
 
     def _notable(self, n: NodeView) -> bool:
-        """Always in full: what a policy must weigh whatever it is."""
+        """Always in full: what a policy must weigh whatever it is, what the VLM read on
+        it (a label read in passing, beside the marked object) included."""
         return bool(n.suspicious or n.covers or n.covered_by or n.reason
                     or n.status not in ("unverified", "inspected")
-                    or self.robot_region in n.links or n.name == self.holding)
+                    or self.robot_region in n.links or n.name == self.holding
+                    or any(e.read_text for e in n.shown_evidence))
 
     def _render_objects(self, objects: list[NodeView], views: dict[str, NodeView]) -> list[str]:
         rank: dict[str, int] = {}

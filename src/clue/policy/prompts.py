@@ -71,7 +71,8 @@ north wall" has the largest y), role, status and further facts. What matters les
 shortened: the objects still to look at beyond the first six (in tour order, then \
 nearest) get one line without size or evidence; objects the VLM saw far away or \
 unlike anything queried are one list of names ("also seen, not yet relevant"; each \
-viewed from near_<name>); ruled-out and unreachable objects one short line each, and \
+viewed from near_<name>), unless it read text on them (those are shown in full); \
+ruled-out and unreachable objects one short line each, and \
 when there are several ruled out, one line of their names (your hypothesis has why); \
 a held object is shown in the hand, without its old spot:
   - role: "map candidate" (the language-embedded map matched a query concept), "weak \
