@@ -22,7 +22,7 @@ from clue.policy.actions import Answer, Goto, Grasp, Place, Query
 from clue.policy.base import PolicyStep
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.llm_policy import LLMPolicy
-from clue.policy.observation import Observation
+from clue.policy.observation import Evidence, Observation
 from clue.policy.rule import RulePolicy
 from clue.robot.sim import SimRobot
 from clue.run import run_episode
@@ -196,6 +196,17 @@ def test_queries_are_asked_again_when_the_camera_has_seen_more() -> None:
         g.set("seen_1", role="seen", status="unverified", label="white unicorn")
         out = ex.execute(Goto(name="goto", region="spot"))
         assert "unicorn" not in dict(out.rechecked), out.rechecked
+        # ... and so is one whose label the VLM read says it ("SAFFRON THREADS")
+        ex.execute(Query(name="query", concept="saffron"))
+        out = ex.execute(Goto(name="goto", region="back"))
+        assert "saffron" in dict(out.rechecked), out.rechecked
+        g.add_object("jar_9", (3.5, 3.5))
+        g.set("jar_9", role="seen", status="unverified", label="glass spice jar")
+        g.add_evidence("jar_9", Evidence(4, "vlm", "seen by the VLM beside the inspected "
+                                         "object:", "glass spice jar; up close: label "
+                                         "reads: SAFFRON THREADS", read_text=True))
+        out = ex.execute(Goto(name="goto", region="spot"))
+        assert "saffron" not in dict(out.rechecked), out.rechecked
 
 
 def test_a_wall_hit_from_an_approach_point_does_not_call_the_candidate_false() -> None:

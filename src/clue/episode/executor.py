@@ -10,6 +10,7 @@ updates (through :class:`~clue.grounding.to_graph.GraphBuilder`) and a typed
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -261,8 +262,10 @@ class Executor:
             if len(out) == RECHECK:
                 break
             if any(not self._out(n.name) for n in self.graph.objects()
-                   if n.concepts.get(concept, 0.0) > lam or _names(n.label, concept)):
-                continue
+                   if n.concepts.get(concept, 0.0) > lam or _names(n.label, concept)
+                   or any(e.source == "vlm" and e.read_text and _names(e.scene_text, concept)
+                          for e in n.evidence)):
+                continue  # a node answers it: its name, or the text read on it, says so
             g = self._ground(concept)
             found: list[str] = []
             if g.candidates:
@@ -485,10 +488,11 @@ def _placed_xy(graph: Graph) -> list[tuple[float, float]]:
 
 
 def _names(label: str, concept: str) -> bool:
-    """Whether the VLM's word for a node names the queried concept ("remote control"
-    for "remote control", "TV remote" for "remote"): a find of it, as a map match is."""
-    words = set(label.lower().split())
-    return bool(label) and set(concept.lower().split()) <= words
+    """Whether the VLM's word for a node (or text it read on it) names the queried
+    concept ("remote control" for "remote control", "TV remote" for "remote", "label
+    reads: SAFFRON THREADS" for "saffron"): a find of it, as a map match is."""
+    words = set(re.findall(r"[a-z0-9]+", label.lower()))
+    return bool(label) and set(re.findall(r"[a-z0-9]+", concept.lower())) <= words
 
 
 def _new_text(answer: str, evidence: str) -> bool:

@@ -273,7 +273,8 @@ class GraphBuilder:
                        else "the VLM saw the marked object:")
                 self.graph.add_evidence(obj, Evidence(
                     step, "vlm", f"inspected from {dist:.1f} m; {saw}",
-                    scene_text=read, suspicious=is_suspicious(read), unreadable=unread))
+                    scene_text=read, suspicious=is_suspicious(read), unreadable=unread,
+                    read_text=bool(t.text)))
             else:  # each reading is quoted once; the look that saw it again is a line too
                 self.graph.add_evidence(obj, Evidence(
                     step, "vlm", f"inspected from {dist:.1f} m; the VLM saw the marked object "
