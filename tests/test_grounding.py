@@ -227,6 +227,10 @@ def test_no_viewpoint_behind_a_wall() -> None:
     (c2,) = ground(shut, "box", (1.0, 1.0)).candidates
     # ... only the nearest reachable place, marked as such (to go and see more from)
     assert c2.approach and c2.viewpoint_xy is not None and c2.viewpoint_xy[0] < 3.0
+    assert "planned once the robot sees more" in c2.viewpoint_why
+    # standing there, with still no better place: the reason says so, not "once it sees"
+    (c3,) = ground(shut, "box", c2.viewpoint_xy).candidates
+    assert c3.approach and "stands there now" in c3.viewpoint_why, c3.viewpoint_why
 
 
 def test_no_viewpoint_behind_the_wall_a_wide_shelf_stands_against() -> None:

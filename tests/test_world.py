@@ -205,7 +205,8 @@ SHELF_AND_PENS = """
     appearance: brown glass bottle
     graspable: true
     movable: true
-  - name: pen_1
+  - &pen
+    name: pen_1
     category: pen
     shape: {type: box, size: [0.14, 0.02, 0.02]}
     pose: {x: 2.3, y: 0.6}
@@ -214,15 +215,7 @@ SHELF_AND_PENS = """
     appearance: black marker pen
     graspable: true
     movable: true
-  - name: pen_2
-    category: pen
-    shape: {type: box, size: [0.14, 0.02, 0.02]}
-    pose: {x: 2.3, y: 0.7}
-    on: table_1
-    color: black
-    appearance: black marker pen
-    graspable: true
-    movable: true
+  - {<<: *pen, name: pen_2, pose: {x: 2.3, y: 0.7}}
 """
 
 

@@ -245,8 +245,11 @@ class ViewpointPlanner:
         d = np.linalg.norm(self.xy - f[:2], axis=1)
         i = int(np.argmin(d))
         xy = (float(self.xy[i][0]), float(self.xy[i][1]))
+        then = ("the robot stands there now and sees no better place: inspect from here, or "
+                "look at it from another side" if float(np.linalg.norm(self.xy[i] - self.robot))
+                <= 0.5 else "a viewpoint is planned once the robot sees more from there")
         return xy, (f"{APPROACH} {d[i]:.1f} m from it, the nearest place the robot can reach "
-                    f"({why}); a viewpoint is planned once the robot sees more from there")
+                    f"({why}); {then}")
 
     def _unit_mean(self, rows: NDArray[np.intp]) -> NDArray[np.float32] | None:
         """The unit mean feature of an object's voxels (None for none)."""
