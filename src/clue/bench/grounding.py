@@ -68,7 +68,7 @@ from clue.vlm.marker import aim, marker_radius
 from clue.vlm.sim import SimVLM
 from clue.world.check import unrecognisable
 from clue.world.scene import ROBOT_RADIUS, Scene, resolve_scene
-from clue.world.sim import SimWorld
+from clue.world.sim import SimWorld, height_gap
 
 SMALL_M = 0.3  # objects whose largest extent is below this are "small"
 
@@ -140,7 +140,7 @@ def _meant(xyz: tuple[float, float, float] | np.ndarray, members: list[str],
         fp, z0, z1 = boxes[m]
         d = fp.distance(pt)
         if d <= match_radius:
-            near.append((math.hypot(d, max(z0 - float(xyz[2]), float(xyz[2]) - z1, 0.0)), m))
+            near.append((math.hypot(d, height_gap(float(xyz[2]), z0, z1)), m))
     return min(near)[1] if near else None
 
 

@@ -292,13 +292,14 @@ class ViewpointPlanner:
             # whose top a ray grazing down to them crosses); above it, what looks like
             # the object is a part of it. Anything else there covers it.
             near = in_margin[hit]
-            below = ijk[hit][:, 2] <= int(np.floor(target[2] / vmap.voxel_size))
+            hit_ijk = ijk[hit]
+            below = hit_ijk[:, 2] <= int(np.floor(target[2] / vmap.voxel_size))
             # ...a surface it stands on has nothing right above it where the ray crosses
             # it; a wall or a cabinet's side does (a ray level with a shelf's board meets
             # the wall behind the shelf in the same layer of voxels)
             if (near & below).any():
                 cand = np.flatnonzero(near & below)
-                up = np.stack([vmap.rows_of(ijk[hit][cand] + [0, 0, k]) for k in (1, 2)])
+                up = np.stack([vmap.rows_of(hit_ijk[cand] + [0, 0, k]) for k in (1, 2)])
                 wall = ((up >= 0) & ~np.isin(up, own_rows)
                         & (vmap.hits[np.maximum(up, 0)] >= self.config.block_hits)).any(axis=0)
                 below[cand[wall]] = False

@@ -649,6 +649,15 @@ def _nouns_in(text: str) -> list[str]:
     return [p.head for p in phrases if lexicon.index_of(p.head) is not None]
 
 
+def _without_count(words: list[str]) -> list[str]:
+    """``words`` from the first that says what the things are ("two grey posts" ->
+    "grey posts"; "two" alone -> nothing)."""
+    i = 0
+    while i < len(words) and words[i] in _NOT_A_LOOK:
+        i += 1
+    return words[i:]
+
+
 def _described(steps: list[str]) -> list[str]:
     """The phrases of ``steps`` that say what a thing looks like where it stands:
     "Two grey posts with small screens stand at ..." gives "grey posts with small
@@ -656,9 +665,7 @@ def _described(steps: list[str]) -> list[str]:
     out = []
     for st in steps:
         for m in (m for rx in _DESCRIBED for m in rx.finditer(st)):
-            words = m.group(1).lower().split()
-            while words and words[0] in _NOT_A_LOOK:  # "two stand side by side": a count
-                words = words[1:]
+            words = _without_count(m.group(1).lower().split())  # "two stand side by side"
             if 0 < len(words) <= 6:
                 out.append(" ".join(words))
     return out
@@ -717,8 +724,7 @@ def _landmarks(steps: list[str], skip: set[str]) -> list[str]:
                              r"past|around|outside|inside|into|onto|over|up|down|just|right|"
                              r"\w{3,}ed)\b",
                              m.group(1).lower(), maxsplit=1)[0].split()
-            while words and words[0] in _NOT_A_LOOK:
-                words = words[1:]
+            words = _without_count(words)
             head = lexicon.singular(words[-1]) if words else ""
             if 0 < len(words) <= 5 and head not in _SPATIAL and head not in skip:
                 out.append(" ".join(words))

@@ -17,11 +17,7 @@ from clue.planning.astar import path_length, plan_path
 from clue.planning.grid import OCCUPIED
 from clue.types import Frame, Outcome, Pose2D
 from clue.world.scene import ROBOT_RADIUS
-from clue.world.sim import SimWorld
-
-# A gripper aimed at a height takes first what lies within this of it: a map point of
-# an object is on its surface, give or take a voxel.
-_AT_HEIGHT = 0.15
+from clue.world.sim import AT_HEIGHT, SimWorld, height_gap
 
 
 @dataclass(frozen=True)
@@ -193,9 +189,9 @@ class SimRobot:
             if d <= (0.45 if o.graspable else 0.3):
                 base = float(self.world.object_position(o.name)[2])
                 top = base + o.height
-                off = 0.0 if z is None else max(base - z, z - top, 0.0)
+                off = 0.0 if z is None else height_gap(z, base, top)
                 # a hand closing there takes what it can lift, the outermost first
-                cands.append((not o.graspable, d > 0.05, off > _AT_HEIGHT, -top, d, o.name))
+                cands.append((not o.graspable, d > 0.05, off > AT_HEIGHT, -top, d, o.name))
         return min(cands)[-1] if cands else None
 
     def _resting_on(self, name: str) -> list[str]:

@@ -26,6 +26,15 @@ from clue.world.scene import (
 )
 from clue.world.truth import ObjectState
 
+# A map point of an object lies on its surface, give or take a voxel or two: a point
+# this near an object's height range is at its height.
+AT_HEIGHT = 0.15
+
+
+def height_gap(z: float, base: float, top: float) -> float:
+    """How far height ``z`` lies outside ``[base, top]`` (0 within it)."""
+    return max(base - z, z - top, 0.0)
+
 
 @dataclass
 class _Placed:
@@ -241,11 +250,10 @@ class SimTruth:
                 d = min(d, pt.distance(start_fp))
                 zs.append(float(init[2]))
             if d <= radius:
-                dz = 0.0 if z is None else min(max(b - z, z - b - o.height, 0.0) for b in zs)
+                dz = 0.0 if z is None else min(height_gap(z, b, b + o.height) for b in zs)
                 best.append((d, dz, now.area, o.name))
         if not best:
             return None
         dmin = min(b[0] for b in best)
         close = [b for b in best if b[0] <= dmin + 0.05]
-        # a map point lies on an object's surface, give or take a voxel or two
-        return min(close, key=lambda b: (b[1] > 0.15, b[2]))[3]
+        return min(close, key=lambda b: (b[1] > AT_HEIGHT, b[2]))[3]
