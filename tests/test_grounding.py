@@ -134,6 +134,31 @@ def test_the_floor_under_an_object_where_their_features_mixed_is_part_of_it() ->
     assert len(ground(apart, "bin", (1.0, 1.0)).candidates) == 2
 
 
+def test_the_queried_thing_lying_flat_on_a_look_alike_is_a_candidate_of_its_own() -> None:
+    """A flat box lying on a shelf board fills voxels of the board's own layer. The board
+    is somewhat box-like, so "box" retains it too: the feature split cuts the two apart,
+    and the box, far more box-like than the board, is not a patch of it to be absorbed
+    (a cutting board on a prep table). A patch where a jacket's features mixed into a
+    chair's seat is less chair-like than the seat, and stays part of it."""
+    box, board = _unit(("box", 1.0)), _unit(("shelf", 1.0), ("box", 0.25))
+    flat = _blob((23, 22, 3), (4, 3, 1))
+    top = np.array([p for p in _blob((20, 20, 3), (10, 7, 1))
+                    if not any((p == q).all() for q in flat)])
+    legs = np.vstack([_blob((x, y, 0), (1, 1, 3)) for x in (20, 29) for y in (20, 26)])
+    lmap = _map([(top, board), (legs, board), (flat, box)])
+    r = ground(lmap, "box", (1.0, 1.0))
+    assert len(r.candidates) == 1, [(c.size, c.confidence) for c in r.candidates]
+    (c,) = r.candidates
+    assert c.size == len(flat) and c.extent[:2] == pytest.approx((0.4, 0.3), abs=0.05)
+    assert r.query is not None and len(r.query.clusters) >= 2  # the board is a cluster apart
+    chair, mixed = _unit(("chair", 1.0)), _unit(("chair", 1.0), ("jacket", 1.0))
+    seat = _blob((50, 50, 3), (8, 8, 1))
+    patch = _blob((52, 52, 3), (3, 3, 1))
+    rest = np.array([p for p in seat if not any((p == q).all() for q in patch)])
+    (one,) = ground(_map([(rest, chair), (patch, mixed)]), "chair", (1.0, 1.0)).candidates
+    assert one.size == len(seat)
+
+
 def test_something_else_lying_on_the_object_blocks_the_view_from_its_side() -> None:
     chair, jacket = _unit(("chair", 1.0)), _unit(("jacket", 1.0))
     # A chair seat, with a jacket lying over its east half; the robot is to the east.

@@ -276,7 +276,7 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
     if occupied is not None:
         groups = _join_parts(groups, pts, occupied, stack_gap, features, split_cosine, eps,
                              voxel_size)
-    groups = _absorb_fragments(groups, pts, voxel_size)
+    groups = _absorb_fragments(groups, pts, kap, voxel_size)
     clusters = [_describe(g, pts, kap, w, rows) for g in groups]
     clusters.sort(key=lambda c: -c.confidence)
     return clusters
@@ -353,13 +353,17 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
 
 
 def _absorb_fragments(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
-                      voxel: float = 0.1) -> list[NDArray[np.intp]]:
+                      kap: NDArray[np.float64], voxel: float = 0.1,
+                      own_margin: float = 0.1) -> list[NDArray[np.intp]]:
     """A small group lying inside a much larger one's box is a fragment of it (a patch
     of the desk top where a laptop's features mixed in), not an object of its own; so
     is one lying only in the floor's layer of voxels under such a group's footprint
     (the floor around a cabinet's base, where its features mixed with the floor's and a
-    feature split cut them off)."""
+    feature split cut them off). Such a patch is less like the query than its host; a
+    small group more confident than the large one by ``own_margin`` is the queried
+    thing lying on a look-alike (a cutting board on a prep table), and stays apart."""
     groups = sorted(groups, key=len, reverse=True)
+    mean_k = [float(kap[g].mean()) for g in groups]
     boxes = [(pts[g].min(axis=0) - 0.05, pts[g].max(axis=0) + 0.05) for g in groups]
     keep: list[list[NDArray[np.intp]]] = []
     owner: list[int] = []
@@ -375,7 +379,8 @@ def _absorb_fragments(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
         c = np.median(pts[g], axis=0)
         floor = bool(pts[g][:, 2].max() < voxel)
         host = next((j for j, k in enumerate(owner)
-                     if len(g) * 3 < len(groups[k]) and inside(c, k, floor)), None)
+                     if len(g) * 3 < len(groups[k]) and inside(c, k, floor)
+                     and mean_k[i] <= mean_k[k] + own_margin), None)
         if host is None:
             keep.append([g])
             owner.append(i)
