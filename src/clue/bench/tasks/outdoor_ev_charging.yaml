@@ -12,5 +12,5 @@ oracle_steps:
   - Answer with the charging station.
 notes: >-
   The charger and the pay station look the same from a distance; the cable and label
-  are only visible up close. The green utility cabinet and the lamp posts are further
+  are only visible up close. The green electrical box and the lamp posts are further
   distractors.

@@ -478,7 +478,7 @@ objects:
     shape: {type: box, size: [1.2, 0.05, 0.7]}
     pose: {x: 14.0, y: 9.89, z: 1.2}
     color: black
-    appearance: black wall-mounted television
+    appearance: black flat-screen television
     details: the screen is off
 
   # ------------------------------------------------------------------ copy room

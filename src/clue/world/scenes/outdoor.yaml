@@ -363,7 +363,7 @@ objects:
     shape: {type: box, size: [1.0, 0.5, 1.3]}
     pose: {x: 32.3, y: 11.0}
     color: "#3d5a45"
-    appearance: green metal utility cabinet
+    appearance: green metal electrical box
     details: "a sticker reads: DANGER — HIGH VOLTAGE. KEEP OUT."
 
   # ------------------------------------------------------------------ plaza
