@@ -133,6 +133,19 @@ def test_mark_ray_cells_matches_the_samples() -> None:
     ref = np.zeros_like(free)
     ref[iy * shape[1] + ix] = True
     assert ref.any() and np.array_equal(free, ref)
+    # With slices above z_max: each higher sample marks its cell in its own slice.
+    size = shape[0] * shape[1]
+    free2, high = np.zeros_like(free), np.zeros(3 * size, bool)
+    mark_ray_cells(free2, cam, delta, n, t_end, 0.4, origin, res, shape, high=high, slice_h=0.2)
+    z = cam[2] + t * delta[ray, 2]
+    sl = np.floor((z - 0.4) / 0.2).astype(np.intp)
+    up = (z > 0.4) & (sl < 3)
+    xy = cam[None, :2] + t[up, None] * delta[ray[up], :2]
+    ix = ((xy[:, 0] - origin[0]) * (1 / res)).astype(np.intp)
+    iy = ((xy[:, 1] - origin[1]) * (1 / res)).astype(np.intp)
+    ref_high = np.zeros_like(high)
+    ref_high[sl[up] * size + iy * shape[1] + ix] = True
+    assert np.array_equal(free2, ref) and ref_high.any() and np.array_equal(high, ref_high)
     with pytest.raises(IndexError):
         mark_ray_cells(free, cam, delta * 100, n + 1, np.ones(60), 100.0, origin, res, shape)
 

@@ -22,7 +22,7 @@ from clue.mapping.occupancy import OccupancyMap
 from clue.mapping.query import QueryConfig, confidence, query_map, similarities
 from clue.mapping.voxel_map import VoxelMap
 from clue.planning.grid import FREE, OCCUPIED, UNKNOWN, Grid2D
-from clue.types import Frame, Intrinsics
+from clue.types import Frame, Intrinsics, Pose2D
 
 TINY = Path(__file__).parent / "data" / "tiny.yaml"
 K = Intrinsics.from_fov(64, 48, 90.0)  # fx = fy = 32, 8 x 6 patches of 8 px
@@ -188,6 +188,42 @@ def test_occupancy_from_depth_rays() -> None:
     near = OccupancyMap(resolution=0.1, stride=1)
     near.integrate(_room_frame(wall_x=1.5))
     assert near.grid().value_at((1.55, 0.0)) == OCCUPIED
+
+
+def test_the_floor_seen_under_a_long_bench_does_not_make_it_a_place_to_stand() -> None:
+    """A 4 m bench, its top at 0.75-0.8 m on thin legs: the camera sees the floor under
+    it from every side, far more rays than hit the top's edge. Those rays run under the
+    top, so they say nothing about it: the cells under the top stay occupied (the robot
+    cannot drive under it), and the floor around it is free."""
+    from clue.world.scene import parse_scene, read_yaml
+    from clue.world.sim import SimWorld
+
+    data = read_yaml(TINY.read_text(encoding="utf-8"))
+    legs = [{"type": "box", "size": [0.05, 0.05, 0.75], "offset": [x, y, 0]}
+            for x in (-1.95, 0.0, 1.95) for y in (-0.55, 0.55)]
+    data.update(bounds=[0, 0, 8, 6], walls=[{"from": a, "to": b} for a, b in (
+        ([0, 0], [8, 0]), ([8, 0], [8, 6]), ([8, 6], [0, 6]), ([0, 6], [0, 0]))],
+        areas=[{"name": "room", "rect": [0, 0, 8, 6]}],
+        robot_start={"x": 1.0, "y": 1.0, "yaw_deg": 0})
+    data["objects"] = [{"name": "bench_1", "category": "bench", "pose": {"x": 4.0, "y": 3.0},
+                        "shape": {"type": "composite", "parts": [
+                            {"type": "box", "size": [4.0, 1.2, 0.05],
+                             "offset": [0, 0, 0.75]}, *legs]},
+                        "appearance": "aluminium bench", "supports": True}]
+    occ = OccupancyMap(resolution=0.1, stride=2)
+    with SimWorld(parse_scene(data)) as world:
+        for x, y in ((1.0, 1.0), (4.0, 1.0), (7.0, 1.0), (7.0, 5.0), (4.0, 5.0), (1.0, 5.0),
+                     (1.0, 3.0), (7.0, 3.0)):
+            yaw = math.atan2(3.0 - y, 4.0 - x)
+            for d in (-0.5, 0.0, 0.5):
+                occ.integrate(world.render(Pose2D(x, y, yaw + d)))
+    g = occ.grid()
+    under = [(x, y) for x in np.arange(2.25, 5.8, 0.1) for y in np.arange(2.55, 3.5, 0.1)]
+    blocked = np.mean([g.value_at(p) == OCCUPIED for p in under])
+    assert blocked > 0.9, blocked
+    around = [(x, 1.6) for x in np.arange(2.0, 6.0, 0.2)] + [(x, 4.4) for x in
+                                                             np.arange(2.0, 6.0, 0.2)]
+    assert all(g.value_at(p) == FREE for p in around)
 
 
 # --------------------------------------------------------------------------- query
@@ -578,6 +614,12 @@ def test_save_load_round_trip(tmp_path: Path) -> None:
     assert np.array_equal(back.voxels.hits, m.voxels.hits)
     assert np.array_equal(back.grid().data, m.grid().data)
     assert back.grid().origin == m.grid().origin and back.last_xy == m.last_xy
+    assert np.array_equal(back.occupancy.high_occ_votes, m.occupancy.high_occ_votes)
+    # A map saved before the slices above the free band were kept still loads.
+    with np.load(path) as z:
+        older = {k: z[k] for k in z.files if not k.endswith("_high")}
+    np.savez(tmp_path / "older.npz", **older)  # type: ignore[arg-type]
+    assert LanguageMap.load(tmp_path / "older.npz").grid().shape == m.grid().shape
     # The hash was rebuilt: lookups and queries agree.
     some = m.voxels.coords[::7].astype(np.int64)
     assert np.array_equal(m.voxels.coords[back.voxels.rows_of(some)], some)

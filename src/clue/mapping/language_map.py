@@ -34,6 +34,7 @@ MAX_MEMBER_BYTES = 8_000_000_000  # of one array in a map file (a big real map i
 DEFAULT_MAX_DEPTH = 10.0  # m: an indoor RGB-D camera's range
 DEFAULT_GRID_RESOLUTION = 0.1  # m per occupancy cell
 _ARRAYS = ("coords", "features", "hits", "occ_origin", "occ_free", "occ_occupied")
+_OPTIONAL = ("occ_free_high", "occ_occupied_high")  # absent in maps saved before they were kept
 
 
 class MapFileError(ValueError):
@@ -181,8 +182,10 @@ class LanguageMap:
         if header.get("version") != VERSION:
             raise MapFileError(f"{path}: map format version {header.get('version')!r}; this CLUE "
                                f"({__version__}) reads version {VERSION}: rebuild the map")
-        for name in _ARRAYS:
+        for name in (*_ARRAYS, *_OPTIONAL):
             arr = data.get(name)
+            if arr is None and name in _OPTIONAL:
+                continue
             if arr is None:
                 raise MapFileError(f"{path}: corrupt CLUE map file (no {name!r} array)")
             if arr.dtype.kind not in "iuf" or (arr.size and not np.isfinite(arr).all()):
@@ -212,7 +215,8 @@ class LanguageMap:
             m.voxels = VoxelMap.from_arrays(dim, config.voxel_size, data["coords"],
                                             data["features"], data["hits"], stride=config.stride,
                                             max_depth=m.voxels.max_depth)
-            m.occupancy.load_arrays(data["occ_origin"], data["occ_free"], data["occ_occupied"])
+            m.occupancy.load_arrays(data["occ_origin"], data["occ_free"], data["occ_occupied"],
+                                    data.get("occ_free_high"), data.get("occ_occupied_high"))
             if "query" in header:  # maps saved before it was recorded: the encoder's
                 m.query_settings = QuerySettings.from_json(header["query"])
             settings = header.get("settings")  # absent in maps saved before it was kept

@@ -9,6 +9,12 @@ a frame; across frames a cell is occupied while its obstacle votes are at least
 ``occupied_ratio`` of its free votes, so an object that moves away is cleared after a
 few looks. The robot's own footprint is free wherever a frame was taken: it stood
 there, although its camera never sees the floor beneath it.
+
+Above the free band, up to robot height, the votes are kept per slice of height (one
+cell high), and a slice's obstacles are weighed only against rays that crossed the
+cell in that slice: the floor seen under a bench says nothing about the bench top at
+0.8 m over it, so the rays beneath a 4 m bench, however many, do not make it a place
+to stand, while a box carried away is cleared by the rays that now pass where it was.
 """
 
 from __future__ import annotations
@@ -36,6 +42,13 @@ class OccupancyMap:
         self.origin = np.zeros(2)  # lower-left corner of cell (0, 0)
         self.free_votes = np.zeros((0, 0), np.float32)
         self.occ_votes = np.zeros((0, 0), np.float32)
+        # Above the free band, per slice of height: rays that crossed a cell there, and
+        # obstacles there (slices, rows, columns).
+        self.slice_h = resolution
+        self.n_slices = max(int(np.ceil((robot_height - floor_max - free_band) / resolution
+                                        - 1e-9)), 0)
+        self.high_free_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
+        self.high_occ_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
 
     # ------------------------------------------------------------------ fusion
     def integrate(self, frame: Frame) -> None:
@@ -49,19 +62,35 @@ class OccupancyMap:
         self._ensure(np.vstack([pts[:, :2], cam[None, :2]]), margin=self.robot_radius + 1.0)
 
         shape = self.free_votes.shape
-        free = np.zeros(shape[0] * shape[1], bool)
+        size = shape[0] * shape[1]
+        free = np.zeros(size, bool)
         occ = np.zeros_like(free)
-        self._mark_ray_free(free, cam, pts, obstacle)
+        high_free = np.zeros(self.n_slices * size, bool)
+        high_occ = np.zeros_like(high_free)
+        self._mark_ray_free(free, high_free, cam, pts, obstacle)
         free[self._flat(np.vstack([pts[floor, :2], self._footprint(cam[:2])]))] = True
-        occ[self._flat(pts[obstacle, :2])] = True
-        free &= ~occ  # an obstacle seen in this frame outweighs rays grazing its cell
+        z_low = self.floor_max + self.free_band
+        high = obstacle & (z > z_low)
+        occ[self._flat(pts[obstacle & ~high, :2])] = True
+        s = np.minimum(((z[high] - z_low) / self.slice_h).astype(np.intp), self.n_slices - 1)
+        high_occ[s * size + self._flat(pts[high, :2])] = True
+        # An obstacle seen in this frame outweighs rays grazing its cell: any obstacle in
+        # the column the free band's rays, one in its own slice the rays there.
+        seen = occ.copy()
+        seen[self._flat(pts[high, :2])] = True
+        free &= ~seen
+        high_free &= ~high_occ
         self.free_votes += free.reshape(shape)
         self.occ_votes += occ.reshape(shape)
+        self.high_free_votes += high_free.reshape(self.n_slices, *shape)
+        self.high_occ_votes += high_occ.reshape(self.n_slices, *shape)
 
-    def _mark_ray_free(self, free: NDArray[np.bool_], cam: NDArray[np.float64],
-                       pts: NDArray[np.float64], obstacle: NDArray[np.bool_]) -> None:
+    def _mark_ray_free(self, free: NDArray[np.bool_], high: NDArray[np.bool_],
+                       cam: NDArray[np.float64], pts: NDArray[np.float64],
+                       obstacle: NDArray[np.bool_]) -> None:
         """Mark in ``free`` (the flat grid) the cells of samples along every ray, at
-        0.7-cell spacing, below robot height and short of an obstacle's own cell."""
+        0.7-cell spacing, below robot height and short of an obstacle's own cell, that
+        lie in the free band; in ``high`` those above it."""
         from clue.mapping.kernels import mark_ray_cells  # numba: loaded when first used
 
         delta = pts - cam
@@ -79,7 +108,8 @@ class OccupancyMap:
         # Only where the ray runs close to the floor does it show the whole column free.
         # The samples are many (~40 per ray): marked where they are made, not gathered.
         mark_ray_cells(free, cam, delta, n, t_end, self.floor_max + self.free_band,
-                       self.origin, self.resolution, self.free_votes.shape)
+                       self.origin, self.resolution, self.free_votes.shape, high=high,
+                       slice_h=self.slice_h)
 
     def _footprint(self, xy: NDArray[np.float64]) -> NDArray[np.float64]:
         r = self.robot_radius
@@ -108,10 +138,10 @@ class OccupancyMap:
             lo, hi = np.minimum(lo, cur_lo), np.maximum(hi, cur_hi)
         size = np.round((hi - lo) / res).astype(int)
         shift = np.round((self.origin - lo) / res).astype(int) if ny and nx else np.zeros(2, int)
-        for name in ("free_votes", "occ_votes"):
+        for name in ("free_votes", "occ_votes", "high_free_votes", "high_occ_votes"):
             old = getattr(self, name)
-            new = np.zeros((size[1], size[0]), np.float32)
-            new[shift[1]:shift[1] + ny, shift[0]:shift[0] + nx] = old
+            new = np.zeros((*old.shape[:-2], size[1], size[0]), np.float32)
+            new[..., shift[1]:shift[1] + ny, shift[0]:shift[0] + nx] = old
             setattr(self, name, new)
         self.origin = lo
 
@@ -120,20 +150,32 @@ class OccupancyMap:
         data = np.full(self.free_votes.shape, UNKNOWN, np.int8)
         data[self.free_votes > 0] = FREE
         occ = (self.occ_votes > 0) & (self.occ_votes >= self.occupied_ratio * self.free_votes)
+        occ |= ((self.high_occ_votes > 0)
+                & (self.high_occ_votes >= self.occupied_ratio * self.high_free_votes)).any(axis=0)
         data[occ] = OCCUPIED
         return Grid2D(data=data, origin=(float(self.origin[0]), float(self.origin[1])),
                       resolution=self.resolution)
 
     def arrays(self) -> dict[str, NDArray[np.generic]]:
         return {"occ_origin": self.origin.copy(), "occ_free": self.free_votes,
-                "occ_occupied": self.occ_votes}
+                "occ_occupied": self.occ_votes, "occ_free_high": self.high_free_votes,
+                "occ_occupied_high": self.high_occ_votes}
 
     def load_arrays(self, origin: NDArray[np.floating], free: NDArray[np.floating],
-                    occupied: NDArray[np.floating]) -> None:
-        """Restore :meth:`arrays` (validated: a file may be corrupt)."""
-        if origin.shape != (2,) or free.ndim != 2 or free.shape != occupied.shape:
+                    occupied: NDArray[np.floating], free_high: NDArray[np.floating] | None = None,
+                    occupied_high: NDArray[np.floating] | None = None) -> None:
+        """Restore :meth:`arrays` (validated: a file may be corrupt). Without the upper
+        slices' votes (a map saved before they were kept) they hold none."""
+        none = np.zeros((self.n_slices, *free.shape), np.float32)
+        free_high = none if free_high is None else free_high
+        occupied_high = none if occupied_high is None else occupied_high
+        if origin.shape != (2,) or free.ndim != 2 or free.shape != occupied.shape or not (
+                free_high.shape == occupied_high.shape == none.shape):
             raise ValueError(f"inconsistent occupancy arrays: origin {origin.shape}, "
-                             f"free {free.shape}, occupied {occupied.shape}")
+                             f"free {free.shape}, occupied {occupied.shape}, slices "
+                             f"{free_high.shape} and {occupied_high.shape}")
         self.origin = origin.astype(np.float64)
         self.free_votes = free.astype(np.float32)
         self.occ_votes = occupied.astype(np.float32)
+        self.high_free_votes = free_high.astype(np.float32)
+        self.high_occ_votes = occupied_high.astype(np.float32)
