@@ -89,6 +89,26 @@ def test_bad_colour(tmp_path: Path) -> None:
     expect_error(write(tmp_path, data), "objects[1].color", "unknown colour 'blurple'")
 
 
+def test_any_css_colour_name_is_a_colour(tmp_path: Path) -> None:
+    data = tiny_data()
+    data["objects"][1]["color"] = "WhiteSmoke"
+    data["objects"][0]["color"] = "ivory"
+    scene = load_scene(write(tmp_path, data))
+    assert scene.objects[1].color == pytest.approx((245 / 255, 245 / 255, 245 / 255))
+
+
+def test_every_problem_of_a_file_is_named_in_its_error(tmp_path: Path) -> None:
+    """A user fixing a file learns all its mistakes from one run, not one per run."""
+    data = tiny_data()
+    for o, c in zip(data["objects"][:3], ("blurple", "reddish", "greenish"), strict=True):
+        o["color"] = c
+    with pytest.raises(SceneError) as e:
+        load_scene(write(tmp_path, data))
+    msg = str(e.value)
+    assert "objects[0].color" in msg and "2 more problems" in msg, msg
+    assert "objects[1].color" in msg and "objects[2].color" in msg and "greenish" in msg, msg
+
+
 def test_object_intersecting_a_wall(tmp_path: Path) -> None:
     data = tiny_data()
     obj(data, "barrel_1")["pose"] = {"x": 5.65, "y": 1.0}

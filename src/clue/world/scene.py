@@ -14,7 +14,7 @@ from collections.abc import Callable, Iterator
 from functools import cached_property
 from importlib import resources
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
 import yaml
@@ -71,9 +71,13 @@ def _parse_color(value: object) -> Color:
                 pass
         if v in NAMED_COLORS:
             return NAMED_COLORS[v]
-        names = ", ".join(sorted(NAMED_COLORS))
-        raise ValueError(f"unknown colour {value!r}: use a name ({names}), "
-                         "'#rrggbb' or [r, g, b] in 0..1")
+        from matplotlib.colors import CSS4_COLORS, to_rgb  # any CSS name: "whitesmoke"
+
+        if v.replace(" ", "") in CSS4_COLORS:
+            r, g, b = to_rgb(CSS4_COLORS[v.replace(" ", "")])
+            return (float(r), float(g), float(b))
+        raise ValueError(f"unknown colour {value!r}: use a CSS colour name ('blue', 'darkgrey', "
+                         "'whitesmoke'), '#rrggbb' or [r, g, b] in 0..1")
     if isinstance(value, list | tuple) and len(value) == 3:
         rgb = tuple(float(c) for c in value)
         if all(0.0 <= c <= 1.0 for c in rgb):
@@ -423,6 +427,7 @@ ROBOT_HEIGHT = 1.0
 
 
 SHAPE_TAGS = ("box", "cylinder", "composite")
+MAX_LISTED = 5  # further validation problems named in one error, after the first
 
 
 def explain_validation(e: ValidationError, tags: tuple[str, ...] = SHAPE_TAGS
@@ -431,15 +436,24 @@ def explain_validation(e: ValidationError, tags: tuple[str, ...] = SHAPE_TAGS
     problem, a count of the rest, and no discriminator ``tags`` in the path (they say
     nothing useful)."""
     errors = e.errors()
-    err = errors[0]
-    path = ""
-    for part in err["loc"]:
-        if isinstance(part, int):
-            path += f"[{part}]"
-        elif part not in tags:
-            path += ("." if path else "") + str(part)
-    more = f" (and {len(errors) - 1} more problems)" if len(errors) > 1 else ""
-    return path, err["msg"] + more
+
+    def where(err: Any) -> str:
+        path = ""
+        for part in err["loc"]:
+            if isinstance(part, int):
+                path += f"[{part}]"
+            elif part not in tags:
+                path += ("." if path else "") + str(part)
+        return path
+
+    # The others too, so that one run shows everything to fix: a few in full, a count.
+    rest = [f"{where(x)}: {x['msg']}" for x in errors[1:MAX_LISTED + 1]]
+    more = ""
+    if rest:
+        left = len(errors) - 1 - len(rest)
+        more = (f" (and {len(errors) - 1} more problems: " + "; ".join(rest)
+                + (f"; {left} more" if left else "") + ")")
+    return where(errors[0]), errors[0]["msg"] + more
 
 
 def parse_scene(data: object, source: str = "<scene>") -> Scene:
