@@ -13,7 +13,7 @@ from clue.world.scene import resolve_scene
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
-SCENES = ("garage", "home", "clinic", "restaurant", "school")
+SCENES = ("garage", "home", "clinic", "restaurant", "school", "greenhouse", "hotel")
 
 
 @pytest.mark.parametrize("name", SCENES)

@@ -276,6 +276,19 @@ def test_the_marker_picks_the_object_not_the_centre(truth: FakeTruth) -> None:
     assert frame.instance[round(edge.target.v), round(edge.target.u)] == iid
 
 
+def test_a_marker_on_pixels_beyond_depth_range_marks_no_object(truth: FakeTruth) -> None:
+    """A few pixels of a far barrel seen through a gap, with no depth return: the marker
+    on them is on nothing the VLM can place, said plainly, never "on the object, not on
+    an object"."""
+    view = View(truth).background().paint("table_1", 2.0, u_frac=0.2)
+    view.instance[118:120, 158:160] = truth.instance_names.index("barrel_1")
+    view.depth[118:120, 158:160] = 0.0
+    reply = SimVLM(truth).inspect(view.frame(), (158.5, 118.5), "What is this?")
+    assert reply.marker_on != "object" and reply.target is None
+    assert "not on an object" in reply.answer and "on the object" not in reply.answer
+    assert "object, not an object" not in reply.text
+
+
 def test_nothing_in_view(truth: FakeTruth) -> None:
     vlm = SimVLM(truth)
     walls = vlm.inspect(View(truth).background().frame(), None, "")

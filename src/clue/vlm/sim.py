@@ -143,7 +143,9 @@ class SimVLM:
                 point = focus.anchor
             marker_on = "object" if focus is not None else "nothing"
         else:
-            marker_on, iid, point = self._under_marker(inst, marker)
+            # Pixels beyond the depth camera's range (a few of a far object seen through a
+            # gap) are no object under the marker: nothing there has a place to describe.
+            marker_on, iid, point = self._under_marker(np.where(depth > 0, inst, -1), marker)
             focus = next((s for s in every if s.iid == iid), None)
         target: SeenObject | None = None
         if focus is not None and point is not None:
