@@ -451,6 +451,25 @@ def test_lifts_an_occluder_then_looks_under_it() -> None:
     assert isinstance(a, Inspect) and a.object == "barrel_3"
 
 
+def test_on_its_last_action_it_answers_what_a_lifted_cover_hid() -> None:
+    """The budget ends right after the tarp came off: what lay under it, not yet looked
+    at, is the best guess there is (the tarp was lifted because the target may be under
+    it), better than giving up."""
+    p = RulePolicy()
+    shape = "a cylindrical shape about 1 m tall"
+    water = obj("barrel_1", (0.6, 9.3), status="inspected", read=((WATER, False),))
+    held = obj("barrel_2", (1.6, 9.3), status="held", label="green canvas tarp", covers=shape)
+    drop = region("drop_1", (1.6, 8.0), role="drop_spot")
+    p.lifting = "barrel_2"
+    placed = obj("barrel_2", (1.6, 8.0), status="placed", label="green canvas tarp")
+    under = obj("uncovered_1", (1.6, 9.3), role="seen", label="what barrel_2 covered",
+                reason="uncovered when barrel_2 was lifted")
+    after = ActionOutcome("place(barrel_2, drop_1)", "place", True, target="barrel_2")
+    run(p, observe(water, held, drop, at="near_barrel_2", holding="barrel_2", step=17))
+    last = observe(water, placed, drop, under, at="near_barrel_2", last=after, step=20)
+    assert answered(run(p, last)) == ["uncovered_1"]
+
+
 def test_the_oracle_lifts_only_what_its_instructions_say_to_lift() -> None:
     """Instructions that never say to lift anything mean the target is in plain view: the
     Oracle leaves a tarp in view alone; told to lift it, it does."""

@@ -125,6 +125,11 @@ def test_instructions_sharpen_the_reading() -> None:
     assert s.primary[0] == "backpack"
     assert s.occluders == ["jacket"]
     assert "JANSPORT" in s.qualifier
+    # A cover the steps describe is asked for by its look first, then by its noun.
+    t = read_instructions(read_task("Find my phone"), [
+        'Query the map for "phone".', "Go to the bed; a crumpled white bath towel lies on it.",
+        "Grasp the towel and place it on the floor."])
+    assert t.occluders == ["crumpled white bath towel", "towel"]
 
 
 def test_similarity_is_a_cosine() -> None:

@@ -609,3 +609,17 @@ def test_what_a_lifted_cover_hid_is_the_small_thing_reported_at_its_spot(sofa: S
             x, y = graph["uncovered_1"].xy  # moved onto the remote, where the VLM saw it
             assert math.hypot(x - 3.0, y - 2.0) < 0.06, (x, y)
             assert "where it lay, beside the marked sofa" in graph["uncovered_1"].evidence[-1].text
+    # A marker on the remote itself: the VLM says the marked thing is small, so it is what
+    # the blanket hid, however near the sofa's pixel lies to the spot.
+    graph = Graph()
+    b = GraphBuilder(graph, LanguageMap(SimEncoder(sofa.truth)))
+    graph.add_object("uncovered_1", (3.0, 2.0))
+    graph.set("uncovered_1", role="seen", status="unverified", label="what blanket_1 covered",
+              focus=(3.0, 2.0, 0.5), reason="uncovered when blanket_1 was lifted")
+    graph.add_evidence("uncovered_1", Evidence(
+        2, "robot", "was under blanket_1",
+        scene_text="a box shape about 2 cm tall and 18 cm across"))
+    on_it = vlm.inspect(frame, project(frame, (3.0, 2.0, 0.46)), "Where is the remote?")
+    assert on_it.target is not None and on_it.target.name == "remote control", on_it.text
+    b.apply_inspection("uncovered_1", frame, on_it, step=3)
+    assert graph["uncovered_1"].label == "remote control"

@@ -49,6 +49,19 @@ def test_a_category_its_look_does_not_carry_is_a_warning() -> None:
     assert bad[0].level == "warning" and "'tax return'" in bad[0].message
 
 
+def test_a_thin_thing_lying_on_a_table_is_flat() -> None:
+    def add(d: Any) -> None:
+        d["objects"].append({"name": "notepad_1", "category": "notepad", "on": "table_1",
+                             "shape": {"type": "box", "size": [0.2, 0.15, 0.02]},
+                             "pose": {"x": 2.5, "y": 0.6}, "appearance": "white paper notepad"})
+
+    found = check_scene(_scene(add))
+    assert _kinds(found, "flat") == [("notepad_1",)]
+    msg = next(f.message for f in found if f.kind == "flat")
+    assert "2 cm thin" in msg and "weak match" in msg and "never sees" not in msg
+    assert next(f.level for f in found if f.kind == "flat") == "note"
+
+
 def test_two_alike_objects_a_hand_apart_are_one_in_the_map() -> None:
     def move(d: Any) -> None:  # barrel_1 (r 0.3) next to barrel_2, 5 cm between them
         _obj(d, "tarp_1")["pose"] = {"x": 1.5, "y": 3.4}

@@ -316,10 +316,10 @@ class GraphBuilder:
         if not node.reason.startswith("uncovered when") or reply.target is None:
             return unchanged
         outline = next((e.scene_text for e in node.evidence if e.source == "robot"), "")
-        across = _ACROSS.search(outline)
-        if across is None or float(across.group(1)) * (0.01 if across.group(2) == "cm"
-                                                        else 1.0) >= _SMALL:
+        if (small := _across_m(outline)) is None or small >= _SMALL:
             return unchanged
+        if (marked := _across_m(reply.answer)) is not None and marked < _SMALL:
+            return unchanged  # the VLM says the marked thing is small itself: it is the one
         spot = np.asarray((node.focus or (node.xy[0], node.xy[1], 0.0))[:2])
         near = [(float(np.linalg.norm(xyz[:2] - spot)), i, xyz)
                 for i, o in enumerate(reply.others)
@@ -681,6 +681,12 @@ class GraphBuilder:
 _UNDER_SPOT = 0.3
 _SMALL = 0.3
 _ACROSS = re.compile(r"(\d+(?:\.\d+)?) (cm|m) across")
+
+
+def _across_m(text: str) -> float | None:
+    """The first "about N cm across" (or m) of ``text``, in metres."""
+    m = _ACROSS.search(text)
+    return None if m is None else float(m.group(1)) * (0.01 if m.group(2) == "cm" else 1.0)
 
 
 def back_project(frame: Frame, u: float, v: float, window: int = 2) -> NDArray[np.float64] | None:

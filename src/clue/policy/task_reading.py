@@ -738,6 +738,10 @@ def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
     queries = [m.group(1).strip().lower() for st in steps for m in _QUERY_STEP.finditer(st)]
     named = set(queries + reading.primary)
     occluders = [n for st in steps if (n := _moved(st, named))]
+    # A cover the steps describe ("a crumpled white bath towel lies on it") is asked for
+    # by that look first: the bare noun finds every folded towel in the linen room too.
+    occluders = [c for o in occluders for c in (*(d for d in _described(steps)
+                                                  if d != o and d.split()[-1] == o), o)]
     positive = [st for st in steps if _EVIDENCE.search(st) and not _NEGATIVE.search(st)
                 and not _QUERY_STEP.search(st)]
     negative = [st for st in steps if _NEGATIVE.search(st)]

@@ -18,6 +18,9 @@ out only from a benchmark run. These checks say so up front, object by object:
   blob of voxels there; only a look with the VLM tells them apart.
 * ``tiny``: smaller than a map voxel in every direction, so its voxels are shared with
   what it stands on or against.
+* ``flat``: a thing a few centimetres thin lying on a surface above the floor (a phone,
+  a notepad, a seed packet): its voxels are mostly what it lies on, from the side it is
+  a sliver, and on a surface above the camera it is not seen at all.
 * ``unreachable``: no place the robot can stand, reachable from its start, lies within
   ``view_m`` of it; ``out-of-reach``: it is graspable, but no such place lies within the
   arm's reach of it.
@@ -44,7 +47,7 @@ from clue.world.sim import SimWorld
 if TYPE_CHECKING:
     from clue.mapping.query import QueryConfig
 
-Kind = Literal["unrecognisable", "barely", "look-alike", "one-in-the-map", "tiny",
+Kind = Literal["unrecognisable", "barely", "look-alike", "one-in-the-map", "tiny", "flat",
                "unreachable", "out-of-reach"]
 
 #: Kinds that make a task on the object fail whatever the policy does.
@@ -77,6 +80,7 @@ class CheckConfig:
     view_m: float = GroundingConfig.max_view_distance
     arm_reach: float = RobotConfig.arm_reach
     robot_radius: float = ROBOT_RADIUS
+    flat_m: float = 0.03  # at most this thin, on a surface: ``flat``
 
 
 def category_confidence(scene: Scene, categories: list[str] | None = None,
@@ -157,6 +161,8 @@ def _geometry(scene: Scene, world: SimWorld, cfg: CheckConfig) -> list[Finding]:
     objs = scene.objects
     emb = embed_sentences([o.appearance for o in objs])
     boxes = [world.box(o.name) for o in objs]
+    cam_h = world.camera_config.mount_height
+    hidden = {o.covers for o in objs if o.covers}  # found by lifting, not by the map
     out: list[Finding] = []
     for i, o in enumerate(objs):
         fp, z0, z1 = boxes[i]
@@ -165,6 +171,13 @@ def _geometry(scene: Scene, world: SimWorld, cfg: CheckConfig) -> list[Finding]:
             out.append(Finding("tiny", (o.name,),
                                f"smaller than a voxel ({cfg.voxel_size:.2f} m) every way: it "
                                "shares voxels with what is around it"))
+        elif z1 - z0 <= cfg.flat_m and z0 > cfg.voxel_size and o.name not in hidden:
+            above = z0 >= cam_h - 0.05
+            out.append(Finding("flat", (o.name,), (
+                f"{100 * (z1 - z0):.0f} cm thin, lying {z0:.2f} m up: its voxels are mostly "
+                "what it lies on" + (f", and a camera {cam_h:.1f} m up never sees its top"
+                                     if above else "")
+                + ": the map may list it only as a weak match, or miss it")))
     covered = {o.covers for o in objs if o.covers}
     gap_max = 2 * cfg.voxel_size
     for i in range(len(objs)):
