@@ -147,6 +147,28 @@ def test_budget_exhaustion_ends_the_episode_unanswered() -> None:
     assert "try a broader" not in r.steps[-1].result
 
 
+def test_a_query_pushed_out_of_the_re_asked_few_is_named_once() -> None:
+    """Four queries that found nothing: after a drive the runner asks the latest three
+    again, and says once that the first is no longer asked, so a policy whose main query
+    was pushed out by three others knows to ask it itself."""
+    ep, world = _episode(_Querier(), look_around_first=False)
+    with world:
+        ex, g = ep.executor, ep.graph
+        g.add_region("start", (1.0, 2.0))
+        g.add_region("spot", (2.6, 2.0))
+        g.add_region("back", (1.2, 2.0))
+        g.set_robot((1.0, 2.0), "start")
+        for concept in ("unicorn", "dragon", "griffin", "phoenix"):
+            assert not ex.execute(Query(name="query", concept=concept)).ok
+        out = ex.execute(Goto(name="goto", region="spot"))
+        assert [c for c, _ in out.rechecked] == ["phoenix", "griffin", "dragon"]
+        assert out.not_rechecked == ("unicorn",)
+        assert 'no longer asked again (only the latest queries are): query("unicorn")' \
+            in out.render()
+        again = ex.execute(Goto(name="goto", region="back"))
+        assert again.ok and again.not_rechecked == ()
+
+
 def test_queries_are_asked_again_when_the_camera_has_seen_more() -> None:
     """A query that found nothing is asked again by the runner after a drive that let
     the camera see more; one whose find is still unchecked is not."""
@@ -168,7 +190,7 @@ def test_queries_are_asked_again_when_the_camera_has_seen_more() -> None:
         assert barrels and all(g[n].role == "candidate" for n in barrels)
         text = out.render()
         assert "asked the map again with the new view" in text
-        assert 'query("unicorn") -> nothing yet' in text and barrels[0] in text
+        assert 'query("unicorn") -> nothing new' in text and barrels[0] in text
         # an explicit repeat hears that the runner asked it with this very view
         repeat = ex.execute(Query(name="query", concept="unicorn"))
         assert "the camera has seen nothing new since" in repeat.summary, repeat.summary

@@ -75,6 +75,8 @@ class Executor:
         # policy then need not spend an action on a re-query after each frontier.
         self._watch: list[str] = []
         self.asked: list[str] = []  # every concept the policy queried, in order, once
+        self._not_rechecked: tuple[str, ...] = ()  # qualifying, but past the latest few
+        self._told_dropped: set[str] = set()  # ... said once each
 
     # ------------------------------------------------------------------ helpers
 
@@ -253,19 +255,27 @@ class Executor:
         frames since ``frames_before`` (a query whose find is still to be checked, or
         was taken, has done its work): (concept, new candidates) each, newest first.
         What they find becomes object nodes as an explicit query's would; weak matches
-        do not (a policy asks for those itself when nothing better is left)."""
+        do not (a policy asks for those itself when nothing better is left). Older
+        queries that would qualify are not asked; ``_not_rechecked`` names each once, so
+        that the policy knows to ask it itself ("secateurs" pushed out by three others)."""
+        self._not_rechecked = ()
         if self.lmap.frames == frames_before:
             return ()
         lam = self.grounding.min_confidence  # a find: a node above lambda for the concept
         out: list[tuple[str, tuple[str, ...]]] = []
-        for concept in reversed(self._watch):
-            if len(out) == RECHECK:
-                break
+        left: list[str] = []
+        newest = list(reversed(self._watch))
+        for concept in [*newest, *(c for c in reversed(self.asked) if c not in newest)]:
             if any(not self._out(n.name) for n in self.graph.objects()
                    if n.concepts.get(concept, 0.0) > lam or _names(n.label, concept)
                    or any(e.source == "vlm" and e.read_text and _names(e.scene_text, concept)
                           for e in n.evidence)):
                 continue  # a node answers it: its name, or the text read on it, says so
+            if len(out) == RECHECK or concept not in newest:
+                # one that would qualify, beyond the latest few: the policy hears so once
+                if concept not in self._told_dropped:
+                    left.append(concept)
+                continue
             g = self._ground(concept)
             found: list[str] = []
             if g.candidates:
@@ -281,6 +291,8 @@ class Executor:
             # asked with this view already: an explicit repeat hears that nothing is new
             self._empty = (self.lmap.frames, empty)
         self._rechecked_empty = empty
+        self._not_rechecked = tuple(reversed(left))
+        self._told_dropped.update(left)
         return tuple(out)
 
     def _out(self, name: str) -> bool:
@@ -300,7 +312,8 @@ class Executor:
             what = self.builder.replan_viewpoint(a.region, out.reason, self.robot_xy())
             self.builder.update_frontiers(self.robot_xy())
             return ActionOutcome(str(a), "goto", False, summary=f"{summary}; {what}",
-                                 target=a.region, rechecked=self._recheck(frames))
+                                 target=a.region, rechecked=self._recheck(frames),
+                             not_rechecked=self._not_rechecked)
         if node.role == "frontier":
             # A frontier is there to see what lies beyond: look all the way round.
             self.absorb(self.robot.look_around())
@@ -310,7 +323,8 @@ class Executor:
         self.builder.update_frontiers(self.robot_xy())
         self.builder.plan_missing_viewpoints(self.robot_xy())
         return ActionOutcome(str(a), "goto", True, summary=summary, target=a.region,
-                             rechecked=self._recheck(frames))
+                             rechecked=self._recheck(frames),
+                             not_rechecked=self._not_rechecked)
 
     def _inspect(self, a: Inspect) -> ActionOutcome:
         focus = self._focus(a.object)
@@ -340,11 +354,12 @@ class Executor:
             summary += (f"; new evidence on {a.object}" if last.scene_text else
                         f"; {a.object} reads as before (nothing new)")
             concepts = list(self.graph[a.object].concepts)
-            if concepts and not any(_names(target.name, c) for c in concepts) \
+            said = f"{target.name} {target.description}"  # "tomato plant: ... in a black pot"
+            if concepts and not any(_names(said, c) for c in concepts) \
                     and not self._in_sight(a.object):
                 # From another spot the marker may land on what stands in front of it.
                 summary += (f"; the robot looked from elsewhere than {a.object}'s viewpoint, "
-                            f"and the VLM names no {' or '.join(concepts[:2])}: what the "
+                            f"and the VLM says no {' or '.join(concepts[:2])}: what the "
                             f"marker landed on may stand in front of or behind {a.object}")
         elif reply.marker_on != "object" and marker is not None and not self._in_sight(a.object):
             # A wall hit from a place chosen only to get nearer says nothing of the object.
@@ -388,7 +403,8 @@ class Executor:
             summary += f"; what it covered is uncovered now: {uncovered}"
         return ActionOutcome(str(a), "grasp", out.success, summary=summary, target=a.object,
                              found=(uncovered,) if uncovered else (),
-                             rechecked=self._recheck(frames))
+                             rechecked=self._recheck(frames),
+                             not_rechecked=self._not_rechecked)
 
     def _place(self, a: Place) -> ActionOutcome:
         target = self.graph[a.target]
@@ -413,7 +429,8 @@ class Executor:
             self._add_drop_spot(np.asarray(target.xy))
         self.update_robot()
         return ActionOutcome(str(a), "place", out.success, summary=out.summary(),
-                             target=a.target, rechecked=self._recheck(frames))
+                             target=a.target, rechecked=self._recheck(frames),
+                             not_rechecked=self._not_rechecked)
 
     # ------------------------------------------------------------------ free space
 

@@ -618,7 +618,9 @@ class GraphBuilder:
         grid = self.lmap.grid()
         free = float((grid.data == FREE).sum()) * grid.resolution ** 2
         looked = len(self.visited_spots) + 1  # the look-around at the start counts
-        return (f"{free:.0f} m² of free floor seen, {len(self.frontiers)} frontier(s) open, "
+        # the frontier the robot stands at is kept as a node, but is explored
+        open_ = [f for f in self.frontiers if f != self.graph.robot.region]
+        return (f"{free:.0f} m² of free floor seen, {len(open_)} frontier(s) open, "
                 f"looked all around at {looked} place(s)")
 
     def tour(self, robot_xy: NDArray[np.float64]) -> tuple[TourLeg, ...]:

@@ -235,7 +235,10 @@ class NodeView:
                        "read there from close by counts as a look at it)")
             parts.append(f"{st} ({why})" if self.reason else st)
         if self.concepts:
-            parts.append("map: " + ", ".join(f"{quote(c, 60)} {k:.2f}" for c, k in self.concepts))
+            # Rounded down: a match just under lambda (0.748) never reads as lambda itself
+            # (0.75) beside a candidate at 0.752.
+            parts.append("map: " + ", ".join(f"{quote(c, 60)} {math.floor(k * 100) / 100:.2f}"
+                                             for c, k in self.concepts))
         if self.extent is not None and form != "brief":
             w, d, h = self.extent
             size = f"{w:.1f}×{d:.1f}×{h:.1f} m"
@@ -311,6 +314,8 @@ class ActionOutcome:
     # more (those with no open find), each with the candidates it found now (none: still
     # nothing)
     rechecked: tuple[tuple[str, tuple[str, ...]], ...] = ()
+    # ... and older ones that would qualify but are no longer asked (only the latest few are)
+    not_rechecked: tuple[str, ...] = ()
 
     def render(self, evidence: tuple[Evidence, ...] = ()) -> str:
         """The outcome, said once. ``evidence`` is the target's rendered evidence: a VLM
@@ -337,9 +342,14 @@ class ActionOutcome:
             lines.append("  weak matches (below the threshold, or far below the best): "
                          + ", ".join(self.weak))
         if self.rechecked:
-            said = [f"query({quote(c, 80)}) -> " + (", ".join(found) if found else "nothing yet")
+            # "new": what it matches that is ruled out, or already a node, is not listed
+            said = [f"query({quote(c, 80)}) -> " + (", ".join(found) if found else "nothing new")
                     for c, found in self.rechecked]
             lines.append("  asked the map again with the new view: " + "; ".join(said))
+        if self.not_rechecked:
+            lines.append("  no longer asked again (only the latest queries are): " + ", ".join(
+                f"query({quote(c, 80)})" for c in self.not_rechecked)
+                + "; ask it yourself when it matters")
         return "\n".join(lines)
 
 

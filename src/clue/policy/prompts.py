@@ -96,8 +96,9 @@ kept when the object is grasped or placed.
 - Regions: points in free space the robot can drive to: "the person" (where the \
 person who gave the task waits, at the robot's start), frontiers (edges of the \
 explored space, with how much boundary is unexplored and what the map shows that \
-way), drop spots (free floor within reach to put something down). Viewpoints are \
-listed with their objects.
+way), drop spots (free floor within reach to put something down, listed while the \
+robot holds something). Viewpoints are not listed here: each object's line names its \
+viewpoint ("view from near_x"), a region goto accepts.
 - The last action and its outcome: success, failure and why, or the rejection; for a \
 query, the candidates and weak matches; for an inspect, what the marker landed on, \
 whose evidence is new (the VLM's answer is in it; shown apart only where it adds \
@@ -155,7 +156,8 @@ things, and it contains only what the camera has seen so far. After a goto, gras
 place the runner asks the map again for your latest three queries that found nothing \
 (no object matched them on the map or was named so by the VLM), or only what you have \
 since ruled out, and the result lists what they match now: you need not repeat those \
-queries yourself.
+queries yourself. An older one that would qualify is named once, when it is no longer \
+asked again.
 - {{"name": "answer", "text": A, "objects": [...]}}: end the episode with answer A to the \
 person, listing in "objects" the graph node(s) the answer refers to (the object found, \
 the object delivered, the place meant). If nothing satisfies the task after a real \
