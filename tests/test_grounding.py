@@ -465,6 +465,31 @@ def test_a_sighting_reading_word_for_word_what_a_node_read_is_that_node() -> Non
     assert other.new and other.node != "ladder_1"
 
 
+def test_a_big_thing_seen_far_from_its_focus_but_inside_its_outline_is_that_node() -> None:
+    """A bed's map node has its focus at the head; the VLM, looking at something else,
+    reports a bed whose image point lands at the foot, 1.4 m from that focus but inside
+    the node's outline: the same bed, not a second one."""
+    from clue.grounding.to_graph import _ObjectMemo
+
+    lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    graph.add_object("bed_1", (3.0, 3.4))
+    graph.set("bed_1", role="candidate", status="unverified", label="bed",
+              focus=(3.0, 3.4, 0.6), extent=(1.6, 2.0, 0.6))
+    b.memo["bed_1"] = _ObjectMemo(center=(3.0, 2.6))
+    graph.add_object("lamp_1", (3.0, 1.0))
+    graph.set("lamp_1", role="candidate", status="unverified", label="lamp",
+              focus=(3.0, 1.0, 1.0))
+    f = _east_frame(2.0)  # at (1, 2, 1) facing +x: the image centre at 2 m is (3, 2)
+    k = f.intrinsics
+    reply = Inspection("object", SeenObject("lamp", "a brass lamp", k.cx + 16, k.cy), "a lamp",
+                       [SeenObject("bed", "a double bed with white sheets", k.cx, k.cy)], "text")
+    (seen,) = b.apply_inspection("lamp_1", f, reply, step=2)
+    assert seen.node == "bed_1" and not seen.new
+    assert len(graph.objects()) == 2
+
+
 def test_the_grounding_bench_tells_a_word_that_misses_the_look_from_a_miss(
         tmp_path: Path) -> None:
     """On a small room: everything seen closely is found by its category, except an

@@ -131,7 +131,10 @@ class GraphBuilder:
             taken.add(name)
             node = self.graph[name]
             concepts = dict(node.concepts)
-            concepts[g.concept] = round(max(cand.confidence, concepts.get(g.concept, 0.0)), 2)
+            # Rounded down: a match just under lambda (0.748) never reads as lambda itself
+            # (0.75) beside a candidate at 0.752.
+            best = max(cand.confidence, concepts.get(g.concept, 0.0))
+            concepts[g.concept] = math.floor(best * 100 + 1e-6) / 100
             role = node.role
             if not cand.weak and role in ("weak_candidate", "seen"):
                 role = "candidate"
@@ -370,6 +373,14 @@ class GraphBuilder:
                 f = node.focus or (node.xy[0], node.xy[1], xyz[2])
                 d = float(np.hypot(f[0] - xyz[0], f[1] - xyz[1]))
                 same = _same_kind(s.name, node)
+                memo = self.memo.get(node.name)
+                if same and node.extent and memo is not None and memo.center is not None:
+                    # Inside the node's own outline is the node, however far from its
+                    # focus (the foot of a bed whose focus is at its head).
+                    off = np.maximum(np.abs(np.subtract(xyz[:2], memo.center))
+                                     - np.asarray(node.extent[:2]) / 2, 0.0)
+                    if float(np.hypot(*off)) < _IN_OUTLINE:
+                        d = min(d, float(np.hypot(*off)))
                 read = bool(s.text) and any(s.text in e.scene_text for e in node.evidence)
                 reach = 0.45 if not node.extent else max(0.45, 0.5 * max(node.extent[:2]))
                 if same and read:
@@ -681,6 +692,7 @@ class GraphBuilder:
 # How far from where a cover lay (its voxels' middle) the thing it hid may be reported,
 # and under what size (across) it is small enough for a marker to miss.
 _UNDER_SPOT = 0.3
+_IN_OUTLINE = 0.15  # m: a seen point this near a node's map outline lies on it
 _SMALL = 0.3
 _ACROSS = re.compile(r"(\d+(?:\.\d+)?) (cm|m) across")
 

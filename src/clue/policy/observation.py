@@ -235,10 +235,7 @@ class NodeView:
                        "read there from close by counts as a look at it)")
             parts.append(f"{st} ({why})" if self.reason else st)
         if self.concepts:
-            # Rounded down: a match just under lambda (0.748) never reads as lambda itself
-            # (0.75) beside a candidate at 0.752.
-            parts.append("map: " + ", ".join(f"{quote(c, 60)} {math.floor(k * 100) / 100:.2f}"
-                                             for c, k in self.concepts))
+            parts.append("map: " + ", ".join(f"{quote(c, 60)} {k:.2f}" for c, k in self.concepts))
         if self.extent is not None and form != "brief":
             w, d, h = self.extent
             size = f"{w:.1f}×{d:.1f}×{h:.1f} m"
