@@ -339,6 +339,10 @@ def test_a_delivery_to_the_person_is_graded_a_success(truth: FakeTruth) -> None:
     assert g.success and "handed over" in g.reason
     assert not grade(task, truth, True, [], person_xy=(4.0, 3.5)).success  # not by them
     assert not grade(task, truth, False, [], person_xy=person).success  # no answer
+    # The wrong thing handed over: the reason says what the person got.
+    wrong = tiny_task({"kind": "held", "objects": ["tarp_1"]})
+    g = grade(wrong, truth, True, [], person_xy=person)
+    assert not g.success and "holds nothing and handed over mug_1" in g.reason, g.reason
 
 
 def test_grade_placed(truth: FakeTruth) -> None:

@@ -308,7 +308,14 @@ def grade(task: Task, truth: GroundTruth, answered: bool,
                     return Grade(True, f"{name} was handed over: it rests {d:.2f} m from the "
                                        "person", resolved)
         what = "nothing" if in_hand is None else in_hand
-        return Grade(False, f"the robot holds {what}, not {_one_of(s.objects)}", resolved)
+        given = ""
+        if person_xy is not None:  # what it did hand over, if anything: the wrong thing
+            names = truth.instance_names[2:2 + truth.n_objects]
+            near = [n for n in names if not truth.state(n).held and _moved(truth, n)
+                    and float(np.hypot(*(np.asarray(truth.state(n).position[:2])
+                                         - np.asarray(person_xy[:2])))) <= s.radius]
+            given = f" and handed over {', '.join(near)}" if near else ""
+        return Grade(False, f"the robot holds {what}{given}, not {_one_of(s.objects)}", resolved)
     # placed
     best: tuple[float, str] | None = None
     for name in s.objects:

@@ -226,7 +226,7 @@ class Executor:
                 when = " (the runner asked again after the last drive)" \
                     if after_drive else ""
                 summary = (f"query({c}) found nothing either ({seen}); the camera has seen "
-                           f"nothing new since {tried} found nothing{when}, and the map "
+                           f"nothing new since {tried} found nothing new{when}, and the map "
                            "matches any words to what it has seen: explore a frontier (the "
                            "runner asks this query again there)")
             elif best is None:
@@ -355,7 +355,7 @@ class Executor:
                         f"; {a.object} reads as before (nothing new)")
             concepts = list(self.graph[a.object].concepts)
             said = f"{target.name} {target.description}"  # "tomato plant: ... in a black pot"
-            if concepts and not any(_names(said, c) for c in concepts) \
+            if concepts and not any(_mentions(said, c) for c in concepts) \
                     and not self._in_sight(a.object):
                 # From another spot the marker may land on what stands in front of it.
                 summary += (f"; the robot looked from elsewhere than {a.object}'s viewpoint, "
@@ -510,6 +510,14 @@ def _names(label: str, concept: str) -> bool:
     reads: SAFFRON THREADS" for "saffron"): a find of it, as a map match is."""
     words = set(re.findall(r"[a-z0-9]+", label.lower()))
     return bool(label) and set(re.findall(r"[a-z0-9]+", concept.lower())) <= words
+
+
+def _mentions(text: str, concept: str) -> bool:
+    """Whether ``text`` (what the VLM said the marked thing is) mentions the concept: a
+    word of it longer than three letters ("fridge" of "mini fridge" in "a small black
+    minibar fridge"), so a reply about the thing is never said to name none of it."""
+    words = set(re.findall(r"[a-z0-9]+", text.lower()))
+    return any(w in words for w in re.findall(r"[a-z0-9]+", concept.lower()) if len(w) > 3)
 
 
 def _new_text(answer: str, evidence: str) -> bool:
