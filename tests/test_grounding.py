@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -404,6 +405,19 @@ def test_two_things_reported_side_by_side_are_two_nodes() -> None:
     assert len({s.node for s in seen}) == 2 and len(graph.objects()) == 3
 
 
+def _candidates(*nodes: tuple[str, tuple[float, float], dict[str, Any]]
+                ) -> tuple[Graph, GraphBuilder]:
+    """A graph of candidate nodes (name, xy, fields; unverified unless a field says
+    otherwise) and its builder over a small map."""
+    lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
+    graph = Graph()
+    b = GraphBuilder(graph, lmap)
+    for name, xy, fields in nodes:
+        graph.add_object(name, xy)
+        graph.set(name, **{"role": "candidate", "status": "unverified", **fields})
+    return graph, b
+
+
 def test_a_large_thing_seen_among_small_ones_does_not_take_their_node() -> None:
     """One reply: a shelving unit whose image point lands 0.1 m from a paint can's node,
     and that paint can, reading what the node was read to say. The can is that node;
@@ -439,15 +453,10 @@ def test_a_sighting_reading_word_for_word_what_a_node_read_is_that_node() -> Non
     something else there is a second ladder."""
     from clue.policy.observation import Evidence
 
-    lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
-    graph.add_object("ladder_1", (3.0, 1.8))
-    graph.set("ladder_1", role="candidate", status="inspected", label="ladder",
-              focus=(3.0, 1.8, 1.0), extent=(0.2, 0.2, 0.4))
-    graph.add_object("shelf_1", (3.0, 3.0))
-    graph.set("shelf_1", role="candidate", status="unverified", label="shelf",
-              focus=(3.0, 3.0, 1.0))
+    graph, b = _candidates(
+        ("ladder_1", (3.0, 1.8), {"status": "inspected", "label": "ladder",
+                                  "focus": (3.0, 1.8, 1.0), "extent": (0.2, 0.2, 0.4)}),
+        ("shelf_1", (3.0, 3.0), {"label": "shelf", "focus": (3.0, 3.0, 1.0)}))
     sticker = 'sticker reads "MAX LOAD 150 kg"'
     graph.add_evidence("ladder_1", Evidence(1, "vlm", "inspected:",
                                             scene_text=f"a step ladder; up close: {sticker}"))
@@ -471,16 +480,11 @@ def test_a_big_thing_seen_far_from_its_focus_but_inside_its_outline_is_that_node
     the node's outline: the same bed, not a second one."""
     from clue.grounding.to_graph import _ObjectMemo
 
-    lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
-    graph.add_object("bed_1", (3.0, 3.4))
-    graph.set("bed_1", role="candidate", status="unverified", label="bed",
-              focus=(3.0, 3.4, 0.6), extent=(1.6, 2.0, 0.6))
+    graph, b = _candidates(
+        ("bed_1", (3.0, 3.4), {"label": "bed", "focus": (3.0, 3.4, 0.6),
+                               "extent": (1.6, 2.0, 0.6)}),
+        ("lamp_1", (3.0, 1.0), {"label": "lamp", "focus": (3.0, 1.0, 1.0)}))
     b.memo["bed_1"] = _ObjectMemo(center=(3.0, 2.6))
-    graph.add_object("lamp_1", (3.0, 1.0))
-    graph.set("lamp_1", role="candidate", status="unverified", label="lamp",
-              focus=(3.0, 1.0, 1.0))
     f = _east_frame(2.0)  # at (1, 2, 1) facing +x: the image centre at 2 m is (3, 2)
     k = f.intrinsics
     reply = Inspection("object", SeenObject("lamp", "a brass lamp", k.cx + 16, k.cy), "a lamp",
