@@ -253,7 +253,9 @@ def test_instructions_name_what_to_lift_and_query_it() -> None:
         "A grey blanket lies over something by the sofa. Go to it, grasp the blanket and "
         "place it on the floor.",
         "Answer with the suitcase that was under it."])
-    assert r.primary == ["suitcase"] and r.occluders == ["blanket"] and r.lift_named
+    # the cover by the look the step gives it first, then by its noun
+    assert r.primary == ["suitcase"] and r.occluders == ["grey blanket", "blanket"]
+    assert r.lift_named
     r = read_instructions(read_task("Find the red suitcase."), [
         'Query the map for "suitcase".',
         "The sheet beside the sofa covers it; grasp it and place it out of the way."])
