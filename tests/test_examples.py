@@ -13,7 +13,7 @@ from clue.world.scene import resolve_scene
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
-SCENES = ("garage", "home", "clinic", "restaurant", "school", "greenhouse", "hotel")
+SCENES = ("garage", "home", "clinic", "restaurant", "school", "greenhouse", "hotel", "shop")
 
 
 @pytest.mark.parametrize("name", SCENES)
