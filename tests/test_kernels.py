@@ -146,6 +146,19 @@ def test_mark_ray_cells_matches_the_samples() -> None:
     ref_high = np.zeros_like(high)
     ref_high[sl[up] * size + iy * shape[1] + ix] = True
     assert np.array_equal(free2, ref) and ref_high.any() and np.array_equal(high, ref_high)
+    # Slices from their own base (the floor band's top) overlap the free band: a sample
+    # low enough marks both.
+    free3, high3 = np.zeros_like(free), np.zeros(3 * size, bool)
+    mark_ray_cells(free3, cam, delta, n, t_end, 0.4, origin, res, shape, high=high3,
+                   slice_h=0.2, slice_base=0.1)
+    sl = np.floor((z - 0.1) / 0.2).astype(np.intp)
+    up = (z > 0.1) & (sl < 3)
+    xy = cam[None, :2] + t[up, None] * delta[ray[up], :2]
+    ix = ((xy[:, 0] - origin[0]) * (1 / res)).astype(np.intp)
+    iy = ((xy[:, 1] - origin[1]) * (1 / res)).astype(np.intp)
+    ref3 = np.zeros_like(high3)
+    ref3[sl[up] * size + iy * shape[1] + ix] = True
+    assert np.array_equal(free3, ref) and np.array_equal(high3, ref3)
     with pytest.raises(IndexError):
         mark_ray_cells(free, cam, delta * 100, n + 1, np.ones(60), 100.0, origin, res, shape)
 

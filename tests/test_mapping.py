@@ -224,6 +224,22 @@ def test_the_floor_seen_under_a_long_bench_does_not_make_it_a_place_to_stand() -
     around = [(x, 1.6) for x in np.arange(2.0, 6.0, 0.2)] + [(x, 4.4) for x in
                                                              np.arange(2.0, 6.0, 0.2)]
     assert all(g.value_at(p) == FREE for p in around)
+    # A drip stand's 6 cm wheeled base: floor to a map that takes anything under 0.1 m
+    # for floor, an obstacle to one told the floor ends at 5 cm, however many rays pass
+    # over it (they cross its cells higher up, in other slices).
+    data["objects"] = [{"name": "stand_1", "category": "iv stand",
+                        "pose": {"x": 4.0, "y": 3.0},
+                        "shape": {"type": "cylinder", "radius": 0.3, "height": 0.06},
+                        "appearance": "wheeled base of a drip stand"}]
+    seen = {}
+    for floor_max in (0.1, 0.05):
+        low = OccupancyMap(resolution=0.1, stride=2, floor_max=floor_max)
+        with SimWorld(parse_scene(data)) as world:
+            for x, y in ((1.5, 1.5), (6.5, 1.5), (6.5, 4.5), (1.5, 4.5), (4.0, 1.2)):
+                low.integrate(world.render(Pose2D(x, y, math.atan2(3.0 - y, 4.0 - x))))
+        cells = [(x, y) for x in np.arange(3.85, 4.2, 0.1) for y in np.arange(2.85, 3.2, 0.1)]
+        seen[floor_max] = float(np.mean([low.grid().value_at(p) == OCCUPIED for p in cells]))
+    assert seen[0.1] < 0.2 and seen[0.05] > 0.8, seen
 
 
 # --------------------------------------------------------------------------- query

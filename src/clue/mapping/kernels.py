@@ -247,24 +247,25 @@ def fuse_rows(features: NDArray[np.float16], rows: NDArray[np.intp], old_w: NDAr
 
 
 @njit(nogil=True, cache=True)
-def _mark_ray_cells(free: Any, high: Any, n_slices: int, slice_h: float, cam: Any,
-                    delta: Any, n: Any, t_end: Any, z_max: float, origin: Any, inv: float,
-                    nx: int, ny: int) -> None:
+def _mark_ray_cells(free: Any, high: Any, n_slices: int, slice_h: float, base: float,
+                    cam: Any, delta: Any, n: Any, t_end: Any, z_max: float, origin: Any,
+                    inv: float, nx: int, ny: int) -> None:
     size = nx * ny
     for i in range(len(n)):
         steps = max(n[i], 1)
         for k in range(n[i]):
             t = (k / steps) * t_end[i]
             z = cam[2] + t * delta[i, 2]
-            s = -1 if z <= z_max else int((z - z_max) / slice_h)
-            if s < n_slices:
+            low = z <= z_max
+            s = int((z - base) / slice_h) if z > base else n_slices
+            if low or s < n_slices:
                 ix = int((cam[0] + t * delta[i, 0] - origin[0]) * inv)
                 iy = int((cam[1] + t * delta[i, 1] - origin[1]) * inv)
                 if not (0 <= ix < nx and 0 <= iy < ny):
                     raise IndexError("a ray sample lies outside the grid")
-                if s < 0:
+                if low:
                     free[iy * nx + ix] = True
-                else:
+                if s < n_slices:
                     high[s * size + iy * nx + ix] = True
 
 
@@ -272,18 +273,20 @@ def mark_ray_cells(free: NDArray[np.bool_], cam: NDArray[np.float64],
                    delta: NDArray[np.float64], n: NDArray[np.intp], t_end: NDArray[np.float64],
                    z_max: float, origin: NDArray[np.float64], resolution: float,
                    shape: tuple[int, int], high: NDArray[np.bool_] | None = None,
-                   slice_h: float = 0.1) -> None:
+                   slice_h: float = 0.1, slice_base: float | None = None) -> None:
     """Mark in ``free`` (a flat ``shape`` grid of cells ``resolution`` wide from
     ``origin``) the cell of each of ray ``i``'s samples ``cam + t * delta[i]``,
     ``t = k / n[i] * t_end[i]`` for ``k < n[i]``, that lie at most ``z_max`` high. With
-    ``high`` (``K`` such grids, flat, one after the other), a sample above ``z_max``
-    marks its cell in slice ``(z - z_max) // slice_h`` of it, if there is one."""
+    ``high`` (``K`` such grids, flat, one after the other), a sample above
+    ``slice_base`` (default ``z_max``) marks its cell in slice
+    ``(z - slice_base) // slice_h`` of it, if there is one."""
     size = shape[0] * shape[1]
     if free.shape != (size,) or delta.shape != (len(n), 3) or len(t_end) != len(n) or (
             high is not None and (high.ndim != 1 or len(high) % size)):
         raise ValueError("free must be the flat grid, high K of them, delta (n, 3), t_end (n,)")
     _mark_ray_cells(free, np.zeros(0, bool) if high is None else high,
                     0 if high is None else len(high) // size, float(slice_h),
+                    float(z_max if slice_base is None else slice_base),
                     np.asarray(cam, np.float64), np.ascontiguousarray(delta, np.float64),
                     np.asarray(n, np.intp), np.asarray(t_end, np.float64), float(z_max),
                     np.asarray(origin, np.float64), 1.0 / resolution, shape[1], shape[0])

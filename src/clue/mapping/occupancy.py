@@ -1,20 +1,22 @@
 """The 2D traversability grid the robot builds from its own depth rays.
 
-Per frame, every sampled ray votes: the cell of an endpoint between ``floor_max`` and
-``robot_height`` is an obstacle; the cells the ray crosses within ``free_band`` of the
-floor (and the endpoint cell of a floor hit) are free. A ray higher up says nothing about
-the column below it: one passing over a bin to the wall behind must not clear the bin's
-far side, or a viewpoint could be planned behind it. An obstacle vote beats a free vote within
-a frame; across frames a cell is occupied while its obstacle votes are at least
-``occupied_ratio`` of its free votes, so an object that moves away is cleared after a
-few looks. The robot's own footprint is free wherever a frame was taken: it stood
-there, although its camera never sees the floor beneath it.
+Per frame, every sampled ray votes. The cell of an endpoint between ``floor_max`` and
+``robot_height`` gets an obstacle vote in its slice of height (one cell high); every
+cell a ray crosses gets a free vote in the slice it crosses it in. Across frames a cell
+is occupied while, in some slice, its obstacle votes are at least ``occupied_ratio`` of
+that slice's free votes, so an object that moves away is cleared after a few looks by
+the rays that now pass where it was, and only by those: the floor seen under a bench
+says nothing about the bench top at 0.8 m over it, and the rays beneath a 4 m bench,
+however many, do not make it a place to stand. An obstacle vote beats a free vote of
+its slice within a frame.
 
-Above the free band, up to robot height, the votes are kept per slice of height (one
-cell high), and a slice's obstacles are weighed only against rays that crossed the
-cell in that slice: the floor seen under a bench says nothing about the bench top at
-0.8 m over it, so the rays beneath a 4 m bench, however many, do not make it a place
-to stand, while a box carried away is cleared by the rays that now pass where it was.
+A cell is free (rather than unknown) where a ray crossed it within ``free_band`` of
+the floor, or ended on the floor in it, and nothing holds it. A ray higher up says
+nothing about the column below it: one passing over a bin to the wall behind must not
+clear the bin's far side, or a viewpoint could be planned behind it. The robot's own
+footprint is free wherever a frame was taken: it stood there, although its camera never
+sees the floor beneath it. Anything no higher than ``floor_max`` is floor: 0.1 m by
+default hides a drip stand's 6 cm base or a pallet truck's forks, which 0.05 shows.
 """
 
 from __future__ import annotations
@@ -45,8 +47,10 @@ class OccupancyMap:
         # Above the free band, per slice of height: rays that crossed a cell there, and
         # obstacles there (slices, rows, columns).
         self.slice_h = resolution
-        self.n_slices = max(int(np.ceil((robot_height - floor_max - free_band) / resolution
-                                        - 1e-9)), 0)
+        self.n_slices = max(int(np.ceil((robot_height - floor_max) / resolution - 1e-9)), 1)
+        # A map saved before the slices reached down to the floor band: its low band's
+        # obstacles are weighed against the free band's rays, as they were then.
+        self.legacy_low = False
         self.high_free_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
         self.high_occ_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
 
@@ -69,16 +73,13 @@ class OccupancyMap:
         high_occ = np.zeros_like(high_free)
         self._mark_ray_free(free, high_free, cam, pts, obstacle)
         free[self._flat(np.vstack([pts[floor, :2], self._footprint(cam[:2])]))] = True
-        z_low = self.floor_max + self.free_band
-        high = obstacle & (z > z_low)
-        occ[self._flat(pts[obstacle & ~high, :2])] = True
-        s = np.minimum(((z[high] - z_low) / self.slice_h).astype(np.intp), self.n_slices - 1)
-        high_occ[s * size + self._flat(pts[high, :2])] = True
+        occ[self._flat(pts[obstacle, :2])] = True
+        s = np.minimum(((z[obstacle] - self.floor_max) / self.slice_h).astype(np.intp),
+                       self.n_slices - 1)
+        high_occ[s * size + self._flat(pts[obstacle, :2])] = True
         # An obstacle seen in this frame outweighs rays grazing its cell: any obstacle in
         # the column the free band's rays, one in its own slice the rays there.
-        seen = occ.copy()
-        seen[self._flat(pts[high, :2])] = True
-        free &= ~seen
+        free &= ~occ
         high_free &= ~high_occ
         self.free_votes += free.reshape(shape)
         self.occ_votes += occ.reshape(shape)
@@ -109,7 +110,7 @@ class OccupancyMap:
         # The samples are many (~40 per ray): marked where they are made, not gathered.
         mark_ray_cells(free, cam, delta, n, t_end, self.floor_max + self.free_band,
                        self.origin, self.resolution, self.free_votes.shape, high=high,
-                       slice_h=self.slice_h)
+                       slice_h=self.slice_h, slice_base=self.floor_max)
 
     def _footprint(self, xy: NDArray[np.float64]) -> NDArray[np.float64]:
         r = self.robot_radius
@@ -149,9 +150,11 @@ class OccupancyMap:
         """The current estimate as a :class:`Grid2D` (FREE / OCCUPIED / UNKNOWN)."""
         data = np.full(self.free_votes.shape, UNKNOWN, np.int8)
         data[self.free_votes > 0] = FREE
-        occ = (self.occ_votes > 0) & (self.occ_votes >= self.occupied_ratio * self.free_votes)
-        occ |= ((self.high_occ_votes > 0)
-                & (self.high_occ_votes >= self.occupied_ratio * self.high_free_votes)).any(axis=0)
+        occ = ((self.high_occ_votes > 0)
+               & (self.high_occ_votes >= self.occupied_ratio * self.high_free_votes)).any(axis=0)
+        if self.legacy_low:
+            occ |= (self.occ_votes > 0) & (self.occ_votes >= self.occupied_ratio
+                                           * self.free_votes)
         data[occ] = OCCUPIED
         return Grid2D(data=data, origin=(float(self.origin[0]), float(self.origin[1])),
                       resolution=self.resolution)
@@ -167,8 +170,10 @@ class OccupancyMap:
         """Restore :meth:`arrays` (validated: a file may be corrupt). Without the upper
         slices' votes (a map saved before they were kept) they hold none."""
         none = np.zeros((self.n_slices, *free.shape), np.float32)
-        free_high = none if free_high is None else free_high
-        occupied_high = none if occupied_high is None else occupied_high
+        self.legacy_low = free_high is None or occupied_high is None
+        if free_high is None or occupied_high is None:
+            # an older map: its obstacles above the floor band are all in ``occupied``
+            free_high, occupied_high = none, none
         if origin.shape != (2,) or free.ndim != 2 or free.shape != occupied.shape or not (
                 free_high.shape == occupied_high.shape == none.shape):
             raise ValueError(f"inconsistent occupancy arrays: origin {origin.shape}, "
