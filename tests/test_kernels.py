@@ -126,39 +126,31 @@ def test_mark_ray_cells_matches_the_samples() -> None:
     ray = np.repeat(np.arange(60), n)
     k = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
     t = (k / np.repeat(np.maximum(n, 1), n)) * np.repeat(t_end, n)
-    low = cam[2] + t * delta[ray, 2] <= 0.4
-    xy = cam[None, :2] + t[low, None] * delta[ray[low], :2]
-    ix = ((xy[:, 0] - origin[0]) * (1 / res)).astype(np.intp)
-    iy = ((xy[:, 1] - origin[1]) * (1 / res)).astype(np.intp)
-    ref = np.zeros_like(free)
-    ref[iy * shape[1] + ix] = True
-    assert ref.any() and np.array_equal(free, ref)
-    # With slices above z_max: each higher sample marks its cell in its own slice.
-    size = shape[0] * shape[1]
-    free2, high = np.zeros_like(free), np.zeros(3 * size, bool)
-    mark_ray_cells(free2, cam, delta, n, t_end, 0.4, origin, res, shape, high=high, slice_h=0.2)
     z = cam[2] + t * delta[ray, 2]
-    sl = np.floor((z - 0.4) / 0.2).astype(np.intp)
-    up = (z > 0.4) & (sl < 3)
-    xy = cam[None, :2] + t[up, None] * delta[ray[up], :2]
-    ix = ((xy[:, 0] - origin[0]) * (1 / res)).astype(np.intp)
-    iy = ((xy[:, 1] - origin[1]) * (1 / res)).astype(np.intp)
-    ref_high = np.zeros_like(high)
-    ref_high[sl[up] * size + iy * shape[1] + ix] = True
-    assert np.array_equal(free2, ref) and ref_high.any() and np.array_equal(high, ref_high)
-    # Slices from their own base (the floor band's top) overlap the free band: a sample
-    # low enough marks both.
-    free3, high3 = np.zeros_like(free), np.zeros(3 * size, bool)
-    mark_ray_cells(free3, cam, delta, n, t_end, 0.4, origin, res, shape, high=high3,
-                   slice_h=0.2, slice_base=0.1)
-    sl = np.floor((z - 0.1) / 0.2).astype(np.intp)
-    up = (z > 0.1) & (sl < 3)
-    xy = cam[None, :2] + t[up, None] * delta[ray[up], :2]
-    ix = ((xy[:, 0] - origin[0]) * (1 / res)).astype(np.intp)
-    iy = ((xy[:, 1] - origin[1]) * (1 / res)).astype(np.intp)
-    ref3 = np.zeros_like(high3)
-    ref3[sl[up] * size + iy * shape[1] + ix] = True
-    assert np.array_equal(free3, ref) and np.array_equal(high3, ref3)
+
+    def cells(sel: np.ndarray) -> np.ndarray:
+        """The flat cell index of each selected sample."""
+        xy = cam[None, :2] + t[sel, None] * delta[ray[sel], :2]
+        ix = ((xy[:, 0] - origin[0]) * (1 / res)).astype(np.intp)
+        iy = ((xy[:, 1] - origin[1]) * (1 / res)).astype(np.intp)
+        return iy * shape[1] + ix
+
+    ref = np.zeros_like(free)
+    ref[cells(z <= 0.4)] = True
+    assert ref.any() and np.array_equal(free, ref)
+    # With slices (from z_max, or from their own base, overlapping the free band: a low
+    # sample marks both), each sample marks its cell in its own slice.
+    size = shape[0] * shape[1]
+    for base in (None, 0.1):
+        free2, high = np.zeros_like(free), np.zeros(3 * size, bool)
+        mark_ray_cells(free2, cam, delta, n, t_end, 0.4, origin, res, shape, high=high,
+                       slice_h=0.2, slice_base=base)
+        b0 = 0.4 if base is None else base
+        sl = np.floor((z - b0) / 0.2).astype(np.intp)
+        up = (z > b0) & (sl < 3)
+        ref_high = np.zeros_like(high)
+        ref_high[sl[up] * size + cells(up)] = True
+        assert np.array_equal(free2, ref) and ref_high.any() and np.array_equal(high, ref_high)
     with pytest.raises(IndexError):
         mark_ray_cells(free, cam, delta * 100, n + 1, np.ones(60), 100.0, origin, res, shape)
 
