@@ -138,16 +138,15 @@ def test_mark_ray_cells_matches_the_samples() -> None:
     ref = np.zeros_like(free)
     ref[cells(z <= 0.4)] = True
     assert ref.any() and np.array_equal(free, ref)
-    # With slices (from z_max, or from their own base, overlapping the free band: a low
-    # sample marks both), each sample marks its cell in its own slice.
+    # With slices (from z_max up, or from lower, overlapping the free band: a low sample
+    # marks both), each sample marks its cell in its own slice.
     size = shape[0] * shape[1]
-    for base in (None, 0.1):
+    for base in (0.4, 0.1):
         free2, high = np.zeros_like(free), np.zeros(3 * size, bool)
-        mark_ray_cells(free2, cam, delta, n, t_end, 0.4, origin, res, shape, high=high,
+        mark_ray_cells(free2, cam, delta, n, t_end, 0.4, origin, res, shape, slices=high,
                        slice_h=0.2, slice_base=base)
-        b0 = 0.4 if base is None else base
-        sl = np.floor((z - b0) / 0.2).astype(np.intp)
-        up = (z > b0) & (sl < 3)
+        sl = np.floor((z - base) / 0.2).astype(np.intp)
+        up = (z > base) & (sl < 3)
         ref_high = np.zeros_like(high)
         ref_high[sl[up] * size + cells(up)] = True
         assert np.array_equal(free2, ref) and ref_high.any() and np.array_equal(high, ref_high)

@@ -630,10 +630,10 @@ def test_save_load_round_trip(tmp_path: Path) -> None:
     assert np.array_equal(back.voxels.hits, m.voxels.hits)
     assert np.array_equal(back.grid().data, m.grid().data)
     assert back.grid().origin == m.grid().origin and back.last_xy == m.last_xy
-    assert np.array_equal(back.occupancy.high_occ_votes, m.occupancy.high_occ_votes)
+    assert np.array_equal(back.occupancy.slice_occ_votes, m.occupancy.slice_occ_votes)
     # A map saved before the slices above the free band were kept still loads.
     with np.load(path) as z:
-        older = {k: z[k] for k in z.files if not k.endswith("_high")}
+        older = {k: z[k] for k in z.files if not k.endswith("_slices")}
     np.savez(tmp_path / "older.npz", **older)  # type: ignore[arg-type]
     assert LanguageMap.load(tmp_path / "older.npz").grid().shape == m.grid().shape
     # The hash was rebuilt: lookups and queries agree.

@@ -247,7 +247,7 @@ def fuse_rows(features: NDArray[np.float16], rows: NDArray[np.intp], old_w: NDAr
 
 
 @njit(nogil=True, cache=True)
-def _mark_ray_cells(free: Any, high: Any, n_slices: int, slice_h: float, base: float,
+def _mark_ray_cells(free: Any, slices: Any, n_slices: int, slice_h: float, base: float,
                     cam: Any, delta: Any, n: Any, t_end: Any, z_max: float, origin: Any,
                     inv: float, nx: int, ny: int) -> None:
     size = nx * ny
@@ -266,27 +266,28 @@ def _mark_ray_cells(free: Any, high: Any, n_slices: int, slice_h: float, base: f
                 if low:
                     free[iy * nx + ix] = True
                 if s < n_slices:
-                    high[s * size + iy * nx + ix] = True
+                    slices[s * size + iy * nx + ix] = True
 
 
 def mark_ray_cells(free: NDArray[np.bool_], cam: NDArray[np.float64],
                    delta: NDArray[np.float64], n: NDArray[np.intp], t_end: NDArray[np.float64],
                    z_max: float, origin: NDArray[np.float64], resolution: float,
-                   shape: tuple[int, int], high: NDArray[np.bool_] | None = None,
-                   slice_h: float = 0.1, slice_base: float | None = None) -> None:
+                   shape: tuple[int, int], slices: NDArray[np.bool_] | None = None,
+                   slice_h: float = 0.1, slice_base: float = 0.0) -> None:
     """Mark in ``free`` (a flat ``shape`` grid of cells ``resolution`` wide from
     ``origin``) the cell of each of ray ``i``'s samples ``cam + t * delta[i]``,
     ``t = k / n[i] * t_end[i]`` for ``k < n[i]``, that lie at most ``z_max`` high. With
-    ``high`` (``K`` such grids, flat, one after the other), a sample above
-    ``slice_base`` (default ``z_max``) marks its cell in slice
-    ``(z - slice_base) // slice_h`` of it, if there is one."""
+    ``slices`` (``K`` such grids, flat, one after the other), each sample above
+    ``slice_base`` also marks its cell in slice ``(z - slice_base) // slice_h`` of it, if
+    there is one."""
     size = shape[0] * shape[1]
     if free.shape != (size,) or delta.shape != (len(n), 3) or len(t_end) != len(n) or (
-            high is not None and (high.ndim != 1 or len(high) % size)):
-        raise ValueError("free must be the flat grid, high K of them, delta (n, 3), t_end (n,)")
-    _mark_ray_cells(free, np.zeros(0, bool) if high is None else high,
-                    0 if high is None else len(high) // size, float(slice_h),
-                    float(z_max if slice_base is None else slice_base),
+            slices is not None and (slices.ndim != 1 or len(slices) % size)):
+        raise ValueError("free must be the flat grid, slices K of them, delta (n, 3), "
+                         "t_end (n,)")
+    _mark_ray_cells(free, np.zeros(0, bool) if slices is None else slices,
+                    0 if slices is None else len(slices) // size, float(slice_h),
+                    float(slice_base),
                     np.asarray(cam, np.float64), np.ascontiguousarray(delta, np.float64),
                     np.asarray(n, np.intp), np.asarray(t_end, np.float64), float(z_max),
                     np.asarray(origin, np.float64), 1.0 / resolution, shape[1], shape[0])

@@ -44,15 +44,16 @@ class OccupancyMap:
         self.origin = np.zeros(2)  # lower-left corner of cell (0, 0)
         self.free_votes = np.zeros((0, 0), np.float32)
         self.occ_votes = np.zeros((0, 0), np.float32)
-        # Above the free band, per slice of height: rays that crossed a cell there, and
-        # obstacles there (slices, rows, columns).
+        # Per slice of height from ``floor_max`` up: rays that crossed a cell there, and
+        # obstacles there (slices, rows, columns). ``occ_votes`` (any obstacle in the
+        # column) is still kept and saved: a map saved before the slices has only it.
         self.slice_h = resolution
         self.n_slices = max(int(np.ceil((robot_height - floor_max) / resolution - 1e-9)), 1)
-        # A map saved before the slices reached down to the floor band: its low band's
-        # obstacles are weighed against the free band's rays, as they were then.
+        # A map saved before the slices: its obstacles (``occ_votes``) are weighed
+        # against the free band's rays, as they were then.
         self.legacy_low = False
-        self.high_free_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
-        self.high_occ_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
+        self.slice_free_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
+        self.slice_occ_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
 
     # ------------------------------------------------------------------ fusion
     def integrate(self, frame: Frame) -> None:
@@ -69,29 +70,29 @@ class OccupancyMap:
         size = shape[0] * shape[1]
         free = np.zeros(size, bool)
         occ = np.zeros_like(free)
-        high_free = np.zeros(self.n_slices * size, bool)
-        high_occ = np.zeros_like(high_free)
-        self._mark_ray_free(free, high_free, cam, pts, obstacle)
+        slice_free = np.zeros(self.n_slices * size, bool)
+        slice_occ = np.zeros_like(slice_free)
+        self._mark_ray_free(free, slice_free, cam, pts, obstacle)
         free[self._flat(np.vstack([pts[floor, :2], self._footprint(cam[:2])]))] = True
         occ[self._flat(pts[obstacle, :2])] = True
         s = np.minimum(((z[obstacle] - self.floor_max) / self.slice_h).astype(np.intp),
                        self.n_slices - 1)
-        high_occ[s * size + self._flat(pts[obstacle, :2])] = True
+        slice_occ[s * size + self._flat(pts[obstacle, :2])] = True
         # An obstacle seen in this frame outweighs rays grazing its cell: any obstacle in
         # the column the free band's rays, one in its own slice the rays there.
         free &= ~occ
-        high_free &= ~high_occ
+        slice_free &= ~slice_occ
         self.free_votes += free.reshape(shape)
         self.occ_votes += occ.reshape(shape)
-        self.high_free_votes += high_free.reshape(self.n_slices, *shape)
-        self.high_occ_votes += high_occ.reshape(self.n_slices, *shape)
+        self.slice_free_votes += slice_free.reshape(self.n_slices, *shape)
+        self.slice_occ_votes += slice_occ.reshape(self.n_slices, *shape)
 
-    def _mark_ray_free(self, free: NDArray[np.bool_], high: NDArray[np.bool_],
+    def _mark_ray_free(self, free: NDArray[np.bool_], slices: NDArray[np.bool_],
                        cam: NDArray[np.float64], pts: NDArray[np.float64],
                        obstacle: NDArray[np.bool_]) -> None:
         """Mark in ``free`` (the flat grid) the cells of samples along every ray, at
         0.7-cell spacing, below robot height and short of an obstacle's own cell, that
-        lie in the free band; in ``high`` those above it."""
+        lie in the free band; in ``slices`` all of them, each in its slice of height."""
         from clue.mapping.kernels import mark_ray_cells  # numba: loaded when first used
 
         delta = pts - cam
@@ -109,7 +110,7 @@ class OccupancyMap:
         # Only where the ray runs close to the floor does it show the whole column free.
         # The samples are many (~40 per ray): marked where they are made, not gathered.
         mark_ray_cells(free, cam, delta, n, t_end, self.floor_max + self.free_band,
-                       self.origin, self.resolution, self.free_votes.shape, high=high,
+                       self.origin, self.resolution, self.free_votes.shape, slices=slices,
                        slice_h=self.slice_h, slice_base=self.floor_max)
 
     def _footprint(self, xy: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -139,7 +140,7 @@ class OccupancyMap:
             lo, hi = np.minimum(lo, cur_lo), np.maximum(hi, cur_hi)
         size = np.round((hi - lo) / res).astype(int)
         shift = np.round((self.origin - lo) / res).astype(int) if ny and nx else np.zeros(2, int)
-        for name in ("free_votes", "occ_votes", "high_free_votes", "high_occ_votes"):
+        for name in ("free_votes", "occ_votes", "slice_free_votes", "slice_occ_votes"):
             old = getattr(self, name)
             new = np.zeros((*old.shape[:-2], size[1], size[0]), np.float32)
             new[..., shift[1]:shift[1] + ny, shift[0]:shift[0] + nx] = old
@@ -150,8 +151,8 @@ class OccupancyMap:
         """The current estimate as a :class:`Grid2D` (FREE / OCCUPIED / UNKNOWN)."""
         data = np.full(self.free_votes.shape, UNKNOWN, np.int8)
         data[self.free_votes > 0] = FREE
-        occ = ((self.high_occ_votes > 0)
-               & (self.high_occ_votes >= self.occupied_ratio * self.high_free_votes)).any(axis=0)
+        occ = ((self.slice_occ_votes > 0)
+               & (self.slice_occ_votes >= self.occupied_ratio * self.slice_free_votes)).any(axis=0)
         if self.legacy_low:
             occ |= (self.occ_votes > 0) & (self.occ_votes >= self.occupied_ratio
                                            * self.free_votes)
@@ -161,26 +162,26 @@ class OccupancyMap:
 
     def arrays(self) -> dict[str, NDArray[np.generic]]:
         return {"occ_origin": self.origin.copy(), "occ_free": self.free_votes,
-                "occ_occupied": self.occ_votes, "occ_free_high": self.high_free_votes,
-                "occ_occupied_high": self.high_occ_votes}
+                "occ_occupied": self.occ_votes, "occ_free_slices": self.slice_free_votes,
+                "occ_occupied_slices": self.slice_occ_votes}
 
     def load_arrays(self, origin: NDArray[np.floating], free: NDArray[np.floating],
-                    occupied: NDArray[np.floating], free_high: NDArray[np.floating] | None = None,
-                    occupied_high: NDArray[np.floating] | None = None) -> None:
-        """Restore :meth:`arrays` (validated: a file may be corrupt). Without the upper
-        slices' votes (a map saved before they were kept) they hold none."""
+                    occupied: NDArray[np.floating], free_slices: NDArray[np.floating] | None = None,
+                    occupied_slices: NDArray[np.floating] | None = None) -> None:
+        """Restore :meth:`arrays` (validated: a file may be corrupt). Without the slices'
+        votes (a map saved before they were kept) they hold none, and the old rule on
+        ``occupied`` decides."""
         none = np.zeros((self.n_slices, *free.shape), np.float32)
-        self.legacy_low = free_high is None or occupied_high is None
-        if free_high is None or occupied_high is None:
-            # an older map: its obstacles above the floor band are all in ``occupied``
-            free_high, occupied_high = none, none
+        self.legacy_low = free_slices is None or occupied_slices is None
+        if free_slices is None or occupied_slices is None:
+            free_slices, occupied_slices = none, none
         if origin.shape != (2,) or free.ndim != 2 or free.shape != occupied.shape or not (
-                free_high.shape == occupied_high.shape == none.shape):
+                free_slices.shape == occupied_slices.shape == none.shape):
             raise ValueError(f"inconsistent occupancy arrays: origin {origin.shape}, "
                              f"free {free.shape}, occupied {occupied.shape}, slices "
-                             f"{free_high.shape} and {occupied_high.shape}")
+                             f"{free_slices.shape} and {occupied_slices.shape}")
         self.origin = origin.astype(np.float64)
         self.free_votes = free.astype(np.float32)
         self.occ_votes = occupied.astype(np.float32)
-        self.high_free_votes = free_high.astype(np.float32)
-        self.high_occ_votes = occupied_high.astype(np.float32)
+        self.slice_free_votes = free_slices.astype(np.float32)
+        self.slice_occ_votes = occupied_slices.astype(np.float32)
