@@ -258,6 +258,19 @@ def _moved(truth: GroundTruth, name: str) -> bool:
     return bool(np.hypot(pos[0] - o.pose.x, pos[1] - o.pose.y) > 0.05)
 
 
+def _handed_over(truth: GroundTruth, names: Sequence[str], person_xy: Sequence[float],
+                 radius: float) -> list[tuple[str, float]]:
+    """Those of ``names`` the robot moved and put down within ``radius`` of the person,
+    each with its distance."""
+    out = []
+    for name in names:
+        st = truth.state(name)
+        d = float(np.hypot(st.position[0] - person_xy[0], st.position[1] - person_xy[1]))
+        if not st.held and d <= radius and _moved(truth, name):
+            out.append((name, d))
+    return out
+
+
 def _one_of(names: Sequence[str]) -> str:
     return names[0] if len(names) == 1 else "one of " + ", ".join(names)
 
@@ -300,20 +313,16 @@ def grade(task: Task, truth: GroundTruth, answered: bool,
     if isinstance(s, HeldSuccess):
         if in_hand in s.objects:
             return Grade(True, f"the robot holds {in_hand}", resolved)
-        if person_xy is not None:
-            for name in s.objects:
-                st = truth.state(name)
-                d = float(np.hypot(st.position[0] - person_xy[0], st.position[1] - person_xy[1]))
-                if not st.held and d <= s.radius and _moved(truth, name):
-                    return Grade(True, f"{name} was handed over: it rests {d:.2f} m from the "
-                                       "person", resolved)
+        if person_xy is not None and (done := _handed_over(truth, s.objects, person_xy,
+                                                           s.radius)):
+            name, d = done[0]
+            return Grade(True, f"{name} was handed over: it rests {d:.2f} m from the person",
+                         resolved)
         what = "nothing" if in_hand is None else in_hand
         given = ""
         if person_xy is not None:  # what it did hand over, if anything: the wrong thing
-            names = truth.instance_names[2:2 + truth.n_objects]
-            near = [n for n in names if not truth.state(n).held and _moved(truth, n)
-                    and float(np.hypot(*(np.asarray(truth.state(n).position[:2])
-                                         - np.asarray(person_xy[:2])))) <= s.radius]
+            near = [n for n, _ in _handed_over(truth, truth.instance_names[2:2 + truth.n_objects],
+                                               person_xy, s.radius)]
             given = f" and handed over {', '.join(near)}" if near else ""
         return Grade(False, f"the robot holds {what}{given}, not {_one_of(s.objects)}", resolved)
     # placed

@@ -75,8 +75,7 @@ class Executor:
         # policy then need not spend an action on a re-query after each frontier.
         self._watch: list[str] = []
         self.asked: list[str] = []  # every concept the policy queried, in order, once
-        self._not_rechecked: tuple[str, ...] = ()  # qualifying, but past the latest few
-        self._told_dropped: set[str] = set()  # ... said once each
+        self._told_dropped: set[str] = set()  # queries named once as no longer re-asked
 
     # ------------------------------------------------------------------ helpers
 
@@ -249,18 +248,18 @@ class Executor:
         return ground(self.lmap, concept, self.robot_xy(), self.grounding,
                       avoid=self.builder.failed_spots, moved=self.builder.moved_rows())
 
-    def _recheck(self, frames_before: int) -> tuple[tuple[str, tuple[str, ...]], ...]:
+    def _recheck(self, frames_before: int
+                 ) -> tuple[tuple[tuple[str, tuple[str, ...]], ...], tuple[str, ...]]:
         """The latest ``RECHECK`` queries (of the last twice as many) that found nothing
         or only what has since been ruled out, asked again if the camera has captured
         frames since ``frames_before`` (a query whose find is still to be checked, or
         was taken, has done its work): (concept, new candidates) each, newest first.
         What they find becomes object nodes as an explicit query's would; weak matches
         do not (a policy asks for those itself when nothing better is left). Older
-        queries that would qualify are not asked; ``_not_rechecked`` names each once, so
+        queries that would qualify are not asked; the second item names each once, so
         that the policy knows to ask it itself ("secateurs" pushed out by three others)."""
-        self._not_rechecked = ()
         if self.lmap.frames == frames_before:
-            return ()
+            return (), ()
         lam = self.grounding.min_confidence  # a find: a node above lambda for the concept
         out: list[tuple[str, tuple[str, ...]]] = []
         left: list[str] = []
@@ -291,9 +290,8 @@ class Executor:
             # asked with this view already: an explicit repeat hears that nothing is new
             self._empty = (self.lmap.frames, empty)
         self._rechecked_empty = empty
-        self._not_rechecked = tuple(reversed(left))
         self._told_dropped.update(left)
-        return tuple(out)
+        return tuple(out), tuple(reversed(left))
 
     def _out(self, name: str) -> bool:
         """An object node ruled out (by the policy or the runner) or out of reach."""
@@ -311,9 +309,9 @@ class Executor:
         if not out.success:
             what = self.builder.replan_viewpoint(a.region, out.reason, self.robot_xy())
             self.builder.update_frontiers(self.robot_xy())
+            again, dropped = self._recheck(frames)
             return ActionOutcome(str(a), "goto", False, summary=f"{summary}; {what}",
-                                 target=a.region, rechecked=self._recheck(frames),
-                             not_rechecked=self._not_rechecked)
+                                 target=a.region, rechecked=again, not_rechecked=dropped)
         if node.role == "frontier":
             # A frontier is there to see what lies beyond: look all the way round.
             self.absorb(self.robot.look_around())
@@ -322,9 +320,9 @@ class Executor:
             self.graph.set(a.region, status="visited", unexplored_m=None, beyond=())
         self.builder.update_frontiers(self.robot_xy())
         self.builder.plan_missing_viewpoints(self.robot_xy())
+        again, dropped = self._recheck(frames)
         return ActionOutcome(str(a), "goto", True, summary=summary, target=a.region,
-                             rechecked=self._recheck(frames),
-                             not_rechecked=self._not_rechecked)
+                             rechecked=again, not_rechecked=dropped)
 
     def _inspect(self, a: Inspect) -> ActionOutcome:
         focus = self._focus(a.object)
@@ -401,10 +399,10 @@ class Executor:
         summary = out.summary()
         if out.success and uncovered is not None:
             summary += f"; what it covered is uncovered now: {uncovered}"
+        again, dropped = self._recheck(frames)
         return ActionOutcome(str(a), "grasp", out.success, summary=summary, target=a.object,
                              found=(uncovered,) if uncovered else (),
-                             rechecked=self._recheck(frames),
-                             not_rechecked=self._not_rechecked)
+                             rechecked=again, not_rechecked=dropped)
 
     def _place(self, a: Place) -> ActionOutcome:
         target = self.graph[a.target]
@@ -428,9 +426,9 @@ class Executor:
             self.builder.drop_spots = [s for s in self.builder.drop_spots if s != a.target]
             self._add_drop_spot(np.asarray(target.xy))
         self.update_robot()
+        again, dropped = self._recheck(frames)
         return ActionOutcome(str(a), "place", out.success, summary=out.summary(),
-                             target=a.target, rechecked=self._recheck(frames),
-                             not_rechecked=self._not_rechecked)
+                             target=a.target, rechecked=again, not_rechecked=dropped)
 
     # ------------------------------------------------------------------ free space
 

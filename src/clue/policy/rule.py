@@ -612,12 +612,13 @@ class RulePolicy:
         left = obs.actions_left
         # What a lifted cover hid, not yet looked at, is a better guess than anything
         # seen but not confirmed: the cover was lifted because the target may be under it.
-        hidden = [n for n in obs.objects() if n.reason.startswith("uncovered when")
-                  and n.name in self.reinspect and self._usable(obs, n)]
-        if left <= 1 and hidden and not self._wants_object and (
+        if left <= 1 and not self._wants_object and (
                 best is None or not self.verdicts[best.name].confirmed):
-            return self._answer(obs, hidden[-1].name,
-                                "few actions left: what the lifted cover hid")
+            hidden = [n for n in obs.objects() if n.reason.startswith("uncovered when")
+                      and n.name in self.reinspect and self._usable(obs, n)]
+            if hidden:
+                return self._answer(obs, hidden[-1].name,
+                                    "few actions left: what the lifted cover hid")
         if left <= 1 and (best is None or self.verdicts[best.name].score < _FIT_LOW):
             return self._answer(obs, None, "no action left and nothing verified")
         if best is None or self.verdicts[best.name].score < _FIT_LOW or left > 2:

@@ -162,7 +162,7 @@ def _geometry(scene: Scene, world: SimWorld, cfg: CheckConfig) -> list[Finding]:
     emb = embed_sentences([o.appearance for o in objs])
     boxes = [world.box(o.name) for o in objs]
     cam_h = world.camera_config.mount_height
-    hidden = {o.covers for o in objs if o.covers}  # found by lifting, not by the map
+    covered = {o.covers for o in objs if o.covers}  # found by lifting, not by the map
     out: list[Finding] = []
     for i, o in enumerate(objs):
         fp, z0, z1 = boxes[i]
@@ -171,14 +171,13 @@ def _geometry(scene: Scene, world: SimWorld, cfg: CheckConfig) -> list[Finding]:
             out.append(Finding("tiny", (o.name,),
                                f"smaller than a voxel ({cfg.voxel_size:.2f} m) every way: it "
                                "shares voxels with what is around it"))
-        elif z1 - z0 <= cfg.flat_m and z0 > cfg.voxel_size and o.name not in hidden:
+        elif z1 - z0 <= cfg.flat_m and z0 > cfg.voxel_size and o.name not in covered:
             above = z0 >= cam_h - 0.05
             out.append(Finding("flat", (o.name,), (
                 f"{100 * (z1 - z0):.0f} cm thin, lying {z0:.2f} m up: its voxels are mostly "
                 "what it lies on" + (f", and a camera {cam_h:.1f} m up never sees its top"
                                      if above else "")
                 + ": the map may list it only as a weak match, or miss it")))
-    covered = {o.covers for o in objs if o.covers}
     gap_max = 2 * cfg.voxel_size
     for i in range(len(objs)):
         for j in range(i + 1, len(objs)):
