@@ -740,7 +740,8 @@ def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
     occluders = [n for st in steps if (n := _moved(st, named))]
     # A cover the steps describe ("a crumpled white bath towel lies on it") is asked for
     # by that look first: the bare noun finds every folded towel in the linen room too.
-    occluders = [c for o in occluders for c in (*(d for d in _described(steps)
+    described = _described(steps)
+    occluders = [c for o in occluders for c in (*(d for d in described
                                                   if d != o and d.split()[-1] == o), o)]
     positive = [st for st in steps if _EVIDENCE.search(st) and not _NEGATIVE.search(st)
                 and not _QUERY_STEP.search(st)]
@@ -772,7 +773,7 @@ def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
     # matches best. Not what a step says to move aside: that is a cover, not the target.
     # Only the first look: later steps describe parts seen up close ("a cable hangs
     # from it"), which is evidence to read, not a thing to query.
-    looks = [d for d in _described(steps)[:1]
+    looks = [d for d in described[:1]
              if not any(o in d or d in o for o in occluders) and d not in primary]
     primary = list(dict.fromkeys(looks + primary))
     qualifier = " ".join([reading.qualifier, *positive]).strip()
