@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from http.server import BaseHTTPRequestHandler
 from typing import Any
 
-from clue.bench.fault_server import LoopbackServer
+from clue.app.fault_server import LoopbackServer
 
 Responder = Callable[[dict[str, Any]], str]
 

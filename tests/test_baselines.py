@@ -10,15 +10,16 @@ from typing import Any
 
 import pytest
 
-from clue.baselines import METHODS, REGISTRY, run_method
+from clue.app.methods import RUNNERS, run_method
+from clue.bench.methods import METHOD_NAMES, METHODS
 from clue.bench.tasks import load_task
 from clue.config import ClueConfig, from_dict
-from clue.episode_log import read_log
+from clue.episode.log import read_log
 
 TASK = Path(__file__).parent / "data" / "tiny_task.yaml"
 
 
-@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("method", METHOD_NAMES)
 def test_method_runs_end_to_end(method: str, tmp_path: Path) -> None:
     task = load_task(TASK)
     run = run_method(method, task, log_path=tmp_path / f"{method}.jsonl")
@@ -44,18 +45,18 @@ def test_method_runs_end_to_end(method: str, tmp_path: Path) -> None:
 
 
 def test_the_registry_is_the_one_list_of_methods() -> None:
-    from clue.bench import harness, tables
+    from clue.app import bench_cmd
+    from clue.bench import tables
 
-    assert METHODS == tuple(REGISTRY) == ("clue", "oracle", "nlmaps", "daaam")
-    assert harness.DEFAULT_METHODS == METHODS and harness.known_methods() == METHODS
-    for name, m in REGISTRY.items():
-        assert m.name == name and m.description and "\n" not in m.description
-        assert tables.display_name(name) == m.display
+    assert METHOD_NAMES == tuple(RUNNERS) == ("clue", "oracle", "nlmaps", "daaam")
+    for m in METHODS:
+        assert m.description and "\n" not in m.description
+        assert tables.display_name(m.name) == m.display
     assert tables.display_name("some_new_method") == "some_new_method"
     import inspect
 
-    default = inspect.signature(harness.tasks_cmd).parameters["methods"].default
-    assert default == ",".join(METHODS)
+    default = inspect.signature(bench_cmd.tasks_cmd).parameters["methods"].default
+    assert default == ",".join(METHOD_NAMES)
 
 
 class _Recorder:
@@ -74,10 +75,10 @@ def test_the_config_reaches_the_episode(method: str, monkeypatch: pytest.MonkeyP
     # Stand-ins for the runner module and NLMaps' policy: this checks only what
     # run_method passes on, not the episode itself (the end-to-end test does that).
     episode = _Recorder()
-    run = types.ModuleType("clue.run")
+    run = types.ModuleType("clue.app.run")
     run.run_episode = episode  # type: ignore[attr-defined]
-    monkeypatch.setitem(sys.modules, "clue.run", run)
-    monkeypatch.setattr("clue.factory.make_policy",
+    monkeypatch.setitem(sys.modules, "clue.app.run", run)
+    monkeypatch.setattr("clue.config.build.make_policy",
                         lambda *a, **k: types.SimpleNamespace(name="p"))
     nlmaps = types.ModuleType("clue.baselines.nlmaps")
     nlmaps.NLMapsPolicy = lambda llm: types.SimpleNamespace(name="nlmaps")  # type: ignore[attr-defined]
@@ -94,10 +95,8 @@ def test_the_config_reaches_the_episode(method: str, monkeypatch: pytest.MonkeyP
 
 
 def test_seed_reaches_daaam(monkeypatch: pytest.MonkeyPatch) -> None:
-    daaam = types.ModuleType("clue.baselines.daaam")
     survey = _Recorder()
-    daaam.run_daaam = survey  # type: ignore[attr-defined]
-    monkeypatch.setitem(sys.modules, "clue.baselines.daaam", daaam)
+    monkeypatch.setattr("clue.app.methods.daaam_episode", survey)
     run_method("daaam", load_task(TASK), config=ClueConfig(seed=4))
     assert survey.calls[0]["config"].seed == 4 and survey.calls[0]["llm"] is None
 
@@ -121,7 +120,7 @@ def test_nlmaps_plan_comes_from_one_llm_call() -> None:
 
     llm = ScriptedLLM(['{"concept": "barrel", "fetch": false}'])
     policy = NLMapsPolicy(llm)
-    from clue.run import run_episode
+    from clue.app.run import run_episode
 
     task = load_task(TASK)
     out = run_episode(task.instruction, task.env, policy=policy, task=task)

@@ -14,8 +14,9 @@ from typing import TYPE_CHECKING
 import pytest
 from typer.testing import CliRunner, Result
 
-from clue.bench import harness
-from clue.bench.harness import BenchResults, EpisodeRecord, run_benchmark
+from clue.app import bench_cmd
+from clue.bench.harness import run_benchmark
+from clue.bench.records import BenchResults, EpisodeRecord
 from clue.bench.tables import (
     ESTIMATE_NOTE,
     NONE_MARK,
@@ -32,7 +33,7 @@ from clue.config import BenchConfig, ClueConfig, from_dict
 if TYPE_CHECKING:
     # Not imported at run time: they pull in torch, and spawned workers import this
     # module to unpickle the fake runner.
-    from clue.run import EpisodeRun
+    from clue.app.run import EpisodeRun
 
 
 def rec(method: str, task_id: str, type_: str, success: bool, *, env: str = "lab",
@@ -265,7 +266,7 @@ def fake_runner(method: str, task: Task, *, config: ClueConfig,
 def shim_runner(method: str, task: Task, *, config: ClueConfig,
                 log_path: Path | None) -> EpisodeRun:
     """CLUE's own episode for every method."""
-    from clue.run import run_episode
+    from clue.app.run import run_episode
 
     return run_episode(task.instruction, task.env, config=config, task=task,
                        log_path=log_path)
@@ -292,7 +293,7 @@ def _check_run(res: BenchResults, out: Path) -> None:
         assert r.seed == 0 and r.budget == 20  # the defaults: one seed, the paper's N
         assert Path(r.log) == out / "logs" / r.method / f"{r.task_id}.jsonl"
         assert Path(r.log).read_text() == _start_line(20, 0)
-    agg = res.aggregate()
+    agg = aggregate(res.episodes, res.methods)
     assert agg["clue"]["success"] == {"dis": 1.0, "func": 1.0, "occl": 1.0, "all": 1.0}
     assert agg["oracle"]["success"]["occl"] == 0.0 and agg["oracle"]["episodes"] == 4
     assert agg["oracle"]["actions"] == {"mean": 3.0, "std": 0.0}
@@ -380,7 +381,7 @@ def test_seeds_give_k_rows_per_pair_with_their_own_logs(tmp_path: Path, workers:
                          "office_dana_mug-s2.jsonl")]
     for r in res.episodes:  # each episode got its own seed and the budget asked for
         assert Path(r.log).read_text() == _start_line(7, r.seed) and r.budget == 7
-    agg = res.aggregate()
+    agg = aggregate(res.episodes, res.methods)
     assert agg["clue"]["episodes"] == 6 and agg["clue"]["seeds"] == 3
     assert agg["clue"]["success_n"]["all"] == [6, 6]
     assert agg["nlmaps"]["success_ci95"]["all"] == pytest.approx(list(wilson_interval(0, 6)))
@@ -402,15 +403,15 @@ def test_budget_and_seeds_must_be_positive(tmp_path: Path) -> None:
 
 
 def test_jittered_start_is_standable_and_deterministic() -> None:
-    from clue.bench.starts import (
+    from clue.world.scene import ROBOT_RADIUS
+    from clue.world.sim import SimWorld
+    from clue.world.starts import (
         MAX_SHIFT_M,
         MAX_TURN_DEG,
         episode_start,
         scene_start,
         standable,
     )
-    from clue.world.scene import ROBOT_RADIUS
-    from clue.world.sim import SimWorld
 
     task = load_tasks(["office_dana_mug"])[0]
     with SimWorld(task.scene()) as world:
@@ -432,8 +433,8 @@ def test_jittered_start_is_standable_and_deterministic() -> None:
 def test_jitter_falls_back_to_the_start_where_nothing_is_standable() -> None:
     import numpy as np
 
-    from clue.bench.starts import jittered_start, scene_start
     from clue.planning.grid import OCCUPIED, Grid2D
+    from clue.world.starts import jittered_start, scene_start
 
     scene = load_tasks(["office_dana_mug"])[0].scene()
     base = scene_start(scene)
@@ -448,7 +449,7 @@ def _cli(args: list[str]) -> Result:
     import typer
 
     app = typer.Typer()
-    app.command()(harness.tasks_cmd)
+    app.command()(bench_cmd.tasks_cmd)
     app.command("other")(lambda: None)  # two commands, so Typer keeps the sub-command name
     return CliRunner().invoke(app, ["tasks-cmd", *args])
 
@@ -463,7 +464,7 @@ def test_command_rejects_unknown_names(tmp_path: Path) -> None:
 
 def test_command_json_prints_only_the_aggregate(tmp_path: Path,
                                                 monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(harness, "_default_runner", fake_runner)
+    monkeypatch.setattr("clue.app.methods.run_method", fake_runner)
     r = _cli(["--methods", "clue,nlmaps", "--tasks", "lab_field_cart,office_dana_mug",
               "--workers", "1", "--out", str(tmp_path), "--json"])
     assert r.exit_code == 0, r.output
@@ -476,7 +477,7 @@ def test_command_json_prints_only_the_aggregate(tmp_path: Path,
 
 def test_command_sets_budget_and_seeds(tmp_path: Path,
                                       monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(harness, "_default_runner", fake_runner)
+    monkeypatch.setattr("clue.app.methods.run_method", fake_runner)
     r = _cli(["--methods", "clue", "--tasks", "lab_field_cart", "--workers", "1",
               "--budget", "5", "--seeds", "2", "--out", str(tmp_path), "--json"])
     assert r.exit_code == 0, r.output
@@ -494,13 +495,13 @@ def test_command_defaults_are_the_papers() -> None:
 
     # The options default to "not given": the paper's N = 20 and one seed are the
     # config's defaults, which a file or --set may change.
-    params = inspect.signature(harness.tasks_cmd).parameters
+    params = inspect.signature(bench_cmd.tasks_cmd).parameters
     assert params["budget"].default is None and params["seeds"].default is None
     assert ClueConfig().episode.budget == 20 and ClueConfig().bench.seeds == 1
 
 
 def test_command_prints_tables(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(harness, "_default_runner", fake_runner)
+    monkeypatch.setattr("clue.app.methods.run_method", fake_runner)
     r = _cli(["--methods", "clue,daaam", "--tasks", "lab_field_cart", "--workers", "1",
               "--out", str(tmp_path)])
     assert r.exit_code == 0, r.output

@@ -15,7 +15,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from clue.cli import app
+from clue.app.cli import app
 from clue.config import (
     ClueConfig,
     ConfigError,
@@ -26,7 +26,7 @@ from clue.config import (
     to_dict,
     to_yaml,
 )
-from clue.episode_log import read_log
+from clue.episode.log import read_log
 from clue.mapping.language_map import LanguageMap
 
 DATA = Path(__file__).parent / "data"
@@ -142,7 +142,7 @@ def test_bad_files_name_the_file_and_line(tmp_path: Path) -> None:
 def test_a_misspelt_key_on_the_command_line_is_one_error_line(tmp_path: Path) -> None:
     """Through the real entry point: no traceback, exit status 2, the nearest key."""
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
-    p = subprocess.run([sys.executable, "-c", "from clue.cli import main; main()", "run",
+    p = subprocess.run([sys.executable, "-c", "from clue.app.cli import main; main()", "run",
                         "find the barrel", "--env", str(DATA / "tiny.yaml"),
                         "--log", str(tmp_path), "--set", "episode.budgt=3"],
                        capture_output=True, text=True, env=env, timeout=300)
@@ -156,7 +156,7 @@ def test_an_encoder_folder_that_does_not_load_is_one_error_line(tmp_path: Path) 
     """encoder.* set for an episode (or a prior map) with no model there: the factory's
     config error, not a traceback from inside the episode."""
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
-    p = subprocess.run([sys.executable, "-c", "from clue.cli import main; main()", "run",
+    p = subprocess.run([sys.executable, "-c", "from clue.app.cli import main; main()", "run",
                         "find the barrel", "--env", str(DATA / "tiny.yaml"), "-q",
                         "--log", str(tmp_path / "runs"), "--set", "encoder.name=clip",
                         "--set", f"encoder.path={tmp_path / 'nowhere'}"],
@@ -208,7 +208,7 @@ def test_set_map_changes_the_map_built_and_its_header(tmp_path: Path) -> None:
 def test_map_build_and_episodes_share_the_outdoor_settings() -> None:
     """One factory: unset map.max_depth / grid_resolution come from the camera and the
     scene, so `clue map build outdoor` fuses up to 20 m like an outdoor episode."""
-    from clue.factory import make_map
+    from clue.config.build import make_map
     from clue.world.scene import resolve_scene
     from clue.world.sim import SimWorld
 

@@ -11,9 +11,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from clue.app.run import run_episode
 from clue.bench.tasks import Task, load_task
 from clue.episode import Episode, EpisodeConfig
-from clue.episode_log import read_log
+from clue.episode.log import read_log
 from clue.llm.base import Message, Usage
 from clue.llm.openai_compat import OpenAICompatLLM
 from clue.mapping.encoders.sim import SimEncoder
@@ -25,7 +26,6 @@ from clue.policy.llm_policy import LLMPolicy
 from clue.policy.observation import Evidence, Observation
 from clue.policy.rule import RulePolicy
 from clue.robot.sim import SimRobot
-from clue.run import run_episode
 from clue.vlm.sim import SimVLM
 from clue.world.scene import load_scene
 from clue.world.sim import SimWorld
@@ -335,7 +335,7 @@ def test_log_survives_a_crash_and_holds_no_secrets(tmp_path: Path,
             s.prompt = [Message("user", f"key is {secret}")]
             return s
 
-    from clue.episode_log import EpisodeLog
+    from clue.episode.log import EpisodeLog
 
     ep, world = _episode(Crasher())
     ep.recorder.log = EpisodeLog(tmp_path / "crash.jsonl")
@@ -354,7 +354,7 @@ def test_rule_policy_starts_by_querying_the_category() -> None:
 
 
 # Modules on the robot side of the firewall: they get frames and text, never the truth.
-_ROBOT_SIDE = ["graph.py", "grounding", "episode", "episode_log.py", "policy",
+_ROBOT_SIDE = ["graph.py", "grounding", "episode", "lexicon.py", "sentences.py", "policy",
                "mapping/language_map.py", "mapping/voxel_map.py", "mapping/occupancy.py",
                "mapping/query.py", "mapping/frontiers.py", "planning", "llm/base.py",
                "llm/openai_compat.py", "llm/scripted.py", "llm/manual.py", "llm/tokens.py",
@@ -362,7 +362,7 @@ _ROBOT_SIDE = ["graph.py", "grounding", "episode", "episode_log.py", "policy",
                "recordings/tum.py", "recordings/rosbag.py", "recordings/poses.py",
                "recordings/common.py"]
 _TRUTH = ("clue.world.sim", "clue.world.truth", "clue.world.scene", "clue.bench.tasks",
-          "clue.robot.sim", "clue.run")
+          "clue.robot.sim", "clue.app.run")
 
 
 @pytest.mark.parametrize("part", _ROBOT_SIDE)

@@ -13,8 +13,9 @@ from pathlib import Path
 
 import pytest
 
-from clue.bench.fault_server import FaultServer
-from clue.bench.faults import (
+from clue.app.cli import main
+from clue.app.fault_server import FaultServer
+from clue.app.faults import (
     Case,
     Outcome,
     bench_environment,
@@ -221,8 +222,8 @@ def test_a_rejection_quotes_an_invented_name() -> None:
 
 # ------------------------------------------------------------------ D2: unique logs
 def test_log_names_never_collide_and_logs_are_created_exclusively(tmp_path: Path) -> None:
-    from clue.cli import _log_path
-    from clue.episode_log import EpisodeLog
+    from clue.app.cli import _log_path
+    from clue.episode.log import EpisodeLog
 
     names = {_log_path(tmp_path, "run") for _ in range(200)}  # all in the same second
     assert len(names) == 200
@@ -235,9 +236,9 @@ def test_log_names_never_collide_and_logs_are_created_exclusively(tmp_path: Path
 # ------------------------------------------------------------------ D1: failures are recorded
 def test_an_llm_failure_mid_episode_is_a_recorded_failure(
         tmp_path: Path, fault_server: FaultServer) -> None:
+    from clue.app.run import run_episode
     from clue.config import from_dict
-    from clue.episode_log import read_log
-    from clue.run import run_episode
+    from clue.episode.log import read_log
 
     log = tmp_path / "ep.jsonl"
     reason = "llm error"
@@ -256,9 +257,10 @@ def test_an_llm_failure_mid_episode_is_a_recorded_failure(
 def test_an_llm_failure_in_the_daaam_baseline_is_a_recorded_failure(tmp_path: Path) -> None:
     """The baseline's one retrieval call fails: the log still ends with its end record,
     picture and grade, and the result says why."""
-    from clue.baselines.daaam import run_daaam
+    from clue.app.methods import daaam_episode
     from clue.bench.tasks import load_task
-    from clue.episode_log import read_log
+    from clue.config import ClueConfig
+    from clue.episode.log import read_log
     from clue.llm.base import LLMError, Reply
 
     class Down:
@@ -268,7 +270,8 @@ def test_an_llm_failure_in_the_daaam_baseline_is_a_recorded_failure(tmp_path: Pa
             raise LLMError("server answered 503 after 4 tries")
 
     log = tmp_path / "daaam.jsonl"
-    run = run_daaam(load_task(DATA / "tiny_task.yaml"), llm=Down(), log_path=log, max_moves=1)
+    run = daaam_episode(load_task(DATA / "tiny_task.yaml"), config=ClueConfig(), llm=Down(),
+                        log_path=log, max_moves=1)
     assert run.result.end_reason == "llm error" and not run.result.answered
     assert run.result.error is not None and "503" in run.result.error
     assert run.grade is not None and not run.grade.success
@@ -288,7 +291,7 @@ def corpus(tmp_path_factory: pytest.TempPathFactory, fault_server: FaultServer) 
 def _judge(corpus: Corpus, name: str) -> Outcome:
     case = next(c for c in corpus[0] if c.name == name)
     with bench_environment(KEY):  # the key the fault server echoes, pictures as SVG text
-        return judge(case, run_cli(case.args), KEY, corpus[1])
+        return judge(case, run_cli(case.args, main), KEY, corpus[1])
 
 
 def _names(prefixes: tuple[str, ...], exclude: tuple[str, ...] = ()) -> list[str]:
@@ -340,7 +343,7 @@ def test_a_checkpoint_that_would_run_code_is_refused_before_loading(tmp_path: Pa
 
     import torch
 
-    from clue.bench.faults import _Evil
+    from clue.app.faults import _Evil
     from clue.mapping.encoders.openclip import check_weights_only
 
     marker = tmp_path / "code_ran.txt"
@@ -362,11 +365,11 @@ def test_a_checkpoint_that_would_run_code_is_refused_before_loading(tmp_path: Pa
 
 def test_error_lines_keep_their_brackets(corpus: Corpus) -> None:
     case = next(c for c in corpus[0] if c.name == "scene:bad_bounds_order")
-    r = run_cli(case.args)
+    r = run_cli(case.args, main)
     assert r.stderr.count("\n") == 1
     assert "bounds: must be [xmin, ymin, xmax, ymax] with max > min" in r.stderr
     case = next(c for c in corpus[0] if c.name == "scene:markup_in_name")
-    assert "'^[a-z][a-z0-9_]*$'" in run_cli(case.args).stderr
+    assert "'^[a-z][a-z0-9_]*$'" in run_cli(case.args, main).stderr
 
 
 def test_benchmark_rows_and_error_logs_are_scrubbed(tmp_path: Path, key: str) -> None:

@@ -13,9 +13,9 @@ from typing import Any
 import numpy as np
 import pytest
 
+from clue.episode.state import GraphBuilder, back_project
 from clue.graph import Graph
 from clue.grounding import GroundingConfig, ground
-from clue.grounding.to_graph import GraphBuilder, back_project
 from clue.mapping.encoders.base import Encoder, FeatureImage
 from clue.mapping.language_map import LanguageMap
 from clue.mapping.voxel_map import VoxelMap
@@ -478,7 +478,7 @@ def test_a_big_thing_seen_far_from_its_focus_but_inside_its_outline_is_that_node
     """A bed's map node has its focus at the head; the VLM, looking at something else,
     reports a bed whose image point lands at the foot, 1.4 m from that focus but inside
     the node's outline: the same bed, not a second one."""
-    from clue.grounding.to_graph import _ObjectMemo
+    from clue.episode.state import _ObjectMemo
 
     graph, b = _candidates(
         ("bed_1", (3.0, 3.4), {"label": "bed", "focus": (3.0, 3.4, 0.6),

@@ -206,7 +206,7 @@ def test_clue_map_query_uses_the_maps_recorded_temperature(enc: HFClipEncoder,
                                                            tmp_path: Path) -> None:
     from typer.testing import CliRunner
 
-    from clue.cli import app
+    from clue.app.cli import app
 
     lmap = LanguageMap(make_encoder("clip", path=enc.path, temperature=0.03))
     lmap.add_frame(_frame(48, 64))

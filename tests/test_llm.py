@@ -12,8 +12,8 @@ from pathlib import Path
 import pytest
 from rich.console import Console
 
-from clue.llm.base import LLMError, Message
-from clue.llm.factory import Endpoint, SpecError, make_llm, make_vlm, parse_endpoint
+from clue.config.specs import Endpoint, make_llm, make_vlm, parse_endpoint
+from clue.llm.base import LLMError, Message, SpecError
 from clue.llm.manual import ManualLLM
 from clue.llm.openai_compat import OPENAI_URL, OpenAICompatLLM
 from clue.llm.scripted import ScriptedLLM

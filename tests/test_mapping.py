@@ -16,12 +16,13 @@ import pytest
 from clue.grounding import GroundingConfig, ground, plan_viewpoints
 from clue.mapping.encoders import encoder_from_spec, make_encoder
 from clue.mapping.encoders.base import FeatureImage
-from clue.mapping.encoders.sim import SimEncoder, embed_sentences
+from clue.mapping.encoders.sim import SimEncoder
 from clue.mapping.language_map import LanguageMap, MapFileError
 from clue.mapping.occupancy import OccupancyMap
 from clue.mapping.query import QueryConfig, confidence, query_map, similarities
 from clue.mapping.voxel_map import VoxelMap
 from clue.planning.grid import FREE, OCCUPIED, UNKNOWN, Grid2D
+from clue.sentences import embed_sentences
 from clue.types import Frame, Intrinsics, Pose2D
 
 TINY = Path(__file__).parent / "data" / "tiny.yaml"
@@ -750,7 +751,7 @@ def test_grounding_on_an_empty_map_says_what_to_try(sentences: None) -> None:
 
 def test_map_and_grounding_never_import_the_ground_truth() -> None:
     code = ("import sys, clue.grounding, clue.mapping.language_map, clue.mapping.survey, "
-            "clue.mapping.plot, clue.mapping.encoders.sim, clue.planning.tour; "
+            "clue.viz.map_plot, clue.mapping.encoders.sim, clue.planning.tour; "
             "print('clue.world.truth' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True)

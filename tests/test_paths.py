@@ -13,6 +13,7 @@ import pytest
 import typer
 from typer.testing import CliRunner
 
+from clue.app.bench_cmd import paths_cmd
 from clue.bench.paths import (
     LLM_METHODS,
     OFFLINE_METHODS,
@@ -28,7 +29,6 @@ from clue.bench.paths import (
     offline_orders,
     parse_order,
     path_llm_messages,
-    paths_cmd,
     rule_policy_order,
     run_paths,
     sample_instance,

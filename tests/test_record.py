@@ -12,11 +12,12 @@ from typing import Any
 
 import pytest
 
+from clue.app.run import EpisodeRun, run_episode
 from clue.bench.tasks import Task, load_task
 from clue.config import ClueConfig, load_config
-from clue.episode_log import read_log
-from clue.llm.base import LLMError, Message
-from clue.llm.factory import SpecError, make_llm, make_vlm, vlm_is_sim
+from clue.config.specs import make_llm, make_vlm, vlm_is_sim
+from clue.episode.log import read_log
+from clue.llm.base import LLMError, Message, SpecError
 from clue.llm.record import RecordingLLM, ReplayLLM, scrub_spec, split_record
 from clue.llm.scripted import ScriptedLLM
 from clue.outputs import OutputPathError
@@ -24,7 +25,6 @@ from clue.policy.base import PolicyStep
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.observation import Observation
 from clue.policy.rule import RulePolicy
-from clue.run import EpisodeRun, run_episode
 from clue.vlm.record import describe_vlm
 from llm_server import FakeChatServer
 
@@ -277,10 +277,10 @@ def test_a_benchmark_refuses_record_and_replay(tmp_path: Path) -> None:
     import typer
     from typer.testing import CliRunner
 
-    from clue.bench import harness
+    from clue.app import bench_cmd
 
     app = typer.Typer()
-    app.command()(harness.tasks_cmd)
+    app.command()(bench_cmd.tasks_cmd)
     app.command("other")(lambda: None)
     for option in ("--llm", "--vlm"):
         r = CliRunner().invoke(app, ["tasks-cmd", option, f"replay:{tmp_path / 'x.jsonl'}",

@@ -12,21 +12,21 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from clue.cli import app
+from clue.app.cli import app
+from clue.app.record import MIN_STEP_S, pick_format
+from clue.app.recording_map import BagOptions, fuse_recording, open_recording
 from clue.config import ClueConfig
-from clue.episode_log import read_log
+from clue.episode.log import read_log
 from clue.mapping.encoders.sim import SimEncoder
 from clue.mapping.language_map import LanguageMap, MapFileError
 from clue.mapping.survey import survey
 from clue.mapping.voxel_map import pack_keys
 from clue.recordings import RecordingError
-from clue.recordings.build import BagOptions, fuse_recording, open_recording
 from clue.recordings.poses import PoseTrack, TfTree, pose_matrix
 from clue.recordings.rosbag import COLOR_TOPIC, INFO_TOPIC, BagRecording, BagWriter
 from clue.recordings.tum import TumRecording, TumWriter, decode_depth, encode_depth
 from clue.robot.sim import SimRobot
 from clue.types import Frame, Intrinsics, Outcome
-from clue.world.record import MIN_STEP_S, pick_format
 from clue.world.scene import load_scene
 from clue.world.sim import CameraConfig, SimWorld
 
@@ -338,7 +338,7 @@ def test_clue_world_record_then_map_build_then_run_from_the_map(rec: Recorded,
     res = runner.invoke(app, ["map", "query", str(out), "barrel"])
     assert res.exit_code == 0 and "barrel" in res.output
 
-    from clue.run import prior_language_map
+    from clue.app.run import prior_language_map
 
     m0 = prior_language_map(out, rec.world, ClueConfig())
     assert len(m0.voxels) == len(LanguageMap.load(live).voxels) and m0.frames == 12
@@ -396,8 +396,8 @@ def test_a_map_from_a_real_recording_takes_the_config_encoder(tmp_path: Path) ->
 
 
 def test_clue_run_map_refuses_a_map_of_another_encoder(rec: Recorded, tmp_path: Path) -> None:
+    from clue.app.run import prior_language_map
     from clue.mapping.encoders.hf_clip import HFClipEncoder, tiny_clip
-    from clue.run import prior_language_map
 
     enc = HFClipEncoder(tiny_clip(tmp_path / "clip"))
     path = LanguageMap(enc).save(tmp_path / "clip.map")

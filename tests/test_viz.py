@@ -18,12 +18,12 @@ from PIL import Image
 from typer.testing import CliRunner
 
 from browser import blank_reason, chromium, render
+from clue.app.run import EpisodeRun, run_episode
 from clue.bench.harness import run_benchmark
+from clue.bench.pages import grounding_index, paths_index
 from clue.bench.paths import PathsConfig, run_paths
 from clue.bench.tasks import Task, load_task
-from clue.episode_log import read_log
-from clue.run import EpisodeRun, run_episode
-from clue.viz.bench_pages import grounding_index, paths_index
+from clue.episode.log import read_log
 from clue.viz.report import EpisodeLogData, render_report, write_report
 
 DATA = Path(__file__).parent / "data"
@@ -51,7 +51,7 @@ def episode(tmp_path_factory: pytest.TempPathFactory) -> tuple[EpisodeRun, Path,
     rrd = out / "episode.rrd" if _has_rerun() else None
     view = None
     if rrd is not None:
-        from clue.viz.base import rerun_episode_view
+        from clue.viz.viewer import rerun_episode_view
 
         view = rerun_episode_view(rrd)
     run = run_episode(task.instruction, task.env, task=task, log_path=out / "ep.jsonl",
@@ -209,7 +209,7 @@ def test_report_of_a_log_cut_short_says_so(tmp_path) -> None:
 
 @pytest.mark.slow
 def test_report_command(episode, tmp_path) -> None:
-    from clue.cli import app
+    from clue.app.cli import app
 
     _, log, _ = episode
     res = CliRunner().invoke(app, ["report", str(log), "--out", str(tmp_path / "pages")])
@@ -249,10 +249,10 @@ def test_rerun_recording_reads_back_with_every_entity_and_step(episode) -> None:
 def test_rerun_loads_only_when_asked(monkeypatch, tmp_path) -> None:
     """Nothing imports rerun until a recording is asked for; without the package the
     request is one clear error naming the extra to install."""
-    code = ("import sys, clue.cli, clue.run, clue.episode, clue.viz.report; "
+    code = ("import sys, clue.app.cli, clue.app.run, clue.episode, clue.viz.report; "
             "assert 'rerun' not in sys.modules, 'rerun imported'")
     subprocess.run([sys.executable, "-c", code], check=True, timeout=120)
-    from clue.viz.base import ViewerError, rerun_episode_view
+    from clue.viz.viewer import ViewerError, rerun_episode_view
 
     monkeypatch.delitem(sys.modules, "clue.viz.rerun_view", raising=False)
     monkeypatch.setitem(sys.modules, "rerun", None)  # as if not installed
@@ -262,8 +262,8 @@ def test_rerun_loads_only_when_asked(monkeypatch, tmp_path) -> None:
 
 def test_spawning_a_viewer_without_a_display_is_a_clear_error(monkeypatch) -> None:
     pytest.importorskip("rerun")
-    from clue.viz.base import ViewerError
     from clue.viz.rerun_view import RerunRecording
+    from clue.viz.viewer import ViewerError
 
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
@@ -275,8 +275,8 @@ def test_spawning_a_viewer_without_a_display_is_a_clear_error(monkeypatch) -> No
 
 @pytest.mark.slow
 def test_quiet_turns_the_live_trace_off(episode, monkeypatch, tmp_path) -> None:
-    import clue.run
-    from clue.cli import app
+    import clue.app.run
+    from clue.app.cli import app
 
     run, _, _ = episode
 
@@ -286,7 +286,7 @@ def test_quiet_turns_the_live_trace_off(episode, monkeypatch, tmp_path) -> None:
                 on_step(s)
         return run
 
-    monkeypatch.setattr(clue.run, "run_episode", replay)
+    monkeypatch.setattr(clue.app.run, "run_episode", replay)
     args = ["run", "find the acid", "--log", str(tmp_path)]
     loud = CliRunner().invoke(app, args)
     quiet = CliRunner().invoke(app, [*args, "--quiet"])
@@ -300,7 +300,7 @@ def test_query_recording_has_candidates_viewpoints_tour_and_relevancy(tmp_path) 
     """What ``clue map query --rerun`` writes, on a map of one look around the tiny room."""
     rr = pytest.importorskip("rerun")
     from clue.config import ClueConfig
-    from clue.factory import make_map
+    from clue.config.build import make_map
     from clue.grounding import ground
     from clue.robot.sim import SimRobot
     from clue.viz.rerun_view import RerunRecording

@@ -582,8 +582,8 @@ def test_what_a_lifted_cover_hid_is_the_small_thing_reported_at_its_spot(sofa: S
     remote; the marker catches the sofa. The cover's outline said something small lay
     there, and the VLM reports a remote at that spot: the node is the remote, and the
     sofa is seen beside it. Something big under the cover keeps the marked reading."""
+    from clue.episode.state import GraphBuilder
     from clue.graph import Graph
-    from clue.grounding.to_graph import GraphBuilder
     from clue.mapping.encoders.sim import SimEncoder
     from clue.mapping.language_map import LanguageMap
     from clue.policy.observation import Evidence

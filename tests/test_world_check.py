@@ -9,8 +9,8 @@ from typing import Any
 import pytest
 from typer.testing import CliRunner
 
-from clue.cli import app
-from clue.world.check import Finding, check_scene
+from clue.app.cli import app
+from clue.bench.scene_check import Finding, check_scene
 from clue.world.scene import parse_scene, read_yaml
 
 DATA = Path(__file__).parent / "data"

@@ -344,7 +344,7 @@ def _cache_dir() -> Path:
 
 
 def _model_version() -> str:
-    from clue.mapping.encoders.sim import MODEL_NAME
+    from clue.sentences import MODEL_NAME
 
     try:
         from importlib.metadata import version
@@ -603,7 +603,7 @@ def embeddings() -> NDArray[np.float32]:
                 return e.astype(np.float32)
         except (OSError, ValueError):
             pass
-    from clue.mapping.encoders.sim import embed_sentences
+    from clue.sentences import embed_sentences
 
     e16 = np.asarray(embed_sentences(items), dtype=np.float16)
     buf = io.BytesIO()

@@ -18,27 +18,21 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import asdict, dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from clue.bench.starts import episode_start
-from clue.bench.tasks import Task, grade
-from clue.config import ClueConfig
 from clue.episode import EpisodeResult, StepRecord, StepRecorder
-from clue.episode_log import EpisodeLog
-from clue.factory import make_map, make_vlm
 from clue.graph import Graph, quote_scene_text
 from clue.llm.base import LLM, LLMError, Message, Usage
 from clue.mapping.frontiers import find_frontiers
+from clue.mapping.language_map import LanguageMap
 from clue.policy.llm_policy import extract_json
-from clue.policy.rule import read_task, similarity
-from clue.robot.sim import SimRobot
-from clue.run import EpisodeRun, setup_fields, write_picture
+from clue.policy.task_reading import read_task, similarity
+from clue.robot.base import Robot
 from clue.types import Frame, Outcome
+from clue.vlm.base import VLM
 from clue.vlm.sim import pixel_on
-from clue.world.sim import SimWorld
 from clue.world.truth import GroundTruth
 
 CAPTION_QUESTION = "Describe the marked object in one sentence."
@@ -103,108 +97,86 @@ def highlight(frame: Frame, track: int) -> Frame:
                  cam_to_world=frame.cam_to_world, timestamp=frame.timestamp, instance=inst)
 
 
-def run_daaam(task: Task, *, llm: LLM | None, config: ClueConfig | None = None,
-              log_path: Path | None = None, max_moves: int = 12) -> EpisodeRun:
-    """Survey, caption, build the scene graph, retrieve; graded like any episode.
-    ``config`` as for :func:`clue.run.run_episode` (map, VLM, seed: start jitter and
-    encoder noise); ``llm`` None retrieves without one."""
-    config = config or ClueConfig()
-    seed = config.seed
+def run_daaam(task: str, robot: Robot, lmap: LanguageMap, vlm: VLM, segmenter: SimSegmenter,
+              llm: LLM | None, result: EpisodeResult, rec: StepRecorder,
+              max_moves: int = 12) -> None:
+    """Survey, caption, build the scene graph, retrieve, for ``task`` (the instruction):
+    ``result`` is filled in and the one step recorded through ``rec``, as CLUE's own
+    episodes are (:func:`clue.app.methods` grades it); ``llm`` None retrieves without
+    one."""
     t_wall = time.perf_counter()
-    scene = task.scene()
-    res = EpisodeResult(task=task.instruction, policy="daaam" if llm is None
-                        else f"daaam:{llm.name}")
-    setup = setup_fields(scene, task, config)
-    log = EpisodeLog(log_path, setup) if log_path is not None else None
-    rec = StepRecorder(res, log)  # the same records and totals as CLUE's own episodes
+    res = result
     rec.start(budget=max_moves)
-    with SimWorld(scene) as world:
-        start = episode_start(world, seed)
-        robot = SimRobot(world, start=start)
-        lmap = make_map(world, config)
-        vlm_b = make_vlm(config, world.truth)
-        segmenter = SimSegmenter(world.truth)
-        best: dict[int, tuple[int, Segment, Frame]] = {}
+    best: dict[int, tuple[int, Segment, Frame]] = {}
 
-        def absorb(out: Outcome) -> None:
-            res.actions += 1
-            for f in rec.behaviour(out):
-                lmap.add_frame(f)
-                for seg in segmenter.segments(f):
-                    if seg.track not in best or seg.pixels > best[seg.track][0]:
-                        best[seg.track] = (seg.pixels, seg, f)
-
-        # 1. Task-agnostic survey: look around, then frontier after frontier.
-        absorb(robot.look_around())
-        tried: list[tuple[float, float]] = []
-        for _ in range(max_moves):
-            options = [xy for _, xy in find_frontiers(lmap.grid(), lmap.config.robot_radius)
-                       if all(math.dist(xy, t) > 1.5 for t in tried)]
-            if not options:
-                break
-            tried.append(options[0])
-            out = robot.goto(np.array(options[0]))
-            absorb(out)
-            if out.success:
-                absorb(robot.look_around())
-        # 2. Caption every object once, from its best view; build the scene graph.
-        graph = Graph()
-        answer, usage, calls = "", Usage(), 0
-        objects: list[str] = []
-        prompt: list[Message] = []
-        reply_text = ""
-        stage = "VLM"
-        try:
-            for k, (_, seg, frame) in enumerate(sorted(best.values(),
-                                                       key=lambda b: b[1].track)):
-                shown = highlight(frame, seg.track)
-                assert shown.instance is not None
-                reply = vlm_b.inspect(shown, pixel_on(shown.instance == seg.track),
-                                      CAPTION_QUESTION)
-                rec.vlm(reply.usage)
-                graph.add_object(f"object_{k + 1}", seg.centroid[:2],
-                                 f"caption {quote_scene_text(reply.text)}")
-            graph.flush_ops()
-            scene_graph = graph.render_state()
-            # 3. Retrieval from the whole graph, once.
-            stage = "LLM"
-            answer, objects, usage, calls, prompt, reply_text = _retrieve(
-                task.instruction, graph, scene_graph, llm)
-        except LLMError as e:
-            # a backend fault ends the episode as a recorded failure, as in CLUE's loop
-            res.error = f"{stage} failed: {e}"
-            scene_graph = graph.render_state()
-        rec.llm(usage, calls)
-        objects = [o for o in objects if o in graph]
+    def absorb(out: Outcome) -> None:
         res.actions += 1
-        res.answered = res.error is None
-        res.end_reason = "answered" if res.error is None else f"{stage.lower()} error"
-        if res.error is not None:
-            answer = f"FAILED: {res.error}"
-        res.answer_text = answer
-        res.answer_nodes = objects
-        res.answer_points = [graph[o].point for o in objects]
-        res.final_graph = graph.to_dict()
-        res.wall_time_s = time.perf_counter() - t_wall
-        rec.step(StepRecord(step=1, observation=scene_graph, action=f"answer({objects})",
-                            rejected=False, result=answer, hypothesis={},
-                            prompt=[{"role": m.role, "content": m.content} for m in prompt],
-                            reply=reply_text, notes=[f"survey: {len(tried)} frontier moves, "
-                                                     f"{len(best)} objects captioned"],
-                            llm_calls=calls, llm_usage=asdict(usage), vlm_usage=None,
-                            behaviour_s=res.behaviour_time_s,
-                            robot_xy=(robot.pose().x, robot.pose().y),
-                            wall_s=res.wall_time_s))
-        rec.end()
-        g = grade(task, world.truth, res.answered, res.answer_points,
-                  person_xy=(start.x, start.y))
-        run = EpisodeRun(result=res, grade=g, scene=scene, grid=lmap.grid(), log_path=log_path)
-        if log is not None:
-            write_picture(run, log)
-            log.write({"type": "grade", "success": g.success, "reason": g.reason,
-                       "resolved": g.resolved})
-            log.close()
-        return run
+        for f in rec.behaviour(out):
+            lmap.add_frame(f)
+            for seg in segmenter.segments(f):
+                if seg.track not in best or seg.pixels > best[seg.track][0]:
+                    best[seg.track] = (seg.pixels, seg, f)
+
+    # 1. Task-agnostic survey: look around, then frontier after frontier.
+    absorb(robot.look_around())
+    tried: list[tuple[float, float]] = []
+    for _ in range(max_moves):
+        options = [xy for _, xy in find_frontiers(lmap.grid(), lmap.config.robot_radius)
+                   if all(math.dist(xy, t) > 1.5 for t in tried)]
+        if not options:
+            break
+        tried.append(options[0])
+        out = robot.goto(np.array(options[0]))
+        absorb(out)
+        if out.success:
+            absorb(robot.look_around())
+    # 2. Caption every object once, from its best view; build the scene graph.
+    graph = Graph()
+    answer, usage, calls = "", Usage(), 0
+    objects: list[str] = []
+    prompt: list[Message] = []
+    reply_text = ""
+    stage = "VLM"
+    try:
+        for k, (_, seg, frame) in enumerate(sorted(best.values(), key=lambda b: b[1].track)):
+            shown = highlight(frame, seg.track)
+            assert shown.instance is not None
+            reply = vlm.inspect(shown, pixel_on(shown.instance == seg.track), CAPTION_QUESTION)
+            rec.vlm(reply.usage)
+            graph.add_object(f"object_{k + 1}", seg.centroid[:2],
+                             f"caption {quote_scene_text(reply.text)}")
+        graph.flush_ops()
+        scene_graph = graph.render_state()
+        # 3. Retrieval from the whole graph, once.
+        stage = "LLM"
+        answer, objects, usage, calls, prompt, reply_text = _retrieve(
+            task, graph, scene_graph, llm)
+    except LLMError as e:
+        # a backend fault ends the episode as a recorded failure, as in CLUE's loop
+        res.error = f"{stage} failed: {e}"
+        scene_graph = graph.render_state()
+    rec.llm(usage, calls)
+    objects = [o for o in objects if o in graph]
+    res.actions += 1
+    res.answered = res.error is None
+    res.end_reason = "answered" if res.error is None else f"{stage.lower()} error"
+    if res.error is not None:
+        answer = f"FAILED: {res.error}"
+    res.answer_text = answer
+    res.answer_nodes = objects
+    res.answer_points = [graph[o].point for o in objects]
+    res.final_graph = graph.to_dict()
+    res.wall_time_s = time.perf_counter() - t_wall
+    rec.step(StepRecord(step=1, observation=scene_graph, action=f"answer({objects})",
+                        rejected=False, result=answer, hypothesis={},
+                        prompt=[{"role": m.role, "content": m.content} for m in prompt],
+                        reply=reply_text, notes=[f"survey: {len(tried)} frontier moves, "
+                                                 f"{len(best)} objects captioned"],
+                        llm_calls=calls, llm_usage=asdict(usage), vlm_usage=None,
+                        behaviour_s=res.behaviour_time_s,
+                        robot_xy=(robot.pose().x, robot.pose().y),
+                        wall_s=res.wall_time_s))
+    rec.end()
 
 
 def _retrieve(task: str, graph: Graph, scene_graph: str, llm: LLM | None

@@ -55,10 +55,11 @@ import numpy as np
 import shapely
 
 from clue import lexicon
+from clue.bench.scene_check import unrecognisable
 from clue.config import ClueConfig
-from clue.factory import make_map
+from clue.config.build import make_map
+from clue.episode.state import back_project
 from clue.grounding import Candidate, GroundingConfig, ground
-from clue.grounding.to_graph import back_project
 from clue.mapping.language_map import LanguageMap
 from clue.mapping.survey import survey
 from clue.planning.astar import plan_path
@@ -66,7 +67,6 @@ from clue.robot.sim import SimRobot
 from clue.types import Frame, Outcome, Pose2D
 from clue.vlm.marker import aim, marker_radius
 from clue.vlm.sim import SimVLM
-from clue.world.check import unrecognisable
 from clue.world.scene import ROBOT_RADIUS, Scene, resolve_scene
 from clue.world.sim import SimWorld, height_gap
 
@@ -285,7 +285,7 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
 
 def _unrecognisable(lmap: LanguageMap, scene: Scene, cfg: GroundingConfig
                     ) -> dict[str, float] | None:
-    """:func:`clue.world.check.unrecognisable` with this map's query settings; None for
+    """:func:`clue.bench.scene_check.unrecognisable` with this map's query settings; None for
     another encoder than the simulated one, whose features are not text."""
     if lmap.encoder.name != "sim":
         return None

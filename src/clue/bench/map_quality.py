@@ -18,7 +18,7 @@ import numpy as np
 import shapely
 
 from clue.config import ClueConfig
-from clue.factory import make_map
+from clue.config.build import make_map
 from clue.grounding import ground
 from clue.mapping.survey import survey
 from clue.robot.sim import SimRobot

@@ -20,7 +20,7 @@ Methods, offline (always run):
 * ``rule_policy_no_hint``: the same with no tour, where the rule falls back to the
   nearest candidate from the robot: nearest neighbour.
 
-With an LLM (``--llm SPEC``, any :func:`clue.llm.factory.make_llm` spec):
+With an LLM (``--llm SPEC``, any :func:`clue.config.specs.make_llm` spec):
 
 * ``path_llm``: a plain prompt asking only for a distance-efficient order.
 * ``clue_hint`` / ``clue_no_hint``: CLUE's own system prompt (with / without the
@@ -43,14 +43,12 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import typer
 from numpy.typing import NDArray
 
-from clue.config_cli import ConfigFile, SetItems, resolve
-from clue.llm.base import LLM, LLMError, Message, Usage
+from clue.llm.base import LLM, Message, Usage
 from clue.planning.tour import EXACT_LIMIT, Tour, plan_tour, tour_length
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.llm_policy import extract_json
@@ -456,82 +454,3 @@ def summary_table(result: dict[str, Any]) -> Any:
             row.append(str(sum(result[m][str(n)]["invalid"] for n in sizes)))
         t.add_row(m, *row)
     return t
-
-
-def paths_cmd(
-    trials: Annotated[int, typer.Option(min=1, help="instances per number of waypoints")] = 25,
-    min_points: Annotated[int, typer.Option(min=1, help="fewest waypoints")] = 2,
-    max_points: Annotated[int, typer.Option(min=1, max=EXACT_LIMIT,
-                                            help="most waypoints")] = 10,
-    seed: Annotated[int | None, typer.Option(
-        min=0, help="seed of the sampled instances (config seed; default 0)")] = None,
-    llm: Annotated[str | None, typer.Option(
-        help="also run path_llm, clue_hint, clue_no_hint with this LLM: openai:MODEL | "
-             "URL#MODEL | openai:MODEL@URL | scripted:PATH | manual | record:SPEC:FILE | "
-             "replay:FILE (config llm.spec; rule: offline methods only)")] = None,
-    temperature: Annotated[float | None, typer.Option(
-        help="LLM sampling temperature (config llm.temperature; server default if "
-             "unset)")] = None,
-    out: Annotated[Path | None, typer.Option(
-        help="directory for paths.json, paths.png and index.html")] = None,
-    as_json: Annotated[bool, typer.Option("--json", help="print the JSON object")] = False,
-    config_file: ConfigFile = None,
-    sets: SetItems = None,
-) -> None:
-    """§5.4: path length of TSP, heuristics and LLM orders relative to the optimal tour."""
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
-
-    from clue.factory import make_llm
-    from clue.llm.factory import SpecError
-    from clue.outputs import check_output_dir
-
-    cfg = resolve(config_file, sets, {"seed": seed, "llm.spec": llm,
-                                      "llm.temperature": temperature})
-    spec = None if cfg.llm.spec == "rule" else cfg.llm.spec
-    console = Console(stderr=as_json)
-    if out is not None:
-        check_output_dir(out, "--out")  # before the trials, not after
-    try:
-        config = PathsConfig(trials, min_points, max_points, cfg.seed, spec)
-        model = make_llm(cfg) if spec is not None else None
-    except (ValueError, SpecError, LLMError) as e:
-        raise typer.BadParameter(str(e)) from None
-    try:
-        if as_json:
-            result = run_paths(config, model)
-        else:
-            total = len(config.sizes) * config.trials
-            with Progress(TextColumn("[bold]paths[/] {task.description}"), BarColumn(),
-                          MofNCompleteColumn(), console=console, transient=True) as bar:
-                task = bar.add_task("", total=total)
-
-                def tick(n: int, trial: int) -> None:
-                    bar.update(task, advance=1, description=f"{n} waypoints")
-
-                result = run_paths(config, model, tick)
-    except LLMError as e:
-        console.print(f"[red]LLM failed:[/] {e}")
-        raise typer.Exit(1) from None
-    if out is not None:
-        from clue.viz.bench_pages import paths_index
-
-        js, png = write_outputs(result, out)
-        index = paths_index(result, out)
-        if not as_json:
-            console.print(f"-> [bold]{js}[/], [bold]{png}[/], [bold]{index}[/]")
-    if as_json:
-        print(json.dumps(result))
-        return
-    console.print(summary_table(result))
-    if model is None:
-        console.print("[dim]offline methods only; pass --llm SPEC for path_llm, clue_hint "
-                      "and clue_no_hint[/]")
-    else:
-        u = result["llm_usage"]
-        calls = sum(v["calls"] for v in u.values())
-        tokens = sum(v["total_tokens"] for v in u.values())
-        est = any(v["tokens_estimated"] for v in u.values())
-        console.print(f"LLM {getattr(model, 'name', spec)}: {calls} calls, {tokens} tokens"
-                      + (" (estimated: counted locally)" if est else ""))
-    console.print(f"[dim]{result['config']['wall_s']:.1f} s[/]")

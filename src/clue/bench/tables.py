@@ -31,11 +31,13 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from clue.bench.methods import display_name
+
 if TYPE_CHECKING:
     from rich.console import Console
     from rich.table import Table
 
-    from clue.bench.harness import BenchResults, EpisodeRecord
+    from clue.bench.records import BenchResults, EpisodeRecord
 
 # The JSON keys of the success columns and the task types they count.
 SUCCESS_KEYS: dict[str, str] = {"dis": "disambiguation", "func": "functional",
@@ -86,14 +88,6 @@ TYPES_NOTE = ("Success by task type: object disambiguation (Dis.), functional in
               "brackets; other columns are mean ± std (population) over each method's "
               "episodes; Prompt / Compl. splits the mean tokens into those sent and those "
               "generated.")
-
-
-def display_name(method: str) -> str:
-    """The name the paper prints (from the method registry), else ``method`` itself."""
-    from clue.baselines import REGISTRY
-
-    entry = REGISTRY.get(method)
-    return entry.display if entry is not None else method
 
 
 # --------------------------------------------------------------------------- numbers
@@ -342,10 +336,10 @@ def _agg_fields(columns: Sequence[str]) -> list[str]:
 
 
 def write_outputs(results: BenchResults, out_dir: Path) -> dict[str, Path]:
-    """``table1.md``, ``table2.md``, ``episodes.csv``, ``table1.csv``, ``table2.csv``,
-    ``results.json`` and ``index.html`` (with ``reports/``, a page per episode) in
-    ``out_dir``; returns what was written, by name."""
-    from clue.bench.harness import EpisodeRecord
+    """``table1.md``, ``table2.md``, ``episodes.csv``, ``table1.csv``, ``table2.csv`` and
+    ``results.json`` in ``out_dir`` (the page beside them is
+    :func:`clue.bench.pages.tasks_index`); returns what was written, by name."""
+    from clue.bench.records import EpisodeRecord
 
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = results.episodes
@@ -377,9 +371,6 @@ def write_outputs(results: BenchResults, out_dir: Path) -> dict[str, Path]:
         "table2": agg2,
     }
     paths["results.json"].write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
-    from clue.viz.bench_pages import tasks_index
-
-    paths["index.html"] = tasks_index(results, out_dir)  # and the episode reports it links
     return paths
 
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import TYPE_CHECKING, Annotated, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
@@ -35,6 +35,10 @@ from clue.world.scene import (
     resolve_scene,
 )
 from clue.world.truth import GroundTruth
+
+if TYPE_CHECKING:
+    from clue.episode.recorder import EpisodeResult
+    from clue.planning.grid import Grid2D
 
 TaskType = Literal["disambiguation", "functional", "occlusion"]
 TASK_TYPES: tuple[TaskType, ...] = ("disambiguation", "functional", "occlusion")
@@ -223,6 +227,24 @@ class Grade:
     success: bool
     reason: str
     resolved: list[str | None]
+
+
+@dataclass
+class EpisodeRun:
+    """An episode's result with what is needed to grade and draw it."""
+
+    result: EpisodeResult
+    grade: Grade | None
+    scene: Scene
+    grid: Grid2D  # the robot's own occupancy map at the end
+    log_path: Path | None
+
+    @property
+    def outcome(self) -> str:
+        """The grade in words, as the picture's title says it."""
+        if self.grade is None:
+            return "not graded"
+        return "success" if self.grade.success else f"failure ({self.grade.reason})"
 
 
 def resolve_referent(truth: GroundTruth, point: Sequence[float]) -> str | None:

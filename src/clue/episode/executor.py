@@ -3,7 +3,7 @@
 ``check`` rejects what cannot be grounded (names not in the graph, wrong node types, a
 region the robot's own map shows no way to, an object beyond arm's reach, placing what is
 not held); ``execute`` runs one behaviour on the robot and turns what happened into graph
-updates (through :class:`~clue.grounding.to_graph.GraphBuilder`) and a typed
+updates (through :class:`~clue.episode.state.GraphBuilder`) and a typed
 :class:`~clue.policy.observation.ActionOutcome`.
 """
 
@@ -17,9 +17,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from clue.episode.recorder import StepRecorder
+from clue.episode.state import PERSON, GraphBuilder
 from clue.graph import Graph
 from clue.grounding import GroundingConfig, GroundingResult, ground
-from clue.grounding.to_graph import PERSON, GraphBuilder
 from clue.llm.base import Usage
 from clue.mapping.language_map import LanguageMap
 from clue.planning.astar import astar

@@ -4,7 +4,7 @@ or execution makes ``o_i``, until ``answer`` or the budget N runs out.
 The loop itself is short: build the typed observation, ask the policy, check and run the
 action (:class:`~clue.episode.executor.Executor`), record the step
 (:class:`~clue.episode.recorder.StepRecorder`). What happens in the world becomes graph
-updates in :class:`~clue.grounding.to_graph.GraphBuilder`.
+updates in :class:`~clue.episode.state.GraphBuilder`.
 
 The runner sees the robot only through :class:`clue.robot.base.Robot`, the world only
 through frames fused into the :class:`LanguageMap`, and never the simulator's truth:
@@ -18,11 +18,11 @@ from collections.abc import Callable
 from dataclasses import asdict
 
 from clue.episode.executor import EpisodeConfig, Executor
-from clue.episode.recorder import EpisodeResult, StepRecord, StepRecorder
-from clue.episode_log import EpisodeLog
+from clue.episode.log import EpisodeLog
+from clue.episode.recorder import EpisodeResult, EpisodeView, StepRecord, StepRecorder
+from clue.episode.state import GraphBuilder
 from clue.graph import Graph
 from clue.grounding import GroundingConfig
-from clue.grounding.to_graph import GraphBuilder
 from clue.llm.base import LLMError, Message, Usage
 from clue.mapping.language_map import LanguageMap
 from clue.policy.actions import Answer
@@ -30,7 +30,6 @@ from clue.policy.base import Policy, PolicyError, PolicyStep
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.observation import ActionOutcome, Observation
 from clue.robot.base import Robot
-from clue.viz.base import EpisodeView
 from clue.vlm.base import VLM
 
 

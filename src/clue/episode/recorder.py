@@ -3,24 +3,50 @@
 
 Every runner (CLUE's loop, the DAAAM-style baseline) records through
 :class:`StepRecorder`, so the log, the live trace and the benchmark's columns mean the
-same thing whichever method produced them. It is also where a live viewer
-(:class:`~clue.viz.base.EpisodeView`) hears of frames, groundings and inspections.
+same thing whichever method produced them. It is also where a live viewer, an
+:class:`EpisodeView`, hears of frames, groundings and inspections (a backend such as
+:class:`clue.viz.rerun_view.RerunEpisodeView`, loaded only when chosen through
+:func:`clue.viz.viewer.rerun_episode_view`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
-from clue.episode_log import EpisodeLog
+from clue.episode.log import EpisodeLog
 from clue.llm.base import Usage
 from clue.types import Frame, Outcome
 
 if TYPE_CHECKING:
+    from clue.episode.state import GraphBuilder
     from clue.grounding import GroundingResult
-    from clue.viz.base import EpisodeView
     from clue.vlm.base import Inspection
+
+
+class EpisodeView(Protocol):
+    """A live view of one episode. ``start`` comes first, ``close`` last; in between the
+    frames, groundings and inspections of a step come before that step's ``step``."""
+
+    def start(self, task: str, builder: GraphBuilder) -> None:
+        """The episode begins; ``builder`` holds the map and graph that later calls show."""
+
+    def frames(self, frames: Sequence[Frame]) -> None:
+        """Camera frames a behaviour captured (the robot moved, looked, grasped)."""
+
+    def grounding(self, result: GroundingResult) -> None:
+        """A query was grounded: relevancy per voxel, candidates, viewpoints, tour."""
+
+    def inspection(self, frame: Frame, marker: tuple[float, float] | None,
+                   question: str, reply: Inspection) -> None:
+        """The VLM was shown ``frame`` with a marker at ``marker`` and replied."""
+
+    def step(self, record: StepRecord) -> None:
+        """Step ``record.step`` is over: show the state it left."""
+
+    def close(self) -> None:
+        """The episode ended (or raised): flush and release the viewer."""
 
 
 @dataclass

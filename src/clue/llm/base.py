@@ -74,3 +74,11 @@ def read_text(path: Path, what: str, not_text: str) -> str:
         raise LLMError(f"cannot read {what} {path} ({e.strerror})") from None
     except UnicodeDecodeError as e:
         raise LLMError(f"{path}: not UTF-8 text (byte {e.start}); {not_text}") from None
+
+
+class SpecError(ValueError):
+    """A backend spec that names no backend; the message lists the valid forms."""
+
+    def __init__(self, spec: str, kind: str, forms: tuple[str, ...], why: str = "") -> None:
+        why = f" ({why})" if why else ""
+        super().__init__(f"bad {kind} spec {spec!r}{why}; use one of: {', '.join(forms)}")

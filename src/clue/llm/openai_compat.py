@@ -207,7 +207,7 @@ class OpenAICompatLLM:
     # ------------------------------------------------------------------ internals
 
     def _spec(self) -> str:
-        """The backend spec that names this client (see :mod:`clue.llm.factory`)."""
+        """The backend spec that names this client (see :mod:`clue.config.specs`)."""
         if self.model is None:
             return self.base_url
         if self.base_url == OPENAI_URL:

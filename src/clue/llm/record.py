@@ -58,7 +58,7 @@ def is_recorded(spec: str) -> bool:
 
 def split_record(spec: str, kind: str, forms: tuple[str, ...]) -> tuple[str, Path]:
     """``record:SPEC:FILE`` -> (SPEC, FILE); FILE is what follows the last colon."""
-    from clue.llm.factory import SpecError
+    from clue.llm.base import SpecError
 
     rest = spec.strip().removeprefix(RECORD)
     inner, colon, file = rest.rpartition(":")
@@ -76,7 +76,7 @@ def split_record(spec: str, kind: str, forms: tuple[str, ...]) -> tuple[str, Pat
 
 def split_replay(spec: str, kind: str, forms: tuple[str, ...]) -> tuple[Path, bool]:
     """``replay:FILE`` or ``replay:strict:FILE`` -> (FILE, strict)."""
-    from clue.llm.factory import SpecError
+    from clue.llm.base import SpecError
 
     rest = spec.strip().removeprefix(REPLAY).strip()
     strict = rest.startswith(STRICT)

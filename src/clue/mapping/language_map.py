@@ -50,7 +50,7 @@ class MapConfig:
     """How frames are fused. ``stride`` subsamples pixels for the voxel map,
     ``occupancy_stride`` for the (costlier per ray) occupancy rays. ``max_depth`` and
     ``grid_resolution`` None: the camera's range and the scene's grid resolution where
-    the builder knows them (:func:`clue.factory.make_map`), else 10 m and 0.1 m."""
+    the builder knows them (:func:`clue.config.build.make_map`), else 10 m and 0.1 m."""
 
     voxel_size: float = 0.1
     stride: int = 1

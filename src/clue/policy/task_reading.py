@@ -110,7 +110,7 @@ def vocabulary() -> tuple[str, ...]:
 
 
 def _embed(texts: list[str]) -> NDArray[np.float32]:
-    from clue.mapping.encoders.sim import embed_sentences
+    from clue.sentences import embed_sentences
 
     e = np.asarray(embed_sentences(texts), dtype=np.float32)
     return e / np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-8)

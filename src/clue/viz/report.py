@@ -1,7 +1,7 @@
 """``clue report``: one self-contained HTML page per episode, made from its JSONL log.
 
 The page needs nothing but the log and the pictures beside it (see
-:mod:`clue.episode_log`): the task and setup, the outcome and the grader's reason, the
+:mod:`clue.episode.log`): the task and setup, the outcome and the grader's reason, the
 metrics, the top-down picture, then a timeline of steps, each with its action, what came
 of it, the hypothesis with what changed since the step before, the camera image of every
 inspection, the folded prompt and reply of the LLM call, and the tokens and time it used.
@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from clue.episode_log import read_log
+from clue.episode.log import read_log
 from clue.viz.html import bar_chart, esc, img_file, page, table
 
 HYPOTHESIS_LISTS: tuple[tuple[str, tuple[str, ...]], ...] = (

@@ -1,7 +1,7 @@
 """The Rerun backend: an episode, a map survey or a query as a Rerun recording.
 
 Importing this module imports ``rerun`` (the optional ``rerun-sdk``, ``pip install
-'clue[rerun]'``), so it is imported only through :func:`clue.viz.base.rerun_backend`,
+'clue[rerun]'``), so it is imported only through :func:`clue.viz.viewer.rerun_backend`,
 which says how to install it when it is missing. Everything is on one timeline, ``step``
 for an episode (``frame`` for a survey): step 0 is the look-around before the first
 action, and what step *i* did is logged at *i*. Entities (map frame, z up, metres):
@@ -30,12 +30,12 @@ import rerun as rr
 from numpy.typing import NDArray
 
 from clue.planning.grid import FREE, OCCUPIED, Grid2D
-from clue.viz.base import ViewerError
+from clue.viz.viewer import ViewerError
 
 if TYPE_CHECKING:
     from clue.episode.recorder import StepRecord
+    from clue.episode.state import GraphBuilder
     from clue.grounding import GroundingResult
-    from clue.grounding.to_graph import GraphBuilder
     from clue.mapping.language_map import LanguageMap
     from clue.types import Frame
     from clue.vlm.base import Inspection
@@ -162,7 +162,7 @@ class RerunRecording:
 
 
 class RerunEpisodeView:
-    """:class:`~clue.viz.base.EpisodeView` that logs to a Rerun recording."""
+    """:class:`~clue.episode.recorder.EpisodeView` that logs to a Rerun recording."""
 
     def __init__(self, path: Path | None = None, spawn: bool = False) -> None:
         self.rec = RerunRecording("episode", path, spawn)

@@ -1,9 +1,9 @@
 """Build the parts of a run from one :class:`~clue.config.ClueConfig`: the encoder, the
-map, the policy and the VLM. Episodes (:func:`clue.run.run_episode`, also from a prior map
+map, the policy and the VLM. Episodes (:func:`clue.app.run.run_episode`, also from a prior map
 with ``clue run --map``), the baselines, ``clue map build`` (survey and recordings) and
 the benchmarks all build through these functions, so a map built by ``clue map build`` is
 the map an episode would build with the same config. LLM and VLM specs (record/replay
-included) are parsed in one place, :mod:`clue.llm.factory`; these functions add the
+included) are parsed in one place, :mod:`clue.config.specs`; these functions add the
 config's client options.
 """
 
@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from clue.config import ClueConfig, ConfigError, to_dict
+from clue.config.tree import ClueConfig, ConfigError, to_dict
 
 if TYPE_CHECKING:
     from clue.llm.base import LLM
@@ -101,18 +101,18 @@ def make_policy(config: ClueConfig, instructions: list[str] | None = None) -> Po
 def make_llm(config: ClueConfig) -> LLM:
     """The LLM backend of ``llm.spec`` (not ``rule``, which is a policy) with the
     section's client options (the offline backends ignore them)."""
-    from clue.llm.factory import make_llm as backend
+    from clue.config.specs import make_llm as backend
 
     return backend(config.llm.spec, **client_options(config, "llm"))
 
 
 def make_vlm(config: ClueConfig, truth: GroundTruth | None = None) -> VLM:
     """``vlm.spec``: the simulated VLM answers from ``truth``; a server gets the
-    section's client options. The spec is parsed by :func:`clue.llm.factory.make_vlm`
-    (record/replay wrappers included); :func:`~clue.llm.factory.vlm_is_sim` says whether
+    section's client options. The spec is parsed by :func:`clue.config.specs.make_vlm`
+    (record/replay wrappers included); :func:`~clue.config.specs.vlm_is_sim` says whether
     it is the simulated VLM (``sim``, ``record:sim:FILE``), which takes no client options."""
-    from clue.llm.factory import make_vlm as backend
-    from clue.llm.factory import vlm_is_sim
+    from clue.config.specs import make_vlm as backend
+    from clue.config.specs import vlm_is_sim
 
     spec = config.vlm.spec
     if vlm_is_sim(spec):

@@ -14,17 +14,21 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import ListedColormap
 
+from clue.episode.recorder import EpisodeResult
+from clue.planning.grid import Grid2D
 from clue.redact import scrub_figure
-from clue.run import EpisodeRun
 from clue.world.plot import draw_plan
+from clue.world.scene import Scene
 
 
 def _short(text: str, n: int = 110) -> str:
     return text if len(text) <= n else text[: n - 1] + "…"
 
 
-def save_episode_plot(run: EpisodeRun, out: Path) -> None:
-    res, scene, grid = run.result, run.scene, run.grid
+def save_episode_plot(res: EpisodeResult, scene: Scene, grid: Grid2D, outcome: str,
+                      out: Path) -> None:
+    """The picture of ``res`` in ``scene`` over the robot's own map ``grid``; ``outcome``
+    is the grade in words ("success", "failure (...)", "not graded")."""
     x0, y0, x1, y1 = scene.bounds
     w = 10.0
     fig, ax = plt.subplots(figsize=(w, max(4.5, w * (y1 - y0) / (x1 - x0) + 1.2)), dpi=130)
@@ -72,8 +76,6 @@ def save_episode_plot(run: EpisodeRun, out: Path) -> None:
         plt.Line2D([], [], ls="none", marker=".", color="teal", label="viewpoint"),
     ]
     ax.legend(handles=handles, loc="upper right", fontsize=7, framealpha=0.85)
-    outcome = ("success" if run.grade.success else f"failure ({run.grade.reason})") \
-        if run.grade is not None else "not graded"
     title = (f"{_short(res.task, 300)}  |  policy: {_short(res.policy)}  |  {outcome}  |  "
              f"{res.actions} actions, "
              f"{res.time_s:.0f} s  |  answer: {_short(res.answer_text) or '(none)'}")

@@ -4,7 +4,7 @@ Its sections are the components' own config dataclasses (:class:`MapConfig`,
 :class:`GroundingConfig`, :class:`EpisodeConfig`) and small ones for what had none
 (the LLM, the VLM, the encoder, the benchmark). A config comes from defaults, then a
 YAML file (``--config FILE``), then the command's own options, then ``--set key=value``
-overrides, in that order; the functions of :mod:`clue.factory` build the parts from it. The
+overrides, in that order; the functions of :mod:`clue.config.build` build the parts from it. The
 effective config is written into each episode log's ``start`` record and each map file's
 header, so a result always says what produced it.
 
@@ -40,7 +40,7 @@ class ConfigError(ValueError):
 
 @dataclass(frozen=True)
 class LLMConfig:
-    """The policy: ``rule`` (offline) or an LLM spec of :func:`clue.llm.factory.make_llm`;
+    """The policy: ``rule`` (offline) or an LLM spec of :func:`clue.config.specs.make_llm`;
     the server-client options apply to LLM servers only."""
 
     spec: str = "rule"

@@ -12,14 +12,14 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from clue.config_cli import ConfigFile, SetItems
-from clue.config_cli import resolve as resolve_config
+from clue.app.config_cmd import ConfigFile, SetItems
+from clue.app.config_cmd import resolve as resolve_config
 from clue.world.scene import SceneError, builtin_scene_names, resolve_scene
 
 if TYPE_CHECKING:
+    from clue.app.run import EpisodeRun
     from clue.episode import StepRecord
-    from clue.run import EpisodeRun
-    from clue.viz.base import EpisodeView
+    from clue.episode.recorder import EpisodeView
 
 app = typer.Typer(no_args_is_help=True, add_completion=False,
                   help="CLUE: closed-loop contextual uncertainty resolution.")
@@ -75,7 +75,7 @@ def world_check(env: Annotated[str, typer.Argument(help="built-in name or scene 
                 strict: Annotated[bool, typer.Option(
                     help="exit 1 when there is any warning")] = False) -> None:
     """What the robot can't find, tell apart or reach in a scene, object by object."""
-    from clue.world.check import check_scene
+    from clue.bench.scene_check import check_scene
 
     scene = resolve_scene(env)
     found = check_scene(scene)
@@ -140,7 +140,7 @@ def world_record(
     """Record the survey that 'clue map build ENV' runs, to a TUM folder or a ROS bag.
 
     Every frame: RGB, depth, intrinsics, camera pose, stamps, instance masks."""
-    from clue.world.record import RecordError, pick_format, record_survey
+    from clue.app.record import RecordError, pick_format, record_survey
 
     try:
         stats = record_survey(env, out, pick_format(out, fmt), spacing=spacing)
@@ -229,7 +229,7 @@ def bench_grounding(
             names[str(r["scene"])] = e
             bar.advance(job)
     if out is not None:
-        from clue.viz.bench_pages import grounding_index
+        from clue.bench.pages import grounding_index
 
         out.mkdir(parents=True, exist_ok=True)
         (out / "grounding.json").write_text(json.dumps(results, indent=2) + "\n",
@@ -280,16 +280,16 @@ def bench_faults(
     Goals: traceback 0, hang 0, lost_steps 0, secret_leaks 0, max_s under 60."""
     import tempfile
 
-    from clue.bench.faults import run_faults
+    from clue.app.faults import run_faults
 
     if out is None:
         with tempfile.TemporaryDirectory(prefix="clue-faults-") as tmp:
-            report = run_faults(Path(tmp), kills=kills, slow=not quick, only=only)
+            report = run_faults(Path(tmp), main, kills=kills, slow=not quick, only=only)
     else:
         from clue.outputs import check_output_dir
 
-        report = run_faults(check_output_dir(out, "--out"), kills=kills, slow=not quick,
-                            only=only)
+        report = run_faults(check_output_dir(out, "--out"), main, kills=kills,
+                            slow=not quick, only=only)
     summary = report.summary()
     if as_json:
         print(json.dumps(summary))
@@ -421,9 +421,9 @@ def run_cmd(
     sets: SetItems = None,
 ) -> None:
     """Hand the robot a task and watch it resolve it, step by step."""
+    from clue.app.run import run_episode
     from clue.bench.tasks import load_tasks
     from clue.outputs import check_image_file, check_output_dir, check_output_file
-    from clue.run import run_episode
 
     cfg = resolve_config(config, sets, {
         "llm.spec": llm, "vlm.spec": vlm, "episode.budget": budget, "seed": seed,
@@ -450,9 +450,9 @@ def run_cmd(
                       on_step=None if quiet else _trace, view=view, prior_map=prior)
     _report(run)
     if png is not None:
-        from clue.episode_plot import save_episode_plot
+        from clue.viz.episode_plot import save_episode_plot
 
-        save_episode_plot(run, png)
+        save_episode_plot(run.result, run.scene, run.grid, run.outcome, png)
         console.print(f"picture -> [bold]{_shown(str(png))}[/]")
     if rerun is not None:
         console.print(f"recording -> [bold]{_shown(str(rerun))}[/] "
@@ -469,7 +469,7 @@ def run_cmd(
 def _rerun_view(path: Path | None, spawn: bool) -> EpisodeView | None:
     if path is None and not spawn:
         return None
-    from clue.viz.base import rerun_episode_view
+    from clue.viz.viewer import rerun_episode_view
 
     return rerun_episode_view(path, spawn=spawn)
 
@@ -487,12 +487,12 @@ def demo_cmd(out: Annotated[Path, typer.Option(help="directory for the log and p
     SDK is installed, a recording."""
     import shutil
 
+    from clue.app.run import run_episode
     from clue.bench.tasks import load_tasks
-    from clue.episode_log import asset_dir
+    from clue.episode.log import asset_dir
     from clue.outputs import check_output_dir
-    from clue.run import run_episode
-    from clue.viz.base import ViewerError
     from clue.viz.report import write_report
+    from clue.viz.viewer import ViewerError
 
     cfg = resolve_config(config, sets)
     t = load_tasks(["lab_hazardous_barrel"])[0]
@@ -570,10 +570,9 @@ def _error_line(message: str) -> None:
 
 
 def _mount_subapps() -> None:
-    from clue.bench.harness import tasks_cmd
-    from clue.bench.paths import paths_cmd
-    from clue.config_cli import config_app
-    from clue.mapping.cli import map_app
+    from clue.app.bench_cmd import paths_cmd, tasks_cmd
+    from clue.app.config_cmd import config_app
+    from clue.app.map_cmd import map_app
 
     app.add_typer(map_app, name="map")
     app.add_typer(config_app, name="config")
@@ -589,12 +588,11 @@ def main(argv: list[str] | None = None) -> None:
     replaces ``sys.argv[1:]`` (the fault benchmark runs the CLI in-process)."""
     from clue.bench.tasks import TaskError
     from clue.config import ConfigError
-    from clue.llm.base import LLMError
-    from clue.llm.factory import SpecError
+    from clue.llm.base import LLMError, SpecError
     from clue.mapping.language_map import MapFileError
     from clue.outputs import OutputPathError
     from clue.redact import ScrubbingStream
-    from clue.viz.base import ViewerError
+    from clue.viz.viewer import ViewerError
 
     # Every byte the program prints goes through the scrubber: a key a server echoed
     # cannot reach the terminal whichever path printed it.

@@ -33,7 +33,7 @@ import re
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from clue.llm.base import LLM
+from clue.llm.base import LLM, SpecError
 
 if TYPE_CHECKING:
     from clue.vlm.base import VLM
@@ -46,14 +46,6 @@ VLM_FORMS = ("sim", "openai:MODEL", "openai:MODEL@URL", "URL#MODEL", "URL", "rec
 
 _URL = re.compile(r"^https?://[^/\s#]+[^\s#]*$")
 _AT_URL = re.compile(r"^(?P<model>[^@\s]+)@(?P<url>https?://\S+)$")
-
-
-class SpecError(ValueError):
-    """A backend spec that names no backend; the message lists the valid forms."""
-
-    def __init__(self, spec: str, kind: str, forms: tuple[str, ...], why: str = "") -> None:
-        why = f" ({why})" if why else ""
-        super().__init__(f"bad {kind} spec {spec!r}{why}; use one of: {', '.join(forms)}")
 
 
 @dataclass(frozen=True)

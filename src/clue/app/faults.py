@@ -3,7 +3,7 @@ lose a step or leak the API key?
 
 Four sources of faults, all offline:
 
-* **servers**: every mode of :mod:`clue.bench.fault_server` as the LLM (and a few as
+* **servers**: every mode of :mod:`clue.app.fault_server` as the LLM (and a few as
   the VLM), through ``clue run`` exactly as a user runs it;
 * **files**: a corpus of bad scene, task, map and script files generated here (NaN,
   huge bounds, binary, UTF-16, nested YAML, oversized, undeclared sizes, pickles,
@@ -35,7 +35,7 @@ import threading
 import time
 import traceback
 import zipfile
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager, redirect_stderr, redirect_stdout
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -44,7 +44,7 @@ from typing import Any, Literal
 import numpy as np
 import yaml
 
-from clue.bench.fault_server import FaultServer
+from clue.app.fault_server import FaultServer
 
 Expect = Literal["ok", "error", "failure", "recorded"]
 CASE_LIMIT_S = 60.0  # a case that runs longer is a hang
@@ -428,11 +428,11 @@ class CliRun:
     traceback: str = ""
 
 
-def run_cli(args: list[str], timeout_s: float = CASE_LIMIT_S) -> CliRun:
-    """``clue ARGS`` through the CLI's own entry point, in this process, with stdout
-    and stderr captured. An exception that escapes it is a traceback."""
-    from clue.cli import main
-
+def run_cli(args: list[str], main: Callable[[list[str]], None],
+            timeout_s: float = CASE_LIMIT_S) -> CliRun:
+    """``clue ARGS`` through the CLI's own entry point ``main``
+    (:func:`clue.app.cli.main`), in this process, with stdout and stderr captured. An
+    exception that escapes it is a traceback."""
     out, err = io.StringIO(), io.StringIO()
     box: dict[str, Any] = {}
 
@@ -557,7 +557,7 @@ def kill_case(i: int, root: Path, scene: Path, server: FaultServer, key: str,
     server answers every 0.5 s); then: torn lines, lost steps, the key."""
     d = root / "kills" / f"kill_{i}"
     env = {**os.environ, "PYTHONUNBUFFERED": "1", "OPENAI_API_KEY": key}
-    cmd = [sys.executable, "-m", "clue.cli", "run", "find the barrel with the acid", "--env",
+    cmd = [sys.executable, "-m", "clue.app.cli", "run", "find the barrel with the acid", "--env",
            str(scene), "--llm", server.spec("slow_ok"), "--budget", "40", "--log", str(d),
            "--timeout", "5"]
     t0 = time.perf_counter()
@@ -592,7 +592,7 @@ def kill_case(i: int, root: Path, scene: Path, server: FaultServer, key: str,
 def _warm_up() -> None:
     """Load the sentence model once before any case is timed: it is the same for every
     case, and 20 s of it would land on whichever case ran first."""
-    from clue.mapping.encoders.sim import embed_sentences
+    from clue.sentences import embed_sentences
 
     embed_sentences(["barrel"])
 
@@ -616,9 +616,10 @@ def bench_environment(key: str) -> Iterator[None]:
             os.environ["OPENAI_API_KEY"] = saved
 
 
-def run_faults(root: Path, kills: int = 3, slow: bool = True, seed: int = 0,
-               only: str | None = None) -> Report:
-    """Every case, in ``root`` (the corpus and the runs' outputs stay there)."""
+def run_faults(root: Path, main: Callable[[list[str]], None], kills: int = 3,
+               slow: bool = True, seed: int = 0, only: str | None = None) -> Report:
+    """Every case run through the CLI's entry point ``main``, in ``root`` (the corpus and
+    the runs' outputs stay there)."""
     key = f"sk-faultbench-{secrets.token_hex(12)}"
     rng = random.Random(seed)
     report = Report()
@@ -628,7 +629,7 @@ def run_faults(root: Path, kills: int = 3, slow: bool = True, seed: int = 0,
         for case in all_cases:
             if only is not None and not case.name.startswith(only):
                 continue
-            report.outcomes.append(judge(case, run_cli(case.args), key, marker))
+            report.outcomes.append(judge(case, run_cli(case.args, main), key, marker))
         for i in range(kills):
             report.outcomes.append(kill_case(i, root, root / "scenes" / "good.yaml", server,
                                              key, rng))

@@ -1,7 +1,7 @@
 """``clue map build --tum DIR`` / ``--rosbag BAG``: a map from a recording, fused frame
 by frame with :meth:`LanguageMap.add_frame`, the code live mapping uses.
 
-The map and its encoder come from the config through :func:`clue.factory.make_map`, as a
+The map and its encoder come from the config through :func:`clue.config.build.make_map`, as a
 surveyed map's do (``--set map.voxel_size=...`` applies alike). The encoder is the
 user's choice: ``--clip DIR`` (``encoder.name``/``encoder.path``) for a real recording,
 or the simulated encoder of the scene ENV for a recording of a simulated survey
@@ -95,7 +95,7 @@ def map_from_recording(env: str | None, out: Path, rec: TumRecording | BagRecord
                        config: ClueConfig, encoder: Encoder | None = None,
                        quiet: bool = False, rerun: RerunRecording | None = None) -> str:
     """Build and save the map of ``rec`` (``clue map build``'s recording branch); the
-    summary line to print. The map comes from :func:`clue.factory.make_map` with
+    summary line to print. The map comes from :func:`clue.config.build.make_map` with
     ``config`` (its ``map.*`` settings, and the config in the file's header), as a
     surveyed map does. The encoder is the config's: a real one (``encoder.name``, e.g.
     ``--clip DIR``; ``encoder`` when the caller loaded it already), or the simulated
@@ -106,7 +106,7 @@ def map_from_recording(env: str | None, out: Path, rec: TumRecording | BagRecord
     from rich.console import Console
     from rich.progress import Progress, TextColumn
 
-    from clue.factory import make_map
+    from clue.config.build import make_map
 
     with ExitStack() as stack:
         if config.encoder.name != "sim":

@@ -11,7 +11,7 @@ from rich import box
 from rich.console import Console
 from rich.table import Column, Table
 
-from clue.config_cli import ConfigFile, SetItems, resolve
+from clue.app.config_cmd import ConfigFile, SetItems, resolve
 
 if TYPE_CHECKING:
     from clue.types import Outcome
@@ -21,7 +21,7 @@ if TYPE_CHECKING:
 def _recording(name: str, path: Path | None, spawn: bool) -> RerunRecording | None:
     if path is None and not spawn:
         return None
-    from clue.viz.base import rerun_backend
+    from clue.viz.viewer import rerun_backend
 
     rec: RerunRecording = rerun_backend().RerunRecording(name, path, spawn)
     return rec
@@ -101,7 +101,7 @@ def map_build(env: Annotated[str | None, typer.Argument(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from clue.config import ConfigError
-    from clue.factory import make_encoder, make_map
+    from clue.config.build import make_encoder, make_map
     from clue.mapping.survey import survey
     from clue.outputs import OutputPathError, check_output_file
     from clue.recordings import RecordingError
@@ -115,7 +115,7 @@ def map_build(env: Annotated[str | None, typer.Argument(
                                      "encoder.path": str(clip) if clip else None})
         check_output_file(out, "--out")
         if recorded:
-            from clue.recordings.build import BagOptions, open_recording
+            from clue.app.recording_map import BagOptions, open_recording
 
             recording = open_recording(tum, rosbag, max_dt, intrinsics, BagOptions(
                 color_topic, depth_topic, info_topic, fixed_frame, camera_frame, odom))
@@ -134,7 +134,7 @@ def map_build(env: Annotated[str | None, typer.Argument(
             raise _fail(str(e)) from None
     rec = _recording("map", rerun, rerun_spawn)
     if recorded:
-        from clue.recordings.build import map_from_recording
+        from clue.app.recording_map import map_from_recording
 
         try:
             line = map_from_recording(env, out, recording, cfg, encoder, quiet, rec)
@@ -250,7 +250,7 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
         if rerun is not None:
             console.print(f"recording -> [bold]{rerun}[/]")
     if png is not None:
-        from clue.mapping.plot import save_grounding_png
+        from clue.viz.map_plot import save_grounding_png
 
         save_grounding_png(lmap, result, png)
         console.print(f"-> [bold]{escape(str(png))}[/]")

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any
 from clue.viz.html import bar_chart, esc, img_figure, page, table
 
 if TYPE_CHECKING:
-    from clue.bench.harness import BenchResults, EpisodeRecord
+    from clue.bench.records import BenchResults, EpisodeRecord
 
 
 def _cell(v: float | None, fmt: str = "{:.1f}") -> str:
@@ -47,6 +47,7 @@ def episode_reports(rows: Sequence[EpisodeRecord], out_dir: Path) -> dict[int, s
 
 def tasks_index(results: BenchResults, out_dir: Path) -> Path:
     """``index.html`` of ``clue bench tasks`` (and the episode reports it links to)."""
+    from clue.bench.methods import display_name
     from clue.bench.tables import (
         ESTIMATE_NOTE,
         SUCCESS_KEYS,
@@ -55,7 +56,6 @@ def tasks_index(results: BenchResults, out_dir: Path) -> Path:
         _any_estimated,
         _header,
         aggregate,
-        display_name,
         table1_caption,
         table2_aggregate,
         table2_caption,

@@ -156,7 +156,7 @@ def _recognition(scene: Scene, cfg: CheckConfig) -> list[Finding]:
 
 
 def _geometry(scene: Scene, world: SimWorld, cfg: CheckConfig) -> list[Finding]:
-    from clue.mapping.encoders.sim import embed_sentences
+    from clue.sentences import embed_sentences
 
     objs = scene.objects
     emb = embed_sentences([o.appearance for o in objs])
