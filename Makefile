@@ -1,4 +1,5 @@
-# Two commands:  `make demo` (offline demo episode) and `make test` (lint, types, tests).
+# Two commands:  `make demo` (offline demo episode) and `make test` (lint, types, layers,
+# tests).
 # Both create .venv and install the project into it on first use; `make test` also
 # installs Debian's chromium (for the tests that open the HTML reports) if it is missing.
 PY ?= python3
@@ -30,6 +31,7 @@ browser:
 test: $(BIN)/clue browser
 	$(BIN)/ruff check src tests
 	$(BIN)/mypy
+	$(BIN)/lint-imports
 	$(BIN)/pytest -q
 
 .PHONY: install demo test browser
