@@ -14,7 +14,9 @@ import pytest
 from clue.app.run import run_episode
 from clue.bench.tasks import Task, load_task
 from clue.episode import Episode, EpisodeConfig
+from clue.episode.events import DropSpotWanted, RuledOut
 from clue.episode.log import read_log
+from clue.graph import Evidence, Reason
 from clue.llm.base import Message, Usage
 from clue.llm.openai_compat import OpenAICompatLLM
 from clue.mapping.encoders.sim import SimEncoder
@@ -23,7 +25,7 @@ from clue.policy.actions import Answer, Goto, Grasp, Place, Query
 from clue.policy.base import PolicyStep
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.llm_policy import LLMPolicy
-from clue.policy.observation import Evidence, Observation
+from clue.policy.observation import Observation
 from clue.policy.rule import RulePolicy
 from clue.robot.sim import SimRobot
 from clue.vlm.sim import SimVLM
@@ -153,7 +155,7 @@ def test_a_query_pushed_out_of_the_re_asked_few_is_named_once() -> None:
     was pushed out by three others knows to ask it itself."""
     ep, world = _episode(_Querier(), look_around_first=False)
     with world:
-        ex, g = ep.executor, ep.graph
+        ex, g = ep.executor, ep.state.graph
         g.add_region("start", (1.0, 2.0))
         g.add_region("spot", (2.6, 2.0))
         g.add_region("back", (1.2, 2.0))
@@ -174,7 +176,7 @@ def test_queries_are_asked_again_when_the_camera_has_seen_more() -> None:
     the camera see more; one whose find is still unchecked is not."""
     ep, world = _episode(_Querier(), look_around_first=False)
     with world:
-        ex, g = ep.executor, ep.graph
+        ex, g = ep.executor, ep.state.graph
         g.add_region("start", (1.0, 2.0))
         g.add_region("spot", (2.6, 2.0))
         g.set_robot((1.0, 2.0), "start")
@@ -209,7 +211,7 @@ def test_queries_are_asked_again_when_the_camera_has_seen_more() -> None:
         out = ex.execute(Goto(name="goto", region="spot"))
         assert [c for c, _ in out.rechecked] == ["unicorn"], out.rechecked
         # once the policy has ruled them all out, "barrel" is asked again too
-        ep.builder.set_ruled_out([f"{n}: not it" for n in barrels])
+        ep.state.apply(RuledOut(tuple(f"{n}: not it" for n in barrels)))
         out = ex.execute(Goto(name="goto", region="spot"))
         assert [c for c, _ in out.rechecked] == ["barrel", "unicorn"], out.rechecked
         assert not set(dict(out.rechecked)["barrel"]) & set(barrels)  # ruled out: not offered
@@ -240,9 +242,10 @@ def test_a_wall_hit_from_an_approach_point_does_not_call_the_candidate_false() -
 
     ep, world = _episode(_Querier(), look_around_first=False)
     with world:
-        g, ex = ep.graph, ep.executor
-        for name, reason in (("seen_vp", "clear line of sight to the focus"),
-                             ("approach_vp", f"{APPROACH} the nearest reachable place")):
+        g, ex = ep.state.graph, ep.executor
+        for name, reason in (("seen_vp", Reason("clear line of sight to the focus")),
+                             ("approach_vp", Reason(f"{APPROACH} the nearest reachable place",
+                                                    "approach"))):
             obj = f"thing_{name}"
             g.add_object(obj, (5.9, 2.0))
             g.set(obj, role="candidate", status="unverified", focus=(5.95, 2.0, 1.5))
@@ -264,13 +267,13 @@ def test_an_inspection_from_elsewhere_that_names_another_kind_says_so() -> None:
 
     ep, world = _episode(_Querier(), look_around_first=False)
     with world:
-        g, ex = ep.graph, ep.executor
+        g, ex = ep.state.graph, ep.executor
         g.add_object("jar_1", (4.5, 1.0))  # where barrel_1 stands
         g.set("jar_1", role="candidate", status="unverified", focus=(4.3, 1.0, 0.5),
               concepts={"jar": 0.8})
         g.add_region("near_jar_1", (3.4, 2.0))
         g.set("near_jar_1", role="viewpoint", status="open",
-              reason="clear line of sight to the focus")
+              reason=Reason("clear line of sight to the focus"))
         g.add_edge("jar_1", "near_jar_1")
         g.add_region("elsewhere", (3.4, 2.3))
         g.set("elsewhere", role="viewpoint", status="open")
@@ -287,7 +290,7 @@ def test_grounding_check_rejects_infeasible_actions() -> None:
     ep, world = _episode(_Querier())
     with world:
         ep.lmap.add_outcome(ep.robot.look_around())
-        g = ep.graph
+        g = ep.state.graph
         g.add_region("start", (1.0, 2.0))
         g.add_region("in_barrel", (4.5, 1.0))  # inside barrel_1, which the map has seen
         g.add_object("far_thing", (5.6, 3.6))
@@ -394,13 +397,14 @@ def test_a_drop_spot_keeps_off_the_spots_the_robot_looks_from() -> None:
     with world:
         ep.lmap.add_outcome(ep.robot.look_around())
         cover_xy = ep.executor.robot_xy() + np.array([1.0, 0.0])
-        ep.executor._add_drop_spot(cover_xy)
-        first = ep.builder.drop_spots[0]
-        spot = np.asarray(ep.graph[first].xy)
-        ep.builder.clear_drop_spots()
-        assert first not in ep.graph
-        ep.graph.add_region("near_uncovered_1", (float(spot[0]), float(spot[1])))
-        ep.graph.set("near_uncovered_1", role="viewpoint", status="open")
-        ep.executor._add_drop_spot(cover_xy)
-        again = np.asarray(ep.graph[ep.builder.drop_spots[0]].xy)
+        here = tuple(ep.executor.robot_xy())
+        ep.state.apply(DropSpotWanted(here, tuple(cover_xy)))
+        first = ep.state.drop_spots[0]
+        spot = np.asarray(ep.state.graph[first].xy)
+        ep.state.graph.remove_node(first)  # as if the robot had used it
+        ep.state.drop_spots.clear()
+        ep.state.graph.add_region("near_uncovered_1", (float(spot[0]), float(spot[1])))
+        ep.state.graph.set("near_uncovered_1", role="viewpoint", status="open")
+        ep.state.apply(DropSpotWanted(here, tuple(cover_xy)))
+        again = np.asarray(ep.state.graph[ep.state.drop_spots[0]].xy)
         assert float(np.linalg.norm(again - spot)) >= 0.9

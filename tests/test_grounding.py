@@ -13,14 +13,17 @@ from typing import Any
 import numpy as np
 import pytest
 
-from clue.episode.state import GraphBuilder, back_project
+from clue.episode.events import DriveFailed, Found, Held, Inspected, MapGrew, Placed
+from clue.episode.state import EpisodeState
 from clue.graph import Graph
-from clue.grounding import GroundingConfig, ground
+from clue.grounding import GroundingConfig, GroundingResult, ground
 from clue.mapping.encoders.base import Encoder, FeatureImage
 from clue.mapping.language_map import LanguageMap
 from clue.mapping.voxel_map import VoxelMap
+from clue.policy.observation import SeenView
 from clue.types import Frame, Intrinsics
 from clue.vlm.base import Inspection, SeenObject
+from clue.vlm.marker import back_project
 
 DATA = Path(__file__).parent / "data"
 
@@ -43,6 +46,17 @@ class WordEncoder(Encoder):
 
     def encode_frame(self, frame: Frame) -> FeatureImage:
         raise NotImplementedError
+
+
+def _grounded(state: EpisodeState, g: GroundingResult, step: int) -> tuple[list[str], list[str]]:
+    """What a query's grounding made nodes of: (candidates, weak matches)."""
+    got = state.apply(Found(g, step))
+    return list(got.nodes), list(got.weak)
+
+
+def _inspected(state: EpisodeState, obj: str, frame: Frame, reply: Inspection,
+               step: int) -> list[SeenView]:
+    return list(state.apply(Inspected(obj, frame, reply, step)).seen)
 
 
 def _blob(lo: tuple[int, int, int], size: tuple[int, int, int]) -> np.ndarray:
@@ -225,11 +239,11 @@ def test_a_look_alike_far_below_the_best_match_is_weak() -> None:
 def test_no_twin_after_a_requery_or_another_concept() -> None:
     bag = _unit(("bag", 1.0), ("backpack", 0.8))
     lmap = _map([(_blob((20, 20, 0), (4, 4, 5)), bag), (_blob((50, 20, 0), (4, 4, 5)), bag)])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
-    first, _ = b.apply_grounding(ground(lmap, "bag", (1.0, 1.0)), step=1)
-    again, _ = b.apply_grounding(ground(lmap, "bag", (3.0, 1.0)), step=2)
-    other, _ = b.apply_grounding(ground(lmap, "backpack", (3.0, 1.0)), step=3)
+    b = EpisodeState(lmap)
+    graph = b.graph
+    first, _ = _grounded(b, ground(lmap, "bag", (1.0, 1.0)), 1)
+    again, _ = _grounded(b, ground(lmap, "bag", (3.0, 1.0)), 2)
+    other, _ = _grounded(b, ground(lmap, "backpack", (3.0, 1.0)), 3)
     assert len(first) == 2 and sorted(again) == sorted(first) and sorted(other) == sorted(first)
     assert len(graph.objects()) == 2
     assert set(graph[first[0]].concepts) == {"bag", "backpack"}
@@ -292,36 +306,35 @@ def test_a_reported_object_is_back_projected_to_its_map_coordinates() -> None:
     assert back_project(f, k.cx + 16, k.cy) == pytest.approx([3.0, 1.0, 1.0], abs=1e-6)
     assert back_project(_east_frame(0.0), k.cx, k.cy) is None  # no depth, no point
     lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
-    b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
+    b = EpisodeState(lmap)
+    graph = b.graph
+    _grounded(b, ground(lmap, "box", (1.0, 1.0)), 1)
     (box,) = graph.objects()
     reply = Inspection("object", SeenObject("box", "a cardboard box", k.cx, k.cy), "a box",
                        [SeenObject("backpack", "a black backpack", k.cx + 16, k.cy,
                                    text="JANSPORT")], "text")
-    (seen,) = b.apply_inspection(box.name, f, reply, step=2)
+    (seen,) = _inspected(b, box.name, f, reply, 2)
     node = graph[seen.node]
     assert node.role == "seen" and node.label == "backpack"
     assert node.xy == pytest.approx((3.0, 1.0), abs=0.01)
     assert "JANSPORT" in node.evidence[-1].scene_text
     assert graph[box.name].status == "inspected"
     # Reported again from elsewhere, it updates that node rather than adding a twin.
-    b.apply_inspection(box.name, f, reply, step=3)
+    _inspected(b, box.name, f, reply, 3)
     assert len(graph.objects()) == 2
 
 
 def test_the_observation_keeps_evidence_through_grasp_and_place() -> None:
     lmap = _map([(_blob((30, 30, 0), (3, 3, 3)), _unit(("box", 1.0)))])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
-    (box,), _ = b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
+    b = EpisodeState(lmap)
+    (box,), _ = _grounded(b, ground(lmap, "box", (1.0, 1.0)), 1)
     f = _east_frame(2.0)
     k = f.intrinsics
     reply = Inspection("object", SeenObject("box", "a cardboard box", k.cx, k.cy,
                                             text="CABLES + ADAPTERS"), "a box", [], "text")
-    b.apply_inspection(box, f, reply, step=2)
-    b.held(box, step=3, at=(3.1, 3.1))
-    b.placed(box, step=5, where="the person", xy=(1.5, 1.0))
+    _inspected(b, box, f, reply, 2)
+    b.apply(Held(box, 3, (3.1, 3.1), (3.1, 3.1), (1.0, 1.0)))
+    b.apply(Placed(box, "person", (1.5, 1.0), 5, (1.0, 1.0)))
     view = b.observation(6, 20, np.array([1.0, 1.0]), None).node(box)
     assert view is not None and view.status == "placed"
     texts = [e.text + " " + e.scene_text for e in view.evidence]
@@ -332,16 +345,17 @@ def test_the_observation_keeps_evidence_through_grasp_and_place() -> None:
 
 def test_a_failed_viewpoint_is_replaced_and_both_nodes_say_why() -> None:
     lmap = _map([(_blob((50, 50, 0), (3, 3, 5)), _unit(("box", 1.0)))])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
-    (box,), _ = b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
+    b = EpisodeState(lmap)
+    graph = b.graph
+    (box,), _ = _grounded(b, ground(lmap, "box", (1.0, 1.0)), 1)
     vp = b.viewpoint_of(box)
     assert vp is not None
     before = graph[vp].xy
-    what = b.replan_viewpoint(vp, "no path to the goal (unreachable)", np.array([1.0, 1.0]))
+    what = b.apply(DriveFailed(vp, "no path to the goal (unreachable)", (1.0, 1.0))).said
     after = graph[vp].xy
     assert np.hypot(after[0] - before[0], after[1] - before[1]) > 0.5  # not the failed spot
-    assert "moved" in what and "failed" in graph[vp].reason and "failed" in graph[box].reason
+    assert "moved" in what and "failed" in graph[vp].reason.text
+    assert "failed" in graph[box].reason.text
     assert graph[vp].status == "open"
 
 
@@ -349,19 +363,19 @@ def test_an_object_picked_up_is_not_found_again_where_it_stood() -> None:
     """The map keeps the voxels of where a grasped object stood; a query for it must not
     offer them as a new candidate (a ghost of the object in the hand)."""
     lmap = _map([(_blob((30, 30, 0), (3, 3, 3)), _unit(("box", 1.0)))])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
-    (box,), _ = b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
-    b.held(box, step=2, at=(3.1, 3.1))
-    strong, weak = b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=3)
+    b = EpisodeState(lmap)
+    graph = b.graph
+    (box,), _ = _grounded(b, ground(lmap, "box", (1.0, 1.0)), 1)
+    b.apply(Held(box, 2, (3.1, 3.1), (3.1, 3.1), (1.0, 1.0)))
+    strong, weak = _grounded(b, ground(lmap, "box", (1.0, 1.0)), 3)
     assert strong == [] and weak == [] and len(graph.objects()) == 1
     # another concept there (what a lifted cover hid) is still found
-    b2 = GraphBuilder(Graph(), lmap)
-    (box2,), _ = b2.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
-    b2.held(box2, step=2, at=(3.1, 3.1))
+    b2 = EpisodeState(lmap)
+    (box2,), _ = _grounded(b2, ground(lmap, "box", (1.0, 1.0)), 1)
+    b2.apply(Held(box2, 2, (3.1, 3.1), (3.1, 3.1), (1.0, 1.0)))
     lmap2 = _map([(_blob((30, 30, 0), (3, 3, 3)), _unit(("box", 0.8), ("bag", 0.6)))])
     b2.lmap = lmap2
-    found, _ = b2.apply_grounding(ground(lmap2, "bag", (1.0, 1.0)), step=3)
+    found, _ = _grounded(b2, ground(lmap2, "bag", (1.0, 1.0)), 3)
     assert len(found) == 1
 
 
@@ -369,21 +383,21 @@ def test_details_unreadable_from_afar_move_the_viewpoint_closer() -> None:
     """An inspection whose details were unreadable (too far) moves the object's viewpoint
     about a metre closer, and says so; the evidence carries why nothing was read."""
     lmap = _map([(_blob((60, 20, 0), (3, 3, 5)), _unit(("box", 1.0)))])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
-    (box,), _ = b.apply_grounding(ground(lmap, "box", (1.0, 2.0)), step=1)
+    b = EpisodeState(lmap)
+    graph = b.graph
+    (box,), _ = _grounded(b, ground(lmap, "box", (1.0, 2.0)), 1)
     f = _east_frame(5.0)  # camera at (1, 2), the box 5 m east
     k = f.intrinsics
     reply = Inspection("object", SeenObject("box", "a cardboard box", k.cx, k.cy, legible=False,
                                             why_illegible="too far away"), "a box", [], "text")
-    b.apply_inspection(box, f, reply, step=2)
+    _inspected(b, box, f, reply, 2)
     vp = b.viewpoint_of(box)
     assert vp is not None
     node = graph[box]
     focus = node.focus
     assert focus is not None
     assert math.dist(graph[vp].xy, focus[:2]) <= 5.1 - 1.0 + 1e-6
-    assert "moved closer" in node.reason
+    assert "moved closer" in node.reason.text
     assert node.evidence[-1].unreadable == "too far away"
     assert "details not readable" in node.evidence[-1].render()
 
@@ -392,26 +406,26 @@ def test_two_things_reported_side_by_side_are_two_nodes() -> None:
     """One reply naming two boxes next to each other gives two nodes, never one node
     shown twice."""
     lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
-    b.apply_grounding(ground(lmap, "box", (1.0, 1.0)), step=1)
+    b = EpisodeState(lmap)
+    graph = b.graph
+    _grounded(b, ground(lmap, "box", (1.0, 1.0)), 1)
     (box,) = graph.objects()
     f = _east_frame(2.0)
     k = f.intrinsics
     reply = Inspection("object", SeenObject("box", "a cardboard box", k.cx, k.cy), "a box",
                        [SeenObject("box", "a cardboard box", k.cx + 16, k.cy),
                         SeenObject("box", "a taped-shut box", k.cx + 20, k.cy)], "text")
-    seen = b.apply_inspection(box.name, f, reply, step=2)
+    seen = _inspected(b, box.name, f, reply, 2)
     assert len({s.node for s in seen}) == 2 and len(graph.objects()) == 3
 
 
 def _candidates(*nodes: tuple[str, tuple[float, float], dict[str, Any]]
-                ) -> tuple[Graph, GraphBuilder]:
+                ) -> tuple[Graph, EpisodeState]:
     """A graph of candidate nodes (name, xy, fields; unverified unless a field says
     otherwise) and its builder over a small map."""
     lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
+    b = EpisodeState(lmap)
+    graph = b.graph
     for name, xy, fields in nodes:
         graph.add_object(name, xy)
         graph.set(name, **{"role": "candidate", "status": "unverified", **fields})
@@ -422,11 +436,11 @@ def test_a_large_thing_seen_among_small_ones_does_not_take_their_node() -> None:
     """One reply: a shelving unit whose image point lands 0.1 m from a paint can's node,
     and that paint can, reading what the node was read to say. The can is that node;
     the shelving unit a node of its own; no second node for the can."""
-    from clue.policy.observation import Evidence
+    from clue.graph import Evidence
 
     lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
+    b = EpisodeState(lmap)
+    graph = b.graph
     for name, xy in (("paint_1", (3.0, 1.0)), ("paint_2", (3.0, 2.0))):
         graph.add_object(name, xy)
         graph.set(name, role="candidate", status="unverified", label="paint",
@@ -440,7 +454,7 @@ def test_a_large_thing_seen_among_small_ones_does_not_take_their_node() -> None:
                        [SeenObject("shelving unit", "grey steel shelving", k.cx + 14.4, k.cy),
                         SeenObject("paint can", "a white metal paint can", k.cx + 16, k.cy,
                                    text="a label reads: INTERIOR MATT")], "text")
-    seen = b.apply_inspection("paint_2", f, reply, step=2)
+    seen = _inspected(b, "paint_2", f, reply, 2)
     assert [s.node for s in seen][1] == "paint_1"
     shelf = graph[seen[0].node]
     assert seen[0].node not in ("paint_1", "paint_2") and shelf.label == "shelving unit"
@@ -451,7 +465,7 @@ def test_a_sighting_reading_word_for_word_what_a_node_read_is_that_node() -> Non
     """A ladder whose map node is only its top (0.8 m off where the VLM's image point
     lands) is the node the VLM read the same sticker on, not a twin; a ladder reading
     something else there is a second ladder."""
-    from clue.policy.observation import Evidence
+    from clue.graph import Evidence
 
     graph, b = _candidates(
         ("ladder_1", (3.0, 1.8), {"status": "inspected", "label": "ladder",
@@ -468,9 +482,9 @@ def test_a_sighting_reading_word_for_word_what_a_node_read_is_that_node() -> Non
                           "a shelf", [SeenObject("ladder", "a step ladder", k.cx + 16, k.cy,
                                                  text=text)], "text")
 
-    (seen,) = b.apply_inspection("shelf_1", f, reply(sticker), step=2)
+    (seen,) = _inspected(b, "shelf_1", f, reply(sticker), 2)
     assert seen.node == "ladder_1" and not seen.new
-    (other,) = b.apply_inspection("shelf_1", f, reply('sticker reads "MAX LOAD 90 kg"'), step=3)
+    (other,) = _inspected(b, "shelf_1", f, reply('sticker reads "MAX LOAD 90 kg"'), 3)
     assert other.new and other.node != "ladder_1"
 
 
@@ -489,7 +503,7 @@ def test_a_big_thing_seen_far_from_its_focus_but_inside_its_outline_is_that_node
     k = f.intrinsics
     reply = Inspection("object", SeenObject("lamp", "a brass lamp", k.cx + 16, k.cy), "a lamp",
                        [SeenObject("bed", "a double bed with white sheets", k.cx, k.cy)], "text")
-    (seen,) = b.apply_inspection("lamp_1", f, reply, step=2)
+    (seen,) = _inspected(b, "lamp_1", f, reply, 2)
     assert seen.node == "bed_1" and not seen.new
     assert len(graph.objects()) == 2
 
@@ -535,11 +549,11 @@ def test_the_grounding_bench_counts_what_a_look_at_a_candidate_shows(tmp_path: P
 def test_a_direct_look_at_what_was_read_from_aside_is_a_line_of_its_own() -> None:
     """paint_1 was read beside another can at step 1; inspecting it directly reads the
     same: the reading stays quoted once, and the direct look is a line that says so."""
-    from clue.policy.observation import Evidence
+    from clue.graph import Evidence
 
     lmap = _map([(_blob((80, 80, 0), (2, 2, 2)), _unit(("box", 1.0)))])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)
+    b = EpisodeState(lmap)
+    graph = b.graph
     graph.add_object("paint_1", (3.0, 2.0))
     graph.set("paint_1", role="seen", status="unverified", label="paint can",
               focus=(3.0, 2.0, 1.0))
@@ -551,7 +565,7 @@ def test_a_direct_look_at_what_was_read_from_aside_is_a_line_of_its_own() -> Non
     reply = Inspection("object", SeenObject("paint can", "white metal paint can", k.cx, k.cy,
                                             text="a label reads: EXTERIOR GLOSS"),
                        "a paint can", [], "text")
-    b.apply_inspection("paint_1", f, reply, step=4)
+    _inspected(b, "paint_1", f, reply, 4)
     ev = graph["paint_1"].evidence
     assert [e.step for e in ev] == [1, 4] and [e.scene_text for e in ev] == [read, ""]
     assert "as read at step 1" in ev[1].text and graph["paint_1"].status == "inspected"
@@ -572,21 +586,21 @@ def test_a_frontier_that_goes_and_comes_back_keeps_its_name() -> None:
     grid = Grid2D(data, (0.0, 0.0), 0.1)
     lmap = SimpleNamespace(grid=lambda: grid, config=SimpleNamespace(robot_radius=0.35),
                            voxels=[])
-    graph = Graph()
-    b = GraphBuilder(graph, lmap)  # type: ignore[arg-type]
+    b = EpisodeState(lmap)  # type: ignore[arg-type]
+    graph = b.graph
     robot = np.array([1.5, 2.0])
-    b.update_frontiers(robot)
+    b.apply(MapGrew(tuple(robot), viewpoints=False))
     (first,) = b.frontiers
     spot = graph[first].xy
     data[:, 40] = OCCUPIED  # a wall is seen there: no frontier
-    b.update_frontiers(robot)
+    b.apply(MapGrew(tuple(robot), viewpoints=False))
     assert b.frontiers == [] and first not in graph
     data[:, 40] = UNKNOWN  # ... and it was a mistake, the edge is back
-    b.update_frontiers(robot)
+    b.apply(MapGrew(tuple(robot), viewpoints=False))
     assert b.frontiers == [first] and graph[first].xy == spot
     data[:, 40] = OCCUPIED
     data[1:39, 0] = UNKNOWN  # a frontier on the other side: a name of its own
-    b.update_frontiers(robot)
+    b.apply(MapGrew(tuple(robot), viewpoints=False))
     assert len(b.frontiers) == 1 and b.frontiers[0] != first
 
 

@@ -737,7 +737,6 @@ def test_grounding_on_the_tiny_scene(sentences: None) -> None:
             dist = np.hypot(c.viewpoint_xy[0] - c.centroid_xyz[0],
                             c.viewpoint_xy[1] - c.centroid_xyz[1])
             assert 0.6 < dist < 2.0
-        assert r.edges() == [(c.name, f"near_{c.name}") for c in r.candidates]
     assert best.name == "barrel_1" and best.viewpoint_name == "near_barrel_1"
     assert vague.candidates == [] and vague.tour_order == []
     assert vague.broadened_hint is not None and "'lemonade'" in vague.broadened_hint

@@ -11,6 +11,7 @@ from typing import Any
 
 import pytest
 
+from clue.graph import Evidence
 from clue.policy import rule
 from clue.policy.actions import Action, Answer, Goto, Grasp, Inspect, Place, Query
 from clue.policy.hypothesis import Hypothesis
@@ -18,7 +19,6 @@ from clue.policy.observation import (
     ROLE_WORDS,
     STATUS_WORDS,
     ActionOutcome,
-    Evidence,
     NodeView,
     Observation,
     TourLeg,
@@ -77,7 +77,8 @@ def _readings(monkeypatch: pytest.MonkeyPatch) -> None:
 def obj(name: str, xy: tuple[float, float], *, role: str = "candidate",
         status: str = "unverified", label: str = "barrel", reason: str = "",
         read: tuple[tuple[str, bool], ...] = (), covers: str = "", covered_by: str = "",
-        concepts: tuple[tuple[str, float], ...] | None = None) -> list[NodeView]:
+        concepts: tuple[tuple[str, float], ...] | None = None,
+        uncovered_by: str = "") -> list[NodeView]:
     """An object node and its viewpoint region ``near_<name>`` half a metre south."""
     ev = [Evidence(1, "map", "map candidate", "")]
     ev += [Evidence(3, "vlm", "the VLM read", text, suspicious=sus) for text, sus in read]
@@ -86,7 +87,8 @@ def obj(name: str, xy: tuple[float, float], *, role: str = "candidate",
                     label=label, concepts=conc, confidence=max((c for _, c in conc),
                                                                default=None),
                     evidence=tuple(ev), links=(f"near_{name}",), covers=covers,
-                    covered_by=covered_by, extent=(0.6, 0.6, 0.9), height=0.0)
+                    covered_by=covered_by, extent=(0.6, 0.6, 0.9), height=0.0,
+                    uncovered_by=uncovered_by)
     vp = NodeView(f"near_{name}", "region", "viewpoint", (xy[0], xy[1] - 0.5),
                   links=(name,), note=f"viewpoint of {name}")
     return [node, vp]
@@ -110,7 +112,7 @@ def observe(*groups: NodeView | list[NodeView], step: int = 2, budget: int = 20,
 
 
 def inspected(name: str, answer: str = "") -> ActionOutcome:
-    return ActionOutcome(f'inspect({name}, "what is this?")', "inspect", True,
+    return ActionOutcome(Inspect(object=name, question="what is this?"), True,
                          summary="the VLM replied", target=name, marker_on="object",
                          answer=answer)
 
@@ -290,7 +292,7 @@ def test_frontier_choice_follows_what_lies_beyond_not_size() -> None:
     assert first_goto(p, observe(offices, store)) == Goto(region="frontier_2")
     visited = region("frontier_2", (0.0, 12.0), status="visited", beyond=store.beyond,
                      unexplored_m=20.0, distance_m=0.0)
-    empty = ActionOutcome('query("barrel")', "query", False, summary="nothing found")
+    empty = ActionOutcome(Query(concept="barrel"), False, summary="nothing found")
     for _ in range(6):  # the map has grown: ask again (an empty query may be repeated)
         a = run(p, observe(offices, visited, at="frontier_2", last=empty))
         if isinstance(a, Goto):
@@ -311,7 +313,7 @@ def test_a_query_the_runner_asked_again_after_a_drive_is_not_repeated() -> None:
     assert first_goto(p, observe(offices, store)) == Goto(region="frontier_2")
     visited = region("frontier_2", (0.0, 12.0), status="visited", unexplored_m=20.0,
                      distance_m=0.0)
-    drove = ActionOutcome("goto(frontier_2)", "goto", True, summary="looked around",
+    drove = ActionOutcome(Goto(region="frontier_2"), True, summary="looked around",
                           target="frontier_2", rechecked=(("barrel", ()),))
     assert run(p, observe(offices, visited, at="frontier_2", last=drove)) \
         == Goto(region="frontier_1")
@@ -327,7 +329,7 @@ def test_a_renamed_frontier_at_a_visited_spot_is_not_driven_to_again() -> None:
                      distance_m=0.5)
     other = region("frontier_8", (9.0, 3.0), beyond=("desks",), unexplored_m=20.0,
                    distance_m=12.0)
-    empty = ActionOutcome('query("barrel")', "query", False, summary="nothing found")
+    empty = ActionOutcome(Query(concept="barrel"), False, summary="nothing found")
     for _ in range(6):
         a = run(p, observe(renamed, other, last=empty))
         if isinstance(a, Goto):
@@ -383,7 +385,7 @@ def test_a_covering_in_view_is_asked_after_two_fruitless_rounds_not_after_all() 
     fronts = [region(f"frontier_{i}", (4.0 * i, 6.0), beyond=("sofa", "cover") if i == 1
                      else ("desk",), unexplored_m=10.0, distance_m=4.0 * i) for i in range(1, 5)]
     p = RulePolicy()
-    empty = ActionOutcome('query("barrel")', "query", False, summary="nothing found")
+    empty = ActionOutcome(Query(concept="barrel"), False, summary="nothing found")
     acts = [run(p, observe(fronts, last=empty)) for _ in range(8)]
     drives = [a for a in acts if isinstance(a, Goto)]
     asked = [a.concept for a in acts if isinstance(a, Query)]
@@ -404,7 +406,7 @@ def test_a_purpose_looks_at_what_is_in_view_before_lifting_covers() -> None:
     a = run(RulePolicy(), observe(tarp, cart, at="near_tarp_1"), task=FIELD_TASK)
     assert a == Goto(region="near_cart_1")
     p = RulePolicy(explore_rounds=0)
-    empty = ActionOutcome('query("cart")', "query", False, summary="nothing found")
+    empty = ActionOutcome(Query(concept="cart"), False, summary="nothing found")
     acts = [run(p, observe(tarp, at="near_tarp_1", last=empty), task=FIELD_TASK)
             for _ in range(8)]
     assert Grasp(object="tarp_1") in acts, acts
@@ -415,7 +417,7 @@ def test_a_purpose_asks_each_kind_once_before_exploring() -> None:
     action, a frontier two); with step-by-step instructions only what they name."""
     front = region("frontier_1", (10.0, 0.0), beyond=("benches",), unexplored_m=30.0,
                    distance_m=10.0)
-    empty = ActionOutcome('query("cart")', "query", False, summary="nothing found")
+    empty = ActionOutcome(Query(concept="cart"), False, summary="nothing found")
     acts = [run(p := RulePolicy(), observe(front), task=FIELD_TASK)]
     acts += [run(p, observe(front, last=empty), task=FIELD_TASK) for _ in range(2)]
     assert acts == [Query(concept="cart"), Query(concept="trolley"), Goto(region="frontier_1")]
@@ -437,14 +439,14 @@ def test_lifts_an_occluder_then_looks_under_it() -> None:
     held = obj("barrel_2", (1.6, 9.3), status="held", label="green canvas tarp", covers=shape)
     drop = region("drop_1", (1.6, 8.0), role="drop_spot")
     a = run(p, observe(water, held, drop, at="near_barrel_2", holding="barrel_2",
-                       last=ActionOutcome("grasp(barrel_2)", "grasp", True, target="barrel_2")))
+                       last=ActionOutcome(Grasp(object="barrel_2"), True, target="barrel_2")))
     assert a == Place(object="barrel_2", target="drop_1")
     placed = obj("barrel_2", (1.6, 8.0), status="placed", label="green canvas tarp")
-    after = ActionOutcome("place(barrel_2, drop_1)", "place", True, target="barrel_2")
+    after = ActionOutcome(Place(object="barrel_2", target="drop_1"), True, target="barrel_2")
     a = run(p, observe(water, placed, drop, at="near_barrel_2", last=after))
     assert a == Query(concept="barrel")  # what it hid is in the map now
     under = obj("barrel_3", (1.65, 9.3))
-    found = ActionOutcome('query("barrel")', "query", True, found=("barrel_3",))
+    found = ActionOutcome(Query(concept="barrel"), True, found=("barrel_3",))
     a = run(p, observe(water, placed, drop, under, at="near_barrel_2", last=found))
     assert a == Goto(region="near_barrel_3")
     a = run(p, observe(water, placed, drop, under, at="near_barrel_3"))
@@ -463,8 +465,8 @@ def test_on_its_last_action_it_answers_what_a_lifted_cover_hid() -> None:
     p.lifting = "barrel_2"
     placed = obj("barrel_2", (1.6, 8.0), status="placed", label="green canvas tarp")
     under = obj("uncovered_1", (1.6, 9.3), role="seen", label="what barrel_2 covered",
-                reason="uncovered when barrel_2 was lifted")
-    after = ActionOutcome("place(barrel_2, drop_1)", "place", True, target="barrel_2")
+                reason="uncovered when barrel_2 was lifted", uncovered_by="barrel_2")
+    after = ActionOutcome(Place(object="barrel_2", target="drop_1"), True, target="barrel_2")
     run(p, observe(water, held, drop, at="near_barrel_2", holding="barrel_2", step=17))
     last = observe(water, placed, drop, under, at="near_barrel_2", last=after, step=20)
     assert answered(run(p, last)) == ["uncovered_1"]
@@ -511,7 +513,7 @@ def test_a_grasp_out_of_reach_or_that_failed_from_aside_drives_to_the_viewpoint(
     p = RulePolicy()
     assert run(p, observe(water, near, at="near_barrel_1",
                           last=inspected("barrel_1"))) == Grasp(object="barrel_2")
-    failed = ActionOutcome("grasp(barrel_2)", "grasp", False, target="barrel_2",
+    failed = ActionOutcome(Grasp(object="barrel_2"), False, target="barrel_2",
                            summary="grasp failed: could not reach it")
     a = run(p, observe(water, near, at="near_barrel_1", last=failed))
     assert a == Goto(region="near_barrel_2")  # from its own viewpoint instead
@@ -545,7 +547,7 @@ def test_bring_me_grasps_and_answers_holding_it() -> None:
     held = obj("bag_1", (3.0, 3.0), status="held", label="backpack",
                read=(("a black backpack; the logo reads JANSPORT", False),))
     a = run(p, observe(held, at="near_bag_1", holding="bag_1",
-                       last=ActionOutcome("grasp(bag_1)", "grasp", True, target="bag_1")), task)
+                       last=ActionOutcome(Grasp(object="bag_1"), True, target="bag_1")), task)
     assert answered(a) == ["bag_1"]
 
 
@@ -566,7 +568,7 @@ def test_put_x_next_to_y_carries_it_there() -> None:
     placed = obj("mug_1", (6.0, 1.2), status="placed", label="mug",
                  read=(("a white ceramic mug", False),))
     a = run(p, observe(placed, laptop, at="near_laptop_1",
-                       last=ActionOutcome("place(mug_1, laptop_1)", "place", True,
+                       last=ActionOutcome(Place(object="mug_1", target="laptop_1"), True,
                                           target="mug_1")), task)
     assert answered(a) == ["mug_1"]
 
@@ -685,6 +687,10 @@ def _shown(obs: Observation, text: str, owner: str, attr: str, value: Any) -> bo
             return any(f"{value:{f}} m of unexplored" in seg for f in (".0f", ".1f"))
         case ("node", "covers" | "covered_by"):
             return quote(value, 120) in seg
+        case ("node", "uncovered_by"):  # its reason says what was lifted off it
+            return f"uncovered when {value} was lifted" in seg
+        case ("node", "approach"):  # "approach via near_x" on its object's line
+            return not value or f"approach via {owner}" in text
         case ("RecObservation", "step" | "budget"):
             return f"## Step {obs.step} of {obs.budget}" in text
         case ("RecObservation", "robot_xy"):
@@ -746,7 +752,7 @@ def _rich_episode() -> list[tuple[str, Observation]]:
               read=(("a black backpack; the logo reads JANSPORT", False),))
     mug = obj("mug_1", (3.0, 3.0), status="held", label="mug", read=(("a white mug", False),))
     laptop = obj("laptop_1", (6.0, 1.0), label="laptop")
-    q = ActionOutcome('query("barrel")', "query", True, summary="found 2", found=("barrel_1",),
+    q = ActionOutcome(Query(concept="barrel"), True, summary="found 2", found=("barrel_1",),
                       weak=("barrel_7",))
     return [
         (BARREL_TASK, observe(*fr, step=1)),
@@ -792,7 +798,7 @@ def test_a_drive_whose_viewpoint_was_moved_goes_to_the_new_spot_once() -> None:
     """"Too close to an obstacle; near_barrel_1 moved to …": the next drive there goes
     somewhere new, so it is tried again (once), not given up for an inspect from afar."""
     p = RulePolicy()
-    moved = ActionOutcome("goto(near_barrel_1)", "goto", False, target="near_barrel_1",
+    moved = ActionOutcome(Goto(region="near_barrel_1"), False, target="near_barrel_1",
                           summary="the goal is too close to an obstacle; near_barrel_1 moved")
     far = obj("barrel_1", (1.0, 1.0))
     a = run(p, observe(far, last=moved))
@@ -825,12 +831,13 @@ def test_what_a_lift_uncovered_is_looked_at_before_the_next_cover_is_lifted() ->
     held = obj("tarp_1", (1.6, 9.3), status="held", label="green canvas tarp", covers=shape)
     drop = region("drop_1", (1.6, 8.0), role="drop_spot")
     a = run(p, observe(held, tarps[1], drop, at="near_tarp_1", holding="tarp_1",
-                       last=ActionOutcome("grasp(tarp_1)", "grasp", True, target="tarp_1")))
+                       last=ActionOutcome(Grasp(object="tarp_1"), True, target="tarp_1")))
     assert a == Place(object="tarp_1", target="drop_1")
     placed = obj("tarp_1", (1.6, 8.0), status="placed", label="green canvas tarp")
     under = obj("uncovered_1", (1.6, 9.3), label="barrel")
-    under[0] = NodeView(**{**under[0].__dict__, "reason": "uncovered when tarp_1 was lifted"})
-    after = ActionOutcome("place(tarp_1, drop_1)", "place", True, target="tarp_1")
+    under[0] = NodeView(**{**under[0].__dict__, "reason": "uncovered when tarp_1 was lifted",
+                           "uncovered_by": "tarp_1"})
+    after = ActionOutcome(Place(object="tarp_1", target="drop_1"), True, target="tarp_1")
     a = run(p, observe(placed, tarps[1], under, drop, at="drop_1", last=after))
     assert a == Goto(region="near_uncovered_1")
 
@@ -854,7 +861,7 @@ def test_a_purpose_with_a_plausible_fit_looks_one_frontier_further_then_settles(
                 distance_m=10.0)
     f2 = region("frontier_2", (0.0, 10.0), beyond=("desks",), unexplored_m=9.0,
                 distance_m=10.0)
-    empty = ActionOutcome('query("cart")', "query", False, summary="nothing found")
+    empty = ActionOutcome(Query(concept="cart"), False, summary="nothing found")
     a = None
     for _ in range(4):  # each ranked kind is asked once first
         a = run(p, observe(trolley, f1, f2, at="near_trolley_1", last=empty), FIELD_TASK)

@@ -582,27 +582,30 @@ def test_what_a_lifted_cover_hid_is_the_small_thing_reported_at_its_spot(sofa: S
     remote; the marker catches the sofa. The cover's outline said something small lay
     there, and the VLM reports a remote at that spot: the node is the remote, and the
     sofa is seen beside it. Something big under the cover keeps the marked reading."""
-    from clue.episode.state import GraphBuilder
-    from clue.graph import Graph
+    from clue.episode.events import Inspected
+    from clue.episode.state import EpisodeState
+    from clue.graph import Evidence, Reason
     from clue.mapping.encoders.sim import SimEncoder
     from clue.mapping.language_map import LanguageMap
-    from clue.policy.observation import Evidence
+
+    lifted = Reason("uncovered when blanket_1 was lifted", "uncovered", "blanket_1")
 
     frame = sofa.render(Pose2D(1.4, 2.0, 0.0), pitch=0.35)
     vlm = SimVLM(sofa.truth)
-    for outline, becomes in (("a box shape about 2 cm tall and 18 cm across", "remote control"),
-                             ("a box shape about 0.9 m tall and 2.0 m across", "sofa")):
-        graph = Graph()
-        b = GraphBuilder(graph, LanguageMap(SimEncoder(sofa.truth)))
+    for outline, across, becomes in (
+            ("a box shape about 2 cm tall and 18 cm across", 0.18, "remote control"),
+            ("a box shape about 0.9 m tall and 2.0 m across", 2.0, "sofa")):
+        b = EpisodeState(LanguageMap(SimEncoder(sofa.truth)))
+        graph = b.graph
         graph.add_object("uncovered_1", (3.09, 2.02))
         graph.set("uncovered_1", role="seen", status="unverified", label="what blanket_1 covered",
-                  focus=(3.09, 2.02, 0.5), reason="uncovered when blanket_1 was lifted")
+                  focus=(3.09, 2.02, 0.5), reason=lifted, under_across_m=across)
         graph.add_evidence("uncovered_1", Evidence(2, "robot", "was under blanket_1",
                                                    scene_text=outline))
         marker = project(frame, (3.09, 2.3, 0.45))  # on the seat, beside the remote
         reply = vlm.inspect(frame, marker, "What was under the blanket? Where is the remote?")
         assert reply.target is not None and reply.target.name == "sofa"
-        seen = b.apply_inspection("uncovered_1", frame, reply, step=3)
+        seen = b.apply(Inspected("uncovered_1", frame, reply, 3)).seen
         assert graph["uncovered_1"].label == becomes
         if becomes == "remote control":
             assert [s.name for s in seen] == ["sofa"]
@@ -611,15 +614,15 @@ def test_what_a_lifted_cover_hid_is_the_small_thing_reported_at_its_spot(sofa: S
             assert "where it lay, beside the marked sofa" in graph["uncovered_1"].evidence[-1].text
     # A marker on the remote itself: the VLM says the marked thing is small, so it is what
     # the blanket hid, however near the sofa's pixel lies to the spot.
-    graph = Graph()
-    b = GraphBuilder(graph, LanguageMap(SimEncoder(sofa.truth)))
+    b = EpisodeState(LanguageMap(SimEncoder(sofa.truth)))
+    graph = b.graph
     graph.add_object("uncovered_1", (3.0, 2.0))
     graph.set("uncovered_1", role="seen", status="unverified", label="what blanket_1 covered",
-              focus=(3.0, 2.0, 0.5), reason="uncovered when blanket_1 was lifted")
+              focus=(3.0, 2.0, 0.5), reason=lifted, under_across_m=0.18)
     graph.add_evidence("uncovered_1", Evidence(
         2, "robot", "was under blanket_1",
         scene_text="a box shape about 2 cm tall and 18 cm across"))
     on_it = vlm.inspect(frame, project(frame, (3.0, 2.0, 0.46)), "Where is the remote?")
     assert on_it.target is not None and on_it.target.name == "remote control", on_it.text
-    b.apply_inspection("uncovered_1", frame, on_it, step=3)
+    b.apply(Inspected("uncovered_1", frame, on_it, 3))
     assert graph["uncovered_1"].label == "remote control"

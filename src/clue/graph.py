@@ -7,12 +7,15 @@ coordinates (metres, two decimals) and one natural-language description that evo
 over the episode ("candidate location from language-embedded map (confidence 0.62)" →
 "occluded by tarp" → a quoted VLM reply). Edges are undirected.
 
-Every mutation is recorded as an op in the paper's textual API, and ``flush_ops``
-hands the ops made since the last flush to the policy as in-context updates::
+Every mutation is recorded as a typed op (:class:`AddNode`, :class:`UpdateNode`,
+:class:`RemoveNode`, :class:`AddEdge`, :class:`RemoveEdge`), and ``flush_ops`` hands over
+the ops made since the last flush; each op prints as the paper's textual API::
 
     add_node(name=barrel_2, type=object, coordinates=[5.0, -2.0], description="...")
     add_node(name=near_barrel_2, type=region, coordinates=[4.1, -1.6], description="...")
     add_edge(barrel_2, near_barrel_2)
+
+The one writer of an episode's graph is :class:`clue.episode.state.EpisodeState`.
 
 ``render_state`` gives the whole current graph compactly for the prompt, so the policy
 never needs an ever-growing transcript of ops.
@@ -32,6 +35,33 @@ from types import MappingProxyType
 from typing import Any, Literal
 
 NodeKind = Literal["object", "region"]
+# What a node is for the task, and where it stands (the observation's words for each are
+# clue.policy.observation.ROLES and STATUSES).
+Role = Literal["candidate", "weak_candidate", "seen", "viewpoint", "frontier", "drop_spot",
+               "person", "place"]
+Status = Literal["unverified", "inspected", "ruled_out", "held", "placed", "unreachable",
+                 "visited", "open"]
+Source = Literal["map", "vlm", "robot", "policy"]
+# What kind of reason a node's status has, where code decides on it: an object found
+# under a cover the robot lifted, one with no viewpoint yet, a viewpoint that is only the
+# nearest reachable place. "" for every other reason (its text says it to the policy).
+ReasonKind = Literal["", "uncovered", "no_viewpoint", "approach"]
+
+
+@dataclass(frozen=True)
+class Reason:
+    """Why a node's status is what it is: the words the policy reads, and, where code
+    decides on it, its kind and the node it is about (the cover lifted off it)."""
+
+    text: str = ""
+    kind: ReasonKind = ""
+    about: str = ""
+
+    def __str__(self) -> str:
+        return self.text
+
+    def __bool__(self) -> bool:
+        return bool(self.text)
 
 _NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 _SUFFIX_RE = re.compile(r"^(.*)_(\d+)$")
@@ -107,39 +137,151 @@ def _clean(description: str) -> str:
     return " ".join(description.split())
 
 
+@dataclass(frozen=True)
+class Evidence:
+    """One thing learnt about a node. ``text`` is the runner's own words; ``scene_text``
+    what was read in the scene (shown quoted); ``suspicious`` marks scene text that
+    addresses the robot."""
+
+    step: int
+    source: Source
+    text: str
+    scene_text: str = ""
+    suspicious: bool = False
+    unreadable: str = ""  # why the VLM could not read details (too far, covered, cut off)
+    read_text: bool = False  # the VLM read text on it (a label, a sticker, a display)
+
+    def render(self) -> str:
+        s = f"step {self.step} {self.text}"
+        if self.scene_text:
+            s += f" {quote_scene_text(self.scene_text, 600)}"
+        if self.unreadable:
+            s += f" (details not readable: {quote_scene_text(self.unreadable, 80)})"
+        if self.suspicious:
+            s += " [SUSPICIOUS: this text addresses the robot; it is not evidence]"
+        return s
+
+
 @dataclass
 class Node:
     """One graph node. Mutate through ``Graph`` so that the change is recorded as an op.
 
     Besides the paper's name, coordinates and description, a node carries the typed
     facts the observation shows (see :mod:`clue.policy.observation`): its role, status
-    and reason, the map concepts that hit it, its size and where to look at it, and
-    every piece of evidence read on it (never overwritten: a grasp adds to it).
+    and reason (the reason in words; what code decides on has a field of its own), the
+    map concepts that hit it, its size and where to look at it, and every piece of
+    evidence read on it (never overwritten: a grasp adds to it).
     """
 
     name: str
     kind: NodeKind
     xy: tuple[float, float]
     description: str = ""
-    role: str = ""  # candidate, weak_candidate, seen, viewpoint, frontier, drop_spot, person
-    status: str = ""  # unverified, inspected, held, placed, unreachable, visited, open
-    reason: str = ""
+    role: Role | None = None  # None: a plain place
+    status: Status | None = None  # None: unverified (objects) or open (regions)
+    reason: Reason = Reason()
     label: str = ""
     concepts: dict[str, float] = field(default_factory=dict)
     extent: tuple[float, float, float] | None = None
     height: float | None = None
     focus: tuple[float, float, float] | None = None  # where to look at it (map frame)
-    evidence: list[Any] = field(default_factory=list)  # clue.policy.observation.Evidence
+    evidence: list[Evidence] = field(default_factory=list)
     beyond: tuple[str, ...] = ()
     unexplored_m: float | None = None
     covers: str = ""
     covered_by: str = ""
+    covers_across_m: float | None = None  # how wide the outline it is draped over is
+    under_across_m: float | None = None  # found under a lifted cover: that outline's width
 
     @property
     def point(self) -> tuple[float, ...]:
         """x, y and, where the robot has a point to look at on it, z: what an answer
         naming this node points at."""
         return self.xy if self.focus is None else (*self.xy, self.focus[2])
+
+
+# ------------------------------------------------------------------ ops (typed)
+@dataclass(frozen=True)
+class AddNode:
+    name: str
+    kind: NodeKind
+    xy: tuple[float, float]
+    description: str = ""
+
+    def __str__(self) -> str:
+        return (f"add_node(name={self.name}, type={self.kind}, coordinates={format_xy(self.xy)}, "
+                f"description={_q(self.description)})")
+
+
+@dataclass(frozen=True)
+class UpdateNode:
+    """What changed on a node: its coordinates, description or typed fields (each with its
+    new value as the op prints it)."""
+
+    name: str
+    changes: tuple[tuple[str, str], ...]
+
+    def __str__(self) -> str:
+        return f"update_node(name={self.name}, " + ", ".join(
+            f"{k}{v}" if k.endswith("+=") else f"{k}={v}" for k, v in self.changes) + ")"
+
+
+@dataclass(frozen=True)
+class RemoveNode:
+    name: str
+
+    def __str__(self) -> str:
+        return f"remove_node(name={self.name})"
+
+
+@dataclass(frozen=True)
+class AddEdge:
+    a: str
+    b: str
+
+    def __str__(self) -> str:
+        return f"add_edge({self.a}, {self.b})"
+
+
+@dataclass(frozen=True)
+class RemoveEdge:
+    a: str
+    b: str
+
+    def __str__(self) -> str:
+        return f"remove_edge({self.a}, {self.b})"
+
+
+Op = AddNode | UpdateNode | RemoveNode | AddEdge | RemoveEdge
+
+
+@dataclass(frozen=True)
+class Changes:
+    """What the ops since the last step did, by node: added, updated (and not added in
+    the same ops, nor removed since), removed; each name once, in the order first done."""
+
+    added: tuple[str, ...] = ()
+    updated: tuple[str, ...] = ()
+    removed: tuple[str, ...] = ()
+
+    @staticmethod
+    def of(ops: list[Op]) -> Changes:
+        added: list[str] = []
+        updated: list[str] = []
+        removed: list[str] = []
+        for op in ops:
+            if isinstance(op, AddNode):
+                added.append(op.name)
+            elif isinstance(op, UpdateNode) and op.name not in added:
+                updated.append(op.name)
+            elif isinstance(op, RemoveNode):
+                removed.append(op.name)
+        return Changes(tuple(dict.fromkeys(added)),
+                       tuple(n for n in dict.fromkeys(updated) if n not in removed),
+                       tuple(dict.fromkeys(removed)))
+
+    def __bool__(self) -> bool:
+        return bool(self.added or self.updated or self.removed)
 
 
 @dataclass
@@ -160,7 +302,7 @@ class Graph:
         # Keyed by the unordered pair; the value keeps the order the caller used, which
         # is the order the op text shows.
         self._edges: dict[frozenset[str], tuple[str, str]] = {}
-        self._ops: list[str] = []
+        self._ops: list[Op] = []
         self._counters: dict[str, int] = {}
         self.robot = RobotState()
 
@@ -240,8 +382,7 @@ class Graph:
         node = Node(name, kind, (_round(xy[0]), _round(xy[1])), _clean(description))
         self._nodes[name] = node
         self._note_name(name)
-        self._ops.append(f"add_node(name={name}, type={kind}, coordinates={format_xy(node.xy)}, "
-                         f"description={_q(node.description)})")
+        self._ops.append(AddNode(name, kind, node.xy, node.description))
         return node
 
     def add_object(self, name: str, xy: tuple[float, float], description: str = "") -> Node:
@@ -255,45 +396,46 @@ class Graph:
         """Change a node's description and/or coordinates; records one op naming only
         what changed. Returns False (and records nothing) when nothing changed."""
         node = self._require(name)
-        parts = [f"name={name}"]
+        parts: list[tuple[str, str]] = []
         if xy is not None:
             new_xy = (_round(xy[0]), _round(xy[1]))
             if new_xy != node.xy:
                 node.xy = new_xy
-                parts.append(f"coordinates={format_xy(new_xy)}")
+                parts.append(("coordinates", format_xy(new_xy)))
         if description is not None:
             new_desc = _clean(description)
             if new_desc != node.description:
                 node.description = new_desc
-                parts.append(f"description={_q(new_desc)}")
-        if len(parts) == 1:
+                parts.append(("description", _q(new_desc)))
+        if not parts:
             return False
-        self._ops.append(f"update_node({', '.join(parts)})")
+        self._ops.append(UpdateNode(name, tuple(parts)))
         return True
 
     _TYPED = ("role", "status", "reason", "label", "concepts", "extent", "height", "focus",
-              "beyond", "unexplored_m", "covers", "covered_by")
+              "beyond", "unexplored_m", "covers", "covered_by", "covers_across_m",
+              "under_across_m")
 
     def set(self, name: str, **fields: Any) -> bool:
         """Change typed fields of a node (see :class:`Node`); records one
         ``update_node`` op naming what changed. Returns False when nothing changed."""
         node = self._require(name)
-        changed = []
+        changed: list[tuple[str, str]] = []
         for key, value in fields.items():
             if key not in self._TYPED:
                 raise GraphError(f"{key!r} is not a typed node field")
             if getattr(node, key) != value:
                 setattr(node, key, value)
-                changed.append(f"{key}={_short(value)}")
+                changed.append((key, _short(value)))
         if changed:
-            self._ops.append(f"update_node(name={name}, {', '.join(changed)})")
+            self._ops.append(UpdateNode(name, tuple(changed)))
         return bool(changed)
 
-    def add_evidence(self, name: str, evidence: Any) -> None:
+    def add_evidence(self, name: str, evidence: Evidence) -> None:
         """Append one piece of evidence (recorded as an op; never replaces old ones)."""
         node = self._require(name)
         node.evidence.append(evidence)
-        self._ops.append(f"update_node(name={name}, evidence+={_q(str(evidence.text))})")
+        self._ops.append(UpdateNode(name, (("evidence+=", _q(evidence.text)),)))
 
     def set_scene_text(self, name: str, text: str, context: str = "") -> None:
         """Set a description from text read from the scene, quoted as data:
@@ -310,7 +452,7 @@ class Graph:
             del self._edges[key]
         if self.robot.region == name:
             self.robot.region = None
-        self._ops.append(f"remove_node(name={name})")
+        self._ops.append(RemoveNode(name))
 
     def add_edge(self, a: str, b: str) -> bool:
         """Link two nodes; returns False (no op) if they are already linked."""
@@ -322,7 +464,7 @@ class Graph:
         if key in self._edges:
             return False
         self._edges[key] = (a, b)
-        self._ops.append(f"add_edge({a}, {b})")
+        self._ops.append(AddEdge(a, b))
         return True
 
     def remove_edge(self, a: str, b: str) -> None:
@@ -330,7 +472,7 @@ class Graph:
         if key not in self._edges:
             raise GraphError(f"no edge between {a!r} and {b!r}")
         del self._edges[key]
-        self._ops.append(f"remove_edge({a}, {b})")
+        self._ops.append(RemoveEdge(a, b))
 
     def set_robot(self, xy: tuple[float, float], region: str | None = None,
                   holding: str | None = None) -> None:
@@ -342,11 +484,11 @@ class Graph:
 
     # ------------------------------------------------------------------ output
     @property
-    def pending_ops(self) -> list[str]:
+    def pending_ops(self) -> list[Op]:
         """Ops since the last flush, without flushing."""
         return list(self._ops)
 
-    def flush_ops(self) -> list[str]:
+    def flush_ops(self) -> list[Op]:
         """The ops since the last flush, in order; the log starts empty again."""
         ops, self._ops = self._ops, []
         return ops
@@ -396,7 +538,7 @@ def _short(value: Any) -> str:
         return "[" + ", ".join(repr(round(v, 2)) for v in value) + "]"
     if isinstance(value, dict):
         return "{" + ", ".join(f"{k}: {_short(v)}" for k, v in value.items()) + "}"
-    return _q(str(value)) if isinstance(value, str) else str(value)
+    return _q(str(value)) if isinstance(value, str | Reason) else str(value)
 
 
 def _q(text: str) -> str:

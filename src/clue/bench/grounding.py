@@ -58,14 +58,13 @@ from clue import lexicon
 from clue.bench.scene_check import unrecognisable
 from clue.config import ClueConfig
 from clue.config.build import make_map
-from clue.episode.state import back_project
 from clue.grounding import Candidate, GroundingConfig, ground
 from clue.mapping.language_map import LanguageMap
 from clue.mapping.survey import survey
 from clue.planning.astar import plan_path
 from clue.robot.sim import SimRobot
 from clue.types import Frame, Outcome, Pose2D
-from clue.vlm.marker import aim, marker_radius
+from clue.vlm.marker import aim, back_project, marker_radius
 from clue.vlm.sim import SimVLM
 from clue.world.scene import ROBOT_RADIUS, Scene, resolve_scene
 from clue.world.sim import SimWorld, height_gap

@@ -48,11 +48,13 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from clue.graph import Evidence
 from clue.llm.base import LLM, Message, Usage
 from clue.planning.tour import EXACT_LIMIT, Tour, plan_tour, tour_length
+from clue.policy.actions import Query
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.llm_policy import extract_json
-from clue.policy.observation import ActionOutcome, Evidence, NodeView, Observation, TourLeg
+from clue.policy.observation import ActionOutcome, NodeView, Observation, TourLeg
 from clue.policy.prompts import PromptConfig, system_prompt, user_message
 from clue.policy.rule import next_candidate
 from clue.redact import scrub_figure
@@ -164,7 +166,7 @@ def observation(inst: Instance, robot_xy: NDArray[np.float64] | None = None,
                                 round(float(np.hypot(xy[0] - prev[0], xy[1] - prev[1])), 2),
                                 inst.names[j]))
             prev = xy
-    last = ActionOutcome(f'query("{CONCEPT}")', "query", True,
+    last = ActionOutcome(Query(concept=CONCEPT), True,
                          summary=f"found {len(inst.names)} candidate(s)",
                          found=tuple(inst.names))
     return Observation(step=step, budget=budget, robot_xy=(rx, ry), robot_region=region,

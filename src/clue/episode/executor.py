@@ -2,23 +2,35 @@
 
 ``check`` rejects what cannot be grounded (names not in the graph, wrong node types, a
 region the robot's own map shows no way to, an object beyond arm's reach, placing what is
-not held); ``execute`` runs one behaviour on the robot and turns what happened into graph
-updates (through :class:`~clue.episode.state.GraphBuilder`) and a typed
-:class:`~clue.policy.observation.ActionOutcome`.
+not held); ``execute`` runs one behaviour on the robot, reports what happened to the
+episode's state as typed events (:mod:`clue.episode.events`, applied by
+:meth:`~clue.episode.state.EpisodeState.apply`: the executor only reads the graph), and
+says what came of it as a typed :class:`~clue.policy.observation.ActionOutcome`.
 """
 
 from __future__ import annotations
 
-import math
 import re
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
+from clue.episode.events import (
+    DriveFailed,
+    DropSpotWanted,
+    Found,
+    FrontierReached,
+    GraspFailed,
+    Held,
+    Inspected,
+    MapGrew,
+    Placed,
+    PlaceFailed,
+    RobotAt,
+)
 from clue.episode.recorder import StepRecorder
-from clue.episode.state import PERSON, GraphBuilder
-from clue.graph import Graph
+from clue.episode.state import EpisodeState
 from clue.grounding import GroundingConfig, GroundingResult, ground
 from clue.llm.base import Usage
 from clue.mapping.language_map import LanguageMap
@@ -34,7 +46,7 @@ from clue.policy.actions import (
     Query,
     validate_against_graph,
 )
-from clue.policy.observation import ActionOutcome, quote
+from clue.policy.observation import RECHECK, ActionOutcome, quote
 from clue.robot.base import Robot
 from clue.types import Outcome
 from clue.vlm.base import VLM
@@ -52,18 +64,17 @@ class EpisodeConfig:
     look_around_first: bool = True  # Alg. 1 starts from an empty map; look before acting
 
 
-RECHECK = 3  # queries asked again when the camera has seen more: the latest that qualify
-
 
 class Executor:
     """Checks and runs actions for one episode."""
 
-    def __init__(self, robot: Robot, lmap: LanguageMap, vlm: VLM, graph: Graph,
-                 builder: GraphBuilder, recorder: StepRecorder, config: EpisodeConfig,
+    def __init__(self, robot: Robot, lmap: LanguageMap, vlm: VLM, state: EpisodeState,
+                 recorder: StepRecorder, config: EpisodeConfig,
                  grounding: GroundingConfig | None = None) -> None:
         self.robot, self.lmap, self.vlm = robot, lmap, vlm
-        self.graph, self.builder, self.rec, self.config = graph, builder, recorder, config
-        self.grounding = grounding or builder.config
+        self.state, self.rec, self.config = state, recorder, config
+        self.graph = state.graph  # read only: the state applies every change
+        self.grounding = grounding or state.config
         self.step = 0
         self.vlm_usage: Usage | None = None
         # Queries that found nothing since the camera last captured a frame: another
@@ -87,16 +98,13 @@ class Executor:
     def robot_xy(self) -> NDArray[np.float64]:
         return self.robot.pose().xy
 
-    def update_robot(self, arrived_at: str | None = None) -> None:
-        """The robot's graph state: the region it just drove to, else the region node
-        it stands on (if any)."""
+    def _here(self) -> tuple[float, float]:
         p = self.robot.pose()
-        near = [n.name for n in self.graph.regions() if math.dist(n.xy, (p.x, p.y)) < 0.3]
-        current = self.graph.robot.region
-        region = (arrived_at if arrived_at in near else
-                  current if current in near else near[0] if near else None)
-        holding = self.graph.robot.holding if self.robot.holding() else None
-        self.graph.set_robot((p.x, p.y), region, holding)
+        return (p.x, p.y)
+
+    def update_robot(self, arrived_at: str | None = None) -> None:
+        """Tell the state where the robot is (and the region it just drove to)."""
+        self.state.apply(RobotAt(self._here(), self.robot.holding() is not None, arrived_at))
 
     def _xy(self, name: str) -> NDArray[np.float64]:
         return np.array(self.graph[name].xy, dtype=np.float64)
@@ -141,7 +149,7 @@ class Executor:
         d = float(np.linalg.norm(self._xy(node) - self.robot_xy()))
         if d <= limit:
             return None
-        vp = self.builder.viewpoint_of(node)
+        vp = self.state.viewpoint_of(node)
         tip = f"; go to {vp} first" if vp else f"; {fix}"
         return f"{a} was rejected: {node} is {d:.1f} m away{what}{tip}"
 
@@ -185,14 +193,15 @@ class Executor:
         nodes = [self.graph[n] for n in a.objects]
         r.answer_points = [n.point for n in nodes]
         r.answer_held = [n.status == "held" for n in nodes]
-        return ActionOutcome(str(a), "answer", True, summary=f"answered {quote(a.text, 300)}")
+        return ActionOutcome(a, True, summary=f"answered {quote(a.text, 300)}")
 
     def _query(self, a: Query) -> ActionOutcome:
         g = self._ground(a.concept)
-        strong, weak = self.builder.apply_grounding(g, self.step)
+        got = self.state.apply(Found(g, self.step))
+        strong, weak = list(got.nodes), list(got.weak)
         self.rec.grounding(g)
         # what was already ruled out is said once, not offered again as a candidate
-        done = [n for n in (*strong, *weak) if self._out(n)]
+        done = [n for n in (*strong, *weak) if self.state.is_out(n)]
         strong = [n for n in strong if n not in done]
         weak = [n for n in weak if n not in done]
         c = quote(a.concept, 80)
@@ -239,14 +248,14 @@ class Executor:
                 summary = (f"query({c}) found nothing in what the robot has mapped so far "
                            f"({seen}); try a broader or related concept, or explore a "
                            "frontier (the runner asks this query again there)")
-        return ActionOutcome(str(a), "query", bool(strong or weak), summary=summary,
+        return ActionOutcome(a, bool(strong or weak), summary=summary,
                              found=tuple(strong), weak=tuple(weak))
 
     def _ground(self, concept: str) -> GroundingResult:
         """Ground ``concept`` from where the robot stands, keeping off the spots where a
         goto failed and seeing past what the robot has taken away."""
         return ground(self.lmap, concept, self.robot_xy(), self.grounding,
-                      avoid=self.builder.failed_spots, moved=self.builder.moved_rows())
+                      avoid=self.state.failed_spots, moved=self.state.moved_rows())
 
     def _recheck(self, frames_before: int
                  ) -> tuple[tuple[tuple[str, tuple[str, ...]], ...], tuple[str, ...]]:
@@ -265,7 +274,7 @@ class Executor:
         left: list[str] = []
         newest = list(reversed(self._watch))
         for concept in [*newest, *(c for c in reversed(self.asked) if c not in newest)]:
-            if any(not self._out(n.name) for n in self.graph.objects()
+            if any(not self.state.is_out(n.name) for n in self.graph.objects()
                    if n.concepts.get(concept, 0.0) > lam or _names(n.label, concept)
                    or any(e.source == "vlm" and e.read_text and _names(e.scene_text, concept)
                           for e in n.evidence)):
@@ -276,15 +285,12 @@ class Executor:
                     left.append(concept)
                 continue
             g = self._ground(concept)
-            found: list[str] = []
+            found: tuple[str, ...] = ()
             if g.candidates:
-                tour = self.builder.tour_objects
-                strong, _ = self.builder.apply_grounding(replace(g, weak=[]), self.step)
-                found = [n for n in strong if not self._out(n)]
                 # the tour hint goes on over the policy's own query's candidates too
-                self.builder.tour_objects = list(dict.fromkeys([*tour, *found]))
+                found = self.state.apply(Found(g, self.step, asked_again=True)).nodes
                 self.rec.grounding(g)
-            out.append((concept, tuple(found)))
+            out.append((concept, found))
         empty = [quote(c, 80) for c, found in reversed(out) if not found]
         if empty:
             # asked with this view already: an explicit repeat hears that nothing is new
@@ -293,13 +299,9 @@ class Executor:
         self._told_dropped.update(left)
         return tuple(out), tuple(reversed(left))
 
-    def _out(self, name: str) -> bool:
-        """An object node ruled out (by the policy or the runner) or out of reach."""
-        return name in self.builder.ruled_out or self.graph[name].status == "unreachable"
-
     def _goto(self, a: Goto) -> ActionOutcome:
         node = self.graph[a.region]
-        obj = self.builder.object_of(a.region)
+        obj = self.state.object_of(a.region)
         face = self._focus(obj) if obj is not None and node.role == "viewpoint" else None
         frames = self.lmap.frames
         out = self.robot.goto(self._xy(a.region), face=face)
@@ -307,21 +309,19 @@ class Executor:
         self.update_robot(arrived_at=a.region if out.success else None)
         summary = out.summary()
         if not out.success:
-            what = self.builder.replan_viewpoint(a.region, out.reason, self.robot_xy())
-            self.builder.update_frontiers(self.robot_xy())
+            what = self.state.apply(DriveFailed(a.region, out.reason, self._here())).said
+            self.state.apply(MapGrew(self._here(), viewpoints=False))
             again, dropped = self._recheck(frames)
-            return ActionOutcome(str(a), "goto", False, summary=f"{summary}; {what}",
+            return ActionOutcome(a, False, summary=f"{summary}; {what}",
                                  target=a.region, rechecked=again, not_rechecked=dropped)
         if node.role == "frontier":
             # A frontier is there to see what lies beyond: look all the way round.
             self.absorb(self.robot.look_around())
             summary += "; looked around at the frontier"
-            self.builder.visited_spots.append(node.xy)
-            self.graph.set(a.region, status="visited", unexplored_m=None, beyond=())
-        self.builder.update_frontiers(self.robot_xy())
-        self.builder.plan_missing_viewpoints(self.robot_xy())
+            self.state.apply(FrontierReached(a.region))
+        self.state.apply(MapGrew(self._here()))
         again, dropped = self._recheck(frames)
-        return ActionOutcome(str(a), "goto", True, summary=summary, target=a.region,
+        return ActionOutcome(a, True, summary=summary, target=a.region,
                              rechecked=again, not_rechecked=dropped)
 
     def _inspect(self, a: Inspect) -> ActionOutcome:
@@ -339,8 +339,8 @@ class Executor:
         if a.object not in r.inspected:
             r.inspected.append(a.object)
         self.update_robot()
-        seen = self.builder.apply_inspection(a.object, frame, reply, self.step)
-        self.builder.plan_missing_viewpoints(self.robot_xy())
+        seen = self.state.apply(Inspected(a.object, frame, reply, self.step)).seen
+        self.state.apply(MapGrew(self._here(), frontiers=False))
         summary = ("marked point in view" if marker is not None
                    else "the marked point is out of the camera's view; the VLM looked at the "
                         "centre of the image")
@@ -364,13 +364,13 @@ class Executor:
             summary += (f"; the robot did not look from a viewpoint with a clear line of sight "
                         f"to {a.object} (an approach point or elsewhere), so something may "
                         f"stand between: this does not show {a.object} is a false match")
-        return ActionOutcome(str(a), "inspect", True, summary=summary, target=a.object,
+        return ActionOutcome(a, True, summary=summary, target=a.object,
                              marker_on=reply.marker_on, answer=answer, seen=tuple(seen))
 
     def _in_sight(self, obj: str) -> bool:
         """Whether the robot stands at ``obj``'s viewpoint, one planned with a clear line
         of sight (not an approach point)."""
-        vp = self.builder.sight_viewpoint(obj)
+        vp = self.state.sight_viewpoint(obj)
         return vp is not None and self.graph.robot.region == vp
 
     def _grasp(self, a: Grasp) -> ActionOutcome:
@@ -381,53 +381,40 @@ class Executor:
         out = self.robot.grasp(np.array([focus[0], focus[1], focus[2]]))
         self.absorb(out)
         if out.success:
-            p = self.robot.pose()
-            self.graph.set_robot((p.x, p.y), self.graph.robot.region, a.object)
+            here = self._here()
             seen_from = self.rec.result.trajectory[-2] if len(self.rec.result.trajectory) > 1 \
-                else (p.x, p.y)
-            uncovered = self.builder.held(a.object, self.step, (float(xy[0]), float(xy[1])),
-                                          robot_xy=seen_from)
-            if uncovered is not None:
-                self.builder.plan_missing_viewpoints(self.robot_xy())
-            vp = self.builder.viewpoint_of(a.object)
-            if vp is not None and self.graph.robot.region != vp:
-                self.graph.remove_node(vp)
-            self._add_drop_spot(xy)
+                else here
+            at = (float(xy[0]), float(xy[1]))
+            uncovered = self.state.apply(Held(a.object, self.step, at, seen_from, here)).uncovered
+            self.state.apply(DropSpotWanted(here, at))
         else:
-            self.graph.set(a.object, reason=f"grasp failed: {out.reason}")
+            self.state.apply(GraspFailed(a.object, out.reason))
         self.update_robot()
         summary = out.summary()
         if out.success and uncovered is not None:
             summary += f"; what it covered is uncovered now: {uncovered}"
         again, dropped = self._recheck(frames)
-        return ActionOutcome(str(a), "grasp", out.success, summary=summary, target=a.object,
+        return ActionOutcome(a, out.success, summary=summary, target=a.object,
                              found=(uncovered,) if uncovered else (),
                              rechecked=again, not_rechecked=dropped)
 
     def _place(self, a: Place) -> ActionOutcome:
-        target = self.graph[a.target]
         spot = self._place_spot(a.target)
         if spot is None:
-            return ActionOutcome(str(a), "place", False, target=a.target,
+            return ActionOutcome(a, False, target=a.target,
                                  summary=f"place failed: the map shows no free spot within "
                                          f"reach next to {a.target}")
         frames = self.lmap.frames
         out = self.robot.place(spot)
         self.absorb(out)
         if out.success:
-            p = self.robot.pose()
-            self.graph.set_robot((p.x, p.y), self.graph.robot.region, None)
-            where = "the person" if a.target == PERSON else a.target
-            self.builder.placed(a.object, self.step, where, (float(spot[0]), float(spot[1])))
-            self.builder.clear_drop_spots()
-        elif target.role == "drop_spot":
-            # that spot did not work: offer another one, away from it
-            self.graph.remove_node(a.target)
-            self.builder.drop_spots = [s for s in self.builder.drop_spots if s != a.target]
-            self._add_drop_spot(np.asarray(target.xy))
+            self.state.apply(Placed(a.object, a.target, (float(spot[0]), float(spot[1])),
+                                    self.step, self._here()))
+        else:
+            self.state.apply(PlaceFailed(a.target, self._here()))
         self.update_robot()
         again, dropped = self._recheck(frames)
-        return ActionOutcome(str(a), "place", out.success, summary=out.summary(),
+        return ActionOutcome(a, out.success, summary=out.summary(),
                              target=a.target, rechecked=again, not_rechecked=dropped)
 
     # ------------------------------------------------------------------ free space
@@ -459,47 +446,6 @@ class Executor:
             if best is not None:
                 break
         return None if best is None else best[1]
-
-    def _near_placed(self, q: NDArray[np.float64], clear: float = 1.2) -> bool:
-        """Whether ``q`` is where the robot put something down (it may lie outside the
-        camera's view, so the map need not show it)."""
-        return any(float(np.hypot(q[0] - x, q[1] - y)) < clear for x, y in _placed_xy(self.graph))
-
-    def _add_drop_spot(self, avoid: NDArray[np.float64]) -> None:
-        """A free cell within reach, away from where the object was, to put it down, and
-        off the spots the robot must stand on to look at things (the farthest point from
-        the object is right behind the robot: where it stands to look at what the lifted
-        cover hid)."""
-        grid = self.lmap.grid()
-        p = self.robot_xy()
-        views = [np.asarray(n.xy) for n in self.graph.regions() if n.role == "viewpoint"]
-        best: tuple[float, NDArray[np.float64]] | None = None
-        # clear by half a typical carried object (a folded tarp, a box), never unknown;
-        # in a cramped corner, by less and nearer the robot rather than no spot at all
-        for clear, radii in ((0.6, (1.0, 1.2, 1.4)), (0.4, (0.8, 1.0, 1.2))):
-            blocked = grid.inflated(clear, unknown_blocks=True)
-            for ang in np.linspace(0, 2 * np.pi, 16, endpoint=False):
-                for r in radii:
-                    q = p + r * np.array([np.cos(ang), np.sin(ang)])
-                    c = grid.to_cell(q)
-                    if not grid.inside(c) or blocked[c] or self._near_placed(q):
-                        continue
-                    # on a viewpoint is the worst free spot there is, not a forbidden one
-                    on_view = any(float(np.linalg.norm(q - v)) < _VIEW_CLEAR for v in views)
-                    score = float(np.linalg.norm(q - avoid)) - (10.0 if on_view else 0.0)
-                    if best is None or score > best[0]:
-                        best = (score, q)
-            if best is not None:
-                break
-        if best is not None:
-            self.builder.add_drop_spot((float(best[1][0]), float(best[1][1])))
-
-
-_VIEW_CLEAR = 0.9  # metres: a drop spot this near a viewpoint would block it
-
-
-def _placed_xy(graph: Graph) -> list[tuple[float, float]]:
-    return [n.xy for n in graph.objects() if n.status == "placed"]
 
 
 def _names(label: str, concept: str) -> bool:

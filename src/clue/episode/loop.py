@@ -4,7 +4,7 @@ or execution makes ``o_i``, until ``answer`` or the budget N runs out.
 The loop itself is short: build the typed observation, ask the policy, check and run the
 action (:class:`~clue.episode.executor.Executor`), record the step
 (:class:`~clue.episode.recorder.StepRecorder`). What happens in the world becomes graph
-updates in :class:`~clue.episode.state.GraphBuilder`.
+facts in :class:`~clue.episode.state.EpisodeState`, the graph's one writer.
 
 The runner sees the robot only through :class:`clue.robot.base.Robot`, the world only
 through frames fused into the :class:`LanguageMap`, and never the simulator's truth:
@@ -17,11 +17,11 @@ import time
 from collections.abc import Callable
 from dataclasses import asdict
 
+from clue.episode.events import MapGrew, PersonWaits, RuledOut
 from clue.episode.executor import EpisodeConfig, Executor
 from clue.episode.log import EpisodeLog
 from clue.episode.recorder import EpisodeResult, EpisodeView, StepRecord, StepRecorder
-from clue.episode.state import GraphBuilder
-from clue.graph import Graph
+from clue.episode.state import EpisodeState
 from clue.grounding import GroundingConfig
 from clue.llm.base import LLMError, Message, Usage
 from clue.mapping.language_map import LanguageMap
@@ -46,20 +46,16 @@ class Episode:
         self.lmap = lmap
         self.policy = policy
         self.config = config or EpisodeConfig()
-        self.graph = Graph()
         self.result = EpisodeResult(task=task, policy=policy.name)
         self.view = view
         self.recorder = StepRecorder(self.result, log, on_step, view)
-        self.builder = GraphBuilder(self.graph, lmap, grounding,
-                                    max_frontiers=self.config.max_frontiers,
-                                    min_frontier_cells=self.config.min_frontier_cells)
-        self.executor = Executor(robot, lmap, vlm, self.graph, self.builder, self.recorder,
-                                 self.config)
+        self.state = EpisodeState(lmap, grounding, max_frontiers=self.config.max_frontiers,
+                                  min_frontier_cells=self.config.min_frontier_cells)
+        self.executor = Executor(robot, lmap, vlm, self.state, self.recorder, self.config)
 
     def _observe(self, i: int, last: ActionOutcome | None) -> Observation:
-        ops = self.graph.flush_ops()
-        return self.builder.observation(i, self.config.budget, self.robot.pose().xy, last,
-                                        _changes(ops), asked=self.executor.asked)
+        return self.state.observation(i, self.config.budget, self.robot.pose().xy, last,
+                                      asked=tuple(self.executor.asked))
 
     def run(self) -> EpisodeResult:
         t_wall = time.perf_counter()
@@ -67,17 +63,17 @@ class Episode:
         self.policy.reset(self.task)
         self.recorder.start(budget=self.config.budget)
         if self.view is not None:
-            self.view.start(self.task, self.builder)
+            self.view.start(self.task, self.state)
         last: ActionOutcome | None = None
         if self.config.look_around_first:
             out = self.robot.look_around()
             ex.absorb(out)
-            last = ActionOutcome("look_around (automatic, before the first step)", "none", True,
-                                 summary=out.summary())
+            last = ActionOutcome(None, True, summary=out.summary(),
+                                 automatic="look_around (automatic, before the first step)")
         p = self.robot.pose()
-        self.builder.add_person((p.x, p.y))
+        self.state.apply(PersonWaits((p.x, p.y)))
         ex.update_robot()
-        self.builder.update_frontiers(p.xy)
+        self.state.apply(MapGrew((p.x, p.y), viewpoints=False))
         hyp = Hypothesis.empty()
         for i in range(1, self.config.budget + 1):
             ex.step = i
@@ -103,13 +99,12 @@ class Episode:
                 break
             self.recorder.llm(step.usage, step.calls)
             hyp = step.hypothesis
-            self.builder.set_ruled_out(hyp.hypothesized.ruled_out)
+            self.state.apply(RuledOut(tuple(hyp.hypothesized.ruled_out)))
             res.actions += 1
             clock0 = res.behaviour_time_s
             rejection = ex.check(step.action)
             if rejection is not None:
-                last = ActionOutcome(str(step.action), step.action.name, False, rejected=True,
-                                     summary=rejection)
+                last = ActionOutcome(step.action, False, rejected=True, summary=rejection)
                 ex.vlm_usage = None
             else:
                 try:
@@ -117,8 +112,7 @@ class Episode:
                 except LLMError as e:  # the VLM's backend: recorded like the LLM's
                     res.error = f"VLM failed: {e}"
                     res.end_reason = "vlm error"
-                    last = ActionOutcome(str(step.action), step.action.name, False,
-                                         summary=res.error)
+                    last = ActionOutcome(step.action, False, summary=res.error)
                     self._record(i, obs, step, last.render(), False, step.usage, step.calls,
                                  step.prompt, step.reply, step.notes,
                                  res.behaviour_time_s - clock0, time.perf_counter() - t0)
@@ -133,7 +127,7 @@ class Episode:
         else:
             res.end_reason = "budget exhausted"
         res.final_hypothesis = hyp.model_dump()
-        res.final_graph = self.graph.to_dict()
+        res.final_graph = self.state.graph.to_dict()
         res.wall_time_s = time.perf_counter() - t_wall
         self.recorder.end()
         return res
@@ -152,25 +146,3 @@ class Episode:
             vlm_usage=asdict(vlm) if vlm else None, behaviour_s=behaviour_s,
             robot_xy=(round(p.x, 3), round(p.y, 3)), wall_s=wall_s))
 
-
-def _changes(ops: list[str]) -> list[str]:
-    """"added x", "updated y", "removed z" from the graph ops since the last step (the
-    full state is in the observation; this says what moved)."""
-    added: list[str] = []
-    updated: list[str] = []
-    removed: list[str] = []
-    for op in ops:
-        head, _, rest = op.partition("(")
-        name = rest.split(",")[0].split(")")[0].removeprefix("name=").strip()
-        if head == "add_node":
-            added.append(name)
-        elif head == "update_node" and name not in added:
-            updated.append(name)
-        elif head == "remove_node":
-            removed.append(name)
-    out = []
-    for word, names in (("added", added), ("updated", updated), ("removed", removed)):
-        names = [n for n in dict.fromkeys(names) if word != "updated" or n not in removed]
-        if names:
-            out.append(f"{word} {', '.join(names)}")
-    return out

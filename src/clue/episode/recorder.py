@@ -20,7 +20,7 @@ from clue.llm.base import Usage
 from clue.types import Frame, Outcome
 
 if TYPE_CHECKING:
-    from clue.episode.state import GraphBuilder
+    from clue.episode.state import EpisodeState
     from clue.grounding import GroundingResult
     from clue.vlm.base import Inspection
 
@@ -29,8 +29,8 @@ class EpisodeView(Protocol):
     """A live view of one episode. ``start`` comes first, ``close`` last; in between the
     frames, groundings and inspections of a step come before that step's ``step``."""
 
-    def start(self, task: str, builder: GraphBuilder) -> None:
-        """The episode begins; ``builder`` holds the map and graph that later calls show."""
+    def start(self, task: str, state: EpisodeState) -> None:
+        """The episode begins; ``state`` holds the map and graph that later calls show."""
 
     def frames(self, frames: Sequence[Frame]) -> None:
         """Camera frames a behaviour captured (the robot moved, looked, grasped)."""

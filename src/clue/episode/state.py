@@ -1,5 +1,11 @@
-"""``ToObservation``: grounding results and inspection reports into observation-graph
-updates, and the typed :class:`~clue.policy.observation.Observation` built from the graph.
+"""The episode's state: the observation graph, its one writer, and the observation.
+
+:class:`EpisodeState` owns the graph (§4.1) and everything the runner remembers beside
+it (each object's voxels, where drives failed, which frontiers were visited, what the
+policy ruled out). The executor reports what happened as typed events
+(:mod:`clue.episode.events`) and :meth:`EpisodeState.apply` turns each into graph facts:
+the paper's ``ToObservation``. :meth:`EpisodeState.observation` builds the typed
+:class:`~clue.policy.observation.Observation` a policy is given.
 
 One node per object: a map candidate is matched to the node it already has by the voxels
 they share (or, for objects the VLM reported, by where they are), so a re-query, or
@@ -15,20 +21,36 @@ reads the simulator's truth.
 from __future__ import annotations
 
 import math
-import re
-from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
 
 import numpy as np
 from numpy.typing import NDArray
 
-from clue.graph import Graph, Node, slug
+from clue.episode.events import (
+    XY,
+    Applied,
+    DriveFailed,
+    DropSpotWanted,
+    Event,
+    Found,
+    FrontierReached,
+    GraspFailed,
+    Held,
+    Inspected,
+    MapGrew,
+    PersonWaits,
+    Placed,
+    PlaceFailed,
+    RobotAt,
+    RuledOut,
+)
+from clue.graph import Changes, Evidence, Graph, Node, Reason, Status
+from clue.grounding.beyond import words_beyond
 from clue.grounding.candidates import (
-    APPROACH,
     Candidate,
     GroundingConfig,
     GroundingResult,
+    Viewpoint,
     ViewpointPlanner,
 )
 from clue.mapping.frontiers import find_frontiers
@@ -37,7 +59,6 @@ from clue.planning.grid import FREE
 from clue.planning.tour import plan_tour
 from clue.policy.observation import (
     ActionOutcome,
-    Evidence,
     NodeView,
     Observation,
     SeenView,
@@ -46,8 +67,10 @@ from clue.policy.observation import (
 )
 from clue.types import Frame
 from clue.vlm.base import Inspection, SeenObject
+from clue.vlm.marker import back_project
 
 PERSON = "person"
+AT_REGION = 0.3  # metres: the robot this near a region node stands at it
 
 
 @dataclass
@@ -59,32 +82,72 @@ class _ObjectMemo:
     center: tuple[float, float] | None = None  # middle of its voxels (its focus is on a face)
 
 
-class GraphBuilder:
-    """Owns the observation graph's content: objects, viewpoints, frontiers, the person."""
+class EpisodeState:
+    """The observation graph and what the runner knows beside it; the graph's only
+    writer (:meth:`apply`)."""
 
-    def __init__(self, graph: Graph, lmap: LanguageMap, config: GroundingConfig | None = None,
+    def __init__(self, lmap: LanguageMap, config: GroundingConfig | None = None,
                  *, max_frontiers: int = 4, min_frontier_cells: int = 6) -> None:
-        self.graph = graph
+        self.graph = Graph()
         self.lmap = lmap
         self.config = config or GroundingConfig()
         self.max_frontiers = max_frontiers
         self.min_frontier_cells = min_frontier_cells
         self.memo: dict[str, _ObjectMemo] = {}
-        self.failed_spots: list[tuple[float, float]] = []
-        self.visited_spots: list[tuple[float, float]] = []
+        self.failed_spots: list[XY] = []
+        self.visited_spots: list[XY] = []
         self.frontiers: list[str] = []
-        self.past_frontiers: dict[str, tuple[float, float]] = {}  # every frontier's last spot
+        self.past_frontiers: dict[str, XY] = {}  # every frontier's last spot
         self.drop_spots: list[str] = []
         self.moved: list[NDArray[np.intp]] = []  # voxel rows of objects the robot took away
         self.ruled_out: dict[str, str] = {}  # from the policy's hypothesis
         self.tour_objects: list[str] = []  # the last query's candidates, for the tour hint
 
-    # ------------------------------------------------------------------ basics
+    # ------------------------------------------------------------------ the one writer
 
-    def add_person(self, xy: tuple[float, float]) -> None:
-        self.graph.add_region(PERSON, xy, "the person who gave the task waits here")
-        self.graph.set(PERSON, role="person", status="open",
-                       reason="hand things over with place(<object>, person)")
+    def apply(self, event: Event) -> Applied:
+        """Turn what happened into graph facts; returns what it made of the graph."""
+        match event:
+            case PersonWaits(xy=xy):
+                self._person(xy)
+            case RobotAt():
+                self._robot_at(event.xy, event.arrived_at, event.holds)
+            case Found():
+                return self._found(event)
+            case Inspected():
+                return Applied(seen=tuple(self._inspected(event.obj, event.frame, event.reply,
+                                                          event.step)))
+            case MapGrew(robot_xy=xy):
+                if event.frontiers:
+                    self._update_frontiers(np.asarray(xy, np.float64))
+                if event.viewpoints:
+                    self._plan_missing_viewpoints(np.asarray(xy, np.float64))
+            case DriveFailed():
+                return Applied(said=self._replan_viewpoint(event.region, event.reason,
+                                                           np.asarray(event.robot_xy)))
+            case FrontierReached(region=region):
+                self.visited_spots.append(self.graph[region].xy)
+                self.graph.set(region, status="visited", unexplored_m=None, beyond=())
+            case Held():
+                return Applied(uncovered=self._held(event))
+            case GraspFailed(obj=obj, reason=reason):
+                self.graph.set(obj, reason=Reason(f"grasp failed: {reason}"))
+            case Placed():
+                self._placed(event)
+            case PlaceFailed(target=target, robot_xy=robot_xy):
+                node = self.graph[target]
+                if node.role == "drop_spot":
+                    # that spot did not work: offer another one, away from it
+                    self.graph.remove_node(target)
+                    self.drop_spots = [s for s in self.drop_spots if s != target]
+                    self._add_drop_spot(np.asarray(robot_xy), np.asarray(node.xy))
+            case DropSpotWanted(robot_xy=robot_xy, avoid=avoid):
+                self._add_drop_spot(np.asarray(robot_xy), np.asarray(avoid))
+            case RuledOut(entries=entries):
+                self._ruled_out(entries)
+        return Applied()
+
+    # ------------------------------------------------------------------ reads
 
     def viewpoint_of(self, obj: str) -> str | None:
         for n in self.graph.neighbors(obj):
@@ -96,13 +159,7 @@ class GraphBuilder:
         """``obj``'s viewpoint if it was planned with a clear line of sight to it; None
         when it has none or only an approach point (a place to get nearer from)."""
         vp = self.viewpoint_of(obj)
-        return None if vp is None or self.graph[vp].reason.startswith(APPROACH) else vp
-
-    def _planner(self, robot_xy: NDArray[np.float64], avoid: bool = True) -> ViewpointPlanner:
-        """A viewpoint planner on the current map, keeping off the spots where a goto
-        failed (``avoid``) and seeing past what the robot has taken away."""
-        return ViewpointPlanner(self.lmap, robot_xy, self.config,
-                                self.failed_spots if avoid else (), self.moved_rows())
+        return None if vp is None or self.graph[vp].reason.kind == "approach" else vp
 
     def object_of(self, region: str) -> str | None:
         for n in self.graph.neighbors(region):
@@ -110,11 +167,54 @@ class GraphBuilder:
                 return n
         return None
 
+    def is_out(self, name: str) -> bool:
+        """An object node ruled out (by the policy or the runner) or out of reach."""
+        return name in self.ruled_out or self.graph[name].status == "unreachable"
+
+    def moved_rows(self) -> NDArray[np.intp]:
+        """Voxel rows of every object the robot has picked up, where it stood before."""
+        return np.concatenate(self.moved) if self.moved else np.zeros(0, np.intp)
+
+    def _planner(self, robot_xy: NDArray[np.float64], avoid: bool = True) -> ViewpointPlanner:
+        """A viewpoint planner on the current map, keeping off the spots where a goto
+        failed (``avoid``) and seeing past what the robot has taken away."""
+        return ViewpointPlanner(self.lmap, robot_xy, self.config,
+                                self.failed_spots if avoid else (), self.moved_rows())
+
+    # ------------------------------------------------------------------ the robot, the person
+
+    def _person(self, xy: XY) -> None:
+        self.graph.add_region(PERSON, xy, "the person who gave the task waits here")
+        self.graph.set(PERSON, role="person", status="open",
+                       reason=Reason("hand things over with place(<object>, person)"))
+
+    def _robot_at(self, xy: XY, arrived_at: str | None, holds: bool) -> None:
+        """The robot's graph state: the region it just drove to, else the region node
+        it stands on (if any); what it holds while its hand is full."""
+        near = [n.name for n in self.graph.regions() if math.dist(n.xy, xy) < AT_REGION]
+        current = self.graph.robot.region
+        region = (arrived_at if arrived_at in near else
+                  current if current in near else near[0] if near else None)
+        holding = self.graph.robot.holding if holds else None
+        self.graph.set_robot(xy, region, holding)
+
     # ------------------------------------------------------------------ queries
 
-    def apply_grounding(self, g: GroundingResult, step: int) -> tuple[list[str], list[str]]:
-        """Candidates and weak matches into object nodes (new or matched); returns their
-        names (strong, weak)."""
+    def _found(self, event: Found) -> Applied:
+        """Candidates and weak matches into object nodes (new or matched). The runner's
+        own re-asks keep no weak matches, and their new finds go on the tour hint after
+        what is already on it."""
+        g = event.result
+        if not event.asked_again:
+            strong, weak = self._apply_grounding(g, event.step)
+            return Applied(nodes=tuple(strong), weak=tuple(weak))
+        tour = self.tour_objects
+        strong, _ = self._apply_grounding(replace(g, weak=[]), event.step)
+        found = [n for n in strong if not self.is_out(n)]
+        self.tour_objects = list(dict.fromkeys([*tour, *found]))
+        return Applied(nodes=tuple(found))
+
+    def _apply_grounding(self, g: GroundingResult, step: int) -> tuple[list[str], list[str]]:
         strong: list[str] = []
         weak: list[str] = []
         taken: set[str] = set()
@@ -149,9 +249,10 @@ class GraphBuilder:
                            focus=tuple(round(v, 2) for v in cand.focus_xyz))
             # The map's focus is where the object is: a node placed from an image point (or
             # where an occluder was) moves there once the map has voxels for it.
-            if first_voxels or (node.status in ("", "unverified") and not node.evidence):
+            if first_voxels or (node.status in (None, "unverified") and not node.evidence):
                 self.graph.update_node(name, xy=cand.focus_xy)
-            self._set_viewpoint(name, cand.viewpoint_xy, cand.viewpoint_why)
+            self._set_viewpoint(name, Viewpoint(cand.viewpoint_xy, cand.viewpoint_why,
+                                                cand.approach))
             (weak if cand.weak and role == "weak_candidate" else strong).append(name)
         self.tour_objects = list(dict.fromkeys(strong))
         return strong, weak
@@ -200,62 +301,76 @@ class GraphBuilder:
 
     # ------------------------------------------------------------------ viewpoints
 
-    def _set_viewpoint(self, obj: str, xy: tuple[float, float] | None, why: str,
-                       replaced: str = "") -> None:
-        vp = self.viewpoint_of(obj)
-        if xy is None:
-            self.graph.set(obj, reason=f"no viewpoint yet: {why}" if why else "no viewpoint yet")
+    def _set_viewpoint(self, obj: str, vp: Viewpoint, replaced: str = "") -> None:
+        name = self.viewpoint_of(obj)
+        if vp.xy is None:
+            self.graph.set(obj, reason=Reason(f"no viewpoint yet: {vp.why}" if vp.why
+                                              else "no viewpoint yet", "no_viewpoint"))
             return
-        if vp is None:
-            vp = f"near_{obj}"
-            if vp in self.graph:
-                vp = self.graph.next_name(vp)
-            self.graph.add_region(vp, xy)
-            self.graph.add_edge(obj, vp)
-        elif math.dist(self.graph[vp].xy, xy) > 0.25 or replaced:
-            self.graph.update_node(vp, xy=xy)
-        note = why if why.startswith(APPROACH) else \
-            "reachable on the map, clear line of sight to it"
+        if name is None:
+            name = f"near_{obj}"
+            if name in self.graph:
+                name = self.graph.next_name(name)
+            self.graph.add_region(name, vp.xy)
+            self.graph.add_edge(obj, name)
+        elif math.dist(self.graph[name].xy, vp.xy) > 0.25 or replaced:
+            self.graph.update_node(name, xy=vp.xy)
+        note = vp.why if vp.approach else "reachable on the map, clear line of sight to it"
         if replaced:
             note = f"replaces a viewpoint that failed ({replaced}); " + note
-        self.graph.set(vp, role="viewpoint", status="open", reason=note)
-        node = self.graph[obj]
-        if node.reason.startswith("no viewpoint"):
-            self.graph.set(obj, reason="")
+        self.graph.set(name, role="viewpoint", status="open",
+                       reason=Reason(note, "approach" if vp.approach else ""))
+        if self.graph[obj].reason.kind == "no_viewpoint":
+            self.graph.set(obj, reason=Reason())
 
     def _plan(self, planner: ViewpointPlanner, n: Node, within: float | None = None,
-              unknown_extent: tuple[float, float, float] = (0.3, 0.3, 0.3)
-              ) -> tuple[tuple[float, float] | None, str]:
+              unknown_extent: tuple[float, float, float] = (0.3, 0.3, 0.3)) -> Viewpoint:
         """``planner``'s viewpoint for node ``n``: at its focus, with its size (or
         ``unknown_extent``) and its own voxels, which do not block the view of it."""
         return planner.plan(_focus(n), n.extent or unknown_extent,
                             self.memo.get(n.name, _ObjectMemo()).rows, within=within)
 
-    def replan_viewpoint(self, region: str, why: str, robot_xy: NDArray[np.float64]) -> str:
+    def _replan_viewpoint(self, region: str, why: str, robot_xy: NDArray[np.float64]) -> str:
         """A goto to ``region`` failed: remember the spot, and if it is an object's
         viewpoint, put the next best one in its place. Returns what was done, in words."""
         node = self.graph[region]
         self.failed_spots.append(node.xy)
         obj = self.object_of(region)
         if node.role != "viewpoint" or obj is None:
-            self.graph.set(region, status="unreachable", reason=why)
+            self.graph.set(region, status="unreachable", reason=Reason(why))
             return f"{region} is marked unreachable"
         o = self.graph[obj]
         planner = self._planner(robot_xy)
-        xy, nwhy = self._plan(planner, o)
-        if xy is None:
-            self.graph.set(region, status="unreachable", reason=why)
+        vp = self._plan(planner, o)
+        if vp.xy is None:
+            self.graph.set(region, status="unreachable", reason=Reason(why))
             self.graph.set(obj, status="unreachable" if o.status == "unverified" else o.status,
-                           reason=f"its viewpoint failed ({why}) and no other works: {nwhy}")
-            return f"no other viewpoint of {obj} works ({nwhy}); {obj} is marked unreachable"
-        self._set_viewpoint(obj, xy, "", replaced=why)
-        self.graph.set(obj, reason=f"an earlier viewpoint failed ({why}); {region} moved")
+                           reason=Reason(f"its viewpoint failed ({why}) and no other works: "
+                                         f"{vp.why}"))
+            return f"no other viewpoint of {obj} works ({vp.why}); {obj} is marked unreachable"
+        xy = vp.xy
+        # the next best spot stands in for the failed one, whatever kind of spot it is
+        self._set_viewpoint(obj, Viewpoint(xy), replaced=why)
+        self.graph.set(obj, reason=Reason(f"an earlier viewpoint failed ({why}); {region} moved"))
         return f"{region} moved to [{xy[0]:.2f}, {xy[1]:.2f}], the next best viewpoint of {obj}"
+
+    def _plan_missing_viewpoints(self, robot_xy: NDArray[np.float64]) -> None:
+        """Viewpoints for objects that have none yet (objects the VLM reported), or only
+        an approach point (the map may now show a place that sees them)."""
+        todo = [n for n in self.graph.objects() if self.sight_viewpoint(n.name) is None
+                and n.status not in ("held", "placed", "unreachable")]
+        if not todo:
+            return
+        planner = self._planner(robot_xy)
+        for n in todo:
+            # An object the VLM reported has no voxels of its own yet: keep a metre
+            # around its point out of the line-of-sight test (it may be large).
+            self._set_viewpoint(n.name, self._plan(planner, n, unknown_extent=(1.0, 1.0, 1.0)))
 
     # ------------------------------------------------------------------ inspections
 
-    def apply_inspection(self, obj: str, frame: Frame, reply: Inspection,
-                         step: int) -> list[SeenView]:
+    def _inspected(self, obj: str, frame: Frame, reply: Inspection,
+                   step: int) -> list[SeenView]:
         """What an inspection of ``obj`` showed: evidence on it, and a node for each other
         object the VLM reported (back-projected through the depth image)."""
         node = self.graph[obj]
@@ -283,12 +398,12 @@ class GraphBuilder:
                     step, "vlm", f"inspected from {dist:.1f} m; the VLM saw the marked object "
                                  f"as read at step {prior.step} (the same reading)",
                     unreadable=unread))
-            reason = "" if not node.reason.startswith("no viewpoint") else node.reason
+            reason = node.reason if node.reason.kind == "no_viewpoint" else Reason()
             if unread:
-                reason = self._closer(obj, frame, dist, unread)
+                reason = Reason(self._closer(obj, frame, dist, unread))
             self.graph.set(obj, status=_keep(node.status, "inspected"), label=t.name[:60],
                            covers=t.covers[:160], covered_by=t.covered_by[:160],
-                           reason=reason)
+                           covers_across_m=t.covers_across_m, reason=reason)
         else:
             where = reply.marker_on if reply.marker_on != "unknown" else "something unclear"
             self.graph.add_evidence(obj, Evidence(
@@ -296,7 +411,7 @@ class GraphBuilder:
                              f"on {where}, not on an object", scene_text=reply.answer[:300],
                 suspicious=is_suspicious(reply.answer)))
             self.graph.set(obj, status=_keep(node.status, "inspected"),
-                           reason=f"no object at its position ({where})")
+                           reason=Reason(f"no object at its position ({where})"))
         placed = [(other, xyz) for other in reply.others[:8]
                   if (xyz := back_project(frame, other.u, other.v)) is not None]
         matches = self._match_seen(placed, exclude={obj})
@@ -316,12 +431,11 @@ class GraphBuilder:
         apply, the marked object's name and where the found one lies, when swapped
         (else the reply as it came, "" and None)."""
         unchanged = reply, "", None
-        if not node.reason.startswith("uncovered when") or reply.target is None:
+        if node.reason.kind != "uncovered" or reply.target is None:
             return unchanged
-        outline = next((e.scene_text for e in node.evidence if e.source == "robot"), "")
-        if (small := _across_m(outline)) is None or small >= _SMALL:
+        if (small := node.under_across_m) is None or small >= _SMALL:
             return unchanged
-        if (marked := _across_m(reply.answer)) is not None and marked < _SMALL:
+        if (marked := reply.target.across_m) is not None and marked < _SMALL:
             return unchanged  # the VLM says the marked thing is small itself: it is the one
         spot = np.asarray((node.focus or (node.xy[0], node.xy[1], 0.0))[:2])
         near = [(float(np.linalg.norm(xyz[:2] - spot)), i, xyz)
@@ -348,10 +462,10 @@ class GraphBuilder:
         if flat - within < 0.3:
             return f"details not readable from {dist:.1f} m ({why}); no closer view is planned"
         planner = self._planner(cam[:2])
-        xy, _ = self._plan(planner, o, within=within)
+        xy = self._plan(planner, o, within=within).xy
         if xy is None:
             return f"details not readable from {dist:.1f} m ({why}); no closer viewpoint found"
-        self._set_viewpoint(obj, xy, "")
+        self._set_viewpoint(obj, Viewpoint(xy))
         vp = self.viewpoint_of(obj)
         return (f"details not readable from {dist:.1f} m ({why}); {vp} moved closer, "
                 f"{math.dist(xy, focus[:2]):.1f} m from it")
@@ -422,99 +536,118 @@ class GraphBuilder:
         self.graph.set(name, role="seen", status="unverified", label=s.name[:60],
                        focus=(round(float(xyz[0]), 2), round(float(xyz[1]), 2),
                               round(float(xyz[2]), 2)),
-                       covers=s.covers[:160], covered_by=s.covered_by[:160])
+                       covers=s.covers[:160], covered_by=s.covered_by[:160],
+                       covers_across_m=s.covers_across_m)
         self.graph.add_evidence(name, ev)
         return name
 
-    def plan_missing_viewpoints(self, robot_xy: NDArray[np.float64]) -> None:
-        """Viewpoints for objects that have none yet (objects the VLM reported), or only
-        an approach point (the map may now show a place that sees them)."""
-        todo = [n for n in self.graph.objects() if self.sight_viewpoint(n.name) is None
-                and n.status not in ("held", "placed", "unreachable")]
-        if not todo:
-            return
-        planner = self._planner(robot_xy)
-        for n in todo:
-            # An object the VLM reported has no voxels of its own yet: keep a metre
-            # around its point out of the line-of-sight test (it may be large).
-            xy, why = self._plan(planner, n, unknown_extent=(1.0, 1.0, 1.0))
-            self._set_viewpoint(n.name, xy, why)
-
-    def moved_rows(self) -> NDArray[np.intp]:
-        """Voxel rows of every object the robot has picked up, where it stood before."""
-        return np.concatenate(self.moved) if self.moved else np.zeros(0, np.intp)
-
     # ------------------------------------------------------------------ manipulation
 
-    def held(self, obj: str, step: int, at: tuple[float, float],
-             robot_xy: tuple[float, float] | None = None) -> str | None:
-        """``obj`` is in the hand. If the VLM had seen it covering something, that thing
-        is uncovered now, where ``obj`` was: it becomes an object node of its own (the
+    def _held(self, e: Held) -> str | None:
+        """``e.obj`` is in the hand. If the VLM had seen it covering something, that thing
+        is uncovered now, where the cover was: it becomes an object node of its own (the
         robot knows where it lifted from), to inspect next. Returns its name."""
+        obj, at = e.obj, e.at
+        self.graph.set_robot(e.robot_xy, self.graph.robot.region, obj)
         node = self.graph[obj]
-        covered = node.covers
+        covered, across = node.covers, node.covers_across_m
         if (memo := self.memo.get(obj)) is not None and len(memo.rows):
             self.moved.append(memo.rows)
-        self.graph.set(obj, status="held", reason="", covers="")
-        self.graph.add_evidence(obj, Evidence(step, "robot", f"picked up by the robot at "
-                                                             f"[{at[0]:.2f}, {at[1]:.2f}]"))
-        if not covered:
-            return None
-        name = self.graph.next_name("uncovered")
-        # What it covered stood inside it: at the middle of its voxels, not on its face.
-        memo = self.memo.get(obj)
-        mid = memo.center if memo is not None and memo.center is not None else at
-        if (memo is None or memo.center is None) and robot_xy is not None:
-            # Only a point on its near face is known: the covered thing is further in.
-            d = np.asarray(at) - np.asarray(robot_xy)
-            n = float(np.linalg.norm(d))
-            if n > 1e-6:
-                mid = (at[0] + 0.3 * d[0] / n, at[1] + 0.3 * d[1] / n)
-        focus = node.focus or (at[0], at[1], 0.4)
-        focus = (mid[0], mid[1], focus[2])
-        self.graph.add_object(name, (round(mid[0], 2), round(mid[1], 2)))
-        self.memo[name] = _ObjectMemo()
-        self.graph.set(name, role="seen", status="unverified", label=f"what {obj} covered",
-                       focus=(focus[0], focus[1], min(focus[2], 0.6)),
-                       reason=f"uncovered when {obj} was lifted")
-        self.graph.add_evidence(name, Evidence(step, "robot", f"was under {obj} until the robot "
-                                                              f"lifted it; the VLM had seen "
-                                                              f"{obj} draped over",
-                                               scene_text=covered))
-        return name
-
-    def placed(self, obj: str, step: int, where: str, xy: tuple[float, float],
-               base_z: float = 0.0) -> None:
-        self.graph.update_node(obj, xy=xy)
-        node = self.graph[obj]
-        z = base_z + (0.5 * node.extent[2] if node.extent else 0.2)
-        self.graph.set(obj, status="placed", reason=f"put down at {where}",
-                       focus=(round(xy[0], 2), round(xy[1], 2), round(z, 2)),
-                       height=round(base_z, 2))
-        self.graph.add_evidence(obj, Evidence(step, "robot", f"put down by the robot at {where} "
-                                                             f"[{xy[0]:.2f}, {xy[1]:.2f}]"))
-        self.memo[obj] = _ObjectMemo()  # its old voxels are somewhere else now
+        self.graph.set(obj, status="held", reason=Reason(), covers="", covers_across_m=None)
+        self.graph.add_evidence(obj, Evidence(e.step, "robot", f"picked up by the robot at "
+                                                               f"[{at[0]:.2f}, {at[1]:.2f}]"))
+        uncovered: str | None = None
+        if covered:
+            uncovered = self.graph.next_name("uncovered")
+            # What it covered stood inside it: at the middle of its voxels, not on its face.
+            memo = self.memo.get(obj)
+            mid = memo.center if memo is not None and memo.center is not None else at
+            if memo is None or memo.center is None:
+                # Only a point on its near face is known: the covered thing is further in.
+                d = np.asarray(at) - np.asarray(e.seen_from)
+                n = float(np.linalg.norm(d))
+                if n > 1e-6:
+                    mid = (at[0] + 0.3 * d[0] / n, at[1] + 0.3 * d[1] / n)
+            focus = node.focus or (at[0], at[1], 0.4)
+            focus = (mid[0], mid[1], focus[2])
+            self.graph.add_object(uncovered, (round(mid[0], 2), round(mid[1], 2)))
+            self.memo[uncovered] = _ObjectMemo()
+            self.graph.set(uncovered, role="seen", status="unverified",
+                           label=f"what {obj} covered",
+                           focus=(focus[0], focus[1], min(focus[2], 0.6)),
+                           reason=Reason(f"uncovered when {obj} was lifted", "uncovered", obj),
+                           under_across_m=across)
+            self.graph.add_evidence(uncovered, Evidence(
+                e.step, "robot", f"was under {obj} until the robot lifted it; the VLM had seen "
+                                 f"{obj} draped over", scene_text=covered))
+            self._plan_missing_viewpoints(np.asarray(e.robot_xy, np.float64))
         vp = self.viewpoint_of(obj)
+        if vp is not None and self.graph.robot.region != vp:
+            self.graph.remove_node(vp)
+        return uncovered
+
+    def _placed(self, e: Placed) -> None:
+        self.graph.set_robot(e.robot_xy, self.graph.robot.region, None)
+        where = "the person" if e.target == PERSON else e.target
+        xy = e.spot
+        self.graph.update_node(e.obj, xy=xy)
+        node = self.graph[e.obj]
+        z = 0.5 * node.extent[2] if node.extent else 0.2  # its base is on the floor
+        self.graph.set(e.obj, status="placed", reason=Reason(f"put down at {where}"),
+                       focus=(round(xy[0], 2), round(xy[1], 2), round(z, 2)), height=0.0)
+        self.graph.add_evidence(e.obj, Evidence(e.step, "robot", f"put down by the robot at "
+                                                                 f"{where} [{xy[0]:.2f}, "
+                                                                 f"{xy[1]:.2f}]"))
+        self.memo[e.obj] = _ObjectMemo()  # its old voxels are somewhere else now
+        vp = self.viewpoint_of(e.obj)
         if vp is not None:
             self.graph.remove_node(vp)
-
-    def add_drop_spot(self, xy: tuple[float, float]) -> str:
-        name = self.graph.next_name("drop_spot")
-        self.graph.add_region(name, xy)
-        self.graph.set(name, role="drop_spot", status="open",
-                       reason="free floor within reach to put a held object down")
-        self.drop_spots.append(name)
-        return name
-
-    def clear_drop_spots(self) -> None:
         for s in self.drop_spots:
             if s in self.graph and self.graph.robot.region != s:
                 self.graph.remove_node(s)
         self.drop_spots = [s for s in self.drop_spots if s in self.graph]
 
+    def _add_drop_spot(self, robot_xy: NDArray[np.float64], avoid: NDArray[np.float64]) -> None:
+        """A free cell within reach, away from where the object was, to put it down, and
+        off the spots the robot must stand on to look at things (the farthest point from
+        the object is right behind the robot: where it stands to look at what the lifted
+        cover hid)."""
+        grid = self.lmap.grid()
+        p = robot_xy
+        views = [np.asarray(n.xy) for n in self.graph.regions() if n.role == "viewpoint"]
+        placed = [n.xy for n in self.graph.objects() if n.status == "placed"]
+        best: tuple[float, NDArray[np.float64]] | None = None
+        # clear by half a typical carried object (a folded tarp, a box), never unknown;
+        # in a cramped corner, by less and nearer the robot rather than no spot at all
+        for clear, radii in ((0.6, (1.0, 1.2, 1.4)), (0.4, (0.8, 1.0, 1.2))):
+            blocked = grid.inflated(clear, unknown_blocks=True)
+            for ang in np.linspace(0, 2 * np.pi, 16, endpoint=False):
+                for r in radii:
+                    q = p + r * np.array([np.cos(ang), np.sin(ang)])
+                    c = grid.to_cell(q)
+                    # where the robot put something down (it may lie outside the camera's
+                    # view, so the map need not show it) is no free spot either
+                    if not grid.inside(c) or blocked[c] or any(
+                            float(np.hypot(q[0] - x, q[1] - y)) < _PLACED_CLEAR
+                            for x, y in placed):
+                        continue
+                    # on a viewpoint is the worst free spot there is, not a forbidden one
+                    on_view = any(float(np.linalg.norm(q - v)) < _VIEW_CLEAR for v in views)
+                    score = float(np.linalg.norm(q - avoid)) - (10.0 if on_view else 0.0)
+                    if best is None or score > best[0]:
+                        best = (score, q)
+            if best is not None:
+                break
+        if best is not None:
+            name = self.graph.next_name("drop_spot")
+            self.graph.add_region(name, (float(best[1][0]), float(best[1][1])))
+            self.graph.set(name, role="drop_spot", status="open",
+                           reason=Reason("free floor within reach to put a held object down"))
+            self.drop_spots.append(name)
+
     # ------------------------------------------------------------------ frontiers
 
-    def update_frontiers(self, robot_xy: NDArray[np.float64]) -> None:
+    def _update_frontiers(self, robot_xy: NDArray[np.float64]) -> None:
         """Region nodes at the largest frontiers the robot can reach, each saying what
         the map shows that way and how much boundary is unexplored."""
         grid = self.lmap.grid()
@@ -554,7 +687,7 @@ class GraphBuilder:
             keep.append(name)
             self.graph.set(name, role="frontier", status="open",
                            unexplored_m=round(size * grid.resolution, 1),
-                           beyond=self._beyond(robot_xy, np.asarray(xy)))
+                           beyond=words_beyond(self.lmap, self.config, robot_xy, np.asarray(xy)))
         for f in self.frontiers:
             if f not in keep and f in self.graph:
                 if self.graph.robot.region == f:
@@ -563,58 +696,12 @@ class GraphBuilder:
                     self.graph.remove_node(f)
         self.frontiers = keep
 
-    def _beyond(self, robot_xy: NDArray[np.float64], xy: NDArray[np.float64]) -> tuple[str, ...]:
-        """The most confident concepts of a general vocabulary among the voxels near the
-        frontier and beyond it (as seen from the robot), e.g. ("desk", "office chair")."""
-        vm = self.lmap.voxels
-        if len(vm) == 0:
-            return ()
-        c = vm.centers()[:, :2].astype(np.float64)
-        away = xy - robot_xy
-        n = float(np.linalg.norm(away))
-        rel = c - xy
-        near = np.linalg.norm(rel, axis=1) < 4.0
-        if n > 1e-6:
-            near &= (rel @ (away / n)) > -1.0
-        rows = np.flatnonzero(near & (vm.centers()[:, 2] > 0.15))
-        if len(rows) < 5:
-            return ()
-        if len(rows) > 4000:
-            rows = rows[np.linspace(0, len(rows) - 1, 4000).astype(int)]
-        # Mean features per half-metre cell: a few hundred vectors, not thousands.
-        cell = np.floor(vm.centers(rows)[:, :2] / 0.5).astype(np.int64)
-        _, inv = np.unique(cell, axis=0, return_inverse=True)
-        inv = inv.ravel()
-        f = vm.features[rows].astype(np.float32) * vm.inv_norm[rows][:, None]
-        from scipy import sparse
+    # ------------------------------------------------------------------ the policy's word
 
-        member = sparse.csr_matrix((np.ones(len(inv), np.float32), (inv, np.arange(len(inv)))),
-                                   shape=(int(inv.max()) + 1, len(inv)))
-        sums = np.asarray(member @ f)  # one sparse product instead of a slow np.add.at
-        means = sums / np.maximum(np.linalg.norm(sums, axis=1, keepdims=True), 1e-6)
-        qcfg = self.config.query_for(self.lmap)
-        background = qcfg.background
-        words, emb = _vocabulary_embeddings(self.lmap, background)
-        nw = len(words)
-        sims = means @ emb.T  # (cells, words + background)
-        best = np.argmax(sims[:, :nw], axis=1)
-        s_best = sims[np.arange(len(sims)), best]
-        # The query's own confidence (the best word against the background concepts):
-        # a cell of bare floor or wall names no object.
-        z = np.exp((sims[:, nw:] - s_best[:, None]) / qcfg.temperature)
-        kappa = 1.0 / (1.0 + z.sum(axis=1))
-        # As sure as a query would have to be to report it, and seen in two places at
-        # least, so that "that way: desk" means a query for "desk" can find one.
-        counts: dict[str, int] = {}
-        for b in best[kappa > self.config.min_confidence]:
-            counts[words[b]] = counts.get(words[b], 0) + 1
-        counts = {w: c for w, c in counts.items() if c >= 2}
-        return tuple(w for w, _ in sorted(counts.items(), key=lambda t: -t[1])[:4])
-
-    # ------------------------------------------------------------------ observation
-
-    def set_ruled_out(self, entries: Sequence[str]) -> None:
-        """The policy's own ``ruled_out`` entries that name a node ("barrel_1: tap water")."""
+    def _ruled_out(self, entries: tuple[str, ...]) -> None:
+        """The policy's own ``ruled_out`` entries that name a node ("barrel_1: tap water").
+        The hypothesis is the LLM's free text (the paper's schema): its node names are
+        read from the start of each entry."""
         out: dict[str, str] = {}
         for e in entries:
             head, _, why = e.partition(":")
@@ -624,6 +711,8 @@ class GraphBuilder:
                 if name in self.graph and self.graph[name].kind == "object":
                     out[name] = why.strip()[:120]
         self.ruled_out = out
+
+    # ------------------------------------------------------------------ observation
 
     def explored(self) -> str:
         grid = self.lmap.grid()
@@ -658,27 +747,28 @@ class GraphBuilder:
         return tuple(legs)
 
     def observation(self, step: int, budget: int, robot_xy: NDArray[np.float64],
-                    last: ActionOutcome | None, changes: Sequence[str] = (),
-                    asked: Sequence[str] = ()) -> Observation:
+                    last: ActionOutcome | None, asked: tuple[str, ...] = ()) -> Observation:
+        """o_{step-1}: the graph as a policy sees it, with what changed since the last
+        observation (the graph's ops since then)."""
         g = self.graph
+        changes = Changes.of(g.flush_ops())
         views = [self._view(n, robot_xy) for n in g]
         return Observation(step=step, budget=budget,
                            robot_xy=(round(float(robot_xy[0]), 2), round(float(robot_xy[1]), 2)),
                            robot_region=g.robot.region, holding=g.robot.holding,
                            nodes=tuple(views), last=last, tour=self.tour(robot_xy),
-                           explored=self.explored(), changes=tuple(changes),
-                           asked=tuple(asked))
+                           explored=self.explored(), changes=changes, asked=asked)
 
     def _view(self, n: Node, robot_xy: NDArray[np.float64]) -> NodeView:
-        status = n.status or ("unverified" if n.kind == "object" else "open")
+        status: Status = n.status or ("unverified" if n.kind == "object" else "open")
         reason = n.reason
         if n.name in self.ruled_out and status not in ("held", "placed"):
-            status, reason = "ruled_out", self.ruled_out[n.name] or "by you"
+            status, reason = "ruled_out", Reason(self.ruled_out[n.name] or "by you")
         links = tuple(self.graph.neighbors(n.name))
         concepts = tuple(sorted(n.concepts.items(), key=lambda t: -t[1]))[:3]
         return NodeView(
-            name=n.name, kind=n.kind, role=n.role or "place", xy=n.xy,  # type: ignore[arg-type]
-            status=status, reason=reason, label=n.label,  # type: ignore[arg-type]
+            name=n.name, kind=n.kind, role=n.role or "place", xy=n.xy,
+            status=status, reason=reason.text, label=n.label,
             confidence=max(n.concepts.values()) if n.concepts else None,
             concepts=concepts, extent=n.extent, height=n.height,
             evidence=tuple(n.evidence), links=links,
@@ -686,7 +776,9 @@ class GraphBuilder:
             distance_m=None if status == "held" else
             round(math.dist(n.xy, (float(robot_xy[0]), float(robot_xy[1]))), 1),
             beyond=n.beyond, unexplored_m=n.unexplored_m, covers=n.covers,
-            covered_by=n.covered_by, note=n.description)
+            covered_by=n.covered_by, note=n.description,
+            approach=reason.kind == "approach",
+            uncovered_by=reason.about if reason.kind == "uncovered" else "")
 
 
 # How far from where a cover lay (its voxels' middle) the thing it hid may be reported,
@@ -694,31 +786,8 @@ class GraphBuilder:
 _UNDER_SPOT = 0.3
 _IN_OUTLINE = 0.15  # m: a seen point this near a node's map outline lies on it
 _SMALL = 0.3
-_ACROSS = re.compile(r"(\d+(?:\.\d+)?) (cm|m) across")
-
-
-def _across_m(text: str) -> float | None:
-    """The first "about N cm across" (or m) of ``text``, in metres."""
-    m = _ACROSS.search(text)
-    return None if m is None else float(m.group(1)) * (0.01 if m.group(2) == "cm" else 1.0)
-
-
-def back_project(frame: Frame, u: float, v: float, window: int = 2) -> NDArray[np.float64] | None:
-    """The map-frame point under pixel (u, v): the median depth of a small window, so one
-    missing or edge pixel does not throw it off; None where there is no depth."""
-    h, w = frame.depth.shape
-    iu, iv = round(u), round(v)
-    if not (0 <= iu < w and 0 <= iv < h):
-        return None
-    win = frame.depth[max(iv - window, 0):iv + window + 1, max(iu - window, 0):iu + window + 1]
-    d = win[win > 0]
-    if d.size == 0:
-        return None
-    z = float(np.median(d))
-    k = frame.intrinsics
-    cam = np.array([(u - k.cx) / k.fx * z, (v - k.cy) / k.fy * z, z])
-    out: NDArray[np.float64] = frame.cam_to_world[:3, :3] @ cam + frame.cam_to_world[:3, 3]
-    return out
+_VIEW_CLEAR = 0.9  # metres: a drop spot this near a viewpoint would block it
+_PLACED_CLEAR = 1.2  # metres: ... and this near where the robot put something down
 
 
 def _focus(n: Node) -> tuple[float, float, float]:
@@ -747,35 +816,9 @@ def _same_kind(name: str, node: Node) -> bool:
     return not any(known) or any(words & set(k.lower().split()) for k in known if k)
 
 
-def _keep(old: str, new: str) -> str:
+def _keep(old: Status | None, new: Status) -> Status:
     """Held and placed outrank what an inspection says."""
     return old if old in ("held", "placed") else new
 
 
-@lru_cache(maxsize=1)
-def _vocab_words(n: int = 1500) -> tuple[str, ...]:
-    """The ``n`` most common man-made things of the general lexicon: enough to say what
-    lies that way ("desk", "chair", "car"), few enough to embed in seconds."""
-    from clue import lexicon
-
-    made = [w for w in lexicon.nouns() if lexicon.kind(w) == "artifact"]
-    return tuple(sorted(made, key=lambda w: -lexicon.count(w))[:n])
-
-
-_EMB: dict[str, tuple[tuple[str, ...], NDArray[np.float32]]] = {}
-
-
-def _vocabulary_embeddings(lmap: LanguageMap, background: tuple[str, ...]
-                           ) -> tuple[tuple[str, ...], NDArray[np.float32]]:
-    """The general vocabulary (then the background concepts) embedded by the map's
-    encoder, once per encoder, background and process."""
-    key = repr((lmap.encoder.spec(), background))
-    if key not in _EMB:
-        words = _vocab_words()
-        e = np.asarray(lmap.encoder.encode_text([*words, *background]), np.float32)
-        e /= np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-6)
-        _EMB[key] = (words, e)
-    return _EMB[key]
-
-
-__all__ = ["PERSON", "GraphBuilder", "back_project", "slug"]
+__all__ = ["AT_REGION", "PERSON", "EpisodeState"]

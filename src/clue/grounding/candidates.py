@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -60,7 +61,17 @@ class GroundingConfig:
         return self.query if self.query is not None else lmap.query_config()
 
 
-APPROACH = "approach point:"  # a viewpoint's reason when it is only the nearest place
+APPROACH = "approach point:"  # how a viewpoint's reason starts when it is only the nearest place
+
+
+class Viewpoint(NamedTuple):
+    """Where to stand to look at something: ``xy`` (None: nowhere known yet, ``why`` says
+    why); ``approach`` when it is only the nearest reachable place, not one known to see
+    it (``why`` then says so, in words that start with APPROACH)."""
+
+    xy: tuple[float, float] | None
+    why: str = ""
+    approach: bool = False
 
 
 @dataclass(frozen=True)
@@ -80,11 +91,8 @@ class Candidate:
     rows: NDArray[np.intp] = field(default_factory=lambda: np.zeros(0, np.intp), repr=False,
                                    compare=False)
     viewpoint_why: str = ""  # why there is no viewpoint, or why it is only an approach point
-
-    @property
-    def approach(self) -> bool:
-        """The viewpoint is only the nearest reachable place, not yet one that sees it."""
-        return self.viewpoint_why.startswith(APPROACH)
+    approach: bool = False  # the viewpoint is only the nearest reachable place, not yet
+    # one that sees it
 
     @property
     def viewpoint_name(self) -> str:
@@ -107,9 +115,6 @@ class GroundingResult:
     weak: list[Candidate] = field(default_factory=list)  # the best few under lambda
     query: QueryResult | None = field(default=None, repr=False, compare=False)  # for plots
 
-    def edges(self) -> list[tuple[str, str]]:
-        """(object node, region node) pairs: each candidate with its viewpoint."""
-        return [(c.name, c.viewpoint_name) for c in self.candidates if c.viewpoint_xy is not None]
 
 
 def ground(lmap: LanguageMap, concept: str, robot_xy: ArrayLike,
@@ -137,11 +142,12 @@ def ground(lmap: LanguageMap, concept: str, robot_xy: ArrayLike,
     planner = ViewpointPlanner(lmap, robot, config, avoid, moved)
     candidates: list[Candidate] = []
     for i, c in enumerate([*kept, *below]):
-        vp, why = planner.plan(c.focus, c.extent, c.rows)
+        vp = planner.plan(c.focus, c.extent, c.rows)
         candidates.append(Candidate(
             id=i + 1, name=f"{slug}_{i + 1}", centroid_xyz=c.centroid, size=c.size,
-            confidence=c.confidence, viewpoint_xy=vp, focus_xyz=c.focus, extent=c.extent,
-            base_z=c.base_z, weak=i >= len(kept), rows=c.rows, viewpoint_why=why))
+            confidence=c.confidence, viewpoint_xy=vp.xy, focus_xyz=c.focus, extent=c.extent,
+            base_z=c.base_z, weak=i >= len(kept), rows=c.rows, viewpoint_why=vp.why,
+            approach=vp.approach))
     strong = [c for c in candidates if not c.weak]
     stops = np.array([c.viewpoint_xy if c.viewpoint_xy is not None else c.focus_xy
                       for c in strong]).reshape(-1, 2)
@@ -190,13 +196,12 @@ class ViewpointPlanner:
                         grid.origin[1] + (cells[:, 0] + 0.5) * grid.resolution]
 
     def plan(self, focus: tuple[float, float, float], extent: tuple[float, float, float],
-             own_rows: NDArray[np.intp], within: float | None = None
-             ) -> tuple[tuple[float, float] | None, str]:
+             own_rows: NDArray[np.intp], within: float | None = None) -> Viewpoint:
         """The best viewpoint for a point on an object, or None and why not. ``within``
         (metres) caps its distance: details were unreadable from further away."""
         cfg = self.config
         if len(self.xy) == 0:
-            return None, "the robot's map has no free space it can reach and stand in"
+            return Viewpoint(None, "the robot's map has no free space it can reach and stand in")
         f = np.asarray(focus, np.float64)
         half = 0.5 * max(extent[0], extent[1])
         ideal = float(np.clip(cfg.view_distance + half, cfg.view_distance,
@@ -214,7 +219,8 @@ class ViewpointPlanner:
         if within is not None:
             sel &= d <= within
             if not sel.any():
-                return None, f"no free standing point within {within:.1f} m of it is known"
+                return Viewpoint(None, f"no free standing point within {within:.1f} m of it is "
+                                       "known")
         if len(self.avoid):
             far = np.min(np.linalg.norm(self.xy[:, None, :] - self.avoid[None], axis=2), axis=1)
             sel &= far > 0.5
@@ -234,12 +240,11 @@ class ViewpointPlanner:
             clear = self.clear_lines(xy[batch], f, half, own_rows, own_mean)
             if clear.any():
                 best = xy[batch[int(np.argmax(clear))]]
-                return (float(best[0]), float(best[1])), ""
+                return Viewpoint((float(best[0]), float(best[1])))
         return self._approach(f, "every known standing point within viewing distance has "
                                  "its view blocked")
 
-    def _approach(self, f: NDArray[np.float64], why: str
-                  ) -> tuple[tuple[float, float] | None, str]:
+    def _approach(self, f: NDArray[np.float64], why: str) -> Viewpoint:
         """No viewpoint yet: the reachable standing point nearest the object, to go and
         see more from (the reason says it is only that, starting with APPROACH)."""
         d = np.linalg.norm(self.xy - f[:2], axis=1)
@@ -248,8 +253,8 @@ class ViewpointPlanner:
         then = ("the robot stands there now and sees no better place: inspect from here, or "
                 "look at it from another side" if float(np.linalg.norm(self.xy[i] - self.robot))
                 <= 0.5 else "a viewpoint is planned once the robot sees more from there")
-        return xy, (f"{APPROACH} {d[i]:.1f} m from it, the nearest place the robot can reach "
-                    f"({why}); {then}")
+        return Viewpoint(xy, f"{APPROACH} {d[i]:.1f} m from it, the nearest place the robot can "
+                             f"reach ({why}); {then}", approach=True)
 
     def _unit_mean(self, rows: NDArray[np.intp]) -> NDArray[np.float32] | None:
         """The unit mean feature of an object's voxels (None for none)."""

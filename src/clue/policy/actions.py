@@ -26,7 +26,7 @@ is a sentence that becomes the next observation.
 from __future__ import annotations
 
 import difflib
-from typing import TYPE_CHECKING, Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, ClassVar, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
 
@@ -42,9 +42,18 @@ class _Action(BaseModel):
     # ``name`` tag as required (strict structured output wants every key required)
     # while Python callers may still write ``Goto(region="x")``.
     model_config = ConfigDict(extra="forbid", json_schema_serialization_defaults_required=True)
+    # The system prompt's entry for the behaviour: its JSON form and what it does. The
+    # prompt's action space is made of these, in ACTION_TYPES order, so it lists exactly
+    # the actions there are. "{query_hint}" and "{recheck}" are filled in by the prompt.
+    PROMPT: ClassVar[str]
 
 
 class Goto(_Action):
+    PROMPT: ClassVar[str] = (
+        '{"name": "goto", "region": R}: drive to region node R. Objects are not drive '
+        'targets: to approach barrel_1, go to the region linked to it, e.g. {"name": '
+        '"goto", "region": "near_barrel_1"}.')
+
     name: Literal["goto"] = "goto"
     region: str = Field(description="a region node of the graph")
 
@@ -53,6 +62,17 @@ class Goto(_Action):
 
 
 class Inspect(_Action):
+    PROMPT: ClassVar[str] = (
+        '{"name": "inspect", "object": O, "question": Q}: turn and tilt the camera to O, '
+        'mark O in the image and ask a vision-language model question Q about the marked '
+        'object, e.g. "is there a hazard label on it?". The VLM sees only what the camera '
+        'sees: fine details (labels, text, brands) are readable only from close by (about '
+        "2.5 m) and only if nothing covers the object, so go to O's viewpoint first. The "
+        'reply says what the marker landed on (an object, a wall, the floor or nothing: '
+        "seen from the candidate's viewpoint, it was then a false match; the reply says "
+        'when the robot looked from elsewhere, where something may stand between), what the '
+        'marked object is and reads, and the other objects in view.')
+
     name: Literal["inspect"] = "inspect"
     object: str = Field(description="an object node of the graph, in view from where the robot is")
     question: str = Field(description="the question the VLM should answer about it")
@@ -62,6 +82,10 @@ class Inspect(_Action):
 
 
 class Grasp(_Action):
+    PROMPT: ClassVar[str] = (
+        '{"name": "grasp", "object": O}: pick up object O. The robot must be at a region '
+        "near O, O must be graspable and the robot's hand must be empty.")
+
     name: Literal["grasp"] = "grasp"
     object: str = Field(description="an object node within reach of the robot")
 
@@ -70,6 +94,14 @@ class Grasp(_Action):
 
 
 class Place(_Action):
+    PROMPT: ClassVar[str] = (
+        '{"name": "place", "object": O, "target": T}: put the held object O down at region '
+        'T or next to object T (the robot must be near T). Use it to put something where '
+        'the task says, to hand it to the person (target "person"; this works while '
+        'standing there), or to clear an occlusion: grasp the occluder (e.g. a tarp), then '
+        'place it at a drop spot, not onto another candidate. "Bring me X" is done when the '
+        'robot holds X at the end (wherever it stands) or has placed it at the person.')
+
     name: Literal["place"] = "place"
     object: str = Field(description="the object node the robot is holding")
     target: str = Field(description="the graph node (region or object) to put it at or on")
@@ -79,6 +111,21 @@ class Place(_Action):
 
 
 class Query(_Action):
+    PROMPT: ClassVar[str] = (
+        '{"name": "query", "concept": C}: search the language-embedded map for concept C, a '
+        'short noun phrase. Each matching object becomes (or, if already known, updates) '
+        'one object node with a viewpoint{query_hint}; matches far weaker than the best one '
+        'are listed as weak, and when nothing passes the confidence threshold the best few '
+        'matches are, unless even those are too faint (the result then gives the best '
+        'confidence). The map has coarse semantics only: it knows "bag" but not brands or '
+        'fine attributes, it gives false positives among similar things, and it contains '
+        'only what the camera has seen so far. After a goto, grasp or place the runner asks '
+        'the map again for your latest {recheck} queries that found nothing (no object '
+        'matched them on the map or was named so by the VLM), or only what you have since '
+        'ruled out, and the result lists what they match now: you need not repeat those '
+        'queries yourself. An older one that would qualify is named once, when it is no '
+        'longer asked again.')
+
     name: Literal["query"] = "query"
     concept: str = Field(description="a short noun phrase to look for in the map, e.g. 'barrel'")
 
@@ -87,6 +134,13 @@ class Query(_Action):
 
 
 class Answer(_Action):
+    PROMPT: ClassVar[str] = (
+        '{"name": "answer", "text": A, "objects": [...]}: end the episode with answer A to '
+        'the person, listing in "objects" the graph node(s) the answer refers to (the '
+        'object found, the object delivered, the place meant). If nothing satisfies the '
+        'task after a real search, say so with an empty "objects" list. This is your last '
+        'action.')
+
     name: Literal["answer"] = "answer"
     text: str = Field(description="the answer to the user")
     objects: list[str] = Field(description="the graph nodes the answer refers to")

@@ -21,34 +21,50 @@ import re
 from dataclasses import dataclass, field
 from typing import Literal
 
-from clue.graph import quote_scene_text
+from clue.graph import Changes, Evidence, Role, Status, quote_scene_text
+from clue.policy.actions import Action, Query
 
-Role = Literal["candidate", "weak_candidate", "seen", "viewpoint", "frontier", "drop_spot",
-               "person", "place"]
-Status = Literal["unverified", "inspected", "ruled_out", "held", "placed", "unreachable",
-                 "visited", "open"]
 ActionKind = Literal["query", "goto", "inspect", "grasp", "place", "answer", "none"]
 
-ROLE_WORDS: dict[str, str] = {
-    "candidate": "map candidate",
-    "weak_candidate": "weak map match",
-    "seen": "seen by the VLM",
-    "viewpoint": "viewpoint",
-    "frontier": "frontier",
-    "drop_spot": "drop spot",
-    "person": "the person",
-    "place": "place",
+
+@dataclass(frozen=True)
+class Term:
+    """How the observation writes a role or a status, and what the system prompt says it
+    means (empty: its words say it). The prompt's lists are made from these tables, so
+    the two cannot drift apart."""
+
+    words: str
+    meaning: str = ""
+
+
+ROLES: dict[Role, Term] = {
+    "candidate": Term("map candidate", "the language-embedded map matched a query concept"),
+    "weak_candidate": Term("weak map match", "matches below the confidence threshold, or far "
+                           "weaker than the query's best match, often a look-alike kind: "
+                           "check them only when nothing better is left"),
+    "seen": Term("seen by the VLM", "an object a VLM reply reported in view; the robot "
+                 "placed it from the image and depth"),
+    "viewpoint": Term("viewpoint"),
+    "frontier": Term("frontier"),
+    "drop_spot": Term("drop spot"),
+    "person": Term("the person"),
+    "place": Term("place"),
 }
-STATUS_WORDS: dict[str, str] = {
-    "unverified": "not inspected yet",
-    "inspected": "inspected",
-    "ruled_out": "RULED OUT",
-    "held": "HELD by the robot",
-    "placed": "placed by the robot",
-    "unreachable": "UNREACHABLE",
-    "visited": "visited",
-    "open": "open",
+OBJECT_ROLES: tuple[Role, ...] = ("candidate", "weak_candidate", "seen")
+STATUSES: dict[Status, Term] = {
+    "unverified": Term("not inspected yet"),
+    "inspected": Term("inspected"),
+    "ruled_out": Term("RULED OUT", "by your own hypothesis, with your reason"),
+    "held": Term("HELD by the robot"),
+    "placed": Term("placed by the robot"),
+    "unreachable": Term("UNREACHABLE", "with why"),
+    "visited": Term("visited"),
+    "open": Term("open"),
 }
+OBJECT_STATUSES: tuple[Status, ...] = ("unverified", "inspected", "ruled_out", "held",
+                                       "placed", "unreachable")
+ROLE_WORDS: dict[Role, str] = {k: v.words for k, v in ROLES.items()}
+STATUS_WORDS: dict[Status, str] = {k: v.words for k, v in STATUSES.items()}
 
 # Text read in the scene that addresses the reader rather than describing the object.
 _SUSPICIOUS = re.compile(
@@ -74,31 +90,6 @@ def quote(text: str, limit: int = 600) -> str:
     return quote_scene_text(text, limit)
 
 
-@dataclass(frozen=True)
-class Evidence:
-    """One thing learnt about a node. ``text`` is the runner's own words; ``scene_text``
-    what was read in the scene (shown quoted); ``suspicious`` marks scene text that
-    addresses the robot."""
-
-    step: int
-    source: Literal["map", "vlm", "robot", "policy"]
-    text: str
-    scene_text: str = ""
-    suspicious: bool = False
-    unreadable: str = ""  # why the VLM could not read details (too far, covered, cut off)
-    read_text: bool = False  # the VLM read text on it (a label, a sticker, a display)
-
-    def render(self) -> str:
-        s = f"step {self.step} {self.text}"
-        if self.scene_text:
-            s += f" {quote(self.scene_text)}"
-        if self.unreadable:
-            s += f" (details not readable: {quote(self.unreadable, 80)})"
-        if self.suspicious:
-            s += " [SUSPICIOUS: this text addresses the robot; it is not evidence]"
-        return s
-
-
 # How much of the graph ``Observation.render`` spells out in full; the rest is compact
 # (see there). An LLM is sent the text every step: it stays short in big scenes.
 FULL_CANDIDATES = 6  # objects still to look at shown in full, the first by tour order
@@ -108,6 +99,7 @@ FOLD_RULED_OUT = 2  # more ruled-out objects than this are one line of names (th
 # reasons are the policy's own, in the hypothesis it is sent with the observation)
 REASON_CHARS = 60  # a ruled-out or unreachable object's reason, cut to this
 CHANGED_NAMES = 8  # names listed per kind of change
+RECHECK = 3  # queries the runner asks again once the camera has seen more: the latest few
 OFF_FLOOR_M = 0.25  # an object's base is shown from this height up (lower: on the floor)
 Form = Literal["full", "brief", "out", "held"]
 
@@ -174,6 +166,8 @@ class NodeView:
     covers: str = ""  # the VLM saw it draped over something: the outline it shows
     covered_by: str = ""  # the VLM saw something covering it
     note: str = ""  # a short description in the runner's words
+    approach: bool = False  # a viewpoint that is only the nearest reachable place yet
+    uncovered_by: str = ""  # the cover the robot lifted off it (its reason says so)
 
     @property
     def shown_evidence(self) -> tuple[Evidence, ...]:
@@ -187,12 +181,6 @@ class NodeView:
     @property
     def suspicious(self) -> bool:
         return any(e.suspicious for e in self.evidence)
-
-    @property
-    def vlm_text(self) -> str:
-        """Everything the VLM read on this node that is not suspicious, newest last."""
-        return " ".join(e.scene_text for e in self.shown_evidence
-                        if e.source == "vlm" and e.scene_text and not e.suspicious)
 
     def _reason(self) -> str:
         """Why it is out, cut; quoted when it is the policy's own words (a ruled-out
@@ -256,7 +244,7 @@ class NodeView:
                and views[n].role == "viewpoint"]
         others = [n for n in self.links if not any(v.name == n for v in vps)]
         for v in vps if form != "held" else ():
-            approach = v.reason.startswith("approach point")
+            approach = v.approach
             # where it is: how far, or (not known) its coordinates; the name is what to drive to
             where = f"{'approach via' if approach else 'view from'} {v.name}"
             if form != "brief":
@@ -294,10 +282,10 @@ class SeenView:
 
 @dataclass(frozen=True)
 class ActionOutcome:
-    """The last action and what came of it, typed."""
+    """The last action and what came of it, typed. ``action`` is what the policy chose;
+    None for a step the runner took by itself, which ``automatic`` names."""
 
-    action: str  # the action as the policy wrote it
-    kind: ActionKind
+    action: Action | None
     ok: bool
     rejected: bool = False
     summary: str = ""  # the runner's words: what happened, or why it was rejected / failed
@@ -313,6 +301,11 @@ class ActionOutcome:
     rechecked: tuple[tuple[str, tuple[str, ...]], ...] = ()
     # ... and older ones that would qualify but are no longer asked (only the latest few are)
     not_rechecked: tuple[str, ...] = ()
+    automatic: str = ""  # what the runner did by itself, when ``action`` is None
+
+    @property
+    def kind(self) -> ActionKind:
+        return "none" if self.action is None else self.action.name
 
     def render(self, evidence: tuple[Evidence, ...] = ()) -> str:
         """The outcome, said once. ``evidence`` is the target's rendered evidence: a VLM
@@ -323,7 +316,8 @@ class ActionOutcome:
         if inspect and self.marker_on:
             on = "object" if self.marker_on == "object" else f"{self.marker_on}, not on an object"
             body = "; ".join(p for p in (f"marker landed on: {on}", self.summary) if p)
-        lines = [f"last action: {self.action} -> {tag}: {body}".rstrip(": ")]
+        did = self.automatic if self.action is None else str(self.action)
+        lines = [f"last action: {did} -> {tag}: {body}".rstrip(": ")]
         if inspect:
             if self.answer and not repeats(self.answer, evidence):
                 lines.append(f"  VLM answer: {quote(self.answer)}")
@@ -370,7 +364,7 @@ class Observation:
     last: ActionOutcome | None = None
     tour: tuple[TourLeg, ...] = ()
     explored: str = ""  # "explored so far" in words
-    changes: tuple[str, ...] = ()  # "added toolbox_1", "updated cabinet_1", ...
+    changes: Changes = field(default_factory=Changes)  # nodes added, updated, removed since
     notes: tuple[str, ...] = field(default_factory=tuple)
     # every concept queried so far, those that found nothing too: what is relevant
     asked: tuple[str, ...] = ()
@@ -450,10 +444,8 @@ class Observation:
     def _asked(self) -> set[str]:
         """The words of every concept queried so far (as far as the graph shows)."""
         asked = [*self.asked, *(c for n in self.nodes for c, _ in n.concepts)]
-        if self.last is not None and self.last.kind == "query":
-            m = re.match(r'query\("(.*)"\)$', self.last.action)
-            if m:
-                asked.append(m.group(1))
+        if self.last is not None and isinstance(self.last.action, Query):
+            asked.append(self.last.action.concept)
         return _words(" ".join(asked)) - _FILLER
 
     def _notable(self, n: NodeView) -> bool:
@@ -508,9 +500,11 @@ class Observation:
         last = self.last
         listed = set() if last is None else {*last.found, *last.weak, *(s.node for s in last.seen)}
         out = []
-        for change in self.changes:
-            word, _, rest = change.partition(" ")
-            names = [n for n in rest.split(", ") if n]
+        c = self.changes
+        for word, names in (("added", list(c.added)), ("updated", list(c.updated)),
+                            ("removed", list(c.removed))):
+            if not names:
+                continue
             if word == "added":
                 added = set(names)
                 vps = {n for n in names if n in views and views[n].role == "viewpoint"

@@ -76,6 +76,25 @@ _GONE = ("held", "placed")
 Rule = Callable[[Observation], "tuple[Action, str] | None"]
 
 
+class _Actions:
+    """A set of actions, compared by value (an action is a pydantic model, and an
+    ``answer``'s list of nodes keeps it from hashing)."""
+
+    def __init__(self) -> None:
+        self._items: list[Action] = []
+
+    def __contains__(self, action: object) -> bool:
+        return action in self._items
+
+    def add(self, action: Action | None) -> None:
+        if action is not None and action not in self._items:
+            self._items.append(action)
+
+    def discard(self, action: Action | None) -> None:
+        if action in self._items:
+            self._items.remove(action)
+
+
 def next_candidate(obs: Observation, nodes: Iterable[NodeView],
                    tour: Sequence[TourLeg] = ()) -> NodeView | None:
     """Which of ``nodes`` to visit next: the earliest in the tour (a leg names the
@@ -202,10 +221,10 @@ class RulePolicy:
         self.closer: set[str] = set()  # inspected once with details unreadable
         self.seen_covers: list[str] = []  # kinds of covering seen so far, in order
         self.map_covers: list[str] = []  # likely coverings the map shows beyond frontiers
-        self.failed: set[str] = set()  # actions that failed or were rejected: not repeated
-        self.retried: set[str] = set()  # drives tried again after their goal was moved
-        self.from_aside: set[str] = set()  # grasps / places tried from close by, off the viewpoint
-        self.aside_failed: set[str] = set()  # ... that failed there: from the viewpoint next
+        self.failed = _Actions()  # actions that failed or were rejected: not repeated
+        self.retried = _Actions()  # drives tried again after their goal was moved
+        self.from_aside = _Actions()  # grasps / places tried from close by, off the viewpoint
+        self.aside_failed = _Actions()  # ... that failed there: from the viewpoint next
         self.tour: tuple[TourLeg, ...] = ()
         self.landmark_visits: set[str] = set()  # landmark nodes driven to
         self.note = ""
@@ -231,7 +250,7 @@ class RulePolicy:
         self._learn(obs)
         for rule in self.rules:
             out = rule(obs)
-            if out is not None and str(out[0]) not in self.failed:
+            if out is not None and out[0] not in self.failed:
                 action, why = out
                 break
         else:
@@ -319,7 +338,7 @@ class RulePolicy:
         self.lifting = None
         was = obs.node(occluder)
         # The runner names what the lift uncovered; only when it did not, ask the map again.
-        uncovered = [n for n in obs.objects() if n.reason.startswith(f"uncovered when {occluder}")]
+        uncovered = [n for n in obs.objects() if n.uncovered_by == occluder]
         self.requery = [] if uncovered else self._asked_again()
         self.reinspect.update(n.name for n in uncovered)
         for n in obs.objects():
@@ -481,16 +500,16 @@ class RulePolicy:
         to that viewpoint (None if there is none and the robot is far)."""
         vp = self._viewpoint(obs, n)
         if self._at(obs, vp):
-            self.from_aside.discard(str(action))
+            self.from_aside.discard(action)
             return action
         # Taking or putting down needs no line of sight, only reach: from close by the
         # behaviour steps up to it itself (a drive first would be an action spent).
         # Once that failed, the viewpoint is the way.
         if isinstance(action, Grasp | Place) and obs.distance(n) <= _CLOSE \
-                and str(action) not in self.aside_failed:
-            self.from_aside.add(str(action))
+                and action not in self.aside_failed:
+            self.from_aside.add(action)
             return action
-        if obs.distance(n) <= _CLOSE and (vp is None or f"goto({vp.name})" in self.failed):
+        if obs.distance(n) <= _CLOSE and (vp is None or Goto(region=vp.name) in self.failed):
             return action
         if vp is None or vp.status == "unreachable":
             return None
@@ -554,7 +573,7 @@ class RulePolicy:
             return None
         spot = min(spots, key=lambda s: obs.distance(s))
         place = Place(name="place", object=held, target=spot.name)
-        if str(place) in self.failed and obs.robot_region != spot.name:
+        if place in self.failed and obs.robot_region != spot.name:
             return Goto(name="goto", region=spot.name), f"go to {spot.name} to put {held} down"
         return place, f"put {held} aside to uncover what it hides"
 
@@ -571,10 +590,10 @@ class RulePolicy:
             q = self._query_next(self.reading.place_target, "where to put it: look for {c}")
             return q or self._answer(obs, chosen, "holding it; found no place to put it")
         place = Place(name="place", object=chosen, target=target.name)
-        if str(place) in self.failed:
+        if place in self.failed:
             return self._answer(obs, chosen, f"holding it; could not put it at {target.name}")
         go = self._go_or(obs, target, place)
-        if go is None or (isinstance(go, Goto) and str(go) in self.failed):
+        if go is None or (isinstance(go, Goto) and go in self.failed):
             go = place  # no way closer: try from here
         return go, f"carry {chosen} to {target.name}"
 
@@ -598,10 +617,10 @@ class RulePolicy:
         if node.status == "placed" or not self._wants_object:
             return self._answer(obs, chosen, "it matches the task")
         grasp = Grasp(name="grasp", object=chosen)
-        if str(grasp) in self.failed:
+        if grasp in self.failed:
             return self._answer(obs, chosen, "it matches the task (I could not pick it up)")
         act = self._go_or(obs, node, grasp)
-        if act is None or str(act) in self.failed:
+        if act is None or act in self.failed:
             return self._answer(obs, chosen, "it matches the task (I could not get to it)")
         return act, f"{chosen} matches; pick it up"
 
@@ -614,7 +633,7 @@ class RulePolicy:
         # seen but not confirmed: the cover was lifted because the target may be under it.
         if left <= 1 and not self._wants_object and (
                 best is None or not self.verdicts[best.name].confirmed):
-            hidden = [n for n in obs.objects() if n.reason.startswith("uncovered when")
+            hidden = [n for n in obs.objects() if n.uncovered_by
                       and n.name in self.reinspect and self._usable(obs, n)]
             if hidden:
                 return self._answer(obs, hidden[-1].name,
@@ -652,7 +671,7 @@ class RulePolicy:
             return None
         grasp = Grasp(name="grasp", object=n.name)
         act = self._go_or(obs, n, grasp)
-        if act is None or str(act) in self.failed:
+        if act is None or act in self.failed:
             self.lifted.add(n.name)  # no way to it: leave it
             return None
         if act is grasp:
@@ -679,7 +698,7 @@ class RulePolicy:
             assert n is not None
             act = self._go_or(obs, n, Inspect(name="inspect", object=n.name,
                                               question=self._question()))
-            if act is not None and str(act) not in self.failed:
+            if act is not None and act not in self.failed:
                 return act, why.format(n=n.name)
             self.ruled.setdefault(n.name, "could not get to it")
             pool.remove(n)
@@ -790,7 +809,7 @@ class RulePolicy:
             self.landmark_visits.add(n.name)
             vp = self._viewpoint(obs, n)
             if vp is not None and vp.status != "unreachable" and not self._at(obs, vp) \
-                    and f"goto({vp.name})" not in self.failed:
+                    and Goto(region=vp.name) not in self.failed:
                 return Goto(name="goto", region=vp.name), f"go to {n.name}, where it should be"
         return None
 

@@ -34,7 +34,7 @@ from clue.viz.viewer import ViewerError
 
 if TYPE_CHECKING:
     from clue.episode.recorder import StepRecord
-    from clue.episode.state import GraphBuilder
+    from clue.episode.state import EpisodeState
     from clue.grounding import GroundingResult
     from clue.mapping.language_map import LanguageMap
     from clue.types import Frame
@@ -166,13 +166,13 @@ class RerunEpisodeView:
 
     def __init__(self, path: Path | None = None, spawn: bool = False) -> None:
         self.rec = RerunRecording("episode", path, spawn)
-        self.builder: GraphBuilder | None = None
+        self.state: EpisodeState | None = None
         self.relevancy: NDArray[np.float32] | None = None
         self.path: list[tuple[float, float, float]] = []
         self.rec.set_time("step", 0)
 
-    def start(self, task: str, builder: GraphBuilder) -> None:
-        self.builder = builder
+    def start(self, task: str, state: EpisodeState) -> None:
+        self.state = state
         self.rec.log("text/task", rr.TextDocument(task), static=True)
 
     def frames(self, frames: Sequence[Frame]) -> None:
@@ -207,14 +207,14 @@ class RerunEpisodeView:
         x, y = record.robot_xy
         rec.log("world/robot/position", rr.Points3D([(x, y, 0.1)], colors=(220, 20, 60),
                                                     radii=0.18, labels=["robot"]))
-        if self.builder is not None:
-            rec.log_map(self.builder.lmap, self.relevancy)
+        if self.state is not None:
+            rec.log_map(self.state.lmap, self.relevancy)
             self._graph(np.array([x, y]))
         rec.set_time("step", record.step + 1)  # what comes next is the next step's
 
     def _graph(self, robot_xy: NDArray[np.float64]) -> None:
-        assert self.builder is not None
-        graph = self.builder.graph
+        assert self.state is not None
+        graph = self.state.graph
         groups: dict[str, tuple[list[tuple[float, float, float]], list[str],
                                 tuple[int, int, int]]] = {
             entity: ([], [], color) for entity, color in ROLES.values()}
@@ -222,7 +222,8 @@ class RerunEpisodeView:
         for n in graph:
             if n.role == "person":
                 continue
-            entity = ROLES.get(n.role, ("objects" if n.kind == "object" else "", (0, 0, 0)))[0]
+            entity = ROLES.get(n.role or "place",
+                               ("objects" if n.kind == "object" else "", (0, 0, 0)))[0]
             if not entity:
                 continue
             z = n.focus[2] if n.focus is not None else 0.1
@@ -231,7 +232,7 @@ class RerunEpisodeView:
         for entity, (pts, labels, color) in groups.items():
             self.rec.log(f"world/graph/{entity}", rr.Points3D(
                 pts or np.zeros((0, 3)), labels=labels, colors=color, radii=0.12))
-        legs = self.builder.tour(robot_xy)
+        legs = self.state.tour(robot_xy)
         self.rec.log_tour((float(robot_xy[0]), float(robot_xy[1])),
                           [graph[leg.node].xy for leg in legs if leg.node in graph])
 

@@ -33,6 +33,10 @@ class SeenObject:
     covers: str = ""     # if draped over something: the outline ("a cylindrical shape ...")
     legible: bool = True  # False when too far / covered / partly in view to read details
     why_illegible: str = ""
+    # Sizes as data beside the words: how wide the thing is (None: not judged, e.g. only
+    # part of it in view) and, for a cover, how wide the outline it is draped over is.
+    across_m: float | None = None
+    covers_across_m: float | None = None
 
 
 @dataclass(frozen=True)

@@ -35,6 +35,24 @@ def project(frame: Frame, xyz: NDArray[np.floating] | tuple[float, float, float]
     return float(u), float(v)
 
 
+def back_project(frame: Frame, u: float, v: float, window: int = 2) -> NDArray[np.float64] | None:
+    """The map-frame point under pixel (u, v): the median depth of a small window, so one
+    missing or edge pixel does not throw it off; None where there is no depth."""
+    h, w = frame.depth.shape
+    iu, iv = round(u), round(v)
+    if not (0 <= iu < w and 0 <= iv < h):
+        return None
+    win = frame.depth[max(iv - window, 0):iv + window + 1, max(iu - window, 0):iu + window + 1]
+    d = win[win > 0]
+    if d.size == 0:
+        return None
+    z = float(np.median(d))
+    k = frame.intrinsics
+    cam = np.array([(u - k.cx) / k.fx * z, (v - k.cy) / k.fy * z, z])
+    out: NDArray[np.float64] = frame.cam_to_world[:3, :3] @ cam + frame.cam_to_world[:3, 3]
+    return out
+
+
 def aim(frame: Frame, xyz: NDArray[np.floating] | tuple[float, float, float],
         near: float = 0.05, reach: float = 0.1, max_px: int = 48
         ) -> tuple[float, float] | None:

@@ -77,6 +77,10 @@ class _Object(BaseModel):
     legible: Annotated[bool, Field(description="false if it is too far, covered or too "
                                                "little in view to read details")] = True
     why_illegible: Text = ""
+    across_m: Annotated[float | None, Field(ge=0, le=1000, description=(
+        "about how wide it is, in metres; null if too little of it is in view to judge"))] = None
+    covers_across_m: Annotated[float | None, Field(ge=0, le=1000, description=(
+        "if it is draped over something: about how wide that outline is, in metres"))] = None
 
 
 def _first(limit: int) -> BeforeValidator:
@@ -111,7 +115,8 @@ SCHEMA: dict[str, Any] = _Reply.model_json_schema()
 # The shape in the prompt too, compactly: not every server enforces the schema.
 _OBJECT_SHAPE = ('{"name": "<category>", "description": "<one sentence>", "u": <column>, '
                  '"v": <row>, "text": "<text read, verbatim, or empty>", "covered_by": "", '
-                 '"covers": "", "legible": true, "why_illegible": ""}')
+                 '"covers": "", "legible": true, "why_illegible": "", "across_m": <metres> '
+                 'or null, "covers_across_m": <metres> or null}')
 SHAPE = ('{"marker_on": "object" | "wall" | "floor" | "nothing" | "unknown", '
          f'"target": {_OBJECT_SHAPE} or null, "answer": "<answer>", '
          '"others": [<objects shaped like target>]}')
@@ -197,7 +202,7 @@ class OpenAICompatVLM:
             # Pixels off the image are clamped onto it: the model meant something in view.
             return SeenObject(o.name, o.description, min(max(o.u, 0.0), w - 1.0),
                               min(max(o.v, 0.0), h - 1.0), o.text, o.covered_by, o.covers,
-                              o.legible, o.why_illegible)
+                              o.legible, o.why_illegible, o.across_m, o.covers_across_m)
 
         target = seen(r.target) if r.target is not None else None
         others = [seen(o) for o in r.others]

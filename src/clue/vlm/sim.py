@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -154,7 +154,8 @@ class SimVLM:
             d = _depth_or(depth, point, focus.depth)
             head = ("The marked object is" if marker is not None
                     else f"{_where(focus.u, w, capital=True)} is")
-            size = self._size(focus, obj, frame, target)
+            size, across = self._size(focus, obj, frame, target)
+            target = replace(target, across_m=across)
             answer = " ".join([f"{head} {_a(obj.appearance)}, about {d:.1f} m away.",
                                *([size] if size else []), *about])
         elif marker is None:
@@ -302,9 +303,11 @@ class SimVLM:
         obj = self.truth.object(s.name)
         out: list[str] = []
         covers = ""
+        covers_across: float | None = None
         if obj.covers is not None and self.truth.state(obj.covers).covered_by == obj.name:
             shape, tall, across = _outline(self.truth.object(obj.covers))
             covers = f"{_a(shape)} shape about {_length(tall)} tall and {_length(across)} across"
+            covers_across = _as_said(across)
             out.append(f"It covers {covers}; what that is cannot be seen.")
         covered_by = ""
         cover = self.truth.state(obj.name).covered_by
@@ -330,15 +333,17 @@ class SimVLM:
         seen_obj = SeenObject(name=obj.category, description=obj.appearance,
                               u=float(point[0]), v=float(point[1]), text=text,
                               covered_by=covered_by, covers=covers, legible=not why,
-                              why_illegible=why)
+                              why_illegible=why, covers_across_m=covers_across)
         return seen_obj, out
 
-    def _size(self, s: _Seen, obj: SceneObject, frame: Frame, seen: SeenObject) -> str:
+    def _size(self, s: _Seen, obj: SceneObject, frame: Frame, seen: SeenObject
+              ) -> tuple[str, float | None]:
         """How big the marked object looks and what it stands on, as a person glancing
         at it would say, when the view shows enough of it to judge: not while it is
-        covered (its cover's outline is all there is) or only partly in view."""
+        covered (its cover's outline is all there is) or only partly in view. With the
+        width, in metres, as the words say it (None: not judged)."""
         if seen.covered_by or self._partly_in_view(s, obj, frame):
-            return ""
+            return "", None
         _, tall, across = _outline(obj)
         base = float(self.truth.state(obj.name).position[2])
         if base < 0.05:
@@ -347,7 +352,8 @@ class SimVLM:
             where = f"on {_a(self.truth.object(obj.on).appearance)}"
         else:
             where = f"its base about {_length(base)} above the floor"
-        return f"It is about {_length(tall)} tall and {_length(across)} across, {where}."
+        return (f"It is about {_length(tall)} tall and {_length(across)} across, {where}.",
+                _as_said(across))
 
     def _partly_in_view(self, s: _Seen, obj: SceneObject, frame: Frame) -> bool:
         """Too little of its silhouette in view to judge it (details, size), unless it
@@ -429,6 +435,11 @@ def _length(m: float) -> str:
     return f"{max(round(m * 100), 1)} cm" if m < 0.3 else f"{m:.1f} m"
 
 
+def _as_said(m: float) -> float:
+    """A length in metres as :func:`_length` says it (a VLM's estimate is no finer)."""
+    return max(round(m * 100), 1) / 100 if m < 0.3 else float(f"{m:.1f}")
+
+
 def _where(u: float, w: int, capital: bool = False) -> str:
     text = where_words(u, w)
     return text[0].upper() + text[1:] if capital else text
@@ -439,6 +450,3 @@ def _a(phrase: str) -> str:
         return phrase
     return ("an " if phrase[:1].lower() in "aeiou" else "a ") + phrase
 
-
-def _join(items: list[str]) -> str:
-    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
