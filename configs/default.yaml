@@ -18,7 +18,6 @@ grounding:
   min_confidence: 0.75
   view_distance: 1.2
   max_view_distance: 3.0
-  robot_radius: 0.35
   clearance: 0.1
   max_weak: 3
   weak_min: 0.6

@@ -13,7 +13,8 @@ from clue.world.scene import resolve_scene
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
-SCENES = ("garage", "home", "clinic", "restaurant", "school", "greenhouse", "hotel", "shop")
+SCENES = ("garage", "home", "clinic", "restaurant", "school", "greenhouse", "hotel", "shop",
+          "firestation", "campus", "fernholm")
 
 
 @pytest.mark.parametrize("name", SCENES)

@@ -21,7 +21,7 @@ from clue.mapping.encoders.base import Encoder, FeatureImage
 from clue.mapping.language_map import LanguageMap
 from clue.mapping.voxel_map import VoxelMap
 from clue.policy.observation import SeenView
-from clue.types import Frame, Intrinsics
+from clue.types import ROBOT_RADIUS, Frame, Intrinsics
 from clue.vlm.base import Inspection, SeenObject
 from clue.vlm.marker import back_project
 
@@ -584,7 +584,7 @@ def test_a_frontier_that_goes_and_comes_back_keeps_its_name() -> None:
     data[0, :41] = data[39, :41] = OCCUPIED
     data[:, 0] = OCCUPIED
     grid = Grid2D(data, (0.0, 0.0), 0.1)
-    lmap = SimpleNamespace(grid=lambda: grid, config=SimpleNamespace(robot_radius=0.35),
+    lmap = SimpleNamespace(grid=lambda: grid, config=SimpleNamespace(robot_radius=ROBOT_RADIUS),
                            voxels=[])
     b = EpisodeState(lmap)  # type: ignore[arg-type]
     graph = b.graph

@@ -12,9 +12,10 @@ from typing import Any
 import pytest
 
 from clue.graph import Evidence
-from clue.policy import rule
+from clue.policy import judge, rule, search
 from clue.policy.actions import Action, Answer, Goto, Grasp, Inspect, Place, Query
 from clue.policy.hypothesis import Hypothesis
+from clue.policy.judge import FIT, FIT_LOW
 from clue.policy.observation import (
     ROLE_WORDS,
     STATUS_WORDS,
@@ -26,7 +27,7 @@ from clue.policy.observation import (
     repeats,
     stem,
 )
-from clue.policy.rule import _FIT, _FIT_LOW, LABEL, RulePolicy
+from clue.policy.rule import LABEL, RulePolicy
 from clue.policy.task_reading import TaskReading
 
 BARREL_TASK = "Locate the barrel with the hazardous content."
@@ -254,10 +255,10 @@ def test_the_oracle_explores_the_way_its_instructions_point() -> None:
 
 def test_word_hits_count_synonyms_and_opposites_are_found() -> None:
     text = "a label reads: EXTERIOR GLOSS — FOREST GREEN"
-    assert rule._word_hits("outside fence forest green", text) == 0.75
-    assert rule._opposed("outside fence", "INTERIOR MATT") == "outside"
-    assert rule._opposed("outside fence", text) is None
-    assert rule._word_hits("hazardous", "DANGER: CORROSIVE ACID") == 1.0
+    assert judge._word_hits("outside fence forest green", text) == 0.75
+    assert judge._opposed("outside fence", "INTERIOR MATT") == "outside"
+    assert judge._opposed("outside fence", text) is None
+    assert judge._word_hits("hazardous", "DANGER: CORROSIVE ACID") == 1.0
 
 
 def test_functional_task_commits_on_a_fitting_description() -> None:
@@ -496,9 +497,9 @@ def test_candidates_of_two_queries_are_visited_on_one_tour_from_the_robot() -> N
     tour = (TourLeg("near_barrel_1", 4.0, "barrel_1"), TourLeg("near_barrel_2", 4.0, "barrel_2"))
     obs = observe(west, further, near, tour=tour)
     pool = [n for n in obs.objects()]
-    assert rule.next_candidate(obs, pool, tour).name == "drum_1"
-    assert rule.next_candidate(obs, pool[:2], tour).name == "barrel_1"  # the hint's order
-    assert rule.next_candidate(obs, pool).name == "drum_1"  # no hint: the nearest
+    assert search.next_candidate(obs, pool, tour).name == "drum_1"
+    assert search.next_candidate(obs, pool[:2], tour).name == "barrel_1"  # the hint's order
+    assert search.next_candidate(obs, pool).name == "drum_1"  # no hint: the nearest
 
 
 def test_a_grasp_out_of_reach_or_that_failed_from_aside_drives_to_the_viewpoint() -> None:
@@ -867,7 +868,7 @@ def test_a_purpose_with_a_plausible_fit_looks_one_frontier_further_then_settles(
         a = run(p, observe(trolley, f1, f2, at="near_trolley_1", last=empty), FIELD_TASK)
         if isinstance(a, Goto):
             break
-    assert _FIT_LOW <= p.verdicts["trolley_1"].score < _FIT
+    assert FIT_LOW <= p.verdicts["trolley_1"].score < FIT
     assert a in (Goto(region="frontier_1"), Goto(region="frontier_2"))
     assert isinstance(a, Goto)
     went = a.region

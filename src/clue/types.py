@@ -16,6 +16,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+# The robot is planned as a disc of this radius, in metres, wherever its size matters (the
+# map's free space, viewpoints, the simulator's robot, scene checks): Spot's body is about
+# 1.1 x 0.5 m. The map's own setting (``map.robot_radius``) starts from it.
+ROBOT_RADIUS = 0.35
+
 
 @dataclass(frozen=True)
 class Intrinsics:

@@ -63,10 +63,10 @@ from clue.mapping.language_map import LanguageMap
 from clue.mapping.survey import survey
 from clue.planning.astar import plan_path
 from clue.robot.sim import SimRobot
-from clue.types import Frame, Outcome, Pose2D
+from clue.types import ROBOT_RADIUS, Frame, Outcome, Pose2D
 from clue.vlm.marker import aim, back_project, marker_radius
 from clue.vlm.sim import SimVLM
-from clue.world.scene import ROBOT_RADIUS, Scene, resolve_scene
+from clue.world.scene import Scene, resolve_scene
 from clue.world.sim import SimWorld, height_gap
 
 SMALL_M = 0.3  # objects whose largest extent is below this are "small"

@@ -13,7 +13,7 @@ Methods, offline (always run):
 * ``random_order``: a uniformly random permutation.
 * ``as_listed``: the order in which the waypoints were given (i.e. sampled).
 * ``rule_policy_order``: the order in which CLUE's offline rule policy picks candidates
-  (:func:`clue.policy.rule.next_candidate`, what ``RulePolicy`` uses: earliest in the
+  (:func:`clue.policy.search.next_candidate`, what ``RulePolicy`` uses: earliest in the
   tour first, then distance from the robot), read from the typed
   :class:`~clue.policy.observation.Observation` the runner would build (its ``tour``
   field, shown at every pick). It equals ``tsp``.
@@ -56,7 +56,7 @@ from clue.policy.hypothesis import Hypothesis
 from clue.policy.llm_policy import extract_json
 from clue.policy.observation import ActionOutcome, NodeView, Observation, TourLeg
 from clue.policy.prompts import PromptConfig, system_prompt, user_message
-from clue.policy.rule import next_candidate
+from clue.policy.search import next_candidate
 from clue.redact import scrub_figure
 
 if TYPE_CHECKING:
@@ -181,7 +181,7 @@ def observation_text(inst: Instance, hint: bool = True, **kw: Any) -> str:
 def rule_policy_order(inst: Instance, hint: bool = True) -> list[int]:
     """The rule policy's visiting order, one pick per observation.
 
-    Each pick is :func:`clue.policy.rule.next_candidate` on the open candidates of the
+    Each pick is :func:`clue.policy.search.next_candidate` on the open candidates of the
     typed observation: the earliest in its tour, ties (all of them, without a tour)
     broken by distance from the robot. The tour here is recomputed from the optimal
     one at every pick, less what was visited; the policy also keeps the last tour it

@@ -14,7 +14,7 @@ import numpy as np
 from scipy import ndimage
 
 from clue.planning.astar import astar
-from clue.types import Pose2D
+from clue.types import ROBOT_RADIUS, Pose2D
 from clue.world.scene import resolve_scene
 from clue.world.sim import CameraConfig, SimWorld
 
@@ -49,7 +49,7 @@ def world_perf(repeats: int = 5) -> dict[str, float | bool]:
         "render_fps_640x480": round(_render_fps("lab", 640, 480, frames=100), 1),
     }
     world = SimWorld(resolve_scene("outdoor"))
-    blocked = world.occupancy().inflated(0.35)
+    blocked = world.occupancy().inflated(ROBOT_RADIUS)
     start, goal = cross_map_cells(blocked)
     times = []
     for _ in range(repeats):

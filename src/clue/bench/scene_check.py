@@ -41,7 +41,8 @@ from numpy.typing import NDArray
 from clue.grounding.candidates import GroundingConfig
 from clue.mapping.language_map import MapConfig
 from clue.robot.sim import RobotConfig
-from clue.world.scene import ROBOT_RADIUS, Scene
+from clue.types import ROBOT_RADIUS
+from clue.world.scene import Scene
 from clue.world.sim import SimWorld
 
 if TYPE_CHECKING:

@@ -104,7 +104,7 @@ class Executor:
 
     def update_robot(self, arrived_at: str | None = None) -> None:
         """Tell the state where the robot is (and the region it just drove to)."""
-        self.state.apply(RobotAt(self._here(), self.robot.holding() is not None, arrived_at))
+        self.state.apply(RobotAt(self._here(), self.robot.holding(), arrived_at))
 
     def _xy(self, name: str) -> NDArray[np.float64]:
         return np.array(self.graph[name].xy, dtype=np.float64)

@@ -40,7 +40,6 @@ class GroundingConfig:
     min_confidence: float = 0.75
     view_distance: float = 1.2
     max_view_distance: float = 3.0
-    robot_radius: float = 0.35
     clearance: float = 0.1
     max_weak: int = 3
     weak_min: float = 0.6
@@ -186,10 +185,11 @@ class ViewpointPlanner:
         self.moved = np.asarray(moved, np.intp).ravel()
         self.avoid = np.asarray(list(avoid), np.float64).reshape(-1, 2)
         grid = self.grid = lmap.grid()
-        passable = ~grid.inflated(config.robot_radius, unknown_blocks=False)
+        radius = lmap.config.robot_radius  # the map's robot: what it plans free space for
+        passable = ~grid.inflated(radius, unknown_blocks=False)
         labels, _ = label(passable, structure=np.ones((3, 3), bool))
         comp = _component_at(grid, labels, robot_xy)
-        stand = ~grid.inflated(config.robot_radius + config.clearance, unknown_blocks=True)
+        stand = ~grid.inflated(radius + config.clearance, unknown_blocks=True)
         ok = stand & (labels == comp) & (grid.data == FREE) if comp else np.zeros_like(stand)
         cells = np.argwhere(ok)
         self.xy = np.c_[grid.origin[0] + (cells[:, 1] + 0.5) * grid.resolution,

@@ -26,7 +26,7 @@ from clue.mapping.occupancy import OccupancyMap
 from clue.mapping.query import QueryConfig, QueryResult, query_map, query_texts
 from clue.mapping.voxel_map import FusionStats, VoxelMap
 from clue.planning.grid import Grid2D
-from clue.types import Frame, Outcome
+from clue.types import ROBOT_RADIUS, Frame, Outcome
 
 FORMAT = "clue-map"
 VERSION = 1
@@ -59,7 +59,7 @@ class MapConfig:
     occupancy_stride: int = 4
     floor_max: float = 0.1
     robot_height: float = 1.2
-    robot_radius: float = 0.35
+    robot_radius: float = ROBOT_RADIUS
 
     def resolved(self, max_depth: float = DEFAULT_MAX_DEPTH,
                  grid_resolution: float = DEFAULT_GRID_RESOLUTION) -> MapConfig:

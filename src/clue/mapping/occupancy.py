@@ -25,14 +25,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from clue.planning.grid import FREE, OCCUPIED, UNKNOWN, Grid2D
-from clue.types import Frame
+from clue.types import ROBOT_RADIUS, Frame
 
 
 class OccupancyMap:
     """Vote counts over a grid that grows to cover whatever the rays reach."""
 
     def __init__(self, resolution: float = 0.1, floor_max: float = 0.1,
-                 robot_height: float = 1.2, robot_radius: float = 0.35, stride: int = 4,
+                 robot_height: float = 1.2, robot_radius: float = ROBOT_RADIUS, stride: int = 4,
                  max_depth: float = 10.0, occupied_ratio: float = 0.5,
                  free_band: float = 0.3) -> None:
         if resolution <= 0 or stride < 1 or robot_height <= floor_max:

@@ -20,7 +20,7 @@ from scipy.spatial import cKDTree
 from clue.planning.grid import FREE, Grid2D
 from clue.planning.tour import plan_tour
 from clue.robot.base import Robot
-from clue.types import Outcome
+from clue.types import ROBOT_RADIUS, Outcome
 
 
 class OutcomeSink(Protocol):
@@ -38,7 +38,7 @@ class SurveyStats:
     distance_m: float
 
 
-def reachable_cells(grid: Grid2D, start_xy: ArrayLike, robot_radius: float = 0.35
+def reachable_cells(grid: Grid2D, start_xy: ArrayLike, robot_radius: float = ROBOT_RADIUS
                     ) -> NDArray[np.float64]:
     """Centres ``(k, 2)`` of the free cells a robot of ``robot_radius`` can stand on and
     reach from ``start_xy`` (none when it cannot stand there)."""
@@ -53,7 +53,7 @@ def reachable_cells(grid: Grid2D, start_xy: ArrayLike, robot_radius: float = 0.3
 
 
 def survey_waypoints(grid: Grid2D, start_xy: ArrayLike, spacing: float | None = None,
-                     robot_radius: float = 0.35) -> NDArray[np.float64]:
+                     robot_radius: float = ROBOT_RADIUS) -> NDArray[np.float64]:
     """Lattice points ``spacing`` apart, each snapped to the nearest cell the robot
     can stand on and reach from ``start_xy``; near-duplicates dropped; returned in
     shortest-tour order from the start, ``(k, 2)``. The default spacing gives about

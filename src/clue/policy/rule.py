@@ -3,10 +3,15 @@
 It exists so that the demo, CI and the benchmark run with no API key, and it is a lower
 bound on what an LLM policy should do. It sees what an LLM sees: the task text and the
 typed :class:`~clue.policy.observation.Observation` whose ``render()`` an LLM is sent
-(a test checks that every field it reads is in that text). It reads the task with
-:mod:`clue.policy.task_reading` (the sentence model against a lexicon of nouns) and
-matches what it observes with the same model and on typed fields, never on the exact
-wording of the runner or the simulated VLM.
+(a test checks that every field it reads is in that text). By concern:
+
+- reading: :mod:`clue.policy.task_reading` (the sentence model against a lexicon of
+  nouns) turns the task, and the Oracle's instructions, into what to look for;
+- judging: :mod:`clue.policy.judge` decides whether what was read on a node satisfies
+  the task, on typed fields and the task's own words, never on the exact wording of the
+  runner or the simulated VLM;
+- searching: :mod:`clue.policy.search` picks the next candidate and the frontier;
+- acting: the rules here, and the little the policy remembers between steps.
 
 ``step`` tries an ordered list of small rules; the first that returns an action wins.
 The rules follow CLUE's loop: query, inspect candidates in tour order, rule out, lift
@@ -21,17 +26,13 @@ Its output is labelled: every hypothesis goal starts with ``[offline rule policy
 from __future__ import annotations
 
 import math
-import re
-from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
-from functools import lru_cache
+from collections.abc import Callable, Iterable
 
-from clue import lexicon
 from clue.llm.base import Message, Usage
-from clue.planning.tour import plan_tour
 from clue.policy.actions import Action, Answer, Goto, Grasp, Inspect, Place, Query
 from clue.policy.base import PolicyStep
 from clue.policy.hypothesis import Confirmed, Hypothesis, Hypothesized
+from clue.policy.judge import FIT_LOW, Verdict, judge
 from clue.policy.observation import (
     ActionOutcome,
     NodeView,
@@ -40,35 +41,28 @@ from clue.policy.observation import (
     is_suspicious,
     stem,
 )
+from clue.policy.search import choose_frontier, next_candidate
 from clue.policy.task_reading import (
     TaskReading,
     cover_word,
     read_instructions,
     read_task,
-    reads_as,
     similarity,
 )
 
-# Re-exported for callers that took the task reading from here before it moved.
-__all__ = ["LABEL", "RulePolicy", "TaskReading", "next_candidate", "read_task", "similarity"]
+__all__ = ["LABEL", "RulePolicy"]
 
 LABEL = "[offline rule policy]"
 
-_MATCH = 0.45  # sentence similarity of the qualifier and what was read: a confirmation
-_FIT = 0.45  # functional tasks: a description this close to the purpose settles it
-_FIT_LOW = 0.2  # ... and below this an inspected object is no answer at all
-_HEDGE = 1  # ... and with one between, this many more frontiers before settling on it
-_KIND = 0.3  # an inspected object this unlike every target concept is something else
-_KIND_OK = 0.45  # no qualifier: an object this like the target concept is the target
+# Functional tasks: with a plausible fit (between judge.FIT_LOW and judge.FIT) in hand, this
+# many more frontiers before settling on it.
+_HEDGE = 1
 _SEEN_FIT = 0.5  # an object the VLM named this like the target concept is worth a look
 _PLACE_FIT = 0.5  # a node this like the place the task names is that place
 _CLOSE = 1.8  # metres: near enough to inspect or grasp without driving first
 _AT = 0.3  # metres: at a region
 _UNDER = 1.0  # metres: objects this close to a lifted occluder were under it
 _VISITED = 2.0  # metres: a frontier this near one driven to is that one again
-_BEYOND_FLOOR = 0.45  # frontier choice: what lies beyond counts from this similarity on
-_DIST_SCALE = 40.0  # frontier choice: every 40 m of driving costs 1.0 of similarity
-_AHEAD = 0.3  # frontier choice: the frontier furthest the way the instructions point
 _LANDMARK_VISITS = 2  # drives to what the instructions send the robot to, at most
 _OUT_OF_USE = ("ruled_out", "unreachable")
 _GONE = ("held", "placed")
@@ -95,101 +89,6 @@ class _Actions:
             self._items.remove(action)
 
 
-def next_candidate(obs: Observation, nodes: Iterable[NodeView],
-                   tour: Sequence[TourLeg] = ()) -> NodeView | None:
-    """Which of ``nodes`` to visit next: the earliest in the tour (a leg names the
-    object it is the viewpoint of, or the object itself), ties by straight-line distance
-    from the robot; with no tour, the nearest; when only some are on the tour (the
-    candidates of another query), the first of a shortest tour over all of them from
-    the robot. The path experiment measures this."""
-    rank: dict[str, int] = {}
-    for i, leg in enumerate(tour):
-        rank.setdefault(leg.object or leg.node, i)
-    pool = list(nodes)
-    if not pool:
-        return None
-    if rank and not all(n.name in rank for n in pool) and len(pool) > 1:
-        # Candidates of several queries, the tour only some: one tour over all of them
-        # from here, so the robot does not cross the place and back between two tours.
-        order = plan_tour(obs.robot_xy, [n.xy for n in pool]).order
-        return pool[order[0]]
-    return min(pool, key=lambda n: (rank.get(n.name, len(rank)), obs.distance(n)))
-
-
-_NEGATION = re.compile(r"\b(not|no|never|don't|do not|must not|unsuitable|unsafe)\b", re.I)
-
-
-def _negated(qualifier: str, text: str) -> bool:
-    """Whether the text says the qualifier's words *do not* hold: a clause that has them
-    and a negation ("WATER — DO NOT USE ON ELECTRICAL FIRES" for "electrical fires").
-    Sentence embeddings miss this: the two read alike."""
-    words = {w[:5] for w in re.findall(r"[a-z0-9]+", qualifier.lower()) if len(w) > 3}
-    if not words:
-        return False
-    for clause in re.split(r"[.;!?\u2014]|\s-\s", text):
-        if words & _stems(clause) and _NEGATION.search(clause):
-            return True
-    return False
-
-
-def _words(text: str) -> list[str]:
-    return [w for w in re.findall(r"[a-z0-9]+", text.lower()) if len(w) > 2]
-
-
-def _stems(text: str) -> set[str]:
-    """The 5-letter stems of every word of ``text``: what a task word is matched on."""
-    return {w[:5] for w in re.findall(r"[a-z0-9]+", text.lower())}
-
-
-@lru_cache(maxsize=1024)
-def _stems_of(word: str) -> frozenset[str]:
-    """5-letter stems of ``word`` and of its one-word WordNet synonyms ("outside" finds
-    "EXTERIOR", "hazardous" finds "DANGER")."""
-    alike = {w for w in lexicon.synonyms(word) if re.fullmatch(r"[a-z]{4,}", w)}
-    return frozenset(w[:5] for w in {word, *alike})
-
-
-def _word_hits(words: str, text: str) -> float:
-    """Share of the task's own qualifier words found in ``text``, on a 5-letter stem
-    ("hazardous" finds "hazard", "content" finds "CONTENTS") or as a synonym: these are
-    the task's words, so this does not depend on how the VLM phrases its reply."""
-    want = _words(words)
-    if not want:
-        return 0.0
-    have = _stems(text)
-    return sum(bool(_stems_of(w) & have) for w in want) / len(want)
-
-
-def _opposed(words: str, text: str) -> str | None:
-    """A task word whose opposite ``text`` reads while it reads neither the word nor a
-    synonym of it ("INTERIOR" for "outside"), from the word's most frequent sense."""
-    have = _stems(text)
-    for w in _words(words):
-        if _stems_of(w) & have:
-            continue
-        if any(a[:5] in have for a in lexicon.antonyms(w, senses=1)
-               if re.fullmatch(r"[a-z]{4,}", a)):
-            return w
-    return None
-
-
-def _best_part(own: str, text: str) -> float:
-    """Similarity of the task's words to the whole reading or its closest part (a
-    label's text beside the VLM's description of the object, which dilutes it)."""
-    parts = [p for p in re.split(r";|\n", text) if len(p.strip()) > 3]
-    return max([similarity(own, text), *(similarity(own, p) for p in parts)])
-
-
-@dataclass
-class _Verdict:
-    """What the policy concluded from a node's evidence (recomputed when it changes)."""
-
-    evidence: str  # the non-suspicious text it was judged on
-    score: float  # how well it fits the task (qualifier / purpose / kind)
-    confirmed: bool = False
-    ruled_out: str = ""  # the reason, if ruled out
-
-
 class RulePolicy:
     """Implements :class:`clue.policy.base.Policy` without an LLM."""
 
@@ -208,7 +107,7 @@ class RulePolicy:
         self.reading: TaskReading | None = None
         self.queried: list[str] = []  # every concept asked so far (empty queries leave no trace)
         self.requery: list[str] = []  # concepts to ask again: the map has grown
-        self.verdicts: dict[str, _Verdict] = {}
+        self.verdicts: dict[str, Verdict] = {}
         self.ruled: dict[str, str] = {}  # name -> reason, carried into the hypothesis
         self.chosen: str | None = None
         # where frontiers driven to were: frontier names are renumbered as the map grows
@@ -374,7 +273,7 @@ class RulePolicy:
         old = self.verdicts.get(n.name)
         if old is not None and old.evidence == text:
             return
-        v = _Verdict(text, 0.0)
+        v = Verdict(text)
         self.verdicts[n.name] = v
         if n.name in self.ruled or n.name in self.lifted:
             return
@@ -398,72 +297,10 @@ class RulePolicy:
         if self._only_occluder(n):
             self.ruled[n.name] = "covers nothing"
             return
-        concepts = list(dict.fromkeys(r.primary + r.secondary)) or [n.label or "object"]
-        kind = max(similarity(c, text) for c in concepts)
-        # The Oracle's instructions quote the target's label: reading all of it settles
-        # it, reading what they quote of a ruled-out one rules it out.
-        if any(reads_as(q, text) for q in r.reads):
-            v.score, v.confirmed = 2.0, True
-        elif any(reads_as(q, text) for q in r.reads_not):
-            self.ruled[n.name] = f"read {text[:80]!r}: what the instructions rule out"
-            return
-        elif r.functional:
-            # Fitting the purpose, or plainly being one of the kinds the task reading chose
-            # first for that purpose (a pair of scissors, when scissors would cut it); the
-            # secondary kinds are guesses further off, not evidence of fit.
-            # The VLM's name for it says what kind it is better than its whole description.
-            said = [text, n.label] if n.label else [text]
-            first = max((similarity(c, t) for c in r.primary for t in said), default=kind)
-            v.score = max(similarity(r.qualifier or self.task, text), first - 0.2)
-            # What the task is about (the shelf, the box to get down) resembles the task
-            # more than any tool for it does, and is never the answer.
-            about = max((similarity(c, t) for c in r.context for t in said), default=0.0)
-            if about > first and about >= _KIND_OK:
-                v.score = 0.0
-                self.ruled[n.name] = "it is what the task is about, not what it needs"
-                return
-            v.confirmed = v.score >= _FIT
-            if v.score < _FIT_LOW:
-                self.ruled[n.name] = "does not fit the purpose"
-        elif r.qualifier or r.proper_nouns:
-            exact = any(p.lower() in text.lower() for p in r.proper_nouns)
-            own = r.keywords or r.qualifier  # the task's own words
-            hits = _word_hits(own, text)
-            sim = _best_part(own, text) if own else 0.0
-            # The Oracle's instructions add what the target's evidence says: a long text
-            # that any description of the same kind resembles, so it must match closely.
-            extra = r.qualifier[len(r.keywords):].strip() if r.keywords and \
-                r.qualifier.startswith(r.keywords) else ""
-            extra_sim = similarity(extra, text) if extra else 0.0
-            if extra_sim >= _MATCH + 0.15:
-                sim = max(sim, _MATCH)
-            v.score = max(hits, sim) + (1.0 if exact else 0.0)
-            # Reads more like what the instructions rule out than like the target (as
-            # they describe it): never a confirmation, however many words it shares.
-            avoid = (bool(r.avoid) and similarity(r.avoid, text) > max(sim, extra_sim)) or \
-                _negated(own, text) or _opposed(own, text) is not None
-            # A name the task gives (a brand, an owner) must be read; nothing else will do.
-            # Look-alikes share most words ("SAE SOCKETS" for "metric sockets"): a close
-            # reading must also carry most of the task's own words.
-            v.confirmed = (exact if r.proper_nouns else
-                           (hits >= 1.0 or (sim >= _MATCH and hits >= 0.6))) and not avoid
-            # Instructions that quote no label for it and describe what it looks like: the
-            # look is what to go by ("the soup ladle on the prep table; it has no label"),
-            # not the task's own words ("been washed"), which no camera sees.
-            if self.instructions and not r.reads and not r.proper_nouns and not avoid \
-                    and extra_sim >= _MATCH + 0.15 and kind >= _KIND_OK:
-                v.confirmed = True
-            if not v.confirmed and (avoid or (hits == 0.0 and kind < _KIND)):
-                self.ruled[n.name] = f"read {text[:80]!r}: not what the task asks for"
-            elif not v.confirmed and sim < _MATCH - 0.15:
-                # read, and not what the task describes: a share of its words ("contents")
-                # is not enough to keep it
-                self.ruled[n.name] = f"read {text[:80]!r}: no sign of {r.qualifier!r}"
-        else:
-            v.score = kind
-            v.confirmed = kind >= _KIND_OK
-            if kind < _KIND:
-                self.ruled[n.name] = "it is something else"
+        v = self.verdicts[n.name] = judge(r, self.task, text, n.label,
+                                          instructed=bool(self.instructions))
+        if v.ruled_out:
+            self.ruled[n.name] = v.ruled_out
         if v.confirmed and self.chosen is None:
             self.chosen = n.name
 
@@ -638,9 +475,9 @@ class RulePolicy:
             if hidden:
                 return self._answer(obs, hidden[-1].name,
                                     "few actions left: what the lifted cover hid")
-        if left <= 1 and (best is None or self.verdicts[best.name].score < _FIT_LOW):
+        if left <= 1 and (best is None or self.verdicts[best.name].score < FIT_LOW):
             return self._answer(obs, None, "no action left and nothing verified")
-        if best is None or self.verdicts[best.name].score < _FIT_LOW or left > 2:
+        if best is None or self.verdicts[best.name].score < FIT_LOW or left > 2:
             return None
         if left == 2 and self._wants_object and obs.holding is None:
             grasp = Grasp(name="grasp", object=best.name)
@@ -682,7 +519,7 @@ class RulePolicy:
         """A fit for the purpose in hand, a candidate not yet looked at, or a frontier
         still to explore."""
         best = self._best(obs)
-        if best is not None and self.verdicts[best.name].score >= _FIT_LOW:
+        if best is not None and self.verdicts[best.name].score >= FIT_LOW:
             return True
         if any(n.status == "unverified" and n.role == "candidate" and self._usable(obs, n)
                for n in obs.objects()):
@@ -745,7 +582,7 @@ class RulePolicy:
         best = self._best(obs)
         if not self.reading.functional or best is None:
             return None
-        if self.verdicts[best.name].score < _FIT_LOW:
+        if self.verdicts[best.name].score < FIT_LOW:
             return None
         self.chosen = best.name
         return self._take_chosen(obs)
@@ -827,7 +664,7 @@ class RulePolicy:
             # A purpose with a plausible fit in hand (the VLM saw scissors, for "something
             # to cut with"): one more look round for a better one, not five, then settle.
             best = self._best(obs)
-            if best is not None and self.verdicts[best.name].score >= _FIT_LOW:
+            if best is not None and self.verdicts[best.name].score >= FIT_LOW:
                 if self.hedged_from is None:
                     self.hedged_from = self.explored
                 if self.explored - self.hedged_from >= _HEDGE:
@@ -839,29 +676,7 @@ class RulePolicy:
             return None
 
         covers = [] if self.reading.functional else self.reading.occluders[:self.occluder_queries]
-        # The way the instructions point (north, the west end): how far along it each
-        # frontier lies, 0 for the hindmost to 1 for the foremost, outweighs 12 m of
-        # driving, so the robot heads where it was sent rather than to the room next door.
-        ahead: dict[str, float] = {}
-        if self.reading.heading is not None and len(pool) > 1:
-            hx, hy = self.reading.heading
-            along = {f.name: f.xy[0] * hx + f.xy[1] * hy for f in pool}
-            lo, hi = min(along.values()), max(along.values())
-            if hi - lo > _AT:
-                ahead = {k: (v - lo) / (hi - lo) for k, v in along.items()}
-
-        def value(f: NodeView) -> float:
-            sim = max((similarity(b, c) for b in f.beyond for c in want), default=0.0)
-            hid = max((similarity(b, c) for b in f.beyond for c in covers), default=0.0)
-            # Unrelated words score 0.2-0.35 against anything ("chair" and "bin" against
-            # "hand truck"): below the floor a "that way" word is noise, and choosing by
-            # it would send the robot across the map past the room next door. Coverings
-            # that way may hide the target: worth half as much as the target itself.
-            gain = max(0.0, sim - _BEYOND_FLOOR, 0.5 * (hid - _BEYOND_FLOOR))
-            room = math.log1p(f.unexplored_m or 0.0) / 20  # a tie-breaker, not the rule
-            return gain - obs.distance(f) / _DIST_SCALE + room + _AHEAD * ahead.get(f.name, 0.0)
-
-        f = max(pool, key=value)
+        f = choose_frontier(obs, pool, want, covers, self.reading.heading)
         self.visited.append(f.xy)
         self.explored += 1
         self.requery = self._asked_again()
@@ -882,7 +697,7 @@ class RulePolicy:
 
     def _give_up(self, obs: Observation) -> tuple[Action, str] | None:
         best = self._best(obs)
-        if best is not None and self.verdicts[best.name].score >= _FIT_LOW:
+        if best is not None and self.verdicts[best.name].score >= FIT_LOW:
             return self._answer(obs, best.name, "the best candidate found")
         return self._answer(obs, None, "no candidate matched the task")
 

@@ -3,7 +3,7 @@
 Every behaviour returns an :class:`~clue.types.Outcome` (success, distance, duration,
 why it failed, frames captured on the way) instead of raising for ordinary failures,
 so the policy can read the failure as an observation and replan. A real robot adapter
-(e.g. Spot with Nav2 and its arm SDK) implements the same six methods.
+(e.g. Spot with Nav2 and its arm SDK) implements the same methods.
 """
 
 from __future__ import annotations
@@ -46,4 +46,5 @@ class Robot(Protocol):
         ...
 
     def holding(self) -> bool:
+        """Whether the hand holds something."""
         ...

@@ -15,8 +15,7 @@ from shapely.affinity import translate
 
 from clue.planning.astar import path_length, plan_path
 from clue.planning.grid import OCCUPIED
-from clue.types import Frame, Outcome, Pose2D
-from clue.world.scene import ROBOT_RADIUS
+from clue.types import ROBOT_RADIUS, Frame, Outcome, Pose2D
 from clue.world.sim import AT_HEIGHT, SimWorld, height_gap
 
 

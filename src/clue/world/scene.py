@@ -19,8 +19,10 @@ from typing import Annotated, Any, Literal
 import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, StrictBool, ValidationError, field_validator
-from shapely import Polygon, box
+from shapely import Point, Polygon, box
 from shapely.affinity import rotate, translate
+
+from clue.types import ROBOT_RADIUS
 
 NAMED_COLORS: dict[str, tuple[float, float, float]] = {
     "black": (0.08, 0.08, 0.08), "white": (0.95, 0.95, 0.95), "grey": (0.55, 0.55, 0.55),
@@ -317,6 +319,22 @@ _TOL = 1e-3  # metres of overlap tolerated (touching is fine)
 
 
 def _check(scene: Scene, source: str) -> None:
+    """Everything the schema cannot say, first problem first: names, relations, sizes,
+    walls, objects against the bounds, walls and each other, the robot's start."""
+    _check_names(scene, source)
+    _check_relations(scene, source)
+    world = _check_bounds(scene, source)
+    wall_fps = _check_walls(scene, source, world)
+    solids = _check_objects(scene, source, world, wall_fps)
+    _check_overlaps(scene, source, solids)
+    _check_start(scene, source, world, wall_fps, solids)
+
+
+# (object index, footprint, z from, z to) of every part of every object
+_Solid = tuple[int, Polygon, float, float]
+
+
+def _check_names(scene: Scene, source: str) -> None:
     names: dict[str, int] = {}
     for i, o in enumerate(scene.objects):
         if o.name in names:
@@ -327,6 +345,12 @@ def _check(scene: Scene, source: str) -> None:
     for i, a in enumerate(scene.areas):
         if area_names.count(a.name) > 1:
             raise SceneError(source, f"areas[{i}].name", f"duplicate area name {a.name!r}")
+
+
+def _check_relations(scene: Scene, source: str) -> None:
+    """``covers`` and ``on`` name other objects, ``on`` one that supports things, and
+    ``on`` chains end."""
+    names = {o.name for o in scene.objects}
     for i, o in enumerate(scene.objects):
         for rel in ("covers", "on"):
             target = getattr(o, rel)
@@ -341,7 +365,6 @@ def _check(scene: Scene, source: str) -> None:
         if o.on is not None and not scene.by_name[o.on].supports:
             raise SceneError(source, f"objects[{i}].on",
                              f"{o.name!r} is on {o.on!r}, which does not have supports: true")
-    # ``on`` chains must terminate
     for i, o in enumerate(scene.objects):
         seen, cur = {o.name}, o
         while cur.on is not None:
@@ -351,6 +374,9 @@ def _check(scene: Scene, source: str) -> None:
                                  f"cycle of 'on' relations through {cur.name!r}")
             seen.add(cur.name)
 
+
+def _check_bounds(scene: Scene, source: str) -> Polygon:
+    """The bounds as a polygon, once they and the grid they make are of a sane size."""
     x0, y0, x1, y1 = scene.bounds
     if x1 <= x0 or y1 <= y0:
         raise SceneError(source, "bounds", "must be [xmin, ymin, xmax, ymax] with max > min")
@@ -362,8 +388,12 @@ def _check(scene: Scene, source: str) -> None:
         raise SceneError(source, "grid_resolution", f"{scene.grid_resolution:g} m gives "
                          f"{cells:.3g} grid cells over the bounds; at most {MAX_CELLS:.3g}: "
                          "use a coarser resolution")
-    world = box(x0, y0, x1, y1)
-    near_world = world.buffer(1.0)  # walls may stand on the edge of the bounds
+    return box(x0, y0, x1, y1)
+
+
+def _check_walls(scene: Scene, source: str, world: Polygon) -> list[Polygon]:
+    """Each wall's footprint, inside the bounds (walls may stand on their edge)."""
+    near_world = world.buffer(1.0)
     wall_fps = []
     for i, w in enumerate(scene.walls):
         try:
@@ -374,9 +404,14 @@ def _check(scene: Scene, source: str) -> None:
             raise SceneError(source, f"walls[{i}]", "lies (partly) outside the scene bounds "
                              f"{list(scene.bounds)}")
         wall_fps.append(fp)
+    return wall_fps
 
-    # object footprints with absolute z ranges
-    solids: list[tuple[int, Polygon, float, float]] = []
+
+def _check_objects(scene: Scene, source: str, world: Polygon,
+                   wall_fps: list[Polygon]) -> list[_Solid]:
+    """Every part of every object inside the bounds and clear of walls below their top;
+    the parts' footprints with absolute z ranges."""
+    solids: list[_Solid] = []
     for i, o in enumerate(scene.objects):
         base = object_base_z(scene, o)
         for fp, z0, z1 in part_footprints(o):
@@ -389,7 +424,11 @@ def _check(scene: Scene, source: str) -> None:
                     raise SceneError(source, f"objects[{i}].pose",
                                      f"{o.name!r} intersects walls[{j}]")
             solids.append((i, fp, base + z0, base + z1))
+    return solids
 
+
+def _check_overlaps(scene: Scene, source: str, solids: list[_Solid]) -> None:
+    """No two objects overlap, unless one covers or stands on the other."""
     def related(a: SceneObject, b: SceneObject) -> bool:
         # An occluder encloses what it covers; a stack touches what it stands on.
         return a.covers == b.name or b.covers == a.name or a.on == b.name or b.on == a.name
@@ -407,9 +446,11 @@ def _check(scene: Scene, source: str) -> None:
                 raise SceneError(source, f"objects[{i}].pose",
                                  f"{oa.name!r} intersects {ob.name!r} (objects[{j}])")
 
-    start = scene.robot_start
-    from shapely import Point
 
+def _check_start(scene: Scene, source: str, world: Polygon, wall_fps: list[Polygon],
+                 solids: list[_Solid]) -> None:
+    """The robot starts inside the bounds, clear of walls and of anything lower than it."""
+    start = scene.robot_start
     robot = Point(start.x, start.y).buffer(ROBOT_RADIUS)
     if not world.contains(robot):
         raise SceneError(source, "robot_start", "the robot start is outside the scene bounds")
@@ -422,7 +463,6 @@ def _check(scene: Scene, source: str) -> None:
                              f"the robot start is inside {scene.objects[i].name!r}")
 
 
-ROBOT_RADIUS = 0.35  # metres; Spot's body is ~1.1 x 0.5 m, planned as a disc
 ROBOT_HEIGHT = 1.0
 
 

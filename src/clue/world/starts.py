@@ -15,8 +15,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from clue.planning.grid import FREE, Grid2D
-from clue.types import Pose2D
-from clue.world.scene import ROBOT_RADIUS, Scene
+from clue.types import ROBOT_RADIUS, Pose2D
+from clue.world.scene import Scene
 
 if TYPE_CHECKING:
     from clue.world.sim import SimWorld
