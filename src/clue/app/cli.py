@@ -263,6 +263,47 @@ def bench_grounding(
                           f"VLM sees beside it counts): {r['recall_near_after_look']}")
 
 
+@bench_app.command("places")
+def bench_places(
+    env: Annotated[list[str] | None, typer.Option(
+        help="a built-in environment or a scene file with areas; repeat for several "
+             "(default: lab, office, outdoor)")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    config: ConfigFile = None,
+    sets: SetItems = None,
+) -> None:
+    """Do places stand for rooms and areas, and is every frontier shown one to drive to?"""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+    from clue.bench.places import evaluate_places
+
+    cfg = resolve_config(config, sets)
+    envs = env or ["lab", "office", "outdoor"]
+    results: dict[str, dict[str, Any]] = {}
+    with Progress(TextColumn("[bold]places[/] {task.description}"), BarColumn(),
+                  MofNCompleteColumn(), console=Console(stderr=True), transient=True,
+                  disable=as_json) as bar:
+        job = bar.add_task("", total=len(envs))
+        for e in envs:
+            bar.update(job, description=e)
+            try:
+                r = evaluate_places(e, config=cfg)
+            except ValueError as err:
+                raise typer.BadParameter(str(err), param_hint="--env") from None
+            results[str(r["scene"])] = r
+            bar.advance(job)
+    if as_json:
+        print(json.dumps(results))
+        return
+    keys = ("places", "area_recall", "place_purity", "object_place_ok", "frontier_reachable",
+            "frontier_span_max_m", "frontiers_hidden")
+    t = Table("scene", *keys, title="places (goals: area_recall >= 0.85, object_place_ok >= "
+              "0.9, frontier_reachable = 1, frontiers_hidden = 0)")
+    for name, r in results.items():
+        t.add_row(name, *(str(r[k]) for k in keys))
+    console.print(t)
+
+
 @bench_app.command("faults")
 def bench_faults(
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,

@@ -45,7 +45,7 @@ from clue.episode.events import (
     RuledOut,
 )
 from clue.graph import Changes, Evidence, Graph, Node, Reason, Status
-from clue.grounding.beyond import words_beyond
+from clue.grounding.beyond import GROUND_Z, words_beyond, words_of
 from clue.grounding.candidates import (
     Candidate,
     GroundingConfig,
@@ -53,8 +53,10 @@ from clue.grounding.candidates import (
     Viewpoint,
     ViewpointPlanner,
 )
-from clue.mapping.frontiers import find_frontiers
+from clue.grounding.frontiers import COMPASS, compass, frontier_pieces
+from clue.grounding.places import PlaceConfig, PlaceMap, segment_places
 from clue.mapping.language_map import LanguageMap
+from clue.planning.distance import distance_at, field_from
 from clue.planning.grid import FREE
 from clue.planning.tour import plan_tour
 from clue.policy.observation import (
@@ -102,6 +104,15 @@ class EpisodeState:
         self.moved: list[NDArray[np.intp]] = []  # voxel rows of objects the robot took away
         self.ruled_out: dict[str, str] = {}  # from the policy's hypothesis
         self.tour_objects: list[str] = []  # the last query's candidates, for the tour hint
+        self.frontier_middles: dict[str, XY] = {}  # where on the boundary each frontier looks
+        self.frontier_spans: dict[str, float] = {}  # how long a stretch of boundary it is
+        self.place_config = PlaceConfig()
+        self.place_map: PlaceMap | None = None
+        self.place_names: dict[int, str] = {}  # the current places' labels -> node names
+        self.place_anchor: dict[str, XY] = {}  # each place node's first centre
+        self.doors: list[str] = []
+        self.door_pairs: dict[str, tuple[str, str]] = {}
+        self.place_words: dict[str, tuple[int, tuple[str, ...]]] = {}  # cells then, words
 
     # ------------------------------------------------------------------ the one writer
 
@@ -119,6 +130,7 @@ class EpisodeState:
                                                           event.step)))
             case MapGrew(robot_xy=xy):
                 if event.frontiers:
+                    self._update_places()
                     self._update_frontiers(np.asarray(xy, np.float64))
                 if event.viewpoints:
                     self._plan_missing_viewpoints(np.asarray(xy, np.float64))
@@ -648,46 +660,42 @@ class EpisodeState:
     # ------------------------------------------------------------------ frontiers
 
     def _update_frontiers(self, robot_xy: NDArray[np.float64]) -> None:
-        """Region nodes at the largest frontiers the robot can reach, each saying what
-        the map shows that way and how much boundary is unexplored."""
-        grid = self.lmap.grid()
-        found = find_frontiers(grid, self.lmap.config.robot_radius, self.min_frontier_cells)
-        planner = self._planner(robot_xy, avoid=False)
-        reach = planner.xy
+        """A region node for every frontier piece the robot can drive to and see from
+        (:func:`~clue.grounding.frontiers.frontier_pieces`), named as before where it
+        was before, each saying how much boundary it shows and what the map shows that
+        way. None is left out: the observation lists them all."""
+        pieces = frontier_pieces(self.lmap, robot_xy, self.lmap.config.robot_radius,
+                                 self.config.clearance, min_cells=self.min_frontier_cells)
+        outlines = self._outlines()
         keep: list[str] = []
-        for size, xy in found:
-            if len(keep) >= self.max_frontiers:
-                break
-            if grid.value_at(xy) != FREE or size * grid.resolution < 1.0:
-                continue
+        for piece in pieces:
+            xy = piece.goal
             if any(math.dist(xy, v) < 1.5 for v in [*self.visited_spots, *self.failed_spots]):
                 continue
-            if len(reach) == 0:
-                break
-            d = np.linalg.norm(reach - np.asarray(xy), axis=1)
-            if d.min() > 1.2:  # no clear space the robot can reach and stand in near it
-                continue
-            xy = (float(reach[int(np.argmin(d))][0]), float(reach[int(np.argmin(d))][1]))
-            if any(math.dist(self.graph[k].xy, xy) < 1.5 for k in keep):
-                continue  # the same way on as a larger frontier already listed
+            if any(_inside(xy, box) for box in outlines):
+                continue  # on what the map holds an object's outline: no place to stand
+            if any(math.dist(self.graph[k].xy, xy) < 1.0 for k in keep):
+                continue  # the same way on as a longer piece already listed
             old = [f for f in self.frontiers if f in self.graph and f not in keep
-                   and math.dist(self.graph[f].xy, xy) < 1.0]
+                   and math.dist(self.graph[f].xy, xy) < 1.5]
             if old:
-                name = old[0]
+                name = min(old, key=lambda f: math.dist(self.graph[f].xy, xy))
                 if math.dist(self.graph[name].xy, xy) > 0.3:
                     self.graph.update_node(name, xy=xy)
             else:
                 # One that was here before and went (the map's edge moved, then came back)
                 # gets its old name again: a policy may have planned with that name.
-                back = [n for n, p in self.past_frontiers.items()
-                        if n not in self.graph and math.dist(p, xy) < 0.5]
+                back = [n for n, q in self.past_frontiers.items()
+                        if n not in self.graph and math.dist(q, xy) < 0.5]
                 name = back[0] if back else self.graph.next_name("frontier")
                 self.graph.add_region(name, xy)
             self.past_frontiers[name] = xy
             keep.append(name)
-            self.graph.set(name, role="frontier", status="open",
-                           unexplored_m=round(size * grid.resolution, 1),
-                           beyond=words_beyond(self.lmap, self.config, robot_xy, np.asarray(xy)))
+            self.frontier_middles[name] = piece.middle
+            self.frontier_spans[name] = piece.span_m
+            self.graph.set(name, role="frontier", status="open", unexplored_m=piece.length_m,
+                           beyond=words_beyond(self.lmap, self.config, robot_xy,
+                                               np.asarray(piece.middle)))
         for f in self.frontiers:
             if f not in keep and f in self.graph:
                 if self.graph.robot.region == f:
@@ -695,6 +703,81 @@ class EpisodeState:
                 else:
                     self.graph.remove_node(f)
         self.frontiers = keep
+
+    def _outlines(self) -> list[tuple[float, float, float, float]]:
+        """x0, y0, x1, y1 of every object node the map holds voxels of (its outline)."""
+        out = []
+        for n in self.graph.objects():
+            memo = self.memo.get(n.name)
+            if n.extent is None or memo is None or memo.center is None \
+                    or n.status in ("held", "placed"):
+                continue
+            (cx, cy), (w, d) = memo.center, n.extent[:2]
+            out.append((cx - w / 2, cy - d / 2, cx + w / 2, cy + d / 2))
+        return out
+
+    # ------------------------------------------------------------------ places
+
+    def _update_places(self) -> None:
+        """The places of the map as it stands (:func:`~clue.grounding.places.segment_places`)
+        as region nodes, each keeping its name while the place it named goes on (its first
+        centre still lies in it), and a door node where two places meet at a door."""
+        pm = segment_places(self.lmap, self.place_config)
+        self.place_map = pm
+        named: dict[int, str] = {}
+        for name in sorted(self.place_anchor, key=lambda s: int(s.rsplit("_", 1)[1])):
+            pid = pm.place_at(self.place_anchor[name], reach=0.0)
+            if pid and pid not in named:
+                named[pid] = name
+        for pid in sorted(pm.places, key=lambda k: -pm.places[k].cells):
+            p = pm.places[pid]
+            if pid not in named:
+                named[pid] = self.graph.next_name("place")
+                self.place_anchor[named[pid]] = p.center
+                self.graph.add_region(named[pid], p.center)
+            name = named[pid]
+            if math.dist(self.graph[name].xy, p.center) > 1.0:
+                self.graph.update_node(name, xy=p.center)
+            x0, y0, x1, y1 = p.bbox
+            self.graph.set(name, role="place", status="open",
+                           extent=(round(x1 - x0, 1), round(y1 - y0, 1), 0.0))
+        for name in [n for n in self.place_anchor if n not in named.values()]:
+            del self.place_anchor[name]
+            if name in self.graph and self.graph.robot.region != name:
+                self.graph.remove_node(name)
+        self.place_names = named
+        self._update_doors(pm, named)
+
+    def _update_doors(self, pm: PlaceMap, named: dict[int, str]) -> None:
+        keep: list[str] = []
+        for d in pm.doors:
+            if not d.door:
+                continue
+            pair = tuple(sorted((named[d.a], named[d.b])))
+            old = [k for k in self.doors if k in self.graph and k not in keep
+                   and self.door_pairs.get(k) == pair and math.dist(self.graph[k].xy, d.xy) < 1.5]
+            if old:
+                name = old[0]
+                if math.dist(self.graph[name].xy, d.xy) > 0.3:
+                    self.graph.update_node(name, xy=d.xy)
+            else:
+                name = self.graph.next_name("door")
+                self.graph.add_region(name, d.xy)
+            self.door_pairs[name] = pair  # type: ignore[assignment]
+            keep.append(name)
+            self.graph.set(name, role="door", status="open", extent=(d.width_m, 0.0, 0.0))
+            for side in pair:
+                self.graph.add_edge(name, side)
+        for k in self.doors:
+            if k not in keep and k in self.graph and self.graph.robot.region != k:
+                self.graph.remove_node(k)
+        self.doors = keep
+
+    def place_of(self, xy: tuple[float, float]) -> str:
+        """The place node a map point lies in ("" where the map has none)."""
+        if self.place_map is None:
+            return ""
+        return self.place_names.get(self.place_map.place_at(xy), "")
 
     # ------------------------------------------------------------------ the policy's word
 
@@ -723,9 +806,11 @@ class EpisodeState:
         return (f"{free:.0f} m² of free floor seen, {len(open_)} frontier(s) open, "
                 f"looked all around at {looked} place(s)")
 
-    def tour(self, robot_xy: NDArray[np.float64]) -> tuple[TourLeg, ...]:
+    def tour(self, robot_xy: NDArray[np.float64], field: NDArray[np.float32] | None = None
+             ) -> tuple[TourLeg, ...]:
         """Shortest order over the last query's candidates still worth visiting, with the
-        length of each leg."""
+        length of each leg: along the way where ``field`` (the robot's distances) and the
+        stops' own fields know it, else straight."""
         todo = [n for n in self.tour_objects if n in self.graph
                 and self.graph[n].status == "unverified" and n not in self.ruled_out]
         stops, names, objs = [], [], []
@@ -739,33 +824,68 @@ class EpisodeState:
         if not stops:
             return ()
         t = plan_tour(robot_xy, np.asarray(stops, np.float64))
-        legs, prev = [], robot_xy
-        for i in t.order:
-            p = np.asarray(stops[i])
-            legs.append(TourLeg(names[i], round(float(np.linalg.norm(p - prev)), 1), objs[i]))
-            prev = p
+        legs: list[TourLeg] = []
+        grid = self.lmap.grid()
+        prev: XY = (float(robot_xy[0]), float(robot_xy[1]))
+        for k, i in enumerate(t.order):
+            stop = stops[i]
+            leg = math.dist(prev, stop)
+            if field is not None and k < _TOUR_FIELDS:
+                d = distance_at(field, grid, stop, 0.5)
+                leg = d if math.isfinite(d) else leg
+            legs.append(TourLeg(names[i], round(leg, 1), objs[i]))
+            if field is not None and k + 1 < _TOUR_FIELDS:
+                field = self._distances(stop)
+            prev = stop
         return tuple(legs)
 
     def observation(self, step: int, budget: int, robot_xy: NDArray[np.float64],
                     last: ActionOutcome | None, asked: tuple[str, ...] = ()) -> Observation:
         """o_{step-1}: the graph as a policy sees it, with what changed since the last
-        observation (the graph's ops since then)."""
+        observation (the graph's ops since then). Distances are along the robot's way
+        (:mod:`clue.planning.distance`, on its own map, unseen space passable)."""
         g = self.graph
         changes = Changes.of(g.flush_ops())
-        views = [self._view(n, robot_xy) for n in g]
+        here = (float(robot_xy[0]), float(robot_xy[1]))
+        field = self._distances(here)
+        views = [self._view(n, here, field) for n in g]
+        bearings = {compass(v.xy[0] - here[0], v.xy[1] - here[1]) for v in views
+                    if v.role == "frontier" and v.status == "open" and v.name != g.robot.region}
+        closed = tuple(c for c in COMPASS if c not in bearings) if self.place_map else ()
         return Observation(step=step, budget=budget,
-                           robot_xy=(round(float(robot_xy[0]), 2), round(float(robot_xy[1]), 2)),
+                           robot_xy=(round(here[0], 2), round(here[1], 2)),
                            robot_region=g.robot.region, holding=g.robot.holding,
-                           nodes=tuple(views), last=last, tour=self.tour(robot_xy),
-                           explored=self.explored(), changes=changes, asked=asked)
+                           nodes=tuple(views), last=last, tour=self.tour(robot_xy, field),
+                           explored=self.explored(), changes=changes, asked=asked,
+                           robot_place=self.place_of(here), closed=closed)
 
-    def _view(self, n: Node, robot_xy: NDArray[np.float64]) -> NodeView:
+    def _distances(self, xy: XY) -> NDArray[np.float32]:
+        """Metres from ``xy`` to every cell of the robot's map by the shortest drive."""
+        grid = self.lmap.grid()
+        blocked = grid.inflated(self.lmap.config.robot_radius, unknown_blocks=False)
+        return field_from(grid, blocked, xy)
+
+    def distance_to(self, n: Node, field: NDArray[np.float32]) -> float | None:
+        """The way to ``n`` in metres (None: no way on the map): to an object, the way to
+        its viewpoint, else to the free space beside it."""
+        grid = self.lmap.grid()
+        if n.kind == "object":
+            vp = self.viewpoint_of(n.name)
+            target, reach = (self.graph[vp].xy, 0.5) if vp is not None else (n.xy, 1.5)
+        else:
+            target, reach = n.xy, 0.5
+        d = distance_at(field, grid, target, reach)
+        return round(d, 1) if math.isfinite(d) else None
+
+    def _view(self, n: Node, here: XY, field: NDArray[np.float32]) -> NodeView:
         status: Status = n.status or ("unverified" if n.kind == "object" else "open")
         reason = n.reason
         if n.name in self.ruled_out and status not in ("held", "placed"):
             status, reason = "ruled_out", Reason(self.ruled_out[n.name] or "by you")
         links = tuple(self.graph.neighbors(n.name))
         concepts = tuple(sorted(n.concepts.items(), key=lambda t: -t[1]))[:3]
+        where = self.frontier_middles.get(n.name, n.xy) if n.role == "frontier" else n.xy
+        place = "" if n.role == "place" or status == "held" else self.place_of(n.xy)
         return NodeView(
             name=n.name, kind=n.kind, role=n.role or "place", xy=n.xy,
             status=status, reason=reason.text, label=n.label,
@@ -773,12 +893,44 @@ class EpisodeState:
             concepts=concepts, extent=n.extent, height=n.height,
             evidence=tuple(n.evidence), links=links,
             # in the hand it is where the robot is: its old spot is no distance to it
-            distance_m=None if status == "held" else
-            round(math.dist(n.xy, (float(robot_xy[0]), float(robot_xy[1]))), 1),
-            beyond=n.beyond, unexplored_m=n.unexplored_m, covers=n.covers,
+            distance_m=None if status == "held" else self.distance_to(n, field),
+            beyond=self._place_words(n.name) if n.role == "place" else n.beyond,
+            unexplored_m=n.unexplored_m, covers=n.covers,
             covered_by=n.covered_by, note=n.description,
             approach=reason.kind == "approach",
-            uncovered_by=reason.about if reason.kind == "uncovered" else "")
+            uncovered_by=reason.about if reason.kind == "uncovered" else "",
+            place=place,
+            bearing=compass(where[0] - here[0], where[1] - here[1])
+            if n.role in ("frontier", "door", "place") and math.dist(where, here) > 0.5 else "")
+
+    def _place_words(self, name: str) -> tuple[str, ...]:
+        """What the map shows in a place (things, then the ground), recomputed when the
+        place has grown or shrunk by a tenth."""
+        pm = self.place_map
+        pid = next((k for k, v in self.place_names.items() if v == name), 0)
+        if pm is None or not pid:
+            return ()
+        cells = pm.places[pid].cells
+        cached = self.place_words.get(name)
+        if cached is not None and abs(cached[0] - cells) <= 0.1 * cached[0]:
+            return cached[1]
+        vm = self.lmap.voxels
+        rows = np.zeros(0, np.intp)
+        if len(vm):
+            c = vm.centers()
+            ij = pm.grid.to_cells(c[:, :2].astype(np.float64))
+            h, w = pm.labels.shape
+            ok = (ij[:, 0] >= 0) & (ij[:, 0] < h) & (ij[:, 1] >= 0) & (ij[:, 1] < w)
+            rows = np.flatnonzero(ok)
+            rows = rows[pm.labels[ij[rows, 0], ij[rows, 1]] == pid]
+            z = c[rows, 2]
+            things = words_of(self.lmap, self.config, rows[z > GROUND_Z], "things", top=3)
+            ground = words_of(self.lmap, self.config, rows[z <= GROUND_Z], "ground", top=1)
+            words = (*things, *(f"{g} ground" for g in ground))
+        else:
+            words = ()
+        self.place_words[name] = (cells, words)
+        return words
 
 
 # How far from where a cover lay (its voxels' middle) the thing it hid may be reported,
@@ -787,7 +939,12 @@ _UNDER_SPOT = 0.3
 _IN_OUTLINE = 0.15  # m: a seen point this near a node's map outline lies on it
 _SMALL = 0.3
 _VIEW_CLEAR = 0.9  # metres: a drop spot this near a viewpoint would block it
+_TOUR_FIELDS = 5  # tour legs measured along the way (one distance field each); the rest straight
 _PLACED_CLEAR = 1.2  # metres: ... and this near where the robot put something down
+
+
+def _inside(xy: XY, box: tuple[float, float, float, float]) -> bool:
+    return box[0] <= xy[0] <= box[2] and box[1] <= xy[1] <= box[3]
 
 
 def _focus(n: Node) -> tuple[float, float, float]:

@@ -1,11 +1,11 @@
-"""What the map shows that way: the few object words a frontier's neighbourhood matches.
+"""What the map shows somewhere, in words: towards a frontier ("that way: desk, office
+chair"), or in a place ("holds: shelf, barrel; ground: gravel").
 
-A frontier node says what lies towards it ("that way: desk, office chair") so that a
-policy can choose which way to explore by the task. The words are the most common
-man-made things of the general lexicon, matched against half-metre cells of the voxels
-near the frontier and beyond it (as seen from the robot), each word counting only where
-the map's own confidence (kappa, :func:`clue.mapping.query.confidence`) says a query for
-it would report it.
+The words are the most common things of the general lexicon, matched against half-metre
+cells of the voxels there (man-made things above the floor; the ground's kinds, such as
+a track, grass or water, at floor level), each word counting only where the map's own
+confidence (kappa, :func:`clue.mapping.query.confidence`) says a query for it would
+report it, and in two cells at least.
 """
 
 from __future__ import annotations
@@ -19,23 +19,35 @@ from clue.grounding.candidates import GroundingConfig
 from clue.mapping.language_map import LanguageMap
 from clue.mapping.query import confidence
 
+GROUND_Z = 0.15  # voxels below this are the ground's; above, things on it
+
 
 def words_beyond(lmap: LanguageMap, config: GroundingConfig, robot_xy: NDArray[np.float64],
                  xy: NDArray[np.float64]) -> tuple[str, ...]:
-    """The most confident concepts of a general vocabulary among the voxels near the
-    frontier at ``xy`` and beyond it (as seen from ``robot_xy``), e.g. ("desk",
-    "office chair"): at most four, each matched in two cells at least."""
+    """The most confident concepts near the frontier at ``xy`` and beyond it (as seen
+    from ``robot_xy``), e.g. ("desk", "office chair", "gravel track"): at most four, things
+    first, then the ground's kinds."""
     vm = lmap.voxels
     if len(vm) == 0:
         return ()
-    c = vm.centers()[:, :2].astype(np.float64)
+    c = vm.centers()
     away = xy - robot_xy
     n = float(np.linalg.norm(away))
-    rel = c - xy
+    rel = c[:, :2].astype(np.float64) - xy
     near = np.linalg.norm(rel, axis=1) < 4.0
     if n > 1e-6:
         near &= (rel @ (away / n)) > -1.0
-    rows = np.flatnonzero(near & (vm.centers()[:, 2] > 0.15))
+    things = words_of(lmap, config, np.flatnonzero(near & (c[:, 2] > GROUND_Z)), "things")
+    ground = words_of(lmap, config, np.flatnonzero(near & (c[:, 2] <= GROUND_Z)), "ground")
+    return (*things, *(g for g in ground if g not in things))[:4]
+
+
+def words_of(lmap: LanguageMap, config: GroundingConfig, rows: NDArray[np.intp],
+             vocabulary: str = "things", top: int = 4) -> tuple[str, ...]:
+    """The ``top`` words of ``vocabulary`` ("things": man-made things; "ground": what the
+    ground is) that the voxels ``rows`` show most, by the number of half-metre cells a
+    query for the word would report."""
+    vm = lmap.voxels
     if len(rows) < 5:
         return ()
     if len(rows) > 4000:
@@ -52,7 +64,7 @@ def words_beyond(lmap: LanguageMap, config: GroundingConfig, robot_xy: NDArray[n
     sums = np.asarray(member @ f)  # one sparse product instead of a slow np.add.at
     means = sums / np.maximum(np.linalg.norm(sums, axis=1, keepdims=True), 1e-6)
     qcfg = config.query_for(lmap)
-    words, emb = _vocabulary_embeddings(lmap, qcfg.background)
+    words, emb = _vocabulary_embeddings(lmap, qcfg.background, vocabulary)
     nw = len(words)
     best = np.argmax(means @ emb[:nw].T, axis=1)
     # The query's own confidence of each cell's best word against the background
@@ -71,29 +83,35 @@ def words_beyond(lmap: LanguageMap, config: GroundingConfig, robot_xy: NDArray[n
     for b in best[kappa > config.min_confidence]:
         counts[words[b]] = counts.get(words[b], 0) + 1
     counts = {w: c for w, c in counts.items() if c >= 2}
-    return tuple(w for w, _ in sorted(counts.items(), key=lambda t: -t[1])[:4])
+    return tuple(w for w, _ in sorted(counts.items(), key=lambda t: -t[1])[:top])
 
 
-@lru_cache(maxsize=1)
-def _vocab_words(n: int = 1500) -> tuple[str, ...]:
-    """The ``n`` most common man-made things of the general lexicon: enough to say what
-    lies that way ("desk", "chair", "car"), few enough to embed in seconds."""
+@lru_cache(maxsize=2)
+def _vocab_words(vocabulary: str) -> tuple[str, ...]:
+    """The most common words of the general lexicon of one kind: 1500 man-made things
+    (enough to say what lies that way, few enough to embed in seconds), or 300 of what
+    the ground may be (substances, landforms and waters, plants: gravel, a track, grass)."""
     from clue import lexicon
 
-    made = [w for w in lexicon.nouns() if lexicon.kind(w) == "artifact"]
+    if vocabulary == "things":
+        kinds: tuple[str, ...] = ("artifact",)
+        n = 1500
+    else:
+        kinds, n = ("substance", "object", "plant"), 300
+    made = [w for w in lexicon.nouns() if lexicon.kind(w) in kinds]
     return tuple(sorted(made, key=lambda w: -lexicon.count(w))[:n])
 
 
 _EMB: dict[str, tuple[tuple[str, ...], NDArray[np.float32]]] = {}
 
 
-def _vocabulary_embeddings(lmap: LanguageMap, background: tuple[str, ...]
+def _vocabulary_embeddings(lmap: LanguageMap, background: tuple[str, ...], vocabulary: str
                            ) -> tuple[tuple[str, ...], NDArray[np.float32]]:
-    """The general vocabulary (then the background concepts) embedded by the map's
-    encoder, once per encoder, background and process."""
-    key = repr((lmap.encoder.spec(), background))
+    """A vocabulary (then the background concepts) embedded by the map's encoder, once
+    per encoder, background, vocabulary and process."""
+    key = repr((lmap.encoder.spec(), background, vocabulary))
     if key not in _EMB:
-        words = _vocab_words()
+        words = _vocab_words(vocabulary)
         e = np.asarray(lmap.encoder.encode_text([*words, *background]), np.float32)
         e /= np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-6)
         _EMB[key] = (words, e)

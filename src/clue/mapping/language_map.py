@@ -34,7 +34,8 @@ MAX_MEMBER_BYTES = 8_000_000_000  # of one array in a map file (a big real map i
 DEFAULT_MAX_DEPTH = 10.0  # m: an indoor RGB-D camera's range
 DEFAULT_GRID_RESOLUTION = 0.1  # m per occupancy cell
 _ARRAYS = ("coords", "features", "hits", "occ_origin", "occ_free", "occ_occupied")
-_OPTIONAL = ("occ_free_slices", "occ_occupied_slices")  # absent in maps saved before they were kept
+# absent in maps saved before they were kept
+_OPTIONAL = ("occ_free_slices", "occ_occupied_slices", "occ_void")
 
 
 class MapFileError(ValueError):
@@ -217,7 +218,7 @@ class LanguageMap:
                                             max_depth=m.voxels.max_depth)
             m.occupancy.load_arrays(data["occ_origin"], data["occ_free"], data["occ_occupied"],
                                     data.get("occ_free_slices"),
-                                    data.get("occ_occupied_slices"))
+                                    data.get("occ_occupied_slices"), data.get("occ_void"))
             if "query" in header:  # maps saved before it was recorded: the encoder's
                 m.query_settings = QuerySettings.from_json(header["query"])
             settings = header.get("settings")  # absent in maps saved before it was kept

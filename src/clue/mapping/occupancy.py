@@ -17,6 +17,11 @@ clear the bin's far side, or a viewpoint could be planned behind it. The robot's
 footprint is free wherever a frame was taken: it stood there, although its camera never
 sees the floor beneath it. Anything no higher than ``floor_max`` is floor: 0.1 m by
 default hides a drip stand's 6 cm base or a pallet truck's forks, which 0.05 shows.
+
+A pixel with no depth return whose ray points at the floor within range votes that the
+cell where it would have met the floor has *no floor*: the edge of the drivable world (a
+drop, the end of the ground), which no drive there would make known. Such a cell, with no
+other vote, is :meth:`void`: looked at, and nothing there to stand on.
 """
 
 from __future__ import annotations
@@ -54,6 +59,7 @@ class OccupancyMap:
         self.legacy_low = False
         self.slice_free_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
         self.slice_occ_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
+        self.void_votes = np.zeros((0, 0), np.float32)  # no floor where rays expected it
 
     # ------------------------------------------------------------------ fusion
     def integrate(self, frame: Frame) -> None:
@@ -64,7 +70,9 @@ class OccupancyMap:
         z = pts[:, 2]
         floor = z <= self.floor_max
         obstacle = ~floor & (z < self.robot_height)
-        self._ensure(np.vstack([pts[:, :2], cam[None, :2]]), margin=self.robot_radius + 1.0)
+        void_xy = self._void_points(frame, cam)
+        self._ensure(np.vstack([pts[:, :2], cam[None, :2], void_xy]),
+                     margin=self.robot_radius + 1.0)
 
         shape = self.free_votes.shape
         size = shape[0] * shape[1]
@@ -74,6 +82,8 @@ class OccupancyMap:
         slice_occ = np.zeros_like(slice_free)
         self._mark_ray_free(free, slice_free, cam, pts, obstacle)
         free[self._flat(np.vstack([pts[floor, :2], self._footprint(cam[:2])]))] = True
+        void = np.zeros_like(free)
+        void[self._flat(void_xy)] = True
         occ[self._flat(pts[obstacle, :2])] = True
         s = np.minimum(((z[obstacle] - self.floor_max) / self.slice_h).astype(np.intp),
                        self.n_slices - 1)
@@ -86,6 +96,29 @@ class OccupancyMap:
         self.occ_votes += occ.reshape(shape)
         self.slice_free_votes += slice_free.reshape(self.n_slices, *shape)
         self.slice_occ_votes += slice_occ.reshape(self.n_slices, *shape)
+        self.void_votes += void.reshape(shape)
+
+    def _void_points(self, frame: Frame, cam: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Where the rays of every ``stride``-th pixel with no return would have met the
+        floor plane, within range: floor that is missing, ``(n, 2)``."""
+        s = self.stride
+        sub = frame.depth[::s, ::s]
+        vs, us = np.nonzero(sub <= 0)
+        if len(vs) == 0:
+            return np.zeros((0, 2))
+        k = frame.intrinsics
+        ray = np.stack([(us * s - k.cx) / k.fx, (vs * s - k.cy) / k.fy, np.ones(len(us))], axis=1)
+        d = ray @ frame.cam_to_world[:3, :3].T  # world direction per unit of z-depth
+        down = d[:, 2] < -1e-6
+        t = np.where(down, -cam[2] / np.where(down, d[:, 2], -1.0), np.inf)
+        hit = down & (t <= self.max_depth) & (t > 0)
+        out: NDArray[np.float64] = cam[None, :2] + t[hit, None] * d[hit, :2]
+        return out
+
+    def void(self) -> NDArray[np.bool_]:
+        """Cells the camera looked at and found no floor in (and nothing else), on the
+        grid of :meth:`grid`."""
+        return (self.void_votes > 0) & (self.free_votes == 0) & (self.occ_votes == 0)
 
     def _mark_ray_free(self, free: NDArray[np.bool_], slices: NDArray[np.bool_],
                        cam: NDArray[np.float64], pts: NDArray[np.float64],
@@ -140,7 +173,8 @@ class OccupancyMap:
             lo, hi = np.minimum(lo, cur_lo), np.maximum(hi, cur_hi)
         size = np.round((hi - lo) / res).astype(int)
         shift = np.round((self.origin - lo) / res).astype(int) if ny and nx else np.zeros(2, int)
-        for name in ("free_votes", "occ_votes", "slice_free_votes", "slice_occ_votes"):
+        for name in ("free_votes", "occ_votes", "slice_free_votes", "slice_occ_votes",
+                     "void_votes"):
             old = getattr(self, name)
             new = np.zeros((*old.shape[:-2], size[1], size[0]), np.float32)
             new[..., shift[1]:shift[1] + ny, shift[0]:shift[0] + nx] = old
@@ -163,11 +197,12 @@ class OccupancyMap:
     def arrays(self) -> dict[str, NDArray[np.generic]]:
         return {"occ_origin": self.origin.copy(), "occ_free": self.free_votes,
                 "occ_occupied": self.occ_votes, "occ_free_slices": self.slice_free_votes,
-                "occ_occupied_slices": self.slice_occ_votes}
+                "occ_occupied_slices": self.slice_occ_votes, "occ_void": self.void_votes}
 
     def load_arrays(self, origin: NDArray[np.floating], free: NDArray[np.floating],
                     occupied: NDArray[np.floating], free_slices: NDArray[np.floating] | None = None,
-                    occupied_slices: NDArray[np.floating] | None = None) -> None:
+                    occupied_slices: NDArray[np.floating] | None = None,
+                    void: NDArray[np.floating] | None = None) -> None:
         """Restore :meth:`arrays` (validated: a file may be corrupt). Without the slices'
         votes (a map saved before they were kept) they hold none, and the old rule on
         ``occupied`` decides."""
@@ -185,3 +220,6 @@ class OccupancyMap:
         self.occ_votes = occupied.astype(np.float32)
         self.slice_free_votes = free_slices.astype(np.float32)
         self.slice_occ_votes = occupied_slices.astype(np.float32)
+        # a map saved before the votes for missing floor holds none
+        self.void_votes = (void.astype(np.float32) if void is not None and void.shape == free.shape
+                           else np.zeros(free.shape, np.float32))

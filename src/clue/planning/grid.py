@@ -63,3 +63,21 @@ class Grid2D:
         disc = (xx**2 + yy**2) <= (radius / self.resolution) ** 2
         out: NDArray[np.bool_] = binary_dilation(blocked, structure=disc)
         return out
+
+
+def small_holes(mask: NDArray[np.bool_], resolution: float, max_m2: float) -> NDArray[np.bool_]:
+    """The parts of ``mask`` (unseen cells, say) that are enclosed (touch no edge of the
+    grid) and smaller than ``max_m2``: the unseen floor round the robot's feet, the
+    shadow behind a table."""
+    from scipy import ndimage
+
+    labels, n = ndimage.label(mask, structure=np.ones((3, 3), bool))
+    if n == 0:
+        return np.zeros_like(mask)
+    sizes = np.bincount(labels.ravel(), minlength=n + 1) * resolution * resolution
+    edge = np.unique(np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]]))
+    hole = sizes < max_m2
+    hole[0] = False
+    hole[edge] = False
+    out: NDArray[np.bool_] = hole[labels]
+    return out

@@ -98,6 +98,9 @@ NEAR_M = 8.0  # a VLM-seen object farther than this is "not yet relevant"
 FOLD_RULED_OUT = 2  # more ruled-out objects than this are one line of names (the
 # reasons are the policy's own, in the hypothesis it is sent with the observation)
 REASON_CHARS = 60  # a ruled-out or unreachable object's reason, cut to this
+FULL_FRONTIERS = 8  # frontiers shown in full, the nearest; the rest one name each
+PLACE_OBJECTS = 8  # objects named on a place's line; the rest are counted
+PLACE_SIGNS = 3  # texts read in a place shown on its line, the latest
 CHANGED_NAMES = 8  # names listed per kind of change
 RECHECK = 3  # queries the runner asks again once the camera has seen more: the latest few
 OFF_FLOOR_M = 0.25  # an object's base is shown from this height up (lower: on the floor)
@@ -168,6 +171,8 @@ class NodeView:
     note: str = ""  # a short description in the runner's words
     approach: bool = False  # a viewpoint that is only the nearest reachable place yet
     uncovered_by: str = ""  # the cover the robot lifted off it (its reason says so)
+    place: str = ""  # the place node it lies in
+    bearing: str = ""  # frontiers, doors, places: which way from the robot (compass)
 
     @property
     def shown_evidence(self) -> tuple[Evidence, ...]:
@@ -230,8 +235,12 @@ class NodeView:
             if self.height is not None and self.height >= OFF_FLOOR_M and form != "held":
                 size += f", base {self.height:.1f} m up"
             parts.append(size)
+        if self.bearing:
+            parts.append(f"to the {self.bearing}")
         if self.distance_m is not None and form != "held":
             parts.append(f"{self.distance_m:.1f} m away")
+        if self.place and form == "full":
+            parts.append(f"in {self.place}")
         if self.unexplored_m is not None:
             parts.append(f"{self.unexplored_m:.1f} m of unexplored boundary")
         if self.beyond:
@@ -368,6 +377,8 @@ class Observation:
     notes: tuple[str, ...] = field(default_factory=tuple)
     # every concept queried so far, those that found nothing too: what is relevant
     asked: tuple[str, ...] = ()
+    robot_place: str = ""  # the place node the robot is in
+    closed: tuple[str, ...] = ()  # compass directions no frontier lies in
 
     @property
     def actions_left(self) -> int:
@@ -399,6 +410,7 @@ class Observation:
         budget = ("this is the last action: answer now or the episode ends unanswered"
                   if left <= 1 else f"{left} actions left, this one included")
         robot = f"robot: at [{_num(self.robot_xy[0])}, {_num(self.robot_xy[1])}]"
+        robot += f" in {self.robot_place}" if self.robot_place else ""
         robot += f", at region {self.robot_region}" if self.robot_region else ", not at a region"
         robot += f", holding {self.holding}" if self.holding else ", hands empty"
         lines = [f"## Step {self.step} of {self.budget} ({budget})", robot]
@@ -408,11 +420,17 @@ class Observation:
         views = {n.name: n for n in self.nodes}
         shown = {v for o in objects for v in o.links
                  if v in views and views[v].role == "viewpoint"}
-        regions = [n for n in self.regions() if n.name not in shown]
+        regions = [n for n in self.regions() if n.name not in shown
+                   and n.role not in ("place", "door")]
         lines.append("## Objects" + ("" if objects else ": none yet"))
         lines += self._render_objects(objects, views)
+        places = self.with_role("place")
+        if places:
+            lines.append("## Places" + (f" (the robot is in {self.robot_place})"
+                                        if self.robot_place else ""))
+            lines += self._render_places(places, views)
         lines.append("## Regions" + ("" if regions else ": none"))
-        lines += [n.render(views) for n in regions]
+        lines += self._render_regions(regions, views)
         lines.append("## Last action")
         lines.append(self.render_last())
         if tour_hint and self.tour:
@@ -494,6 +512,65 @@ class Observation:
         lines += [n.render(views, "out") for n in out]
         return lines
 
+    def _render_places(self, places: list[NodeView], views: dict[str, NodeView]) -> list[str]:
+        """A tree: each place (the robot's first, then the nearest) with what lies in it,
+        what its signs read, and its doors."""
+        order = sorted(places, key=lambda p: (p.name != self.robot_place, self.distance(p)))
+        inside: dict[str, list[NodeView]] = {}
+        for n in self.nodes:
+            if n.place and n.role not in ("viewpoint", "place", "door"):
+                inside.setdefault(n.place, []).append(n)
+        lines = []
+        for p in order:
+            parts = [f"{p.name} [{_num(p.xy[0])}, {_num(p.xy[1])}]"]
+            if p.extent is not None:
+                parts.append(f"about {p.extent[0]:.0f}×{p.extent[1]:.0f} m")
+            if p.name != self.robot_place and p.distance_m is not None:
+                parts.append(f"{p.distance_m:.1f} m away" + (f" to the {p.bearing}"
+                                                             if p.bearing else ""))
+            if p.beyond:
+                parts.append("the map shows: " + ", ".join(p.beyond))
+            held = inside.get(p.name, [])
+            objs = [n.name for n in held if n.kind == "object"]
+            if objs:
+                parts.append("objects: " + _listed(objs, PLACE_OBJECTS))
+            fronts = [n.name for n in held if n.role == "frontier"]
+            if fronts:
+                parts.append("frontiers: " + ", ".join(fronts))
+            signs = [e.scene_text for n in held if n.kind == "object" for e in n.evidence
+                     if e.read_text and e.scene_text and not e.suspicious]
+            if signs:
+                parts.append("read here: " + "; ".join(
+                    quote(s, 80) for s in dict.fromkeys(signs[-PLACE_SIGNS:])))
+            doors: list[str] = []
+            for d in p.links:
+                dv = views.get(d)
+                if dv is None or dv.role != "door":
+                    continue
+                other = next((q for q in dv.links if q != p.name), "")
+                width = f"{dv.extent[0]:.1f} m wide" if dv.extent else "a door"
+                doors.append(f"{d} to {other} ({width})")
+            if doors:
+                parts.append("doors: " + ", ".join(doors))
+            lines.append("- " + "; ".join(parts))
+        return lines
+
+    def _render_regions(self, regions: list[NodeView], views: dict[str, NodeView]
+                        ) -> list[str]:
+        """Regions in full, but frontiers beyond the nearest few one name each (none left
+        out), then the directions no frontier lies in."""
+        fronts = sorted((n for n in regions if n.role == "frontier"), key=self.distance)
+        lines = [n.render(views) for n in regions if n.role != "frontier"]
+        lines += [n.render(views) for n in fronts[:FULL_FRONTIERS]]
+        rest = fronts[FULL_FRONTIERS:]
+        if rest:
+            lines.append(f"- +{len(rest)} more frontiers, farther: " + ", ".join(
+                f"{n.name} ({n.bearing or 'here'}, {self.distance(n):.0f} m)" for n in rest))
+        if self.closed and len(self.closed) < 8:
+            lines.append("no frontier to the " + ", ".join(self.closed)
+                         + ": explored that way, walled off, or the edge of the ground")
+        return lines
+
     def _changes(self, views: dict[str, NodeView]) -> list[str]:
         """``changes``, without what the last action's lines list already and the
         viewpoints of added objects (they come with them), long lists cut."""
@@ -521,6 +598,12 @@ class Observation:
                 names = [*names[:CHANGED_NAMES], f"+{more} more"]
             out.append(f"{word} {', '.join(names)}" if names else word)
         return out
+
+
+def _listed(names: list[str], limit: int) -> str:
+    """``names``, the first ``limit`` of them and how many more."""
+    more = len(names) - limit
+    return ", ".join(names[:limit]) + (f", +{more} more" if more > 0 else "")
 
 
 def _seen_name(s: SeenView) -> str:

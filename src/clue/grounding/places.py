@@ -1,0 +1,392 @@
+"""Places: the robot's map cut into rooms, corridors and open areas, with doors between.
+
+The segmentation is the distance-transform watershed of room segmentation (Bormann et
+al., "Room segmentation: survey, implementation, and analysis", ICRA 2016), on what the
+robot's own map shows:
+
+1. *Structure*: cells holding voxels higher than ``tall_m`` (walls, façades, tall
+   shelving): furniture below it does not cut a room in two, a wall does.
+2. *Space*: every cell the map has seen that is not structure (free floor and low
+   furniture alike).
+3. The distance of each space cell to the nearest structure or unseen cell; the *cores*
+   are where that distance exceeds ``door_m`` (a door's half width): doors and narrow
+   passages are below it, so each room keeps a core of its own.
+4. A watershed of the space from the cores (scikit-image), uphill in the distance map:
+   every space cell joins the core it drains to, and two places meet at the narrowest
+   cross-section between them, a door.
+5. Open ground (outdoors, a hall) is one region of space; it is cut where what the floor
+   looks like changes (the map's own features of the floor voxels: asphalt, grass, a
+   gravel track), and what is still larger than ``max_m2`` into tiles fixed in the map
+   frame (``tile_m`` a side), so that they stay put as the map grows.
+
+Places smaller than ``min_m2`` are parts of their largest neighbour. Between two places
+a door is where their boundary is narrowest (at most ``max_door_m`` wide); places that
+touch over a wider boundary are neighbours without a door ("open to").
+
+Everything here reads the robot's map only (its occupancy grid and voxels); nothing
+knows the scene's areas, which ``clue bench places`` compares the places with.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from clue.mapping.language_map import LanguageMap
+from clue.planning.grid import UNKNOWN, Grid2D, small_holes
+
+
+@dataclass(frozen=True)
+class PlaceConfig:
+    tall_m: float = 1.7  # voxels above this are structure (walls, façades)
+    door_m: float = 0.75  # free space narrower than twice this is a door or a passage
+    min_core_m2: float = 0.3  # a room's core must be at least this big
+    min_m2: float = 3.0  # smaller places are parts of their largest neighbour
+    max_door_m: float = 2.2  # a boundary at least this wide everywhere is open, no door
+    floor_alike: float = 0.85  # floors whose features are less alike than this differ
+    floor_cell_m: float = 1.0  # the floor's look is compared in cells of this size
+    max_m2: float = 2500.0  # open ground larger than this is cut into tiles ...
+    tile_m: float = 40.0  # ... of this size, fixed in the map frame
+    hole_m2: float = 2.5  # unseen pockets smaller than this inside seen space are space
+
+
+@dataclass
+class Place:
+    """One place: its cells (in ``PlaceMap.labels``), size and where it is."""
+
+    id: int  # its label in PlaceMap.labels (1-based)
+    cells: int
+    area_m2: float
+    center: tuple[float, float]  # a point inside it (its most interior cell)
+    bbox: tuple[float, float, float, float]  # x0, y0, x1, y1
+    floor: NDArray[np.float32] | None = field(default=None, repr=False)  # unit mean floor feature
+    open_ground: bool = False  # cut from open ground by its floor or a tile
+
+
+@dataclass(frozen=True)
+class Door:
+    """Where two places meet: ``xy`` the middle of their narrowest passage, ``width_m``
+    its width; ``door`` False when they are open to each other over a wide boundary."""
+
+    a: int
+    b: int
+    xy: tuple[float, float]
+    width_m: float
+    door: bool = True
+
+
+@dataclass
+class PlaceMap:
+    labels: NDArray[np.int32]  # per grid cell, 0: no place (structure, unseen)
+    grid: Grid2D
+    places: dict[int, Place]
+    doors: list[Door]
+
+    def place_at(self, xy: tuple[float, float] | NDArray[np.floating],
+                 reach: float = 0.6) -> int:
+        """The place at a map point (0: none); a point on structure or furniture takes
+        the nearest place within ``reach`` metres."""
+        cy, cx = self.grid.to_cell((float(xy[0]), float(xy[1])))
+        h, w = self.labels.shape
+        if 0 <= cy < h and 0 <= cx < w and self.labels[cy, cx]:
+            return int(self.labels[cy, cx])
+        r = int(np.ceil(reach / self.grid.resolution))
+        y0, y1, x0, x1 = max(cy - r, 0), min(cy + r + 1, h), max(cx - r, 0), min(cx + r + 1, w)
+        if y0 >= y1 or x0 >= x1:
+            return 0
+        win = self.labels[y0:y1, x0:x1]
+        ys, xs = np.nonzero(win)
+        if len(ys) == 0:
+            return 0
+        d = (ys + y0 - cy) ** 2 + (xs + x0 - cx) ** 2
+        i = int(np.argmin(d))
+        return int(win[ys[i], xs[i]]) if d[i] <= r * r else 0
+
+
+def segment_places(lmap: LanguageMap, config: PlaceConfig | None = None) -> PlaceMap:
+    """The places of ``lmap`` as it stands (see the module's docstring)."""
+    from scipy import ndimage
+    from skimage.segmentation import watershed
+
+    cfg = config or PlaceConfig()
+    grid = lmap.grid()
+    res = grid.resolution
+    tall = _tall_cells(lmap, grid, cfg.tall_m)
+    unknown = grid.data == UNKNOWN
+    # unseen pockets inside what was seen (round the robot's feet, behind a table) are
+    # part of the place around them
+    space = (~unknown | small_holes(unknown, res, cfg.hole_m2)) & ~tall
+    dist = ndimage.distance_transform_edt(space) * res
+    cores, n = ndimage.label(dist > cfg.door_m, structure=np.ones((3, 3), bool))
+    if n:
+        sizes = ndimage.sum_labels(np.ones_like(cores), cores, index=np.arange(1, n + 1))
+        small = np.flatnonzero(sizes * res * res < cfg.min_core_m2) + 1
+        cores[np.isin(cores, small)] = 0
+    labels = watershed(-dist, markers=cores, mask=space).astype(np.int32)
+    labels = _split_open_ground(lmap, grid, labels, cfg)
+    labels = _merge_small(labels, res, cfg.min_m2)
+    labels = _relabel(labels)
+    places = _describe(labels, grid, dist)
+    floors = _floor_features(lmap, grid, labels, cfg)
+    for pid, f in floors.items():
+        places[pid].floor = f
+    doors = _doors(labels, grid, dist, cfg)
+    return PlaceMap(labels, grid, places, doors)
+
+
+# ---------------------------------------------------------------------- the steps
+
+
+def _tall_cells(lmap: LanguageMap, grid: Grid2D, tall_m: float) -> NDArray[np.bool_]:
+    """Grid cells holding voxels above ``tall_m``: structure."""
+    vm = lmap.voxels
+    tall = np.zeros(grid.shape, bool)
+    if len(vm) == 0:
+        return tall
+    c = vm.centers()
+    sel = c[:, 2] > tall_m
+    cells = grid.to_cells(c[sel, :2].astype(np.float64))
+    ok = (cells[:, 0] >= 0) & (cells[:, 0] < grid.shape[0]) & (cells[:, 1] >= 0) \
+        & (cells[:, 1] < grid.shape[1])
+    tall[cells[ok, 0], cells[ok, 1]] = True
+    return tall
+
+
+def _floor_grid(lmap: LanguageMap, grid: Grid2D, cell_m: float
+                ) -> tuple[NDArray[np.float32], NDArray[np.bool_], int]:
+    """The unit mean feature of the floor voxels in each ``cell_m`` cell (coarse cells
+    of the grid, ``k`` grid cells a side): ``(features (H, W, d), seen (H, W), k)``."""
+    vm = lmap.voxels
+    k = max(1, round(cell_m / grid.resolution))
+    h, w = -(-grid.shape[0] // k), -(-grid.shape[1] // k)
+    dim = vm.features.shape[1] if len(vm) else 1
+    if len(vm) == 0:
+        return np.zeros((h, w, dim), np.float32), np.zeros((h, w), bool), k
+    c = vm.centers()
+    low = np.flatnonzero(c[:, 2] < lmap.config.floor_max)
+    cells = grid.to_cells(c[low, :2].astype(np.float64)) // k
+    ok = (cells[:, 0] >= 0) & (cells[:, 0] < h) & (cells[:, 1] >= 0) & (cells[:, 1] < w)
+    low, cells = low[ok], cells[ok]
+    flat = cells[:, 0] * w + cells[:, 1]
+    f = vm.features[low].astype(np.float32) * vm.inv_norm[low][:, None]
+    sums = np.zeros((h * w, dim), np.float32)
+    np.add.at(sums, flat, f)
+    norm = np.linalg.norm(sums, axis=1)
+    seen = norm > 0
+    sums[seen] /= norm[seen][:, None]
+    return sums.reshape(h, w, dim), seen.reshape(h, w), k
+
+
+def _split_open_ground(lmap: LanguageMap, grid: Grid2D, labels: NDArray[np.int32],
+                       cfg: PlaceConfig) -> NDArray[np.int32]:
+    """Regions larger than ``max_m2`` cut where the floor's look changes, then into
+    fixed tiles where still too large."""
+    from scipy import ndimage
+
+    res = grid.resolution
+    big = [int(r) for r in np.unique(labels) if r and
+           (labels == r).sum() * res * res > cfg.max_m2]
+    if not big:
+        return labels
+    feats, seen, k = _floor_grid(lmap, grid, cfg.floor_cell_m)
+    out = labels.copy()
+    nxt = int(labels.max()) + 1
+    for r in big:
+        mask = labels == r
+        # coarse cells of this region, and which neighbours look alike
+        coarse = np.zeros(seen.shape, bool)
+        ys, xs = np.nonzero(mask)
+        coarse[ys // k, xs // k] = True
+        coarse &= seen
+        kinds = _alike_regions(feats, coarse, cfg.floor_alike)
+        for kind in np.unique(kinds[kinds > 0]):
+            cells = mask & np.kron(kinds == kind, np.ones((k, k), bool))[:mask.shape[0],
+                                                                       :mask.shape[1]]
+            sub, m = ndimage.label(cells, structure=np.ones((3, 3), bool))
+            for j in range(1, m + 1):
+                part = sub == j
+                for tile in _tiles(part, grid, cfg):
+                    out[tile] = nxt
+                    nxt += 1
+        # cells of the region with no floor seen in their coarse cell: left to merging
+        rest = mask & (out == r)
+        out[rest] = 0
+    return out
+
+
+def _alike_regions(feats: NDArray[np.float32], mask: NDArray[np.bool_],
+                   alike: float) -> NDArray[np.int32]:
+    """Connected regions of ``mask`` cells whose neighbours' features are at least
+    ``alike`` similar (a graph segmentation: an edge joins 4-neighbours that look
+    alike; its components are the regions)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    h, w = mask.shape
+    idx = np.full((h, w), -1, np.int64)
+    ys, xs = np.nonzero(mask)
+    idx[ys, xs] = np.arange(len(ys))
+    rows, cols = [], []
+    for dy, dx in ((0, 1), (1, 0)):
+        a = mask[: h - dy, : w - dx] & mask[dy:, dx:]
+        ay, ax = np.nonzero(a)
+        sim = np.einsum("ij,ij->i", feats[ay, ax], feats[ay + dy, ax + dx])
+        keep = sim >= alike
+        rows.append(idx[ay[keep], ax[keep]])
+        cols.append(idx[ay[keep] + dy, ax[keep] + dx])
+    r = np.concatenate(rows) if rows else np.zeros(0, np.int64)
+    c = np.concatenate(cols) if cols else np.zeros(0, np.int64)
+    n = len(ys)
+    graph = coo_matrix((np.ones(len(r)), (r, c)), shape=(n, n))
+    _, comp = connected_components(graph, directed=False)
+    out = np.zeros((h, w), np.int32)
+    out[ys, xs] = comp + 1
+    return out
+
+
+def _tiles(part: NDArray[np.bool_], grid: Grid2D, cfg: PlaceConfig) -> list[NDArray[np.bool_]]:
+    """``part`` as it is, or, larger than ``max_m2``, cut along a lattice of ``tile_m``
+    fixed in the map frame."""
+    res = grid.resolution
+    if part.sum() * res * res <= cfg.max_m2:
+        return [part]
+    ys, xs = np.nonzero(part)
+    wx = grid.origin[0] + (xs + 0.5) * res
+    wy = grid.origin[1] + (ys + 0.5) * res
+    tx = np.floor(wx / cfg.tile_m).astype(np.int64)
+    ty = np.floor(wy / cfg.tile_m).astype(np.int64)
+    key = tx * 100003 + ty
+    out = []
+    for kk in np.unique(key):
+        sel = key == kk
+        m = np.zeros_like(part)
+        m[ys[sel], xs[sel]] = True
+        out.append(m)
+    return out
+
+
+def _merge_small(labels: NDArray[np.int32], res: float, min_m2: float) -> NDArray[np.int32]:
+    """Places under ``min_m2`` (and space left with no place) join the neighbour they
+    share the longest boundary with; space with no neighbouring place stays none."""
+    from scipy import ndimage
+
+    out = labels.copy()
+    space = out > 0
+    for _ in range(4):  # a few passes: a small place may border only other small ones
+        ids, counts = np.unique(out[out > 0], return_counts=True)
+        small = ids[counts * res * res < min_m2]
+        if len(small) == 0:
+            break
+        changed = False
+        for s in small:
+            m = out == s
+            ring = ndimage.binary_dilation(m, structure=np.ones((3, 3), bool)) & ~m
+            nb = out[ring]
+            nb = nb[(nb > 0) & (nb != s)]
+            if len(nb) == 0:
+                continue
+            vals, cnt = np.unique(nb, return_counts=True)
+            out[m] = vals[int(np.argmax(cnt))]
+            changed = True
+        if not changed:
+            break
+    del space
+    return out
+
+
+def _relabel(labels: NDArray[np.int32]) -> NDArray[np.int32]:
+    ids = np.unique(labels[labels > 0])
+    lut = np.zeros(int(labels.max()) + 1 if labels.size else 1, np.int32)
+    lut[ids] = np.arange(1, len(ids) + 1)
+    return lut[labels]
+
+
+def _describe(labels: NDArray[np.int32], grid: Grid2D, dist: NDArray[np.float64]
+              ) -> dict[int, Place]:
+    from scipy import ndimage
+
+    res = grid.resolution
+    out: dict[int, Place] = {}
+    n = int(labels.max()) if labels.size else 0
+    if n == 0:
+        return out
+    objs = ndimage.find_objects(labels)
+    for pid in range(1, n + 1):
+        sl = objs[pid - 1]
+        if sl is None:
+            continue
+        m = labels[sl] == pid
+        cells = int(m.sum())
+        d = np.where(m, dist[sl], -1.0)
+        iy, ix = np.unravel_index(int(np.argmax(d)), d.shape)
+        cx, cy = grid.to_xy((iy + sl[0].start, ix + sl[1].start))
+        x0 = grid.origin[0] + sl[1].start * res
+        y0 = grid.origin[1] + sl[0].start * res
+        out[pid] = Place(pid, cells, round(cells * res * res, 1), (float(cx), float(cy)),
+                         (float(x0), float(y0), float(x0 + m.shape[1] * res),
+                          float(y0 + m.shape[0] * res)))
+    return out
+
+
+def _floor_features(lmap: LanguageMap, grid: Grid2D, labels: NDArray[np.int32],
+                    cfg: PlaceConfig) -> dict[int, NDArray[np.float32]]:
+    """Each place's unit mean floor feature (what its floor looks like to the map)."""
+    vm = lmap.voxels
+    out: dict[int, NDArray[np.float32]] = {}
+    if len(vm) == 0:
+        return out
+    c = vm.centers()
+    low = np.flatnonzero(c[:, 2] < lmap.config.floor_max)
+    cells = grid.to_cells(c[low, :2].astype(np.float64))
+    ok = (cells[:, 0] >= 0) & (cells[:, 0] < grid.shape[0]) & (cells[:, 1] >= 0) \
+        & (cells[:, 1] < grid.shape[1])
+    low, cells = low[ok], cells[ok]
+    lab = labels[cells[:, 0], cells[:, 1]]
+    f = vm.features[low].astype(np.float32) * vm.inv_norm[low][:, None]
+    for pid in np.unique(lab[lab > 0]):
+        s = f[lab == pid].sum(axis=0)
+        nrm = float(np.linalg.norm(s))
+        if nrm > 0:
+            out[int(pid)] = (s / nrm).astype(np.float32)
+    return out
+
+
+def _doors(labels: NDArray[np.int32], grid: Grid2D, dist: NDArray[np.float64],
+           cfg: PlaceConfig) -> list[Door]:
+    """Where each pair of neighbouring places meets: the boundary cell with the most
+    room around it (the middle of the narrowest cross-section the watershed cut)."""
+    h, w = labels.shape
+    keys: list[NDArray[np.int64]] = []
+    vals: list[NDArray[np.float64]] = []
+    where: list[NDArray[np.intp]] = []
+    for dy, dx in ((0, 1), (1, 0)):
+        here = labels[: h - dy, : w - dx]
+        there = labels[dy:, dx:]
+        ys, xs = np.nonzero((here > 0) & (there > 0) & (here != there))
+        lo = np.minimum(here[ys, xs], there[ys, xs]).astype(np.int64)
+        hi = np.maximum(here[ys, xs], there[ys, xs]).astype(np.int64)
+        keys.append(lo * (int(labels.max()) + 1) + hi)
+        vals.append(dist[ys, xs])
+        where.append(ys * w + xs)
+    key = np.concatenate(keys)
+    if len(key) == 0:
+        return []
+    val, flat = np.concatenate(vals), np.concatenate(where)
+    n = int(labels.max()) + 1
+    doors = []
+    for k in np.unique(key):
+        sel = key == k
+        i = int(np.argmax(val[sel]))
+        iy, ix = divmod(int(flat[sel][i]), w)
+        xy = grid.to_xy((iy, ix))
+        room = float(val[sel][i])
+        # the passage's width: twice the room around its middle, at most its length
+        width = min(2.0 * room, int(sel.sum()) * grid.resolution)
+        doors.append(Door(int(k // n), int(k % n), (float(xy[0]), float(xy[1])),
+                          round(width, 1), door=bool(2.0 * room < cfg.max_door_m)))
+    return doors
+
+
+__all__ = ["Door", "Place", "PlaceConfig", "PlaceMap", "segment_places"]
