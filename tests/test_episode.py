@@ -253,10 +253,14 @@ def test_a_wall_hit_from_an_approach_point_does_not_call_the_candidate_false() -
             g.set(name, role="viewpoint", status="open", reason=reason)
             g.add_edge(obj, name)
             assert ex.execute(Goto(name="goto", region=name)).ok
+            # the drive may replan the viewpoint: as planned, it is what the test says
+            g.set(name, reason=reason)
             out = ex.execute(Inspect(name="inspect", object=obj, question="What is this?"))
             assert out.marker_on == "wall", out.summary
             blocked = "this does not show" in out.summary
             assert blocked == (name == "approach_vp"), out.summary
+            # from an approach point the look is inconclusive: the object stays to look at
+            assert (g[obj].status == "unverified") == (name == "approach_vp"), g[obj]
 
 
 def test_an_inspection_from_elsewhere_that_names_another_kind_says_so() -> None:

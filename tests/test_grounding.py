@@ -584,8 +584,11 @@ def test_a_frontier_that_goes_and_comes_back_keeps_its_name() -> None:
     data[0, :41] = data[39, :41] = OCCUPIED
     data[:, 0] = OCCUPIED
     grid = Grid2D(data, (0.0, 0.0), 0.1)
-    lmap = SimpleNamespace(grid=lambda: grid, config=SimpleNamespace(robot_radius=ROBOT_RADIUS),
-                           voxels=[])
+    # a camera of 15 m range: the 4 m edge is one piece of frontier (5 m at most)
+    config = SimpleNamespace(robot_radius=ROBOT_RADIUS, max_depth=15.0, floor_max=0.1,
+                             voxel_size=0.1, robot_height=1.2)
+    lmap = SimpleNamespace(grid=lambda: grid, config=config, voxels=[],
+                           occupancy=SimpleNamespace(void=lambda: np.zeros(data.shape, bool)))
     b = EpisodeState(lmap)  # type: ignore[arg-type]
     graph = b.graph
     robot = np.array([1.5, 2.0])

@@ -131,7 +131,7 @@ def test_bad_actions_fail_validation(data: dict[str, Any]) -> None:
     (Goto(region="barrel_1"), "barrel_1 is an object, not a region"),
     (Inspect(object="barrel_9", question="label?"), "no object node named 'barrel_9'"),
     (Inspect(object="near_barrel_1", question="label?"),
-     "near_barrel_1 is a region, not an object"),
+     "near_barrel_1 is a region; inspect looks at an object, or towards a frontier"),
     (Inspect(object="barrel_1", question="  "), "question is empty"),
     (Grasp(object="near_barrel_1"), "near_barrel_1 is a region, not an object"),
     (Grasp(object="crate_1"), "no object node named 'crate_1'"),

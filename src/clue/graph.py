@@ -150,6 +150,7 @@ class Evidence:
     suspicious: bool = False
     unreadable: str = ""  # why the VLM could not read details (too far, covered, cut off)
     read_text: bool = False  # the VLM read text on it (a label, a sticker, a display)
+    reads: str = ""  # ... and that text as read, without the VLM's description around it
 
     def render(self) -> str:
         s = f"step {self.step} {self.text}"

@@ -48,12 +48,42 @@ class Found:
 
 @dataclass(frozen=True)
 class Inspected:
-    """The VLM's reply on ``obj``, seen in ``frame``."""
+    """The VLM's reply on ``obj``, seen in ``frame`` with the marker at pixel ``marker``;
+    ``in_sight``: the robot looked from the object's own viewpoint (one with a clear line
+    of sight), so a marker that met no object says the object is not there."""
 
     obj: str
     frame: Frame
     reply: Inspection
     step: int
+    marker: tuple[float, float] | None = None
+    in_sight: bool = True
+
+
+@dataclass(frozen=True)
+class LookedAt:
+    """The VLM's description of the view towards region ``region`` (a frontier, a door,
+    a place): what it reports becomes object nodes, as in any look."""
+
+    region: str
+    frame: Frame
+    reply: Inspection
+    step: int
+
+
+@dataclass(frozen=True)
+class Uncovered:
+    """The robot lifted ``cover`` and looked where it lay (``spot``, x y z): ``reply`` is
+    the VLM's on that spot, or None when no look could be made."""
+
+    cover: str
+    spot: tuple[float, float, float]
+    across_m: float | None  # how wide the outline under the cover was
+    outline: str  # the VLM's words for that outline, when it saw the cover
+    frame: Frame | None
+    reply: Inspection | None
+    step: int
+    robot_xy: XY
 
 
 @dataclass(frozen=True)
@@ -134,8 +164,9 @@ class RuledOut:
     entries: tuple[str, ...]
 
 
-Event = (PersonWaits | RobotAt | Found | Inspected | MapGrew | DriveFailed | FrontierReached
-         | Held | GraspFailed | Placed | PlaceFailed | DropSpotWanted | RuledOut)
+Event = (PersonWaits | RobotAt | Found | Inspected | LookedAt | MapGrew | DriveFailed
+         | FrontierReached | Held | Uncovered | GraspFailed | Placed | PlaceFailed
+         | DropSpotWanted | RuledOut)
 
 
 @dataclass(frozen=True)
@@ -149,3 +180,8 @@ class Applied:
     seen: tuple[SeenView, ...] = ()
     uncovered: str | None = None
     said: str = ""
+    # Held: where what the cover hid lay (x y z), its outline's width and the VLM's words
+    # for it, for the look the runner takes there
+    spot: tuple[float, float, float] | None = None
+    across_m: float | None = None
+    outline: str = ""

@@ -24,10 +24,12 @@ from clue.episode.events import (
     GraspFailed,
     Held,
     Inspected,
+    LookedAt,
     MapGrew,
     Placed,
     PlaceFailed,
     RobotAt,
+    Uncovered,
 )
 from clue.episode.recorder import StepRecorder
 from clue.episode.state import EpisodeState
@@ -46,7 +48,7 @@ from clue.policy.actions import (
     Query,
     validate_against_graph,
 )
-from clue.policy.observation import RECHECK, ActionOutcome, quote
+from clue.policy.observation import RECHECK, ActionOutcome, SeenView, quote
 from clue.robot.base import Robot
 from clue.types import Outcome
 from clue.vlm.base import VLM
@@ -325,6 +327,8 @@ class Executor:
                              rechecked=again, not_rechecked=dropped)
 
     def _inspect(self, a: Inspect) -> ActionOutcome:
+        if self.graph[a.object].kind == "region":
+            return self._look_that_way(a)
         focus = self._focus(a.object)
         out = self.robot.face(focus)
         self.absorb(out)
@@ -339,7 +343,9 @@ class Executor:
         if a.object not in r.inspected:
             r.inspected.append(a.object)
         self.update_robot()
-        seen = self.state.apply(Inspected(a.object, frame, reply, self.step)).seen
+        in_sight = self._in_sight(a.object)
+        seen = self.state.apply(Inspected(a.object, frame, reply, self.step, marker,
+                                          in_sight)).seen
         self.state.apply(MapGrew(self._here(), frontiers=False))
         summary = ("marked point in view" if marker is not None
                    else "the marked point is out of the camera's view; the VLM looked at the "
@@ -359,13 +365,34 @@ class Executor:
                 summary += (f"; the robot looked from elsewhere than {a.object}'s viewpoint, "
                             f"and the VLM says no {' or '.join(concepts[:2])}: what the "
                             f"marker landed on may stand in front of or behind {a.object}")
-        elif reply.marker_on != "object" and marker is not None and not self._in_sight(a.object):
+        elif reply.marker_on != "object" and marker is not None and not in_sight:
             # A wall hit from a place chosen only to get nearer says nothing of the object.
             summary += (f"; the robot did not look from a viewpoint with a clear line of sight "
                         f"to {a.object} (an approach point or elsewhere), so something may "
-                        f"stand between: this does not show {a.object} is a false match")
+                        f"stand between: this does not show {a.object} is a false match, "
+                        f"which is still to be looked at")
         return ActionOutcome(a, True, summary=summary, target=a.object,
                              marker_on=reply.marker_on, answer=answer, seen=tuple(seen))
+
+    def _look_that_way(self, a: Inspect) -> ActionOutcome:
+        """Inspect a frontier, a door or a place: turn towards it and have the VLM describe
+        the view (no marker); what it reports becomes object nodes."""
+        node = self.graph[a.object]
+        x, y = self.state.frontier_middles.get(a.object, node.xy)
+        out = self.robot.face(np.array([x, y]))
+        self.absorb(out)
+        self.rec.result.behaviour_time_s += self.config.inspect_s
+        frame = out.frames[-1] if out.frames else self.robot.capture()
+        reply = self.vlm.inspect(frame, None, a.question)
+        self.rec.vlm(reply.usage)
+        self.rec.inspection(frame, None, a.question, reply)
+        self.vlm_usage = reply.usage
+        self.update_robot()
+        seen = self.state.apply(LookedAt(a.object, frame, reply, self.step)).seen
+        self.state.apply(MapGrew(self._here(), frontiers=False))
+        return ActionOutcome(a, True, summary=f"looked towards {a.object}; the VLM described "
+                             "the view (no marker)", target=a.object, answer=reply.answer,
+                             seen=tuple(seen))
 
     def _in_sight(self, obj: str) -> bool:
         """Whether the robot stands at ``obj``'s viewpoint, one planned with a clear line
@@ -375,6 +402,7 @@ class Executor:
 
     def _grasp(self, a: Grasp) -> ActionOutcome:
         uncovered: str | None = None
+        seen: tuple[SeenView, ...] = ()
         xy = self._xy(a.object)
         focus = self._focus(a.object)
         frames = self.lmap.frames
@@ -385,18 +413,43 @@ class Executor:
             seen_from = self.rec.result.trajectory[-2] if len(self.rec.result.trajectory) > 1 \
                 else here
             at = (float(xy[0]), float(xy[1]))
-            uncovered = self.state.apply(Held(a.object, self.step, at, seen_from, here)).uncovered
-            self.state.apply(DropSpotWanted(here, at))
+            held = self.state.apply(Held(a.object, self.step, at, seen_from, here))
+            if held.spot is not None:
+                uncovered, seen = self._look_under(a.object, held.spot, held.across_m,
+                                                   held.outline)
+            self.state.apply(DropSpotWanted(self._here(), at))
         else:
             self.state.apply(GraspFailed(a.object, out.reason))
         self.update_robot()
         summary = out.summary()
         if out.success and uncovered is not None:
-            summary += f"; what it covered is uncovered now: {uncovered}"
+            summary += (f"; what it covered is uncovered now: {uncovered} (the robot looked "
+                        "where it lay: see its evidence)")
         again, dropped = self._recheck(frames)
         return ActionOutcome(a, out.success, summary=summary, target=a.object,
-                             found=(uncovered,) if uncovered else (),
+                             found=(uncovered,) if uncovered else (), seen=seen,
                              rechecked=again, not_rechecked=dropped)
+
+    def _look_under(self, cover: str, spot: tuple[float, float, float], across: float | None,
+                    outline: str) -> tuple[str, tuple[SeenView, ...]]:
+        """The cover is up: look where it lay, so that what it hid is named by what it is
+        (one VLM call, taken by the runner with the grasp)."""
+        focus = np.asarray(spot, np.float64)
+        out = self.robot.face(focus)
+        self.absorb(out)
+        self.rec.result.behaviour_time_s += self.config.inspect_s
+        frame = out.frames[-1] if out.frames else self.robot.capture()
+        marker = aim(frame, focus)
+        question = f"What lies where {cover} was, now that it is lifted?"
+        reply = self.vlm.inspect(frame, marker, question) if marker is not None else None
+        if reply is not None:
+            self.rec.vlm(reply.usage)
+            self.rec.inspection(frame, marker, question, reply)
+            self.vlm_usage = reply.usage
+        got = self.state.apply(Uncovered(cover, spot, across, outline, frame, reply, self.step,
+                                         self._here()))
+        assert got.uncovered is not None
+        return got.uncovered, got.seen
 
     def _place(self, a: Place) -> ActionOutcome:
         spot = self._place_spot(a.target)
@@ -458,10 +511,15 @@ def _names(label: str, concept: str) -> bool:
 
 def _mentions(text: str, concept: str) -> bool:
     """Whether ``text`` (what the VLM said the marked thing is) mentions the concept: a
-    word of it longer than three letters ("fridge" of "mini fridge" in "a small black
-    minibar fridge"), so a reply about the thing is never said to name none of it."""
+    word of it of three letters or more ("fridge" of "mini fridge" in "a small black
+    minibar fridge", "box" in "a cardboard moving box"), so a reply about the thing is
+    never said to name none of it."""
     words = set(re.findall(r"[a-z0-9]+", text.lower()))
-    return any(w in words for w in re.findall(r"[a-z0-9]+", concept.lower()) if len(w) > 3)
+    return any(w in words for w in re.findall(r"[a-z0-9]+", concept.lower())
+               if len(w) >= 3 and w not in _FUNCTION_WORDS)
+
+
+_FUNCTION_WORDS = frozenset({"the", "and", "for", "with", "its", "off", "one", "two"})
 
 
 def _new_text(answer: str, evidence: str) -> bool:

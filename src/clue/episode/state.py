@@ -37,12 +37,14 @@ from clue.episode.events import (
     GraspFailed,
     Held,
     Inspected,
+    LookedAt,
     MapGrew,
     PersonWaits,
     Placed,
     PlaceFailed,
     RobotAt,
     RuledOut,
+    Uncovered,
 )
 from clue.graph import Changes, Evidence, Graph, Node, Reason, Status
 from clue.grounding.beyond import GROUND_Z, words_beyond, words_of
@@ -113,6 +115,7 @@ class EpisodeState:
         self.doors: list[str] = []
         self.door_pairs: dict[str, tuple[str, str]] = {}
         self.place_words: dict[str, tuple[int, tuple[str, ...]]] = {}  # cells then, words
+        self.arrived_xy: XY = (float("nan"), float("nan"))  # where the robot came to its region
 
     # ------------------------------------------------------------------ the one writer
 
@@ -127,7 +130,12 @@ class EpisodeState:
                 return self._found(event)
             case Inspected():
                 return Applied(seen=tuple(self._inspected(event.obj, event.frame, event.reply,
-                                                          event.step)))
+                                                          event.step, event.marker,
+                                                          event.in_sight)))
+            case LookedAt():
+                return Applied(seen=tuple(self._looked_at(event)))
+            case Uncovered():
+                return self._uncovered(event)
             case MapGrew(robot_xy=xy):
                 if event.frontiers:
                     self._update_places()
@@ -141,7 +149,7 @@ class EpisodeState:
                 self.visited_spots.append(self.graph[region].xy)
                 self.graph.set(region, status="visited", unexplored_m=None, beyond=())
             case Held():
-                return Applied(uncovered=self._held(event))
+                return self._held(event)
             case GraspFailed(obj=obj, reason=reason):
                 self.graph.set(obj, reason=Reason(f"grasp failed: {reason}"))
             case Placed():
@@ -203,10 +211,17 @@ class EpisodeState:
     def _robot_at(self, xy: XY, arrived_at: str | None, holds: bool) -> None:
         """The robot's graph state: the region it just drove to, else the region node
         it stands on (if any); what it holds while its hand is full."""
-        near = [n.name for n in self.graph.regions() if math.dist(n.xy, xy) < AT_REGION]
+        near = [n.name for n in self.graph.regions() if math.dist(n.xy, xy) < AT_REGION
+                and (n.role != "place" or n.name == arrived_at)]
         current = self.graph.robot.region
+        # standing where it arrived at a region: still there, though the region moved (a
+        # viewpoint planned closer)
+        stayed = current is not None and current in self.graph and math.dist(
+            xy, self.arrived_xy) < 0.05
         region = (arrived_at if arrived_at in near else
-                  current if current in near else near[0] if near else None)
+                  current if current in near or stayed else near[0] if near else None)
+        if region != current or arrived_at is not None:
+            self.arrived_xy = xy
         holding = self.graph.robot.holding if holds else None
         self.graph.set_robot(xy, region, holding)
 
@@ -381,8 +396,9 @@ class EpisodeState:
 
     # ------------------------------------------------------------------ inspections
 
-    def _inspected(self, obj: str, frame: Frame, reply: Inspection,
-                   step: int) -> list[SeenView]:
+    def _inspected(self, obj: str, frame: Frame, reply: Inspection, step: int,
+                   marker: tuple[float, float] | None = None, in_sight: bool = True
+                   ) -> list[SeenView]:
         """What an inspection of ``obj`` showed: evidence on it, and a node for each other
         object the VLM reported (back-projected through the depth image)."""
         node = self.graph[obj]
@@ -390,6 +406,9 @@ class EpisodeState:
         focus = node.focus or (node.xy[0], node.xy[1], float(cam[2]))
         dist = float(np.linalg.norm(np.asarray(focus) - cam))  # camera to the marked point
         reply, beside, lay = self._what_lay_there(node, frame, reply)
+        cam_d = _camera_distance(frame, marker)
+        if cam_d is not None:
+            dist = cam_d  # what the camera measured at the marker, not the map's guess
         if lay is not None:  # it lies where the VLM saw it, not at the cover's middle
             self.graph.update_node(obj, xy=(round(float(lay[0]), 2), round(float(lay[1]), 2)))
             self.graph.set(obj, focus=(float(lay[0]), float(lay[1]), float(lay[2])))
@@ -404,7 +423,7 @@ class EpisodeState:
                 self.graph.add_evidence(obj, Evidence(
                     step, "vlm", f"inspected from {dist:.1f} m; {saw}",
                     scene_text=read, suspicious=is_suspicious(read), unreadable=unread,
-                    read_text=bool(t.text)))
+                    read_text=bool(t.text), reads=t.text[:200]))
             else:  # each reading is quoted once; the look that saw it again is a line too
                 self.graph.add_evidence(obj, Evidence(
                     step, "vlm", f"inspected from {dist:.1f} m; the VLM saw the marked object "
@@ -422,8 +441,17 @@ class EpisodeState:
                 step, "vlm", f"inspected from {dist:.1f} m; the marker at its position landed "
                              f"on {where}, not on an object", scene_text=reply.answer[:300],
                 suspicious=is_suspicious(reply.answer)))
-            self.graph.set(obj, status=_keep(node.status, "inspected"),
-                           reason=Reason(f"no object at its position ({where})"))
+            if in_sight:
+                self.graph.set(obj, status=_keep(node.status, "inspected"),
+                               reason=Reason(f"no object at its position ({where})"))
+            else:
+                # looked at from elsewhere: something may stand between, so the look says
+                # nothing of the object, which stays to be looked at
+                self.graph.set(obj, reason=Reason(
+                    f"an inconclusive look from elsewhere than its viewpoint (the marker "
+                    f"landed on {where})"))
+        for thing in reply.on_target if reply.marker_on == "object" else ():
+            self._on_node(obj, thing, step)
         placed = [(other, xyz) for other in reply.others[:8]
                   if (xyz := back_project(frame, other.u, other.v)) is not None]
         matches = self._match_seen(placed, exclude={obj})
@@ -435,21 +463,30 @@ class EpisodeState:
 
     def _what_lay_there(self, node: Node, frame: Frame, reply: Inspection
                         ) -> tuple[Inspection, str, NDArray[np.float64] | None]:
-        """For a node of what a lifted cover hid (its kind unknown, its spot only as exact
-        as the cover's voxels): when the cover showed the outline of something small
-        under it and the VLM, looking there, reports an object at the node's spot beside
-        the marked one, that one is what lay under the cover (a remote on the sofa the
-        marker caught), and the marked one is seen beside it. Returns the reply to
-        apply, the marked object's name and where the found one lies, when swapped
-        (else the reply as it came, "" and None)."""
+        """:meth:`_swap_under` for a node of what a lifted cover hid; the reply as it came
+        for any other node."""
+        if node.reason.kind != "uncovered":
+            return reply, "", None
+        spot = node.focus or (node.xy[0], node.xy[1], 0.0)
+        return self._swap_under(_Spot(spot, node.under_across_m), frame, reply)
+
+    def _swap_under(self, under: _Spot, frame: Frame, reply: Inspection
+                    ) -> tuple[Inspection, str, NDArray[np.float64] | None]:
+        """For what a lifted cover hid (its kind unknown, its spot only as exact as the
+        cover's voxels): when the cover showed the outline of something small under it
+        and the VLM, looking there, reports an object at the spot beside the marked one,
+        that one is what lay under the cover (a remote on the sofa the marker caught), and
+        the marked one is seen beside it. Returns the reply to apply, the marked object's
+        name and where the found one lies, when swapped (else the reply as it came, ""
+        and None)."""
         unchanged = reply, "", None
-        if node.reason.kind != "uncovered" or reply.target is None:
+        if reply.target is None:
             return unchanged
-        if (small := node.under_across_m) is None or small >= _SMALL:
+        if (small := under.across_m) is None or small >= _SMALL:
             return unchanged
         if (marked := reply.target.across_m) is not None and marked < _SMALL:
             return unchanged  # the VLM says the marked thing is small itself: it is the one
-        spot = np.asarray((node.focus or (node.xy[0], node.xy[1], 0.0))[:2])
+        spot = np.asarray(under.xyz[:2])
         near = [(float(np.linalg.norm(xyz[:2] - spot)), i, xyz)
                 for i, o in enumerate(reply.others)
                 if (xyz := back_project(frame, o.u, o.v)) is not None]
@@ -461,6 +498,49 @@ class EpisodeState:
         others = [reply.target, *(o for i, o in enumerate(reply.others) if i != best)]
         return (replace(reply, target=reply.others[best], others=others), reply.target.name,
                 lay)
+
+    def _looked_at(self, e: LookedAt) -> list[SeenView]:
+        """A look towards a region: evidence on it, and every object the VLM reported (the
+        one it described first too) as a node, as in any inspection."""
+        reply = e.reply
+        things = [o for o in [reply.target, *reply.others] if o is not None]
+        placed = [(o, xyz) for o in things[:9]
+                  if (xyz := back_project(e.frame, o.u, o.v)) is not None]
+        matches = self._match_seen(placed, exclude=set())
+        seen = []
+        for (o, xyz), match in zip(placed, matches, strict=True):
+            name = self._seen_node(o, xyz, e.step, match)
+            seen.append(SeenView(name, o.name[:60], o.text[:200], new=match is None))
+        said = reply.answer or reply.text
+        self.graph.add_evidence(e.region, Evidence(
+            e.step, "vlm", "looked that way; the VLM described the view:",
+            scene_text=said[:400], suspicious=is_suspicious(said)))
+        return seen
+
+    def _on_node(self, host: str, thing: SeenObject, step: int) -> None:
+        """Something the VLM saw on or in ``host`` with no pixel of its own (keys on a car
+        seat): a node at the host's spot, to answer with or grasp."""
+        h = self.graph[host]
+        focus = h.focus or (h.xy[0], h.xy[1], 0.5)
+        read = _seen_text(thing)
+        for n in self.graph.objects():  # seen there before: the same one
+            if n.name != host and n.label == thing.name[:60] \
+                    and math.dist(n.xy, h.xy) < 0.5:
+                if read not in [ev.scene_text for ev in n.evidence]:
+                    self.graph.add_evidence(n.name, Evidence(
+                        step, "vlm", f"seen by the VLM on {host}:", scene_text=read,
+                        suspicious=is_suspicious(read), read_text=bool(thing.text),
+                        reads=thing.text[:200]))
+                return
+        name = self.graph.next_name(" ".join(thing.name.split()[:3]) or "object")
+        self.graph.add_object(name, h.xy)
+        self.memo[name] = _ObjectMemo()
+        self.graph.set(name, role="seen", status="unverified", label=thing.name[:60],
+                       focus=focus)
+        self.graph.add_evidence(name, Evidence(
+            step, "vlm", f"seen by the VLM on {host}:", scene_text=read,
+            suspicious=is_suspicious(read), read_text=bool(thing.text),
+                        reads=thing.text[:200]))
 
     def _closer(self, obj: str, frame: Frame, dist: float, why: str) -> str:
         """Details on ``obj`` were unreadable from ``dist`` m: move its viewpoint closer
@@ -532,7 +612,8 @@ class EpisodeState:
         :meth:`_match_seen`) with this sighting as evidence, else a new one."""
         read = _seen_text(s)
         ev = Evidence(step, "vlm", "seen by the VLM beside the inspected object:",
-                      scene_text=read, suspicious=is_suspicious(read), read_text=bool(s.text))
+                      scene_text=read, suspicious=is_suspicious(read), read_text=bool(s.text),
+                      reads=s.text[:200])
         if match is not None:
             name = match
             old = [e.scene_text for e in self.graph[name].evidence]
@@ -555,10 +636,10 @@ class EpisodeState:
 
     # ------------------------------------------------------------------ manipulation
 
-    def _held(self, e: Held) -> str | None:
+    def _held(self, e: Held) -> Applied:
         """``e.obj`` is in the hand. If the VLM had seen it covering something, that thing
-        is uncovered now, where the cover was: it becomes an object node of its own (the
-        robot knows where it lifted from), to inspect next. Returns its name."""
+        is uncovered now, where the cover was (the robot knows where it lifted from): the
+        spot for the runner's look there (:meth:`_uncovered` makes it a node)."""
         obj, at = e.obj, e.at
         self.graph.set_robot(e.robot_xy, self.graph.robot.region, obj)
         node = self.graph[obj]
@@ -568,9 +649,8 @@ class EpisodeState:
         self.graph.set(obj, status="held", reason=Reason(), covers="", covers_across_m=None)
         self.graph.add_evidence(obj, Evidence(e.step, "robot", f"picked up by the robot at "
                                                                f"[{at[0]:.2f}, {at[1]:.2f}]"))
-        uncovered: str | None = None
+        spot: tuple[float, float, float] | None = None
         if covered:
-            uncovered = self.graph.next_name("uncovered")
             # What it covered stood inside it: at the middle of its voxels, not on its face.
             memo = self.memo.get(obj)
             mid = memo.center if memo is not None and memo.center is not None else at
@@ -580,23 +660,39 @@ class EpisodeState:
                 n = float(np.linalg.norm(d))
                 if n > 1e-6:
                     mid = (at[0] + 0.3 * d[0] / n, at[1] + 0.3 * d[1] / n)
-            focus = node.focus or (at[0], at[1], 0.4)
-            focus = (mid[0], mid[1], focus[2])
-            self.graph.add_object(uncovered, (round(mid[0], 2), round(mid[1], 2)))
-            self.memo[uncovered] = _ObjectMemo()
-            self.graph.set(uncovered, role="seen", status="unverified",
-                           label=f"what {obj} covered",
-                           focus=(focus[0], focus[1], min(focus[2], 0.6)),
-                           reason=Reason(f"uncovered when {obj} was lifted", "uncovered", obj),
-                           under_across_m=across)
-            self.graph.add_evidence(uncovered, Evidence(
-                e.step, "robot", f"was under {obj} until the robot lifted it; the VLM had seen "
-                                 f"{obj} draped over", scene_text=covered))
-            self._plan_missing_viewpoints(np.asarray(e.robot_xy, np.float64))
+            z = (node.focus or (at[0], at[1], 0.4))[2]
+            spot = (round(mid[0], 2), round(mid[1], 2), round(min(z, 0.6), 2))
         vp = self.viewpoint_of(obj)
         if vp is not None and self.graph.robot.region != vp:
             self.graph.remove_node(vp)
-        return uncovered
+        return Applied(spot=spot, across_m=across, outline=covered)
+
+    def _uncovered(self, e: Uncovered) -> Applied:
+        """What the lifted cover hid, as a node named by what the look there saw (the
+        VLM's word for it), or, with nothing seen, by the cover ("under_tarp_1")."""
+        reply = e.reply
+        word = ""
+        if reply is not None and e.frame is not None:
+            here = _Spot(e.spot, e.across_m)
+            shown, _, _ = self._swap_under(here, e.frame, reply)
+            if shown.marker_on == "object" and shown.target is not None:
+                word = shown.target.name
+        stem = " ".join(word.split()[:3]) if word else f"under {e.cover}"
+        name = self.graph.next_name(stem)
+        self.graph.add_object(name, e.spot[:2])
+        self.memo[name] = _ObjectMemo()
+        self.graph.set(name, role="seen", status="unverified",
+                       label=word or f"what {e.cover} covered", focus=e.spot,
+                       reason=Reason(f"uncovered when {e.cover} was lifted", "uncovered",
+                                     e.cover), under_across_m=e.across_m)
+        self.graph.add_evidence(name, Evidence(
+            e.step, "robot", f"was under {e.cover} until the robot lifted it; the VLM had seen "
+                             f"{e.cover} draped over", scene_text=e.outline))
+        seen: list[SeenView] = []
+        if reply is not None and e.frame is not None:
+            seen = self._inspected(name, e.frame, reply, e.step, None, True)
+        self._plan_missing_viewpoints(np.asarray(e.robot_xy, np.float64))
+        return Applied(uncovered=name, seen=tuple(seen))
 
     def _placed(self, e: Placed) -> None:
         self.graph.set_robot(e.robot_xy, self.graph.robot.region, None)
@@ -924,8 +1020,11 @@ class EpisodeState:
             rows = np.flatnonzero(ok)
             rows = rows[pm.labels[ij[rows, 0], ij[rows, 1]] == pid]
             z = c[rows, 2]
+            # the ground's look from the floor the map holds free, not the foot of a box
+            floor = pm.grid.data[ij[rows, 0], ij[rows, 1]] == FREE
             things = words_of(self.lmap, self.config, rows[z > GROUND_Z], "things", top=3)
-            ground = words_of(self.lmap, self.config, rows[z <= GROUND_Z], "ground", top=1)
+            ground = words_of(self.lmap, self.config, rows[(z <= GROUND_Z) & floor], "ground",
+                              top=1)
             words = (*things, *(f"{g} ground" for g in ground))
         else:
             words = ()
@@ -941,6 +1040,24 @@ _SMALL = 0.3
 _VIEW_CLEAR = 0.9  # metres: a drop spot this near a viewpoint would block it
 _TOUR_FIELDS = 5  # tour legs measured along the way (one distance field each); the rest straight
 _PLACED_CLEAR = 1.2  # metres: ... and this near where the robot put something down
+
+
+@dataclass(frozen=True)
+class _Spot:
+    """Where a lifted cover's hidden thing lay, and how wide its outline was."""
+
+    xyz: tuple[float, float, float]
+    across_m: float | None
+
+
+def _camera_distance(frame: Frame, marker: tuple[float, float] | None) -> float | None:
+    """How far from the camera the surface under the marker is, as its depth measured."""
+    if marker is None:
+        return None
+    p = back_project(frame, marker[0], marker[1])
+    if p is None:
+        return None
+    return float(np.linalg.norm(p - frame.cam_to_world[:3, 3]))
 
 
 def _inside(xy: XY, box: tuple[float, float, float, float]) -> bool:

@@ -75,7 +75,7 @@ def frontier_pieces(lmap: LanguageMap, robot_xy: NDArray[np.float64], radius: fl
     # Far from the camera its rays sample the floor a few cells apart: the seen floor
     # ends in a comb of free cells. Closed (gaps of a few cells filled), it ends in one
     # edge, which is the way on.
-    free = ndimage.binary_closing(data == FREE, structure=_disc(2)) & (data != OCCUPIED)
+    free = _closed(data == FREE, 2) & (data != OCCUPIED)
     unknown &= ~free
     # ... and the unseen pockets inside it (round the robot's feet, behind a table) are
     # floor the camera did not look down at, no way on
@@ -143,6 +143,17 @@ def _things(lmap: LanguageMap, grid: Grid2D) -> NDArray[np.bool_]:
     ij = grid.to_cells(c[sel, :2].astype(np.float64))
     ok = (ij[:, 0] >= 0) & (ij[:, 0] < grid.shape[0]) & (ij[:, 1] >= 0) & (ij[:, 1] < grid.shape[1])
     out[ij[ok, 0], ij[ok, 1]] = True
+    return out
+
+
+def _closed(mask: NDArray[np.bool_], r: int) -> NDArray[np.bool_]:
+    """``mask`` with gaps up to about ``2 r`` cells filled (a morphological closing by a
+    disc), padded so that the grid's edge loses nothing."""
+    from scipy import ndimage
+
+    pad = np.pad(mask, r + 1)
+    out: NDArray[np.bool_] = ndimage.binary_closing(pad, structure=_disc(r))[
+        r + 1:-(r + 1), r + 1:-(r + 1)]
     return out
 
 

@@ -50,9 +50,10 @@ class _Action(BaseModel):
 
 class Goto(_Action):
     PROMPT: ClassVar[str] = (
-        '{"name": "goto", "region": R}: drive to region node R. Objects are not drive '
-        'targets: to approach barrel_1, go to the region linked to it, e.g. {"name": '
-        '"goto", "region": "near_barrel_1"}.')
+        '{"name": "goto", "region": R}: drive to region node R (a viewpoint, a frontier, '
+        'a door, a place, a drop spot or the person). Objects are not drive targets: to '
+        'approach barrel_1, go to the region linked to it, e.g. {"name": "goto", '
+        '"region": "near_barrel_1"}.')
 
     name: Literal["goto"] = "goto"
     region: str = Field(description="a region node of the graph")
@@ -71,10 +72,14 @@ class Inspect(_Action):
         'reply says what the marker landed on (an object, a wall, the floor or nothing: '
         "seen from the candidate's viewpoint, it was then a false match; the reply says "
         'when the robot looked from elsewhere, where something may stand between), what the '
-        'marked object is and reads, and the other objects in view.')
+        'marked object is and reads, and the other objects in view. O may also be a '
+        'frontier, a door or a place: the robot turns towards it and the VLM describes '
+        'the view that way (no marker), with any text it can read; what it reports '
+        'becomes object nodes.')
 
     name: Literal["inspect"] = "inspect"
-    object: str = Field(description="an object node of the graph, in view from where the robot is")
+    object: str = Field(description="an object node of the graph, in view from where the robot "
+                                    "is; or a frontier, door or place to look towards")
     question: str = Field(description="the question the VLM should answer about it")
 
     def __str__(self) -> str:
@@ -149,6 +154,9 @@ class Answer(_Action):
         return f"answer({_s(self.text)}, [{', '.join(map(show_name, self.objects))}])"
 
 
+# Regions an inspect may look towards: the VLM describes the view that way.
+LOOK_ROLES = ("frontier", "door", "place")
+
 Action = Annotated[Goto | Inspect | Grasp | Place | Query | Answer, Field(discriminator="name")]
 ACTION_TYPES: tuple[type[_Action], ...] = (Goto, Inspect, Grasp, Place, Query, Answer)
 _ADAPTER: TypeAdapter[Action] = TypeAdapter(Action)
@@ -179,7 +187,12 @@ def _problem(action: Action, graph: Graph) -> str | None:
                     return f"{p} goto needs a region node; {hint}."
                 return p
         case Inspect(object=obj, question=q):
-            if (p := _need(graph, obj, "object")) is not None:
+            node = graph.get(obj)
+            if node is not None and node.kind == "region" and node.role not in LOOK_ROLES:
+                return (f"{obj} is a {node.role or 'region'}; inspect looks at an object, or "
+                        "towards a frontier, a door or a place.")
+            if (node is None or node.kind != "region") \
+                    and (p := _need(graph, obj, "object")) is not None:
                 return p
             if not q.strip():
                 return "the question is empty; say what the VLM should look for."

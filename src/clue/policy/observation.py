@@ -100,7 +100,7 @@ FOLD_RULED_OUT = 2  # more ruled-out objects than this are one line of names (th
 REASON_CHARS = 60  # a ruled-out or unreachable object's reason, cut to this
 FULL_FRONTIERS = 8  # frontiers shown in full, the nearest; the rest one name each
 PLACE_OBJECTS = 8  # objects named on a place's line; the rest are counted
-PLACE_SIGNS = 3  # texts read in a place shown on its line, the latest
+PLACE_SIGNS = 2  # texts read in a place shown on its line, the shortest (signs)
 CHANGED_NAMES = 8  # names listed per kind of change
 RECHECK = 3  # queries the runner asks again once the camera has seen more: the latest few
 OFF_FLOOR_M = 0.25  # an object's base is shown from this height up (lower: on the floor)
@@ -537,11 +537,12 @@ class Observation:
             fronts = [n.name for n in held if n.role == "frontier"]
             if fronts:
                 parts.append("frontiers: " + ", ".join(fronts))
-            signs = [e.scene_text for n in held if n.kind == "object" for e in n.evidence
-                     if e.read_text and e.scene_text and not e.suspicious]
+            # what names it: the shortest texts read in it (a door sign, a notice)
+            signs = sorted({e.reads for n in held if n.kind == "object" for e in n.evidence
+                            if e.reads and not e.suspicious}, key=len)
             if signs:
-                parts.append("read here: " + "; ".join(
-                    quote(s, 80) for s in dict.fromkeys(signs[-PLACE_SIGNS:])))
+                parts.append("read here: " + "; ".join(quote(s, 80)
+                                                       for s in signs[:PLACE_SIGNS]))
             doors: list[str] = []
             for d in p.links:
                 dv = views.get(d)

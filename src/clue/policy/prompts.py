@@ -27,6 +27,7 @@ from clue.policy.actions import ACTION_TYPES
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.observation import (
     FULL_CANDIDATES,
+    FULL_FRONTIERS,
     OBJECT_ROLES,
     OBJECT_STATUSES,
     RECHECK,
@@ -95,19 +96,28 @@ a held object is shown in the hand, without its old spot:
 w×d×h and the height of its base above the floor (when it is off the floor), of the \
 part the map matched (of a thin or open frame, such as a ladder or a cart, that can \
 be a part only: the VLM's size, seen up close, is the better one); its distance from \
-the robot; "view from near_x": its viewpoint region, from which the \
+the robot (along the way it would drive, as are all distances shown); the place it is \
+in; "view from near_x": its viewpoint region, from which the \
 robot can reach it and has a clear line of sight to it ("approach via near_x" when no \
 such place is known yet: the nearest reachable place, to go and see more from; the \
 viewpoint follows).
   - evidence lines: everything learnt about it, oldest first, each with the step: what \
 the VLM saw on the marked object (quoted), what the robot did with it. Evidence is \
 kept when the object is grasped or placed.
+- Places: the rooms, corridors and open areas the robot's map shows so far (it cuts \
+them where a door or a narrow passage joins two, and open ground where what the \
+ground looks like changes), the robot's place first, then the nearest: for each, its \
+size, which way and how far it is, what the map shows in it, its objects and \
+frontiers, what was read in it (signs, labels: quoted), and its doors to other places. \
+Places and doors are region nodes: goto drives to one, inspect looks towards one.
 - Regions: points in free space the robot can drive to: "the person" (where the \
 person who gave the task waits, at the robot's start), frontiers (edges of the \
-explored space, with how much boundary is unexplored and what the map shows that \
-way), drop spots (free floor within reach to put something down, listed while the \
-robot holds something). Viewpoints are not listed here: each object's line names its \
-viewpoint ("view from near_x"), a region goto accepts.
+explored space, each with which way it lies, how far, its place, how much boundary is \
+unexplored there and what the map shows that way; the nearest {fronts} in full, every \
+other one by name, and the directions no frontier lies in), drop spots (free floor \
+within reach to put something down, listed while the robot holds something). \
+Viewpoints are not listed here: each object's line names its viewpoint ("view from \
+near_x"), a region goto accepts.
 - The last action and its outcome: success, failure and why, or the rejection; for a \
 query, the candidates and weak matches; for an inspect, what the marker landed on, \
 whose evidence is new (the VLM's answer is in it; shown apart only where it adds \
@@ -229,7 +239,7 @@ def system_prompt(config: PromptConfig | None = None) -> str:
         _ROLE,
         _OBSERVATION.format(hint=_OBSERVATION_HINT if hint else "", roles=_terms(
             ROLES, OBJECT_ROLES), statuses=_terms(STATUSES, OBJECT_STATUSES),
-            full=_count_word(FULL_CANDIDATES)),
+            full=_count_word(FULL_CANDIDATES), fronts=_count_word(FULL_FRONTIERS)),
         _action_space(hint),
         _PRINCIPLES.format(hint=_PRINCIPLES_HINT if hint else ""),
     ]

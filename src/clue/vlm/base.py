@@ -47,6 +47,9 @@ class Inspection:
     others: list[SeenObject]    # other objects in view, each with its image position
     text: str                   # the whole reply as plain text (logs, fallbacks)
     usage: Usage = field(default_factory=Usage)
+    # things on or in the marked object it made out, with no pixel of their own (keys
+    # on a car's seat); their u, v are the marked object's
+    on_target: list[SeenObject] = field(default_factory=list)
 
 
 class VLM(Protocol):

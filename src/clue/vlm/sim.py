@@ -147,21 +147,6 @@ class SimVLM:
             # gap) are no object under the marker: nothing there has a place to describe.
             marker_on, iid, point = self._under_marker(np.where(depth > 0, inst, -1), marker)
             focus = next((s for s in every if s.iid == iid), None)
-        target: SeenObject | None = None
-        if focus is not None and point is not None:
-            target, about = self._seen_object(focus, point, frame, seen)
-            obj = self.truth.object(focus.name)
-            d = _depth_or(depth, point, focus.depth)
-            head = ("The marked object is" if marker is not None
-                    else f"{_where(focus.u, w, capital=True)} is")
-            size, across = self._size(focus, obj, frame, target)
-            target = replace(target, across_m=across)
-            answer = " ".join([f"{head} {_a(obj.appearance)}, about {d:.1f} m away.",
-                               *([size] if size else []), *about])
-        elif marker is None:
-            answer = self._nothing_in_view(inst, min_px) if not seen else ""
-        else:
-            answer = self._off_object(marker_on, marker, seen, depth, w)
         clear = max(min_px, round(self.clear_fraction * h * w))
         # Something small the question asks about is reported once it is seen at all:
         # a VLM asked where the remote went mentions the remote on the sofa.
@@ -170,11 +155,33 @@ class SimVLM:
                   for s in sorted((s for s in seen if s is not focus and
                                    (s.pixels >= clear or self._asked_about(s, asked))),
                                   key=lambda s: -s.pixels)[: self.max_others]]
+        target: SeenObject | None = None
+        on_it: list[SeenObject] = []
+        if focus is not None and point is not None:
+            target, about = self._seen_object(focus, point, frame, seen)
+            obj = self.truth.object(focus.name)
+            d = _depth_or(depth, point, focus.depth)
+            head = ("The marked object is" if marker is not None
+                    else f"{_where(focus.u, w, capital=True)} is")
+            size, across = self._size(focus, obj, frame, target)
+            target = replace(target, across_m=across)
+            on_it = self._on_it(obj, target, seen) if target.legible else []
+            said = [f"{head} {_a(obj.appearance)}, about {d:.1f} m away.",
+                    *([size] if size else []), *about]
+            if on_it:
+                said.append("On it: " + "; ".join(_a(o.description) for o in on_it) + ".")
+            reply = _reply_to(question, obj, target, on_it, others)
+            answer = " ".join([*([reply] if reply else []), *said])
+        elif marker is None:
+            answer = self._nothing_in_view(inst, min_px) if not seen else ""
+        else:
+            answer = self._off_object(marker_on, marker, seen, depth, w)
         text = render_text(frame, marker_on, target, answer, others)
         self.history.append((question, text))
         usage = Usage(count_tokens(question) + self.image_tokens, count_tokens(text),
                       0.0, estimated=True)
-        return Inspection(marker_on, target, answer, others, text, usage)
+        return Inspection(marker_on, target, answer, others, text, usage,
+                          on_target=on_it if target is not None else [])
 
     # ------------------------------------------------------------------ what is where
 
@@ -336,6 +343,22 @@ class SimVLM:
                               why_illegible=why, covers_across_m=covers_across)
         return seen_obj, out
 
+    def _on_it(self, obj: SceneObject, target: SeenObject, seen: list[_Seen]) -> list[SeenObject]:
+        """What rests on or in the marked object that the view shows only as part of it
+        (too small, or inside it: keys on a car's seat), read from close by: each at the
+        marked object's pixel. Nothing under a cover, nothing that is in view itself."""
+        names = self.truth.instance_names[2:2 + self.truth.n_objects]
+        visible = {s.name for s in seen}
+        out = []
+        for n in names:
+            o = self.truth.object(n)
+            st = self.truth.state(n)
+            if o.on != obj.name or n in visible or st.held or st.covered_by is not None:
+                continue
+            out.append(SeenObject(name=o.category, description=o.appearance, u=target.u,
+                                  v=target.v, text=o.details.strip()))
+        return out
+
     def _size(self, s: _Seen, obj: SceneObject, frame: Frame, seen: SeenObject
               ) -> tuple[str, float | None]:
         """How big the marked object looks and what it stands on, as a person glancing
@@ -450,3 +473,32 @@ def _a(phrase: str) -> str:
         return phrase
     return ("an " if phrase[:1].lower() in "aeiou" else "a ") + phrase
 
+
+_ASKS_TEXT = {"read", "reads", "say", "says", "label", "labels", "written", "text", "sign",
+              "sticker", "tag", "print", "printed", "marking", "markings"}
+
+
+def _reply_to(question: str, obj: SceneObject, target: SeenObject, on_it: list[SeenObject],
+              others: list[SeenObject]) -> str:
+    """The reply's first sentence: the question answered from what the view shows. Asked
+    what something reads, the marked object's text (or that none can be read from here);
+    asked about a kind of thing, whether the marked object, something on it or something
+    else in view is one; else nothing (the description that follows is all it can say)."""
+    words = _question_words(question)
+    if words & _ASKS_TEXT:
+        if not target.legible:
+            return (f"It cannot read anything on it from here "
+                    f"({target.why_illegible or 'too little of it is in view'}).")
+        return f"It reads: {quote_details(obj.details)}" if obj.details.strip() else \
+            "No text can be read on it."
+    kinds = [(target.name, "the marked object"), *((o.name, "on it") for o in on_it),
+             *((o.name, "in view beside it") for o in others)]
+    asked = words - _ASKS_TEXT
+    found = [(name, where) for name, where in kinds
+             if asked & (set(name.lower().split()) | {w[:-1] for w in name.lower().split()
+                                                      if w.endswith("s")})]
+    if found:
+        return "As asked: " + "; ".join(f"{_a(n)} is {w}" for n, w in found[:3]) + "."
+    nouns = sorted(asked)
+    return (f"It cannot tell about {', '.join(nouns[:3])} from this view."
+            if nouns and len(nouns) <= 3 else "")
