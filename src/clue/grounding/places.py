@@ -47,6 +47,7 @@ class PlaceConfig:
     max_door_m: float = 2.2  # a boundary at least this wide everywhere is open, no door
     floor_alike: float = 0.85  # floors whose features are less alike than this differ
     floor_cell_m: float = 1.0  # the floor's look is compared in cells of this size
+    split_m2: float = 50.0  # regions larger than this are cut where the floor's look changes
     max_m2: float = 2500.0  # open ground larger than this is cut into tiles ...
     tile_m: float = 40.0  # ... of this size, fixed in the map frame
     hole_m2: float = 2.5  # unseen pockets smaller than this inside seen space are space
@@ -181,13 +182,13 @@ def _floor_grid(lmap: LanguageMap, grid: Grid2D, cell_m: float
 
 def _split_open_ground(lmap: LanguageMap, grid: Grid2D, labels: NDArray[np.int32],
                        cfg: PlaceConfig) -> NDArray[np.int32]:
-    """Regions larger than ``max_m2`` cut where the floor's look changes, then into
-    fixed tiles where still too large."""
+    """Regions larger than ``split_m2`` cut where the floor's look changes, then into
+    fixed tiles where larger than ``max_m2``."""
     from scipy import ndimage
 
     res = grid.resolution
     big = [int(r) for r in np.unique(labels) if r and
-           (labels == r).sum() * res * res > cfg.max_m2]
+           (labels == r).sum() * res * res > cfg.split_m2]
     if not big:
         return labels
     feats, seen, k = _floor_grid(lmap, grid, cfg.floor_cell_m)
