@@ -111,7 +111,7 @@ def frontier_pieces(lmap: LanguageMap, robot_xy: NDArray[np.float64], radius: fl
         if len(ys) < min_cells:
             continue
         pts = np.c_[grid.origin[0] + (xs + 0.5) * res, grid.origin[1] + (ys + 0.5) * res]
-        for piece in _cut(pts, spacing):
+        for piece in _cut(pts, spacing, res):
             length = len(piece) * res
             if length < 1.0:
                 continue  # a metre of boundary at least: less is a corner
@@ -188,13 +188,17 @@ def _standable(grid: Grid2D, robot_xy: NDArray[np.float64], radius: float,
     return out
 
 
-def _cut(pts: NDArray[np.float64], spacing: float) -> list[NDArray[np.float64]]:
+def _cut(pts: NDArray[np.float64], spacing: float, res: float) -> list[NDArray[np.float64]]:
     """A boundary's cell centres in pieces no longer than about ``spacing``: k-means with
-    k from the boundary's length, seeded by farthest-point sampling (deterministic)."""
+    k from the boundary's length (its cells, a curve round the robot is much longer than
+    its extent), seeded by farthest-point sampling (deterministic)."""
+    from scipy.cluster.vq import vq
+
     span = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
-    if span <= spacing:
+    length = max(span, len(pts) * res)
+    if length <= spacing:
         return [pts]
-    k = int(np.ceil(span / spacing))
+    k = min(int(np.ceil(length / spacing)), len(pts))
     seeds = [int(np.argmin(pts[:, 0] + pts[:, 1]))]
     d = np.linalg.norm(pts - pts[seeds[0]], axis=1)
     for _ in range(1, k):
@@ -203,10 +207,11 @@ def _cut(pts: NDArray[np.float64], spacing: float) -> list[NDArray[np.float64]]:
     centres = pts[seeds]
     assign = np.zeros(len(pts), np.intp)
     for _ in range(10):
-        dist = np.linalg.norm(pts[:, None, :] - centres[None, :, :], axis=2)
-        assign = np.argmin(dist, axis=1)
-        new = np.array([pts[assign == j].mean(axis=0) if (assign == j).any() else centres[j]
-                        for j in range(k)])
+        assign, _dist = vq(pts, centres)
+        sums = np.zeros((k, 2))
+        np.add.at(sums, assign, pts)
+        counts = np.bincount(assign, minlength=k)
+        new = np.where(counts[:, None] > 0, sums / np.maximum(counts, 1)[:, None], centres)
         if np.allclose(new, centres):
             break
         centres = new

@@ -1,0 +1,203 @@
+"""Places and frontiers from the robot's own map (issue "Places"): rooms cut at doors,
+open ground cut where its floor changes and into bounded tiles, frontier goals a bounded
+distance apart that the robot can stand on and reach, path distances round walls, and
+the edge of the world (no floor) that is no way on. Synthetic maps with known geometry:
+each property is checked against numbers."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import pytest
+
+from clue.grounding.frontiers import compass, frontier_pieces
+from clue.grounding.places import PlaceConfig, segment_places
+from clue.mapping.encoders.base import Encoder, FeatureImage
+from clue.mapping.language_map import LanguageMap, MapConfig
+from clue.mapping.voxel_map import VoxelMap
+from clue.planning.astar import astar
+from clue.planning.distance import distance_at, field_from
+from clue.planning.grid import FREE, OCCUPIED, UNKNOWN
+from clue.types import ROBOT_RADIUS, Frame
+
+RES = 0.1
+D = 4  # feature axes: 0 wall, 1 asphalt, 2 grass, 3 a thing
+
+
+class _Axes(Encoder):
+    name = "axes"
+    dim = D
+
+    def encode_text(self, texts: Sequence[str]) -> np.ndarray:
+        return np.eye(D, dtype=np.float32)[[hash(t) % D for t in texts]]
+
+    def encode_frame(self, frame: Frame) -> FeatureImage:
+        raise NotImplementedError
+
+
+def _axis(i: int) -> np.ndarray:
+    v = np.zeros(D, np.float32)
+    v[i] = 1.0
+    return v
+
+
+def _lmap(free: np.ndarray, walls: np.ndarray, floor: np.ndarray | None = None,
+          things: np.ndarray | None = None, void: np.ndarray | None = None,
+          max_depth: float = 6.0) -> LanguageMap:
+    """A map whose grid (``RES`` cells, origin 0, 0) is ``free`` seen floor and
+    ``walls`` (2.5 m tall voxels and occupied cells); ``floor`` (per cell, a feature
+    axis or -1) gives floor voxels their look; ``things`` are 0.5 m tall obstacles the
+    floor was seen under (an open frame), ``void`` cells looked at with no floor."""
+    lmap = LanguageMap(_Axes(), MapConfig(max_depth=max_depth))
+    coords, feats = [], []
+    wy, wx = np.nonzero(walls)
+    for z in range(0, 25, 3):  # up to 2.4 m: structure
+        coords.append(np.c_[wx, wy, np.full(len(wx), z)])
+        feats.append(np.repeat(_axis(0)[None], len(wx), 0))
+    if floor is not None:
+        fy, fx = np.nonzero(floor >= 0)
+        coords.append(np.c_[fx, fy, np.zeros(len(fx), int)])
+        feats.append(np.eye(D, dtype=np.float32)[floor[fy, fx]])
+    if things is not None:
+        ty, tx = np.nonzero(things)
+        for z in (3, 5):
+            coords.append(np.c_[tx, ty, np.full(len(tx), z)])
+            feats.append(np.repeat(_axis(3)[None], len(tx), 0))
+    c = np.vstack(coords).astype(np.int32)
+    f = np.vstack(feats).astype(np.float16)
+    lmap.voxels = VoxelMap.from_arrays(D, RES, c, f, np.full(len(c), 50.0, np.float32))
+    fv = np.where(free & ~walls, 1.0, 0.0).astype(np.float32)
+    ov = np.where(walls, 5.0, 0.0).astype(np.float32)
+    n = lmap.occupancy.n_slices
+    fs = np.repeat(fv[None], n, 0)
+    os_ = np.repeat(ov[None], n, 0)
+    vv = None if void is None else void.astype(np.float32)
+    lmap.occupancy.load_arrays(np.zeros(2), fv, ov, fs, os_, vv)
+    return lmap
+
+
+def _two_rooms(door_w: float = 0.9) -> tuple[np.ndarray, np.ndarray]:
+    """Two 5 x 4 m rooms side by side, a wall between them with a door ``door_w`` wide."""
+    h, w = 42, 102
+    walls = np.zeros((h, w), bool)
+    walls[0, :] = walls[-1, :] = walls[:, 0] = walls[:, -1] = True
+    walls[:, 51] = True
+    gap = int(round(door_w / RES))
+    walls[21 - gap // 2:21 - gap // 2 + gap, 51] = False
+    free = ~walls
+    return free, walls
+
+
+def test_two_rooms_are_two_places_with_a_door_between() -> None:
+    free, walls = _two_rooms(0.9)
+    pm = segment_places(_lmap(free, walls))
+    assert len(pm.places) == 2, pm.places
+    west, east = sorted(pm.places.values(), key=lambda p: p.center[0])
+    assert west.center[0] < 5.1 < east.center[0]
+    for p in (west, east):
+        assert p.area_m2 == pytest.approx(20.0, rel=0.1)
+    doors = [d for d in pm.doors if d.door]
+    assert len(doors) == 1
+    (d,) = doors
+    assert {d.a, d.b} == {west.id, east.id}
+    assert d.xy == pytest.approx((5.15, 2.1), abs=0.3)
+    assert d.width_m == pytest.approx(0.9, abs=0.25)
+    assert pm.place_at((2.0, 2.0)) == west.id and pm.place_at((8.0, 2.0)) == east.id
+
+
+def test_without_the_wall_it_is_one_place() -> None:
+    free, walls = _two_rooms(0.9)
+    walls[1:-1, 51] = False  # the wall between is gone: one 10 x 4 m room
+    pm = segment_places(_lmap(~walls, walls), PlaceConfig(split_m2=1e9))
+    assert len(pm.places) == 1 and not pm.doors
+
+
+def test_open_ground_is_cut_where_its_floor_changes_and_into_bounded_tiles() -> None:
+    h, w = 200, 300  # 30 x 20 m of open ground, asphalt west of x = 12 m, grass east
+    free = np.ones((h, w), bool)
+    walls = np.zeros((h, w), bool)
+    floor = np.where(np.arange(w)[None, :] < 120, 1, 2).repeat(h, 0)
+    pm = segment_places(_lmap(free, walls, floor=floor), PlaceConfig(max_m2=1e9))
+    assert len(pm.places) == 2, [p.bbox for p in pm.places.values()]
+    a, b = sorted(pm.places.values(), key=lambda p: p.center[0])
+    assert a.bbox[2] == pytest.approx(12.0, abs=1.1) and b.bbox[0] == pytest.approx(12.0, abs=1.1)
+    # one look, larger than max_m2: tiles of tile_m fixed in the map frame
+    same = np.ones((h, w), int)
+    pm = segment_places(_lmap(free, walls, floor=same), PlaceConfig(max_m2=150, tile_m=10))
+    assert len(pm.places) == 6
+    assert max(p.area_m2 for p in pm.places.values()) <= 150
+    # bigger than the floor-look threshold but no change in look: one place
+    pm = segment_places(_lmap(free, walls, floor=same), PlaceConfig(max_m2=1e9))
+    assert len(pm.places) == 1
+
+
+def _open_field(size_m: float = 30.0) -> tuple[np.ndarray, np.ndarray]:
+    """A seen disc of ``size_m`` across amid the unseen (outdoors, from the robot)."""
+    n = int(size_m / RES) + 40
+    yy, xx = np.mgrid[:n, :n]
+    c = n / 2
+    free = (yy - c) ** 2 + (xx - c) ** 2 <= (size_m / 2 / RES) ** 2
+    return free, np.zeros((n, n), bool)
+
+
+def test_a_long_boundary_is_many_goals_a_bounded_distance_apart() -> None:
+    free, walls = _open_field(30.0)
+    lmap = _lmap(free, walls, max_depth=15.0)  # spacing: 5 m of boundary a piece
+    c = free.shape[0] * RES / 2
+    robot = np.array([c, c])
+    pieces = frontier_pieces(lmap, robot, ROBOT_RADIUS)
+    # a circle of ~94 m: about 19 pieces of 5 m, every compass sector open has goals
+    assert len(pieces) >= 12, len(pieces)
+    assert max(p.span_m for p in pieces) <= 7.0
+    sectors = {compass(p.middle[0] - c, p.middle[1] - c) for p in pieces}
+    assert len(sectors) == 8, sectors
+    grid = lmap.grid()
+    blocked = grid.inflated(ROBOT_RADIUS, unknown_blocks=True)
+    for p in pieces:
+        # each goal: in seen free space, reachable by the robot's own planner
+        cell = grid.to_cell(p.goal)
+        assert grid.data[cell] == FREE
+        assert astar(blocked, grid.to_cell(tuple(robot)), cell) is not None, p.goal
+
+
+def test_no_goal_inside_an_obstacles_outline_and_none_past_the_worlds_edge() -> None:
+    free, walls = _open_field(20.0)
+    n = free.shape[0]
+    c = n * RES / 2
+    things = np.zeros_like(free)
+    # a trailer's open frame over the floor on the east: the floor under it was seen
+    things[int(c / RES) - 15:int(c / RES) + 15, n - 40:n - 20] = True
+    pieces = frontier_pieces(_lmap(free, walls, things=things, max_depth=15.0),
+                             np.array([c, c]), ROBOT_RADIUS)
+    ty, tx = np.nonzero(things)
+    for p in pieces:
+        gx, gy = int(p.goal[0] / RES), int(p.goal[1] / RES)
+        assert not things[max(gy - 3, 0):gy + 4, max(gx - 3, 0):gx + 4].any(), p.goal
+    # the west half of the boundary: looked at, no floor there (a drop, the world's end)
+    void = np.zeros_like(free)
+    void[:, : n // 2] = ~free[:, : n // 2]
+    pieces = frontier_pieces(_lmap(free, walls, void=void, max_depth=15.0),
+                             np.array([c, c]), ROBOT_RADIUS)
+    assert pieces and all(p.middle[0] > c - 2.0 for p in pieces), [p.middle for p in pieces]
+
+
+def test_path_distance_goes_round_the_wall() -> None:
+    free, walls = _two_rooms(0.9)
+    walls[21 - 4:21 + 5, 51] = True  # no door: the wall is closed ...
+    walls[1:6, 51] = False  # ... but at its south end
+    lmap = _lmap(free & ~walls, walls)
+    grid = lmap.grid()
+    blocked = grid.inflated(ROBOT_RADIUS, unknown_blocks=True)
+    field = field_from(grid, blocked, (4.0, 2.1))
+    straight = 2.0
+    d = distance_at(field, grid, (6.0, 2.1))
+    assert d is not None and d > straight + 2.5, d  # down to the gap at y < 0.6 and back
+    assert distance_at(field, grid, (4.0, 3.1)) == pytest.approx(1.0, abs=0.15)
+
+
+def test_unknown_and_occupied_cells_are_not_free() -> None:
+    free, walls = _two_rooms()
+    grid = _lmap(free, walls).grid()
+    assert grid.data[0, 0] == OCCUPIED and grid.data[10, 10] == FREE
+    assert (grid.data == UNKNOWN).sum() == 0
