@@ -10,11 +10,13 @@ report it, and in two cells at least.
 
 from __future__ import annotations
 
+import hashlib
 from functools import lru_cache
 
 import numpy as np
 from numpy.typing import NDArray
 
+from clue.cache import cache_dir, load_array, save_array
 from clue.grounding.candidates import GroundingConfig
 from clue.mapping.language_map import LanguageMap
 from clue.mapping.query import confidence
@@ -112,7 +114,16 @@ def _vocabulary_embeddings(lmap: LanguageMap, background: tuple[str, ...], vocab
     key = repr((lmap.encoder.spec(), background, vocabulary))
     if key not in _EMB:
         words = _vocab_words(vocabulary)
-        e = np.asarray(lmap.encoder.encode_text([*words, *background]), np.float32)
+        texts = [*words, *background]
+        # Some two thousand words: half a minute with the sentence model on two cores,
+        # so kept in the user's cache, keyed by the encoder and the very words.
+        digest = hashlib.sha1("\n".join([key, *texts]).encode()).hexdigest()[:12]
+        path = cache_dir() / f"beyond-{digest}.npy"
+        e = load_array(path, (len(texts), lmap.encoder.dim))
+        if e is None:
+            # rounded as the cache keeps it, so a first run and the next agree exactly
+            e = np.asarray(lmap.encoder.encode_text(texts), np.float16).astype(np.float32)
+            save_array(path, e)
         e /= np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-6)
         _EMB[key] = (words, e)
     return _EMB[key]

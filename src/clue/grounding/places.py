@@ -359,6 +359,8 @@ def _doors(labels: NDArray[np.int32], grid: Grid2D, dist: NDArray[np.float64],
     """Where each pair of neighbouring places meets: the boundary cell with the most
     room around it (the middle of the narrowest cross-section the watershed cut)."""
     h, w = labels.shape
+    if labels.size == 0:
+        return []  # nothing mapped yet
     keys: list[NDArray[np.int64]] = []
     vals: list[NDArray[np.float64]] = []
     where: list[NDArray[np.intp]] = []

@@ -56,9 +56,16 @@ def choose_frontier(obs: Observation, pool: Sequence[NodeView], want: Sequence[s
         if hi - lo > SPREAD:
             ahead = {k: (v - lo) / (hi - lo) for k, v in along.items()}
 
+    def toward(f: NodeView) -> tuple[str, ...]:
+        # What is seen that way, and in the place the frontier opens from (a frontier at
+        # the edge of the yard the tractors stand in leads on to more of the yard).
+        home = obs.node(f.place) if f.place and f.place != obs.robot_place else None
+        return f.beyond + (home.beyond if home is not None else ())
+
     def value(f: NodeView) -> float:
-        sim = max((similarity(b, c) for b in f.beyond for c in want), default=0.0)
-        hid = max((similarity(b, c) for b in f.beyond for c in covers), default=0.0)
+        words = toward(f)
+        sim = max((similarity(b, c) for b in words for c in want), default=0.0)
+        hid = max((similarity(b, c) for b in words for c in covers), default=0.0)
         # Unrelated words score 0.2-0.35 against anything ("chair" and "bin" against
         # "hand truck"): below the floor a "that way" word is noise, and choosing by
         # it would send the robot across the map past the room next door. Coverings

@@ -487,7 +487,7 @@ def read_task(task: str) -> TaskReading:
     return TaskReading(primary=primary, secondary=secondary, qualifier=qualifier,
                        proper_nouns=proper, fetch=bool(_FETCH.search(text)),
                        place_target=place_target, functional=functional,
-                       occluders=occ, context=context)
+                       occluders=occ, context=context, heading=task_heading(text))
 
 
 # What covers a hidden object, by kind: something draped, a cover or lid, an upturned
@@ -635,6 +635,21 @@ def heading(steps: list[str]) -> tuple[float, float] | None:
         # Only the first such step: later ones lead on from there (to where to put it).
         return (float(v[0] / norm), float(v[1] / norm)) if norm > 1e-9 else None
     return None
+
+
+def task_heading(text: str) -> tuple[float, float] | None:
+    """Which way the task itself points by compass ("the shed at the north end", "out
+    west"), none where a clause with it is negated or the compass words cancel out."""
+    v = np.zeros(2)
+    for clause in _CLAUSE.split(text):
+        if _NEGATIVE.search(clause):
+            continue
+        for m in _COMPASS.finditer(clause):
+            parts = [p.lower() for p in m.groups() if p]
+            for part in parts:
+                v += np.asarray(_UNIT[part]) / len(parts) ** 0.5
+    norm = float(np.linalg.norm(v))
+    return (float(v[0] / norm), float(v[1] / norm)) if norm > 1e-9 else None
 
 
 def reads_as(quoted: list[str], text: str) -> bool:
@@ -787,7 +802,7 @@ def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
                        keywords=reading.qualifier, avoid=" ".join(negative),
                        context=[c for c in reading.context if c not in primary],
                        lift_named=bool(occluders), reads=reads, reads_not=reads_not,
-                       heading=heading(steps),
+                       heading=heading(steps) or reading.heading,
                        landmarks=_landmarks(steps, {w for c in (*primary, *occluders,
                                                                 *place_target, *target)
                                                     for w in c.split()}))

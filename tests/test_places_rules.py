@@ -1,0 +1,180 @@
+"""The rules of the places issue that a policy meets: looking towards a region, things
+read on a marked object becoming nodes, the simulated VLM answering what was asked, a
+look's words matched to a query, headings from the task, frontiers chosen by what their
+place shows, the frontier list with none left out, and ``clue bench places``."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+from typer.testing import CliRunner
+
+from clue.app.cli import app
+from clue.episode import Episode, EpisodeConfig
+from clue.episode.events import Inspected
+from clue.episode.executor import _mentions
+from clue.graph import Reason
+from clue.llm.base import Usage
+from clue.mapping.encoders.sim import SimEncoder
+from clue.mapping.language_map import LanguageMap
+from clue.policy.actions import Goto, Inspect, Query
+from clue.policy.base import PolicyStep
+from clue.policy.hypothesis import Hypothesis
+from clue.policy.observation import NodeView, Observation
+from clue.policy.search import choose_frontier
+from clue.policy.task_reading import read_instructions, read_task
+from clue.robot.sim import SimRobot
+from clue.vlm.base import Inspection, SeenObject
+from clue.vlm.sim import SimVLM
+from clue.world.scene import load_scene
+from clue.world.sim import SimWorld
+
+DATA = Path(__file__).parent / "data"
+
+
+class _Idle:
+    name = "idle"
+
+    def step(self, observation: Observation, hypothesis: Hypothesis, task: str) -> PolicyStep:
+        return PolicyStep(hypothesis=hypothesis, action=Query(name="query", concept="x"),
+                          usage=Usage(), calls=0, prompt=[], reply="", notes=[])
+
+
+def _episode() -> tuple[Episode, SimWorld]:
+    world = SimWorld(load_scene(DATA / "tiny.yaml"))
+    ep = Episode("find the acid", SimRobot(world), LanguageMap(SimEncoder(world.truth)),
+                 _Idle(), SimVLM(world.truth),  # type: ignore[arg-type]
+                 EpisodeConfig(look_around_first=False))
+    return ep, world
+
+
+def _candidate(ep: Episode, obj: str, xy: tuple[float, float], focus_z: float,
+               spot: tuple[float, float]) -> None:
+    """A map candidate ``obj`` at ``xy`` with a viewpoint at ``spot``, the robot there."""
+    g = ep.state.graph
+    g.add_region("start", (1.0, 2.0))
+    g.set_robot((1.0, 2.0), "start")
+    g.add_object(obj, xy)
+    g.set(obj, role="candidate", status="unverified", focus=(xy[0], xy[1], focus_z))
+    vp = f"near_{obj}"
+    g.add_region(vp, spot)
+    g.set(vp, role="viewpoint", status="open", reason=Reason("clear line of sight to the focus"))
+    g.add_edge(obj, vp)
+    assert ep.executor.execute(Goto(name="goto", region=vp)).ok
+
+
+def test_inspecting_a_region_looks_that_way_and_names_what_is_seen() -> None:
+    """``inspect`` of a frontier, door or place turns the robot that way and has the VLM
+    describe the view; what it reports becomes object nodes, as in any look."""
+    ep, world = _episode()
+    with world:
+        g, ex = ep.state.graph, ep.executor
+        g.add_region("start", (1.0, 2.0))
+        g.set_robot((1.0, 2.0), "start")
+        g.add_region("far_end", (5.6, 2.0))
+        g.set("far_end", role="frontier", status="open")
+        assert not g.objects()
+        out = ex.execute(Inspect(name="inspect", object="far_end", question="What is there?"))
+        assert out.ok and "looked towards far_end" in out.summary, out.summary
+        assert out.seen and all(s.new for s in out.seen)
+        named = {g[s.node].label for s in out.seen}
+        assert named & {"barrel", "tarp"}, named
+        assert any("looked that way" in e.text for e in g["far_end"].evidence)
+
+
+def test_a_thing_read_on_the_marked_object_becomes_a_node() -> None:
+    """An object the VLM names on the marked one (keys on a seat) is a node at that
+    place, with what was read on it, that can be answered or grasped."""
+    ep, world = _episode()
+    with world:
+        g = ep.state.graph
+        _candidate(ep, "table_1", (2.5, 0.6), 0.72, (2.5, 1.9))
+        frame = ep.robot.capture()
+        keys = SeenObject("keys", "a small bunch of brass keys", 160, 120, text="TAG: SHED")
+        table = SeenObject("table", "a wooden table", 160, 120)
+        reply = Inspection("object", table, "", [], "a wooden table", on_target=[keys])
+        ep.state.apply(Inspected("table_1", frame, reply, 1))
+        new = [n for n in g.objects() if n.label == "keys"]
+        assert len(new) == 1 and math.dist(new[0].xy, (2.5, 0.6)) < 0.3, new
+        assert any("SHED" in e.scene_text for e in new[0].evidence)
+        # seen again: the same node, not a second one
+        ep.state.apply(Inspected("table_1", frame, reply, 2))
+        assert len([n for n in g.objects() if n.label == "keys"]) == 1
+
+
+def test_the_sim_vlm_answers_the_question_asked() -> None:
+    """Asked what a label reads, the reply opens with the reading; asked about a kind
+    it cannot see, it says it cannot tell rather than describing something else."""
+    ep, world = _episode()
+    with world:
+        _candidate(ep, "barrel_1", (4.5, 1.0), 0.6, (3.4, 1.6))
+        ex = ep.executor
+        read = ex.execute(Inspect(name="inspect", object="barrel_1",
+                                  question="What does its label read?"))
+        assert read.marker_on == "object", read.summary
+        assert read.answer.startswith("It reads:") and "TAP WATER" in read.answer, read.answer
+        kind = ex.execute(Inspect(name="inspect", object="barrel_1",
+                                  question="Is there a unicorn?"))
+        assert kind.answer.startswith("It cannot tell about unicorn"), kind.answer
+
+
+def test_a_look_mentions_a_query_by_any_word_of_three_letters_or_more() -> None:
+    assert _mentions("a cardboard moving box", "box")
+    assert _mentions("a small black minibar fridge", "mini fridge")
+    assert not _mentions("a green canvas tarp", "the box")  # "the" names nothing
+
+
+def test_the_task_text_gives_a_heading_unless_negated() -> None:
+    north = read_task("Bring me the ladder from the shed at the north end of the yard.")
+    assert north.heading is not None and np.allclose(north.heading, (0.0, 1.0))
+    sw = read_task("Find a bucket somewhere in the south-west corner.")
+    assert sw.heading is not None and np.allclose(sw.heading, (-(0.5 ** 0.5),) * 2)
+    assert read_task("Find a bucket, not the one in the west shed.").heading is None
+    assert read_task("Find a bucket.").heading is None
+    # steps without a heading keep the task's; a step's own heading comes first
+    assert read_instructions(north, ["Query the map for 'ladder'."]).heading == north.heading
+    east = read_instructions(north, ["Head east to the barn."]).heading
+    assert east is not None and np.allclose(east, (1.0, 0.0))
+
+
+def _frontier(name: str, xy: tuple[float, float], place: str, beyond: tuple[str, ...] = ()
+              ) -> NodeView:
+    return NodeView(name=name, kind="region", role="frontier", xy=xy, status="open",
+                    place=place, beyond=beyond, distance_m=10.0)
+
+
+def test_a_frontier_is_chosen_by_what_its_place_shows() -> None:
+    """Two frontiers as far, nothing seen beyond either: the one opening from a place
+    whose map shows what is wanted wins; with a heading, the one it points to."""
+    yard = NodeView(name="place_2", kind="region", role="place", xy=(0.0, 10.0),
+                    status="open", beyond=("tractor", "hay bale"))
+    lawn = NodeView(name="place_3", kind="region", role="place", xy=(0.0, -10.0),
+                    status="open", beyond=("bench", "flower bed"))
+    a = _frontier("frontier_1", (0.0, 12.0), "place_2")
+    b = _frontier("frontier_2", (0.0, -12.0), "place_3")
+    obs = Observation(step=1, budget=20, nodes=(yard, lawn, a, b), robot_place="place_1")
+    assert choose_frontier(obs, [a, b], ["tractor"], [], None).name == "frontier_1"
+    assert choose_frontier(obs, [a, b], ["bench"], [], None).name == "frontier_2"
+    assert choose_frontier(obs, [a, b], ["kettle"], [], (0.0, -1.0)).name == "frontier_2"
+
+
+def test_the_observation_lists_every_frontier_and_the_closed_directions() -> None:
+    fronts = tuple(_frontier(f"frontier_{i}", (float(i), 1.0), "") for i in range(1, 13))
+    fronts = tuple(NodeView(**{**f.__dict__, "distance_m": float(i)})
+                   for i, f in enumerate(fronts, 1))
+    text = Observation(step=1, budget=20, nodes=fronts, closed=("south", "west")).render()
+    assert "+4 more frontiers, farther: frontier_9" in text, text
+    assert all(f"frontier_{i}" in text for i in range(1, 13))
+    assert "no frontier to the south, west" in text
+
+
+def test_bench_places_prints_each_scene_s_figures() -> None:
+    res = CliRunner().invoke(app, ["bench", "places", "--env", str(DATA / "tiny.yaml"),
+                                   "--json"])
+    assert res.exit_code == 0, res.output
+    figures = json.loads(res.output)["tiny"]
+    assert figures["area_recall"] == 1.0 and figures["frontiers_hidden"] == 0
+    assert 0.0 <= figures["object_place_ok"] <= 1.0 and figures["places"] >= 1
