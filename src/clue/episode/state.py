@@ -945,7 +945,8 @@ class EpisodeState:
         here = (float(robot_xy[0]), float(robot_xy[1]))
         field = self._distances(here)
         views = [self._view(n, here, field) for n in g]
-        bearings = {compass(v.xy[0] - here[0], v.xy[1] - here[1]) for v in views
+        # the bearings the frontiers' lines show (each towards the boundary it stands for)
+        bearings = {v.bearing for v in views
                     if v.role == "frontier" and v.status == "open" and v.name != g.robot.region}
         closed = tuple(c for c in COMPASS if c not in bearings) if self.place_map else ()
         return Observation(step=step, budget=budget,
