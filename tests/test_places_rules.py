@@ -178,3 +178,39 @@ def test_bench_places_prints_each_scene_s_figures() -> None:
     figures = json.loads(res.output)["tiny"]
     assert figures["area_recall"] == 1.0 and figures["frontiers_hidden"] == 0
     assert 0.0 <= figures["object_place_ok"] <= 1.0 and figures["places"] >= 1
+
+
+def test_the_robot_stays_at_the_region_it_drove_to_when_the_region_moves() -> None:
+    """A viewpoint replanned a little after the robot arrived: the robot is still at it
+    (not at no region, nor at a place whose middle it happens to stand near)."""
+    from clue.episode.events import RobotAt
+
+    ep, world = _episode()
+    with world:
+        g = ep.state.graph
+        g.add_region("near_x", (3.0, 2.0))
+        g.set("near_x", role="viewpoint", status="open")
+        g.add_region("place_9", (3.1, 2.0))
+        g.set("place_9", role="place", status="open")
+        ep.state.apply(RobotAt((3.0, 2.0), False, arrived_at="near_x"))
+        assert g.robot.region == "near_x"
+        g.update_node("near_x", xy=(3.6, 2.0))  # replanned while the robot stood there
+        ep.state.apply(RobotAt((3.0, 2.0), False))
+        assert g.robot.region == "near_x"
+        ep.state.apply(RobotAt((1.0, 2.0), False))  # drove off: at no region now
+        assert g.robot.region is None
+
+
+def test_closed_directions_never_contradict_a_frontier_s_bearing() -> None:
+    """After the look-around, no direction said to have no frontier is the bearing of a
+    frontier in the list."""
+    from clue.episode.events import MapGrew
+
+    ep, world = _episode()
+    with world:
+        ep.executor.absorb(ep.robot.look_around())
+        ep.state.apply(MapGrew(ep.executor._here()))
+        pose = ep.robot.pose()
+        obs = ep.state.observation(1, 20, np.array([pose.x, pose.y]), None)
+        bearings = {f.bearing for f in obs.with_role("frontier")}
+        assert bearings and not bearings & set(obs.closed), (bearings, obs.closed)
