@@ -52,3 +52,6 @@ encoder:
 bench:
   seeds: 1
   workers: null
+  engine: pool
+  address: null
+  cpus_per_episode: 1.0

@@ -7,7 +7,7 @@ from __future__ import annotations
 import csv
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -185,7 +185,7 @@ def test_a_narrow_terminal_gets_the_main_columns_uncut(tmp_path: Path, width: in
 def test_table_csv_has_intervals_and_token_split(tmp_path: Path) -> None:
     from clue.bench.tables import write_outputs
 
-    rows = sample_rows()
+    rows = [replace(r, budget=7) for r in sample_rows()]  # the captions say the rows' N
     res = BenchResults(episodes=rows, methods=["clue", "oracle"], task_ids=["a", "b", "c", "d"],
                        llm="rule", vlm="sim", workers=1, wall_s=1.0, out_dir=tmp_path,
                        meta={"budget": 7, "seeds": 1})

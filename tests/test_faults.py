@@ -373,12 +373,12 @@ def test_error_lines_keep_their_brackets(corpus: Corpus) -> None:
 
 
 def test_benchmark_rows_and_error_logs_are_scrubbed(tmp_path: Path, key: str) -> None:
-    from clue.bench.harness import Job, _failed_record, _Sink
+    from clue.bench.harness import Job, _Sink, failed_record
     from clue.bench.tasks import load_tasks
 
     job = Job("clue", load_tasks(["lab_hazardous_barrel"])[0], 0)
     sink = _Sink(tmp_path)
-    sink.add(_failed_record(job, f"HTTP 500: Bearer {key}", 1.0, tmp_path / "x.jsonl", 20),
+    sink.add(failed_record(job, f"HTTP 500: Bearer {key}", 1.0, tmp_path / "x.jsonl"),
              f"Traceback ...\nLLMError: Bearer {key}\n")
     files = (tmp_path / "episodes.jsonl").read_text() + (tmp_path / "errors.log").read_text()
     rows = json.dumps([vars(r) for r in sink.rows.values()])

@@ -7,7 +7,7 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -20,9 +20,16 @@ from clue.bench.paths import (
     summary_table,
     write_outputs,
 )
+from clue.bench.store import STORE_FILE, StoreError
+from clue.bench.sweep import SweepError
 from clue.bench.tasks import Task, TaskError, builtin_tasks, load_tasks
 from clue.episode.executor import EpisodeConfig
-from clue.llm.base import LLMError
+from clue.llm.base import LLMError, SpecError
+
+if TYPE_CHECKING:
+    from clue.bench.harness import Engine
+    from clue.bench.sweep import Model
+    from clue.config import ClueConfig
 
 
 def _parse_methods(text: str) -> list[str]:
@@ -35,18 +42,6 @@ def _parse_methods(text: str) -> list[str]:
             raise typer.BadParameter(f"unknown method {m!r} (have: {', '.join(known)})",
                                      param_hint="--methods")
     return list(dict.fromkeys(names))
-
-
-def _one_file_per_episode(spec: str, option: str) -> None:
-    """A recording holds one episode's calls in order; a benchmark runs many, in parallel
-    workers, so recording or replaying one is refused rather than interleaved."""
-    from clue.llm.record import is_recorded
-
-    if is_recorded(spec):
-        raise typer.BadParameter(
-            "record:/replay: keep one episode per file and a benchmark runs many; record "
-            "the episodes one by one with `clue run --task ID " + option + " record:SPEC:FILE`",
-            param_hint=option)
 
 
 def _parse_tasks(text: str | None) -> list[Task]:
@@ -77,20 +72,74 @@ def _methods_help() -> str:
         f"{m.name}: {m.description}" for m in METHODS)
 
 
+def _models(cfg: ClueConfig) -> list[Model]:
+    """The sweep's models from the effective specs (``--llm A,B``, a config file or
+    ``--set``), each spec checked by building its backend once, before any episode."""
+    from clue.bench.sweep import REPLAY, combine, parse_parts
+    from clue.config.build import client_options
+    from clue.config.specs import make_llm, make_vlm
+
+    parts = {}
+    for name, text in (("llm", cfg.llm.spec), ("vlm", cfg.vlm.spec)):
+        try:
+            parts[name] = parse_parts(text, name)
+            for part in parts[name]:
+                if part.mode == REPLAY or part.spec in ("rule", "sim", "manual"):
+                    continue
+                if name == "llm":
+                    make_llm(part.spec, **client_options(cfg, "llm"))
+                else:
+                    make_vlm(part.spec, **client_options(cfg, "vlm"))
+        except (SpecError, LLMError, StoreError) as e:
+            raise typer.BadParameter(str(e), param_hint=f"--{name}") from None
+    return combine(parts["llm"], parts["vlm"])
+
+
+def _engine(cfg: ClueConfig, workers: int) -> Engine | None:
+    """The engine ``bench.engine`` names (None: the harness's pool, or this process)."""
+    if cfg.bench.engine == "pool":
+        if cfg.bench.address is not None:
+            raise typer.BadParameter("joins a Ray cluster: give --engine ray too",
+                                     param_hint="--address")
+        return None
+    from clue.bench.ray_engine import RayEngine
+
+    local = cfg.bench.address is None
+    # Local: a Ray of --workers CPUs. On a cluster: its CPUs, or at most --workers at once.
+    return RayEngine(address=cfg.bench.address, num_cpus=workers if local else None,
+                     cpus_per_episode=cfg.bench.cpus_per_episode,
+                     max_in_flight=None if local else cfg.bench.workers)
+
+
 def tasks_cmd(
     methods: Annotated[str, typer.Option(help=_methods_help())] = ",".join(METHOD_NAMES),
     llm: Annotated[str | None, typer.Option(
-        help="rule (offline) or an LLM spec, as for `clue run` but not record:/replay: "
+        help="rule (offline) or LLM specs, comma-separated: every episode runs with each "
+             "(tables per model). record:SPEC keeps each episode's calls beside its log; "
+             "replay:DIR answers each episode from the recorded sweep DIR, offline "
              "(config llm.spec; default rule)")] = None,
     vlm: Annotated[str | None, typer.Option(
-        help="sim | openai:MODEL | URL#MODEL, not record:/replay: (config vlm.spec; "
-             "default sim)")] = None,
+        help="sim | openai:MODEL | URL#MODEL, comma-separated; record:SPEC and replay:DIR "
+             "as for --llm (config vlm.spec; default sim)")] = None,
     tasks: Annotated[str | None, typer.Option(
         help="comma-separated task ids or task files (default: all built-in)")] = None,
     workers: Annotated[int | None, typer.Option(
-        min=1, help="worker processes (config bench.workers; default: min(4, CPUs))")] = None,
-    out: Annotated[Path, typer.Option(help="directory for logs, tables, CSV and JSON")] =
-        Path("bench_out"),
+        min=1, help="episodes at once: worker processes, or a local Ray's CPUs, or at most "
+                    "this many on a cluster (config bench.workers; default: min(4, CPUs))"
+    )] = None,
+    out: Annotated[Path | None, typer.Option(
+        help="directory for logs, the results store, tables, CSV and JSON (default "
+             "bench_out)")] = None,
+    resume: Annotated[Path | None, typer.Option(
+        help="go on with the sweep in this folder: the episodes its results store holds "
+             "are kept, the rest run (it is the --out)")] = None,
+    engine: Annotated[str | None, typer.Option(
+        help="pool: worker processes on this machine; ray: one Ray task per episode, "
+             "locally or on a cluster (pip install -e '.[ray]'; config bench.engine; "
+             "default pool)")] = None,
+    address: Annotated[str | None, typer.Option(
+        help="with --engine ray, the cluster to join: auto | ray://HOST:PORT | HOST:PORT "
+             "(config bench.address; default: start a local Ray)")] = None,
     budget: Annotated[int | None, typer.Option(
         min=1, help=f"action budget N per episode (config episode.budget; default "
                     f"{EpisodeConfig.budget})")] = None,
@@ -103,41 +152,92 @@ def tasks_cmd(
     config: ConfigFile = None,
     sets: SetItems = None,
 ) -> None:
-    """Tables 1 and 2 of the paper: every method on every task, SEEDS episodes each."""
+    """Tables 1 and 2 of the paper: every method on every task, SEEDS episodes each, per
+    model; resumable (--resume), on a pool or a Ray cluster (--engine)."""
     from rich.console import Console
 
     from clue.app.methods import run_method
     from clue.bench.harness import run_benchmark
-    from clue.bench.tables import aggregate, print_tables
+    from clue.bench.tables import json_summary, print_tables
     from clue.outputs import check_output_dir
 
     cfg = resolve(config, sets, {"llm.spec": llm, "vlm.spec": vlm, "bench.workers": workers,
-                                 "episode.budget": budget, "bench.seeds": seeds})
+                                 "episode.budget": budget, "bench.seeds": seeds,
+                                 "bench.engine": engine, "bench.address": address})
     method_list = _parse_methods(methods)
     task_list = _parse_tasks(tasks)
-    # On the effective specs: a record/replay spec may come from --config or --set too.
-    _one_file_per_episode(cfg.llm.spec, "--llm")
-    _one_file_per_episode(cfg.vlm.spec, "--vlm")
-    check_output_dir(out, "--out")  # before hours of episodes, not after
+    if resume is not None and out is not None and out.resolve() != resume.resolve():
+        raise typer.BadParameter(f"names the folder to go on with, and --out {out} is "
+                                 "another; give one of them", param_hint="--resume")
+    if resume is not None and not (resume / STORE_FILE).is_file():
+        raise typer.BadParameter(f"{resume} holds no results store ({STORE_FILE}) to go on "
+                                 "with", param_hint="--resume")
+    out_dir = resume or out or Path("bench_out")
+    models = _models(cfg)
+    check_output_dir(out_dir, "--resume" if resume else "--out")  # before hours of episodes
     n_workers = cfg.bench.workers or default_workers()
+    runner_engine = _engine(cfg, n_workers)
     n_seeds = cfg.bench.seeds
     err = Console(stderr=True)
     if not as_json:
+        n = len(method_list) * len(task_list) * n_seeds * len(models)
+        per_model = f" × {len(models)} models" if len(models) > 1 else ""
+        where = cfg.bench.engine + (f" at {cfg.bench.address}" if cfg.bench.address else "")
         err.print(f"[bold]{len(method_list)} methods × {len(task_list)} tasks × {n_seeds} "
-                  f"seeds[/] = {len(method_list) * len(task_list) * n_seeds} episodes, "
-                  f"budget {cfg.episode.budget}, {n_workers} workers, llm={cfg.llm.spec}, "
-                  f"vlm={cfg.vlm.spec} -> {out}", highlight=False)
-    results = run_benchmark(method_list, task_list, runner=run_method, config=cfg,
-                            workers=n_workers, out_dir=out, progress=not as_json, console=err)
+                  f"seeds{per_model}[/] = {n} episodes, budget {cfg.episode.budget}, "
+                  f"{n_workers} workers ({where}), llm={cfg.llm.spec}, vlm={cfg.vlm.spec} "
+                  f"-> {out_dir}" + (" (resumed)" if resume else ""), highlight=False)
+    try:
+        results = run_benchmark(method_list, task_list, runner=run_method, config=cfg,
+                                workers=n_workers, out_dir=out_dir, progress=not as_json,
+                                console=err, models=models, engine=runner_engine,
+                                resume=resume is not None)
+    except (SweepError, StoreError) as e:
+        raise typer.BadParameter(str(e)) from None
     if as_json:
-        print(json.dumps(aggregate(results.episodes, results.methods), indent=2))
+        print(json.dumps(json_summary(results), indent=2))
         return
     console = Console()
     print_tables(results, console)
     raised = sum(r.end_reason == "error" for r in results.episodes)
-    console.print(f"wall time {results.wall_s:.1f} s; tables, CSV and JSON in [bold]{out}[/]"
+    kept = results.meta.get("resumed", 0)
+    console.print(f"wall time {results.wall_s:.1f} s; tables, CSV and JSON in [bold]{out_dir}[/]"
+                  + (f"; {kept} episodes were in the store already" if kept else "")
                   + (f"; [red]{raised} episodes raised[/] (tracebacks in "
-                     f"{out / 'errors.log'})" if raised else ""), highlight=False)
+                     f"{out_dir / 'errors.log'})" if raised else ""), highlight=False)
+
+
+def merge_cmd(
+    folders: Annotated[list[Path], typer.Argument(
+        help="output folders of `clue bench tasks` (their results stores) to join")],
+    out: Annotated[Path, typer.Option(
+        help="the folder of the joined store, its logs, tables and index.html")],
+    as_json: Annotated[bool, typer.Option(
+        "--json", help="print only the aggregate JSON object")] = False,
+) -> None:
+    """Join the results stores of several runs or machines into one set of tables."""
+    from rich.console import Console
+
+    from clue.bench.merge import MergeError, merge_stores
+    from clue.bench.tables import json_summary, print_tables
+    from clue.outputs import check_output_dir
+
+    check_output_dir(out, "--out")
+    try:
+        results = merge_stores(folders, out)
+    except (MergeError, StoreError) as e:
+        raise typer.BadParameter(str(e)) from None
+    if as_json:
+        print(json.dumps(json_summary(results), indent=2))
+        return
+    console = Console()
+    print_tables(results, console)
+    m = results.meta
+    console.print(f"{len(results.episodes)} episodes from {len(folders)} stores"
+                  + (f"; {m['duplicates']} found twice, kept once" if m["duplicates"] else "")
+                  + (f" ([yellow]{m['conflicts']} of them differ[/]: the first folder's "
+                     "row is kept)" if m["conflicts"] else "")
+                  + f"; tables, CSV and JSON in [bold]{out}[/]", highlight=False)
 
 
 def paths_cmd(

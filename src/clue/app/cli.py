@@ -570,7 +570,7 @@ def _error_line(message: str) -> None:
 
 
 def _mount_subapps() -> None:
-    from clue.app.bench_cmd import paths_cmd, tasks_cmd
+    from clue.app.bench_cmd import merge_cmd, paths_cmd, tasks_cmd
     from clue.app.config_cmd import config_app
     from clue.app.map_cmd import map_app
 
@@ -578,6 +578,7 @@ def _mount_subapps() -> None:
     app.add_typer(config_app, name="config")
     bench_app.command("tasks")(tasks_cmd)
     bench_app.command("paths")(paths_cmd)
+    bench_app.command("merge")(merge_cmd)
 
 
 _mount_subapps()

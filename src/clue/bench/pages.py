@@ -16,37 +16,56 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from clue.bench.store import setting_of
 from clue.viz.html import bar_chart, esc, img_figure, page, table
 
 if TYPE_CHECKING:
     from clue.bench.records import BenchResults, EpisodeRecord
+    from clue.bench.store import Setting
 
 
 def _cell(v: float | None, fmt: str = "{:.1f}") -> str:
     return "–" if v is None else fmt.format(v)
 
 
-def episode_reports(rows: Sequence[EpisodeRecord], out_dir: Path) -> dict[int, str]:
-    """The report page of every row whose log can be read, by row index: the link
-    (relative to ``out_dir``) that the index uses."""
+def report_path(out_dir: Path, method: str, log: Path) -> Path:
+    """Where the report of an episode's log goes: ``reports/<method>/<log stem>.html``."""
+    return out_dir / "reports" / method / f"{log.stem}.html"
+
+
+def write_episode_report(log: Path, out_dir: Path, method: str) -> Path | None:
+    """The report of one episode, written as it ends; None when its log holds no
+    record (the episode raised before its first)."""
     from clue.viz.report import write_report
 
+    if not log.is_file():
+        return None
+    try:
+        return write_report(log, report_path(out_dir, method, log))
+    except ValueError:  # an empty log
+        return None
+
+
+def episode_reports(rows: Sequence[EpisodeRecord], out_dir: Path) -> dict[int, str]:
+    """The report page of every row whose log can be read, by row index: the link
+    (relative to ``out_dir``) that the index uses. A report written when its episode
+    ended (newer than its log) is kept; others are made."""
     links: dict[int, str] = {}
     for i, r in enumerate(rows):
         log = Path(r.log)
+        page_path = report_path(out_dir, r.method, log)
         if not log.is_file():
             continue
-        rel = Path("reports") / r.method / f"{log.stem}.html"
-        try:
-            write_report(log, out_dir / rel)
-        except ValueError:  # an empty log (the episode raised before its first record)
-            continue
-        links[i] = rel.as_posix()
+        fresh = page_path.is_file() and page_path.stat().st_mtime >= log.stat().st_mtime
+        if fresh or write_episode_report(log, out_dir, r.method) is not None:
+            links[i] = page_path.relative_to(out_dir).as_posix()
     return links
 
 
 def tasks_index(results: BenchResults, out_dir: Path) -> Path:
-    """``index.html`` of ``clue bench tasks`` (and the episode reports it links to)."""
+    """``index.html`` of ``clue bench tasks`` (and the episode reports it links to);
+    with several settings (models, budgets, configs), success side by side, then each
+    setting's tables."""
     from clue.bench.methods import display_name
     from clue.bench.tables import (
         ESTIMATE_NOTE,
@@ -56,6 +75,9 @@ def tasks_index(results: BenchResults, out_dir: Path) -> Path:
         _any_estimated,
         _header,
         aggregate,
+        groups,
+        side_by_side_caption,
+        side_by_side_cells,
         table1_caption,
         table2_aggregate,
         table2_caption,
@@ -63,8 +85,9 @@ def tasks_index(results: BenchResults, out_dir: Path) -> Path:
     )
 
     rows = results.episodes
-    agg1 = aggregate(rows, results.methods)
-    agg2 = table2_aggregate(rows, results.methods)
+    grouped: list[tuple[Setting | None, str, list[EpisodeRecord]]] = [
+        *groups(rows)] or [(None, "", [])]
+    several = len(grouped) > 1
     budget = results.meta.get("budget")
     links = episode_reports(rows, out_dir)
     body = [f"<h1>CLUE benchmark: {len(rows)} episodes</h1>",
@@ -73,49 +96,78 @@ def tasks_index(results: BenchResults, out_dir: Path) -> Path:
             f"{results.wall_s:.0f} s · {time.strftime('%Y-%m-%d %H:%M')}"
             + (" · <span class=\"bad\">interrupted</span>" if results.meta.get("interrupted")
                else "") + "</p>"]
-    for title, agg, cols, caption in (
-            ("Table 1: baseline comparison", agg1, TABLE1_COLUMNS,
-             table1_caption(agg1, results.llm, results.vlm, budget)),
-            ("Table 2: map retrieval (lab tasks)", agg2, TABLE2_COLUMNS,
-             table2_caption(agg2, results.llm, results.vlm, budget))):
-        body.append(f"<h2>{esc(title)}</h2>")
-        if not any(e["episodes"] for e in agg.values()):
-            body.append('<p class="sub">no episodes of these methods (on these tasks)</p>')
+    labels = [label for _, label, _ in grouped]
+    if several:
+        aggs = [aggregate(mine, results.methods) for _, _, mine in grouped]
+        body.append("<h2>Success by setting</h2>")
+        body.append(table(["Method", *labels], side_by_side_cells(aggs)))
+        body.append(f'<p class="sub">{esc(side_by_side_caption("Table 1", labels))}'
+                    .replace("**", "") + "</p>")
+        methods = list(dict.fromkeys(m for agg in aggs for m in agg))
+        body.append(bar_chart("success over all task types (%)",
+                              [display_name(m) for m in methods],
+                              {label: [None if m not in agg or (v := agg[m]["success"]["all"])
+                                       is None else 100.0 * v for m in methods]
+                               for label, agg in zip(labels, aggs, strict=True)},
+                              unit="%", max_value=100.0))
+    for setting, label, mine in grouped:
+        llm = results.llm if setting is None else setting.llm
+        vlm = results.vlm if setting is None else setting.vlm
+        n = budget if setting is None else setting.budget
+        agg1 = aggregate(mine, results.methods)
+        agg2 = table2_aggregate(mine, results.methods)
+        suffix = f" — {label}" if several else ""
+        for title, agg, cols, caption in (
+                ("Table 1: baseline comparison", agg1, TABLE1_COLUMNS,
+                 table1_caption(agg1, llm, vlm, n)),
+                ("Table 2: map retrieval (lab tasks)", agg2, TABLE2_COLUMNS,
+                 table2_caption(agg2, llm, vlm, n))):
+            body.append(f"<h2>{esc(title + suffix)}</h2>")
+            if not any(e["episodes"] for e in agg.values()):
+                body.append('<p class="sub">no episodes of these methods (on these tasks)</p>')
+                continue
+            body.append(table(["Method", *(_header(c) for c in cols)],
+                              table_cells(agg, cols, mine)))
+            body.append(f'<p class="sub">{esc(caption.replace("**", ""))}</p>')
+            if _any_estimated(agg):
+                body.append(f'<p class="sub">{esc(ESTIMATE_NOTE)}</p>')
+        if several:
             continue
-        body.append(table(["Method", *(_header(c) for c in cols)],
-                          table_cells(agg, cols, rows)))
-        body.append(f'<p class="sub">{esc(caption.replace("**", ""))}</p>')
-        if _any_estimated(agg):
-            body.append(f'<p class="sub">{esc(ESTIMATE_NOTE)}</p>')
-    methods = list(agg1)
-    names = [display_name(m) for m in methods]
-    keys = [*SUCCESS_KEYS, "all"]
-    success = {display_name(m): [None if (v := agg1[m]["success"][k]) is None else 100.0 * v
-                                 for k in keys] for m in methods}
-    body.append("<h2>Figures</h2><div class=\"cols\"><div>")
-    body.append(bar_chart("success by task type (%)", [_header(k).removeprefix("Success ")
-                                                       for k in keys],
-                          success, unit="%", max_value=100.0))
-    body.append("</div><div>")
-    body.append(bar_chart("actions per episode (mean)", names,
-                          {"actions": [agg1[m]["actions"]["mean"] for m in methods]}))
-    body.append(bar_chart("tokens per episode (mean, thousands)", names,
-                          {"LLM": [agg1[m]["llm_tokens_k"]["mean"] for m in methods],
-                           "VLM": [agg1[m]["vlm_tokens_k"]["mean"] for m in methods]},
-                          unit="k"))
-    body.append("</div></div>")
+        methods = list(agg1)
+        names = [display_name(m) for m in methods]
+        keys = [*SUCCESS_KEYS, "all"]
+        success = {display_name(m): [None if (v := agg1[m]["success"][k]) is None
+                                     else 100.0 * v for k in keys] for m in methods}
+        body.append("<h2>Figures</h2><div class=\"cols\"><div>")
+        body.append(bar_chart("success by task type (%)",
+                              [_header(k).removeprefix("Success ") for k in keys],
+                              success, unit="%", max_value=100.0))
+        body.append("</div><div>")
+        body.append(bar_chart("actions per episode (mean)", names,
+                              {"actions": [agg1[m]["actions"]["mean"] for m in methods]}))
+        body.append(bar_chart("tokens per episode (mean, thousands)", names,
+                              {"LLM": [agg1[m]["llm_tokens_k"]["mean"] for m in methods],
+                               "VLM": [agg1[m]["vlm_tokens_k"]["mean"] for m in methods]},
+                              unit="k"))
+        body.append("</div></div>")
     body.append(f"<h2>Episodes ({len(rows)})</h2>")
+    label_of = {s: label for s, label, _ in grouped if s is not None}
     ep_rows = []
     for i, r in enumerate(rows):
         mark = '<span class="ok">✓</span>' if r.success else '<span class="bad">✗</span>'
         link = f'<a href="{esc(links[i])}">report</a>' if i in links else "–"
         tokens = None if r.llm_tokens is None or r.vlm_tokens is None \
             else float(r.llm_tokens + r.vlm_tokens)
-        ep_rows.append([esc(display_name(r.method)), esc(r.task_id), str(r.seed), esc(r.type),
-                        esc(r.env), mark, esc(r.reason), _cell(r.actions, "{:.0f}"),
-                        _cell(tokens, "{:.0f}"), _cell(r.time_s), link])
-    body.append(table(["Method", "Task", "Seed", "Type", "Env", "OK", "Why", "Actions",
-                       "Tokens", "Time (s)", "Report"], ep_rows, numeric_from=7, raw=True))
+        cells = [esc(display_name(r.method)), esc(r.task_id), str(r.seed), esc(r.type),
+                 esc(r.env), mark, esc(r.reason), _cell(r.actions, "{:.0f}"),
+                 _cell(tokens, "{:.0f}"), _cell(r.time_s), link]
+        if several:
+            cells.insert(0, esc(label_of.get(setting_of(r), "")))
+        ep_rows.append(cells)
+    head = ["Method", "Task", "Seed", "Type", "Env", "OK", "Why", "Actions", "Tokens",
+            "Time (s)", "Report"]
+    body.append(table(["Setting", *head] if several else head, ep_rows,
+                      numeric_from=8 if several else 7, raw=True))
     path = out_dir / "index.html"
     path.write_text(page("CLUE benchmark", "".join(body)), encoding="utf-8")
     return path

@@ -1,5 +1,6 @@
 """The benchmark's records: one row per episode, and a run's rows with what produced them.
-The harness writes them, the tables and pages read them."""
+The harness writes them (into the results store, :mod:`clue.bench.store`), the tables and
+pages read them."""
 
 from __future__ import annotations
 
@@ -40,6 +41,13 @@ class EpisodeRecord:
     llm_completion_tokens: int | None = None
     vlm_prompt_tokens: int | None = None
     vlm_completion_tokens: int | None = None
+    # What ran it besides the method, task, seed and budget: the LLM and VLM (the specs
+    # as given, record:/replay: taken off: a replayed row is the recorded model's) and
+    # the hash of the rest of the config (:func:`clue.bench.store.config_hash`). With
+    # them a row is one key of the results store.
+    llm: str = "rule"
+    vlm: str = "sim"
+    config_hash: str = ""
 
 
 @dataclass

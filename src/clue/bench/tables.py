@@ -32,6 +32,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from clue.bench.methods import display_name
+from clue.bench.store import Setting, setting_labels, setting_of, settings_in
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -168,6 +169,14 @@ def table2_aggregate(rows: Sequence[EpisodeRecord], methods: Sequence[str]) -> d
     return aggregate(lab, ran)
 
 
+def groups(rows: Sequence[EpisodeRecord]) -> list[tuple[Setting, str, list[EpisodeRecord]]]:
+    """The rows of each setting (models, budget, config) with its label, in the order
+    the settings first appear: each gets its own tables."""
+    settings = settings_in(rows)
+    return [(s, label, [r for r in rows if setting_of(r) == s])
+            for s, label in zip(settings, setting_labels(settings), strict=True)]
+
+
 def _estimated(rows: Sequence[EpisodeRecord], method: str) -> tuple[bool, bool]:
     mine = [r for r in rows if r.method == method]
     return (any(r.llm_tokens_estimated for r in mine),
@@ -283,7 +292,41 @@ def table2_caption(agg: dict[str, Any], llm: str = "", vlm: str = "",
             f"{_run_note(llm, vlm, budget)}")
 
 
+SIDE_COLUMN = "all"  # the figure the side-by-side tables compare
+
+
+def side_by_side_cells(aggs: Sequence[dict[str, Any]]) -> list[list[str]]:
+    """One row per method: its name, then its success over all types in each of
+    ``aggs`` (one aggregate per setting), "–" where a setting did not run it."""
+    methods = list(dict.fromkeys(m for agg in aggs for m in agg))
+    out = []
+    for m in methods:
+        cells = [display_name(m)]
+        for agg in aggs:
+            e = agg.get(m)
+            cells.append(NONE_MARK if e is None else fmt_pct_ci(
+                e["success"][SIDE_COLUMN], e["success_ci95"][SIDE_COLUMN]))
+        out.append(cells)
+    return out
+
+
+def side_by_side_caption(table: str, labels: Sequence[str]) -> str:
+    return (f"**{table} by setting.** Success over all task types, with the 95 % Wilson "
+            f"score interval in brackets, per method (rows) and setting (columns: "
+            f"{'; '.join(labels)}); each setting's own table follows.")
+
+
+def side_by_side_markdown(aggs: Sequence[dict[str, Any]], labels: Sequence[str],
+                          caption: str) -> str:
+    lines = ["| Method | " + " | ".join(labels) + " |",
+             "|:--|" + "|".join("--:" for _ in labels) + "|"]
+    lines += ["| " + " | ".join(c) + " |" for c in side_by_side_cells(aggs)]
+    return "\n".join([*lines, "", caption]) + "\n"
+
+
 # --------------------------------------------------------------------------- files
+
+SETTING_FIELDS = ("llm", "vlm", "budget", "config_hash")  # leading the table CSVs
 
 
 def _csv_value(v: Any) -> Any:
@@ -338,40 +381,82 @@ def _agg_fields(columns: Sequence[str]) -> list[str]:
 def write_outputs(results: BenchResults, out_dir: Path) -> dict[str, Path]:
     """``table1.md``, ``table2.md``, ``episodes.csv``, ``table1.csv``, ``table2.csv`` and
     ``results.json`` in ``out_dir`` (the page beside them is
-    :func:`clue.bench.pages.tasks_index`); returns what was written, by name."""
+    :func:`clue.bench.pages.tasks_index`); returns what was written, by name. With
+    several settings (models, budgets, configs) each gets its tables, after one that
+    sets them side by side; the table CSVs have a row per setting and method."""
     from clue.bench.records import EpisodeRecord
 
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = results.episodes
-    agg1 = aggregate(rows, results.methods)
-    agg2 = table2_aggregate(rows, results.methods)
     paths = {name: out_dir / name for name in
              ("table1.md", "table2.md", "episodes.csv", "table1.csv", "table2.csv",
               "results.json")}
-    budget = results.meta.get("budget")
-    paths["table1.md"].write_text(markdown_table(
-        agg1, TABLE1_COLUMNS, table1_caption(agg1, results.llm, results.vlm, budget), rows),
-        encoding="utf-8")
-    paths["table2.md"].write_text(markdown_table(
-        agg2, TABLE2_COLUMNS, table2_caption(agg2, results.llm, results.vlm, budget), rows),
-        encoding="utf-8")
+    grouped = groups(rows)
+    several = len(grouped) > 1
+    md1: list[str] = []
+    md2: list[str] = []
+    csv1: list[dict[str, Any]] = []
+    csv2: list[dict[str, Any]] = []
+    doc_groups: list[dict[str, Any]] = []
+    aggs1: list[dict[str, Any]] = []
+    aggs2: list[dict[str, Any]] = []
+    fallback: list[tuple[Setting | None, str, list[EpisodeRecord]]] = [(None, "", [])]
+    for setting, label, mine in [*grouped] or fallback:
+        agg1 = aggregate(mine, results.methods)
+        agg2 = table2_aggregate(mine, results.methods)
+        aggs1.append(agg1)
+        aggs2.append(agg2)
+        llm = results.llm if setting is None else setting.llm
+        vlm = results.vlm if setting is None else setting.vlm
+        budget = results.meta.get("budget") if setting is None else setting.budget
+        head = f"### {label}\n\n" if several else ""
+        md1.append(head + markdown_table(agg1, TABLE1_COLUMNS,
+                                         table1_caption(agg1, llm, vlm, budget), mine))
+        md2.append(head + markdown_table(agg2, TABLE2_COLUMNS,
+                                         table2_caption(agg2, llm, vlm, budget), mine))
+        fields = dict(zip(SETTING_FIELDS, (llm, vlm, budget,
+                                           "" if setting is None else setting.config_hash),
+                          strict=True))
+        csv1 += [{**fields, **r} for r in aggregate_csv_rows(agg1, TABLE1_COLUMNS)]
+        csv2 += [{**fields, **r} for r in aggregate_csv_rows(agg2, TABLE2_COLUMNS)]
+        doc_groups.append({**fields, "label": label, "episodes": len(mine),
+                           "aggregate": agg1, "table2": agg2})
+    if several:
+        labels = [label for _, label, _ in grouped]
+        md1.insert(0, side_by_side_markdown(aggs1, labels,
+                                            side_by_side_caption("Table 1", labels)))
+        md2.insert(0, side_by_side_markdown(aggs2, labels,
+                                            side_by_side_caption("Table 2", labels)))
+    paths["table1.md"].write_text("\n".join(md1), encoding="utf-8")
+    paths["table2.md"].write_text("\n".join(md2), encoding="utf-8")
     ep_fields = list(EpisodeRecord.__dataclass_fields__)
     _write_csv(paths["episodes.csv"], [asdict(r) for r in rows], ep_fields)
-    _write_csv(paths["table1.csv"], aggregate_csv_rows(agg1, TABLE1_COLUMNS),
-               _agg_fields(TABLE1_COLUMNS))
-    _write_csv(paths["table2.csv"], aggregate_csv_rows(agg2, TABLE2_COLUMNS),
-               _agg_fields(TABLE2_COLUMNS))
-    doc = {
+    _write_csv(paths["table1.csv"], csv1, [*SETTING_FIELDS, *_agg_fields(TABLE1_COLUMNS)])
+    _write_csv(paths["table2.csv"], csv2, [*SETTING_FIELDS, *_agg_fields(TABLE2_COLUMNS)])
+    doc: dict[str, Any] = {
         "meta": {"methods": results.methods, "tasks": results.task_ids, "llm": results.llm,
                  "vlm": results.vlm, "workers": results.workers,
                  "wall_s": results.wall_s, "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
                  **results.meta},
         "episodes": [asdict(r) for r in rows],
-        "aggregate": agg1,
-        "table2": agg2,
     }
+    if not several:  # one setting: its tables are the run's
+        doc["aggregate"], doc["table2"] = aggs1[0], aggs2[0]
+    doc["groups"] = doc_groups
     paths["results.json"].write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
     return paths
+
+
+def json_summary(results: BenchResults) -> dict[str, Any]:
+    """What ``clue bench tasks --json`` prints: the aggregate of the one setting, or
+    ``{"groups": [...]}`` with each setting's (its fields, label and aggregate)."""
+    grouped = groups(results.episodes)
+    if len(grouped) <= 1:
+        return aggregate(results.episodes, results.methods)
+    return {"groups": [{"llm": s.llm, "vlm": s.vlm, "budget": s.budget,
+                        "config_hash": s.config_hash, "label": label,
+                        "aggregate": aggregate(mine, results.methods)}
+                       for s, label, mine in grouped]}
 
 
 # --------------------------------------------------------------------------- terminal
@@ -394,23 +479,45 @@ def rich_table(agg: dict[str, Any], columns: Sequence[str], title: str, caption:
 
 
 def print_tables(results: BenchResults, console: Console) -> None:
-    """Both tables for the terminal, with the footnote when tokens are estimates."""
-    rows = results.episodes
-    agg1 = aggregate(rows, results.methods)
-    agg2 = table2_aggregate(rows, results.methods)
-    for agg, cols, title in ((agg1, TABLE1_COLUMNS, "Table 1: baseline comparison"),
-                             (agg2, TABLE2_COLUMNS, f"Table 2: map retrieval ({LAB_ENV} tasks)")):
-        if not agg:
-            console.print(f"[dim]{title}: no episodes of "
-                          f"{' or '.join(map(display_name, TABLE2_METHODS))}[/]")
-            continue
-        note = (f"{_episode_counts(agg)} episodes per method; success with its 95 % Wilson "
-                "interval in brackets; mean ± std; prompt / completion tokens as means")
-        if console.width < NARROW:
-            # A terminal too narrow for every column gets the ones a reader looks for
-            # first; the files (Markdown, CSV, JSON) always hold them all.
-            cols = tuple(c for c in cols if c in NARROW_COLUMNS)
-            note += f"; more columns in the files, or at {NARROW}+ columns"
-        if _any_estimated(agg):
-            note += "\n" + ESTIMATE_NOTE
-        console.print(rich_table(agg, cols, title, note, rows))
+    """Both tables for the terminal (per setting when there are several), with the
+    footnote when tokens are estimates."""
+    grouped: list[tuple[Setting | None, str, list[EpisodeRecord]]] = [
+        *groups(results.episodes)] or [(None, "", [])]
+    several = len(grouped) > 1
+    if several:
+        from rich.table import Table
+
+        labels = [label for _, label, _ in grouped]
+        side = Table(title="Table 1 by setting: success over all task types",
+                     caption="95 % Wilson interval in brackets; each setting's tables follow",
+                     caption_justify="left")
+        side.add_column("Method", style="bold", no_wrap=True)
+        for label in labels:
+            side.add_column(label, justify="right", overflow="fold")
+        for cells in side_by_side_cells([aggregate(mine, results.methods)
+                                         for _, _, mine in grouped]):
+            side.add_row(*cells)
+        console.print(side)
+    for _, label, rows in grouped:
+        suffix = f" — {label}" if several else ""
+        agg1 = aggregate(rows, results.methods)
+        agg2 = table2_aggregate(rows, results.methods)
+        for agg, cols, title in ((agg1, TABLE1_COLUMNS, "Table 1: baseline comparison"),
+                                 (agg2, TABLE2_COLUMNS,
+                                  f"Table 2: map retrieval ({LAB_ENV} tasks)")):
+            title += suffix
+            if not agg:
+                console.print(f"[dim]{title}: no episodes of "
+                              f"{' or '.join(map(display_name, TABLE2_METHODS))}[/]")
+                continue
+            note = (f"{_episode_counts(agg)} episodes per method; success with its 95 % "
+                    "Wilson interval in brackets; mean ± std; prompt / completion tokens "
+                    "as means")
+            if console.width < NARROW:
+                # A terminal too narrow for every column gets the ones a reader looks for
+                # first; the files (Markdown, CSV, JSON) always hold them all.
+                cols = tuple(c for c in cols if c in NARROW_COLUMNS)
+                note += f"; more columns in the files, or at {NARROW}+ columns"
+            if _any_estimated(agg):
+                note += "\n" + ESTIMATE_NOTE
+            console.print(rich_table(agg, cols, title, note, rows))

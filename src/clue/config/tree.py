@@ -20,6 +20,7 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import math
+import re
 import types
 import typing
 from collections.abc import Iterable, Mapping
@@ -32,6 +33,9 @@ from clue.grounding.candidates import GroundingConfig
 from clue.mapping.language_map import MapConfig
 
 MAX_CONFIG_BYTES = 1_000_000  # a config is a page of settings, never a data file
+ENGINES = ("pool", "ray")  # what runs a benchmark's episodes (bench.engine)
+# A Ray cluster to join: the running one (auto), a Ray Client server, or a head's GCS.
+_ADDRESS = re.compile(r"^(auto|(ray://)?[A-Za-z0-9._-]+:\d{1,5})$")
 
 
 class ConfigError(ValueError):
@@ -74,6 +78,9 @@ class BenchConfig:
 
     seeds: int = 1  # episodes per (method, task): seed 0 as written, then jittered
     workers: int | None = None  # worker processes; None: min(4, CPUs)
+    engine: str = "pool"  # pool: worker processes on this machine; ray: Ray tasks
+    address: str | None = None  # ray: auto | ray://HOST:PORT | HOST:PORT; None: a local one
+    cpus_per_episode: float = 1.0  # ray: the CPUs each episode's task asks for
 
 
 @dataclass(frozen=True)
@@ -218,9 +225,17 @@ def _check(cfg: ClueConfig) -> ClueConfig:
                 "vlm.max_tries": cfg.vlm.max_tries, "bench.seeds": cfg.bench.seeds}
     if cfg.bench.workers is not None:
         positive["bench.workers"] = cfg.bench.workers
+    positive["bench.cpus_per_episode"] = cfg.bench.cpus_per_episode
     for key, v in positive.items():
         if v <= 0:
             raise ConfigError(f"{key}: expected a positive number, got {v!r}")
+    if cfg.bench.engine not in ENGINES:
+        raise ConfigError(f"bench.engine: {cfg.bench.engine!r} is no engine (have: "
+                          f"{', '.join(ENGINES)})")
+    address = cfg.bench.address
+    if address is not None and not _ADDRESS.match(address):
+        raise ConfigError(f"bench.address: {address!r} is not auto, ray://HOST:PORT or "
+                          "HOST:PORT")
     if cfg.seed < 0:
         raise ConfigError(f"seed: expected a number >= 0, got {cfg.seed!r}")
     from clue.mapping.encoders import BACKENDS

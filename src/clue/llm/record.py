@@ -136,7 +136,9 @@ class Recording:
         return OutputPathError(self.option, path, "exists; a recording is never overwritten "
                                "(remove it or name another file)")
 
-    def _start(self) -> None:
+    def start(self) -> None:
+        """Make the file with its header: on the first call, or (a benchmark episode that
+        made none) so that every recorded episode has its recording, of no calls."""
         from clue import __version__
 
         header = {"type": "recording", "format": FORMAT, "kind": self.kind, "spec": self.spec,
@@ -153,7 +155,7 @@ class Recording:
               error: str | None = None) -> None:
         """One completed call: its reply, or the error the backend raised."""
         if self.calls == 0:
-            self._start()
+            self.start()
         self.calls += 1
         record: dict[str, Any] = {"type": "call", "n": self.calls, "step": step,
                                   "request": request}
