@@ -273,22 +273,29 @@ def test_vlm_specs(tmp_path: Path) -> None:
         "question 'b', recorded 'a'; the image differs (another view, or another renderer)"
 
 
-def test_a_benchmark_refuses_record_and_replay(tmp_path: Path) -> None:
+def test_a_benchmark_refuses_the_one_file_forms(tmp_path: Path) -> None:
+    """A benchmark keeps one recording per episode (record:SPEC, replay:DIR; see
+    tests/test_sweep.py): the forms naming one file are refused, however given."""
     import typer
-    from typer.testing import CliRunner
+    from typer.testing import CliRunner, Result
 
     from clue.app import bench_cmd
 
     app = typer.Typer()
     app.command()(bench_cmd.tasks_cmd)
     app.command("other")(lambda: None)
+
+    def said(r: Result) -> str:
+        return " ".join(r.output.replace("│", " ").split())
+
     for option in ("--llm", "--vlm"):
         r = CliRunner().invoke(app, ["tasks-cmd", option, f"replay:{tmp_path / 'x.jsonl'}",
                                      "--out", str(tmp_path)])
-        assert r.exit_code == 2 and "one episode per file" in r.output, r.output
+        assert r.exit_code == 2 and "a benchmark replays the output folder" in said(r), said(r)
     # the effective spec is checked: one given by --set (or a config file) is refused too
-    for key in ("llm.spec", "vlm.spec"):
-        r = CliRunner().invoke(app, ["tasks-cmd", "--set", f"{key}=replay:{tmp_path / 'x.jsonl'}",
+    for key, spec, why in (("llm.spec", "record:openai:gpt-5.1:run.jsonl", "without :FILE"),
+                           ("vlm.spec", f"replay:{tmp_path / 'x.jsonl'}", "replay:DIR")):
+        r = CliRunner().invoke(app, ["tasks-cmd", "--set", f"{key}={spec}",
                                      "--out", str(tmp_path)])
-        assert r.exit_code == 2 and "one episode per file" in r.output, r.output
+        assert r.exit_code == 2 and why in said(r), said(r)
 

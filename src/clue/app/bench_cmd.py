@@ -28,6 +28,7 @@ from clue.llm.base import LLMError, SpecError
 
 if TYPE_CHECKING:
     from clue.bench.harness import Engine
+    from clue.bench.ray_engine import RayEngine
     from clue.bench.sweep import Model
     from clue.config import ClueConfig
 
@@ -102,6 +103,10 @@ def _engine(cfg: ClueConfig, workers: int) -> Engine | None:
             raise typer.BadParameter("joins a Ray cluster: give --engine ray too",
                                      param_hint="--address")
         return None
+    return _ray_engine(cfg, workers)
+
+
+def _ray_engine(cfg: ClueConfig, workers: int) -> RayEngine:
     from clue.bench.ray_engine import RayEngine
 
     local = cfg.bench.address is None
@@ -256,6 +261,16 @@ def paths_cmd(
              "unset)")] = None,
     out: Annotated[Path | None, typer.Option(
         help="directory for paths.json, paths.png and index.html")] = None,
+    engine: Annotated[str | None, typer.Option(
+        help="pool: the trials in this process, in order; ray: as Ray tasks, locally or "
+             "on a cluster, not with record:/replay: (config bench.engine; default pool)"
+    )] = None,
+    address: Annotated[str | None, typer.Option(
+        help="with --engine ray, the cluster to join: auto | ray://HOST:PORT | HOST:PORT "
+             "(config bench.address; default: start a local Ray)")] = None,
+    workers: Annotated[int | None, typer.Option(
+        min=1, help="with --engine ray and no --address, the local Ray's CPUs (config "
+                    "bench.workers; default: min(4, CPUs))")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print the JSON object")] = False,
     config_file: ConfigFile = None,
     sets: SetItems = None,
@@ -265,12 +280,30 @@ def paths_cmd(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from clue.config.build import make_llm
-    from clue.llm.base import SpecError
+    from clue.llm.record import is_recorded
     from clue.outputs import check_output_dir
 
     cfg = resolve(config_file, sets, {"seed": seed, "llm.spec": llm,
-                                      "llm.temperature": temperature})
+                                      "llm.temperature": temperature, "bench.engine": engine,
+                                      "bench.address": address, "bench.workers": workers})
     spec = None if cfg.llm.spec == "rule" else cfg.llm.spec
+    spread = None  # the trials in this process, in order
+    if cfg.bench.engine == "ray":
+        if spec is not None and is_recorded(spec):
+            raise typer.BadParameter("record:/replay: keep one file of calls in order, and "
+                                     "Ray runs the trials at once: record or replay without "
+                                     "--engine ray", param_hint="--llm")
+        from clue.bench.ray_engine import ray_trials
+
+        ray_engine = _ray_engine(cfg, cfg.bench.workers or default_workers())
+        try:
+            ray_engine.require()
+        except SweepError as e:
+            raise typer.BadParameter(str(e), param_hint="--engine") from None
+        spread = ray_trials(ray_engine, cfg)
+    elif cfg.bench.address is not None:
+        raise typer.BadParameter("joins a Ray cluster: give --engine ray too",
+                                 param_hint="--address")
     console = Console(stderr=as_json)
     if out is not None:
         check_output_dir(out, "--out")  # before the trials, not after
@@ -281,7 +314,7 @@ def paths_cmd(
         raise typer.BadParameter(str(e)) from None
     try:
         if as_json:
-            result = run_paths(config, model)
+            result = run_paths(config, model, trials=spread)
         else:
             total = len(config.sizes) * config.trials
             with Progress(TextColumn("[bold]paths[/] {task.description}"), BarColumn(),
@@ -291,7 +324,9 @@ def paths_cmd(
                 def tick(n: int, trial: int) -> None:
                     bar.update(task, advance=1, description=f"{n} waypoints")
 
-                result = run_paths(config, model, tick)
+                result = run_paths(config, model, tick, spread)
+    except SweepError as e:
+        raise typer.BadParameter(str(e), param_hint="--engine") from None
     except LLMError as e:
         console.print(f"[red]LLM failed:[/] {e}")
         raise typer.Exit(1) from None

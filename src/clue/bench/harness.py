@@ -387,12 +387,18 @@ def run_benchmark(methods: Sequence[str], tasks: Sequence[Task], *, runner: Runn
     prior = read_rows(store_path)[0] if resume and store_path.exists() else []
     planned = [Setting(m.llm.label, m.vlm.label, budget, digest) for m in models]
     tagged = len(set(settings_in(prior)) | set(planned)) > 1
-    jobs = with_replays(plan(methods, tasks, seeds, models, budget, digest, tagged), hashed)
+    jobs = plan(methods, tasks, seeds, models, budget, digest, tagged)
+    stored = {key_of(r) for r in prior}
+    # The recordings replayed episodes answer from (only those that will run need one).
+    replayed = iter(with_replays([j for j in jobs if j.key not in stored], hashed))
+    jobs = [j if j.key in stored else next(replayed) for j in jobs]
     if any(j.model.part(p).mode == RECORD and ":" in str(job_log(out_dir, j))
            for j in jobs for p in PARTS):
         raise SweepError(f"{out_dir}: a recording's path cannot hold ':' (record:SPEC:FILE "
                          "reads FILE after the last colon); choose an --out without one")
-    engine = engine or (PoolEngine(workers) if workers > 1 else SerialEngine())
+    if engine is None:  # one episode to run needs no worker processes
+        pool = workers > 1 and sum(j.key not in stored for j in jobs) > 1
+        engine = PoolEngine(workers) if pool else SerialEngine()
     engine.check(runner)
     con = console
     if progress and prior:

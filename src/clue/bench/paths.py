@@ -40,7 +40,7 @@ from __future__ import annotations
 
 import json
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -330,39 +330,82 @@ def offline_orders(inst: Instance, rng: np.random.Generator) -> dict[str, list[i
     }
 
 
+@dataclass
+class Trial:
+    """One instance's outcome: each method's path length over the optimal one (None: no
+    valid order), and what each LLM method spent on it."""
+
+    n: int
+    trial: int
+    ratios: dict[str, float | None]
+    tallies: dict[str, LLMTally]
+
+
+def run_trial(config: PathsConfig, n: int, trial: int, llm: LLM | None) -> Trial:
+    """Every method on instance ``trial`` of ``n`` waypoints (its own random stream, so
+    trials may run in any order, anywhere)."""
+    rng = instance_rng(config.seed, n, trial)
+    inst = sample_instance(n, rng)
+    best = plan_tour(inst.start, inst.points).length
+    orders: dict[str, list[int] | None] = dict(offline_orders(inst, rng))
+    tallies = {m: LLMTally() for m in LLM_METHODS} if llm is not None else {}
+    if llm is not None:
+        for m, msgs in (("path_llm", path_llm_messages(inst)),
+                        ("clue_hint", clue_messages(inst, hint=True)),
+                        ("clue_no_hint", clue_messages(inst, hint=False))):
+            orders[m] = ask_order(llm, msgs, inst.names, tallies[m])
+    ratios = {m: None if order is None else tour_length(inst.start, inst.points, order) / best
+              for m, order in orders.items()}
+    return Trial(n, trial, ratios, tallies)
+
+
+# Runs the trials it is given and yields each as it ends, in any order: in this process
+# (the default), or spread over Ray (:func:`clue.bench.ray_engine.ray_trials`).
+TrialRunner = Callable[[PathsConfig, Sequence[tuple[int, int]]], Iterator[Trial]]
+
+
 def run_paths(config: PathsConfig, llm: LLM | None = None,
-              on_trial: Callable[[int, int], None] | None = None) -> dict[str, Any]:
+              on_trial: Callable[[int, int], None] | None = None,
+              trials: TrialRunner | None = None) -> dict[str, Any]:
     """The whole experiment; returns the JSON object the command writes.
 
     ``{method: {str(n): {"mean", "std", "n", "invalid"}}, "config": {...}}``, plus
     ``"llm_usage": {method: {...}}`` when an LLM ran. ``std`` is the population std
     over the valid trials; ``mean``/``std`` are null when no trial was valid.
-    ``on_trial(n_points, trial)`` is called after each trial (progress bars).
+    ``on_trial(n_points, trial)`` is called after each trial (progress bars). ``trials``
+    runs them elsewhere (``llm`` is then only named; the runner builds its own); the
+    figures are those of a run here, whatever order the trials end in.
     """
     t0 = time.perf_counter()
     methods = method_names(llm is not None)
+    todo = [(n, trial) for n in config.sizes for trial in range(config.trials)]
+    if trials is None:
+        def here(cfg: PathsConfig, which: Sequence[tuple[int, int]]) -> Iterator[Trial]:
+            return (run_trial(cfg, n, k, llm) for n, k in which)
+
+        trials = here
+    done: dict[tuple[int, int], Trial] = {}
+    for t in trials(config, todo):
+        done[(t.n, t.trial)] = t
+        if on_trial is not None:
+            on_trial(t.n, t.trial)
     ratios: dict[str, dict[int, list[float]]] = {m: {n: [] for n in config.sizes}
                                                  for m in methods}
     invalid: dict[str, dict[int, int]] = {m: dict.fromkeys(config.sizes, 0) for m in methods}
     tallies = {m: LLMTally() for m in LLM_METHODS} if llm is not None else {}
-    for n in config.sizes:
-        for trial in range(config.trials):
-            rng = instance_rng(config.seed, n, trial)
-            inst = sample_instance(n, rng)
-            best = plan_tour(inst.start, inst.points).length
-            orders: dict[str, list[int] | None] = dict(offline_orders(inst, rng))
-            if llm is not None:
-                for m, msgs in (("path_llm", path_llm_messages(inst)),
-                                ("clue_hint", clue_messages(inst, hint=True)),
-                                ("clue_no_hint", clue_messages(inst, hint=False))):
-                    orders[m] = ask_order(llm, msgs, inst.names, tallies[m])
-            for m, order in orders.items():
-                if order is None:
-                    invalid[m][n] += 1
-                else:
-                    ratios[m][n].append(tour_length(inst.start, inst.points, order) / best)
-            if on_trial is not None:
-                on_trial(n, trial)
+    for n, k in todo:  # in the order of a run here: the sums come out the same
+        t = done[(n, k)]
+        for m, ratio in t.ratios.items():
+            if ratio is None:
+                invalid[m][n] += 1
+            else:
+                ratios[m][n].append(ratio)
+        for m, tally in t.tallies.items():
+            total = tallies[m]
+            total.calls += tally.calls
+            total.usage = total.usage + tally.usage
+            total.reasks += tally.reasks
+            total.invalid += tally.invalid
     out: dict[str, Any] = {}
     for m in methods:
         out[m] = {}

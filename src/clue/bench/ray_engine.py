@@ -20,22 +20,25 @@ optional ``ray`` extra).
 from __future__ import annotations
 
 import contextlib
+import json
 import logging
 import os
 import shutil
 import tempfile
 import time
-from collections.abc import Generator, Sequence
+from collections.abc import Generator, Iterator, Sequence
 from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from clue.bench.harness import Event, Finished, Runner, Started, failed_record, job_log, run_one
+from clue.bench.paths import PathsConfig, Trial, TrialRunner, run_trial
 from clue.bench.sweep import Job, SweepError
 
 if TYPE_CHECKING:
     from clue.bench.records import EpisodeRecord
     from clue.config import ClueConfig
+    from clue.llm.base import LLM
 
 INPUTS = "inputs"  # in a staging folder: the recordings a replayed episode reads
 WAIT_S = 5.0  # a wait this long recounts the slots (an autoscaling cluster grows)
@@ -83,6 +86,11 @@ class RayEngine:
         self.max_in_flight = max_in_flight
 
     def check(self, runner: Runner) -> None:
+        self.require()
+
+    @staticmethod
+    def require() -> None:
+        """Ray is an optional extra: a clear error where it is not installed."""
         try:
             import ray  # noqa: F401
         except ImportError:
@@ -169,3 +177,58 @@ class RayEngine:
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_bytes(files[rel])
         return replace(rec, log=str(out_dir / rec.log)), tb
+
+
+# --------------------------------------------------------------------------- bench paths
+
+_WORKER_LLMS: dict[str, LLM] = {}  # per worker process: each LLM built once
+
+
+def paths_trials(config: ClueConfig, paths: PathsConfig,
+                 which: Sequence[tuple[int, int]]) -> list[Trial]:
+    """The body of a Ray task of ``clue bench paths``: trials with the LLM of
+    ``config`` (none for ``rule``), built on the worker's first task and kept."""
+    from clue.config.build import client_options, make_llm
+
+    llm = None
+    if config.llm.spec != "rule":
+        key = json.dumps([config.llm.spec, client_options(config, "llm")], sort_keys=True)
+        if key not in _WORKER_LLMS:
+            _WORKER_LLMS[key] = make_llm(config)
+        llm = _WORKER_LLMS[key]
+    return [run_trial(paths, n, k, llm) for n, k in which]
+
+
+def ray_trials(engine: RayEngine, config: ClueConfig) -> TrialRunner:
+    """The trials of ``clue bench paths`` as Ray tasks: one per trial with an LLM (each
+    makes its calls), one per size without (a trial is milliseconds)."""
+    def run(paths: PathsConfig, todo: Sequence[tuple[int, int]]) -> Iterator[Trial]:
+        import ray
+
+        from clue.llm.base import LLMError
+
+        if config.llm.spec != "rule":
+            batches = [[t] for t in todo]
+        else:
+            batches = [[t for t in todo if t[0] == n] for n in dict.fromkeys(n for n, _ in todo)]
+        started_here = engine._start()
+        task = ray.remote(paths_trials).options(num_cpus=engine.cpus, max_retries=1)
+        config_ref = ray.put(config)
+        refs = [task.remote(config_ref, paths, b) for b in batches]
+        try:
+            while refs:
+                ready, refs = ray.wait(refs, num_returns=1)
+                try:
+                    yield from ray.get(ready[0])
+                except ray.exceptions.RayTaskError as e:
+                    if isinstance(e.cause, LLMError):  # a backend fault ends the run, as here
+                        raise LLMError(str(e.cause)) from None
+                    raise
+        finally:
+            for ref in refs:
+                with contextlib.suppress(Exception):
+                    ray.cancel(ref, force=True)
+            if started_here:
+                ray.shutdown()
+
+    return run
