@@ -148,7 +148,8 @@ def _alive(pid: int) -> bool:
         return False
 
 
-def test_a_killed_sweep_resumes_with_every_episode_once(tmp_path: Path) -> None:
+def test_a_killed_sweep_resumes_with_every_episode_once(tmp_path: Path,
+                                                       monkeypatch: pytest.MonkeyPatch) -> None:
     tasks = load_tasks(TASK_IDS)
     config = from_dict({"bench": {"seeds": 2}})
     killed, whole = tmp_path / "killed", tmp_path / "whole"
@@ -176,19 +177,24 @@ def test_a_killed_sweep_resumes_with_every_episode_once(tmp_path: Path) -> None:
         time.sleep(0.1)
     assert not any(_alive(p) for p in pids)
 
-    res = run_benchmark(["clue", "oracle", "nlmaps"], tasks, runner=pid_runner, workers=2,
-                        out_dir=killed, progress=False, config=config, resume=True)
+    monkeypatch.setattr("clue.app.methods.run_method", pid_runner)
+    r = _cli(["tasks-cmd", "--methods", "clue,oracle,nlmaps", "--tasks", ",".join(TASK_IDS),
+              "--seeds", "2", "--workers", "2", "--resume", str(killed)])
+    assert r.exit_code == 0, r.output
+    assert f"{len(before)} episodes were in the store already" in _said(r.stdout)
     lines = (killed / STORE_FILE).read_text().splitlines()
-    keys = [key_of(r) for r in read_store(killed)]
+    res = read_store(killed)
+    keys = [key_of(r) for r in res]
     assert len(lines) == 24 and len(set(keys)) == 24  # every episode exactly once
-    assert res.meta["resumed"] == len(before) and len(res.episodes) == 24
     for r in before:  # what the store held was not run again
         assert Path(r.log).read_text() == logs[key_of(r)]
     full = run_benchmark(["clue", "oracle", "nlmaps"], tasks, runner=pid_runner, workers=2,
                          out_dir=whole, progress=False, config=config)
     _same_tables(killed, whole)
-    assert _outcomes(res.episodes) == _outcomes(full.episodes)
-    assert [key_of(r) for r in res.episodes] == [key_of(r) for r in full.episodes]
+    assert _outcomes(res) == _outcomes(full.episodes)
+    done = json.loads((killed / "results.json").read_text())["episodes"]
+    assert [(r["method"], r["task_id"], r["seed"]) for r in done] == \
+        [(r.method, r.task_id, r.seed) for r in full.episodes]
 
 
 def _said(text: str) -> str:
@@ -356,6 +362,18 @@ def test_bench_record_and_replay_forms_are_checked(tmp_path: Path) -> None:
     assert r.exit_code == 2 and "no results store" in _said(r.output)
 
 
+def test_a_cluster_that_does_not_answer_is_one_line_and_touches_nothing(
+        tmp_path: Path) -> None:
+    pytest.importorskip("ray")
+    run_benchmark(["clue"], load_tasks(TASK_IDS[:1]), runner=pid_runner, out_dir=tmp_path,
+                  progress=False)
+    before = (tmp_path / STORE_FILE).read_bytes()
+    r = _cli(["tasks-cmd", "--engine", "ray", "--address", "127.0.0.1:1", "--tasks",
+              TASK_IDS[0], "--out", str(tmp_path)])
+    assert r.exit_code == 2 and "nothing answers at 127.0.0.1:1" in _said(r.output)
+    assert (tmp_path / STORE_FILE).read_bytes() == before
+
+
 # --------------------------------------------------------------------------- Ray
 
 
@@ -367,7 +385,8 @@ def local_ray() -> Iterator[None]:
     old = os.environ.get("PYTHONPATH")
     os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (str(TESTS), old) if p)
     try:
-        ray.init(num_cpus=2, include_dashboard=False, logging_level="warning")
+        ray.init(address="local", num_cpus=2, include_dashboard=False,
+                 logging_level="warning")
         yield
     finally:
         ray.shutdown()
@@ -378,6 +397,7 @@ def local_ray() -> Iterator[None]:
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(900)  # four workers' first episodes: 1-3.5 min here, by the load
 def test_ray_and_the_pool_give_the_same_episodes_and_tables(tmp_path: Path,
                                                            local_ray: None) -> None:
     """Real episodes on the tiny task, two methods, two seeds: four worker processes

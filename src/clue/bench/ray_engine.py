@@ -24,6 +24,7 @@ import json
 import logging
 import os
 import shutil
+import socket
 import tempfile
 import time
 from collections.abc import Generator, Iterator, Sequence
@@ -42,6 +43,7 @@ if TYPE_CHECKING:
 
 INPUTS = "inputs"  # in a staging folder: the recordings a replayed episode reads
 WAIT_S = 5.0  # a wait this long recounts the slots (an autoscaling cluster grows)
+CONNECT_S = 5.0  # to reach a cluster's address at all
 # Passed on to the workers of a cluster (a local Ray's inherit the driver's).
 WORKER_ENV = ("MUJOCO_GL", "HF_HUB_OFFLINE")
 _DIED = ("WorkerCrashedError", "NodeDiedError", "ObjectLostError", "OwnerDiedError",
@@ -84,9 +86,12 @@ class RayEngine:
         self.num_cpus = num_cpus
         self.cpus = cpus_per_episode
         self.max_in_flight = max_in_flight
+        self.started_here = False  # this engine started the Ray it runs on, and stops it
 
     def check(self, runner: Runner) -> None:
+        """Ray is there and started (or joined), before the output folder is touched."""
         self.require()
+        self.started_here = self._start()
 
     @staticmethod
     def require() -> None:
@@ -103,8 +108,10 @@ class RayEngine:
         if ray.is_initialized():
             return False
         kwargs: dict[str, Any] = {"logging_level": logging.WARNING, "log_to_driver": True}
-        if self.address is None:
-            kwargs.update(num_cpus=self.num_cpus, include_dashboard=False)
+        if self.address not in (None, "auto"):
+            self._answers(self.address)
+        if self.address is None:  # "local": a Ray of its own, whatever else runs here
+            kwargs.update(address="local", num_cpus=self.num_cpus, include_dashboard=False)
         else:
             env = {k: os.environ[k] for k in WORKER_ENV if k in os.environ}
             kwargs.update(address=self.address, runtime_env={"env_vars": env})
@@ -112,9 +119,23 @@ class RayEngine:
             ray.init(**kwargs)
         except (ConnectionError, RuntimeError, ValueError) as e:
             where = f"--address {self.address}" if self.address else "a local Ray"
+            hint = ("; is the address right, does this machine run the cluster's Ray, and "
+                    "is RAY_AUTH_MODE the cluster's (token for one started with token "
+                    "authentication)?" if self.address else "")
             raise SweepError(f"{where}: Ray did not start ({' '.join(str(e).split())})"
-                             ) from None
+                             f"{hint}") from None
         return True
+
+    @staticmethod
+    def _answers(address: str) -> None:
+        """Something listens at ``address``: Ray itself retries a dead address for
+        minutes before it gives up."""
+        host, _, port = address.removeprefix("ray://").rpartition(":")
+        try:
+            socket.create_connection((host, int(port)), timeout=CONNECT_S).close()
+        except OSError as e:
+            raise SweepError(f"--address {address}: nothing answers at {host}:{port} "
+                             f"({e.strerror or e}); is the cluster up?") from None
 
     def slots(self) -> int:
         """How many episodes may run at once now."""
@@ -128,7 +149,8 @@ class RayEngine:
             runner: Runner) -> Generator[Event, None, None]:
         import ray
 
-        started_here = self._start()
+        if not ray.is_initialized():  # run without check(): start it now
+            self.started_here = self._start()
         task = ray.remote(stage_episode).options(num_cpus=self.cpus, max_retries=1,
                                                  retry_exceptions=False)
         config_ref = ray.put(config)
@@ -151,8 +173,9 @@ class RayEngine:
             for ref in in_flight:
                 with contextlib.suppress(Exception):  # already done, or Ray is gone
                     ray.cancel(ref, force=True)
-            if started_here:
+            if self.started_here:
                 ray.shutdown()
+                self.started_here = False
 
     @staticmethod
     def _collect(ref: Any, job: Job, t0: float, out_dir: Path
