@@ -242,6 +242,25 @@ def test_the_command_resumes_only_what_is_missing(tmp_path: Path,
     assert r.exit_code == 2 and "--engine ray" in _said(r.output)
 
 
+def test_progress_counts_each_method_over_the_whole_sweep(tmp_path: Path) -> None:
+    import io
+
+    from rich.console import Console
+
+    tasks = load_tasks(TASK_IDS)
+    run_benchmark(["clue"], tasks[:1], runner=pid_runner, out_dir=tmp_path, progress=False)
+    con = Console(file=io.StringIO(), width=160, force_terminal=False)
+    run_benchmark(["clue", "nlmaps"], tasks, runner=dying_runner, workers=2, out_dir=tmp_path,
+                  console=con, resume=True)
+    lines = {ln.split()[0]: " ".join(ln.split()) for ln in con.file.getvalue().splitlines()
+             if ln.split() and ln.split()[0] in ("clue", "nlmaps", "all")}
+    # lab_field_cart kills its worker twice per method: failed (and no episode beside it,
+    # each run again alone); nlmaps never solves
+    assert "4/4 0 running · 1 failed · 2 solved · 1 were in the store" in lines["clue"]
+    assert "4/4 0 running · 1 failed · 0 solved" in lines["nlmaps"]
+    assert "8/8 0 running · 2 failed · 2 solved · 1 were in the store" in lines["all"]
+
+
 # --------------------------------------------------------------------------- merge
 
 

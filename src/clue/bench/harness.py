@@ -281,8 +281,9 @@ def exit_with_parent(parent: int) -> None:
 class PoolEngine:
     """A pool of ``workers`` spawned processes on this machine. Episodes are handed out
     one per free worker, so the running ones are exactly those handed out. When a
-    worker dies (a segfault in native code), a new pool takes what was unfinished,
-    giving up on an episode after :data:`MAX_POOL_ATTEMPTS`."""
+    worker dies (a segfault in native code) the pool breaks: its unfinished episodes
+    run again, each alone, and one whose worker dies :data:`MAX_POOL_ATTEMPTS` times is
+    a failed row."""
 
     name = "pool"
 
@@ -300,17 +301,22 @@ class PoolEngine:
             runner: Runner) -> Generator[Event, None, None]:
         ctx = multiprocessing.get_context("spawn")
         attempts = {j.key: 0 for j in jobs}
-        queue = deque(jobs)
-        while queue:
+        fresh = deque(jobs)
+        # Episodes of a pool that broke: the one whose worker died and those beside it.
+        # Each runs again alone, in a pool of one, so only the one that kills its worker
+        # dies twice.
+        again: deque[Job] = deque()
+        while fresh or again:
+            queue, width = (again, 1) if again else (fresh, self.workers)
             broken: list[Job] = []
             started = time.perf_counter()
-            pool = ProcessPoolExecutor(max_workers=min(self.workers, len(queue)),
+            pool = ProcessPoolExecutor(max_workers=min(width, len(queue)),
                                        mp_context=ctx, initializer=exit_with_parent,
                                        initargs=(os.getpid(),))
             in_flight: dict[Future[tuple[EpisodeRecord, str | None]], Job] = {}
             try:
                 while queue or in_flight:
-                    while queue and not broken and len(in_flight) < self.workers:
+                    while queue and not broken and len(in_flight) < width:
                         job = queue.popleft()
                         try:
                             in_flight[pool.submit(run_one, job, config, out_dir, runner)] = job
@@ -338,13 +344,13 @@ class PoolEngine:
                 pool.shutdown(wait=False, cancel_futures=True)
                 raise
             pool.shutdown(wait=True)
-            for job in reversed(broken):
+            for job in broken:
                 attempts[job.key] += 1
                 if attempts[job.key] < MAX_POOL_ATTEMPTS:
-                    queue.appendleft(job)
+                    again.append(job)
                     continue
-                msg = ("BrokenProcessPool: the worker process running this episode (or one "
-                       "beside it) died, twice")
+                msg = ("BrokenProcessPool: the worker process running this episode died, "
+                       "twice (the second time running it alone)")
                 rec = failed_record(job, msg, time.perf_counter() - started,
                                     job_log(out_dir, job))
                 yield Finished(job, rec, msg + "\n")
