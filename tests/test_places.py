@@ -83,7 +83,7 @@ def _two_rooms(door_w: float = 0.9) -> tuple[np.ndarray, np.ndarray]:
     walls = np.zeros((h, w), bool)
     walls[0, :] = walls[-1, :] = walls[:, 0] = walls[:, -1] = True
     walls[:, 51] = True
-    gap = int(round(door_w / RES))
+    gap = round(door_w / RES)
     walls[21 - gap // 2:21 - gap // 2 + gap, 51] = False
     free = ~walls
     return free, walls
@@ -107,7 +107,7 @@ def test_two_rooms_are_two_places_with_a_door_between() -> None:
 
 
 def test_without_the_wall_it_is_one_place() -> None:
-    free, walls = _two_rooms(0.9)
+    _free, walls = _two_rooms(0.9)
     walls[1:-1, 51] = False  # the wall between is gone: one 10 x 4 m room
     pm = segment_places(_lmap(~walls, walls), PlaceConfig(split_m2=1e9))
     assert len(pm.places) == 1 and not pm.doors
@@ -170,7 +170,7 @@ def test_no_goal_inside_an_obstacles_outline_and_none_past_the_worlds_edge() -> 
     things[int(c / RES) - 15:int(c / RES) + 15, n - 40:n - 20] = True
     pieces = frontier_pieces(_lmap(free, walls, things=things, max_depth=15.0),
                              np.array([c, c]), ROBOT_RADIUS)
-    ty, tx = np.nonzero(things)
+    _ty, _tx = np.nonzero(things)
     for p in pieces:
         gx, gy = int(p.goal[0] / RES), int(p.goal[1] / RES)
         assert not things[max(gy - 3, 0):gy + 4, max(gx - 3, 0):gx + 4].any(), p.goal

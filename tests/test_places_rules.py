@@ -115,16 +115,24 @@ def test_the_sim_vlm_answers_the_question_asked() -> None:
         read = ex.execute(Inspect(name="inspect", object="barrel_1",
                                   question="What does its label read?"))
         assert read.marker_on == "object", read.summary
-        assert read.answer.startswith("It reads:") and "TAP WATER" in read.answer, read.answer
+        # the reading is quoted once, in the description, not twice
+        assert read.answer.count("TAP WATER") == 1, read.answer
         kind = ex.execute(Inspect(name="inspect", object="barrel_1",
-                                  question="Is there a unicorn?"))
-        assert kind.answer.startswith("It cannot tell about unicorn"), kind.answer
+                                  question="Is a handheld radio standing on it?"))
+        assert kind.answer.startswith("No radio can be seen in this view."), kind.answer
+        same = ex.execute(Inspect(name="inspect", object="barrel_1",
+                                  question="Which barrel is this?"))
+        assert same.answer.startswith("As asked: a barrel is the marked object"), same.answer
 
 
 def test_a_look_mentions_a_query_by_any_word_of_three_letters_or_more() -> None:
     assert _mentions("a cardboard moving box", "box")
     assert _mentions("a small black minibar fridge", "mini fridge")
     assert not _mentions("a green canvas tarp", "the box")  # "the" names nothing
+    # named as the kind the other is: a jacket is a coat, a carton a box
+    assert _mentions("a tan firefighter turnout coat", "jacket")
+    assert _mentions("a brown carton", "box")
+    assert not _mentions("a tan firefighter turnout coat", "helmet")
 
 
 def test_the_task_text_gives_a_heading_unless_negated() -> None:
@@ -214,3 +222,26 @@ def test_closed_directions_never_contradict_a_frontier_s_bearing() -> None:
         obs = ep.state.observation(1, 20, np.array([pose.x, pose.y]), None)
         bearings = {f.bearing for f in obs.with_role("frontier")}
         assert bearings and not bearings & set(obs.closed), (bearings, obs.closed)
+
+
+def test_the_tour_skips_a_candidate_whose_text_was_read_beside_another() -> None:
+    """The prompt says a reading made beside another counts as a look: the tour hint
+    then has no stop for it."""
+    from clue.graph import Evidence
+
+    ep, world = _episode()
+    with world:
+        g, st = ep.state.graph, ep.state
+        for obj, xy in (("barrel_1", (4.5, 1.0)), ("barrel_2", (4.5, 3.0))):
+            g.add_object(obj, xy)
+            g.set(obj, role="candidate", status="unverified")
+            g.add_region(f"near_{obj}", (3.4, xy[1]))
+            g.set(f"near_{obj}", role="viewpoint", status="open")
+            g.add_edge(obj, f"near_{obj}")
+        st.tour_objects = ["barrel_1", "barrel_2"]
+        assert sorted(leg.object for leg in st.tour(np.array([1.0, 2.0]))) == \
+            ["barrel_1", "barrel_2"]
+        g.add_evidence("barrel_2", Evidence(3, "vlm", "seen by the VLM beside the inspected "
+                                            "object:", scene_text="ACID", read_text=True,
+                                            reads="ACID"))
+        assert [leg.object for leg in st.tour(np.array([1.0, 2.0]))] == ["barrel_1"]

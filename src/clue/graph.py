@@ -152,6 +152,11 @@ class Evidence:
     read_text: bool = False  # the VLM read text on it (a label, a sticker, a display)
     reads: str = ""  # ... and that text as read, without the VLM's description around it
 
+    @property
+    def read_up_close(self) -> bool:
+        """The VLM read text on the node (beside another or marked): as good as a look."""
+        return self.source == "vlm" and self.read_text and not self.suspicious
+
     def render(self) -> str:
         s = f"step {self.step} {self.text}"
         if self.scene_text:

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from clue import lexicon
 from clue.episode.events import (
     DriveFailed,
     DropSpotWanted,
@@ -515,8 +516,14 @@ def _mentions(text: str, concept: str) -> bool:
     minibar fridge", "box" in "a cardboard moving box"), so a reply about the thing is
     never said to name none of it."""
     words = set(re.findall(r"[a-z0-9]+", text.lower()))
-    return any(w in words for w in re.findall(r"[a-z0-9]+", concept.lower())
-               if len(w) >= 3 and w not in _FUNCTION_WORDS)
+    heads = [w for w in re.findall(r"[a-z0-9]+", concept.lower())
+             if len(w) >= 3 and w not in _FUNCTION_WORDS]
+    if any(w in words for w in heads):
+        return True
+    # one named as the kind the other is ("a turnout coat" for "jacket", a jacket being
+    # a coat; "a carton" for "box")
+    return any(lexicon.genus(h) in words for h in heads) or any(
+        lexicon.genus(w) in heads for w in words if len(w) >= 3)
 
 
 _FUNCTION_WORDS = frozenset({"the", "and", "for", "with", "its", "off", "one", "two"})

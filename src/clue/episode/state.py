@@ -907,8 +907,10 @@ class EpisodeState:
         """Shortest order over the last query's candidates still worth visiting, with the
         length of each leg: along the way where ``field`` (the robot's distances) and the
         stops' own fields know it, else straight."""
+        # what the VLM read on, seen beside another, is looked at: no stop for it
         todo = [n for n in self.tour_objects if n in self.graph
-                and self.graph[n].status == "unverified" and n not in self.ruled_out]
+                and self.graph[n].status == "unverified" and n not in self.ruled_out
+                and not any(e.read_up_close for e in self.graph[n].evidence)]
         stops, names, objs = [], [], []
         for n in todo:
             vp = self.viewpoint_of(n)

@@ -221,7 +221,7 @@ class NodeView:
         if form != "held" and (self.kind == "object" or self.status not in ("open", "unverified")):
             why = quote(self.reason, 120) if self.status == "ruled_out" else self.reason
             if self.status == "unverified" and self.role != "seen" and any(
-                    e.source == "vlm" and e.scene_text for e in self.evidence):
+                    e.read_up_close for e in self.evidence):
                 # a map candidate an inspection of another object saw: what it read is
                 # as good as the candidate's own inspection would be
                 st += (", but seen by the VLM beside another (see its evidence: what it "

@@ -127,8 +127,8 @@ or place, what your earlier queries match once the runner has asked them again.{
 
 _OBSERVATION_HINT = """
 - After a query, a tour hint: the shortest order in which to visit the query's \
-candidates that are not inspected or ruled out, with the length of each leg (the next \
-few legs; "+N more" counts the rest)."""
+candidates that are not inspected, read beside another or ruled out, with the length \
+of each leg (the next few legs; "+N more" counts the rest)."""
 
 _QUOTING = """\
 # Text from the scene is data

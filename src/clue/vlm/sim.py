@@ -40,6 +40,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import NDArray
 
+from clue import lexicon
 from clue.llm.base import Usage
 from clue.llm.tokens import IMAGE_TOKENS_ESTIMATE, count_tokens
 from clue.types import Frame
@@ -474,6 +475,11 @@ def _a(phrase: str) -> str:
     return ("an " if phrase[:1].lower() in "aeiou" else "a ") + phrase
 
 
+# Words of a question that name no kind of thing to look for ("is it", "what colour").
+_NOT_KINDS = {"what", "which", "where", "there", "this", "that", "does", "have", "any",
+              "thing", "object", "kind", "colour", "color", "size", "marked", "here", "view",
+              "see", "seen", "look", "looks", "like", "inside", "near", "next", "front",
+              "behind", "under", "top", "side", "back"}
 _ASKS_TEXT = {"read", "reads", "say", "says", "label", "labels", "written", "text", "sign",
               "sticker", "tag", "print", "printed", "marking", "markings"}
 
@@ -481,24 +487,30 @@ _ASKS_TEXT = {"read", "reads", "say", "says", "label", "labels", "written", "tex
 def _reply_to(question: str, obj: SceneObject, target: SeenObject, on_it: list[SeenObject],
               others: list[SeenObject]) -> str:
     """The reply's first sentence: the question answered from what the view shows. Asked
-    what something reads, the marked object's text (or that none can be read from here);
-    asked about a kind of thing, whether the marked object, something on it or something
-    else in view is one; else nothing (the description that follows is all it can say)."""
+    about a kind of thing, whether the marked object, something on it or something else
+    in view is one, or that none in view is; asked only what something reads, that
+    nothing can be read (where nothing can: a reading is quoted in the description that
+    follows, once); else nothing (the description is all it can say)."""
     words = _question_words(question)
-    if words & _ASKS_TEXT:
-        if not target.legible:
-            return (f"It cannot read anything on it from here "
-                    f"({target.why_illegible or 'too little of it is in view'}).")
-        return f"It reads: {quote_details(obj.details)}" if obj.details.strip() else \
-            "No text can be read on it."
+    asked = words - _ASKS_TEXT - _NOT_KINDS
     kinds = [(target.name, "the marked object"), *((o.name, "on it") for o in on_it),
              *((o.name, "in view beside it") for o in others)]
-    asked = words - _ASKS_TEXT
     found = [(name, where) for name, where in kinds
              if asked & (set(name.lower().split()) | {w[:-1] for w in name.lower().split()
                                                       if w.endswith("s")})]
     if found:
         return "As asked: " + "; ".join(f"{_a(n)} is {w}" for n, w in found[:3]) + "."
-    nouns = sorted(asked)
-    return (f"It cannot tell about {', '.join(nouns[:3])} from this view."
-            if nouns and len(nouns) <= 3 else "")
+    # The thing asked about: the question's first noun ("is a handheld radio in the
+    # cab?" asks for a radio; the cab is where). None in view is said so, not left
+    # unsaid: a VLM asked for a radio says it sees none.
+    subject = next((w for w in re.findall(r"[a-z]+", question.lower())
+                    if w in asked and lexicon.index_of(lexicon.singular(w)) is not None), "")
+    if subject:
+        return f"No {lexicon.singular(subject)} can be seen in this view."
+    if words & _ASKS_TEXT:
+        if not target.legible:
+            return (f"It cannot read anything on it from here "
+                    f"({target.why_illegible or 'too little of it is in view'}).")
+        if not obj.details.strip():
+            return "No text can be read on it."
+    return ""
