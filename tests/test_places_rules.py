@@ -245,3 +245,30 @@ def test_the_tour_skips_a_candidate_whose_text_was_read_beside_another() -> None
                                             "object:", scene_text="ACID", read_text=True,
                                             reads="ACID"))
         assert [leg.object for leg in st.tour(np.array([1.0, 2.0]))] == ["barrel_1"]
+
+
+def test_a_look_towards_a_place_names_it_by_what_the_vlm_took_it_for(tmp_path: Path) -> None:
+    """The simulated VLM names the part of the plan the floor in view belongs to; the
+    place looked at keeps that name, and its line in the prompt shows it."""
+    text = (DATA / "tiny.yaml").read_text()
+    area = "  - {name: room, rect: [0, 0, 6, 4]}"
+    assert area in text
+    path = tmp_path / "store.yaml"
+    path.write_text(text.replace(area, "  - {name: paint_store, rect: [0, 0, 6, 4], "
+                                       "appearance: grey concrete floor, color: silver}"))
+    world = SimWorld(load_scene(path))
+    ep = Episode("find the acid", SimRobot(world), LanguageMap(SimEncoder(world.truth)),
+                 _Idle(), SimVLM(world.truth),  # type: ignore[arg-type]
+                 EpisodeConfig(look_around_first=False))
+    with world:
+        g = ep.state.graph
+        g.add_region("start", (1.0, 2.0))
+        g.set_robot((1.0, 2.0), "start")
+        g.add_region("place_1", (4.0, 2.0))
+        g.set("place_1", role="place", status="open")
+        out = ep.executor.execute(Inspect(name="inspect", object="place_1",
+                                          question="What kind of room is this?"))
+        assert out.answer.startswith("The view shows the paint store."), out.answer
+        assert g["place_1"].label == "the paint store"
+        obs = ep.state.observation(2, 20, np.array([1.0, 2.0]), out)
+        assert 'the VLM took it for "the paint store"' in obs.render()

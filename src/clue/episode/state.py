@@ -511,6 +511,8 @@ class EpisodeState:
         for (o, xyz), match in zip(placed, matches, strict=True):
             name = self._seen_node(o, xyz, e.step, match)
             seen.append(SeenView(name, o.name[:60], o.text[:200], new=match is None))
+        if reply.room:  # what the VLM took the view for names the region
+            self.graph.set(e.region, label=reply.room[:60])
         said = reply.answer or reply.text
         self.graph.add_evidence(e.region, Evidence(
             e.step, "vlm", "looked that way; the VLM described the view:",

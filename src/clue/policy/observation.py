@@ -237,6 +237,8 @@ class NodeView:
             parts.append(size)
         if self.bearing:
             parts.append(f"to the {self.bearing}")
+        if self.label and self.role in ("frontier", "door"):
+            parts.append(f"the VLM saw {quote(self.label, 60)} that way")
         if self.distance_m is not None and form != "held":
             parts.append(f"{self.distance_m:.1f} m away")
         if self.place and form == "full":
@@ -523,6 +525,8 @@ class Observation:
         lines = []
         for p in order:
             parts = [f"{p.name} [{_num(p.xy[0])}, {_num(p.xy[1])}]"]
+            if p.label:
+                parts.append(f"the VLM took it for {quote(p.label, 60)}")
             if p.extent is not None:
                 parts.append(f"about {p.extent[0]:.0f}×{p.extent[1]:.0f} m")
             if p.name != self.robot_place and p.distance_m is not None:

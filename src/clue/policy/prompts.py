@@ -106,10 +106,11 @@ the VLM saw on the marked object (quoted), what the robot did with it. Evidence 
 kept when the object is grasped or placed.
 - Places: the rooms, corridors and open areas the robot's map shows so far (it cuts \
 them where a door or a narrow passage joins two, and open ground where what the \
-ground looks like changes), the robot's place first, then the nearest: for each, its \
-size, which way and how far it is, what the map shows in it, its objects and \
-frontiers, what was read in it (signs, labels: quoted), and its doors to other places. \
-Places and doors are region nodes: goto drives to one, inspect looks towards one.
+ground looks like changes), the robot's place first, then the nearest: for each, what \
+the VLM took it for once a look towards it showed it (e.g. "the kitchen"), its size, \
+which way and how far it is, what the map shows in it, its objects and frontiers, what \
+was read in it (signs, labels: quoted), and its doors to other places. Places and \
+doors are region nodes: goto drives to one, inspect looks towards one (and names it).
 - Regions: points in free space the robot can drive to: "the person" (where the \
 person who gave the task waits, at the robot's start), frontiers (edges of the \
 explored space, each with which way it lies, how far, its place, how much boundary is \

@@ -50,6 +50,8 @@ class Inspection:
     # things on or in the marked object it made out, with no pixel of their own (keys
     # on a car's seat); their u, v are the marked object's
     on_target: list[SeenObject] = field(default_factory=list)
+    # what kind of place the view shows, in a few words ("a seminar room"), if it can tell
+    room: str = ""
 
 
 class VLM(Protocol):

@@ -177,12 +177,26 @@ class SimVLM:
             answer = self._nothing_in_view(inst, min_px) if not seen else ""
         else:
             answer = self._off_object(marker_on, marker, seen, depth, w)
+        room = self._room(inst, min_px)
+        if room and (marker is None or asked & _ROOM_WORDS):
+            answer = f"The view shows {room}. " + answer if answer else f"The view shows {room}."
         text = render_text(frame, marker_on, target, answer, others)
         self.history.append((question, text))
         usage = Usage(count_tokens(question) + self.image_tokens, count_tokens(text),
                       0.0, estimated=True)
         return Inspection(marker_on, target, answer, others, text, usage,
-                          on_target=on_it if target is not None else [])
+                          on_target=on_it if target is not None else [], room=room)
+
+    def _room(self, inst: np.ndarray, min_px: int) -> str:
+        """The named part of the plan most of the floor in view belongs to, as a person
+        would name the room from what it holds ("the seminar room", "the boat yard")."""
+        first = 2 + self.truth.n_objects
+        ids = inst[inst >= first]
+        if ids.size < min_px:
+            return ""
+        best = int(np.bincount(ids - first).argmax()) + first
+        name = self.truth.instance_names[best].replace("_", " ").strip()
+        return f"the {name}" if name else ""
 
     # ------------------------------------------------------------------ what is where
 
@@ -475,8 +489,10 @@ def _a(phrase: str) -> str:
     return ("an " if phrase[:1].lower() in "aeiou" else "a ") + phrase
 
 
+# Words of a question asking where the view is ("what kind of room is this").
+_ROOM_WORDS = {"room", "place", "area", "space", "where", "yard", "hall", "building"}
 # Words of a question that name no kind of thing to look for ("is it", "what colour").
-_NOT_KINDS = {"what", "which", "where", "there", "this", "that", "does", "have", "any",
+_NOT_KINDS = _ROOM_WORDS | {"what", "which", "where", "there", "this", "that", "does", "have", "any",
               "thing", "object", "kind", "colour", "color", "size", "marked", "here", "view",
               "see", "seen", "look", "looks", "like", "inside", "near", "next", "front",
               "behind", "under", "top", "side", "back"}
