@@ -492,10 +492,11 @@ def _a(phrase: str) -> str:
 # Words of a question asking where the view is ("what kind of room is this").
 _ROOM_WORDS = {"room", "place", "area", "space", "where", "yard", "hall", "building"}
 # Words of a question that name no kind of thing to look for ("is it", "what colour").
-_NOT_KINDS = _ROOM_WORDS | {"what", "which", "where", "there", "this", "that", "does", "have", "any",
-              "thing", "object", "kind", "colour", "color", "size", "marked", "here", "view",
-              "see", "seen", "look", "looks", "like", "inside", "near", "next", "front",
-              "behind", "under", "top", "side", "back"}
+_NOT_KINDS = _ROOM_WORDS | {
+    "what", "which", "where", "there", "this", "that", "does", "have", "any", "thing",
+    "object", "kind", "colour", "color", "size", "marked", "here", "view", "see", "seen",
+    "look", "looks", "like", "inside", "near", "next", "front", "behind", "under", "top",
+    "side", "back"}
 _ASKS_TEXT = {"read", "reads", "say", "says", "label", "labels", "written", "text", "sign",
               "sticker", "tag", "print", "printed", "marking", "markings"}
 
