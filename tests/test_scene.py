@@ -67,7 +67,7 @@ def test_bad_yaml(tmp_path: Path) -> None:
 
 
 def test_missing_file(tmp_path: Path) -> None:
-    with pytest.raises(SceneError, match="cannot read file"):
+    with pytest.raises(SceneError, match="no such scene or task file"):
         load_scene(tmp_path / "nope.yaml")
 
 

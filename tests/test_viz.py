@@ -216,7 +216,8 @@ def test_report_command(episode, tmp_path) -> None:
     assert res.exit_code == 0, res.output
     assert (tmp_path / "pages" / "ep.html").is_file()
     res = CliRunner().invoke(app, ["report", str(tmp_path / "nope.jsonl")])
-    assert res.exit_code == 2 and "no such file" in res.output
+    flat = " ".join(res.output.replace("│", " ").split())  # the error panel wraps lines
+    assert res.exit_code == 2 and "no such episode log" in flat
 
 
 # --------------------------------------------------------------------------- rerun

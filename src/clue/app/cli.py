@@ -213,8 +213,11 @@ def bench_grounding(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from clue.bench.grounding import evaluate_grounding
+    from clue.outputs import check_output_dir, write_text_atomic
 
     cfg = resolve_config(config, sets, {"seed": seed})
+    if out is not None:  # before the run: finding out afterwards loses it
+        check_output_dir(out, "--out")
     envs = env or ["lab", "office", "outdoor"]
     results: dict[str, dict[str, Any]] = {}
     names: dict[str, str] = {}
@@ -231,9 +234,7 @@ def bench_grounding(
     if out is not None:
         from clue.bench.pages import grounding_index
 
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "grounding.json").write_text(json.dumps(results, indent=2) + "\n",
-                                            encoding="utf-8")
+        write_text_atomic(out / "grounding.json", json.dumps(results, indent=2) + "\n")
         index = grounding_index(results, names, out)
         if not as_json:
             console.print(f"-> [bold]{out / 'grounding.json'}[/], [bold]{index}[/]")
@@ -305,20 +306,19 @@ def bench_faults(
 
 
 def _trace(rec: StepRecord) -> None:
-    """One step of the live trace: hypothesis, action, what came of it."""
-    from rich.markup import escape
-
+    """One step of the live trace: hypothesis, action, what came of it. Model and
+    server text is scrubbed and its control characters made visible (:func:`_text`)."""
     from clue.policy.hypothesis import Hypothesis
 
     hyp = Hypothesis.model_validate(rec.hypothesis).summary() if rec.hypothesis else "-"
-    console.print(f"[bold cyan]step {rec.step}[/]  [dim]{escape(hyp)}[/]", highlight=False)
-    console.print(f"  [bold]{escape(rec.action)}[/]", highlight=False)
+    console.print(f"[bold cyan]step {rec.step}[/]  [dim]{_text(hyp)}[/]", highlight=False)
+    console.print(f"  [bold]{_text(rec.action)}[/]", highlight=False)
     result = rec.result if len(rec.result) < 600 else rec.result[:600] + " …"
     tag = "[red]REJECTED:[/]" if rec.rejected else "[green]→[/]"
-    console.print(f"  {tag} {escape(result)}", highlight=False)
+    console.print(f"  {tag} {_text(result)}", highlight=False)
     for note in rec.notes:
         if note.startswith("re-asked"):
-            console.print(f"  [yellow]{escape(note)}[/]", highlight=False)
+            console.print(f"  [yellow]{_text(note)}[/]", highlight=False)
 
 
 def _report(run: EpisodeRun) -> None:
@@ -353,11 +353,24 @@ MAX_INSTRUCTION_CHARS = 2000  # a task is a sentence or a paragraph, never a doc
 SHOWN_CHARS = 300  # of user text echoed on the terminal (rich wraps long text slowly)
 
 
-def _shown(text: str, limit: int = SHOWN_CHARS) -> str:
-    """User or model text for a terminal line: one line, cut, rich markup escaped."""
+def _text(text: str) -> str:
+    """Text from outside for the terminal: secrets scrubbed in any encoding, control
+    characters (ESC...) written visibly, rich markup escaped; line breaks kept."""
     from rich.markup import escape
 
-    flat = " ".join(text.split())
+    from clue.redact import shown
+
+    return escape(shown(text, keep="\n\t"))
+
+
+def _shown(text: str, limit: int = SHOWN_CHARS) -> str:
+    """User or model text for a terminal line: one line, cut, secrets scrubbed, control
+    characters visible, rich markup escaped."""
+    from rich.markup import escape
+
+    from clue.redact import shown
+
+    flat = " ".join(shown(text).split())
     return escape(flat if len(flat) <= limit else flat[: limit - 1] + "…")
 
 
@@ -530,17 +543,26 @@ def report_cmd(
     """One self-contained HTML page per episode log.
 
     Task, outcome, metrics, top-down picture, step timeline with camera images, folded
-    prompts and replies: all from the log and the pictures beside it."""
-    from clue.viz.report import write_report
+    prompts and replies: all from the log and the pictures beside it. A log is read as
+    untrusted input: what does not fit its schema is left out, one warning line each."""
+    from clue.files import InputFileError
+    from clue.outputs import check_output_dir, unique_path, write_text_atomic
+    from clue.viz.report import EpisodeLogData, render_report
 
+    check_output_dir(out, "--out")
+    taken: set[Path] = set()  # two logs named episode.jsonl get two pages
     for log in logs:
-        if not log.is_file():
-            raise typer.BadParameter(f"{log}: no such file", param_hint="LOGS")
         try:
-            page = write_report(log, out / f"{log.stem}.html")
-        except ValueError as e:
-            raise typer.BadParameter(str(e), param_hint="LOGS") from None
-        console.print(f"{log} -> [bold]{page}[/]")
+            data = EpisodeLogData.read(log)
+            html = render_report(data)
+        except (InputFileError, ValueError) as e:
+            raise typer.BadParameter(_shown(str(e), MAX_ERROR_CHARS), param_hint="LOGS"
+                                     ) from None
+        page = write_text_atomic(unique_path(out / f"{log.stem}.html", taken), html)
+        for problem in data.problems:
+            Console(stderr=True).print(f"[yellow]warning:[/] {_shown(problem, 400)}",
+                                       highlight=False, soft_wrap=True)
+        console.print(f"{_shown(str(log))} -> [bold]{_shown(str(page))}[/]")
 
 
 def _log_path(directory: Path, stem: str) -> Path:
@@ -559,10 +581,13 @@ MAX_ERROR_CHARS = 2000
 
 
 def _error_line(message: str) -> None:
-    """One error line on stderr, markup-safe: brackets in the message stay."""
+    """One error line on stderr, markup-safe (brackets in the message stay), secrets
+    scrubbed and control characters visible (a server's words may be in it)."""
     from rich.markup import escape
 
-    text = " ".join(message.split())
+    from clue.redact import shown
+
+    text = " ".join(shown(message).split())
     if len(text) > MAX_ERROR_CHARS:
         text = text[: MAX_ERROR_CHARS - 1] + "…"
     Console(stderr=True).print(f"[red]error:[/] {escape(text)}", highlight=False,

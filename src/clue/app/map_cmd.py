@@ -35,8 +35,11 @@ console = Console()
 def _fail(message: str) -> typer.Exit:
     from rich.markup import escape
 
-    # escaped: "[xmin, ymin, xmax, ymax]" in a message is text, not rich markup
-    Console(stderr=True).print(f"[red]error:[/] {escape(' '.join(message.split()))}",
+    from clue.redact import shown
+
+    # escaped: "[xmin, ymin, xmax, ymax]" in a message is text, not rich markup; a
+    # file's control characters are shown, not obeyed
+    Console(stderr=True).print(f"[red]error:[/] {escape(' '.join(shown(message).split()))}",
                                highlight=False, soft_wrap=True)
     return typer.Exit(2)
 

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal, Protocol
 
+from clue.outputs import atomic_path
 from clue.types import Frame, Outcome
 
 Format = Literal["tum", "rosbag1", "rosbag2"]
@@ -102,21 +103,24 @@ def record_survey(env: str, out: Path, fmt: Format, spacing: float | None = None
     scene = resolve_scene(env)
     _check_out(out, fmt)
     writer: _Writer
-    if fmt == "tum":
-        from clue.recordings.tum import TumWriter
+    # Written under a temporary name and renamed when whole: a kill or Ctrl-C mid-survey
+    # leaves no half recording under the name asked for.
+    with atomic_path(out) as tmp:
+        if fmt == "tum":
+            from clue.recordings.tum import TumWriter
 
-        writer = TumWriter(out, {"scene": scene.name, "recorded_by": "clue world record"})
-    else:
-        from clue.recordings.rosbag import BagWriter
+            writer = TumWriter(tmp, {"scene": scene.name, "recorded_by": "clue world record"})
+        else:
+            from clue.recordings.rosbag import BagWriter
 
-        writer = BagWriter(out, 1 if fmt == "rosbag1" else 2)
-    sink = _Sink(writer)
-    try:
-        with SimWorld(scene) as world:
-            robot = SimRobot(world)
-            stats = survey(robot, sink, world.occupancy(), spacing=spacing,
-                           on_outcome=on_outcome)
-    finally:
-        writer.close()
+            writer = BagWriter(tmp, 1 if fmt == "rosbag1" else 2)
+        sink = _Sink(writer)
+        try:
+            with SimWorld(scene) as world:
+                robot = SimRobot(world)
+                stats = survey(robot, sink, world.occupancy(), spacing=spacing,
+                               on_outcome=on_outcome)
+        finally:
+            writer.close()
     return RecordStats(fmt, writer.frames, stats.waypoints, stats.reached,
                        max(sink.last, 0.0), getattr(writer, "too_far", 0))

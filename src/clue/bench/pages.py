@@ -16,6 +16,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from clue.outputs import write_text_atomic
 from clue.viz.html import bar_chart, esc, img_figure, page, table
 
 if TYPE_CHECKING:
@@ -117,7 +118,7 @@ def tasks_index(results: BenchResults, out_dir: Path) -> Path:
     body.append(table(["Method", "Task", "Seed", "Type", "Env", "OK", "Why", "Actions",
                        "Tokens", "Time (s)", "Report"], ep_rows, numeric_from=7, raw=True))
     path = out_dir / "index.html"
-    path.write_text(page("CLUE benchmark", "".join(body)), encoding="utf-8")
+    write_text_atomic(path, page("CLUE benchmark", "".join(body)))
     return path
 
 
@@ -142,7 +143,7 @@ def paths_index(result: dict[str, Any], out_dir: Path) -> Path:
             table(["method", *(f"{n} pts" for n in sizes), "invalid"], rows)]
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / "index.html"
-    path.write_text(page("CLUE paths benchmark", "".join(body)), encoding="utf-8")
+    write_text_atomic(path, page("CLUE paths benchmark", "".join(body)))
     return path
 
 
@@ -214,5 +215,5 @@ def grounding_index(results: dict[str, dict[str, Any]], envs: dict[str, str],
     body.append("</div>")
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / "index.html"
-    path.write_text(page("CLUE grounding benchmark", "".join(body)), encoding="utf-8")
+    write_text_atomic(path, page("CLUE grounding benchmark", "".join(body)))
     return path

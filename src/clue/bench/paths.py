@@ -50,6 +50,7 @@ from numpy.typing import NDArray
 
 from clue.graph import Evidence
 from clue.llm.base import LLM, Message, Usage
+from clue.outputs import save_figure, write_text_atomic
 from clue.planning.tour import EXACT_LIMIT, Tour, plan_tour, tour_length
 from clue.policy.actions import Query
 from clue.policy.hypothesis import Hypothesis
@@ -57,7 +58,6 @@ from clue.policy.llm_policy import extract_json
 from clue.policy.observation import ActionOutcome, NodeView, Observation, TourLeg
 from clue.policy.prompts import PromptConfig, system_prompt, user_message
 from clue.policy.search import next_candidate
-from clue.redact import scrub_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -428,15 +428,10 @@ def plot_paths(result: dict[str, Any]) -> Figure:
 
 def write_outputs(result: dict[str, Any], out_dir: Path) -> tuple[Path, Path]:
     """``paths.json`` and ``paths.png`` in ``out_dir`` (created)."""
-    import matplotlib.pyplot as plt
-
     out_dir.mkdir(parents=True, exist_ok=True)
     js, png = out_dir / "paths.json", out_dir / "paths.png"
-    js.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
-    fig = plot_paths(result)
-    scrub_figure(fig)  # titles carry model text
-    fig.savefig(png)
-    plt.close(fig)
+    write_text_atomic(js, json.dumps(result, indent=2) + "\n")
+    save_figure(plot_paths(result), png)
     return js, png
 
 

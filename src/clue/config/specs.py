@@ -34,6 +34,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from clue.llm.base import LLM, SpecError
+from clue.redact import register_url_secrets
 
 if TYPE_CHECKING:
     from clue.vlm.base import VLM
@@ -58,8 +59,11 @@ class Endpoint:
 
 def parse_endpoint(spec: str, kind: str = "LLM",
                    forms: tuple[str, ...] = LLM_FORMS) -> Endpoint | None:
-    """The endpoint an ``openai:`` or URL spec names; None for any other spec."""
+    """The endpoint an ``openai:`` or URL spec names; None for any other spec. A URL's
+    password is registered as a secret (:mod:`clue.redact`) before anything can echo it."""
     spec = spec.strip()
+    if "://" in spec:
+        register_url_secrets(spec)
     if spec.startswith("openai:"):
         rest = spec.removeprefix("openai:")
         if (m := _AT_URL.match(rest)) is not None:

@@ -17,6 +17,7 @@ import os
 from pathlib import Path
 from typing import Any, TextIO
 
+from clue.files import read_text
 from clue.redact import scrub, secret_values
 
 __all__ = ["EpisodeLog", "read_log", "scrub"]
@@ -92,12 +93,19 @@ def asset_name(log_path: str | Path, name: str) -> str:
     return f"{asset_dir(log_path).name}/{name}"
 
 
+MAX_LOG_BYTES = 256_000_000  # a 1000-step episode with long prompts is ~20 MB
+
+
 def read_log(path: str | Path) -> list[dict[str, Any]]:
-    """All complete records of a log (a torn last line from a crash is skipped)."""
+    """All complete records of a log, as written (a torn last line from a crash is
+    skipped), through the bounded reader. ``clue report`` reads logs as untrusted input
+    instead: :func:`clue.episode.log_schema.read_checked_log`."""
     out = []
-    for line in Path(path).read_text(encoding="utf-8").splitlines():
+    for line in read_text(path, MAX_LOG_BYTES, "episode log").splitlines():
         try:
-            out.append(json.loads(line))
-        except json.JSONDecodeError:
+            rec = json.loads(line)
+        except (json.JSONDecodeError, RecursionError):
             continue
+        if isinstance(rec, dict):
+            out.append(rec)
     return out

@@ -44,7 +44,7 @@ from openai.types.chat import ChatCompletion
 
 from clue.llm.base import LLMError, Message, Reply, Usage
 from clue.llm.tokens import count_messages, count_tokens
-from clue.redact import register_secret, scrub_text
+from clue.redact import register_secret, scrub_text, shown
 
 log = logging.getLogger(__name__)
 
@@ -291,7 +291,8 @@ ERROR_CHARS = 300  # of a server's error text in a message: enough to say what i
 
 
 def _error_text(e: openai.APIStatusError) -> str:
-    """The server's own words, scrubbed (bodies echo headers) and cut."""
+    """The server's own words, scrubbed (bodies echo headers), control characters made
+    visible (they are printed) and cut."""
     body = e.body
     text = e.message
     if isinstance(body, dict):
@@ -300,7 +301,7 @@ def _error_text(e: openai.APIStatusError) -> str:
             text = str(err["message"])
         elif isinstance(err, str):
             text = err
-    text = " ".join(scrub_text(text).split())
+    text = " ".join(shown(text).split())
     return text if len(text) <= ERROR_CHARS else text[: ERROR_CHARS - 1] + "…"
 
 

@@ -36,7 +36,7 @@ from typing import Any
 from urllib.parse import urlsplit, urlunsplit
 
 from clue.llm.base import LLM, LLMError, Message, Reply, Usage, read_text
-from clue.redact import REDACTED, scrub
+from clue.redact import REDACTED, scrub, scrub_text
 
 log = logging.getLogger(__name__)
 
@@ -87,16 +87,14 @@ def split_replay(spec: str, kind: str, forms: tuple[str, ...]) -> tuple[Path, bo
 
 
 def scrub_spec(spec: str) -> str:
-    """``spec`` with secrets, and any URL's ``user:password@`` and query, redacted."""
-    def clean(m: re.Match[str]) -> str:
+    """``spec`` with secrets, any URL's ``user:password@`` and its whole query redacted
+    (a recording is shared: even a harmless-looking query stays out)."""
+    def cut_query(m: re.Match[str]) -> str:
         parts = urlsplit(m[0])
-        netloc = parts.netloc
-        if "@" in netloc:
-            netloc = f"{REDACTED}@{netloc.rpartition('@')[2]}"
-        query = REDACTED if parts.query else ""
-        return urlunsplit((parts.scheme, netloc, parts.path, query, parts.fragment))
+        return urlunsplit((parts.scheme, parts.netloc, parts.path,
+                           REDACTED if parts.query else "", parts.fragment))
 
-    return str(scrub(_URLS.sub(clean, spec)))
+    return scrub_text(_URLS.sub(cut_query, spec))
 
 
 def _plain(value: Any) -> Any:

@@ -15,8 +15,8 @@ import numpy as np
 from matplotlib.colors import ListedColormap
 
 from clue.episode.recorder import EpisodeResult
+from clue.outputs import save_figure
 from clue.planning.grid import Grid2D
-from clue.redact import scrub_figure
 from clue.world.plot import draw_plan
 from clue.world.scene import Scene
 
@@ -87,6 +87,4 @@ def save_episode_plot(res: EpisodeResult, scene: Scene, grid: Grid2D, outcome: s
              "grey = unknown); faint outlines: simulator ground truth, for reference only",
              fontsize=6, color="dimgray")
     fig.tight_layout()
-    scrub_figure(fig)  # titles carry model text
-    fig.savefig(out)
-    plt.close(fig)
+    save_figure(fig, out)

@@ -11,6 +11,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from clue.redact import escape_controls
+
 PALETTE = ("#4477aa", "#ee6677", "#228833", "#ccbb44", "#66ccee", "#aa3377", "#bbbbbb")
 
 CSS = """
@@ -46,7 +48,8 @@ details{margin:4px 0}summary{cursor:pointer;color:#345}
 
 
 def esc(text: object) -> str:
-    return html.escape(str(text), quote=True)
+    """Text for a page: HTML escaped, control characters visible (``\\x1b``)."""
+    return html.escape(escape_controls(str(text), keep="\n\t"), quote=True)
 
 
 def page(title: str, body: str) -> str:
@@ -61,12 +64,23 @@ def data_uri(png: bytes) -> str:
     return "data:image/png;base64," + base64.b64encode(png).decode("ascii")
 
 
+MAX_IMAGE_BYTES = 50_000_000  # of one inlined picture (an episode's are ~100 KB)
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
 def img_file(path: Path, alt: str, width: int | None = None) -> str:
-    """An ``<img>`` with the PNG at ``path`` inlined, or a note when it is missing."""
-    if not path.is_file():
-        return f'<p class="sub">({esc(alt)}: {esc(path.name)} not found)</p>'
+    """An ``<img>`` with the PNG at ``path`` inlined (a regular file, bounded in size,
+    PNG by its first bytes), or a note saying why not."""
+    from clue.files import InputFileError, read_bytes
+
+    try:
+        png = read_bytes(path, MAX_IMAGE_BYTES, "picture")
+    except InputFileError as e:
+        return f'<p class="sub">({esc(alt)}: {esc(path.name)}: {esc(e.why)})</p>'
+    if not png.startswith(PNG_MAGIC):
+        return f'<p class="sub">({esc(alt)}: {esc(path.name)} is not a PNG)</p>'
     w = f' width="{width}"' if width else ""
-    return f'<img src="{data_uri(path.read_bytes())}" alt="{esc(alt)}"{w}>'
+    return f'<img src="{data_uri(png)}" alt="{esc(alt)}"{w}>'
 
 
 def img_figure(fig: Any, alt: str, dpi: int = 110) -> str:

@@ -13,8 +13,8 @@ import numpy as np
 
 from clue.grounding import GroundingResult
 from clue.mapping.language_map import LanguageMap
+from clue.outputs import save_figure
 from clue.planning.grid import FREE, OCCUPIED
-from clue.redact import scrub_figure
 
 
 def save_grounding_png(lmap: LanguageMap, result: GroundingResult, path: str | Path) -> Path:
@@ -78,7 +78,4 @@ def save_grounding_png(lmap: LanguageMap, result: GroundingResult, path: str | P
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     fig.tight_layout()
-    scrub_figure(fig)  # titles carry model text
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)

@@ -6,6 +6,11 @@ metrics, the top-down picture, then a timeline of steps, each with its action, w
 of it, the hypothesis with what changed since the step before, the camera image of every
 inspection, the folded prompt and reply of the LLM call, and the tokens and time it used.
 A log cut short by a crash still makes a page: what is missing is said so.
+
+A log is untrusted input (:mod:`clue.episode.log_schema`): records and fields that do
+not fit the schema are left out and listed on the page, and pictures are inlined only
+from the log's own ``<stem>_files/`` folder, so rendering someone else's log never reads
+another file of this machine.
 """
 
 from __future__ import annotations
@@ -14,7 +19,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from clue.episode.log import read_log
+from clue.episode.log import asset_dir
+from clue.episode.log_schema import read_checked_log
+from clue.outputs import write_text_atomic
 from clue.viz.html import bar_chart, esc, img_file, page, table
 
 HYPOTHESIS_LISTS: tuple[tuple[str, tuple[str, ...]], ...] = (
@@ -36,11 +43,13 @@ class EpisodeLogData:
     end: dict[str, Any] | None = None
     grade: dict[str, Any] | None = None
     picture: str | None = None
+    problems: list[str] = field(default_factory=list)  # what was left out, and why
 
     @classmethod
     def read(cls, path: str | Path) -> EpisodeLogData:
-        data = cls(Path(path))
-        for r in read_log(path):
+        checked = read_checked_log(path)
+        data = cls(Path(path), problems=checked.problems)
+        for r in checked.records:
             kind = r.get("type")
             if kind == "start":
                 data.start = r
@@ -56,9 +65,17 @@ class EpisodeLogData:
             raise ValueError(f"{path}: not an episode log (no start or step records)")
         return data
 
-    def asset(self, name: str) -> Path:
-        """A picture the log names, relative to the log's folder."""
-        return self.path.parent / name
+    def asset(self, name: str) -> Path | str:
+        """The picture ``name`` (relative to the log's folder) if it is a file inside
+        the log's own ``_files/`` folder, links resolved; else why not."""
+        try:
+            root = asset_dir(self.path).resolve()
+            p = (self.path.parent / name).resolve()
+        except (OSError, ValueError, RuntimeError):
+            return "not a usable file name"
+        if not p.is_relative_to(root):
+            return f"outside {root.name}/, so not read"
+        return p
 
     @property
     def task(self) -> str:
@@ -85,6 +102,13 @@ def _tokens(usage: dict[str, Any] | None) -> int:
     if not usage:
         return 0
     return int(usage.get("prompt_tokens", 0)) + int(usage.get("completion_tokens", 0))
+
+
+def _picture(data: EpisodeLogData, name: str, alt: str, width: int | None = None) -> str:
+    where = data.asset(name)
+    if isinstance(where, str):
+        return f'<p class="sub">({esc(alt)}: {esc(name)} {esc(where)})</p>'
+    return img_file(where, alt, width=width)
 
 
 def _get(h: dict[str, Any], keys: tuple[str, ...]) -> list[str]:
@@ -137,7 +161,7 @@ def step_html(data: EpisodeLogData, s: dict[str, Any], prev: dict[str, Any] | No
             f'<div>{esc(s.get("result", ""))}</div>',
             hypothesis_html(s.get("hypothesis") or {}, prev), f"<div>{cost}</div>"]
     if insp:
-        img = (img_file(data.asset(insp["image"]), f"camera image of step {s.get('step')}",
+        img = (_picture(data, insp["image"], f"camera image of step {s.get('step')}",
                         width=400) if insp.get("image") else "")
         where = ("marker at ({:.0f}, {:.0f})".format(*insp["marker"]) if insp.get("marker")
                  else "no marker (the point was out of view)")
@@ -177,9 +201,9 @@ def metrics_rows(end: dict[str, Any]) -> list[list[str]]:
     ]
 
 
-def render_report(path: str | Path) -> str:
-    """The HTML page of the episode logged at ``path``."""
-    data = EpisodeLogData.read(path)
+def render_report(log: str | Path | EpisodeLogData) -> str:
+    """The HTML page of the episode logged at ``log`` (a path, or its records read)."""
+    data = log if isinstance(log, EpisodeLogData) else EpisodeLogData.read(log)
     head, why, ok = outcome(data)
     cls = "ok" if ok else "bad" if ok is False or head == "incomplete" else ""
     setup = data.start
@@ -199,10 +223,14 @@ def render_report(path: str | Path) -> str:
         cols.append('<p class="sub">no end record: no totals</p>')
     cols.append(_cost_charts(data.steps))
     cols.append('</div><div><h2>Top-down</h2>')
-    cols.append(img_file(data.asset(data.picture), "top-down picture of the episode")
+    cols.append(_picture(data, data.picture, "top-down picture of the episode")
                 if data.picture else '<p class="sub">no top-down picture in this log</p>')
     cols.append("</div>")
     out.append('<div class="cols">' + "".join(cols) + "</div>")
+    if data.problems:
+        out.append(f"<h2>Left out of this page ({len(data.problems)})</h2>"
+                   '<div class="card"><p class="sub">records and fields of the log that do '
+                   "not fit its schema</p><pre>" + esc("\n".join(data.problems)) + "</pre></div>")
     out.append(f"<h2>Steps ({len(data.steps)})</h2>")
     prev: dict[str, Any] | None = None
     for s in data.steps:
@@ -231,8 +259,8 @@ def _cost_charts(steps: list[dict[str, Any]]) -> str:
 
 
 def write_report(log_path: str | Path, out: str | Path) -> Path:
-    """Write the page of ``log_path`` to the file ``out``; returns it."""
+    """Write the page of ``log_path`` to the file ``out`` (whole or not at all:
+    :func:`clue.outputs.atomic_path`); returns it."""
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(render_report(log_path), encoding="utf-8")
-    return out
+    return write_text_atomic(out, render_report(log_path))

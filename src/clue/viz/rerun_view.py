@@ -22,6 +22,7 @@ import json
 import os
 import sys
 from collections.abc import Sequence
+from contextlib import ExitStack
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -29,7 +30,9 @@ import numpy as np
 import rerun as rr
 from numpy.typing import NDArray
 
+from clue.outputs import atomic_path
 from clue.planning.grid import FREE, OCCUPIED, Grid2D
+from clue.redact import shown
 from clue.viz.viewer import ViewerError
 
 if TYPE_CHECKING:
@@ -47,6 +50,12 @@ ROLES: dict[str, tuple[str, tuple[int, int, int]]] = {  # graph role -> entity, 
     "viewpoint": ("viewpoints", (0, 150, 150)),
     "frontier": ("frontiers", (170, 60, 200)),
 }
+
+
+def _text(text: str) -> str:
+    """Text for the recording: secrets scrubbed in every encoding, control characters
+    visible (a ``.rrd`` is shared and opened elsewhere, like a page)."""
+    return shown(text, keep="\n\t")
 
 
 def relevancy_colors(conf: NDArray[np.floating] | None, n: int) -> NDArray[np.uint8]:
@@ -78,9 +87,12 @@ class RerunRecording:
         if spawn:
             rr.spawn(connect=False, recording=rec)
         sinks: list[Any] = []
+        # Written under a temporary name, renamed on close: a kill mid-run leaves an
+        # older recording of that name as it was.
+        self._file = ExitStack()
         if path is not None:
             path.parent.mkdir(parents=True, exist_ok=True)
-            sinks.append(rr.FileSink(str(path)))
+            sinks.append(rr.FileSink(str(self._file.enter_context(atomic_path(path)))))
         if spawn:
             sinks.append(rr.GrpcSink())
         rec.set_sinks(*sinks)
@@ -138,12 +150,12 @@ class RerunRecording:
                                      ("weak", g.weak, ROLES["weak_candidate"][1])):
             self.log(f"world/graph/{entity}", rr.Points3D(
                 [c.focus_xyz for c in cands] or np.zeros((0, 3)), colors=color, radii=0.12,
-                labels=[f"{c.name} {c.confidence:.2f}" for c in cands]))
+                labels=[_text(f"{c.name} {c.confidence:.2f}") for c in cands]))
         vps = [(c.viewpoint_name, c.viewpoint_xy) for c in [*g.candidates, *g.weak]
                if c.viewpoint_xy is not None]
         self.log("world/graph/viewpoints", rr.Points3D(
             [(xy[0], xy[1], 0.1) for _, xy in vps] or np.zeros((0, 3)),
-            colors=ROLES["viewpoint"][1], radii=0.1, labels=[n for n, _ in vps]))
+            colors=ROLES["viewpoint"][1], radii=0.1, labels=[_text(n) for n, _ in vps]))
         by_id = {c.id: c for c in g.candidates}
         stops = [by_id[i].viewpoint_xy or by_id[i].focus_xy for i in g.tour_order if i in by_id]
         self.log_tour(g.robot_xy, stops)
@@ -157,8 +169,9 @@ class RerunRecording:
         try:
             self.stream.flush(timeout_sec=10.0)
         except RuntimeError as e:  # a viewer closed mid-run: the episode is not lost for it
-            print(f"warning: rerun: {e}", file=sys.stderr)
+            print(f"warning: rerun: {shown(str(e))}", file=sys.stderr)
         self.stream.disconnect()
+        self._file.close()  # the file is whole: it takes its name
 
 
 class RerunEpisodeView:
@@ -173,7 +186,7 @@ class RerunEpisodeView:
 
     def start(self, task: str, state: EpisodeState) -> None:
         self.state = state
-        self.rec.log("text/task", rr.TextDocument(task), static=True)
+        self.rec.log("text/task", rr.TextDocument(_text(task)), static=True)
 
     def frames(self, frames: Sequence[Frame]) -> None:
         for f in frames:
@@ -190,17 +203,18 @@ class RerunEpisodeView:
 
         rgb = draw_marker(frame.rgb, marker) if marker is not None else frame.rgb
         self.rec.log("inspection/image", rr.Image(rgb).compress(jpeg_quality=90))
-        self.rec.log("text/vlm_reply", rr.TextDocument(
-            f"Q: {question}\nmarker: {marker} (on {reply.marker_on})\n\n{reply.text}"))
+        self.rec.log("text/vlm_reply", rr.TextDocument(_text(
+            f"Q: {question}\nmarker: {marker} (on {reply.marker_on})\n\n{reply.text}")))
 
     def step(self, record: StepRecord) -> None:
         rec = self.rec
         rec.set_time("step", record.step)
         head = "REJECTED " if record.rejected else ""
-        rec.log("text/action", rr.TextDocument(f"{head}{record.action}\n\n{record.result}"))
-        rec.log("text/hypothesis", rr.TextDocument(
-            "```json\n" + json.dumps(record.hypothesis, indent=2) + "\n```",
-            media_type=rr.MediaType.MARKDOWN))
+        rec.log("text/action", rr.TextDocument(_text(
+            f"{head}{record.action}\n\n{record.result}")))
+        # plain text, not markdown: a model's words must not become links or images
+        rec.log("text/hypothesis", rr.TextDocument(_text(
+            json.dumps(record.hypothesis, indent=2))))
         if self.path:
             rec.log("world/robot/path", rr.LineStrips3D([self.path], colors=(220, 20, 60),
                                                         radii=0.03))
@@ -228,7 +242,7 @@ class RerunEpisodeView:
                 continue
             z = n.focus[2] if n.focus is not None else 0.1
             groups[entity][0].append((n.xy[0], n.xy[1], z))
-            groups[entity][1].append(f"{n.name} ({n.status})" if n.status else n.name)
+            groups[entity][1].append(_text(f"{n.name} ({n.status})" if n.status else n.name))
         for entity, (pts, labels, color) in groups.items():
             self.rec.log(f"world/graph/{entity}", rr.Points3D(
                 pts or np.zeros((0, 3)), labels=labels, colors=color, radii=0.12))

@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import FancyArrow, Rectangle
 from matplotlib.patches import Polygon as MplPolygon
 
-from clue.redact import scrub_figure
+from clue.outputs import save_figure
 from clue.types import Frame
 from clue.world.scene import Scene, object_footprint
 
@@ -76,10 +76,7 @@ def plan_figure(scene: Scene) -> Figure:
 
 
 def save_plan(scene: Scene, out: Path) -> None:
-    fig = plan_figure(scene)
-    scrub_figure(fig)  # titles carry model text
-    fig.savefig(out)
-    plt.close(fig)
+    save_figure(plan_figure(scene), out)
 
 
 def save_views(frame: Frame, names: list[str], out: Path, title: str = "") -> None:
@@ -112,6 +109,4 @@ def save_views(frame: Frame, names: list[str], out: Path, title: str = "") -> No
     if title:
         fig.suptitle(title, fontsize=9)
     fig.tight_layout()
-    scrub_figure(fig)  # titles carry model text
-    fig.savefig(out)
-    plt.close(fig)
+    save_figure(fig, out)

@@ -9,7 +9,6 @@ field and what is wrong.
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Callable, Iterator
 from functools import cached_property
 from importlib import resources
@@ -17,11 +16,12 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import numpy as np
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, StrictBool, ValidationError, field_validator
 from shapely import Point, Polygon, box
 from shapely.affinity import rotate, translate
 
+from clue.files import InputFileError, load_yaml
+from clue.files import read_yaml as read_yaml_path
 from clue.types import ROBOT_RADIUS
 
 NAMED_COLORS: dict[str, tuple[float, float, float]] = {
@@ -508,58 +508,21 @@ def parse_scene(data: object, source: str = "<scene>") -> Scene:
     return scene
 
 
-class _Yaml12Loader(yaml.SafeLoader):
-    """YAML 1.2 booleans: only true/false. YAML 1.1 would read the key ``on:`` as True."""
-
-
-_Yaml12Loader.yaml_implicit_resolvers = {
-    k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:bool"]
-    for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()
-}
-_Yaml12Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF"))
-
-
 def read_yaml(text: str) -> object:
-    """Parse YAML with 1.2 booleans (shared by scene and task files)."""
-    return yaml.load(text, Loader=_Yaml12Loader)
+    """Parse YAML with 1.2 booleans, bounded (shared by scene and task files)."""
+    return load_yaml(text)
 
 
 def read_yaml_file(path: Path, error: Callable[[str, str, str], Exception],
                    max_bytes: int = MAX_FILE_BYTES) -> object:
-    """A YAML file's data; an unreadable, oversized, binary or non-UTF-8 file or bad
-    YAML raises ``error(file, where, what)`` (SceneError, TaskError: the same one-line
-    message either way)."""
-    source = str(path)
+    """A YAML file's data, through the one bounded reader (:mod:`clue.files`); an
+    unreadable, oversized, special, binary or non-UTF-8 file or bad YAML raises
+    ``error(file, where, what)`` (SceneError, TaskError: the same one-line message
+    either way)."""
     try:
-        if path.exists() and not path.is_file():
-            raise error(source, "", "not a regular file")
-        with path.open("rb") as fh:  # read at most the cap: /dev/zero must not hang us
-            data = fh.read(max_bytes + 1)
-    except OSError as e:
-        raise error(source, "", f"cannot read file ({e.strerror or type(e).__name__})") from None
-    if len(data) > max_bytes:
-        raise error(source, "", f"file is larger than {max_bytes / 1e6:g} MB; a scene or task "
-                    "file is a few KB")
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as e:
-        raise error(source, "", f"not UTF-8 text (byte {e.start}: binary, or another "
-                    "encoding such as UTF-16); save it as UTF-8") from None
-    if "\x00" in text:
-        raise error(source, "", "not a text file (it contains NUL bytes)")
-    try:
-        return read_yaml(text)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f"line {mark.line + 1}" if mark is not None else ""
-        problem = " ".join(str(getattr(e, "problem", None) or e).split())[:200]
-        raise error(source, where, f"not valid YAML ({problem})") from None
-    except RecursionError:
-        raise error(source, "", "not usable YAML (nested too deeply)") from None
-    except (ValueError, OverflowError, TypeError) as e:  # e.g. a date like 2024-13-45
-        raise error(source, "", f"not usable YAML ({type(e).__name__}: "
-                    f"{' '.join(str(e).split())[:200]})") from None
+        return read_yaml_path(path, max_bytes, "scene or task file")
+    except InputFileError as e:
+        raise error(e.path, e.where, e.why) from None
 
 
 def load_scene(path: str | Path) -> Scene:
