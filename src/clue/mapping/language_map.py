@@ -25,6 +25,7 @@ from clue.mapping.encoders.base import FeatureImage, QuerySettings
 from clue.mapping.occupancy import OccupancyMap
 from clue.mapping.query import QueryConfig, QueryResult, query_map, query_texts
 from clue.mapping.voxel_map import FusionStats, VoxelMap
+from clue.outputs import atomic_path
 from clue.planning.grid import Grid2D
 from clue.types import ROBOT_RADIUS, Frame, Outcome
 
@@ -143,7 +144,7 @@ class LanguageMap:
         arrays: dict[str, Any] = {"header": np.frombuffer(json.dumps(header).encode(), np.uint8)}
         arrays.update(self.voxels.arrays())
         arrays.update(self.occupancy.arrays())
-        with path.open("wb") as fh:
+        with atomic_path(path) as tmp, tmp.open("wb") as fh:  # a kill keeps the old map
             np.savez(fh, **arrays)
         return path
 
