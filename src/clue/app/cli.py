@@ -436,6 +436,7 @@ def run_cmd(
     """Hand the robot a task and watch it resolve it, step by step."""
     from clue.app.run import run_episode
     from clue.bench.tasks import load_tasks
+    from clue.episode.recorder import EpisodeInterrupted
     from clue.outputs import check_image_file, check_output_dir, check_output_file
 
     cfg = resolve_config(config, sets, {
@@ -459,8 +460,14 @@ def run_cmd(
                       "a model[/]")
     console.print(f"[bold]task:[/] {_shown(text)}  [dim]({_shown(t.env if t else env, 80)})[/]")
     view = _rerun_view(rerun, rerun_spawn)
-    run = run_episode(text, env, config=cfg, task=t, log_path=log_path,
-                      on_step=None if quiet else _trace, view=view, prior_map=prior)
+    try:
+        run = run_episode(text, env, config=cfg, task=t, log_path=log_path,
+                          on_step=None if quiet else _trace, view=view, prior_map=prior)
+        stopped = False
+    except EpisodeInterrupted as stop:
+        if stop.run is None:  # pragma: no cover (the runner always sets it)
+            raise
+        run, stopped = stop.run, True  # the outputs below are written all the same
     _report(run)
     if png is not None:
         from clue.viz.episode_plot import save_episode_plot
@@ -474,6 +481,13 @@ def run_cmd(
         from clue.viz.report import write_report
 
         console.print(f"report -> [bold]{_shown(str(write_report(log_path, report)))}[/]")
+    if stopped:
+        made = [what for what, path in (("picture", png), ("report", report),
+                                         ("recording", rerun)) if path is not None]
+        _error_line(f"interrupted (Ctrl-C) after {len(run.result.steps)} recorded step(s); "
+                    f"the log {log_path} ends with its end record"
+                    + (f"; the {', '.join(made)} written" if made else ""))
+        raise typer.Exit(130)
     if run.result.end_reason in ("llm error", "vlm error"):
         _error_line(run.result.error or run.result.end_reason)
         raise typer.Exit(1)

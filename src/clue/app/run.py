@@ -20,6 +20,7 @@ from clue.config import ClueConfig, to_dict
 from clue.config.build import make_encoder, make_map, make_policy, make_vlm
 from clue.episode import Episode, EpisodeResult, StepRecord
 from clue.episode.log import EpisodeLog, asset_name
+from clue.episode.recorder import EpisodeInterrupted
 from clue.mapping.language_map import LanguageMap, MapEncoderError, MapFileError
 from clue.policy.base import Policy
 from clue.robot.sim import SimRobot
@@ -122,7 +123,9 @@ def run_episode(instruction: str, env: str | Scene, *, config: ClueConfig | None
     ``llm`` names. ``view`` shows the episode live (it is closed at the end); with
     ``log_path`` the log ends with the top-down picture beside it. ``prior_map`` starts
     the episode from a saved map instead of an empty one (:func:`prior_language_map`);
-    its path is in the log's start record."""
+    its path is in the log's start record. Ctrl-C ends the episode as a recorded
+    interruption: :class:`~clue.episode.recorder.EpisodeInterrupted` is raised with the
+    run (log, picture and grade written) in its ``run``."""
     config = config or ClueConfig()
     scene = task.scene() if task is not None else (
         env if isinstance(env, Scene) else resolve_scene(env))
@@ -132,7 +135,12 @@ def run_episode(instruction: str, env: str | Scene, *, config: ClueConfig | None
             episode = Episode(instruction, sim.robot, sim.lmap, policy, sim.vlm,
                               config.episode, log=sim.log, on_step=on_step,
                               grounding=config.grounding, view=view)
-            return finish(sim, task, episode.run(), log_path)
+            try:
+                result = episode.run()
+            except EpisodeInterrupted as stop:  # Ctrl-C: the picture and grade too
+                stop.run = finish(sim, task, stop.result, log_path)
+                raise
+            return finish(sim, task, result, log_path)
     finally:
         if view is not None:
             view.close()

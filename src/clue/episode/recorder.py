@@ -116,6 +116,17 @@ class EpisodeResult:
         return d
 
 
+class EpisodeInterrupted(KeyboardInterrupt):
+    """Ctrl-C ended an episode, whose end record is written: ``result`` is what it got
+    to; ``run`` is set by the runner once it has added the picture and grade (a
+    KeyboardInterrupt still, so whatever runs episodes stops as asked)."""
+
+    def __init__(self, result: EpisodeResult) -> None:
+        super().__init__("interrupted")
+        self.result = result
+        self.run: Any = None
+
+
 class StepRecorder:
     """Counts what an episode spends and writes each step as it completes."""
 
