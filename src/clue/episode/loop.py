@@ -20,7 +20,13 @@ from dataclasses import asdict
 from clue.episode.events import MapGrew, PersonWaits, RuledOut
 from clue.episode.executor import EpisodeConfig, Executor
 from clue.episode.log import EpisodeLog
-from clue.episode.recorder import EpisodeResult, EpisodeView, StepRecord, StepRecorder
+from clue.episode.recorder import (
+    EpisodeInterrupted,
+    EpisodeResult,
+    EpisodeView,
+    StepRecord,
+    StepRecorder,
+)
 from clue.episode.state import EpisodeState
 from clue.grounding import GroundingConfig
 from clue.llm.base import LLMError, Message, Usage
@@ -58,6 +64,21 @@ class Episode:
                                       asked=tuple(self.executor.asked))
 
     def run(self) -> EpisodeResult:
+        t0 = time.perf_counter()
+        try:
+            return self._run()
+        except KeyboardInterrupt:
+            # Ctrl-C ends the episode as a recorded interruption: its end record now (the
+            # runner adds the picture), then the interrupt goes on to the caller.
+            res = self.result
+            res.end_reason, res.error = "interrupted", "interrupted by the user (Ctrl-C)"
+            res.final_hypothesis = res.steps[-1].hypothesis if res.steps else {}
+            res.final_graph = self.state.graph.to_dict()
+            res.wall_time_s = time.perf_counter() - t0
+            self.recorder.end()
+            raise EpisodeInterrupted(res) from None
+
+    def _run(self) -> EpisodeResult:
         t_wall = time.perf_counter()
         res, ex = self.result, self.executor
         self.policy.reset(self.task)
