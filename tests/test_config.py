@@ -96,7 +96,12 @@ def test_keys_list_every_leaf_with_its_default() -> None:
     ("episode.budget=2.5", "episode.budget: expected int, got 2.5"),
     ("episode.look_around_first=1", "episode.look_around_first: expected bool, got 1"),
     ("llm.spec=3", "llm.spec: expected str, got 3"),
-    ("map.voxel_size=-1", "map.voxel_size: expected a positive number"),
+    ("map.voxel_size=-1", "map.voxel_size: expected 0.02 to 2 m, got -1"),
+    ("map.grid_resolution=0.0001", "map.grid_resolution: expected 0.02 to 2 m, got 0.0001"),
+    ("llm.max_tries=1000000", "llm.max_tries: expected 1 to 20, got 1000000"),
+    ("llm.timeout_s=1e300", "llm.timeout_s: expected 0.1 to 3600 s, got 1e+300"),
+    ("grounding.query.min_samples=-1", "grounding.query.min_samples: expected 1 to 100000"),
+    ("map.robot_height=0.1", "map.robot_height (0.1 m) must be above map.floor_max (0.1 m)"),
     ("map.voxel_size=.nan", "map.voxel_size: expected a finite number"),
     ("map=3", "map: expected a mapping of MapConfig settings"),
     ("episode.budget", "expected KEY=VALUE"),
@@ -121,7 +126,7 @@ def test_set_values_are_yaml_scalars() -> None:
 def test_bad_files_name_the_file_and_line(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
     bad.write_text("map:\n  voxel_size: 0.1\n  stride: [1,\n", encoding="utf-8")
-    with pytest.raises(ConfigError, match=r"bad\.yaml:\d+: malformed YAML"):
+    with pytest.raises(ConfigError, match=r"bad\.yaml line \d+: not valid YAML"):
         load_config(bad)
     typo = tmp_path / "typo.yaml"
     typo.write_text("episode:\n  budgets: 3\n", encoding="utf-8")

@@ -224,7 +224,7 @@ def test_scripted_bad_files_say_what_is_wrong(tmp_path: Path) -> None:
     mapping.write_text("a: 1\n")
     with pytest.raises(LLMError, match="must be a YAML list"):
         ScriptedLLM(mapping)
-    with pytest.raises(LLMError, match="cannot read"):
+    with pytest.raises(LLMError, match="no such scripted-reply file"):
         ScriptedLLM(tmp_path / "missing.yaml")
 
 

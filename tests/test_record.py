@@ -231,7 +231,7 @@ def test_bad_recordings_are_clear_errors(tmp_path: Path) -> None:
     text = path.read_text()
     bad = tmp_path / "bad.jsonl"
     cases = {
-        "nope.jsonl": "cannot read the recording",
+        "nope.jsonl": "no such recording",
         "not a recording\n": "not a JSON line",
         '{"type": "call"}\n': "not a recording (no 'recording' header",
         text.replace('"text": "a"', '"text": 3'): "the recorded reply is misshapen",

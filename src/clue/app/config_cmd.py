@@ -44,13 +44,16 @@ def show(config: ConfigFile = None, sets: SetItems = None) -> None:
 
 @config_app.command("keys")
 def keys() -> None:
-    """Every key with its type and default, one a line (for --set and config files)."""
+    """Every key with its type, default and bounds, one a line (for --set and config
+    files)."""
     import json
 
     from clue.config import config_keys
+    from clue.config.tree import BOUNDS
 
-    rows = [(key, tp, json.dumps(list(d) if isinstance(d, tuple) else d))
+    rows = [(key, tp, json.dumps(list(d) if isinstance(d, tuple) else d),
+             BOUNDS[key].describe() if key in BOUNDS else "")
             for key, tp, d in config_keys()]
-    wide = [max(len(r[i]) for r in rows) for i in range(2)]
-    for key, tp, default in rows:
-        print(f"{key:<{wide[0]}}  {tp:<{wide[1]}}  {default}")
+    wide = [max(len(r[i]) for r in rows) for i in range(3)]
+    for key, tp, default, bound in rows:
+        print(f"{key:<{wide[0]}}  {tp:<{wide[1]}}  {default:<{wide[2]}}  {bound}".rstrip())

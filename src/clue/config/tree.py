@@ -12,7 +12,11 @@ Loading never raises anything but :class:`ConfigError`, whose message names the 
 line, or the key and the type it expects; a misspelt key names the nearest real one.
 The structure (sections, unknown keys) is walked here; each value is type-checked by
 pydantic in strict mode against the field's annotation (``1`` is no ``bool``, ``"3"`` no
-``int``), so a file cannot smuggle a string into a number.
+``int``), so a file cannot smuggle a string into a number, and then checked against its
+bounds, :data:`BOUNDS`: every key's range is declared once, there, so a value far out of
+it (a 0.0001 m grid, a million retries, a 10^300 s timeout) is one error line naming the
+key and its range, never an 18 GB allocation or a run that cannot end. Files are read
+through the one bounded reader (:mod:`clue.files`: size cap, YAML alias bound).
 """
 
 from __future__ import annotations
@@ -20,6 +24,7 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import math
+import reprlib
 import types
 import typing
 from collections.abc import Iterable, Mapping
@@ -32,6 +37,7 @@ from clue.grounding.candidates import GroundingConfig
 from clue.mapping.language_map import MapConfig
 
 MAX_CONFIG_BYTES = 1_000_000  # a config is a page of settings, never a data file
+MAX_SET_CHARS = 10_000  # of one --set item
 
 
 class ConfigError(ValueError):
@@ -91,6 +97,101 @@ class ClueConfig:
     bench: BenchConfig = field(default_factory=BenchConfig)
 
 
+@dataclass(frozen=True)
+class Bound:
+    """The values a key may take: numbers from ``lo`` to ``hi`` (inclusive; None: no
+    limit that side), in ``unit``; strings (and each item of a list) at most
+    ``max_chars`` long, lists at most ``max_items`` long."""
+
+    lo: float | None = None
+    hi: float | None = None
+    unit: str = ""
+    max_chars: int | None = None
+    max_items: int | None = None
+
+    def describe(self) -> str:
+        parts = []
+        if self.lo is not None or self.hi is not None:
+            lo = "-inf" if self.lo is None else _num(self.lo)
+            hi = "inf" if self.hi is None else _num(self.hi)
+            parts.append(f"{lo} to {hi}{f' {self.unit}' if self.unit else ''}")
+        if self.max_items is not None:
+            parts.append(f"at most {self.max_items} items")
+        if self.max_chars is not None:
+            parts.append(f"at most {self.max_chars} characters"
+                         + (" each" if self.max_items is not None else ""))
+        return ", ".join(parts)
+
+
+def _num(v: float) -> str:
+    return str(int(v)) if float(v).is_integer() and abs(v) < 1e12 else f"{v:g}"
+
+
+def _b(lo: float | None, hi: float | None, unit: str = "") -> Bound:
+    return Bound(lo, hi, unit)
+
+
+_FRACTION = _b(0.0, 1.0)
+_COSINE = _b(-1.0, 1.0)
+_SPEC = Bound(max_chars=2000)
+
+#: Every key's bounds, declared once: what ``_check`` enforces, ``clue config keys``
+#: lists and ``clue bench faults`` probes (at and beyond each end). A key with no entry
+#: here is refused by the test suite, so a new key cannot go unbounded. The ranges are
+#: what the pipeline can run with on a laptop, not what is sensible for a task.
+BOUNDS: dict[str, Bound] = {
+    "seed": _b(0, 2**31 - 1),
+    "map.voxel_size": _b(0.02, 2.0, "m"),
+    "map.stride": _b(1, 64, "px"),
+    "map.max_depth": _b(0.1, 100.0, "m"),
+    "map.grid_resolution": _b(0.02, 2.0, "m"),
+    "map.occupancy_stride": _b(1, 64, "px"),
+    "map.floor_max": _b(0.01, 1.0, "m"),
+    "map.robot_height": _b(0.1, 5.0, "m"),
+    "map.robot_radius": _b(0.05, 2.0, "m"),
+    "grounding.query.background": Bound(max_chars=200, max_items=32),
+    "grounding.query.temperature": _b(0.001, 10.0),
+    "grounding.query.threshold": _FRACTION,
+    "grounding.query.eps": _b(0.01, 5.0, "m"),
+    "grounding.query.min_samples": _b(1, 100_000),
+    "grounding.query.hits_full": _b(1.0, 1e6, "px"),
+    "grounding.query.split_cosine": _COSINE,
+    "grounding.query.min_part": _b(1, 100_000, "voxels"),
+    "grounding.query.stack_gap": _b(0.0, 10.0, "m"),
+    "grounding.min_confidence": _FRACTION,
+    "grounding.view_distance": _b(0.1, 20.0, "m"),
+    "grounding.max_view_distance": _b(0.1, 50.0, "m"),
+    "grounding.clearance": _b(0.0, 2.0, "m"),
+    "grounding.max_weak": _b(0, 100),
+    "grounding.weak_min": _FRACTION,
+    "grounding.camera_height": _b(0.1, 5.0, "m"),
+    "grounding.max_pitch_deg": _b(0.0, 90.0, "deg"),
+    "grounding.max_up_deg": _b(0.0, 90.0, "deg"),
+    "grounding.block_hits": _b(0.0, 1e6, "px"),
+    "grounding.alike_cosine": _COSINE,
+    "grounding.relative_margin": _FRACTION,
+    "episode.budget": _b(1, 1000, "actions"),
+    "episode.inspect_s": _b(0.0, 3600.0, "s"),
+    "episode.grasp_range": _b(0.0, 100.0, "m"),
+    "episode.place_range": _b(0.0, 100.0, "m"),
+    "episode.max_frontiers": _b(0, 100),
+    "episode.min_frontier_cells": _b(1, 1_000_000, "cells"),
+    "llm.spec": _SPEC,
+    "llm.timeout_s": _b(0.1, 3600.0, "s"),
+    "llm.max_tries": _b(1, 20),
+    "llm.temperature": _b(0.0, 2.0),
+    "vlm.spec": _SPEC,
+    "vlm.timeout_s": _b(0.1, 3600.0, "s"),
+    "vlm.max_tries": _b(1, 20),
+    "encoder.name": Bound(max_chars=100),
+    "encoder.path": Bound(max_chars=4096),
+    "bench.seeds": _b(1, 1000),
+    "bench.workers": _b(1, 256),
+}
+#: Keys whose values are no quantity (flags; sections that may be null).
+UNBOUNDED = ("episode.look_around_first", "llm.tour_hint", "grounding.query")
+
+
 # --------------------------------------------------------------------------- structure
 
 D = TypeVar("D")
@@ -142,9 +243,9 @@ def config_keys() -> list[tuple[str, str, Any]]:
 def _unknown(key: str) -> ConfigError:
     known = [k for k, _, _ in config_keys()]
     sections = sorted({k.rsplit(".", 1)[0] for k in known if "." in k})
-    near = difflib.get_close_matches(key, known + sections, n=1, cutoff=0.6)
+    near = difflib.get_close_matches(key[:100], known + sections, n=1, cutoff=0.6)
     hint = f"; did you mean {near[0]!r}?" if near else " (see 'clue config keys')"
-    return ConfigError(f"unknown key {key!r}{hint}")
+    return ConfigError(f"unknown key {_short(key)}{hint}")
 
 
 def _leaf(key: str, tp: Any, value: Any) -> Any:
@@ -158,12 +259,22 @@ def _leaf(key: str, tp: Any, value: Any) -> Any:
     try:
         checked = pydantic.TypeAdapter(tp).validate_python(value, strict=True)
     except pydantic.ValidationError:
-        raise ConfigError(f"{key}: expected {_type_name(tp)}, got {value!r}") from None
+        raise ConfigError(f"{key}: expected {_type_name(tp)}, got {_short(value)}") from None
     except (TypeError, pydantic.PydanticSchemaGenerationError):  # pragma: no cover
         raise ConfigError(f"{key}: cannot check values of type {_type_name(tp)}") from None
     if isinstance(checked, float) and not math.isfinite(checked):
         raise ConfigError(f"{key}: expected a finite number, got {value!r}")
     return checked
+
+
+_REPR = reprlib.Repr()
+_REPR.maxlevel, _REPR.maxstring, _REPR.maxother = 3, 80, 80
+_REPR.maxlist = _REPR.maxtuple = _REPR.maxdict = _REPR.maxset = 8
+
+
+def _short(value: Any) -> str:
+    """``repr(value)``, cut: a value in an error line is a hint, not a dump."""
+    return _REPR.repr(value)
 
 
 def _number_text(text: str) -> bool:
@@ -184,7 +295,7 @@ def _merge(obj: D, data: Mapping[str, Any], prefix: str) -> D:
     names = {f.name for f in fields(obj)}  # type: ignore[arg-type]
     changes: dict[str, Any] = {}
     for name, value in data.items():
-        key = f"{prefix}{name}"
+        key = f"{prefix}{name if isinstance(name, str) else _short(name)}"
         if not isinstance(name, str) or name not in names:
             raise _unknown(key)
         sub, optional = _dataclass_of(hints[name])
@@ -197,7 +308,7 @@ def _merge(obj: D, data: Mapping[str, Any], prefix: str) -> D:
             changes[name] = _merge(current if current is not None else sub(), value, key + ".")
         else:
             raise ConfigError(f"{key}: expected a mapping of {sub.__name__} settings "
-                              f"(e.g. {key}.{fields(sub)[0].name}: ...), got {value!r}")
+                              f"(e.g. {key}.{fields(sub)[0].name}: ...), got {_short(value)}")
     try:
         return replace(obj, **changes)  # type: ignore[type-var]
     except (ValueError, TypeError) as e:  # a section's own checks (__post_init__)
@@ -207,22 +318,42 @@ def _merge(obj: D, data: Mapping[str, Any], prefix: str) -> D:
 # --------------------------------------------------------------------------- values
 
 
+def check_bound(key: str, value: Any) -> None:
+    """``value`` of ``key`` within :data:`BOUNDS`, or a :class:`ConfigError` naming the
+    key, its range and the value."""
+    bound = BOUNDS.get(key)
+    if bound is None or value is None:
+        return
+    bad = False
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        bad = (bound.lo is not None and value < bound.lo) or (
+            bound.hi is not None and value > bound.hi)
+    elif isinstance(value, str):
+        bad = bound.max_chars is not None and len(value) > bound.max_chars
+    elif isinstance(value, tuple | list):
+        bad = (bound.max_items is not None and len(value) > bound.max_items) or (
+            bound.max_chars is not None and any(len(str(v)) > bound.max_chars for v in value))
+    if bad:
+        raise ConfigError(f"{key}: expected {bound.describe()}, got {_short(value)}")
+
+
+def _leaves(cfg: Any, prefix: str = "") -> Iterable[tuple[str, Any]]:
+    for f in fields(cfg):
+        v = getattr(cfg, f.name)
+        if is_dataclass(v):
+            yield from _leaves(v, f"{prefix}{f.name}.")
+        else:
+            yield f"{prefix}{f.name}", v
+
+
 def _check(cfg: ClueConfig) -> ClueConfig:
-    """Ranges the types cannot say; a bad value here would fail deep inside a run."""
-    for f in fields(cfg.map):
-        v = getattr(cfg.map, f.name)
-        if v is not None and v <= 0:
-            raise ConfigError(f"map.{f.name}: expected a positive number, got {v!r}")
-    positive = {"episode.budget": cfg.episode.budget, "llm.timeout_s": cfg.llm.timeout_s,
-                "llm.max_tries": cfg.llm.max_tries, "vlm.timeout_s": cfg.vlm.timeout_s,
-                "vlm.max_tries": cfg.vlm.max_tries, "bench.seeds": cfg.bench.seeds}
-    if cfg.bench.workers is not None:
-        positive["bench.workers"] = cfg.bench.workers
-    for key, v in positive.items():
-        if v <= 0:
-            raise ConfigError(f"{key}: expected a positive number, got {v!r}")
-    if cfg.seed < 0:
-        raise ConfigError(f"seed: expected a number >= 0, got {cfg.seed!r}")
+    """Ranges the types cannot say (:data:`BOUNDS`, and how keys go together); a bad
+    value here would fail deep inside a run, or take all memory or time."""
+    for key, value in _leaves(cfg):
+        check_bound(key, value)
+    if cfg.map.robot_height <= cfg.map.floor_max:
+        raise ConfigError(f"map.robot_height ({cfg.map.robot_height:g} m) must be above "
+                          f"map.floor_max ({cfg.map.floor_max:g} m)")
     from clue.mapping.encoders import BACKENDS
 
     if cfg.encoder.name not in BACKENDS:
@@ -259,23 +390,12 @@ def to_yaml(cfg: ClueConfig) -> str:
 
 def read_file(path: Path) -> dict[str, Any]:
     """A YAML config file's mapping (empty file: no settings)."""
-    import yaml
+    from clue.files import InputFileError, read_yaml
 
-    if not path.is_file():
-        raise ConfigError(f"{path}: no such config file")
-    if path.stat().st_size > MAX_CONFIG_BYTES:
-        raise ConfigError(f"{path}: {path.stat().st_size} bytes; a config file is at most "
-                          f"{MAX_CONFIG_BYTES}")
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except UnicodeDecodeError:
-        raise ConfigError(f"{path}: not a text file (UTF-8)") from None
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f":{mark.line + 1}" if mark is not None else ""
-        problem = getattr(e, "problem", None) or str(e)
-        raise ConfigError(f"{path}{where}: malformed YAML ({' '.join(str(problem).split())})"
-                          ) from None
+        data = read_yaml(path, MAX_CONFIG_BYTES, "config file")
+    except InputFileError as e:
+        raise ConfigError(str(e)) from None
     if data is None:
         return {}
     if not isinstance(data, dict):
@@ -287,16 +407,19 @@ def read_file(path: Path) -> dict[str, Any]:
 def parse_set(item: str) -> tuple[str, Any]:
     """``key=value`` of ``--set``: the value read as a YAML scalar (``3``, ``0.05``,
     ``true``, ``null``, ``openai:gpt-5.1``; a flow list ``[a, b]`` for list fields)."""
-    import yaml
+    from clue.files import InputFileError, load_yaml
 
     key, eq, text = item.partition("=")
     key = key.strip()
     if not eq or not key:
-        raise ConfigError(f"--set {item!r}: expected KEY=VALUE, e.g. episode.budget=15")
+        raise ConfigError(f"--set {_short(item)}: expected KEY=VALUE, e.g. episode.budget=15")
+    if len(item) > MAX_SET_CHARS:
+        raise ConfigError(f"--set {_short(key)}: {len(item)} characters; at most "
+                          f"{MAX_SET_CHARS}")
     try:
-        value = yaml.safe_load(text) if text.strip() else None
-    except yaml.YAMLError:
-        raise ConfigError(f"--set {key}: {text!r} is not a YAML value") from None
+        value = load_yaml(text, "--set") if text.strip() else None
+    except InputFileError as e:
+        raise ConfigError(f"--set {key}: {_short(text)} is {e.why}") from None
     if isinstance(value, dict):
         raise ConfigError(f"--set {key}: give one value per key, not a mapping")
     return key, value

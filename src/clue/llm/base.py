@@ -64,16 +64,21 @@ class LLM(Protocol):
     def complete(self, messages: list[Message], schema: dict[str, Any] | None = None) -> Reply: ...
 
 
-def read_text(path: Path, what: str, not_text: str) -> str:
-    """A UTF-8 file an LLM backend reads (scripted replies, a recording), or an
-    :class:`LLMError` that names it: "cannot read {what} {path}" or, for bytes that are
-    not UTF-8, ``not_text`` after the path."""
+MAX_FILE_BYTES = 256_000_000  # of a scripted-reply file or a recording
+
+
+def read_text(path: Path, what: str, not_text: str, max_bytes: int = MAX_FILE_BYTES) -> str:
+    """A UTF-8 file an LLM backend reads (scripted replies, a recording), through the one
+    bounded reader (:mod:`clue.files`: a regular file, at most ``max_bytes``), or an
+    :class:`LLMError` that names it and why; for bytes that are not UTF-8, ``not_text``
+    follows."""
+    from clue.files import InputFileError
+    from clue.files import read_text as read_bounded
+
     try:
-        return path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise LLMError(f"cannot read {what} {path} ({e.strerror})") from None
-    except UnicodeDecodeError as e:
-        raise LLMError(f"{path}: not UTF-8 text (byte {e.start}); {not_text}") from None
+        return read_bounded(path, max_bytes, what, hint=not_text)
+    except InputFileError as e:
+        raise LLMError(str(e)) from None
 
 
 class SpecError(ValueError):

@@ -185,7 +185,7 @@ def load_recording(path: Path, kind: str, rebuild: Callable[[Any], Any]
                    ) -> tuple[dict[str, Any], list[Call]]:
     """The header and calls of a recording; ``rebuild`` makes a reply from its JSON and
     raises ``TypeError``/``KeyError``/``ValueError`` on a misshapen one."""
-    text = read_text(path, "the recording", "not a recording")
+    text = read_text(path, "recording", "not a recording")
     lines = text.splitlines()
     records: list[dict[str, Any]] = []
     for n, line in enumerate(lines, 1):

@@ -14,8 +14,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from clue.files import InputFileError, load_yaml
 from clue.llm.base import LLMError, Message, Reply, Usage, read_text
 from clue.llm.tokens import count_messages, count_tokens
 
@@ -27,7 +26,7 @@ def _as_text(value: object) -> str:
 def load_replies(path: str | Path) -> list[str]:
     """Read a script file; ``.jsonl`` is JSON lines, anything else a YAML list."""
     path = Path(path)
-    text = read_text(path, "scripted replies from", "save it as UTF-8")
+    text = read_text(path, "scripted-reply file", "save it as UTF-8")
     if path.suffix == ".jsonl":
         out = []
         for n, line in enumerate(text.splitlines(), 1):
@@ -42,11 +41,9 @@ def load_replies(path: str | Path) -> list[str]:
                 raise LLMError(f"{path}:{n}: nested too deeply") from None
         return out
     try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        raise LLMError(f"{path}: not valid YAML ({' '.join(str(e).split())[:200]})") from None
-    except (RecursionError, ValueError, OverflowError) as e:
-        raise LLMError(f"{path}: not usable YAML ({type(e).__name__})") from None
+        data = load_yaml(text, path)
+    except InputFileError as e:
+        raise LLMError(str(e)) from None
     if not isinstance(data, list):
         raise LLMError(f"{path}: a scripted-reply file must be a YAML list of replies "
                        "(or use .jsonl, one JSON value per line)")
