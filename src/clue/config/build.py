@@ -16,7 +16,7 @@ from clue.config.tree import ClueConfig, ConfigError, to_dict
 if TYPE_CHECKING:
     from clue.llm.base import LLM
     from clue.mapping.encoders.base import Encoder
-    from clue.mapping.language_map import LanguageMap
+    from clue.mapping.language_map import LanguageMap, MapConfig
     from clue.policy.base import Policy
     from clue.vlm.base import VLM
     from clue.world.sim import SimWorld
@@ -65,10 +65,30 @@ def make_map(world: SimWorld | None, config: ClueConfig, encoder: Encoder | None
         assert world.camera_config.max_depth is not None
         map_config = config.map.resolved(max_depth=world.camera_config.max_depth,
                                          grid_resolution=world.scene.grid_resolution)
+        _check_grid_size(world, map_config)
         encoder = encoder or make_encoder(config, world.truth)
     lmap = LanguageMap(encoder, map_config)
     lmap.settings = to_dict(config)
     return lmap
+
+
+def _check_grid_size(world: SimWorld, map_config: MapConfig) -> None:
+    """Refuse, before anything is allocated, a grid over the scene that would not fit
+    (:data:`clue.mapping.occupancy.MAX_GRID_BYTES`), naming the keys to change."""
+    from clue.mapping.occupancy import MAX_GRID_BYTES, grid_bytes
+
+    x0, y0, x1, y1 = world.scene.bounds
+    res = map_config.grid_resolution
+    assert res is not None
+    margin = 2 * (map_config.robot_radius + 1.0)  # the grid's own margin round the rays
+    need = grid_bytes(x1 - x0 + margin, y1 - y0 + margin, res, map_config.robot_height,
+                      map_config.floor_max)
+    if need > MAX_GRID_BYTES:
+        raise ConfigError(f"map.grid_resolution={res:g}: the occupancy grid of "
+                          f"{world.scene.name} ({x1 - x0:.0f} x {y1 - y0:.0f} m) would take "
+                          f"{need / 1e9:.3g} GB, at most {MAX_GRID_BYTES / 1e9:g} GB: raise "
+                          "map.grid_resolution (or lower map.robot_height, fewer height "
+                          "slices)")
 
 
 def client_options(config: ClueConfig, part: str) -> dict[str, Any]:

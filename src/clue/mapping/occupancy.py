@@ -21,15 +21,39 @@ default hides a drip stand's 6 cm base or a pallet truck's forks, which 0.05 sho
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import NDArray
 
 from clue.planning.grid import FREE, OCCUPIED, UNKNOWN, Grid2D
 from clue.types import ROBOT_RADIUS, Frame
 
+MAX_GRID_BYTES = 2_000_000_000  # of the vote arrays; a grid this big has a wrong resolution
+# or a wrong pose behind it (a 100 x 100 m floor at 0.1 m takes 40 MB)
+
+
+class GridTooLarge(ValueError):
+    """The grid would outgrow :data:`MAX_GRID_BYTES`; the message says by how much and
+    which setting to change."""
+
+
+def slices_for(resolution: float, robot_height: float, floor_max: float) -> int:
+    """Height slices of one cell high between the floor and the robot's height."""
+    return max(int(np.ceil((robot_height - floor_max) / resolution - 1e-9)), 1)
+
+
+def grid_bytes(width_m: float, depth_m: float, resolution: float, robot_height: float,
+               floor_max: float) -> int:
+    """The bytes of the vote arrays of a grid covering ``width_m`` x ``depth_m``: two
+    per slice and two for the whole column, float32 each."""
+    cells = math.ceil(width_m / resolution) * math.ceil(depth_m / resolution)
+    return cells * 4 * (2 * slices_for(resolution, robot_height, floor_max) + 2)
+
 
 class OccupancyMap:
-    """Vote counts over a grid that grows to cover whatever the rays reach."""
+    """Vote counts over a grid that grows to cover whatever the rays reach, up to
+    :data:`MAX_GRID_BYTES`."""
 
     def __init__(self, resolution: float = 0.1, floor_max: float = 0.1,
                  robot_height: float = 1.2, robot_radius: float = ROBOT_RADIUS, stride: int = 4,
@@ -48,7 +72,7 @@ class OccupancyMap:
         # obstacles there (slices, rows, columns). ``occ_votes`` (any obstacle in the
         # column) is still kept and saved: a map saved before the slices has only it.
         self.slice_h = resolution
-        self.n_slices = max(int(np.ceil((robot_height - floor_max) / resolution - 1e-9)), 1)
+        self.n_slices = slices_for(resolution, robot_height, floor_max)
         # A map saved before the slices: its obstacles (``occ_votes``) are weighed
         # against the free band's rays, as they were then.
         self.legacy_low = False
@@ -139,6 +163,14 @@ class OccupancyMap:
                 return
             lo, hi = np.minimum(lo, cur_lo), np.maximum(hi, cur_hi)
         size = np.round((hi - lo) / res).astype(int)
+        need = grid_bytes(size[0] * res, size[1] * res, res, self.robot_height, self.floor_max)
+        if need > MAX_GRID_BYTES:  # before allocating, not as a MemoryError after
+            far = xy[np.argmax(np.abs(xy).max(axis=1))]
+            raise GridTooLarge(
+                f"the occupancy grid would grow to {size[0]} x {size[1]} cells x "
+                f"{self.n_slices} height slices ({need / 1e9:.3g} GB, at most "
+                f"{MAX_GRID_BYTES / 1e9:g} GB) to reach ({far[0]:.4g}, {far[1]:.4g}) m: "
+                f"raise map.grid_resolution (now {res:g} m), or check the camera poses")
         shift = np.round((self.origin - lo) / res).astype(int) if ny and nx else np.zeros(2, int)
         for name in ("free_votes", "occ_votes", "slice_free_votes", "slice_occ_votes"):
             old = getattr(self, name)
