@@ -66,19 +66,20 @@ def fuse_recording(lmap: LanguageMap, rec: TumRecording | BagRecording,
                    on_frame: Callable[[Frame, int], None] | None = None) -> ReadStats:
     """Fuse every frame of ``rec`` into ``lmap``; the reader's tally of used and
     skipped frames. A recording with no usable frame is an error that says why."""
-    encoder = lmap.encoder.name
+    from clue.mapping.encoders.base import FrameMismatch
+
     for n, frame in enumerate(rec.frames(), 1):
         try:
             lmap.add_frame(frame)
-        except ValueError as e:
-            if encoder == "sim":  # the only encoder with requirements beyond RGB-D
-                why = ("carries no instance masks; the simulated encoder needs the ones a "
-                       "recording of a simulated survey (clue world record) carries; for "
-                       "a real recording pass --clip DIR" if frame.instance is None else
-                       "has instance ids the scene does not know: it was recorded in "
-                       "another scene than ENV")
-                raise RecordingError(f"{rec.describe()}: frame at {frame.timestamp:.3f} s "
-                                     f"{why}") from None
+        except FrameMismatch:  # the simulated encoder: what the frame lacks for it
+            why = ("carries no instance masks; the simulated encoder needs the ones a "
+                   "recording of a simulated survey (clue world record) carries; for "
+                   "a real recording pass --clip DIR" if frame.instance is None else
+                   "has instance ids the scene does not know: it was recorded in "
+                   "another scene than ENV")
+            raise RecordingError(f"{rec.describe()}: frame at {frame.timestamp:.3f} s "
+                                 f"{why}") from None
+        except ValueError as e:  # a grid or voxel range the poses would overrun, ...
             raise RecordingError(f"{rec.describe()}: frame at {frame.timestamp:.3f} s: "
                                  f"{e}") from None
         if on_frame is not None:
@@ -124,8 +125,15 @@ def map_from_recording(env: str | None, out: Path, rec: TumRecording | BagRecord
             from clue.world.scene import resolve_scene
             from clue.world.sim import SimWorld
 
+            scene = resolve_scene(env)
+            named = getattr(rec, "scene", None)  # what clue world record wrote down
+            if named is not None and named != scene.name:
+                raise RecordingError(f"{rec.describe()} is a recording of the scene "
+                                     f"{named!r}, not of {scene.name!r} (ENV {env}): the "
+                                     "simulated encoder would read it against the wrong "
+                                     f"objects; pass {named!r}'s scene as ENV")
             # a simulated sensor: the encoder reads the scene's truth, as it does live
-            world = stack.enter_context(SimWorld(resolve_scene(env)))
+            world = stack.enter_context(SimWorld(scene))
             lmap = make_map(world, config, encoder)
         bar = stack.enter_context(Progress(TextColumn("[bold]fusing[/] {task.fields[n]} frames"),
                                            console=Console(stderr=True), disable=quiet,

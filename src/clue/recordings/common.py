@@ -8,6 +8,8 @@ from dataclasses import dataclass, field
 from clue.recordings import RecordingError
 from clue.types import Intrinsics
 
+MAX_FOCAL_PER_PX = 20.0  # fx / image side: 20 is a 3 degree field of view, 1/20 ~180
+
 
 @dataclass
 class ReadStats:
@@ -52,4 +54,15 @@ def intrinsics_from(vals: list[float], width: int, height: int, where: str) -> I
     fx, fy, cx, cy = vals
     if fx <= 0 or fy <= 0:
         raise RecordingError(f"{where}: focal lengths must be positive, got fx={fx}, fy={fy}")
+    side = max(width, height)
+    if side > 0:  # known once an image is read (an --intrinsics typo is checked at once)
+        if max(fx, fy) > MAX_FOCAL_PER_PX * side or min(fx, fy) < side / MAX_FOCAL_PER_PX:
+            raise RecordingError(f"{where}: implausible focal lengths fx={fx:g}, fy={fy:g} px "
+                                 f"for {width}x{height} px images (a field of view under 3 "
+                                 "degrees or near 180; intrinsics of another camera or "
+                                 "resolution?)")
+        if not (-width <= cx <= 2 * width and -height <= cy <= 2 * height):
+            raise RecordingError(f"{where}: implausible principal point cx={cx:g}, cy={cy:g} "
+                                 f"px for {width}x{height} px images (it lies near the "
+                                 "image's centre)")
     return Intrinsics(fx=fx, fy=fy, cx=cx, cy=cy, width=width, height=height)

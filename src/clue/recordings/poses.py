@@ -14,13 +14,23 @@ from clue.recordings import RecordingError
 Mat = NDArray[np.float64]
 
 
+MAX_POSE_M = 10_000.0  # from the map frame's origin: a site, not a planet (as --at, --robot)
+
+
 def pose_matrix(t_xyz: Sequence[float], q_xyzw: Sequence[float]) -> Mat:
     """4 x 4 rigid transform from a translation and a Hamilton quaternion (x, y, z, w);
-    the quaternion need not be unit (it is normalised), but must not be zero."""
+    the quaternion need not be unit (it is normalised), but must not be zero or NaN, and
+    the translation must be within :data:`MAX_POSE_M` of the origin."""
     q = np.asarray(q_xyzw, np.float64)
     n = float(np.linalg.norm(q))
-    if not np.isfinite(n) or n < 1e-9 or not np.isfinite(t_xyz).all():
-        raise ValueError(f"not a pose: translation {list(t_xyz)}, quaternion {list(q_xyzw)}")
+    if not np.isfinite(n) or n < 1e-9:
+        raise ValueError(f"not a pose: quaternion {list(q_xyzw)} is zero or not finite")
+    if not np.isfinite(t_xyz).all():
+        raise ValueError(f"not a pose: translation {list(t_xyz)} is not finite")
+    if float(np.abs(np.asarray(t_xyz, np.float64)).max()) > MAX_POSE_M:
+        raise ValueError(f"implausible pose: translation {[float(v) for v in t_xyz]} m is "
+                         f"over {MAX_POSE_M:g} m from the map frame's origin (wrong units, "
+                         "or another frame?)")
     m = np.eye(4)
     m[:3, :3] = Rotation.from_quat(q / n).as_matrix()
     m[:3, 3] = t_xyz

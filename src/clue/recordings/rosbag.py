@@ -23,13 +23,14 @@ encoder.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from clue.files import file_kind
 from clue.recordings import DEFAULT_MAX_DT, RecordingError
 from clue.recordings.common import ReadStats, intrinsics_from
 from clue.recordings.poses import Mat, PoseTrack, TfTree, invert, pose_matrix, pose_parts
@@ -115,6 +116,15 @@ def _depth_m(msg: Any, topic: str) -> NDArray[np.float32]:
                          f"{msg.encoding!r}")
 
 
+def _checked(topic: str, make: Callable[..., Mat], *args: Any) -> Mat:
+    """A pose made of a message, or a RecordingError naming the topic (a zero or NaN
+    quaternion, a translation 10^12 m away)."""
+    try:
+        return make(*args)
+    except ValueError as e:
+        raise RecordingError(f"{topic}: {e}") from None
+
+
 class BagRecording:
     """A ROS 1 or ROS 2 bag, checked on opening (topics, types, intrinsics, poses);
     :meth:`frames` reads its images."""
@@ -131,13 +141,21 @@ class BagRecording:
         if not path.exists():
             raise RecordingError(f"{path}: no such bag (a ROS 1 .bag file or a ROS 2 bag "
                                  "folder with metadata.yaml)")
+        # A FIFO or a device (/dev/zero) would be read for ever.
+        kind = file_kind(path.stat().st_mode)
+        if kind not in ("a file", "a folder"):
+            raise RecordingError(f"{path}: is {kind}, not a bag (a ROS 1 .bag file or a ROS "
+                                 "2 bag folder)")
+        if kind == "a folder" and not (path / "metadata.yaml").is_file():
+            raise RecordingError(f"{path}: a folder without metadata.yaml, so no ROS 2 bag "
+                                 "(ros2 bag reindex rebuilds it from the .db3/.mcap files)")
         self.max_dt = max_dt
         self.stats = ReadStats()
         self.notes: list[str] = []
-        # Used for ROS 2 bags that carry no message definitions (ROS 1 bags always do).
-        self._reader = rb.highlevel.AnyReader([path],
-                                              default_typestore=get_typestore(Stores.ROS2_HUMBLE))
         try:
+            # Used for ROS 2 bags that carry no message definitions (ROS 1 bags always do).
+            self._reader = rb.highlevel.AnyReader(
+                [path], default_typestore=get_typestore(Stores.ROS2_HUMBLE))
             self._reader.open()
         except Exception as e:  # rosbags raises its own and OS/format errors alike
             raise RecordingError(f"{path}: cannot open the bag ({type(e).__name__}: "
@@ -209,10 +227,11 @@ class BagRecording:
             elif topic in tf_topics:
                 for tr in msg.transforms:
                     self.tf.add(tr.header.frame_id, tr.child_frame_id, _stamp(tr.header),
-                                _transform(tr.transform), static=topic == "/tf_static")
+                                _checked(topic, _transform, tr.transform),
+                                static=topic == "/tf_static")
             else:
                 p = msg.pose.pose
-                self.odom.add(_stamp(msg.header), pose_matrix(
+                self.odom.add(_stamp(msg.header), _checked(topic, pose_matrix,
                     [p.position.x, p.position.y, p.position.z],
                     [p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w]))
                 self.odom_frames = (str(msg.header.frame_id).lstrip("/"),

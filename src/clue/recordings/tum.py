@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from clue.files import InputFileError, read_text, read_yaml
 from clue.recordings import DEFAULT_MAX_DT, RecordingError
 from clue.recordings.common import ReadStats, intrinsics_from, parse_intrinsics
 from clue.recordings.poses import PoseTrack, pose_matrix, pose_parts
@@ -32,6 +33,9 @@ from clue.types import Frame, Intrinsics
 
 DEPTH_SCALE = 5000.0  # TUM: 16-bit depth PNG values per metre
 CAMERA_FILE = "camera.yaml"
+MAX_LIST_BYTES = 200_000_000  # of rgb.txt & co (a million frames is ~60 MB)
+MAX_CAMERA_BYTES = 100_000  # of camera.yaml: a handful of numbers
+MAX_FRAME_PIXELS = 50_000_000  # of one image (an 8K camera has 33 M)
 
 
 def encode_depth(depth: NDArray[np.float32], scale: float = DEPTH_SCALE
@@ -62,13 +66,13 @@ class _Entry:
 def _read_list(path: Path, fields: int, may_be_empty: bool = False
                ) -> list[tuple[float, list[str], int]]:
     """Non-comment lines of a TUM list: (timestamp, the other fields, line number)."""
-    if not path.is_file():
+    if not path.exists():
         raise RecordingError(f"{path}: no such file (a TUM folder has rgb.txt, depth.txt "
                              "and groundtruth.txt)")
     try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as e:
-        raise RecordingError(f"{path}: cannot read it ({type(e).__name__})") from None
+        text = read_text(path, MAX_LIST_BYTES, "TUM list")
+    except InputFileError as e:
+        raise RecordingError(str(e)) from None
     out = []
     for n, raw in enumerate(text.splitlines(), 1):
         line = raw.split("#", 1)[0].strip()
@@ -130,7 +134,9 @@ class TumRecording:
         self._intrinsics_text = intrinsics
         if intrinsics is not None:  # a typo fails now, not after the first image is read
             parse_intrinsics(intrinsics, 0, 0, "--intrinsics")
-        self.depth_scale = float(self._camera.get("depth_scale", DEPTH_SCALE))
+        scale = self._camera.get("depth_scale", DEPTH_SCALE)
+        self.depth_scale = float(scale) if isinstance(scale, int | float) and not \
+            isinstance(scale, bool) else math.nan
         if not (math.isfinite(self.depth_scale) and self.depth_scale > 0):
             raise RecordingError(f"{folder / CAMERA_FILE}: depth_scale must be a positive "
                                  f"number, got {self._camera.get('depth_scale')!r}")
@@ -140,17 +146,20 @@ class TumRecording:
                 f"--intrinsics fx,fy,cx,cy (pixels; e.g. 525,525,319.5,239.5 for the TUM "
                 f"sequences' default) or put {CAMERA_FILE} with fx, fy, cx, cy in the folder")
 
-    def _camera_file(self) -> dict[str, Any]:
-        import yaml
+    @property
+    def scene(self) -> str | None:
+        """The simulated scene the recording names (``clue world record`` writes it)."""
+        name = self._camera.get("scene")
+        return name if isinstance(name, str) else None
 
+    def _camera_file(self) -> dict[str, Any]:
         for name in (CAMERA_FILE, "camera.json"):  # JSON is YAML too
             path = self.folder / name
-            if path.is_file():
+            if path.exists():
                 try:
-                    data = yaml.safe_load(path.read_text(encoding="utf-8"))
-                except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
-                    raise RecordingError(f"{path}: not readable YAML/JSON "
-                                         f"({' '.join(str(e).split())[:200]})") from None
+                    data = read_yaml(path, MAX_CAMERA_BYTES, "camera file")
+                except InputFileError as e:
+                    raise RecordingError(str(e)) from None
                 if not isinstance(data, dict):
                     raise RecordingError(f"{path}: expected a mapping with fx, fy, cx, cy")
                 return data
@@ -165,7 +174,7 @@ class TumRecording:
         where = str(self.folder / CAMERA_FILE)
         try:
             vals = [float(self._camera[k]) for k in ("fx", "fy", "cx", "cy")]
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise RecordingError(f"{where}: fx, fy, cx, cy must be numbers") from None
         return intrinsics_from(vals, width, height, where)
 
@@ -175,6 +184,10 @@ class TumRecording:
         path = self.folder / entry.value
         try:
             with Image.open(path) as img:
+                if img.width * img.height > MAX_FRAME_PIXELS:  # before decoding it
+                    raise RecordingError(f"{path} (listed in {self.folder / listed_in} line "
+                                         f"{entry.line}): {img.width}x{img.height} px; a "
+                                         f"frame is at most {MAX_FRAME_PIXELS / 1e6:g} M px")
                 img.load()
                 if listed_in == "rgb.txt":
                     return np.asarray(img.convert("RGB"))
@@ -183,10 +196,12 @@ class TumRecording:
                                          f"{entry.line}): a {img.mode} image, not a 16-bit "
                                          "single-channel PNG")
                 return np.asarray(img).astype(np.int64)
+        except RecordingError:
+            raise
         except (FileNotFoundError, IsADirectoryError):
             raise RecordingError(f"{path} (listed in {self.folder / listed_in} line "
                                  f"{entry.line}): no such file") from None
-        except (OSError, UnidentifiedImageError, ValueError) as e:
+        except (OSError, UnidentifiedImageError, ValueError, Image.DecompressionBombError) as e:
             raise RecordingError(f"{path} (listed in {self.folder / listed_in} line "
                                  f"{entry.line}): not a readable image "
                                  f"({' '.join(str(e).split())[:200]})") from None

@@ -22,6 +22,11 @@ from clue.types import Frame
 DEFAULT_BACKGROUND: tuple[str, ...] = ("object", "ground", "wall", "floor")
 
 
+class FrameMismatch(ValueError):
+    """A frame this encoder cannot encode (the simulated encoder: no instance masks, or
+    ids its scene does not know); fusing a recording says why in its own words."""
+
+
 @dataclass(frozen=True)
 class QuerySettings:
     """The query parameters that belong to an embedding space rather than to a query:

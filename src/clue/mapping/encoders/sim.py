@@ -23,7 +23,7 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from clue.mapping.encoders.base import Encoder, FeatureImage
+from clue.mapping.encoders.base import Encoder, FeatureImage, FrameMismatch
 from clue.sentences import DIM, embed_sentences
 from clue.types import Frame
 
@@ -74,12 +74,13 @@ class SimEncoder(Encoder):
             raise RuntimeError("SimEncoder needs the simulator's ground truth to encode frames; "
                                "construct it as SimEncoder(world.truth)")
         if frame.instance is None:
-            raise ValueError("SimEncoder needs frames with instance masks (from the simulator)")
+            raise FrameMismatch("SimEncoder needs frames with instance masks (from the "
+                                "simulator)")
         emb = self.encode_text(self.truth.instance_appearance)
         emb = np.vstack([np.zeros((1, DIM), np.float32), emb])  # row 0: no instance
         ids = frame.instance.astype(np.int32) + 1
         if ids.size and (ids.min() < 0 or ids.max() >= len(emb)):
-            raise ValueError("frame.instance holds ids the ground truth does not know")
+            raise FrameMismatch("frame.instance holds ids the ground truth does not know")
         if self.patch > 1:
             return self._pooled(ids, emb)
         return self._pixel_aligned(ids, emb)
