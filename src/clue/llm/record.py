@@ -309,6 +309,8 @@ def _request(messages: list[Message], schema: dict[str, Any] | None) -> dict[str
 def describe_llm(recorded: dict[str, Any], live: dict[str, Any]) -> str:
     """Which message differs first, with a diff of its text."""
     old, new = recorded.get("messages") or [], live["messages"]
+    if not isinstance(old, list):  # a hand-edited recording: say so, do not fail on it
+        return f"the recorded request's messages are {type(old).__name__}, not a list"
     for i, (a, b) in enumerate(zip(old, new, strict=False), 1):
         if a != b:
             if not isinstance(a, dict) or a.get("role") != b["role"]:
