@@ -14,6 +14,7 @@ from rich.table import Table
 
 from clue.app.config_cmd import ConfigFile, SetItems
 from clue.app.config_cmd import resolve as resolve_config
+from clue.app.map_cmd import spacing_option
 from clue.world.scene import SceneError, builtin_scene_names, resolve_scene
 
 if TYPE_CHECKING:
@@ -135,7 +136,8 @@ def world_record(
         "--format", help="tum | rosbag2 | rosbag1 (default: rosbag1 for a .bag name, else a "
                          "TUM folder)")] = None,
     spacing: Annotated[float | None, typer.Option(
-        help="survey waypoint spacing in m (as clue map build)")] = None,
+        help="survey waypoint spacing in m (as clue map build)",
+        callback=spacing_option)] = None,
 ) -> None:
     """Record the survey that 'clue map build ENV' runs, to a TUM folder or a ROS bag.
 

@@ -27,6 +27,17 @@ def _recording(name: str, path: Path | None, spawn: bool) -> RerunRecording | No
     return rec
 
 
+MIN_SPACING, MAX_SPACING = 0.5, 100.0  # m between survey waypoints
+
+
+def spacing_option(value: float | None) -> float | None:
+    """``--spacing``: finite, within bounds (0 would plan infinitely many waypoints)."""
+    if value is not None and not (math.isfinite(value) and MIN_SPACING <= value <= MAX_SPACING):
+        raise typer.BadParameter(f"a spacing in metres from {MIN_SPACING:g} to "
+                                 f"{MAX_SPACING:g}, got {value}")
+    return value
+
+
 map_app = typer.Typer(no_args_is_help=True,
                       help="Build and query language-embedded maps.")
 console = Console()
@@ -50,7 +61,8 @@ def map_build(env: Annotated[str | None, typer.Argument(
                        "simulated scene it was recorded in (simulated encoder)")] = None,
               out: Annotated[Path, typer.Option(help="map file to write")] = Path("lab.map"),
               spacing: Annotated[float | None, typer.Option(
-                  help="survey waypoint spacing in m (default: ~12 waypoints, >= 3 m)")] = None,
+                  help="survey waypoint spacing in m (default: ~12 waypoints, >= 3 m)",
+                  callback=spacing_option)] = None,
               seed: Annotated[int | None, typer.Option(
                   min=0, help="encoder noise seed (config seed; default 0)")] = None,
               clip: Annotated[Path | None, typer.Option(
