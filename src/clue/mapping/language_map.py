@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from clue import __version__
+from clue.files import InputFileError, check_regular
 from clue.mapping.encoders import Encoder, encoder_from_spec
 from clue.mapping.encoders.base import FeatureImage, QuerySettings
 from clue.mapping.occupancy import OccupancyMap
@@ -154,8 +155,10 @@ class LanguageMap:
         side only for the simulated encoder, which is all a query needs); an ``encoder``
         given must be of the kind named in the file."""
         path = Path(path)
-        if not path.is_file():
-            raise MapFileError(f"{path}: no such map file")
+        try:  # a regular file with a name that fits: a FIFO would block np.load
+            check_regular(path, "map file")
+        except InputFileError as e:
+            raise MapFileError(str(e)) from None
         with path.open("rb") as fh:
             if fh.read(4) != b"PK\x03\x04":  # every .npz is a zip archive
                 raise MapFileError(f"{path}: not a CLUE map file (not an .npz archive)")
