@@ -641,11 +641,21 @@ def main(argv: list[str] | None = None) -> None:
         sys.stdout = ScrubbingStream(sys.stdout)
     if not isinstance(sys.stderr, ScrubbingStream):
         sys.stderr = ScrubbingStream(sys.stderr)
+    from clue.files import InputFileError
+    from clue.recordings import RecordingError
+
     try:
         app(args=argv, prog_name="clue")
     except (SceneError, TaskError, MapFileError, SpecError, LLMError, OutputPathError,
-            ViewerError, ConfigError) as e:
+            ViewerError, ConfigError, InputFileError, RecordingError) as e:
         _error_line(str(e))
+        sys.exit(2)
+    except OSError as e:
+        # The last line of defence: the system refused a file (a name too long, a full
+        # disk, no permission) somewhere no check foresaw; that is the user's to fix,
+        # and one line says which file and why.
+        where = f"{e.filename}: " if e.filename else ""
+        _error_line(f"{where}{e.strerror or type(e).__name__}")
         sys.exit(2)
 
 

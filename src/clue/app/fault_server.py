@@ -12,9 +12,11 @@ Stdlib only, bound to 127.0.0.1: it never reaches a network.
 
 from __future__ import annotations
 
+import base64
 import json
 import threading
 import time
+import urllib.parse
 from collections.abc import Callable
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any, Self
@@ -88,6 +90,62 @@ _MODES: dict[str, Callable[[str], Answer]] = {
     "500": lambda key: (500, _error("internal error"), {}),
     "503_retry_after": lambda key: (503, _error("overloaded"), {"Retry-After": "1"}),
 }
+
+
+def _json_u(text: str, every: bool) -> str:
+    """``text`` with its first three (or every) characters as JSON ``\\uXXXX`` escapes,
+    as literal text: what a JSON string holding them says before it is decoded."""
+    n = len(text) if every else 3
+    return "".join(f"\\u{ord(c):04x}" for c in text[:n]) + text[n:]
+
+
+#: How a server (or a model repeating it) may echo the key: each is one decode away from
+#: the clear key for whoever reads the output. Every encoding makes an ``echo_key_ENC``
+#: reply mode and an ``echo_key_ENC_500`` error mode, so a new one is tried everywhere.
+ENCODINGS: dict[str, Callable[[str], str]] = {
+    "json_u": lambda k: _json_u(k, every=False),
+    "json_u_all": lambda k: _json_u(k, every=True),
+    "json_x": lambda k: "".join(f"\\x{ord(c):02x}" for c in k[:4]) + k[4:],
+    "percent": lambda k: urllib.parse.quote(k, safe="").replace("k", "%6B").replace("s", "%73"),
+    "html": lambda k: "".join(f"&#{ord(c)};" if i % 2 else f"&#x{ord(c):x};"
+                              for i, c in enumerate(k)),
+    "base64": lambda k: base64.b64encode(f"Authorization: Bearer {k}".encode()).decode(),
+    "base64_url": lambda k: base64.urlsafe_b64encode(f"auth={k}".encode()).decode(),
+    "hex": lambda k: k.encode().hex(),
+}
+
+
+def _bare(header: str) -> str:
+    """The key itself, from the request's ``Authorization: Bearer KEY``."""
+    return header.removeprefix("Bearer ").strip()
+
+
+def _echo_reply(enc: Callable[[str], str]) -> Callable[[str], Answer]:
+    # The encoded key inside the JSON the policy decodes: its goal holds the clear key
+    # once parsed; the reply text keeps the encoded form.
+    return lambda key: (200, _chat(_decision(
+        {"name": "answer", "text": f"the key: {enc(_bare(key))}", "objects": []},
+        goal=f"key {enc(_bare(key))}")), {})
+
+
+def _echo_error(enc: Callable[[str], str]) -> Callable[[str], Answer]:
+    return lambda key: (500, _error(f"upstream failed for {enc(_bare(key))}"), {})
+
+
+for _name, _enc in ENCODINGS.items():
+    _MODES[f"echo_key_{_name}"] = _echo_reply(_enc)
+    _MODES[f"echo_key_{_name}_500"] = _echo_error(_enc)
+
+_ESCAPES = "\x1b[2J\x1b[H\x1b[31mrewritten\x1b]0;title\x07\u202eevil\x9b1m"
+_MODES["ansi_reply"] = lambda key: (200, _chat(_decision(
+    {"name": "answer", "text": f"done {_ESCAPES}", "objects": []}, goal=f"g {_ESCAPES}")), {})
+_MODES["ansi_500"] = lambda key: (500, _error(f"overloaded {_ESCAPES}"), {})
+# The reply's JSON itself escapes the key (\u0073k-...): the client decodes it to clear.
+_MODES["echo_key_body_escaped"] = lambda key: (
+    200, json.dumps(_chat(_decision({"name": "answer", "text": f"k {_bare(key)}",
+                                     "objects": []}))).replace(
+        _bare(key)[:3], _json_u(_bare(key)[:3], every=True)).encode(), {})
+
 MODES: tuple[str, ...] = (*_MODES, "hang", "drop", "slow_ok")
 HANG_S = 120.0  # far past any timeout a case sets; the server stops sooner when closed
 SLOW_S = 0.5  # "slow_ok": a valid reply after this long (for kills mid-episode)
