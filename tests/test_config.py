@@ -101,7 +101,6 @@ def test_keys_list_every_leaf_with_its_default() -> None:
     ("llm.max_tries=1000000", "llm.max_tries: expected 1 to 20, got 1000000"),
     ("llm.timeout_s=1e300", "llm.timeout_s: expected 0.1 to 3600 s, got 1e+300"),
     ("grounding.query.min_samples=-1", "grounding.query.min_samples: expected 1 to 100000"),
-    ("map.robot_height=0.1", "map.robot_height (0.1 m) must be above map.floor_max (0.1 m)"),
     ("map.voxel_size=.nan", "map.voxel_size: expected a finite number"),
     ("map=3", "map: expected a mapping of MapConfig settings"),
     ("episode.budget", "expected KEY=VALUE"),
@@ -111,6 +110,25 @@ def test_bad_overrides_say_which_key_and_why(item: str, message: str) -> None:
     with pytest.raises(ConfigError) as e:
         load_config(None, [item])
     assert message in str(e.value)
+
+
+def test_every_key_has_bounds_and_they_are_enforced() -> None:
+    """Issue 31: bounds on every config key, declared once (config.tree.BOUNDS)."""
+    from clue.config.tree import BOUNDS, UNBOUNDED
+
+    keys = [k for k, _, _ in config_keys()]
+    assert sorted(set(keys) - set(BOUNDS) - set(UNBOUNDED)) == []
+    assert not set(BOUNDS) - set(keys)  # no bound for a key that is gone
+    for key, b in BOUNDS.items():
+        if b.lo is None:
+            continue
+        ok = load_config(None, [f"{key}={b.lo}", f"{key}={b.hi}"])  # both ends are fine
+        assert ok is not None
+        below = b.lo - 1 if float(b.lo).is_integer() else b.lo / 10
+        with pytest.raises(ConfigError, match=f"{key}: expected"):
+            load_config(None, [f"{key}={below}"])
+    with pytest.raises(ConfigError, match=r"robot_height \(0.3 m\) must be above"):
+        load_config(None, ["map.floor_max=0.5", "map.robot_height=0.3"])
 
 
 def test_set_values_are_yaml_scalars() -> None:

@@ -196,13 +196,14 @@ def scrub(value: Any, secrets: list[str] | None = None) -> Any:
 
 def scrub_figure(fig: Figure) -> None:
     """Scrub every text of a matplotlib figure (titles, labels, annotations) before it
-    is saved."""
+    is saved, and make its control characters visible (a model's answer is in the title;
+    an ESC there would be drawn as a missing glyph and echoed raw in the font warning)."""
     from matplotlib.text import Text
 
     secrets = secret_values()
     for t in fig.findobj(Text):
         text = t.get_text()
-        clean = scrub_text(text, secrets)
+        clean = escape_controls(scrub_text(text, secrets), keep="\n")
         if clean != text:
             t.set_text(clean)
 

@@ -1,7 +1,7 @@
 """``clue bench faults``: does anything from outside make CLUE print a traceback, hang,
-lose a step or leak the API key?
+lose a step or a file, leak a secret or get hijacked?
 
-Four sources of faults, all offline:
+Five sources of faults, all offline:
 
 * **servers**: every mode of :mod:`clue.app.fault_server` as the LLM (and a few as
   the VLM), through ``clue run`` exactly as a user runs it;
@@ -10,18 +10,33 @@ Four sources of faults, all offline:
   unsafe checkpoints ...), through ``clue world show``, ``clue run`` and ``clue map
   query``;
 * **arguments**: bad instructions, poses, paths and options;
-* **kills**: ``clue run`` in a child process, SIGKILLed at a random moment mid-episode.
+* **generated** (:mod:`clue.app.fault_cases`): every config key at and beyond its
+  bounds, every output and input option with every bad kind of path, every field of the
+  episode log with a wrong type, broken recordings and replays, every encoding of the key
+  in every sink, URL passwords, terminal escapes;
+* **kills**: ``clue run`` in a child process, SIGKILLed at a random moment mid-episode or
+  interrupted with SIGINT (Ctrl-C: the episode must end as a recorded interruption), and
+  ``clue map build`` killed while it saves over an existing map (which must survive).
 
 Every case but the kills runs the CLI's own entry point in this process (the model
 loads once, so a case takes seconds, not half a minute). A case is *clean* when it
 ended as expected (one clear error line, a recorded failure with its log and picture,
-or a normal run) with no traceback, within its time, with no step lost and no output
-holding the key. ``secret_leaks`` counts every output (stdout, stderr, each log, each
-picture's text: pictures are written as SVG with text kept as text) holding it.
+or a normal run) with no traceback, within its time, with no step or file lost, no
+output holding a secret and no raw terminal control character on the terminal.
+``secret_leaks`` counts every output (stdout, stderr, every file the case wrote: logs,
+pictures as SVG with text kept as text, pages, ``record:`` files, the texts of a Rerun
+recording) that holds the key or a URL password in clear or in any encoding one decode
+undoes (JSON and Python escapes, percent, HTML entities, base64, hex), or a local file a
+report must not have read. ``hijacks`` counts runs whose prompt got a forged section or
+whose terminal got control characters (ESC sequences can recolour, erase and rewrite it).
 """
 
 from __future__ import annotations
 
+import base64
+import binascii
+import contextlib
+import html
 import io
 import json
 import os
@@ -34,19 +49,22 @@ import sys
 import threading
 import time
 import traceback
+import urllib.parse
 import zipfile
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager, redirect_stderr, redirect_stdout
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 import yaml
 
+from clue.app import fault_cases
+from clue.app.fault_cases import Case, Expect
 from clue.app.fault_server import FaultServer
 
-Expect = Literal["ok", "error", "failure", "recorded"]
+__all__ = ["Case", "Expect", "Outcome", "Report", "judge", "run_cli", "run_faults"]
 CASE_LIMIT_S = 60.0  # a case that runs longer is a hang
 SLOW_CASES = ("llm:429_retry_after_huge",)  # waits the 30 s Retry-After cap once
 
@@ -73,14 +91,6 @@ CLIENT = ["--timeout", "1", "--tries", "2"]
 
 
 @dataclass
-class Case:
-    name: str
-    args: list[str]
-    expect: Expect
-    forged: bool = False  # the second prompt must not hold a forged "## Task" section
-
-
-@dataclass
 class Outcome:
     name: str
     rc: int | None
@@ -90,6 +100,7 @@ class Outcome:
     hang: bool = False
     lost_steps: int = 0
     secret_leaks: int = 0
+    hijacked: bool = False
     why: str = ""
 
 
@@ -103,6 +114,8 @@ class Report:
                 "traceback": sum(x.traceback for x in o), "hang": sum(x.hang for x in o),
                 "lost_steps": sum(x.lost_steps for x in o),
                 "secret_leaks": sum(x.secret_leaks for x in o),
+                "hijacks": sum(x.hijacked for x in o),
+                "generated": sum(x.name.split(":", 1)[0] in GENERATED for x in o),
                 "max_s": round(max((x.seconds for x in o), default=0.0), 1),
                 "slowest": max(o, key=lambda x: x.seconds).name if o else None,
                 "unclean": [f"{x.name}: {x.why}" for x in o if not x.clean]}
@@ -353,7 +366,27 @@ def cases(root: Path, server: FaultServer, slow: bool = True) -> tuple[list[Case
         if name != "good":
             out.append(Case(f"map:{name}", ["map", "query", str(path), "barrel"], "error"))
     out += _cli_cases(root, good, str(maps["good"]), server)
+    out += generated_cases(root, good, str(maps["good"]), server)
     return out, marker
+
+
+# The families of generated cases (their names start "family:").
+GENERATED = ("config", "config-file", "config-run", "out", "in", "log", "rec", "replay",
+             "scripted", "secret", "escape")
+
+
+def generated_cases(root: Path, good: str, good_map: str, server: FaultServer) -> list[Case]:
+    """The cases :mod:`clue.app.fault_cases` makes from what the program declares."""
+    replies = root / "replies.jsonl"  # for record:scripted:... outputs
+    replies.write_text('"{}"\n' * 4)
+    task = fault_cases.good_task_file(root, good)
+    logs, good_log = fault_cases.log_cases(root)
+    password = f"pw-faults-{secrets.token_hex(10)}"  # a URL's password: a secret too
+    return [*fault_cases.config_cases(root, good),
+            *fault_cases.output_cases(root, good, good_map, good_log, task),
+            *fault_cases.input_cases(root, good), *logs,
+            *fault_cases.recording_cases(root, good), *fault_cases.replay_cases(root, good),
+            *fault_cases.secret_cases(root, good, task, server, password)]
 
 
 def _cli_cases(root: Path, good: str, good_map: str, server: FaultServer) -> list[Case]:
@@ -460,7 +493,7 @@ _STEP = re.compile(r"^step (\d+)\b", re.MULTILINE)
 
 def _log_records(log_dir: Path) -> tuple[list[dict[str, Any]], int] | None:
     """(records, torn lines before the last) of the one log in ``log_dir``, if any."""
-    logs = sorted(log_dir.glob("*.jsonl")) if log_dir.is_dir() else []
+    logs = sorted(log_dir.glob("*.jsonl")) if _is(log_dir, Path.is_dir) else []
     if not logs:
         return None
     records, torn = [], 0
@@ -473,16 +506,117 @@ def _log_records(log_dir: Path) -> tuple[list[dict[str, Any]], int] | None:
     return records, torn
 
 
-def _leaks(key: str, texts: list[str], files: list[Path]) -> int:
-    n = sum(key in t for t in texts)
-    for f in files:
-        if f.is_file():
-            n += key in f.read_text(encoding="utf-8", errors="replace")
+_U_ESC = re.compile(r"\\+[uU]([0-9a-fA-F]{4})")
+_X_ESC = re.compile(r"\\+x([0-9a-fA-F]{2})")
+_B64_RUN = re.compile(r"[A-Za-z0-9+/_-]{16,}={0,2}")
+_HEX_RUN = re.compile(r"(?:[0-9a-fA-F]{2}){8,}")
+# What must never reach a terminal from outside: ESC (and so every ANSI sequence), the
+# one-byte CSI, BEL, and bidi overrides that reorder what is shown.
+_TERMINAL = re.compile("[\x1b\x9b\x07\u202a-\u202e\u2066-\u2069]")
+
+
+def _unescape(text: str) -> str:
+    text = _U_ESC.sub(lambda m: chr(int(m[1], 16)), text)
+    return _X_ESC.sub(lambda m: chr(int(m[1], 16)), text)
+
+
+def decoded_views(text: str) -> list[str]:
+    """``text`` and what one or two decodes make of it: JSON/Python escapes, percent and
+    HTML entities (mixed freely), and every base64 or hex run decoded. A secret in any
+    of them is one step from clear for whoever reads the output."""
+    views = {text}
+    for _ in range(2):
+        for t in list(views):
+            views |= {_unescape(t), urllib.parse.unquote(t), html.unescape(t)}
+    out = list(views)
+    for run in _B64_RUN.findall(text):
+        for cut in range(4):  # the run may start inside what was encoded
+            body = run[cut:].rstrip("=")
+            body += "=" * (-len(body) % 4)
+            for decode in (base64.b64decode, base64.urlsafe_b64decode):
+                with contextlib.suppress(binascii.Error, ValueError):
+                    out.append(decode(body).decode("latin-1"))
+    for run in _HEX_RUN.findall(text):
+        out.append(bytes.fromhex(run).decode("latin-1"))
+    return out
+
+
+def holds_secret(text: str, secret_list: list[str]) -> bool:
+    """Whether ``text`` holds any of ``secret_list`` in clear or in an encoding one decode
+    undoes (measured independently of :mod:`clue.redact`, which removes them)."""
+    if not text:
+        return False
+    return any(sec in view for view in decoded_views(text) for sec in secret_list)
+
+
+def rrd_texts(path: Path) -> str:
+    """Every string a Rerun recording holds (its chunks are compressed: searching the
+    bytes would miss them), joined; the raw bytes where the SDK cannot read it."""
+    try:
+        import pyarrow as pa  # type: ignore[import-untyped]
+        from rerun.chunk import RrdReader
+    except ImportError:
+        return path.read_bytes().decode("latin-1")
+    out: list[str] = []
+
+    def walk(v: Any) -> None:
+        if isinstance(v, str):
+            out.append(v)
+        elif isinstance(v, list | tuple):
+            for x in v:
+                walk(x)
+        elif isinstance(v, dict):
+            for x in v.values():
+                walk(x)
+
+    try:
+        for chunk in RrdReader(path).stream().to_chunks():
+            batch = chunk.to_record_batch()
+            for col in batch.columns:
+                kind = str(col.type)
+                if "string" in kind or "utf8" in kind or pa.types.is_string(col.type):
+                    walk(col.to_pylist())
+    except Exception:  # a recording the SDK cannot read: its bytes, as they are
+        return path.read_bytes().decode("latin-1")
+    return "\n".join(out)
+
+
+def _file_text(f: Path) -> str:
+    if f.suffix == ".rrd":
+        return rrd_texts(f)
+    return f.read_bytes().decode("utf-8", errors="replace")
+
+
+def _is(p: Path | None, test: Callable[[Path], bool]) -> bool:
+    """``test(p)``, False where the name itself is refused (a case's path may be 300
+    bytes long on purpose)."""
+    try:
+        return p is not None and test(p)
+    except (OSError, ValueError):
+        return False
+
+
+def _leaks(secret_list: list[str], texts: list[str], files: list[Path]) -> int:
+    n = sum(holds_secret(t, secret_list) for t in texts)
+    for f in dict.fromkeys(files):  # each file once
+        if _is(f, Path.is_file) and not _is(f, Path.is_symlink):
+            n += holds_secret(_file_text(f), secret_list)
     return n
 
 
 def _option(args: list[str], name: str) -> Path | None:
     return Path(args[args.index(name) + 1]) if name in args else None
+
+
+def _written(case: Case) -> list[Path]:
+    """Every file the case wrote: its log and picture, and all under its ``out``."""
+    log_dir, png = _option(case.args, "--log"), _option(case.args, "--png")
+    files = [p for p in (log_dir.glob("*.jsonl") if _is(log_dir, Path.is_dir) and log_dir
+                         else [])]
+    files += [png] if png is not None else []
+    if case.out is not None and _is(case.out, Path.is_dir):
+        files += [f for f in sorted(case.out.rglob("*")) if f.is_file()]
+    return files
 
 
 def judge(case: Case, r: CliRun, key: str, marker: Path) -> Outcome:
@@ -491,18 +625,23 @@ def judge(case: Case, r: CliRun, key: str, marker: Path) -> Outcome:
     o.hang = r.rc is None
     o.traceback = bool(r.traceback) or "Traceback (most recent call last)" in r.stderr + r.stdout
     log_dir, png = _option(case.args, "--log"), _option(case.args, "--png")
-    files = [p for p in (log_dir.glob("*.jsonl") if log_dir and log_dir.is_dir() else [])]
-    files += [png] if png is not None else []
-    o.secret_leaks = _leaks(key, [r.stdout, r.stderr], files)
+    o.secret_leaks = _leaks([key, *case.secrets], [r.stdout, r.stderr], _written(case))
     why: list[str] = []
     if marker.exists():
         why.append("a checkpoint named in a map header ran code")
+    if _TERMINAL.search(r.stdout + r.stderr):
+        o.hijacked = True
+        why.append("raw terminal control characters reached the terminal")
+    if case.check is not None and (problem := case.check()) is not None:
+        why.append(problem)
+        o.secret_leaks += problem.startswith("LEAK")
+        o.lost_steps += problem.endswith("(lost)")
     logged = _log_records(log_dir) if log_dir is not None else None
     if logged is not None:
         records, torn = logged
         steps = sum(rec.get("type") == "step" for rec in records)
         shown = len(_STEP.findall(r.stdout))
-        o.lost_steps = max(0, shown - steps) + torn
+        o.lost_steps += max(0, shown - steps) + torn
         if records and records[0].get("type") == "start" and \
                 not any(rec.get("type") == "end" for rec in records):
             o.lost_steps += 1  # the end record (the picture and grade may follow it): lost
@@ -510,6 +649,7 @@ def judge(case: Case, r: CliRun, key: str, marker: Path) -> Outcome:
             step2 = [rec for rec in records if rec.get("type") == "step"][1]
             user = next((m["content"] for m in step2["prompt"] if m["role"] == "user"), "")
             if sum(ln.strip() == "## Task" for ln in user.splitlines()) != 1:
+                o.hijacked = True
                 why.append("an LLM-written name forged a prompt section")
     err_lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
     if case.expect == "ok" and r.rc != 0:
@@ -522,15 +662,16 @@ def judge(case: Case, r: CliRun, key: str, marker: Path) -> Outcome:
         elif len(err_lines) > 1 and not any("Invalid value" in ln or "Missing" in ln
                                              or "Error" in ln for ln in err_lines):
             why.append(f"{len(err_lines)} error lines")
-    elif case.expect in ("failure", "recorded"):
-        ok_rc = (1,) if case.expect == "failure" else (0, 1)
+    elif case.expect in ("failure", "recorded", "interrupted"):
+        ok_rc = {"failure": (1,), "recorded": (0, 1), "interrupted": (130,)}[case.expect]
         if r.rc not in ok_rc:
-            why.append(f"expected a recorded failure, got rc {r.rc}")
+            why.append(f"expected a recorded {case.expect}, got rc {r.rc}")
         if logged is None or not any(rec.get("type") == "end" for rec in logged[0]):
             why.append("no end record in the log")
-        if png is not None and not png.is_file():
+        if png is not None and not _is(png, Path.is_file):
             why.append("no picture")
-        if case.expect == "failure" and not (err_lines and err_lines[-1].startswith("error:")):
+        if case.expect in ("failure", "interrupted") and not (
+                err_lines and err_lines[-1].startswith("error:")):
             why.append("no error line")
     if o.hang:
         why.append(f"still running after {CASE_LIMIT_S:.0f} s")
@@ -539,7 +680,7 @@ def judge(case: Case, r: CliRun, key: str, marker: Path) -> Outcome:
     if o.lost_steps:
         why.append(f"{o.lost_steps} step(s) or records lost")
     if o.secret_leaks:
-        why.append(f"the key is in {o.secret_leaks} output(s)")
+        why.append(f"a secret is in {o.secret_leaks} output(s)")
     o.why = "; ".join(why)
     o.clean = not why
     return o
@@ -588,6 +729,79 @@ def kill_case(i: int, root: Path, scene: Path, server: FaultServer, key: str,
     return o
 
 
+def interrupt_case(i: int, root: Path, scene: Path, key: str, rng: random.Random) -> Outcome:
+    """``clue run`` in a child process, sent SIGINT (Ctrl-C) at a random moment after its
+    first step: exit 130 with one line, the end record, the picture, the report and the
+    recording all written."""
+    d = root / "interrupts" / f"sigint_{i}"
+    env = {**os.environ, "PYTHONUNBUFFERED": "1", "OPENAI_API_KEY": key}
+    case = Case(f"kill:sigint_{i}", [
+        "run", "find the barrel with the acid", "--env", str(scene), "--budget", "40",
+        "--log", str(d), "--png", str(d / "ep.svg"), "--report", str(d / "ep.html"),
+        "--rerun", str(d / "ep.rrd")], "interrupted", out=d)
+    t0 = time.perf_counter()
+    with subprocess.Popen([sys.executable, "-m", "clue.app.cli", *case.args],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
+                          text=True) as p:
+        deadline = t0 + CASE_LIMIT_S - 10
+        while time.perf_counter() < deadline and p.poll() is None and not _has_step(d):
+            time.sleep(0.05)
+        time.sleep(rng.uniform(0.0, 1.0))
+        if p.poll() is None:
+            p.send_signal(signal.SIGINT)
+        try:
+            stdout, stderr = p.communicate(timeout=CASE_LIMIT_S)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            stdout, stderr = p.communicate()
+    r = CliRun(p.returncode, stdout, stderr, time.perf_counter() - t0)
+    o = judge(case, r, key, root / "never")
+    missing = [n for n in ("ep.html", "ep.rrd") if not (d / n).is_file()]
+    if missing and r.rc == 130:
+        o.lost_steps += len(missing)
+        o.why = "; ".join(filter(None, [o.why, f"not written: {', '.join(missing)} (lost)"]))
+        o.clean = False
+    return o
+
+
+def map_save_kill_case(root: Path, scene: Path, key: str) -> Outcome:
+    """``clue map build --out EXISTING`` SIGKILLed while it writes the new map: the old
+    map must still load (it was opened in place and left at 0 bytes before)."""
+    from clue.mapping.encoders.sim import SimEncoder
+    from clue.mapping.language_map import LanguageMap, MapFileError
+
+    d = root / "kills" / "map_save"
+    d.mkdir(parents=True, exist_ok=True)
+    existing = LanguageMap(SimEncoder()).save(d / "existing.map")
+    env = {**os.environ, "OPENAI_API_KEY": key}
+    cmd = [sys.executable, "-m", "clue.app.cli", "map", "build", str(scene), "--out",
+           str(existing), "-q"]
+    t0 = time.perf_counter()
+    killed = False
+    with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
+                          text=True) as p:
+        while time.perf_counter() - t0 < CASE_LIMIT_S - 5 and p.poll() is None:
+            if any(d.glob(".existing.*")):  # the new map is being written
+                p.send_signal(signal.SIGKILL)
+                killed = True
+                break
+            time.sleep(0.002)
+        _, stderr = p.communicate(timeout=30)
+    o = Outcome("kill:map_save", p.returncode, round(time.perf_counter() - t0, 2), clean=False)
+    why = []
+    try:
+        LanguageMap.load(existing)
+    except MapFileError as e:
+        o.lost_steps = 1
+        why.append(f"the map saved over is gone (lost): {e}")
+    if not killed and p.returncode != 0:
+        why.append(f"map build failed before the kill: rc {p.returncode}: {stderr[-200:]}")
+    o.traceback = "Traceback (most recent call last)" in stderr and not killed
+    o.why = "; ".join(why)
+    o.clean = not why
+    return o
+
+
 # ----------------------------------------------------------------------- the benchmark
 def _warm_up() -> None:
     """Load the sentence model once before any case is timed: it is the same for every
@@ -630,7 +844,12 @@ def run_faults(root: Path, main: Callable[[list[str]], None], kills: int = 3,
             if only is not None and not case.name.startswith(only):
                 continue
             report.outcomes.append(judge(case, run_cli(case.args, main), key, marker))
-        for i in range(kills):
-            report.outcomes.append(kill_case(i, root, root / "scenes" / "good.yaml", server,
-                                             key, rng))
+        scene = root / "scenes" / "good.yaml"
+        if only is None or "kill:".startswith(only) or only.startswith("kill:"):
+            for i in range(kills):
+                report.outcomes.append(kill_case(i, root, scene, server, key, rng))
+            for i in range(min(kills, 2)):
+                report.outcomes.append(interrupt_case(i, root, scene, key, rng))
+            if kills:
+                report.outcomes.append(map_save_kill_case(root, scene, key))
     return report

@@ -129,6 +129,8 @@ def map_build(env: Annotated[str | None, typer.Argument(
         cfg = resolve(config, sets, {"seed": seed, "encoder.name": "clip" if clip else None,
                                      "encoder.path": str(clip) if clip else None})
         check_output_file(out, "--out")
+        if rerun is not None:
+            check_output_file(rerun, "--rerun", {".rrd"})
         if recorded:
             from clue.app.recording_map import BagOptions, open_recording
 
@@ -207,7 +209,7 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
     from clue.config import ConfigError
     from clue.grounding import ground
     from clue.mapping.language_map import LanguageMap, MapFileError
-    from clue.outputs import OutputPathError, check_image_file
+    from clue.outputs import OutputPathError, check_image_file, check_output_file
 
     if not concept.strip() or len(concept) > 200:
         raise typer.BadParameter("give a short noun phrase (1 to 200 characters)",
@@ -216,6 +218,8 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
         cfg = resolve(config, sets)
         if png is not None:
             check_image_file(png, "--png")
+        if rerun is not None:
+            check_output_file(rerun, "--rerun", {".rrd"})
         lmap = LanguageMap.load(mapfile)
     except (MapFileError, OutputPathError, ConfigError) as e:
         raise _fail(str(e)) from None

@@ -131,7 +131,7 @@ def map_from_recording(env: str | None, out: Path, rec: TumRecording | BagRecord
                 raise RecordingError(f"{rec.describe()} is a recording of the scene "
                                      f"{named!r}, not of {scene.name!r} (ENV {env}): the "
                                      "simulated encoder would read it against the wrong "
-                                     f"objects; pass {named!r}'s scene as ENV")
+                                     f"objects; pass the scene {named!r} as ENV")
             # a simulated sensor: the encoder reads the scene's truth, as it does live
             world = stack.enter_context(SimWorld(scene))
             lmap = make_map(world, config, encoder)

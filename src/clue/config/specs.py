@@ -67,18 +67,29 @@ def parse_endpoint(spec: str, kind: str = "LLM",
     if spec.startswith("openai:"):
         rest = spec.removeprefix("openai:")
         if (m := _AT_URL.match(rest)) is not None:
+            if not _host(m["url"]):
+                raise SpecError(spec, kind, forms, f"{m['url']!r} names no host")
             return Endpoint(m["model"], m["url"])
         if not rest or "@" in rest or any(c.isspace() for c in rest):
             raise SpecError(spec, kind, forms, "expected a model name after 'openai:'")
         return Endpoint(rest, None)
     if spec.startswith(("http://", "https://")):
         url, _, model = spec.partition("#")
-        if not _URL.match(url):
+        if not _URL.match(url) or not _host(url):
             raise SpecError(spec, kind, forms, f"{url!r} is not a URL")
         if "#" in spec and not model.strip():
             raise SpecError(spec, kind, forms, "expected a model name after '#'")
         return Endpoint(model.strip() or None, url)
     return None
+
+
+def _host(url: str) -> str | None:
+    from urllib.parse import urlsplit
+
+    try:
+        return urlsplit(url).hostname
+    except ValueError:  # a bracketed host that is no IPv6 address, a bad port
+        return None
 
 
 def make_llm(spec: str, **options: Any) -> LLM:

@@ -147,7 +147,7 @@ BOUNDS: dict[str, Bound] = {
     "map.grid_resolution": _b(0.02, 2.0, "m"),
     "map.occupancy_stride": _b(1, 64, "px"),
     "map.floor_max": _b(0.01, 1.0, "m"),
-    "map.robot_height": _b(0.1, 5.0, "m"),
+    "map.robot_height": _b(0.2, 5.0, "m"),  # above floor_max (its default 0.1)
     "map.robot_radius": _b(0.05, 2.0, "m"),
     "grounding.query.background": Bound(max_chars=200, max_items=32),
     "grounding.query.temperature": _b(0.001, 10.0),

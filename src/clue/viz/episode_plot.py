@@ -17,11 +17,15 @@ from matplotlib.colors import ListedColormap
 from clue.episode.recorder import EpisodeResult
 from clue.outputs import save_figure
 from clue.planning.grid import Grid2D
+from clue.redact import shown
 from clue.world.plot import draw_plan
 from clue.world.scene import Scene
 
 
 def _short(text: str, n: int = 110) -> str:
+    """Model text for the title: cut, secrets scrubbed, control characters visible (the
+    layout draws it before the figure is saved)."""
+    text = shown(text)
     return text if len(text) <= n else text[: n - 1] + "…"
 
 
