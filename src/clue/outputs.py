@@ -111,6 +111,12 @@ def atomic_path(path: Path) -> Iterator[Path]:
     the extension still do) to write the file or folder to. When the block ends without
     an error (or Ctrl-C) it is renamed to ``path``, atomically: until then an existing
     ``path`` stays as it was; otherwise it is removed."""
+    if path.is_symlink():  # written where the link points, as a plain write would
+        path = path.resolve()
+    if path.exists() and not (path.is_file() or path.is_dir()):
+        # a rename would put a plain file where a device or a FIFO was
+        raise OutputPathError("output", path, f"is {file_kind(os.stat(path).st_mode)}, "
+                              "not replaced")
     # the stem cut so that the twin of a 255-byte name is a legal name too
     stem = os.fsencode(path.stem)[:180].decode(errors="ignore")
     tmp = path.with_name(f".{stem}.{secrets.token_hex(4)}.tmp{path.suffix[:30]}")

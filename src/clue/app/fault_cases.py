@@ -158,7 +158,7 @@ def _path_kinds(root: Path, ext: str, folder: bool, typed: bool = True) -> dict[
         kinds["is_a_file"] = a_file
     else:
         kinds["is_a_folder"] = d
-        kinds["device"] = Path("/dev/null")
+        kinds["device"] = Path("/dev/zero")  # (in containers /dev/null may be a file)
         if ext and typed:  # an option whose files must have their extension
             kinds["unknown_extension"] = d / "x.unknownext"
     return kinds

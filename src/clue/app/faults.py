@@ -108,6 +108,14 @@ class Outcome:
 class Report:
     outcomes: list[Outcome] = field(default_factory=list)
 
+    def seconds_by_family(self) -> dict[str, float]:
+        """Where the benchmark's time goes: the cases' seconds summed by name family."""
+        out: dict[str, float] = {}
+        for x in self.outcomes:
+            fam = x.name.split(":", 1)[0]
+            out[fam] = round(out.get(fam, 0.0) + x.seconds, 1)
+        return out
+
     def summary(self) -> dict[str, Any]:
         o = self.outcomes
         return {"tried": len(o), "clean": sum(x.clean for x in o),
@@ -117,6 +125,7 @@ class Report:
                 "hijacks": sum(x.hijacked for x in o),
                 "generated": sum(x.name.split(":", 1)[0] in GENERATED for x in o),
                 "max_s": round(max((x.seconds for x in o), default=0.0), 1),
+                "seconds_by_family": self.seconds_by_family(),
                 "slowest": max(o, key=lambda x: x.seconds).name if o else None,
                 "unclean": [f"{x.name}: {x.why}" for x in o if not x.clean]}
 

@@ -36,7 +36,7 @@ from typing import Any
 from urllib.parse import urlsplit, urlunsplit
 
 from clue.llm.base import LLM, LLMError, Message, Reply, Usage, read_text
-from clue.redact import REDACTED, scrub, scrub_text
+from clue.redact import REDACTED, scrub, scrub_text, shown
 
 log = logging.getLogger(__name__)
 
@@ -255,12 +255,15 @@ class Replay:
         self.kind = kind
         self.strict = strict
         self.header, self.recorded = load_recording(path, kind, rebuild)
-        self.spec = str(self.header.get("spec", "?"))
+        # A recording is untrusted text: what it says is shown, its control characters
+        # visible, and cut.
+        self.spec = shown(str(self.header.get("spec", "?")))[:300]
         self.calls = 0
         self.divergence: str | None = None  # the first difference, once there is one
         log.warning("replaying %s: %d %s call(s) recorded from %s (clue %s, %s)%s", path,
                     len(self.recorded), kind.upper(), self.spec,
-                    self.header.get("clue_version", "?"), self.header.get("time", "?"),
+                    shown(str(self.header.get("clue_version", "?")))[:40],
+                    shown(str(self.header.get("time", "?")))[:40],
                     "; strict: a differing request stops it" if strict else "")
 
     def next(self, request: dict[str, Any], step: int | None,
@@ -279,7 +282,7 @@ class Replay:
             at = step if step is not None else call.step
             self.divergence = (f"replay of {self.path} diverges at {self.kind.upper()} call "
                                f"{n}" + (f" (episode step {at})" if at is not None else "")
-                               + f": {describe(call.request, live)}")
+                               + f": {shown(describe(call.request, live), keep=chr(10))}")
             if self.strict:
                 raise LLMError(f"{self.divergence}\n(strict replay stops at the first "
                                "difference)")

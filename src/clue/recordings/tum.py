@@ -17,6 +17,7 @@ simulated encoder.
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,7 +26,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from clue.files import InputFileError, read_text, read_yaml
+from clue.files import InputFileError, check_regular, read_text, read_yaml
 from clue.recordings import DEFAULT_MAX_DT, RecordingError
 from clue.recordings.common import ReadStats, intrinsics_from, parse_intrinsics
 from clue.recordings.poses import PoseTrack, pose_matrix, pose_parts
@@ -183,7 +184,13 @@ class TumRecording:
 
         path = self.folder / entry.value
         try:
-            with Image.open(path) as img:
+            if path.exists():  # a FIFO or a device would block or never end
+                check_regular(path, "image")
+            with warnings.catch_warnings():
+                # PIL warns of a "decompression bomb" past 89 M px; the cap below says it
+                warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+                img = Image.open(path)
+            with img:
                 if img.width * img.height > MAX_FRAME_PIXELS:  # before decoding it
                     raise RecordingError(f"{path} (listed in {self.folder / listed_in} line "
                                          f"{entry.line}): {img.width}x{img.height} px; a "
@@ -198,6 +205,9 @@ class TumRecording:
                 return np.asarray(img).astype(np.int64)
         except RecordingError:
             raise
+        except InputFileError as e:
+            raise RecordingError(f"{e} (listed in {self.folder / listed_in} line "
+                                 f"{entry.line})") from None
         except (FileNotFoundError, IsADirectoryError):
             raise RecordingError(f"{path} (listed in {self.folder / listed_in} line "
                                  f"{entry.line}): no such file") from None
