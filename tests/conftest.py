@@ -2,7 +2,13 @@
 
 from __future__ import annotations
 
+import atexit
+import functools
+import shutil
+import tempfile
 from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -18,3 +24,23 @@ def llm_server() -> Iterator[FakeChatServer]:
     """
     with FakeChatServer() as server:
         yield server
+
+
+@functools.cache
+def fault_corpus() -> tuple[list[Any], Path]:
+    """The fault benchmark's cases (and the marker file none may create), built once per
+    session: test modules parametrize over their names at collection and run them
+    later, so the corpus and the fault server its cases point at live for the session."""
+    from clue.app.fault_server import FaultServer
+    from clue.app.faults import cases
+
+    server = FaultServer().start()
+    root = Path(tempfile.mkdtemp(prefix="clue-fault-corpus-"))
+    atexit.register(shutil.rmtree, root, True)
+    atexit.register(server.stop)
+    return cases(root, server, slow=True)
+
+
+def fault_case_names(prefixes: tuple[str, ...], exclude: tuple[str, ...] = ()) -> list[str]:
+    return [c.name for c in fault_corpus()[0] if c.name.startswith(prefixes)
+            and c.name not in exclude]

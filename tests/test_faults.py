@@ -19,7 +19,6 @@ from clue.app.faults import (
     Case,
     Outcome,
     bench_environment,
-    cases,
     judge,
     kill_case,
     run_cli,
@@ -28,6 +27,7 @@ from clue.app.faults import (
 from clue.llm.base import LLMError, Message
 from clue.llm.openai_compat import OpenAICompatLLM
 from clue.redact import REDACTED, ScrubbingStream, register_secret, scrub_text
+from conftest import fault_case_names, fault_corpus
 
 KEY = "sk-fault-test-0123456789abcdef"
 DATA = Path(__file__).parent / "data"
@@ -284,8 +284,8 @@ Corpus = tuple[list[Case], Path]  # the cases, and the file no case may create
 
 
 @pytest.fixture(scope="module")
-def corpus(tmp_path_factory: pytest.TempPathFactory, fault_server: FaultServer) -> Corpus:
-    return cases(tmp_path_factory.mktemp("faults"), fault_server, slow=True)
+def corpus() -> Corpus:
+    return fault_corpus()  # built once per session (conftest), shared with test_round3
 
 
 def _judge(corpus: Corpus, name: str) -> Outcome:
@@ -295,12 +295,8 @@ def _judge(corpus: Corpus, name: str) -> Outcome:
 
 
 def _names(prefixes: tuple[str, ...], exclude: tuple[str, ...] = ()) -> list[str]:
-    """Case names for parametrizing (the corpus itself is built once, in the fixture)."""
-    import tempfile
-
-    with FaultServer() as server, tempfile.TemporaryDirectory() as tmp:
-        names = [c.name for c in cases(Path(tmp), server, slow=True)[0]]
-    return [n for n in names if n.startswith(prefixes) and n not in exclude]
+    """Case names for parametrizing (from the session's one corpus)."""
+    return fault_case_names(prefixes, exclude)
 
 
 # Bad files and arguments fail in milliseconds: every one of them, every time.

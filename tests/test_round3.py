@@ -8,7 +8,6 @@ from __future__ import annotations
 import json
 import os
 import time
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -16,9 +15,10 @@ import pytest
 
 from clue.app.cli import main
 from clue.app.fault_cases import PRIVATE_TEXT, good_log_records, write_log
-from clue.app.fault_server import ENCODINGS, FaultServer
-from clue.app.faults import bench_environment, cases, holds_secret, judge, rrd_texts, run_cli
+from clue.app.fault_server import ENCODINGS
+from clue.app.faults import bench_environment, holds_secret, judge, rrd_texts, run_cli
 from clue.redact import REDACTED, escape_controls, register_url_secrets, scrub_text
+from conftest import fault_case_names, fault_corpus
 
 KEY = "sk-round3-0123456789abcdefABCDEF"
 DATA = Path(__file__).parent / "data"
@@ -264,9 +264,8 @@ def test_a_recording_of_another_scene_or_implausible_poses_says_so(tmp_path: Pat
 
 # ------------------------------------------------------------------ 9: generated cases
 @pytest.fixture(scope="module")
-def corpus(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[list, Path]]:
-    with FaultServer() as server:
-        yield cases(tmp_path_factory.mktemp("round3"), server)
+def corpus() -> tuple[list, Path]:
+    return fault_corpus()  # built once per session (conftest)
 
 
 def test_the_fault_benchmark_generates_cases_from_what_is_declared(corpus: tuple) -> None:
@@ -290,10 +289,7 @@ FAST = ("config:", "config-file:", "log:", "in:", "out:run--")
 
 
 def _case_names(prefixes: tuple[str, ...]) -> list[str]:
-    import tempfile
-
-    with FaultServer() as server, tempfile.TemporaryDirectory() as tmp:
-        return [c.name for c in cases(Path(tmp), server)[0] if c.name.startswith(prefixes)]
+    return fault_case_names(prefixes)
 
 
 def _run(corpus: tuple, name: str) -> None:
@@ -308,9 +304,13 @@ def test_generated_fast_cases(corpus: tuple, name: str) -> None:
     _run(corpus, name)
 
 
+# Episodes: a sample of each family (bench faults runs all of them).
+RUNS = ("secret:llm:echo_key_json_u", "secret:llm:echo_key_base64_500", "secret:llm_url_500",
+        "escape:llm:ansi_reply", "config-run:map.grid_resolution:lo")
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("name", _case_names(("rec:", "replay:", "scripted:", "secret:llm:",
-                                              "escape:")))
+@pytest.mark.parametrize("name", [*_case_names(("rec:", "replay:", "scripted:")), *RUNS])
 def test_generated_run_cases(corpus: tuple, name: str) -> None:
     _run(corpus, name)
 
