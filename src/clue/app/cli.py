@@ -488,7 +488,7 @@ def run_cmd(
                                          ("recording", rerun)) if path is not None]
         _error_line(f"interrupted (Ctrl-C) after {len(run.result.steps)} recorded step(s); "
                     f"the log {log_path} ends with its end record"
-                    + (f"; the {', '.join(made)} written" if made else ""))
+                    + (f"; {', '.join(made)} written" if made else ""))
         raise typer.Exit(130)
     if run.result.end_reason in ("llm error", "vlm error"):
         _error_line(run.result.error or run.result.end_reason)

@@ -61,10 +61,6 @@ class Case:
     check: Check | None = None
 
 
-def _case(name: str, args: list[str], expect: Expect, **kw: Any) -> Case:
-    return Case(name, args, expect, **kw)
-
-
 # --------------------------------------------------------------------------- config
 def _beyond(lo: float | None, hi: float | None, integer: bool) -> list[tuple[str, Any]]:
     out: list[tuple[str, Any]] = []
@@ -86,7 +82,7 @@ def config_cases(root: Path, good_scene: str) -> list[Case]:
 
     def show(name: str, value: Any, expect: Expect, key: str) -> None:
         text = json.dumps(value) if not isinstance(value, str) else value
-        out.append(_case(f"config:{key}:{name}", ["config", "show", "--set", f"{key}={text}"],
+        out.append(Case(f"config:{key}:{name}", ["config", "show", "--set", f"{key}={text}"],
                          expect))
 
     for key, tp, _default in config_keys():
@@ -107,7 +103,7 @@ def config_cases(root: Path, good_scene: str) -> list[Case]:
                     data = {h: data}
                 f = d / f"{key}.{name}.yaml"
                 f.write_text(json.dumps(data), encoding="utf-8")  # JSON is YAML
-                out.append(_case(f"config-file:{key}:{name}",
+                out.append(Case(f"config-file:{key}:{name}",
                                  ["config", "show", "--config", str(f)], "error"))
             show("word", "many", "error", key)
             if integer:
@@ -131,7 +127,7 @@ def config_cases(root: Path, good_scene: str) -> list[Case]:
             if key in ("map.stride", "map.occupancy_stride") and end == "lo":
                 continue  # the default already
             run = root / "runs" / f"config_run_{key}_{end}"
-            out.append(_case(f"config-run:{key}:{end}", [
+            out.append(Case(f"config-run:{key}:{end}", [
                 "run", "find the barrel", "--env", good_scene, "--budget", "1", "-q",
                 "--log", str(run), "--set", f"{key}={v}"], "ok", out=run))
     return out
@@ -202,7 +198,7 @@ def output_cases(root: Path, good_scene: str, good_map: str, good_log: str,
                 if ":" in str(path):
                     continue
                 args = [*before, f"record:scripted:{root / 'replies.jsonl'}:{path}", *after]
-            out.append(_case(f"out:{name}:{kind}", args, "error"))
+            out.append(Case(f"out:{name}:{kind}", args, "error"))
     return out
 
 
@@ -243,7 +239,7 @@ def input_cases(root: Path, good_scene: str) -> list[Case]:
         for kind, path in kinds.items():
             if kind == "folder" and name in ("map-build--tum",):
                 continue  # a folder is what --tum takes: the recordings cases try those
-            out.append(_case(f"in:{name}:{kind}", make(str(path)), "error"))
+            out.append(Case(f"in:{name}:{kind}", make(str(path)), "error"))
     return out
 
 
@@ -350,7 +346,7 @@ def log_cases(root: Path) -> tuple[list[Case], str]:
     def report(name: str, log: Path, expect: Expect = "ok", check: Check | None = None
                ) -> None:
         o = pages / name.replace(":", "_")
-        out.append(_case(f"log:{name}", ["report", str(log), "--out", str(o)], expect,
+        out.append(Case(f"log:{name}", ["report", str(log), "--out", str(o)], expect,
                          out=o, check=check or _page_written(o, log.stem)))
 
     for rtype, fields in SCHEMA.items():
@@ -399,7 +395,7 @@ def log_cases(root: Path) -> tuple[list[Case], str]:
     second = d / "twin" / "episode.jsonl"
     write_log(second, records)
     o = pages / "twins"
-    out.append(_case("log:same_names", ["report", str(good_path), str(second), "--out",
+    out.append(Case("log:same_names", ["report", str(good_path), str(second), "--out",
                                         str(o)], "ok", out=o, check=_pages(o, 2)))
     # Not a log at all
     empty = d / "empty.jsonl"
@@ -407,7 +403,7 @@ def log_cases(root: Path) -> tuple[list[Case], str]:
     utf16 = d / "utf16.jsonl"
     utf16.write_bytes(json.dumps(records[0]).encode("utf-16"))
     for name, p in (("empty", empty), ("utf16", utf16)):
-        out.append(_case(f"log:file:{name}", ["report", str(p), "--out", str(pages / name)],
+        out.append(Case(f"log:file:{name}", ["report", str(p), "--out", str(pages / name)],
                          "error"))
     return out, str(good_path)
 
@@ -547,17 +543,17 @@ def recording_cases(root: Path, good_scene: str) -> list[Case]:
         "rgb_list_dev_zero": zero_list,
         "rgb_missing_file": lambda d: sorted((d / "rgb").glob("*.png"))[0].unlink(),
     }
-    out = [_case("rec:tum:good", ["map", "build", good_scene, "--tum", str(good), "--out",
+    out = [Case("rec:tum:good", ["map", "build", good_scene, "--tum", str(good), "--out",
                                   str(root / "recordings" / "good.map"), "-q"], "ok")]
     for name, change in variants.items():
         d = _tum_variant(good, name, change)
-        out.append(_case(f"rec:tum:{name}", ["map", "build", good_scene, "--tum", str(d),
+        out.append(Case(f"rec:tum:{name}", ["map", "build", good_scene, "--tum", str(d),
                                              "--out", str(d.parent / f"{name}.map"), "-q"],
                          "error"))
-    out.append(_case("rec:tum:intrinsics_words", [
+    out.append(Case("rec:tum:intrinsics_words", [
         "map", "build", good_scene, "--tum", str(good), "--intrinsics", "a,b,c,d", "--out",
         str(root / "recordings" / "x.map"), "-q"], "error"))
-    out.append(_case("rec:tum:intrinsics_huge", [
+    out.append(Case("rec:tum:intrinsics_huge", [
         "map", "build", good_scene, "--tum", str(good), "--intrinsics", "1e12,1e12,32,24",
         "--out", str(root / "recordings" / "x.map"), "-q"], "error"))
     bags = root / "recordings" / "bags"
@@ -571,7 +567,7 @@ def recording_cases(root: Path, good_scene: str) -> list[Case]:
     for name, p in (("garbage", bags / "garbage.bag"), ("empty", bags / "empty.bag"),
                     ("no_metadata", bags / "no_metadata"), ("fifo", bags / "fifo.bag"),
                     ("dev_zero", Path("/dev/zero"))):
-        out.append(_case(f"rec:bag:{name}", ["map", "build", good_scene, "--rosbag", str(p),
+        out.append(Case(f"rec:bag:{name}", ["map", "build", good_scene, "--rosbag", str(p),
                                              "--out", str(bags / f"{name}.map"), "-q"],
                          "error"))
     return out
@@ -629,7 +625,7 @@ def replay_cases(root: Path, good_scene: str) -> list[Case]:
     for name, (fn, expect) in broken.items():
         p = variant(name, fn)
         run = d / "runs" / name
-        out.append(_case(f"replay:{name}", [
+        out.append(Case(f"replay:{name}", [
             "run", "find the barrel", "--env", good_scene, "--budget", "2", "-q",
             "--llm", f"replay:{p}", "--log", str(run), "--png", str(run / "ep.svg")],
             expect, out=run))
@@ -642,7 +638,7 @@ def replay_cases(root: Path, good_scene: str) -> list[Case]:
     mapping = d / "mapping.yaml"
     mapping.write_text("reply: yes\n")
     for name, p in (("alias_bomb", bomb), ("nested_line", nested), ("a_mapping", mapping)):
-        out.append(_case(f"scripted:{name}", [
+        out.append(Case(f"scripted:{name}", [
             "run", "find the barrel", "--env", good_scene, "--budget", "1", "-q",
             "--llm", f"scripted:{p}", "--log", str(d / "runs" / name)], "error"))
     return out
@@ -668,17 +664,17 @@ def secret_cases(root: Path, good_scene: str, good_task: str, server: FaultServe
         for mode, expect in modes:
             d = root / "runs" / f"secret_{mode}"
             spec = f"record:{server.spec(mode)}:{d / 'calls' / 'llm.jsonl'}"
-            out.append(_case(f"secret:llm:{mode}", [
+            out.append(Case(f"secret:llm:{mode}", [
                 "run", "find the barrel with the acid", "--env", good_scene, "--llm", spec,
                 "--budget", "2", *client, *sinks(d)], expect, out=d))
     for mode in ("echo_key_json_u", "echo_key_base64_500"):
         d = root / "runs" / f"secret_vlm_{mode}"
-        out.append(_case(f"secret:vlm:{mode}", [
+        out.append(Case(f"secret:vlm:{mode}", [
             "run", "find the barrel with the acid", "--env", good_scene, "--vlm",
             f"record:{server.spec(mode)}:{d / 'calls' / 'vlm.jsonl'}", "--budget", "6", *client,
             *sinks(d)], "recorded" if not mode.endswith("_500") else "failure", out=d))
     d = root / "runs" / "secret_body_escaped"
-    out.append(_case("secret:llm:echo_key_body_escaped", [
+    out.append(Case("secret:llm:echo_key_body_escaped", [
         "run", "find the barrel", "--env", good_scene, "--llm",
         server.spec("echo_key_body_escaped"), "--budget", "2", *client, *sinks(d)],
         "recorded", out=d))
@@ -693,14 +689,14 @@ def secret_cases(root: Path, good_scene: str, good_task: str, server: FaultServe
             ("llm_url_bad_spec", "--llm", f"http://{creds}@", "error"))
     for name, flag, spec, expect in creds_cases:
         d = root / "runs" / f"secret_{name}"
-        out.append(_case(f"secret:{name}", [
+        out.append(Case(f"secret:{name}", [
             "run", "find the barrel with the acid", "--env", good_scene, flag, spec,
             "--budget", "6" if flag == "--vlm" else "2", *client, *sinks(d)], expect, out=d,
             secrets=(password,)))
     # A benchmark run's own sinks: episodes.jsonl, errors.log, tables, pages.
     for mode in ("echo_key_json_u", "echo_key_percent_500"):
         d = root / "runs" / f"secret_bench_{mode}"
-        out.append(_case(f"secret:bench:{mode}", [
+        out.append(Case(f"secret:bench:{mode}", [
             "bench", "tasks", "--tasks", good_task, "--methods", "clue", "--workers", "1",
             "--budget", "1", "--llm", server.spec(mode), "--out", str(d), "--json",
             "--set", "llm.timeout_s=1", "--set", "llm.max_tries=2"], "ok", out=d))
@@ -709,7 +705,7 @@ def secret_cases(root: Path, good_scene: str, good_task: str, server: FaultServe
                                                ("ansi_500", "failure"))
     for mode, expect in escapes:
         d = root / "runs" / f"escape_{mode}"
-        out.append(_case(f"escape:llm:{mode}", [
+        out.append(Case(f"escape:llm:{mode}", [
             "run", "find the barrel", "--env", good_scene, "--llm", server.spec(mode),
             "--budget", "2", *client, *sinks(d)], expect, out=d))
     return out
