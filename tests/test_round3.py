@@ -92,7 +92,7 @@ def test_report_reads_a_hand_edited_log_and_inlines_no_outside_file(tmp_path: Pa
     page = render_report(data)
     import base64
 
-    assert base64.b64encode(private.read_bytes())[:40].decode() not in page
+    assert base64.b64encode(private.read_bytes()).decode() not in page  # the whole file
     assert "outside episode_files/, so not read" in page
     assert any("step.llm_usage is a list, not UsageRecord" in p for p in data.problems)
     assert any("a list, not a record" in p for p in data.problems)

@@ -795,15 +795,22 @@ def map_save_kill_case(root: Path, scene: Path, key: str) -> Outcome:
                 killed = True
                 break
             time.sleep(0.002)
-        _, stderr = p.communicate(timeout=30)
-    o = Outcome("kill:map_save", p.returncode, round(time.perf_counter() - t0, 2), clean=False)
-    why = []
+        hung = False
+        try:
+            _, stderr = p.communicate(timeout=30)
+        except subprocess.TimeoutExpired:  # neither saved nor done: a hang, not the bench's crash
+            p.kill()
+            _, stderr = p.communicate()
+            hung = True
+    o = Outcome("kill:map_save", p.returncode, round(time.perf_counter() - t0, 2), clean=False,
+                hang=hung)
+    why = [f"map build neither saved nor ended in {CASE_LIMIT_S + 25:.0f} s (hang)"] if hung else []
     try:
         LanguageMap.load(existing)
     except MapFileError as e:
         o.lost_steps = 1
         why.append(f"the map saved over is gone (lost): {e}")
-    if not killed and p.returncode != 0:
+    if not killed and not hung and p.returncode != 0:
         why.append(f"map build failed before the kill: rc {p.returncode}: {stderr[-200:]}")
     o.traceback = "Traceback (most recent call last)" in stderr and not killed
     o.why = "; ".join(why)
