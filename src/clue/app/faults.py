@@ -101,6 +101,7 @@ class Outcome:
     lost_steps: int = 0
     secret_leaks: int = 0
     hijacked: bool = False
+    early: bool = False  # a kill or SIGINT sent before the run's first step (start-up only)
     why: str = ""
 
 
@@ -123,6 +124,8 @@ class Report:
                 "lost_steps": sum(x.lost_steps for x in o),
                 "secret_leaks": sum(x.secret_leaks for x in o),
                 "hijacks": sum(x.hijacked for x in o),
+                # on a loaded machine the first step can take longer than the wait for it
+                "kills_before_first_step": sum(x.early for x in o),
                 "generated": sum(x.name.split(":", 1)[0] in GENERATED for x in o),
                 "max_s": round(max((x.seconds for x in o), default=0.0), 1),
                 "seconds_by_family": self.seconds_by_family(),
@@ -719,11 +722,13 @@ def kill_case(i: int, root: Path, scene: Path, server: FaultServer, key: str,
         while time.perf_counter() < deadline and p.poll() is None and not _has_step(d):
             time.sleep(0.05)
         time.sleep(rng.uniform(0.0, 4.0))
+        early = not _has_step(d)
         if p.poll() is None:
             p.send_signal(signal.SIGKILL)
         stdout, stderr = p.communicate(timeout=30)
     r = CliRun(p.returncode, stdout, stderr, time.perf_counter() - t0)
     o = judge(Case(f"kill:{i}", ["--log", str(d)], "ok"), r, key, root / "never")
+    o.early = early
     # A kill is the expected end: judge the record, not the exit code.
     why = [w for w in o.why.split("; ") if w and not w.startswith("expected success")
            and not w.startswith("1 step(s) or records lost")]
@@ -756,6 +761,7 @@ def interrupt_case(i: int, root: Path, scene: Path, key: str, rng: random.Random
         while time.perf_counter() < deadline and p.poll() is None and not _has_step(d):
             time.sleep(0.05)
         time.sleep(rng.uniform(0.0, 1.0))
+        early = not _has_step(d)
         if p.poll() is None:
             p.send_signal(signal.SIGINT)
         try:
@@ -765,6 +771,7 @@ def interrupt_case(i: int, root: Path, scene: Path, key: str, rng: random.Random
             stdout, stderr = p.communicate()
     r = CliRun(p.returncode, stdout, stderr, time.perf_counter() - t0)
     o = judge(case, r, key, root / "never")
+    o.early = early
     missing = [n for n in ("ep.html", "ep.rrd") if not (d / n).is_file()]
     if missing and r.rc == 130:
         o.lost_steps += len(missing)
