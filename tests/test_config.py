@@ -96,7 +96,11 @@ def test_keys_list_every_leaf_with_its_default() -> None:
     ("episode.budget=2.5", "episode.budget: expected int, got 2.5"),
     ("episode.look_around_first=1", "episode.look_around_first: expected bool, got 1"),
     ("llm.spec=3", "llm.spec: expected str, got 3"),
-    ("map.voxel_size=-1", "map.voxel_size: expected a positive number"),
+    ("map.voxel_size=-1", "map.voxel_size: expected 0.02 to 2 m, got -1"),
+    ("map.grid_resolution=0.0001", "map.grid_resolution: expected 0.02 to 2 m, got 0.0001"),
+    ("llm.max_tries=1000000", "llm.max_tries: expected 1 to 20, got 1000000"),
+    ("llm.timeout_s=1e300", "llm.timeout_s: expected 0.1 to 3600 s, got 1e+300"),
+    ("grounding.query.min_samples=-1", "grounding.query.min_samples: expected 1 to 100000"),
     ("map.voxel_size=.nan", "map.voxel_size: expected a finite number"),
     ("map=3", "map: expected a mapping of MapConfig settings"),
     ("episode.budget", "expected KEY=VALUE"),
@@ -106,6 +110,25 @@ def test_bad_overrides_say_which_key_and_why(item: str, message: str) -> None:
     with pytest.raises(ConfigError) as e:
         load_config(None, [item])
     assert message in str(e.value)
+
+
+def test_every_key_has_bounds_and_they_are_enforced() -> None:
+    """Issue 31: bounds on every config key, declared once (config.tree.BOUNDS)."""
+    from clue.config.tree import BOUNDS, UNBOUNDED
+
+    keys = [k for k, _, _ in config_keys()]
+    assert sorted(set(keys) - set(BOUNDS) - set(UNBOUNDED)) == []
+    assert not set(BOUNDS) - set(keys)  # no bound for a key that is gone
+    for key, b in BOUNDS.items():
+        if b.lo is None:
+            continue
+        ok = load_config(None, [f"{key}={b.lo}", f"{key}={b.hi}"])  # both ends are fine
+        assert ok is not None
+        below = b.lo - 1 if float(b.lo).is_integer() else b.lo / 10
+        with pytest.raises(ConfigError, match=f"{key}: expected"):
+            load_config(None, [f"{key}={below}"])
+    with pytest.raises(ConfigError, match=r"robot_height \(0.3 m\) must be above"):
+        load_config(None, ["map.floor_max=0.5", "map.robot_height=0.3"])
 
 
 def test_set_values_are_yaml_scalars() -> None:
@@ -121,7 +144,7 @@ def test_set_values_are_yaml_scalars() -> None:
 def test_bad_files_name_the_file_and_line(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
     bad.write_text("map:\n  voxel_size: 0.1\n  stride: [1,\n", encoding="utf-8")
-    with pytest.raises(ConfigError, match=r"bad\.yaml:\d+: malformed YAML"):
+    with pytest.raises(ConfigError, match=r"bad\.yaml line \d+: not valid YAML"):
         load_config(bad)
     typo = tmp_path / "typo.yaml"
     typo.write_text("episode:\n  budgets: 3\n", encoding="utf-8")

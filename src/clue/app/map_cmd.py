@@ -27,6 +27,17 @@ def _recording(name: str, path: Path | None, spawn: bool) -> RerunRecording | No
     return rec
 
 
+MIN_SPACING, MAX_SPACING = 0.5, 100.0  # m between survey waypoints
+
+
+def spacing_option(value: float | None) -> float | None:
+    """``--spacing``: finite, within bounds (0 would plan infinitely many waypoints)."""
+    if value is not None and not (math.isfinite(value) and MIN_SPACING <= value <= MAX_SPACING):
+        raise typer.BadParameter(f"a spacing in metres from {MIN_SPACING:g} to "
+                                 f"{MAX_SPACING:g}, got {value}")
+    return value
+
+
 map_app = typer.Typer(no_args_is_help=True,
                       help="Build and query language-embedded maps.")
 console = Console()
@@ -35,8 +46,11 @@ console = Console()
 def _fail(message: str) -> typer.Exit:
     from rich.markup import escape
 
-    # escaped: "[xmin, ymin, xmax, ymax]" in a message is text, not rich markup
-    Console(stderr=True).print(f"[red]error:[/] {escape(' '.join(message.split()))}",
+    from clue.redact import shown
+
+    # escaped: "[xmin, ymin, xmax, ymax]" in a message is text, not rich markup; a
+    # file's control characters are shown, not obeyed
+    Console(stderr=True).print(f"[red]error:[/] {escape(' '.join(shown(message).split()))}",
                                highlight=False, soft_wrap=True)
     return typer.Exit(2)
 
@@ -47,7 +61,8 @@ def map_build(env: Annotated[str | None, typer.Argument(
                        "simulated scene it was recorded in (simulated encoder)")] = None,
               out: Annotated[Path, typer.Option(help="map file to write")] = Path("lab.map"),
               spacing: Annotated[float | None, typer.Option(
-                  help="survey waypoint spacing in m (default: ~12 waypoints, >= 3 m)")] = None,
+                  help="survey waypoint spacing in m (default: ~12 waypoints, >= 3 m)",
+                  callback=spacing_option)] = None,
               seed: Annotated[int | None, typer.Option(
                   min=0, help="encoder noise seed (config seed; default 0)")] = None,
               clip: Annotated[Path | None, typer.Option(
@@ -114,6 +129,8 @@ def map_build(env: Annotated[str | None, typer.Argument(
         cfg = resolve(config, sets, {"seed": seed, "encoder.name": "clip" if clip else None,
                                      "encoder.path": str(clip) if clip else None})
         check_output_file(out, "--out")
+        if rerun is not None:
+            check_output_file(rerun, "--rerun", {".rrd"})
         if recorded:
             from clue.app.recording_map import BagOptions, open_recording
 
@@ -192,7 +209,7 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
     from clue.config import ConfigError
     from clue.grounding import ground
     from clue.mapping.language_map import LanguageMap, MapFileError
-    from clue.outputs import OutputPathError, check_image_file
+    from clue.outputs import OutputPathError, check_image_file, check_output_file
 
     if not concept.strip() or len(concept) > 200:
         raise typer.BadParameter("give a short noun phrase (1 to 200 characters)",
@@ -201,6 +218,8 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
         cfg = resolve(config, sets)
         if png is not None:
             check_image_file(png, "--png")
+        if rerun is not None:
+            check_output_file(rerun, "--rerun", {".rrd"})
         lmap = LanguageMap.load(mapfile)
     except (MapFileError, OutputPathError, ConfigError) as e:
         raise _fail(str(e)) from None

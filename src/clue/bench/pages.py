@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from clue.bench.store import setting_of
+from clue.outputs import write_text_atomic
 from clue.viz.html import bar_chart, esc, img_figure, page, table
 
 if TYPE_CHECKING:
@@ -169,7 +170,7 @@ def tasks_index(results: BenchResults, out_dir: Path) -> Path:
     body.append(table(["Setting", *head] if several else head, ep_rows,
                       numeric_from=8 if several else 7, raw=True))
     path = out_dir / "index.html"
-    path.write_text(page("CLUE benchmark", "".join(body)), encoding="utf-8")
+    write_text_atomic(path, page("CLUE benchmark", "".join(body)))
     return path
 
 
@@ -194,7 +195,7 @@ def paths_index(result: dict[str, Any], out_dir: Path) -> Path:
             table(["method", *(f"{n} pts" for n in sizes), "invalid"], rows)]
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / "index.html"
-    path.write_text(page("CLUE paths benchmark", "".join(body)), encoding="utf-8")
+    write_text_atomic(path, page("CLUE paths benchmark", "".join(body)))
     return path
 
 
@@ -266,5 +267,5 @@ def grounding_index(results: dict[str, dict[str, Any]], envs: dict[str, str],
     body.append("</div>")
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / "index.html"
-    path.write_text(page("CLUE grounding benchmark", "".join(body)), encoding="utf-8")
+    write_text_atomic(path, page("CLUE grounding benchmark", "".join(body)))
     return path

@@ -36,7 +36,7 @@ from typing import Any
 from urllib.parse import urlsplit, urlunsplit
 
 from clue.llm.base import LLM, LLMError, Message, Reply, Usage, read_text
-from clue.redact import REDACTED, scrub
+from clue.redact import REDACTED, scrub, scrub_text, shown
 
 log = logging.getLogger(__name__)
 
@@ -87,16 +87,14 @@ def split_replay(spec: str, kind: str, forms: tuple[str, ...]) -> tuple[Path, bo
 
 
 def scrub_spec(spec: str) -> str:
-    """``spec`` with secrets, and any URL's ``user:password@`` and query, redacted."""
-    def clean(m: re.Match[str]) -> str:
+    """``spec`` with secrets, any URL's ``user:password@`` and its whole query redacted
+    (a recording is shared: even a harmless-looking query stays out)."""
+    def cut_query(m: re.Match[str]) -> str:
         parts = urlsplit(m[0])
-        netloc = parts.netloc
-        if "@" in netloc:
-            netloc = f"{REDACTED}@{netloc.rpartition('@')[2]}"
-        query = REDACTED if parts.query else ""
-        return urlunsplit((parts.scheme, netloc, parts.path, query, parts.fragment))
+        return urlunsplit((parts.scheme, parts.netloc, parts.path,
+                           REDACTED if parts.query else "", parts.fragment))
 
-    return str(scrub(_URLS.sub(clean, spec)))
+    return scrub_text(_URLS.sub(cut_query, spec))
 
 
 def _plain(value: Any) -> Any:
@@ -189,7 +187,7 @@ def load_recording(path: Path, kind: str, rebuild: Callable[[Any], Any]
                    ) -> tuple[dict[str, Any], list[Call]]:
     """The header and calls of a recording; ``rebuild`` makes a reply from its JSON and
     raises ``TypeError``/``KeyError``/``ValueError`` on a misshapen one."""
-    text = read_text(path, "the recording", "not a recording")
+    text = read_text(path, "recording", "not a recording")
     lines = text.splitlines()
     records: list[dict[str, Any]] = []
     for n, line in enumerate(lines, 1):
@@ -259,12 +257,15 @@ class Replay:
         self.kind = kind
         self.strict = strict
         self.header, self.recorded = load_recording(path, kind, rebuild)
-        self.spec = str(self.header.get("spec", "?"))
+        # A recording is untrusted text: what it says is shown, its control characters
+        # visible, and cut.
+        self.spec = shown(str(self.header.get("spec", "?")))[:300]
         self.calls = 0
         self.divergence: str | None = None  # the first difference, once there is one
         log.warning("replaying %s: %d %s call(s) recorded from %s (clue %s, %s)%s", path,
                     len(self.recorded), kind.upper(), self.spec,
-                    self.header.get("clue_version", "?"), self.header.get("time", "?"),
+                    shown(str(self.header.get("clue_version", "?")))[:40],
+                    shown(str(self.header.get("time", "?")))[:40],
                     "; strict: a differing request stops it" if strict else "")
 
     def next(self, request: dict[str, Any], step: int | None,
@@ -283,7 +284,7 @@ class Replay:
             at = step if step is not None else call.step
             self.divergence = (f"replay of {self.path} diverges at {self.kind.upper()} call "
                                f"{n}" + (f" (episode step {at})" if at is not None else "")
-                               + f": {describe(call.request, live)}")
+                               + f": {shown(describe(call.request, live), keep=chr(10))}")
             if self.strict:
                 raise LLMError(f"{self.divergence}\n(strict replay stops at the first "
                                "difference)")
@@ -313,6 +314,8 @@ def _request(messages: list[Message], schema: dict[str, Any] | None) -> dict[str
 def describe_llm(recorded: dict[str, Any], live: dict[str, Any]) -> str:
     """Which message differs first, with a diff of its text."""
     old, new = recorded.get("messages") or [], live["messages"]
+    if not isinstance(old, list):  # a hand-edited recording: say so, do not fail on it
+        return f"the recorded request's messages are {type(old).__name__}, not a list"
     for i, (a, b) in enumerate(zip(old, new, strict=False), 1):
         if a != b:
             if not isinstance(a, dict) or a.get("role") != b["role"]:

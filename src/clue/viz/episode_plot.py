@@ -15,13 +15,17 @@ import numpy as np
 from matplotlib.colors import ListedColormap
 
 from clue.episode.recorder import EpisodeResult
+from clue.outputs import save_figure
 from clue.planning.grid import Grid2D
-from clue.redact import scrub_figure
+from clue.redact import shown
 from clue.world.plot import draw_plan
 from clue.world.scene import Scene
 
 
 def _short(text: str, n: int = 110) -> str:
+    """Model text for the title: cut, secrets scrubbed, control characters visible (the
+    layout draws it before the figure is saved)."""
+    text = shown(text)
     return text if len(text) <= n else text[: n - 1] + "…"
 
 
@@ -87,6 +91,4 @@ def save_episode_plot(res: EpisodeResult, scene: Scene, grid: Grid2D, outcome: s
              "grey = unknown); faint outlines: simulator ground truth, for reference only",
              fontsize=6, color="dimgray")
     fig.tight_layout()
-    scrub_figure(fig)  # titles carry model text
-    fig.savefig(out)
-    plt.close(fig)
+    save_figure(fig, out)
