@@ -29,7 +29,7 @@ from clue.policy.actions import Answer
 from clue.policy.base import Policy, PolicyError, PolicyStep
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.observation import ActionOutcome, Observation
-from clue.robot.base import Robot
+from clue.robot.base import Robot, RobotError
 from clue.vlm.base import VLM
 
 
@@ -114,9 +114,11 @@ class Episode:
             else:
                 try:
                     last = ex.execute(step.action)
-                except LLMError as e:  # the VLM's backend: recorded like the LLM's
-                    res.error = f"VLM failed: {e}"
-                    res.end_reason = "vlm error"
+                except (LLMError, RobotError) as e:  # the VLM's backend, or a robot that
+                    # cannot be driven: recorded like the LLM's
+                    vlm = isinstance(e, LLMError)
+                    res.error = f"{'VLM' if vlm else 'robot'} failed: {e}"
+                    res.end_reason = "vlm error" if vlm else "robot error"
                     last = ActionOutcome(str(step.action), step.action.name, False,
                                          summary=res.error)
                     self._record(i, obs, step, last.render(), False, step.usage, step.calls,

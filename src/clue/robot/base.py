@@ -2,8 +2,10 @@
 
 Every behaviour returns an :class:`~clue.types.Outcome` (success, distance, duration,
 why it failed, frames captured on the way) instead of raising for ordinary failures,
-so the policy can read the failure as an observation and replan. A real robot adapter
-(e.g. Spot with Nav2 and its arm SDK) implements the same six methods.
+so the policy can read the failure as an observation and replan; a robot that cannot be
+driven at all raises :class:`RobotError`. Backends: the simulated robot
+(:mod:`clue.robot.sim`) and a ROS robot over rosbridge (:mod:`clue.robot.rosbridge`);
+another robot adapter (e.g. Spot with its own SDK) implements the same methods.
 """
 
 from __future__ import annotations
@@ -47,3 +49,10 @@ class Robot(Protocol):
 
     def holding(self) -> bool:
         ...
+
+
+class RobotError(RuntimeError):
+    """The robot cannot be driven at all: no connection, a sensor that has gone silent,
+    a goal that could not be stopped. Unlike an ordinary failure (an :class:`Outcome`
+    with ``success=False``, which the policy reads and replans from), this ends the
+    episode as a recorded failure; the message names what failed and what to check."""
