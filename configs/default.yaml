@@ -3,6 +3,7 @@
 # --config FILE; `--set KEY=VALUE` and the commands' options override it.
 # null for map.max_depth / map.grid_resolution: the camera's range and the scene's grid;
 # null for grounding.query: the map encoder's own query settings.
+# robot.kind sim: the simulator in-process; rosbridge: the robot at robot.url (docs/robot.md).
 seed: 0
 map:
   voxel_size: 0.1
@@ -49,6 +50,34 @@ vlm:
 encoder:
   name: sim
   path: null
+  device: cpu
+  dtype: float32
+  batch: 1
+  cell: 1
 bench:
   seeds: 1
   workers: null
+robot:
+  kind: sim
+  url: null
+  color_topic: /camera/color/image_raw
+  depth_topic: /camera/aligned_depth_to_color/image_raw
+  info_topic: /camera/color/camera_info
+  instance_topic: /clue/instance
+  fixed_frame: map
+  base_frame: base_link
+  camera_frame: null
+  navigate_action: /navigate_to_pose
+  plan_action: /compute_path_to_pose
+  spin_action: /spin
+  grasp: /clue/grasp
+  grasp_type: clue_msgs/action/Grasp
+  place: /clue/place
+  place_type: clue_msgs/action/Place
+  operator: false
+  throttle_ms: 0
+  max_dt: 0.02
+  connect_timeout_s: 10.0
+  topic_timeout_s: 5.0
+  goal_timeout_s: 300.0
+  cancel_timeout_s: 10.0

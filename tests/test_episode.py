@@ -359,8 +359,8 @@ _ROBOT_SIDE = ["graph.py", "grounding", "episode", "lexicon.py", "sentences.py",
                "mapping/query.py", "mapping/frontiers.py", "planning", "llm/base.py",
                "llm/openai_compat.py", "llm/scripted.py", "llm/manual.py", "llm/tokens.py",
                "llm/record.py", "vlm/record.py", "robot/base.py", "baselines/nlmaps.py",
-               "recordings/tum.py", "recordings/rosbag.py", "recordings/poses.py",
-               "recordings/common.py"]
+               "recordings/tum.py", "recordings/rosbag.py", "recordings/common.py", "ros",
+               "robot/rosbridge.py"]
 _TRUTH = ("clue.world.sim", "clue.world.truth", "clue.world.scene", "clue.bench.tasks",
           "clue.robot.sim", "clue.app.run")
 

@@ -22,7 +22,8 @@ from clue.mapping.language_map import LanguageMap, MapFileError
 from clue.mapping.survey import survey
 from clue.mapping.voxel_map import pack_keys
 from clue.recordings import RecordingError
-from clue.recordings.poses import PoseTrack, TfTree, pose_matrix
+from clue.ros import RosDataError
+from clue.ros.tf import PoseTrack, TfTree, pose_matrix
 from clue.recordings.rosbag import COLOR_TOPIC, INFO_TOPIC, BagRecording, BagWriter
 from clue.recordings.tum import TumRecording, TumWriter, decode_depth, encode_depth
 from clue.robot.sim import SimRobot
@@ -153,16 +154,21 @@ def test_tf_links_are_interpolated_and_frames_without_a_pose_are_counted() -> No
     mid = track.at(0.5, max_dt=0.6)
     assert mid is not None and np.allclose(mid[:3, 3], [1, 0, 0])
     assert np.isclose(np.arctan2(mid[1, 0], mid[0, 0]), np.pi / 4)  # half the turn
-    assert track.at(0.5, max_dt=0.4) is None  # the nearest sample is 0.5 s away
+    # as tf2 does: between two samples, interpolated however far apart they are
+    assert np.allclose(track.at(0.5, max_dt=0.01)[:3, 3], [1, 0, 0])
+    # beyond the last sample: the nearest only within max_dt (tf2 never extrapolates)
+    assert track.at(1.3, max_dt=0.2) is None
+    assert np.allclose(track.at(1.1, max_dt=0.2)[:3, 3], [2, 0, 0])
     near = track.at(0.95, max_dt=0.1, interpolate=False)
     assert near is not None and np.allclose(near[:3, 3], [2, 0, 0])
+    assert track.at(0.5, max_dt=0.4, interpolate=False) is None  # TUM: the nearest only
     tree = TfTree()
     tree.add("map", "base", 0.0, np.eye(4))
     tree.add("base", "cam", 0.0, pose_matrix([0, 0, 1], [0, 0, 0, 1]), static=True)
     got = tree.lookup("map", "cam", 0.01, 0.02)
     assert got is not None and np.allclose(got[:3, 3], [0, 0, 1])
     assert tree.lookup("map", "cam", 5.0, 0.02) is None
-    with pytest.raises(RecordingError, match="no frame 'odom'"):
+    with pytest.raises(RosDataError, match="no frame 'odom'"):
         tree.check_connected("odom", "cam")
 
 

@@ -158,10 +158,11 @@ def bench_perf(
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
     """Performance figures of this machine: rendering, planning, mapping."""
+    from clue.app.sim_cmd import rosbridge_perf
     from clue.bench.perf import perf_sections
 
     result: dict[str, float | bool] = {}
-    for section in perf_sections():
+    for section in [*perf_sections(), rosbridge_perf]:
         result.update(section())
     if as_json:
         print(json.dumps(result))
@@ -417,6 +418,13 @@ def run_cmd(
     prior: Annotated[Path | None, typer.Option(
         "--map", help="start from this map (clue map build, with the config's encoder: "
                       "simulated by default) instead of an empty one")] = None,
+    robot: Annotated[str | None, typer.Option(
+        help="drive the robot at rosbridge://HOST:PORT (a ROS robot with Nav2, or clue sim "
+             "serve) instead of the in-process simulator (config robot.kind, robot.url)")
+    ] = None,
+    clip: Annotated[Path | None, typer.Option(
+        help="encode with the transformers CLIP model in this local folder instead of the "
+             "simulated encoder (config encoder.name=clip, encoder.path)")] = None,
     config: ConfigFile = None,
     sets: SetItems = None,
 ) -> None:
@@ -428,7 +436,9 @@ def run_cmd(
     cfg = resolve_config(config, sets, {
         "llm.spec": llm, "vlm.spec": vlm, "episode.budget": budget, "seed": seed,
         "llm.timeout_s": timeout, "vlm.timeout_s": timeout, "llm.max_tries": tries,
-        "vlm.max_tries": tries})
+        "vlm.max_tries": tries, "robot.kind": "rosbridge" if robot else None,
+        "robot.url": robot, "encoder.name": "clip" if clip else None,
+        "encoder.path": str(clip) if clip else None})
     given = _instruction(instruction, task)
     t = load_tasks([task])[0] if task is not None else None
     text = t.instruction if t is not None else given
@@ -446,8 +456,23 @@ def run_cmd(
                       "a model[/]")
     console.print(f"[bold]task:[/] {_shown(text)}  [dim]({_shown(t.env if t else env, 80)})[/]")
     view = _rerun_view(rerun, rerun_spawn)
-    run = run_episode(text, env, config=cfg, task=t, log_path=log_path,
-                      on_step=None if quiet else _trace, view=view, prior_map=prior)
+    if cfg.robot.kind == "rosbridge":
+        from clue.app.robot_run import robot_episode, robot_needs
+        from clue.robot.base import RobotError
+
+        needs = robot_needs(cfg, t)
+        scene = t.scene() if t is not None else resolve_scene(env) if needs.services else None
+        console.print(f"[bold]robot:[/] {_shown(str(cfg.robot.url), 200)}")
+        try:
+            run = robot_episode(text, scene, config=cfg, task=t, log_path=log_path,
+                                on_step=None if quiet else _trace, view=view, prior_map=prior,
+                                operator=_operator if cfg.robot.operator else None)
+        except RobotError as e:
+            _error_line(str(e))
+            raise typer.Exit(2) from None
+    else:
+        run = run_episode(text, env, config=cfg, task=t, log_path=log_path,
+                          on_step=None if quiet else _trace, view=view, prior_map=prior)
     _report(run)
     if png is not None:
         from clue.viz.episode_plot import save_episode_plot
@@ -461,9 +486,21 @@ def run_cmd(
         from clue.viz.report import write_report
 
         console.print(f"report -> [bold]{_shown(str(write_report(log_path, report)))}[/]")
-    if run.result.end_reason in ("llm error", "vlm error"):
+    if run.result.end_reason in ("llm error", "vlm error", "robot error"):
         _error_line(run.result.error or run.result.end_reason)
         raise typer.Exit(1)
+
+
+def _operator(request: str) -> tuple[bool, str]:
+    """``robot.operator``: a person at the terminal grasps or places for the robot."""
+    console.print(f"[bold yellow]operator:[/] {_shown(request, 400)}")
+    try:
+        ok = typer.confirm("done?", default=True)
+        said = typer.prompt("what happened (enter: nothing to add)", default="",
+                            show_default=False)
+    except (EOFError, typer.Abort):
+        return False, "no operator answered (the terminal closed)"
+    return ok, " ".join(said.split())[:300]
 
 
 def _rerun_view(path: Path | None, spawn: bool) -> EpisodeView | None:
@@ -573,8 +610,10 @@ def _mount_subapps() -> None:
     from clue.app.bench_cmd import paths_cmd, tasks_cmd
     from clue.app.config_cmd import config_app
     from clue.app.map_cmd import map_app
+    from clue.app.sim_cmd import sim_app
 
     app.add_typer(map_app, name="map")
+    app.add_typer(sim_app, name="sim")
     app.add_typer(config_app, name="config")
     bench_app.command("tasks")(tasks_cmd)
     bench_app.command("paths")(paths_cmd)

@@ -197,11 +197,13 @@ def map_query(mapfile: Annotated[Path, typer.Argument(help="a map from 'clue map
     if not concept.strip() or len(concept) > 200:
         raise typer.BadParameter("give a short noun phrase (1 to 200 characters)",
                                  param_hint="CONCEPT")
+    from clue.config.build import encoder_runtime
+
     try:
         cfg = resolve(config, sets)
         if png is not None:
             check_image_file(png, "--png")
-        lmap = LanguageMap.load(mapfile)
+        lmap = LanguageMap.load(mapfile, runtime=encoder_runtime(cfg))
     except (MapFileError, OutputPathError, ConfigError) as e:
         raise _fail(str(e)) from None
     if robot is not None:

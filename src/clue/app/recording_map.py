@@ -67,27 +67,48 @@ def fuse_recording(lmap: LanguageMap, rec: TumRecording | BagRecording,
     """Fuse every frame of ``rec`` into ``lmap``; the reader's tally of used and
     skipped frames. A recording with no usable frame is an error that says why."""
     encoder = lmap.encoder.name
-    for n, frame in enumerate(rec.frames(), 1):
+    size = max(1, int(lmap.encoder.batch))  # encoder.batch frames per forward pass
+    chunk: list[Frame] = []
+    done = 0
+
+    def fuse() -> None:
+        nonlocal done
+        frame = chunk[0]
         try:
-            lmap.add_frame(frame)
+            lmap.add_frames(chunk)
         except ValueError as e:
+            where = f"frame at {frame.timestamp:.3f} s" if len(chunk) == 1 else \
+                f"the {len(chunk)} frames from {frame.timestamp:.3f} s"
             if encoder == "sim":  # the only encoder with requirements beyond RGB-D
                 why = ("carries no instance masks; the simulated encoder needs the ones a "
                        "recording of a simulated survey (clue world record) carries; for "
                        "a real recording pass --clip DIR" if frame.instance is None else
                        "has instance ids the scene does not know: it was recorded in "
                        "another scene than ENV")
-                raise RecordingError(f"{rec.describe()}: frame at {frame.timestamp:.3f} s "
-                                     f"{why}") from None
-            raise RecordingError(f"{rec.describe()}: frame at {frame.timestamp:.3f} s: "
-                                 f"{e}") from None
-        if on_frame is not None:
-            on_frame(frame, n)
+                raise RecordingError(f"{rec.describe()}: {where} {why}") from None
+            raise RecordingError(f"{rec.describe()}: {where}: {e}") from None
+        for f in chunk:
+            done += 1
+            if on_frame is not None:
+                on_frame(f, done)
+        chunk.clear()
+
+    for frame in rec.frames():
+        chunk.append(frame)
+        if len(chunk) == size:
+            fuse()
+    if chunk:
+        fuse()
     s = rec.stats
     if s.frames == 0:
         raise RecordingError(f"{rec.describe()}: no usable frame ({s.summary(rec.max_dt)}); "
                              "check the pose source (--fixed-frame, --camera-frame, --odom) "
                              "or widen --max-dt")
+    if s.skipped > s.images / 2:
+        raise RecordingError(f"{rec.describe()}: most frames are unusable "
+                             f"({s.summary(rec.max_dt)}); check the pose source "
+                             "(--fixed-frame, --camera-frame, --odom), the depth topic, or "
+                             "widen --max-dt")
     return s
 
 

@@ -31,6 +31,7 @@ from clue.world.starts import episode_start
 
 if TYPE_CHECKING:
     from clue.episode.recorder import EpisodeView
+    from clue.world.truth import GroundTruth
 
 
 @dataclass
@@ -58,7 +59,7 @@ def simulated_run(scene: Scene, task: Task | None, config: ClueConfig,
         start = episode_start(world, config.seed)
         robot = SimRobot(world, start=start)
         lmap = make_map(world, config) if prior_map is None else \
-            prior_language_map(prior_map, world, config)
+            prior_language_map(prior_map, world.truth, config)
         vlm = make_vlm(config, world.truth)
         fields = setup_fields(scene, task, config)
         if prior_map is not None:
@@ -90,7 +91,8 @@ def finish(sim: Simulation, task: Task | None, result: EpisodeResult,
     return run
 
 
-def prior_language_map(path: Path, world: SimWorld, config: ClueConfig) -> LanguageMap:
+def prior_language_map(path: Path, truth: GroundTruth | None, config: ClueConfig
+                       ) -> LanguageMap:
     """A saved map as an episode's M0 (``clue run --map``), read with the encoder the
     factory builds for the episode's own frames (``encoder.*`` and ``seed`` of
     ``config``): a map is read in the feature space it was built in, so it must have been
@@ -98,7 +100,7 @@ def prior_language_map(path: Path, world: SimWorld, config: ClueConfig) -> Langu
     for the simulated one). Its fusion settings (voxel size, grid) are the file's: voxels
     already fused cannot be re-fused at another size, so ``map.*`` does not apply."""
     try:
-        return LanguageMap.load(path, encoder=make_encoder(config, world.truth))
+        return LanguageMap.load(path, encoder=make_encoder(config, truth))
     except MapEncoderError as e:
         how = ("a simulated episode needs a map built with the simulated encoder: clue map "
                "build ENV [--tum DIR | --rosbag BAG]" if config.encoder.name == "sim" else
@@ -138,10 +140,12 @@ def run_episode(instruction: str, env: str | Scene, *, config: ClueConfig | None
             view.close()
 
 
-def setup_fields(scene: Scene, task: Task | None, config: ClueConfig) -> dict[str, object]:
+def setup_fields(scene: Scene | None, task: Task | None, config: ClueConfig
+                 ) -> dict[str, object]:
     """What the episode was run on, for the log's ``start`` record (the report's header):
-    the scene, the task and the whole effective config."""
-    return {"env": scene.name, "task_id": task.id if task else None,
+    the scene (None: a real robot's surroundings), the task and the whole effective config."""
+    return {"env": scene.name if scene is not None else None,
+            "task_id": task.id if task else None,
             "task_type": task.type if task else None, "seed": config.seed,
             "vlm": config.vlm.spec, "config": to_dict(config)}
 

@@ -235,7 +235,7 @@ class EpisodeRun:
 
     result: EpisodeResult
     grade: Grade | None
-    scene: Scene
+    scene: Scene | None  # None: a real robot's episode (no simulated scene)
     grid: Grid2D  # the robot's own occupancy map at the end
     log_path: Path | None
 

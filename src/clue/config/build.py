@@ -14,10 +14,13 @@ from typing import TYPE_CHECKING, Any
 from clue.config.tree import ClueConfig, ConfigError, to_dict
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
+
     from clue.llm.base import LLM
     from clue.mapping.encoders.base import Encoder
     from clue.mapping.language_map import LanguageMap
     from clue.policy.base import Policy
+    from clue.robot.rosbridge import RosbridgeRobot
     from clue.vlm.base import VLM
     from clue.world.sim import SimWorld
     from clue.world.truth import GroundTruth
@@ -33,7 +36,7 @@ def make_encoder(config: ClueConfig, truth: GroundTruth | None = None) -> Encode
     if enc.name == "sim":
         return backend("sim", truth=truth, seed=config.seed)
     try:
-        return backend(enc.name, path=enc.path)
+        return backend(enc.name, **encoder_options(config))
     except (FileNotFoundError, ImportError, ValueError) as e:
         # A folder that holds no such model, or a backend that is not installed: the
         # config named them, so every command reports it as a config error (one line)
@@ -42,25 +45,55 @@ def make_encoder(config: ClueConfig, truth: GroundTruth | None = None) -> Encode
                           f"{' '.join(str(e).split())}") from None
 
 
-def make_map(world: SimWorld | None, config: ClueConfig, encoder: Encoder | None = None
-             ) -> LanguageMap:
+def encoder_options(config: ClueConfig) -> dict[str, Any]:
+    """The constructor options ``encoder.*`` gives a real encoder: its weights folder as
+    an absolute path (a map file records it, so that the map is queried from anywhere),
+    device, dtype and batch, and for ``clip`` the cell size."""
+    from pathlib import Path
+
+    enc = config.encoder
+    opts: dict[str, Any] = {"device": enc.device, "dtype": enc.dtype, "batch": enc.batch}
+    if enc.path is not None:
+        opts["path"] = str(Path(enc.path).expanduser().resolve())
+    if enc.name == "clip":
+        opts["cell"] = enc.cell
+    return opts
+
+
+def encoder_runtime(config: ClueConfig) -> dict[str, Any]:
+    """What ``encoder.*`` says of where a saved map's model-backed encoder runs here
+    (:meth:`~clue.mapping.language_map.LanguageMap.load`'s ``runtime``): device, dtype,
+    batch, and the weights folder when ``encoder.path`` is set (the map was built
+    elsewhere, or from another folder)."""
+    opts = encoder_options(config)
+    if config.encoder.path is None:
+        opts.pop("path", None)
+    opts.pop("cell", None)  # how the map's features were made, not where it runs
+    return opts
+
+
+def make_map(world: SimWorld | None, config: ClueConfig, encoder: Encoder | None = None,
+             *, truth: GroundTruth | None = None, max_depth: float | None = None,
+             grid_resolution: float | None = None) -> LanguageMap:
     """An empty map with the ``map`` settings and the whole config in its header.
 
     For a simulated robot (``world``), unset ``max_depth`` / ``grid_resolution`` are the
     camera's range and the scene's grid resolution, so a recording of a simulated survey
-    fused with its ``world`` is the map the survey fuses live. Without a world (a real
-    recording) they are :class:`MapConfig`'s defaults, and the encoder must be one that
-    needs no ground truth. ``encoder`` is built from the config unless given (a command
-    may load it first, to fail before the survey)."""
+    fused with its ``world`` is the map the survey fuses live. Without a world they are
+    ``max_depth`` and ``grid_resolution`` when given (a served simulator's camera and
+    scene), else :class:`MapConfig`'s defaults (a real robot or recording), and the
+    simulated encoder needs ``truth`` (a served simulator's scene). ``encoder`` is built
+    from the config unless given (a command may load it first, to fail before the survey)."""
     from clue.mapping.language_map import LanguageMap
 
     if world is None:
-        if encoder is None and config.encoder.name == "sim":
+        if encoder is None and config.encoder.name == "sim" and truth is None:
             # The simulated encoder reads the scene's instance masks and appearances; with
             # no world it could only encode text, and the first frame would fail.
             raise ValueError("the simulated encoder needs the simulated scene it encodes")
-        map_config = config.map.resolved()
-        encoder = encoder or make_encoder(config)
+        given = {"max_depth": max_depth, "grid_resolution": grid_resolution}
+        map_config = config.map.resolved(**{k: v for k, v in given.items() if v is not None})
+        encoder = encoder or make_encoder(config, truth)
     else:
         assert world.camera_config.max_depth is not None
         map_config = config.map.resolved(max_depth=world.camera_config.max_depth,
@@ -118,3 +151,18 @@ def make_vlm(config: ClueConfig, truth: GroundTruth | None = None) -> VLM:
     if vlm_is_sim(spec):
         return backend(spec, truth=truth)
     return backend(spec, truth=truth, **client_options(config, "vlm"))
+
+
+def make_robot(config: ClueConfig, *, with_instances: bool = False,
+               operator: Callable[[str], tuple[bool, str]] | None = None) -> RosbridgeRobot:
+    """The robot ``robot.kind`` names when it is not the in-process simulator (which an
+    episode builds with its world): ``rosbridge``, a ROS robot or a served simulator at
+    ``robot.url``, not yet connected. ``with_instances`` also reads a served simulator's
+    instance masks (for the simulated encoder and VLM); ``operator`` does grasps and
+    places when ``robot.operator`` is set."""
+    if config.robot.kind != "rosbridge":
+        raise ConfigError(f"robot.kind {config.robot.kind!r}: the simulated robot is built "
+                          "with its simulated world (clue run without --robot)")
+    from clue.robot.rosbridge import RosbridgeRobot
+
+    return RosbridgeRobot(config.robot, with_instances=with_instances, operator=operator)

@@ -30,6 +30,7 @@ from typing import Any, TypeVar
 from clue.episode.executor import EpisodeConfig
 from clue.grounding.candidates import GroundingConfig
 from clue.mapping.language_map import MapConfig
+from clue.robot.rosbridge import RosRobotConfig
 
 MAX_CONFIG_BYTES = 1_000_000  # a config is a page of settings, never a data file
 
@@ -62,10 +63,18 @@ class VLMConfig:
 @dataclass(frozen=True)
 class EncoderConfig:
     """The map's image-text encoder: ``sim`` (simulated, offline) or a backend of
-    :data:`clue.mapping.encoders.BACKENDS` with its weights in the local folder ``path``."""
+    :data:`clue.mapping.encoders.BACKENDS` with its weights in the local folder ``path``
+    (a relative one is taken from the folder the command runs in). For those: where and
+    how the model runs (``device``: cpu, cuda, cuda:1...; ``dtype``: float32, float16,
+    bfloat16), ``batch`` frames per forward pass (map builds), and ``cell``, the px of one
+    feature of the clip encoder's upsampled grid (1: per pixel)."""
 
     name: str = "sim"
     path: str | None = None
+    device: str = "cpu"
+    dtype: str = "float32"
+    batch: int = 1
+    cell: int = 1
 
 
 @dataclass(frozen=True)
@@ -89,6 +98,7 @@ class ClueConfig:
     vlm: VLMConfig = field(default_factory=VLMConfig)
     encoder: EncoderConfig = field(default_factory=EncoderConfig)
     bench: BenchConfig = field(default_factory=BenchConfig)
+    robot: RosRobotConfig = field(default_factory=RosRobotConfig)
 
 
 # --------------------------------------------------------------------------- structure
@@ -231,6 +241,16 @@ def _check(cfg: ClueConfig) -> ClueConfig:
     if cfg.encoder.name != "sim" and cfg.encoder.path is None:
         raise ConfigError(f"encoder.path: the {cfg.encoder.name!r} encoder needs the local "
                           "folder of its weights")
+    from clue.mapping.encoders.hf_clip import DTYPES
+
+    if cfg.encoder.dtype not in DTYPES:
+        raise ConfigError(f"encoder.dtype: {cfg.encoder.dtype!r} is none of {', '.join(DTYPES)}")
+    for key in ("batch", "cell"):
+        if getattr(cfg.encoder, key) < 1:
+            raise ConfigError(f"encoder.{key}: expected a number >= 1, got "
+                              f"{getattr(cfg.encoder, key)!r}")
+    if not cfg.encoder.device.strip():
+        raise ConfigError("encoder.device: expected a torch device (cpu, cuda, cuda:1, mps)")
     return cfg
 
 

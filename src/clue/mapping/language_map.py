@@ -102,10 +102,20 @@ class LanguageMap:
         return stats
 
     def add_frames(self, frames: Iterable[Frame]) -> int:
+        """Encode and fuse frames in order, ``encoder.batch`` at a time."""
         n = 0
-        for f in frames:
-            self.add_frame(f)
-            n += 1
+        chunk: list[Frame] = []
+        size = max(1, int(self.encoder.batch))
+        for f in [*frames, None]:
+            if f is not None:
+                chunk.append(f)
+            if chunk and (f is None or len(chunk) == size):
+                feats = [self.encoder.encode_frame(chunk[0])] if size == 1 else \
+                    self.encoder.encode_frames(chunk)
+                for frame, feat in zip(chunk, feats, strict=True):
+                    self.fuse(frame, feat)
+                n += len(chunk)
+                chunk = []
         return n
 
     def add_outcome(self, outcome: Outcome) -> int:
@@ -148,10 +158,14 @@ class LanguageMap:
         return path
 
     @classmethod
-    def load(cls, path: str | Path, encoder: Encoder | None = None) -> LanguageMap:
+    def load(cls, path: str | Path, encoder: Encoder | None = None,
+             runtime: dict[str, Any] | None = None) -> LanguageMap:
         """Read a map. Without ``encoder`` the one named in the file is rebuilt (text
-        side only for the simulated encoder, which is all a query needs); an ``encoder``
-        given must be of the kind named in the file."""
+        side only for the simulated encoder, which is all a query needs), a model-backed
+        one (its spec has a weights ``path``) with ``runtime`` replacing what its spec
+        says of where it runs (``device``, ``dtype``, ``batch``; ``path`` where the
+        weights are on this machine); an ``encoder`` given must be of the kind named in
+        the file."""
         path = Path(path)
         if not path.is_file():
             raise MapFileError(f"{path}: no such map file")
@@ -202,7 +216,10 @@ class LanguageMap:
             if not 0 < dim <= 65536:
                 raise MapFileError(f"{path}: corrupt CLUE map file (feature dim {dim})")
             if encoder is None:
-                encoder = _encoder(path, header["encoder"])
+                spec = header["encoder"]
+                if runtime and "path" in spec:
+                    spec = {**spec, **runtime}
+                encoder = _encoder(path, spec)
             elif header["encoder"].get("name") != encoder.name:
                 raise MapEncoderError(f"{path}: the map was built with the "
                                    f"{str(header['encoder'].get('name'))[:40]!r} encoder, not "

@@ -1,24 +1,26 @@
 """ROS 1 (``.bag``) and ROS 2 (a folder with ``metadata.yaml``) bags, read and written
 with ``rosbags`` (pure Python, no ROS install; the ``recordings`` extra).
 
-Reading takes a colour topic (``sensor_msgs/Image``), a depth topic registered to it
-(``16UC1`` millimetres or ``32FC1`` metres, at the colour image's size), a
-``sensor_msgs/CameraInfo`` topic for the intrinsics (the images are taken as
-rectified) and the camera's poses from either
+Reading takes a colour topic (``sensor_msgs/Image``, or ``CompressedImage``: JPEG/PNG),
+a depth topic registered to it (``16UC1`` millimetres or ``32FC1`` metres, at the colour
+image's size; or ``compressedDepth`` PNG), a ``sensor_msgs/CameraInfo`` topic for the
+intrinsics (the images are taken as rectified) and the camera's poses from either
 
 * ``/tf`` and ``/tf_static``: the chain from ``fixed_frame`` to the camera's optical
   frame (``camera_frame``, default the colour images' ``header.frame_id``), each link
-  interpolated at the image's stamp as tf2 does (linear, slerp); or
+  looked up at the image's stamp as tf2 does (:mod:`clue.ros.tf`: interpolated between
+  the samples around it, however far apart; the nearest sample within ``max_dt`` only
+  before the first or after the last); or
 * an odometry topic (``nav_msgs/Odometry``): the pose of its ``child_frame_id`` in its
-  ``header.frame_id`` (the map frame then), interpolated alike, times the child ->
+  ``header.frame_id`` (the map frame then), looked up alike, times the child ->
   camera transform from ``/tf``/``/tf_static`` (none needed when the child frame is
   the camera's optical frame).
 
-Every stream is matched by header stamp: the depth image nearest in time and every
-pose link need a sample within ``max_dt`` seconds of the colour image; frames without
-are skipped and counted. A bag written by ``clue world record`` also carries the
-simulator's instance masks (``/clue/instance``, ``mono16``, id + 1) for the simulated
-encoder.
+Images are matched by header stamp: each colour image takes the depth image nearest in
+time within ``max_dt``; frames without a depth image or a pose are skipped and counted
+(:class:`~clue.recordings.common.ReadStats` says how many and why). A bag written by
+``clue world record`` also carries the simulator's instance masks (``/clue/instance``,
+``mono16``, id + 1) for the simulated encoder.
 """
 
 from __future__ import annotations
@@ -32,7 +34,9 @@ from numpy.typing import NDArray
 
 from clue.recordings import DEFAULT_MAX_DT, RecordingError
 from clue.recordings.common import ReadStats, intrinsics_from
-from clue.recordings.poses import Mat, PoseTrack, TfTree, invert, pose_matrix, pose_parts
+from clue.ros import RosDataError
+from clue.ros.images import depth_m, pixels, rgb
+from clue.ros.tf import Mat, PoseTrack, TfTree, invert, pose_matrix, pose_parts
 from clue.types import Frame, Intrinsics
 
 COLOR_TOPIC = "/camera/color/image_raw"
@@ -45,6 +49,8 @@ BASE_FRAME = "base_link"
 CAMERA_FRAME = "camera_color_optical_frame"
 
 _IMAGE = "sensor_msgs/msg/Image"
+_COMPRESSED = "sensor_msgs/msg/CompressedImage"
+_IMAGES = (_IMAGE, _COMPRESSED)
 _INFO = "sensor_msgs/msg/CameraInfo"
 _TF = "tf2_msgs/msg/TFMessage"
 _ODOM = "nav_msgs/msg/Odometry"
@@ -71,48 +77,6 @@ def _field(msg: Any, name: str) -> Any:
 def _transform(tr: Any) -> Mat:
     t, q = tr.translation, tr.rotation
     return pose_matrix([t.x, t.y, t.z], [q.x, q.y, q.z, q.w])
-
-
-def _pixels(msg: Any, topic: str) -> NDArray[Any]:
-    """The image of a ``sensor_msgs/Image`` as an (H, W[, C]) array of its own type."""
-    kinds = {"rgb8": ("u1", 3), "bgr8": ("u1", 3), "rgba8": ("u1", 4), "bgra8": ("u1", 4),
-             "mono8": ("u1", 1), "8UC3": ("u1", 3), "16UC1": ("u2", 1), "mono16": ("u2", 1),
-             "32FC1": ("f4", 1)}
-    enc = str(msg.encoding)
-    if enc not in kinds:
-        raise RecordingError(f"{topic}: image encoding {enc!r} is not supported (have: "
-                             f"{', '.join(kinds)})")
-    kind, ch = kinds[enc]
-    dt = np.dtype(kind).newbyteorder(">" if msg.is_bigendian else "<")
-    h, w, step = int(msg.height), int(msg.width), int(msg.step)
-    data = np.asarray(msg.data, np.uint8)
-    if step < w * ch * dt.itemsize or len(data) < h * step:
-        raise RecordingError(f"{topic}: image of {w}x{h} px ({enc}) holds {len(data)} bytes "
-                             f"with a row step of {step}: truncated")
-    rows = data[: h * step].reshape(h, step)[:, : w * ch * dt.itemsize]
-    img = np.ascontiguousarray(rows).view(dt).reshape(h, w, ch).astype(dt.newbyteorder("="))
-    return img[..., 0] if ch == 1 else img
-
-
-def _rgb(msg: Any, topic: str) -> NDArray[np.uint8]:
-    img = _pixels(msg, topic)
-    enc = str(msg.encoding)
-    if img.dtype != np.uint8:
-        raise RecordingError(f"{topic}: a colour topic with {enc!r} images")
-    if img.ndim == 2:
-        return np.repeat(img[..., None], 3, axis=2)
-    img = img[..., :3]
-    return np.ascontiguousarray(img[..., ::-1] if enc.startswith("bgr") else img)
-
-
-def _depth_m(msg: Any, topic: str) -> NDArray[np.float32]:
-    img = _pixels(msg, topic)
-    if img.dtype == np.uint16:
-        return img.astype(np.float32) / np.float32(1000.0)  # REP 118: millimetres
-    if img.dtype == np.float32 and img.ndim == 2:
-        return np.where(np.isfinite(img) & (img > 0), img, 0).astype(np.float32)
-    raise RecordingError(f"{topic}: depth images must be 16UC1 (mm) or 32FC1 (m), got "
-                         f"{msg.encoding!r}")
 
 
 class BagRecording:
@@ -143,21 +107,24 @@ class BagRecording:
             raise RecordingError(f"{path}: cannot open the bag ({type(e).__name__}: "
                                  f"{' '.join(str(e).split())[:300]})") from None
         self.topics = {c.topic: c.msgtype for c in self._reader.connections}
-        self.color_topic = self._topic(color_topic, _IMAGE, "--color-topic")
+        self.color_topic = self._topic(color_topic, _IMAGES, "--color-topic")
         if depth_topic is None:
             found = [t for t in DEPTH_TOPICS if t in self.topics]
             if not found:
                 raise RecordingError(f"{path}: no depth topic (tried {', '.join(DEPTH_TOPICS)}; "
                                      f"pass --depth-topic); the bag has: {self._listing()}")
             depth_topic = found[0]
-        self.depth_topic = self._topic(depth_topic, _IMAGE, "--depth-topic")
+        self.depth_topic = self._topic(depth_topic, _IMAGES, "--depth-topic")
         self.info_topic = self._topic(info_topic, _INFO, "--info-topic")
         self.instance_topic = instance_topic if self.topics.get(instance_topic) == _IMAGE \
             else None
         self.odom_topic = None if odom_topic is None else self._topic(odom_topic, _ODOM,
                                                                       "--odom")
         self.fixed_frame = fixed_frame.lstrip("/")
-        self._scan(camera_frame)
+        try:
+            self._scan(camera_frame)
+        except RosDataError as e:  # a tf tree with a loop or two parents, a missing frame
+            raise RecordingError(f"{self.path}: {e}") from None
 
     # ------------------------------------------------------------------ opening
     def describe(self) -> str:
@@ -166,13 +133,14 @@ class BagRecording:
     def _listing(self) -> str:
         return ", ".join(f"{t} ({m})" for t, m in sorted(self.topics.items())) or "no topics"
 
-    def _topic(self, topic: str, msgtype: str, option: str) -> str:
+    def _topic(self, topic: str, msgtype: str | tuple[str, ...], option: str) -> str:
         if topic not in self.topics:
             raise RecordingError(f"{self.path}: no topic {topic!r} ({option}); the bag has: "
                                  f"{self._listing()}")
-        if self.topics[topic] != msgtype:
+        types = (msgtype,) if isinstance(msgtype, str) else msgtype
+        if self.topics[topic] not in types:
             raise RecordingError(f"{self.path}: topic {topic!r} ({option}) holds "
-                                 f"{self.topics[topic]}, not {msgtype}")
+                                 f"{self.topics[topic]}, not {' or '.join(types)}")
         return topic
 
     def _messages(self, topics: list[str]) -> Iterator[tuple[str, Any]]:
@@ -182,6 +150,8 @@ class BagRecording:
                 yield conn.topic, self._reader.deserialize(raw, conn.msgtype)
         except RecordingError:
             raise
+        except RosDataError as e:  # an image that does not decode, a tf tree that is wrong
+            raise RecordingError(f"{self.path}: {e}") from None
         except Exception as e:  # a truncated or corrupt bag, a message that does not decode
             raise RecordingError(f"{self.path}: cannot read its messages ({type(e).__name__}: "
                                  f"{' '.join(str(e).split())[:300]})") from None
@@ -293,6 +263,12 @@ class BagRecording:
     def frames(self) -> Iterator[Frame]:
         """Second pass: frames in the order their last part arrives (colour order for
         a bag with one stamp per frame); skipped frames are counted in :attr:`stats`."""
+        try:
+            yield from self._frames()
+        except RosDataError as e:  # an image that does not decode
+            raise RecordingError(f"{self.path}: {e}") from None
+
+    def _frames(self) -> Iterator[Frame]:
         color_t = self._stamps[self.color_topic]
         depth_of = self._match(color_t, self._stamps[self.depth_topic], self.max_dt)
         inst_of = (self._match(color_t, self._stamps[self.instance_topic], self.max_dt)
@@ -328,20 +304,20 @@ class BagRecording:
             if not users:
                 continue
             if topic == self.color_topic:
-                img: Any = _rgb(msg, topic)
+                img: Any = rgb(msg, topic)
                 if img.shape[:2] != (k.height, k.width):
                     raise RecordingError(f"{self.path}: {topic} images are {img.shape[1]}x"
                                          f"{img.shape[0]} px, {self.info_topic} says "
                                          f"{k.width}x{k.height}")
             elif topic == self.depth_topic:
-                img = _depth_m(msg, topic)
+                img = depth_m(msg, topic)
                 if img.shape != (k.height, k.width):
                     raise RecordingError(
                         f"{self.path}: {topic} images are {img.shape[1]}x{img.shape[0]} px, "
                         f"the colour images ({self.color_topic}) {k.width}x{k.height}: depth "
                         "must be registered to the colour camera (an aligned_depth topic)")
             else:
-                img = _pixels(msg, topic)
+                img = pixels(msg, topic)
             for i in users:
                 parts[i][topic] = img
                 got = parts[i]

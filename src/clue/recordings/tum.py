@@ -27,7 +27,7 @@ from numpy.typing import NDArray
 
 from clue.recordings import DEFAULT_MAX_DT, RecordingError
 from clue.recordings.common import ReadStats, intrinsics_from, parse_intrinsics
-from clue.recordings.poses import PoseTrack, pose_matrix, pose_parts
+from clue.ros.tf import PoseTrack, pose_matrix, pose_parts
 from clue.types import Frame, Intrinsics
 
 DEPTH_SCALE = 5000.0  # TUM: 16-bit depth PNG values per metre

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,6 +51,8 @@ class SimRobot:
         self._pose = start or Pose2D(s.x, s.y, math.radians(s.yaw_deg))
         self.clock = 0.0  # simulated seconds since the episode began
         self._blocked_cache: tuple[int, NDArray[np.bool_]] | None = None
+        # Told of every pose the robot passes through (the served simulator's feedback).
+        self.moved: Callable[[Pose2D], None] | None = None
 
     # ------------------------------------------------------------------ sensing
 
@@ -71,6 +74,8 @@ class SimRobot:
     def _set_pose(self, pose: Pose2D) -> None:
         self._pose = pose
         self._carry()
+        if self.moved is not None:
+            self.moved(pose)
 
     def _carry(self) -> None:
         """A held object rides behind the camera, out of its field of view."""
@@ -128,22 +133,29 @@ class SimRobot:
         frames.append(self.world.render(self._pose, timestamp=self.clock, pitch=pitch))
         return Outcome("face", True, duration_s=self.clock - t0, frames=frames)
 
-    def goto(self, xy: NDArray[np.float64], face: NDArray[np.float64] | None = None) -> Outcome:
+    def plan(self, xy: NDArray[np.float64]) -> tuple[list[NDArray[np.float64]] | None, str]:
+        """The path :meth:`goto` would drive to ``xy`` (start and goal included), or None
+        and why there is none."""
         goal = np.asarray(xy, dtype=np.float64)[:2]
         grid = self.world.occupancy()
         blocked = self._blocked()
-        name = f"goto({goal[0]:.2f}, {goal[1]:.2f})"
         if not grid.inside(grid.to_cell(goal)):
-            return Outcome(name, False, reason="the goal is outside the map")
+            return None, "the goal is outside the map"
         if grid.value_at(goal) == OCCUPIED:
-            return Outcome(name, False, reason="the goal is inside an obstacle")
+            return None, "the goal is inside an obstacle"
         if blocked[grid.to_cell(goal)]:
-            return Outcome(name, False, reason="the goal is too close to an obstacle for the "
-                                               "robot to stand there")
-        start = self._pose.xy
-        path = plan_path(grid, blocked, start, goal)
+            return None, "the goal is too close to an obstacle for the robot to stand there"
+        path = plan_path(grid, blocked, self._pose.xy, goal)
         if path is None:
-            return Outcome(name, False, reason="no path to the goal (unreachable)")
+            return None, "no path to the goal (unreachable)"
+        return path, ""
+
+    def goto(self, xy: NDArray[np.float64], face: NDArray[np.float64] | None = None) -> Outcome:
+        goal = np.asarray(xy, dtype=np.float64)[:2]
+        name = f"goto({goal[0]:.2f}, {goal[1]:.2f})"
+        path, why = self.plan(goal)
+        if path is None:
+            return Outcome(name, False, reason=why)
         frames: list[Frame] = []
         t0 = self.clock
         since_frame = 0.0

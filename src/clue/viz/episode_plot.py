@@ -25,21 +25,34 @@ def _short(text: str, n: int = 110) -> str:
     return text if len(text) <= n else text[: n - 1] + "…"
 
 
-def save_episode_plot(res: EpisodeResult, scene: Scene, grid: Grid2D, outcome: str,
+def save_episode_plot(res: EpisodeResult, scene: Scene | None, grid: Grid2D, outcome: str,
                       out: Path) -> None:
     """The picture of ``res`` in ``scene`` over the robot's own map ``grid``; ``outcome``
-    is the grade in words ("success", "failure (...)", "not graded")."""
-    x0, y0, x1, y1 = scene.bounds
+    is the grade in words ("success", "failure (...)", "not graded"). Without a scene (a
+    real robot) the picture spans the map and what the robot did."""
+    if scene is not None:
+        x0, y0, x1, y1 = scene.bounds
+    else:
+        gh, gw = grid.shape
+        xs = [grid.origin[0], grid.origin[0] + gw * grid.resolution,
+              *(p[0] for p in res.trajectory)]
+        ys = [grid.origin[1], grid.origin[1] + gh * grid.resolution,
+              *(p[1] for p in res.trajectory)]
+        x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+        if x1 - x0 < 1.0 or y1 - y0 < 1.0:
+            x0, x1, y0, y1 = x0 - 1.0, x1 + 1.0, y0 - 1.0, y1 + 1.0
     w = 10.0
     fig, ax = plt.subplots(figsize=(w, max(4.5, w * (y1 - y0) / (x1 - x0) + 1.2)), dpi=130)
     # The robot's own occupancy map: unknown, free, occupied.
     cmap = ListedColormap(["#b9b9b9", "#f4f4f0", "#3a3a3a"])
     h, wd = grid.shape
-    ax.imshow(grid.data + 1, cmap=cmap, vmin=0, vmax=2, origin="lower", interpolation="nearest",
-              extent=(grid.origin[0], grid.origin[0] + wd * grid.resolution,
-                      grid.origin[1], grid.origin[1] + h * grid.resolution), zorder=0)
-    # The simulator's plan, faint, for reference only (the robot never saw it).
-    draw_plan(ax, scene, labels=False, alpha=0.25)
+    if h and wd:  # an episode that ended before its first frame mapped nothing
+        ax.imshow(grid.data + 1, cmap=cmap, vmin=0, vmax=2, origin="lower",
+                  interpolation="nearest",
+                  extent=(grid.origin[0], grid.origin[0] + wd * grid.resolution,
+                          grid.origin[1], grid.origin[1] + h * grid.resolution), zorder=0)
+    if scene is not None:  # the simulator's plan, faint, for reference only (never seen)
+        draw_plan(ax, scene, labels=False, alpha=0.25)
     if res.trajectory:
         t = np.asarray(res.trajectory)
         ax.plot(t[:, 0], t[:, 1], "-", color="crimson", lw=1.5, zorder=8, label="trajectory")
@@ -84,7 +97,8 @@ def save_episode_plot(res: EpisodeResult, scene: Scene, grid: Grid2D, outcome: s
     ax.set_ylim(y0 - 0.5, y1 + 0.5)
     ax.set_aspect("equal")
     fig.text(0.01, 0.005, "background: the robot's occupancy map (dark = occupied, light = free, "
-             "grey = unknown); faint outlines: simulator ground truth, for reference only",
+             "grey = unknown)" + ("; faint outlines: simulator ground truth, for reference "
+                                  "only" if scene is not None else ""),
              fontsize=6, color="dimgray")
     fig.tight_layout()
     scrub_figure(fig)  # titles carry model text

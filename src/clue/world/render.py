@@ -131,6 +131,25 @@ class SceneModel:
         mujoco.mj_kinematics(self.model, self.data)
 
 
+def _camera_axes(yaw: float, pitch: float
+                 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Right, up and forward of a camera looking along ``yaw``, tilted down by ``pitch``."""
+    fwd = np.array([np.cos(yaw) * np.cos(pitch), np.sin(yaw) * np.cos(pitch), -np.sin(pitch)])
+    right = np.array([np.sin(yaw), -np.cos(yaw), 0.0])
+    return right, np.cross(right, fwd), fwd
+
+
+def optical_pose(position: NDArray[np.float64], yaw: float, pitch: float = 0.0
+                 ) -> NDArray[np.float64]:
+    """``cam_to_world`` (OpenCV optical frame) of a camera at ``position`` looking along
+    ``yaw``, tilted down by ``pitch``: what :meth:`Camera.place` sets."""
+    right, up, fwd = _camera_axes(yaw, pitch)
+    m = np.eye(4)
+    m[:3, :3] = np.stack([right, -up, fwd], axis=1)
+    m[:3, 3] = position
+    return m
+
+
 class Camera:
     """An offscreen RGB-D + instance camera over a :class:`SceneModel`.
 
@@ -173,9 +192,7 @@ class Camera:
 
     def place(self, position: NDArray[np.float64], yaw: float, pitch: float = 0.0) -> None:
         """Put the camera at ``position`` looking along ``yaw`` (tilted down by ``pitch``)."""
-        fwd = np.array([np.cos(yaw) * np.cos(pitch), np.sin(yaw) * np.cos(pitch), -np.sin(pitch)])
-        right = np.array([np.sin(yaw), -np.cos(yaw), 0.0])
-        up = np.cross(right, fwd)
+        right, up, fwd = _camera_axes(yaw, pitch)
         # MuJoCo cameras look along their -z with +y up.
         rot = np.stack([right, up, -fwd], axis=1)
         d = self.sm.data
@@ -183,9 +200,7 @@ class Camera:
         d.mocap_quat[self.sm.camera_mocap] = _quat_from_mat(rot)
         mujoco.mj_kinematics(self.sm.model, d)
         mujoco.mj_camlight(self.sm.model, d)
-        self.cam_to_world = np.eye(4)
-        self.cam_to_world[:3, :3] = np.stack([right, -up, fwd], axis=1)  # OpenCV optical frame
-        self.cam_to_world[:3, 3] = position
+        self.cam_to_world = optical_pose(position, yaw, pitch)
 
     def render(self) -> tuple[NDArray[np.uint8], NDArray[np.float32], NDArray[np.int32]]:
         """RGB (H,W,3) uint8, metric z-depth (H,W) float32 (0 = no return beyond

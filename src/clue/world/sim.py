@@ -7,6 +7,7 @@ the simulated sensors and the benchmark grader.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -16,7 +17,7 @@ from shapely import Point, Polygon
 
 from clue.planning.grid import FREE, OCCUPIED, Grid2D
 from clue.types import Frame, Pose2D
-from clue.world.render import Camera, SceneModel
+from clue.world.render import Camera, SceneModel, optical_pose
 from clue.world.scene import (
     ROBOT_HEIGHT,
     Scene,
@@ -51,17 +52,14 @@ class CameraConfig:
     max_depth: float | None = None  # None: 10 m indoors, 20 m outdoors (the ZED's range)
 
 
-class SimWorld:
-    """A scene made live: object poses that change, a held object, a camera."""
+class WorldState:
+    """Where every object of a scene is now and what the robot holds: the state the
+    ground truth answers from. :class:`SimWorld` is one that also renders; a served
+    simulator's client keeps one as a mirror of the server's, for its simulated
+    sensors and its grader (:meth:`to_json`, :meth:`apply`)."""
 
-    def __init__(self, scene: Scene, camera: CameraConfig | None = None) -> None:
+    def __init__(self, scene: Scene) -> None:
         self.scene = scene
-        camera = camera or CameraConfig()
-        if camera.max_depth is None:
-            camera = replace(camera, max_depth=20.0 if scene.outdoor else 10.0)
-        self.camera_config = camera
-        self._model = SceneModel(scene)
-        self._camera: Camera | None = None
         self._initial: dict[str, _Placed] = {}
         self._now: dict[str, _Placed] = {}
         for o in scene.objects:
@@ -71,10 +69,77 @@ class SimWorld:
             self._now[o.name] = _Placed(p.position.copy(), p.yaw)
         self.held: str | None = None
         self.truth = SimTruth(self)
+
+    def footprints(self, name: str) -> list[tuple[Polygon, float, float]]:
+        """Current world footprints of an object's parts with absolute z ranges."""
+        o = self.scene.by_name[name]
+        p = self._now[name]
+        return [(fp, p.position[2] + z0, p.position[2] + z1)
+                for fp, z0, z1 in part_footprints(o, p.position[0], p.position[1],
+                                                  float(np.rad2deg(p.yaw)))]
+
+    def footprint(self, name: str) -> Polygon:
+        return shapely.union_all([fp for fp, _, _ in self.footprints(name)])
+
+    def box(self, name: str) -> tuple[Polygon, float, float]:
+        """An object's footprint now, with the heights of its base and its top."""
+        z = float(self._now[name].position[2])
+        return self.footprint(name), z, z + self.scene.by_name[name].height
+
+    def move_object(self, name: str, position: NDArray[np.float64], yaw: float) -> None:
+        self._now[name] = _Placed(np.asarray(position, dtype=np.float64).copy(), float(yaw))
+
+    def object_position(self, name: str) -> NDArray[np.float64]:
+        return self._now[name].position.copy()
+
+    def initial_position(self, name: str) -> NDArray[np.float64]:
+        return self._initial[name].position.copy()
+
+    def object_yaw(self, name: str) -> float:
+        return self._now[name].yaw
+
+    def to_json(self) -> dict[str, object]:
+        """The state as plain values: what is held and each object's base and yaw."""
+        return {"held": self.held,
+                "objects": [[n, *(float(v) for v in p.position), p.yaw]
+                            for n, p in self._now.items()]}
+
+    def apply(self, data: object) -> None:
+        """Take the state :meth:`to_json` of a world of the same scene gave; a
+        ``ValueError`` says what does not fit."""
+        if not isinstance(data, dict) or not isinstance(data.get("objects"), list):
+            raise ValueError("a world state is {held, objects: [[name, x, y, z, yaw], ...]}")
+        held = data.get("held")
+        if held is not None and held not in self._now:
+            raise ValueError(f"the state holds {held!r}, which the scene does not have")
+        moves = []
+        for row in data["objects"]:
+            if not (isinstance(row, list) and len(row) == 5 and row[0] in self._now
+                    and all(isinstance(v, int | float) for v in row[1:])):
+                raise ValueError(f"not an object of the scene with its pose: {str(row)[:80]}")
+            moves.append((row[0], np.array(row[1:4], np.float64), float(row[4])))
+        self.held = held
+        for name, pos, yaw in moves:
+            self.move_object(name, pos, yaw)
+
+
+class SimWorld(WorldState):
+    """A scene made live: object poses that change, a held object, a camera."""
+
+    def __init__(self, scene: Scene, camera: CameraConfig | None = None) -> None:
+        super().__init__(scene)
+        camera = camera or CameraConfig()
+        if camera.max_depth is None:
+            camera = replace(camera, max_depth=20.0 if scene.outdoor else 10.0)
+        self.camera_config = camera
+        self._model = SceneModel(scene)
+        self._camera: Camera | None = None
         x0, y0, _, _ = scene.bounds
         self._grid_origin = (x0, y0)
         self._static = self._rasterise_static()
         self._grid: Grid2D | None = None
+        # Told of every frame rendered, as it is (the served simulator publishes it then).
+        self.rendered: Callable[[Frame], None] | None = None
 
     # ------------------------------------------------------------------ geometry
 
@@ -107,22 +172,6 @@ class SimWorld:
     def _rasterise_static(self) -> NDArray[np.bool_]:
         return self._rasterise([w.footprint() for w in self.scene.walls])
 
-    def footprints(self, name: str) -> list[tuple[Polygon, float, float]]:
-        """Current world footprints of an object's parts with absolute z ranges."""
-        o = self.scene.by_name[name]
-        p = self._now[name]
-        return [(fp, p.position[2] + z0, p.position[2] + z1)
-                for fp, z0, z1 in part_footprints(o, p.position[0], p.position[1],
-                                                  float(np.rad2deg(p.yaw)))]
-
-    def footprint(self, name: str) -> Polygon:
-        return shapely.union_all([fp for fp, _, _ in self.footprints(name)])
-
-    def box(self, name: str) -> tuple[Polygon, float, float]:
-        """An object's footprint now, with the heights of its base and its top."""
-        z = float(self._now[name].position[2])
-        return self.footprint(name), z, z + self.scene.by_name[name].height
-
     def occupancy(self) -> Grid2D:
         """The true occupancy grid: walls and everything (not held) below robot height."""
         if self._grid is None:
@@ -136,18 +185,9 @@ class SimWorld:
     # ------------------------------------------------------------------ state
 
     def move_object(self, name: str, position: NDArray[np.float64], yaw: float) -> None:
-        self._now[name] = _Placed(np.asarray(position, dtype=np.float64).copy(), float(yaw))
+        super().move_object(name, position, yaw)
         self._model.set_object_pose(name, self._now[name].position, yaw)
         self._grid = None
-
-    def object_position(self, name: str) -> NDArray[np.float64]:
-        return self._now[name].position.copy()
-
-    def initial_position(self, name: str) -> NDArray[np.float64]:
-        return self._initial[name].position.copy()
-
-    def object_yaw(self, name: str) -> float:
-        return self._now[name].yaw
 
     # ------------------------------------------------------------------ sensing
 
@@ -160,8 +200,16 @@ class SimWorld:
         cam = self._camera
         cam.place(np.array([pose.x, pose.y, self.camera_config.mount_height]), pose.yaw, pitch)
         rgb, depth, inst = cam.render()
-        return Frame(rgb=rgb, depth=depth, intrinsics=cam.intrinsics,
-                     cam_to_world=cam.cam_to_world.copy(), timestamp=timestamp, instance=inst)
+        frame = Frame(rgb=rgb, depth=depth, intrinsics=cam.intrinsics,
+                      cam_to_world=cam.cam_to_world.copy(), timestamp=timestamp, instance=inst)
+        if self.rendered is not None:
+            self.rendered(frame)
+        return frame
+
+    def camera_pose(self, pose: Pose2D, pitch: float = 0.0) -> NDArray[np.float64]:
+        """``cam_to_world`` of the camera at ``pose`` (what :meth:`render` would see from)."""
+        h = self.camera_config.mount_height
+        return optical_pose(np.array([pose.x, pose.y, h]), pose.yaw, pitch)
 
     def close(self) -> None:
         if self._camera is not None:
@@ -176,9 +224,9 @@ class SimWorld:
 
 
 class SimTruth:
-    """Ground truth of a :class:`SimWorld` (see :class:`clue.world.truth.GroundTruth`)."""
+    """Ground truth of a :class:`WorldState` (see :class:`clue.world.truth.GroundTruth`)."""
 
-    def __init__(self, world: SimWorld) -> None:
+    def __init__(self, world: WorldState) -> None:
         self._w = world
         sc = world.scene
         self._names = ["floor", "wall", *(o.name for o in sc.objects), *(a.name for a in sc.areas)]

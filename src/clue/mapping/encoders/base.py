@@ -109,6 +109,9 @@ class Encoder(ABC):
     #: encoder that built it.
     name: str = ""
     dim: int = 0
+    #: Frames :meth:`encode_frames` encodes at once (a map fuses a behaviour's frames in
+    #: batches of this many); 1 for encoders that gain nothing from batching.
+    batch: int = 1
 
     @abstractmethod
     def encode_text(self, texts: Sequence[str]) -> NDArray[np.float32]:
@@ -118,6 +121,10 @@ class Encoder(ABC):
     def encode_frame(self, frame: Frame) -> FeatureImage:
         """Dense features of one frame, one per pixel (ViT backends: each patch's
         feature over the pixels it covers, :meth:`FeatureImage.from_grid`)."""
+
+    def encode_frames(self, frames: Sequence[Frame]) -> list[FeatureImage]:
+        """Dense features of several frames (a backend may run them as one batch)."""
+        return [self.encode_frame(f) for f in frames]
 
     def query_defaults(self) -> QuerySettings:
         """Temperature and background concepts for querying this encoder's features

@@ -40,6 +40,7 @@ from clue.types import Frame
 _CLIP_MEAN = (0.48145466, 0.4578275, 0.40821073)
 _CLIP_STD = (0.26862954, 0.26130258, 0.27577711)
 _STATS = {"clip": (_CLIP_MEAN, _CLIP_STD), "siglip": ((0.5,) * 3, (0.5,) * 3)}
+DTYPES = ("float32", "float16", "bfloat16")
 
 
 class HFClipEncoder(Encoder):
@@ -50,17 +51,25 @@ class HFClipEncoder(Encoder):
     scale (0.01 for the released CLIPs, whose scale is 100): the softmax then sees the
     logits CLIP was trained on. ``cell`` is the size in px of one feature of the
     upsampled grid (1: one per pixel, as the frame; larger: fewer table rows).
+    ``device`` (``cpu``, ``cuda``, ``cuda:1``, ...) and ``dtype`` (``float32``,
+    ``float16``, ``bfloat16``) are where and in what precision the model runs; ``batch``
+    frames go through it at once (:meth:`encode_frames`).
     """
 
     name = "clip"
 
     def __init__(self, path: str | Path, device: str = "cpu", temperature: float | None = None,
-                 background: Sequence[str] | None = None, cell: int = 1) -> None:
+                 background: Sequence[str] | None = None, cell: int = 1,
+                 dtype: str = "float32", batch: int = 1) -> None:
         self.path = Path(path).expanduser()
         self.device = device
         self.cell = int(cell)
-        if self.cell < 1:
-            raise ValueError("cell must be >= 1")
+        self.batch = int(batch)
+        self.dtype = dtype
+        if self.cell < 1 or self.batch < 1:
+            raise ValueError("cell and batch must be >= 1")
+        if dtype not in DTYPES:
+            raise ValueError(f"dtype {dtype!r}: one of {', '.join(DTYPES)}")
         if not (self.path / "config.json").is_file():
             raise FileNotFoundError(
                 f"no CLIP model folder at {self.path} (needs config.json, weights and "
@@ -83,7 +92,12 @@ class HFClipEncoder(Encoder):
                                                             local_files_only=True)
         except OSError as e:
             raise FileNotFoundError(f"cannot load the CLIP model in {self.path}: {e}") from None
-        self._model.eval().to(device)
+        try:
+            self._model.eval().to(device=device, dtype=getattr(torch, dtype))
+        except (RuntimeError, AssertionError, ValueError) as e:  # no such device here
+            raise ValueError(f"cannot run the CLIP model on device {device!r}: "
+                             f"{' '.join(str(e).split())[:200]}") from None
+        self._torch_dtype = getattr(torch, dtype)
         cfg: Any = self._model.config  # typed as optional sub-configs; loaded, they are set
         self._image_size = int(cfg.vision_config.image_size)
         self._patch = int(cfg.vision_config.patch_size)
@@ -128,30 +142,53 @@ class HFClipEncoder(Encoder):
         return (max(p, round(height * scale / p) * p), max(p, round(width * scale / p) * p))
 
     def encode_frame(self, frame: Frame) -> FeatureImage:
+        return self.encode_frames([frame])[0]
+
+    def encode_frames(self, frames: Sequence[Frame]) -> list[FeatureImage]:
+        """Frames of one size go through the model together, ``batch`` at a time."""
+        out: list[FeatureImage] = []
+        for i in range(0, len(frames), self.batch):
+            part = list(frames[i:i + self.batch])
+            sizes = {f.rgb.shape[:2] for f in part}
+            if len(sizes) > 1:  # frames of other sizes: one at a time
+                for f in part:
+                    out += self._encode([f])
+            else:
+                out += self._encode(part)
+        return out
+
+    def _encode(self, frames: list[Frame]) -> list[FeatureImage]:
         import torch
         import torch.nn.functional as F
 
-        h, w = frame.rgb.shape[:2]
+        h, w = frames[0].rgb.shape[:2]
         ih, iw = self.input_size(h, w)
         # a copy: frames decoded from a recording can be read-only, which torch rejects
-        x = torch.from_numpy(np.array(frame.rgb, np.uint8)).permute(2, 0, 1)[None].float()
+        x = torch.from_numpy(np.stack([np.array(f.rgb, np.uint8) for f in frames])
+                             ).permute(0, 3, 1, 2).float()
         # antialias: a plain bilinear downscale of a 640 px frame to 224 px aliases
         x = F.interpolate(x / 255.0, size=(ih, iw), mode="bilinear", align_corners=False,
                           antialias=True)
         x = (x - self._mean[:, None, None]) / self._std[:, None, None]
+        gh, gw = -(-h // self.cell), -(-w // self.cell)
         with torch.inference_mode():
-            grid = self._dense(x.to(self.device), ih // self._patch, iw // self._patch)
-            gh, gw = -(-h // self.cell), -(-w // self.cell)
-            up = F.interpolate(grid, size=(gh, gw), mode="bilinear", align_corners=False)
-            up = F.normalize(up[0].permute(1, 2, 0), dim=-1)  # (gh, gw, dim)
-        table = up.float().cpu().numpy()
-        if self.cell == 1:  # one row per pixel, in raster order
-            index = np.arange(h * w, dtype=np.int32).reshape(h, w)
-            return FeatureImage(table.reshape(h * w, self.dim), index)
-        return FeatureImage.from_grid(table, h, w)
+            grid = self._dense(x.to(self.device, self._torch_dtype), ih // self._patch,
+                               iw // self._patch)
+            up = F.interpolate(grid.float(), size=(gh, gw), mode="bilinear",
+                               align_corners=False)
+            up = F.normalize(up.permute(0, 2, 3, 1), dim=-1)  # (n, gh, gw, dim)
+        tables = up.cpu().numpy()
+        out = []
+        for table in tables:
+            if self.cell == 1:  # one row per pixel, in raster order
+                index = np.arange(h * w, dtype=np.int32).reshape(h, w)
+                out.append(FeatureImage(table.reshape(h * w, self.dim), index))
+            else:
+                out.append(FeatureImage.from_grid(table, h, w))
+        return out
 
     def _dense(self, x: Any, gh: int, gw: int) -> Any:
-        """MaskCLIP patch features, ``(1, dim, gh, gw)``, of a normalised image."""
+        """MaskCLIP patch features, ``(n, dim, gh, gw)``, of ``n`` normalised images."""
         model: Any = self._model  # CLIP or SigLIP: their submodules are told apart by kind
         vm = model.vision_model
         if self.kind == "siglip":
@@ -165,7 +202,7 @@ class HFClipEncoder(Encoder):
             v = F.linear(hidden, attn.in_proj_weight[2 * e:], attn.in_proj_bias[2 * e:])
             a = attn.out_proj(v)
             tokens = a + head.mlp(head.layernorm(a))  # no class token in SigLIP
-            return tokens.reshape(1, gh, gw, -1).permute(0, 3, 1, 2)
+            return tokens.reshape(len(x), gh, gw, -1).permute(0, 3, 1, 2)
         hidden = vm.pre_layrnorm(vm.embeddings(x, interpolate_pos_encoding=True))
         layers = vm.encoder.layers
         for layer in layers[:-1]:
@@ -174,7 +211,7 @@ class HFClipEncoder(Encoder):
         last = layers[-1]
         v = last.self_attn.out_proj(last.self_attn.v_proj(last.layer_norm1(hidden)))
         tokens = model.visual_projection(vm.post_layernorm(v[:, 1:]))  # no class token
-        return tokens.reshape(1, gh, gw, -1).permute(0, 3, 1, 2)
+        return tokens.reshape(len(x), gh, gw, -1).permute(0, 3, 1, 2)
 
     # ------------------------------------------------------------------ settings
     def query_defaults(self) -> QuerySettings:
@@ -184,7 +221,7 @@ class HFClipEncoder(Encoder):
         return {"name": self.name, "path": str(self.path), "device": self.device,
                 "temperature": self.temperature,
                 "background": None if self.background is None else list(self.background),
-                "cell": self.cell}
+                "cell": self.cell, "dtype": self.dtype, "batch": self.batch}
 
 
 def tiny_clip(path: str | Path, seed: int = 0, image_size: int = 32, patch: int = 8,

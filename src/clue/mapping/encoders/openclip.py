@@ -60,10 +60,17 @@ class OpenClipEncoder(Encoder):
     name = "openclip"
 
     def __init__(self, path: str | Path, model_name: str | None = None,
-                 device: str = "cpu") -> None:
+                 device: str = "cpu", dtype: str = "float32", batch: int = 1) -> None:
+        from clue.mapping.encoders.hf_clip import DTYPES
+
         self.path = Path(path).expanduser()
         self.model_name = model_name
         self.device = device
+        self.dtype = dtype
+        self.batch = int(batch)
+        if dtype not in DTYPES or self.batch < 1:
+            raise ValueError(f"dtype {dtype!r} (one of {', '.join(DTYPES)}) and batch "
+                             f"{batch!r} (>= 1)")
         if not self.path.exists():
             raise FileNotFoundError(
                 f"no OpenCLIP weights at {self.path}: give a local folder with "
@@ -86,7 +93,9 @@ class OpenClipEncoder(Encoder):
                                  "architecture such as 'ViT-B-16'")
             model = open_clip.create_model(model_name, pretrained=str(self.path), device=device)
             self._tokenizer = open_clip.get_tokenizer(model_name)
-        model.eval()
+        import torch
+
+        model.eval().to(dtype=getattr(torch, dtype))
         visual = model.visual
         if not all(hasattr(visual, a) for a in ("conv1", "proj", "ln_post", "output_tokens")):
             raise ValueError("dense features need an OpenCLIP VisionTransformer image tower, "
@@ -127,7 +136,7 @@ class OpenClipEncoder(Encoder):
             before = visual.output_tokens
             visual.output_tokens = True
             try:
-                _, tokens = visual(x.to(self.device))
+                _, tokens = visual(x.to(self.device, getattr(torch, self.dtype)))
             finally:
                 visual.output_tokens = before
             if getattr(visual, "final_ln_after_pool", False):
@@ -147,4 +156,4 @@ class OpenClipEncoder(Encoder):
 
     def spec(self) -> dict[str, Any]:
         return {"name": self.name, "path": str(self.path), "model_name": self.model_name,
-                "device": self.device}
+                "device": self.device, "dtype": self.dtype, "batch": self.batch}

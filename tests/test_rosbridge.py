@@ -1,0 +1,385 @@
+"""Off the simulator (issue 29): the rosbridge v2 server speaks what the unmodified
+roslibpy client sends; a robot over rosbridge drives the served simulator exactly as the
+direct one is driven; every failure of the robot (refused connection, silent topic,
+rejected goal, timeout, a goal that will not stop, a lost connection) is a recorded
+failure with the log's end record, in seconds."""
+
+from __future__ import annotations
+
+import json
+import socket
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from clue.app.cli import app
+from clue.episode.log import read_log
+from clue.robot.rosbridge import RosRobotConfig, look_quaternion, parse_url
+from clue.ros.bridge import (
+    STATUS_CANCELED,
+    STATUS_SUCCEEDED,
+    ActionGoal,
+    BridgeServer,
+    GoalRejected,
+    ServiceFailed,
+)
+from clue.ros.tf import TfTree, pose_matrix
+
+roslibpy = pytest.importorskip("roslibpy")
+pytest.importorskip("websockets")
+
+DATA = Path(__file__).parent / "data"
+TINY = str(DATA / "tiny.yaml")
+TINY_TASK = str(DATA / "tiny_task.yaml")
+
+
+def _wait(event: threading.Event, what: str, timeout: float = 10.0) -> None:
+    assert event.wait(timeout), f"no {what} within {timeout} s"
+
+
+# --------------------------------------------------------------------------- the protocol
+
+
+@pytest.fixture
+def bridge() -> Iterator[tuple[BridgeServer, Any]]:
+    server = BridgeServer(port=0)
+    server.advertise("/chatter", "std_msgs/msg/String", latch=True)
+    server.advertise("/fast", "std_msgs/msg/String")
+
+    def add(args: dict[str, Any]) -> dict[str, Any]:
+        if args.get("a") is None:
+            raise ServiceFailed("a is missing")
+        return {"sum": args["a"] + args["b"]}
+
+    def count(goal: ActionGoal) -> tuple[int, dict[str, Any]]:
+        for i in range(int(goal.args["order"])):
+            goal.feedback({"partial": i})
+        return STATUS_SUCCEEDED, {"done": int(goal.args["order"])}
+
+    def slow(goal: ActionGoal) -> tuple[int, dict[str, Any]]:
+        goal.cancelled.wait(20)
+        return STATUS_CANCELED, {}
+
+    def reject(goal: ActionGoal) -> tuple[int, dict[str, Any]]:
+        raise GoalRejected
+
+    server.service("/add", "example_interfaces/srv/AddTwoInts", add)
+    server.action("/count", "example/action/Count", count)
+    server.action("/slow", "example/action/Count", slow)
+    server.action("/reject", "example/action/Count", reject)
+    port = server.start()
+    ros = roslibpy.Ros("127.0.0.1", port)
+    ros.run(timeout=10)
+    yield server, ros
+    ros.close()
+    server.stop()
+
+
+def test_the_bridge_serves_what_roslibpy_sends(bridge: tuple[BridgeServer, Any]) -> None:
+    server, ros = bridge
+    server.publish("/chatter", {"data": "latched"})
+    got: list[str] = []
+    two = threading.Event()
+
+    def heard(m: dict[str, Any]) -> None:
+        got.append(m["data"])
+        if len(got) == 2:
+            two.set()
+
+    roslibpy.Topic(ros, "/chatter", "std_msgs/String").subscribe(heard)  # ROS 1 type name
+    time.sleep(0.3)
+    server.publish("/chatter", {"data": "live"})
+    _wait(two, "message")
+    assert got == ["latched", "live"]  # a latched topic hands its last message over first
+    # throttle_rate: at most one message per 10 s
+    fast: list[str] = []
+    roslibpy.Topic(ros, "/fast", "std_msgs/msg/String", throttle_rate=10_000).subscribe(
+        lambda m: fast.append(m["data"]))
+    time.sleep(0.3)
+    for i in range(5):
+        server.publish("/fast", {"data": str(i)})
+    time.sleep(0.5)
+    assert fast == ["0"]
+    # a client publishes: advertise, then publish
+    heard_server = threading.Event()
+    server.listen("/from_client", lambda m: heard_server.set() if m["data"] == "hi" else None)
+    roslibpy.Topic(ros, "/from_client", "std_msgs/msg/String").publish(
+        roslibpy.Message({"data": "hi"}))
+    _wait(heard_server, "client message")
+    # services: a reply, a failure, an unknown service
+    add = roslibpy.Service(ros, "/add", "example_interfaces/srv/AddTwoInts")
+    assert add.call(roslibpy.ServiceRequest({"a": 2, "b": 3}), timeout=5)["sum"] == 5
+    with pytest.raises(roslibpy.core.ServiceException, match="a is missing"):
+        add.call(roslibpy.ServiceRequest({"b": 3}), timeout=5)
+    with pytest.raises(roslibpy.core.ServiceException, match="does not exist"):
+        roslibpy.Service(ros, "/nope", "x/srv/Y").call(roslibpy.ServiceRequest({}), timeout=5)
+
+
+def test_the_bridge_runs_ros2_actions_as_roslibpy_speaks_them(
+        bridge: tuple[BridgeServer, Any]) -> None:
+    _, ros = bridge
+    ends: dict[str, Any] = {}
+    feedback: list[int] = []
+    done = {k: threading.Event() for k in ("count", "slow", "reject", "none")}
+
+    def on(name: str, how: str) -> Any:
+        def cb(x: Any) -> None:
+            ends[name] = (how, x)
+            done[name].set()
+        return cb
+
+    count = roslibpy.ActionClient(ros, "/count", "example/action/Count")
+    count.send_goal(roslibpy.Goal({"order": 3}), on("count", "result"),
+                    lambda f: feedback.append(f["partial"]), on("count", "error"))
+    _wait(done["count"], "action result")
+    how, res = ends["count"]
+    assert how == "result" and res["status"] == roslibpy.GoalStatus.SUCCEEDED
+    assert res["values"] == {"done": 3} and feedback == [0, 1, 2]
+    slow = roslibpy.ActionClient(ros, "/slow", "example/action/Count")
+    gid = slow.send_goal(roslibpy.Goal({"order": 1}), on("slow", "result"), lambda f: None,
+                         on("slow", "error"))
+    time.sleep(0.3)
+    slow.cancel_goal(gid)
+    _wait(done["slow"], "result of the cancelled goal")
+    assert ends["slow"][1]["status"] == roslibpy.GoalStatus.CANCELED
+    for name in ("reject", "none"):
+        client = roslibpy.ActionClient(ros, f"/{name}", "example/action/Count")
+        client.send_goal(roslibpy.Goal({}), on(name, "result"), lambda f: None,
+                         on(name, "error"))
+        _wait(done[name], f"{name} answer")
+    assert ends["reject"][0] == "error" and "rejected" in ends["reject"][1]["values"]
+    assert ends["none"][0] == "error" and "No action server" in ends["none"][1]["values"]
+
+
+# --------------------------------------------------------------------------- pieces
+
+
+def test_tf_lookups_interpolate_and_know_how_far_tf_has_reached() -> None:
+    tree = TfTree()
+    tree.add("map", "odom", 0.0, np.eye(4), static=True)
+    for t in (0.0, 1.0):
+        tree.add("odom", "base", t, pose_matrix([2 * t, 0, 0], [0, 0, 0, 1]))
+    assert tree.latest_time("map", "base") == 1.0
+    assert tree.covers("map", "base", 0.5) and not tree.covers("map", "base", 1.5)
+    assert np.allclose(tree.lookup("map", "base", 0.25, 0.0)[:3, 3], [0.5, 0, 0])
+    tree.add("odom", "base", 2.0, pose_matrix([4, 0, 0], [0, 0, 0, 1]))
+    tree.prune(1.5)  # keeps the sample before 1.5 for looking up just after it
+    assert np.allclose(tree.lookup("map", "base", 1.5, 0.0)[:3, 3], [3, 0, 0])
+    assert tree.lookup("map", "base", 0.5, 0.0) is None
+
+
+def test_robot_urls_and_settings_are_checked() -> None:
+    assert parse_url("rosbridge://robot.local:9091") == ("robot.local", 9091, False)
+    assert parse_url("wss://10.0.0.2") == ("10.0.0.2", 9090, True)
+    with pytest.raises(ValueError, match="expected rosbridge://HOST:PORT"):
+        parse_url("http://robot:9090")
+    with pytest.raises(ValueError, match="url: a rosbridge robot needs its url"):
+        RosRobotConfig(kind="rosbridge")
+    with pytest.raises(ValueError, match="grasp_type"):
+        RosRobotConfig(grasp_type="clue_msgs/Grasp")
+    q = look_quaternion(0.3, 0.2)  # heading 0.3, looking 0.2 rad down
+    m = pose_matrix([0, 0, 0], [q["x"], q["y"], q["z"], q["w"]])
+    assert np.isclose(np.arctan2(m[1, 0], m[0, 0]), 0.3)
+    assert np.isclose(np.arcsin(-m[2, 0]), 0.2)
+
+
+# --------------------------------------------------------------------------- served runs
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _run(args: list[str], tmp: Path) -> tuple[int, list[dict[str, Any]], str]:
+    """``clue run ARGS --log tmp/logs``: exit code, the log's records, the output."""
+    logs = tmp / "logs"
+    res = CliRunner().invoke(app, ["run", *args, "--log", str(logs), "--quiet"])
+    files = sorted(logs.glob("*.jsonl"))
+    return res.exit_code, read_log(files[-1]) if files else [], res.output
+
+
+def test_a_refused_connection_is_a_recorded_failure(tmp_path: Path) -> None:
+    t0 = time.monotonic()
+    code, records, out = _run(["find the blue barrel", "--env", TINY, "--robot",
+                               f"rosbridge://127.0.0.1:{_free_port()}"], tmp_path)
+    assert code == 1, out
+    types = [r["type"] for r in records]
+    assert types[0] == "start" and "end" in types
+    end = next(r for r in records if r["type"] == "end")
+    assert end["end_reason"] == "robot error" and "connection refused" in end["error"]
+    assert records[0]["robot"].startswith("rosbridge://127.0.0.1:")
+    assert time.monotonic() - t0 < 60
+
+
+@pytest.fixture
+def served(request: pytest.FixtureRequest) -> Iterator[str]:
+    """A served simulator of the tiny scene, in this process; ``request.param`` may
+    replace its navigation with a faulty one."""
+    from clue.robot.served import SimServer
+    from clue.world.scene import resolve_scene
+
+    server = SimServer(resolve_scene(TINY), port=0)
+    fault = getattr(request, "param", None)
+    if fault is not None:
+        server.bridge.action(server.names.navigate_action, "nav2_msgs/action/NavigateToPose",
+                             fault)
+    port = server.start()
+    yield f"rosbridge://127.0.0.1:{port}"
+    server.stop()
+
+
+def test_a_silent_camera_topic_is_a_recorded_failure(served: str, tmp_path: Path) -> None:
+    t0 = time.monotonic()
+    code, records, out = _run(["find the blue barrel", "--env", TINY, "--robot", served,
+                               "--set", "robot.color_topic=/camera/nothing",
+                               "--set", "robot.topic_timeout_s=1"], tmp_path)
+    assert code == 1, out
+    end = next(r for r in records if r["type"] == "end")
+    assert end["end_reason"] == "robot error"
+    assert "nothing arrived on /camera/nothing" in end["error"]
+    assert time.monotonic() - t0 < 60
+
+
+def _rejecting(goal: ActionGoal) -> tuple[int, dict[str, Any]]:
+    raise GoalRejected
+
+
+def _hanging(goal: ActionGoal) -> tuple[int, dict[str, Any]]:
+    goal.cancelled.wait(30)  # a navigation that only ends when it is cancelled
+    return STATUS_CANCELED, {"error_code": 0, "error_msg": ""}
+
+
+def _deaf(goal: ActionGoal) -> tuple[int, dict[str, Any]]:
+    time.sleep(4)  # ignores the cancel
+    return STATUS_SUCCEEDED, {"error_code": 0, "error_msg": ""}
+
+
+def _steps(records: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    return [r for r in records if r["type"] == "step"]
+
+
+@pytest.mark.parametrize("served", [_rejecting], indirect=True)
+def test_a_rejected_goal_is_a_recorded_step_result(served: str, tmp_path: Path) -> None:
+    t0 = time.monotonic()
+    code, records, out = _run(["find the blue barrel", "--env", TINY, "--robot", served,
+                               "--budget", "3"], tmp_path)
+    assert code == 0, out  # an ordinary failure: the policy hears of it and goes on
+    gotos = [s for s in _steps(records) if s["action"].startswith("goto")]
+    assert gotos and all("rejected the goal" in s["result"] for s in gotos)
+    assert next(r for r in records if r["type"] == "end")["end_reason"] != "robot error"
+    assert time.monotonic() - t0 < 60
+
+
+@pytest.mark.parametrize("served", [_hanging], indirect=True)
+def test_a_goal_that_times_out_is_cancelled_and_recorded(served: str, tmp_path: Path) -> None:
+    t0 = time.monotonic()
+    code, records, out = _run(["find the blue barrel", "--env", TINY, "--robot", served,
+                               "--budget", "3", "--set", "robot.goal_timeout_s=1"], tmp_path)
+    assert code == 0, out
+    gotos = [s for s in _steps(records) if s["action"].startswith("goto")]
+    assert gotos and "navigation timed out after 1 s; the goal was cancelled" \
+        in gotos[0]["result"]
+    assert any(r["type"] == "end" for r in records)
+    assert time.monotonic() - t0 < 60
+
+
+@pytest.mark.parametrize("served", [_deaf], indirect=True)
+def test_a_goal_that_will_not_stop_ends_the_episode_recorded(served: str,
+                                                             tmp_path: Path) -> None:
+    t0 = time.monotonic()
+    code, records, out = _run(["find the blue barrel", "--env", TINY, "--robot", served,
+                               "--set", "robot.goal_timeout_s=1",
+                               "--set", "robot.cancel_timeout_s=1"], tmp_path)
+    assert code == 1, out
+    steps = _steps(records)
+    assert steps[-1]["action"].startswith("goto") and "may still be moving" \
+        in steps[-1]["result"]
+    end = next(r for r in records if r["type"] == "end")
+    assert end["end_reason"] == "robot error"
+    assert time.monotonic() - t0 < 60
+
+
+def test_a_lost_connection_is_a_recorded_failure(tmp_path: Path) -> None:
+    from clue.robot.served import SimServer
+    from clue.world.scene import resolve_scene
+
+    server = SimServer(resolve_scene(TINY), port=0)
+
+    def vanish(goal: ActionGoal) -> tuple[int, dict[str, Any]]:
+        threading.Thread(target=server.bridge.stop, daemon=True).start()
+        time.sleep(5)
+        return STATUS_SUCCEEDED, {}
+
+    server.bridge.action(server.names.navigate_action, "nav2_msgs/action/NavigateToPose",
+                         vanish)
+    port = server.start()
+    t0 = time.monotonic()
+    try:
+        code, records, out = _run(["find the blue barrel", "--env", TINY, "--robot",
+                                   f"rosbridge://127.0.0.1:{port}"], tmp_path)
+    finally:
+        server.stop()
+    assert code == 1, out
+    end = next(r for r in records if r["type"] == "end")
+    assert end["end_reason"] == "robot error" and "lost the connection" in end["error"]
+    assert time.monotonic() - t0 < 60
+
+
+def test_simulated_sensors_on_a_real_robot_are_refused_clearly(tmp_path: Path) -> None:
+    """The simulated encoder and VLM read the simulator's truth: a robot without the
+    served simulator's services (any real one) is told what it needs instead."""
+    from clue.ros.msgs import transform_msg
+
+    robot = BridgeServer(port=0)  # a robot with a pose and nothing of the simulator
+    robot.advertise("/tf", "tf2_msgs/msg/TFMessage", latch=True)
+    robot.publish("/tf", {"transforms": [transform_msg("map", "base_link", 0, np.eye(4))]})
+    port = robot.start()
+    try:
+        code, records, out = _run(["find the blue barrel", "--robot",
+                                   f"rosbridge://127.0.0.1:{port}"], tmp_path)
+    finally:
+        robot.stop()
+    assert code == 1, out
+    end = next(r for r in records if r["type"] == "end")
+    assert "/clue/sim/reset" in end["error"] and "--clip DIR --vlm SPEC" in end["error"]
+
+
+@pytest.mark.slow
+def test_a_benchmark_task_served_over_rosbridge_is_the_direct_episode(tmp_path: Path) -> None:
+    """The CI test of issue 29: ``clue sim serve --rosbridge`` on a free port, the demo's
+    benchmark task (13 actions: queries, frontier and viewpoint drives, inspections,
+    two grasps and places) through ``clue run --robot``: the same steps, results and
+    grade as the direct simulator, with the log, the report and the recording."""
+    from clue.app.sim_cmd import served_simulator
+    from clue.bench.tasks import load_tasks
+
+    task = "lab_hazardous_barrel"
+    direct = tmp_path / "direct"
+    code, d_records, out = _run(["--task", task], direct)
+    assert code == 0, out
+    with served_simulator(load_tasks([task])[0].env) as url:
+        served_dir = tmp_path / "served"
+        report, rrd = served_dir / "episode.html", served_dir / "episode.rrd"
+        code, s_records, out = _run(["--task", task, "--robot", url, "--report", str(report),
+                                     "--rerun", str(rrd)], served_dir)
+    assert code == 0, out
+    d_steps, s_steps = _steps(d_records), _steps(s_records)
+    assert len(d_steps) == len(s_steps) == 13
+    for d, s in zip(d_steps, s_steps, strict=True):
+        assert (s["observation"], s["action"], s["result"]) == \
+            (d["observation"], d["action"], d["result"]), f"step {d['step']} differs"
+    grade = [r for r in s_records if r["type"] == "grade"]
+    assert grade == [r for r in d_records if r["type"] == "grade"] and grade[0]["success"]
+    d_end, s_end = (next(r for r in rs if r["type"] == "end") for rs in (d_records, s_records))
+    assert s_end["time_s"] == pytest.approx(d_end["time_s"], abs=1e-6)
+    assert report.is_file() and "lab_hazardous_barrel" in report.read_text() and \
+        rrd.stat().st_size > 10_000
+    assert json.loads(json.dumps(s_records[0]))["robot"] == url
