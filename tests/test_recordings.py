@@ -409,7 +409,146 @@ def test_clue_run_map_refuses_a_map_of_another_encoder(rec: Recorded, tmp_path: 
     path = LanguageMap(enc).save(tmp_path / "clip.map")
     with pytest.raises(MapFileError, match=r"--map .*built with the 'clip' encoder, not 'sim'.*"
                                            r"clue map build ENV"):
-        prior_language_map(path, rec.world, ClueConfig())
+        prior_language_map(path, rec.world.truth, ClueConfig())
     res = CliRunner().invoke(app, ["run", "find a barrel", "--env", str(TINY), "--map", str(path),
                                    "--log", str(tmp_path / "runs"), "-q"])
     assert res.exit_code != 0 and isinstance(res.exception, MapFileError)
+
+
+# --------------------------------------------------------------------------- realistic bags
+# What trying a real robot's bag showed (issue 29): compressed image topics, a map -> odom
+# published later than the frames, most frames dropped without a word, the encoder's
+# settings out of reach, and a relative --clip path recorded as it was given.
+
+
+@pytest.mark.parametrize("ros", [1, 2])
+def test_compressed_image_topics_are_read(tmp_path: Path, ros: int) -> None:
+    from clue.recordings.rosbag import COMPRESSED_COLOR_TOPIC, COMPRESSED_DEPTH_TOPIC
+
+    frame = _frame()
+    frame.rgb[10:20, 5:30] = (200, 30, 40)
+    frame.depth[:, 32:] = 4.5
+    w = BagWriter(tmp_path / ("c.bag" if ros == 1 else "c"), ros, compressed=True)
+    for i in range(3):
+        w.write(frame, 1.0 + i)
+    w.close()
+    r = BagRecording(tmp_path / ("c.bag" if ros == 1 else "c"),
+                     color_topic=COMPRESSED_COLOR_TOPIC, depth_topic=COMPRESSED_DEPTH_TOPIC)
+    got = list(r.frames())
+    assert len(got) == 3
+    assert (got[0].rgb == frame.rgb).all()  # PNG: lossless
+    # compressedDepth's default quantisation: steps of depth² / 10100 m
+    assert np.allclose(got[0].depth, frame.depth, atol=4.5**2 / 10100)
+    with pytest.raises(RecordingError, match=r"holds sensor_msgs/msg/CompressedImage, not "
+                                             r"sensor_msgs/msg/CameraInfo"):
+        BagRecording(tmp_path / ("c.bag" if ros == 1 else "c"), info_topic=COMPRESSED_COLOR_TOPIC,
+                     color_topic=COMPRESSED_COLOR_TOPIC, depth_topic=COMPRESSED_DEPTH_TOPIC)
+
+
+def _drifting_bag(path: Path, n: int, tf_delay: float) -> Path:
+    """Frames at 10 Hz with odom -> base_link at each frame's stamp, and map -> odom
+    (drifting 0.1 m/s along x, as a localiser corrects odometry) published ``tf_delay``
+    s after each frame, as AMCL publishes it."""
+    w = BagWriter(path, 2)
+    base = np.eye(4)
+    cam = _frame().cam_to_world
+    for i in range(n):
+        t = 1.0 + 0.1 * i
+        w.write(_frame(), t, with_pose=False)
+        w.write_transform(t, "odom", "base_link", base)
+        w.write_transform(t, "base_link", "camera_color_optical_frame", cam)
+        drift = np.eye(4)
+        drift[0, 3] = 0.1 * (t + tf_delay)
+        w.write_transform(t + tf_delay, "map", "odom", drift)
+    w.close()
+    return path
+
+
+def test_a_late_map_to_odom_is_interpolated_as_tf2_does(tmp_path: Path) -> None:
+    """map -> odom 50 ms after each frame once dropped all but a few frames (none of its
+    samples lay within 20 ms of a frame); tf2 interpolates between the samples around
+    each frame, and so does the reader: only the frame before the first sample is
+    left, and the summary says so."""
+    r = BagRecording(_drifting_bag(tmp_path / "late", 20, 0.05))
+    got = list(r.frames())
+    assert len(got) == 19 and r.stats.no_pose == 1
+    for f in got:  # the interpolated drift, exactly (it is linear in time)
+        assert np.isclose(f.cam_to_world[0, 3], 0.1 * f.timestamp, atol=1e-9)
+    assert r.stats.summary(r.max_dt) == \
+        "19/20 frames; skipped 1 without a pose (nearest 0.05 s away) within 0.02 s"
+
+
+def test_a_bag_whose_frames_are_mostly_unusable_fails_saying_why(tmp_path: Path) -> None:
+    bag = _small_bag(tmp_path / "few", 2, n=5, pose_for={0, 1})  # 3 of 5 without a pose
+    res = CliRunner().invoke(app, ["map", "build", "--rosbag", str(bag), "--clip",
+                                   str(_clip(tmp_path)), "--out", str(tmp_path / "m.map"), "-q"])
+    assert res.exit_code == 2
+    text = " ".join(res.output.split())
+    assert "most frames are unusable (2/5 frames; skipped 3 without a pose (nearest 1 s " \
+           "away) within 0.02 s)" in text
+    assert not (tmp_path / "m.map").exists()
+
+
+def _clip(tmp_path: Path) -> Path:
+    from clue.mapping.encoders.hf_clip import tiny_clip
+
+    path = tmp_path / "models" / "clip"
+    return path if (path / "config.json").is_file() else tiny_clip(path)
+
+
+def test_the_encoders_settings_come_from_the_cli_and_the_config(tmp_path: Path) -> None:
+    bag = _small_bag(tmp_path / "b", 2, n=4)
+    clip = _clip(tmp_path)
+    out = tmp_path / "set.map"
+    res = CliRunner().invoke(app, ["map", "build", "--rosbag", str(bag), "--clip", str(clip),
+                                   "--set", "encoder.batch=3", "--set", "encoder.cell=4",
+                                   "--set", "encoder.dtype=bfloat16", "--out", str(out), "-q"])
+    assert res.exit_code == 0, res.output
+    spec = LanguageMap.load(out).encoder.spec()
+    assert (spec["batch"], spec["cell"], spec["dtype"], spec["device"]) == (3, 4, "bfloat16",
+                                                                            "cpu")
+    res = CliRunner().invoke(app, ["map", "build", "--rosbag", str(bag), "--clip", str(clip),
+                                   "--set", "encoder.device=nowhere", "--out",
+                                   str(tmp_path / "x.map"), "-q"])
+    assert res.exit_code == 2 and "device 'nowhere'" in " ".join(res.output.split())
+    res = CliRunner().invoke(app, ["map", "build", "--rosbag", str(bag), "--clip", str(clip),
+                                   "--set", "encoder.dtype=int8", "--out", str(tmp_path / "y.map")])
+    assert res.exit_code == 2 and "encoder.dtype: 'int8'" in " ".join(res.output.split())
+
+
+def test_batched_frames_encode_as_one_at_a_time(tmp_path: Path) -> None:
+    from clue.mapping.encoders.hf_clip import HFClipEncoder
+
+    frames = [_frame() for _ in range(3)]
+    for i, f in enumerate(frames):
+        f.rgb[:, : 10 * (i + 1)] = (30 * i, 200, 90)
+    one = HFClipEncoder(_clip(tmp_path))
+    many = HFClipEncoder(_clip(tmp_path), batch=3)
+    for a, b in zip([one.encode_frame(f) for f in frames], many.encode_frames(frames),
+                    strict=True):
+        assert np.allclose(a.dense(), b.dense(), atol=1e-5)
+
+
+def test_a_relative_clip_path_works_from_another_folder(tmp_path: Path,
+                                                        monkeypatch: pytest.MonkeyPatch) -> None:
+    bag = _small_bag(tmp_path / "b", 2, n=3)
+    _clip(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    res = CliRunner().invoke(app, ["map", "build", "--rosbag", "b", "--clip", "models/clip",
+                                   "--out", "rel.map", "-q"])
+    assert res.exit_code == 0, res.output
+    assert LanguageMap.load(tmp_path / "rel.map").encoder.spec()["path"] == \
+        str(tmp_path / "models" / "clip")
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
+    res = CliRunner().invoke(app, ["map", "query", "../rel.map", "barrel"])
+    assert res.exit_code == 0, res.output
+    # the weights moved (another machine): --set encoder.path says where they are now
+    (tmp_path / "models").rename(tmp_path / "weights")
+    res = CliRunner().invoke(app, ["map", "query", "../rel.map", "barrel"])
+    assert res.exit_code == 2 and "cannot rebuild the map's encoder" in res.output
+    res = CliRunner().invoke(app, ["map", "query", "../rel.map", "barrel", "--set",
+                                   "encoder.path=../weights/clip"])
+    assert res.exit_code == 0, res.output
+    assert bag.exists()

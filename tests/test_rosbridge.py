@@ -6,6 +6,7 @@ failure with the log's end record, in seconds."""
 
 from __future__ import annotations
 
+import base64
 import json
 import socket
 import threading
@@ -20,7 +21,7 @@ from typer.testing import CliRunner
 
 from clue.app.cli import app
 from clue.episode.log import read_log
-from clue.robot.rosbridge import RosRobotConfig, look_quaternion, parse_url
+from clue.robot.rosbridge import RosbridgeRobot, RosRobotConfig, look_quaternion, parse_url
 from clue.ros.bridge import (
     STATUS_CANCELED,
     STATUS_SUCCEEDED,
@@ -383,3 +384,94 @@ def test_a_benchmark_task_served_over_rosbridge_is_the_direct_episode(tmp_path: 
     assert report.is_file() and "lab_hazardous_barrel" in report.read_text() and \
         rrd.stat().st_size > 10_000
     assert json.loads(json.dumps(s_records[0]))["robot"] == url
+
+
+def test_a_served_simulator_of_another_scene_is_refused(served: str, tmp_path: Path) -> None:
+    code, records, out = _run(["find the blue barrel", "--env", "lab", "--robot", served],
+                              tmp_path)
+    assert code == 1, out
+    end = next(r for r in records if r["type"] == "end")
+    assert "this server simulates scene 'tiny'" in end["error"]
+
+
+def test_grasps_go_to_an_operator_when_asked(served: str) -> None:
+    """``robot.operator``: a person does it and says how it went."""
+    asked: list[str] = []
+
+    def person(request: str) -> tuple[bool, str]:
+        asked.append(request)
+        return len(asked) > 1, "" if len(asked) > 1 else "too heavy for me"
+
+    cfg = RosRobotConfig(kind="rosbridge", url=served, operator=True)
+    with RosbridgeRobot(cfg, operator=person) as robot:
+        first = robot.grasp(np.array([4.5, 1.0, 0.5]))
+        assert not first.success and first.reason == "too heavy for me"
+        assert not robot.holding() and "(4.50, 1.00, 0.50) in the map frame" in asked[0]
+        assert robot.grasp(np.array([4.5, 1.0, 0.5])).success and robot.holding()
+
+
+def test_a_grasp_service_is_called_with_the_target(tmp_path: Path) -> None:
+    from clue.robot.served import SimServer
+    from clue.world.scene import resolve_scene
+
+    server = SimServer(resolve_scene(TINY), port=0)
+    heard: list[dict[str, Any]] = []
+
+    def grasp(args: dict[str, Any]) -> dict[str, Any]:
+        heard.append(args["target"]["point"])
+        return {"success": False, "message": "the gripper is open-loop today",
+                "distance_m": 0.0, "duration_s": 2.5}
+
+    server.bridge.service("/arm/grasp", "my_arm/srv/Grasp", grasp)
+    port = server.start()
+    try:
+        cfg = RosRobotConfig(kind="rosbridge", url=f"rosbridge://127.0.0.1:{port}",
+                             grasp="/arm/grasp", grasp_type="my_arm/srv/Grasp")
+        with RosbridgeRobot(cfg) as robot:
+            out = robot.grasp(np.array([1.5, 2.0, 0.3]))
+    finally:
+        server.stop()
+    assert heard == [{"x": 1.5, "y": 2.0, "z": 0.3}]
+    assert (out.success, out.reason, out.duration_s) == (False, "the gripper is open-loop "
+                                                         "today", 2.5)
+
+
+def test_compressed_camera_topics_make_frames_on_a_live_robot() -> None:
+    from clue.ros.images import compressed_depth_png, compressed_png
+    from clue.ros.msgs import camera_info_msg, header, transform_msg
+    from clue.types import Intrinsics
+
+    k = Intrinsics.from_fov(64, 48, 90.0)
+    cam = np.eye(4)
+    cam[:3, :3] = [[0, 0, 1], [-1, 0, 0], [0, -1, 0]]
+    cam[2, 3] = 1.0
+    robot_side = BridgeServer(port=0)
+    for topic, t in (("/tf", "tf2_msgs/msg/TFMessage"),
+                     ("/cam/info", "sensor_msgs/msg/CameraInfo")):
+        robot_side.advertise(topic, t, latch=True)
+    robot_side.publish("/tf", {"transforms": [
+        transform_msg("map", "base_link", 10**9, np.eye(4)),
+        transform_msg("base_link", "cam_optical", 10**9, cam)]})
+    robot_side.publish("/cam/info", camera_info_msg(k, 10**9, "cam_optical"))
+    port = robot_side.start()
+    rgb = np.zeros((48, 64, 3), np.uint8)
+    rgb[:, :20] = (250, 10, 10)
+    depth = np.full((48, 64), 2.0, np.float32)
+    cfg = RosRobotConfig(kind="rosbridge", url=f"rosbridge://127.0.0.1:{port}",
+                         color_topic="/cam/image/compressed",
+                         depth_topic="/cam/depth/compressedDepth", info_topic="/cam/info")
+    try:
+        with RosbridgeRobot(cfg) as robot:
+            time.sleep(0.3)
+            for topic, fmt, data in (
+                    ("/cam/image/compressed", "png", compressed_png(rgb)),
+                    ("/cam/depth/compressedDepth", "32FC1; compressedDepth png",
+                     compressed_depth_png(depth))):
+                robot_side.publish(topic, {"header": header(10**9, "cam_optical"),
+                                           "format": fmt,
+                                           "data": base64.b64encode(data).decode()})
+            frame = robot.capture()
+    finally:
+        robot_side.stop()
+    assert (frame.rgb == rgb).all() and np.allclose(frame.depth, 2.0, atol=1e-3)
+    assert np.allclose(frame.cam_to_world, cam) and frame.intrinsics == k

@@ -35,13 +35,15 @@ from numpy.typing import NDArray
 from clue.recordings import DEFAULT_MAX_DT, RecordingError
 from clue.recordings.common import ReadStats, intrinsics_from
 from clue.ros import RosDataError
-from clue.ros.images import depth_m, pixels, rgb
+from clue.ros.images import compressed_depth_png, compressed_png, depth_m, pixels, rgb
 from clue.ros.tf import Mat, PoseTrack, TfTree, invert, pose_matrix, pose_parts
 from clue.types import Frame, Intrinsics
 
 COLOR_TOPIC = "/camera/color/image_raw"
 DEPTH_TOPICS = ("/camera/aligned_depth_to_color/image_raw", "/camera/depth/image_raw")
 INFO_TOPIC = "/camera/color/camera_info"
+COMPRESSED_COLOR_TOPIC = COLOR_TOPIC + "/compressed"
+COMPRESSED_DEPTH_TOPIC = DEPTH_TOPICS[1] + "/compressedDepth"
 INSTANCE_TOPIC = "/clue/instance"
 ODOM_TOPIC = "/odom"
 FIXED_FRAME = "map"
@@ -343,13 +345,16 @@ class BagWriter:
     exact), camera info, instance masks (when the frames carry them), ``/tf``
     (``map -> base_link -> camera_color_optical_frame``) and ``/odom`` (``base_link``
     in ``map``). The base is the camera's ground point facing its heading, so the
-    camera's mount (height, tilt) is the ``base_link -> camera`` transform."""
+    camera's mount (height, tilt) is the ``base_link -> camera`` transform.
+    ``compressed`` writes the images as image_transport's ``compressed`` (PNG colour)
+    and ``compressedDepth`` (quantised inverse depth) topics instead."""
 
-    def __init__(self, path: Path, ros: int) -> None:
+    def __init__(self, path: Path, ros: int, compressed: bool = False) -> None:
         rb = _rosbags()
         from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
         self.ros = ros
+        self.compressed = compressed
         if ros == 1:
             self.ts = get_typestore(Stores.ROS1_NOETIC)
             # rosbags' Noetic store lacks tf2_msgs; its definition is one line.
@@ -360,10 +365,12 @@ class BagWriter:
             self.ts = get_typestore(Stores.ROS2_HUMBLE)
             self._w = rb.rosbag2.Writer(path, version=9)
         self._w.open()
+        images = ((COMPRESSED_COLOR_TOPIC, _COMPRESSED), (COMPRESSED_DEPTH_TOPIC, _COMPRESSED)) \
+            if compressed else ((COLOR_TOPIC, _IMAGE), (DEPTH_TOPICS[1], _IMAGE))
         self._conns = {topic: self._w.add_connection(topic, msgtype, typestore=self.ts)
-                       for topic, msgtype in ((COLOR_TOPIC, _IMAGE), (DEPTH_TOPICS[1], _IMAGE),
-                                              (INFO_TOPIC, _INFO), (INSTANCE_TOPIC, _IMAGE),
-                                              ("/tf", _TF), (ODOM_TOPIC, _ODOM))}
+                       for topic, msgtype in (*images, (INFO_TOPIC, _INFO),
+                                              (INSTANCE_TOPIC, _IMAGE), ("/tf", _TF),
+                                              (ODOM_TOPIC, _ODOM))}
         self.frames = 0
 
     def _t(self, name: str) -> Any:
@@ -420,6 +427,14 @@ class BagWriter:
                 else self.ts.serialize_cdr(msg, conn.msgtype))
         self._w.write(conn, round(stamp * 1e9), data)
 
+    def _compressed(self, stamp: float, fmt: str, data: bytes) -> Any:
+        return self._t(_COMPRESSED)(header=self._header(stamp, CAMERA_FRAME), format=fmt,
+                                    data=np.frombuffer(data, np.uint8))
+
+    def write_transform(self, stamp: float, parent: str, child: str, m: Mat) -> None:
+        """One ``/tf`` message of one transform (``parent_T_child``) at ``stamp`` s."""
+        self._put("/tf", stamp, self._t(_TF)(transforms=[self._tf(stamp, parent, child, m)]))
+
     def write(self, frame: Frame, stamp: float, with_pose: bool = True) -> None:
         """One frame at ``stamp`` s; ``with_pose=False`` leaves out its /tf and /odom
         messages (a frame the pose source missed, as on a real robot)."""
@@ -436,9 +451,15 @@ class BagWriter:
                 self._tf(stamp, BASE_FRAME, CAMERA_FRAME, invert(base) @ cam)]))
             self._put(ODOM_TOPIC, stamp, self._odom(stamp, base))
         self._put(INFO_TOPIC, stamp, self._info(stamp, frame.intrinsics))
-        self._put(COLOR_TOPIC, stamp, self._image(stamp, frame.rgb, "rgb8"))
-        self._put(DEPTH_TOPICS[1], stamp, self._image(stamp, frame.depth.astype(np.float32),
-                                                      "32FC1"))
+        if self.compressed:  # as image_transport's compressed and compressedDepth write them
+            self._put(COMPRESSED_COLOR_TOPIC, stamp, self._compressed(
+                stamp, "rgb8; png compressed rgb8", compressed_png(frame.rgb)))
+            self._put(COMPRESSED_DEPTH_TOPIC, stamp, self._compressed(
+                stamp, "32FC1; compressedDepth png", compressed_depth_png(frame.depth)))
+        else:
+            self._put(COLOR_TOPIC, stamp, self._image(stamp, frame.rgb, "rgb8"))
+            self._put(DEPTH_TOPICS[1], stamp,
+                      self._image(stamp, frame.depth.astype(np.float32), "32FC1"))
         if frame.instance is not None:
             ids = (frame.instance.astype(np.int64) + 1).astype(np.uint16)
             self._put(INSTANCE_TOPIC, stamp, self._image(stamp, ids, "mono16"))

@@ -79,8 +79,8 @@ from clue.ros.msgs import (
 from clue.ros.tf import Mat, TfTree, yaw_of
 from clue.types import Frame, Intrinsics, Outcome, Pose2D
 
-LOG = logging.getLogger("clue.robot.rosbridge")
 KINDS = ("sim", "rosbridge")
+_MAX_PENDING = 64  # colour images waiting for their depth image, mask or pose
 FULL_TURN = 2 * math.pi
 
 
@@ -183,7 +183,6 @@ def _quiet_client_logs() -> None:
 class _Pending:
     stamp: float
     rgb: NDArray[np.uint8]
-    since: float  # monotonic time it arrived
 
 
 @dataclass
@@ -394,7 +393,10 @@ class RosbridgeRobot:
         with self._cv:
             if self._camera_frame is None and frame_id:
                 self._camera_frame = frame_id
-            self._colors.append(_Pending(stamp, img, time.monotonic()))
+            self._colors.append(_Pending(stamp, img))
+            if len(self._colors) > _MAX_PENDING:  # a depth topic that fell silent: no hoard
+                self._colors.pop(0)
+                self.dropped["no depth image"] += 1
             self._advance(final=False)
             self._cv.notify_all()
 

@@ -150,15 +150,28 @@ def _compressed_depth(msg: Any, topic: str) -> NDArray[np.float32]:
     return out
 
 
-def compressed_depth_png(depth: NDArray[np.float32], quant_a: float = 100.0,
-                         quant_b: float = 10.0) -> bytes:
-    """``32FC1; compressedDepth png`` data of a depth image, as
-    ``compressed_depth_image_transport`` writes it (for tests and the served simulator)."""
+def compressed_png(rgb_img: NDArray[np.uint8]) -> bytes:
+    """A PNG of an RGB image: ``CompressedImage`` data of format ``rgb8; png compressed``."""
     from PIL import Image
 
+    buf = io.BytesIO()
+    Image.fromarray(rgb_img).save(buf, format="PNG")
+    return buf.getvalue()
+
+
+def compressed_depth_png(depth: NDArray[np.float32], quantization: float = 100.0,
+                         max_depth: float = 10.0) -> bytes:
+    """``32FC1; compressedDepth png`` data of a depth image in metres, as
+    ``compressed_depth_image_transport`` writes it with its default parameters
+    (``depth_quantization`` 100, ``depth_max`` 10 m: about 2.5 mm steps at 5 m; depth
+    beyond ``max_depth`` is written as no return)."""
+    from PIL import Image
+
+    quant_a = quantization * (quantization + 1.0)
+    quant_b = 1.0 - quant_a / max_depth
     inv = np.zeros(depth.shape, np.uint16)
-    ok = depth > 0
-    inv[ok] = np.clip(np.rint(quant_a / depth[ok] + quant_b), 1, 65535).astype(np.uint16)
+    ok = (depth > 0) & (depth < max_depth)
+    inv[ok] = np.rint(quant_a / depth[ok] + quant_b).astype(np.uint16)
     buf = io.BytesIO()
     Image.fromarray(inv).save(buf, format="PNG")
     return struct.pack("<iff", 0, quant_a, quant_b) + buf.getvalue()
