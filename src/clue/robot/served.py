@@ -114,6 +114,9 @@ class SimServer:
         self.bridge = b = BridgeServer(host, port)
         self.world: SimWorld | None = None
         self.robot: SimRobot | None = None
+        # ROS time: simulated time since the last reset, after the time before it (a
+        # reset never turns the clock back: /tf kept from before stays older than after)
+        self._offset_ns = 0
         self._last_ns = -1
         self._ready = threading.Event()
         self._failed: str | None = None
@@ -125,8 +128,12 @@ class SimServer:
         b.action(n.navigate_action, NAVIGATE, self._navigate)
         b.action(n.plan_action or "/compute_path_to_pose", COMPUTE_PATH, self._plan)
         b.action(n.spin_action, SPIN, self._spin)
-        b.action(n.grasp, n.grasp_type, lambda g: self._manipulate(g, "grasp"))
-        b.action(n.place, n.place_type, lambda g: self._manipulate(g, "place"))
+        for verb, name, type_name in (("grasp", n.grasp, n.grasp_type),
+                                      ("place", n.place, n.place_type)):
+            if type_name.split("/")[1:2] == ["srv"]:  # served as a service: no feedback
+                b.service(name, type_name, self._manipulation_service(verb, name))
+            else:
+                b.action(name, type_name, self._manipulation_action(verb))
         b.service(RESET_SERVICE, RESET_TYPE, self._reset)
         b.service(STATE_SERVICE, STATE_TYPE, self._state)
         self._seed = seed
@@ -167,11 +174,11 @@ class SimServer:
         """A stamp of its own for each publication: the simulated time in ns, one ns
         after the last one where they would coincide (tf2 keeps only the first of two
         transforms with one stamp)."""
-        self._last_ns = max(ns_of(clock), self._last_ns + 1)
+        self._last_ns = max(self._offset_ns + ns_of(clock), self._last_ns + 1)
         return self._last_ns
 
     def _clock(self, clock: float) -> None:
-        self.bridge.publish("/clock", {"clock": time_msg(ns_of(clock))})
+        self.bridge.publish("/clock", {"clock": time_msg(self._offset_ns + ns_of(clock))})
 
     def _tf(self, ns: int, base: NDArray[np.float64], camera: NDArray[np.float64]) -> None:
         self.bridge.publish("/tf", {"transforms": [
@@ -248,7 +255,8 @@ class SimServer:
     def _pose_fb(self, p: Pose2D, elapsed: float) -> dict[str, Any]:
         """``NavigateToPose`` feedback: where the robot is."""
         return {"current_pose": pose_stamped(planar_pose(p.x, p.y, p.yaw),
-                                             ns_of(self._robot().clock), self.names.fixed_frame),
+                                             self._offset_ns + ns_of(self._robot().clock),
+                                             self.names.fixed_frame),
                 "navigation_time": time_msg(ns_of(elapsed)),
                 "estimated_time_remaining": time_msg(0), "number_of_recoveries": 0,
                 "distance_remaining": 0.0}
@@ -293,7 +301,7 @@ class SimServer:
                                     "planning_time": time_msg(0), "error_code": 200,
                                     "error_msg": str(e)}
         path, why = self._robot().plan(np.array([m[0, 3], m[1, 3]]))
-        ns = self._stamp(self._robot().clock)
+        ns = self._offset_ns + ns_of(self._robot().clock)
         frame = self.names.fixed_frame
         if path is None:
             return STATUS_ABORTED, {"path": {"header": header(ns, frame), "poses": []},
@@ -332,6 +340,16 @@ class SimServer:
         return STATUS_SUCCEEDED, {"total_elapsed_time": time_msg(ns_of(robot.clock - t0)),
                                   "error_code": 0, "error_msg": ""}
 
+    def _manipulation_action(self, verb: str
+                             ) -> Callable[[ActionGoal], tuple[int, dict[str, Any]]]:
+        return lambda goal: self._manipulate(goal, verb)
+
+    def _manipulation_service(self, verb: str, name: str
+                              ) -> Callable[[dict[str, Any]], dict[str, Any]]:
+        def call(args: dict[str, Any]) -> dict[str, Any]:
+            return self._manipulate(ActionGoal("", name, args, lambda _: None), verb)[1]
+        return call
+
     def _manipulate(self, goal: ActionGoal, verb: str) -> tuple[int, dict[str, Any]]:
         t: Any = goal.args.get("target")
         try:
@@ -366,6 +384,7 @@ class SimServer:
                                 f"(fingerprint {have}), not the client's (fingerprint "
                                 f"{want}): serve the client's scene file")
         scene = scene_with_start(self.scene, start)
+        self._offset_ns = self._last_ns + 1
         if self.world is not None:
             self.world.close()
         self.world = world = SimWorld(scene)
