@@ -8,8 +8,9 @@ wall time; the first episode of a process also loads the models)."""
 from __future__ import annotations
 
 import base64
-import json
 import socket
+import subprocess
+import sys
 import threading
 import time
 from collections.abc import Iterator
@@ -351,42 +352,50 @@ def test_simulated_sensors_on_a_real_robot_are_refused_clearly(tmp_path: Path) -
     assert "/clue/sim/reset" in end["error"] and "--clip DIR --vlm SPEC" in end["error"]
 
 
+def _clue_run(args: list[str], out: Path) -> subprocess.Popen[str]:
+    """``clue run ARGS --log out/logs --quiet`` in a process of its own."""
+    return subprocess.Popen([sys.executable, "-m", "clue.app.cli", "run", *args, "--log",
+                             str(out / "logs"), "--quiet"], stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+
+
 @pytest.mark.slow
 def test_a_benchmark_task_served_over_rosbridge_is_the_direct_episode(tmp_path: Path) -> None:
     """The CI test of issue 29: ``clue sim serve --rosbridge`` on a free port, the demo's
-    benchmark task (13 actions in a fresh process: queries, frontier and viewpoint drives,
-    inspections, two grasps and places) through ``clue run --robot``: the same steps,
-    results and grade as the direct simulator, with the log, the report and the
-    recording."""
+    benchmark task (13 actions: queries, frontier and viewpoint drives, inspections, two
+    grasps and places) through ``clue run --robot``: the same steps, results and grade
+    as the direct simulator, with the log, the report and the recording.
+
+    Each run is a process of its own, as a user runs them: within one process, what ran
+    before moves the sentence model's embeddings in their last bits (it embeds what it
+    has not seen yet in batches), which can tip an episode either way at a threshold."""
     from clue.app.sim_cmd import served_simulator
     from clue.bench.tasks import load_tasks
 
     task = "lab_hazardous_barrel"
-    direct = tmp_path / "direct"
-    code, d_records, out = _run(["--task", task], direct)
-    assert code == 0, out
+    direct_dir, served_dir = tmp_path / "direct", tmp_path / "served"
+    report, rrd = served_dir / "episode.html", served_dir / "episode.rrd"
     with served_simulator(load_tasks([task])[0].env) as url:
-        served_dir = tmp_path / "served"
-        report, rrd = served_dir / "episode.html", served_dir / "episode.rrd"
-        code, s_records, out = _run(["--task", task, "--robot", url, "--report", str(report),
-                                     "--rerun", str(rrd)], served_dir)
-    assert code == 0, out
+        runs = [_clue_run(["--task", task], direct_dir),
+                _clue_run(["--task", task, "--robot", url, "--report", str(report),
+                           "--rerun", str(rrd)], served_dir)]
+        outs = [r.communicate(timeout=280)[0] for r in runs]
+    assert [r.returncode for r in runs] == [0, 0], outs
+    d_records, s_records = (read_log(sorted((d / "logs").glob("*.jsonl"))[-1])
+                            for d in (direct_dir, served_dir))
     d_steps, s_steps = _steps(d_records), _steps(s_records)
-    # 13 steps in a fresh process; the sentence model's embeddings of a text can differ in
-    # their last bits with what else a process embedded first, so not always: what counts
-    # is that the two are one episode
-    assert len(d_steps) == len(s_steps) >= 8
+    assert len(d_steps) == len(s_steps) == 13
     assert {"grasp", "place", "inspect"} <= {s["action"].split("(")[0] for s in s_steps}
     for d, s in zip(d_steps, s_steps, strict=True):
         assert (s["observation"], s["action"], s["result"]) == \
             (d["observation"], d["action"], d["result"]), f"step {d['step']} differs"
     grade = [r for r in s_records if r["type"] == "grade"]
-    assert grade == [r for r in d_records if r["type"] == "grade"] and len(grade) == 1
+    assert grade == [r for r in d_records if r["type"] == "grade"] and grade[0]["success"]
     d_end, s_end = (next(r for r in rs if r["type"] == "end") for rs in (d_records, s_records))
     assert s_end["time_s"] == pytest.approx(d_end["time_s"], abs=1e-6)
     assert report.is_file() and "lab_hazardous_barrel" in report.read_text() and \
         rrd.stat().st_size > 10_000
-    assert json.loads(json.dumps(s_records[0]))["robot"] == url
+    assert s_records[0]["robot"] == url
 
 
 def test_a_served_simulator_of_another_scene_is_refused(served: str, tmp_path: Path) -> None:

@@ -99,7 +99,7 @@ def _first_line(proc: subprocess.Popen[str], timeout_s: float) -> str:
     return got[0].strip() if got else ""
 
 
-def rosbridge_perf(task_id: str = "lab_hazardous_barrel", repeats: int = 2
+def rosbridge_perf(task_id: str = "lab_hazardous_barrel", repeats: int = 3
                    ) -> dict[str, float | bool]:
     """One benchmark task's episode run directly and through ``clue sim serve`` (its own
     process), alternately ``repeats`` times after a warm-up of each: the fastest wall

@@ -179,6 +179,26 @@ def _quiet_client_logs() -> None:
         log.defaultObserver.stop()
 
 
+def _tune_transport(ros: Any) -> None:
+    """Read a frame's megabyte of JSON in a few large reads rather than sixteen 64 KB
+    ones, and skip the WebSocket layer's UTF-8 check of it (the JSON decoder that reads
+    it next checks the same): together they cut the client's work per camera frame by
+    more than half. Only for roslibpy's Twisted transport; others are left as they are."""
+    factory = getattr(ros, "factory", None)
+    if factory is None or not hasattr(factory, "setProtocolOptions"):
+        return
+    factory.setProtocolOptions(utf8validateIncoming=False)
+
+    def tune(proto: Any) -> Any:  # a connection made before the option was set, too
+        proto.utf8validateIncoming = False
+        transport = getattr(proto, "transport", None)
+        if transport is not None and hasattr(transport, "bufferSize"):
+            transport.bufferSize = 1 << 20
+        return proto
+
+    factory.on_ready(tune)
+
+
 @dataclass
 class _Pending:
     stamp: float
@@ -273,6 +293,7 @@ class RosbridgeRobot:
                              "'clue[ros]'") from None
         _quiet_client_logs()
         self._ros = ros = roslibpy.Ros(self.host, self.port, is_secure=self.secure)
+        _tune_transport(ros)
         try:
             ros.run(timeout=c.connect_timeout_s)
         except Exception:  # roslibpy's RosTimeoutError, or its transport failing to start
