@@ -22,11 +22,11 @@ from clue.mapping.language_map import LanguageMap, MapFileError
 from clue.mapping.survey import survey
 from clue.mapping.voxel_map import pack_keys
 from clue.recordings import RecordingError
-from clue.ros import RosDataError
-from clue.ros.tf import PoseTrack, TfTree, pose_matrix
 from clue.recordings.rosbag import COLOR_TOPIC, INFO_TOPIC, BagRecording, BagWriter
 from clue.recordings.tum import TumRecording, TumWriter, decode_depth, encode_depth
 from clue.robot.sim import SimRobot
+from clue.ros import RosDataError
+from clue.ros.tf import PoseTrack, TfTree, pose_matrix
 from clue.types import Frame, Intrinsics, Outcome
 from clue.world.scene import load_scene
 from clue.world.sim import CameraConfig, SimWorld
