@@ -363,12 +363,16 @@ def _clue_run(args: list[str], out: Path) -> subprocess.Popen[str]:
 def test_a_benchmark_task_served_over_rosbridge_is_the_direct_episode(tmp_path: Path) -> None:
     """The CI test of issue 29: ``clue sim serve --rosbridge`` on a free port, the demo's
     benchmark task (13 actions: queries, frontier and viewpoint drives, inspections, two
-    grasps and places) through ``clue run --robot``: the same steps, results and grade
-    as the direct simulator, with the log, the report and the recording.
+    grasps and places) through ``clue run --robot``: the same actions and outcome as the
+    direct simulator (here every observation and result too), with the log, the report
+    and the recording.
 
     Each run is a process of its own, as a user runs them: within one process, what ran
     before moves the sentence model's embeddings in their last bits (it embeds what it
-    has not seen yet in batches), which can tip an episode either way at a threshold."""
+    has not seen yet in batches), which can tip an episode either way at a threshold; so
+    can the served poses' 1e-16 where a point lies exactly on a voxel face (in
+    office_dana_mug a frontier differs after the first look-around, with the same
+    actions and grade)."""
     from clue.app.sim_cmd import served_simulator
     from clue.bench.tasks import load_tasks
 
@@ -384,14 +388,18 @@ def test_a_benchmark_task_served_over_rosbridge_is_the_direct_episode(tmp_path: 
     d_records, s_records = (read_log(sorted((d / "logs").glob("*.jsonl"))[-1])
                             for d in (direct_dir, served_dir))
     d_steps, s_steps = _steps(d_records), _steps(s_records)
-    assert len(d_steps) == len(s_steps) == 13
+    assert [s["action"] for s in s_steps] == [d["action"] for d in d_steps]
     assert {"grasp", "place", "inspect"} <= {s["action"].split("(")[0] for s in s_steps}
-    for d, s in zip(d_steps, s_steps, strict=True):
-        assert (s["observation"], s["action"], s["result"]) == \
-            (d["observation"], d["action"], d["result"]), f"step {d['step']} differs"
     grade = [r for r in s_records if r["type"] == "grade"]
     assert grade == [r for r in d_records if r["type"] == "grade"] and grade[0]["success"]
     d_end, s_end = (next(r for r in rs if r["type"] == "end") for rs in (d_records, s_records))
+    assert s_end["end_reason"] == d_end["end_reason"] == "answered"
+    # What the policy was told is the same too, distances and times included: the served
+    # robot's frames are the simulator's, its poses the same to about 1e-16 (they cross
+    # /tf as quaternions), its durations the same to the nanosecond of a ROS stamp.
+    same = sum((s["observation"], s["result"]) == (d["observation"], d["result"])
+               for d, s in zip(d_steps, s_steps, strict=True))
+    assert same == len(d_steps)
     assert s_end["time_s"] == pytest.approx(d_end["time_s"], abs=1e-6)
     assert report.is_file() and "lab_hazardous_barrel" in report.read_text() and \
         rrd.stat().st_size > 10_000
