@@ -790,8 +790,10 @@ class RosbridgeRobot:
     def look_around(self) -> Outcome:
         c = self.config
         b = self._begin()
+        # Humble's Spin goal has these two fields (later ones add a collision flag, which
+        # rosbridge would refuse on Humble: left to its default)
         end = self._goal(c.spin_action, SPIN, {
-            "target_yaw": FULL_TURN, "disable_collision_checks": False,
+            "target_yaw": FULL_TURN,
             "time_allowance": {"sec": int(c.goal_timeout_s), "nanosec": 0}}, "the look-around")
         ok = end.accepted and end.status == 4
         _, took = self._end(b, ok, "look_around")
