@@ -383,7 +383,17 @@ def test_a_benchmark_task_served_over_rosbridge_is_the_direct_episode(tmp_path: 
         runs = [_clue_run(["--task", task], direct_dir),
                 _clue_run(["--task", task, "--robot", url, "--report", str(report),
                            "--rerun", str(rrd)], served_dir)]
-        outs = [r.communicate(timeout=280)[0] for r in runs]
+        try:
+            # A guard against a hang, not a time limit: on a shared 2-core machine under a
+            # load of 20 the direct run took over 5 minutes (its log alone 5 min 17 s).
+            deadline = time.monotonic() + 900
+            outs = [r.communicate(timeout=max(1.0, deadline - time.monotonic()))[0]
+                    for r in runs]
+        finally:
+            for r in runs:
+                if r.poll() is None:
+                    r.kill()
+                    r.wait()
     assert [r.returncode for r in runs] == [0, 0], outs
     d_records, s_records = (read_log(sorted((d / "logs").glob("*.jsonl"))[-1])
                             for d in (direct_dir, served_dir))
