@@ -360,6 +360,7 @@ def _clue_run(args: list[str], out: Path) -> subprocess.Popen[str]:
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(900)  # two episodes side by side, each loading its models
 def test_a_benchmark_task_served_over_rosbridge_is_the_direct_episode(tmp_path: Path) -> None:
     """The CI test of issue 29: ``clue sim serve --rosbridge`` on a free port, the demo's
     benchmark task (13 actions: queries, frontier and viewpoint drives, inspections, two
@@ -385,8 +386,8 @@ def test_a_benchmark_task_served_over_rosbridge_is_the_direct_episode(tmp_path: 
                            "--rerun", str(rrd)], served_dir)]
         try:
             # A guard against a hang, not a time limit: on a shared 2-core machine under a
-            # load of 20 the direct run took over 5 minutes (its log alone 5 min 17 s).
-            deadline = time.monotonic() + 900
+            # load of 20-26 the two runs took over 5 minutes (the suite's 300 s is too short).
+            deadline = time.monotonic() + 840
             outs = [r.communicate(timeout=max(1.0, deadline - time.monotonic()))[0]
                     for r in runs]
         finally:
