@@ -1,24 +1,26 @@
 """ROS 1 (``.bag``) and ROS 2 (a folder with ``metadata.yaml``) bags, read and written
 with ``rosbags`` (pure Python, no ROS install; the ``recordings`` extra).
 
-Reading takes a colour topic (``sensor_msgs/Image``), a depth topic registered to it
-(``16UC1`` millimetres or ``32FC1`` metres, at the colour image's size), a
-``sensor_msgs/CameraInfo`` topic for the intrinsics (the images are taken as
-rectified) and the camera's poses from either
+Reading takes a colour topic (``sensor_msgs/Image``, or ``CompressedImage``: JPEG/PNG),
+a depth topic registered to it (``16UC1`` millimetres or ``32FC1`` metres, at the colour
+image's size; or ``compressedDepth`` PNG), a ``sensor_msgs/CameraInfo`` topic for the
+intrinsics (the images are taken as rectified) and the camera's poses from either
 
 * ``/tf`` and ``/tf_static``: the chain from ``fixed_frame`` to the camera's optical
   frame (``camera_frame``, default the colour images' ``header.frame_id``), each link
-  interpolated at the image's stamp as tf2 does (linear, slerp); or
+  looked up at the image's stamp as tf2 does (:mod:`clue.ros.tf`: interpolated between
+  the samples around it, however far apart; the nearest sample within ``max_dt`` only
+  before the first or after the last); or
 * an odometry topic (``nav_msgs/Odometry``): the pose of its ``child_frame_id`` in its
-  ``header.frame_id`` (the map frame then), interpolated alike, times the child ->
+  ``header.frame_id`` (the map frame then), looked up alike, times the child ->
   camera transform from ``/tf``/``/tf_static`` (none needed when the child frame is
   the camera's optical frame).
 
-Every stream is matched by header stamp: the depth image nearest in time and every
-pose link need a sample within ``max_dt`` seconds of the colour image; frames without
-are skipped and counted. A bag written by ``clue world record`` also carries the
-simulator's instance masks (``/clue/instance``, ``mono16``, id + 1) for the simulated
-encoder.
+Images are matched by header stamp: each colour image takes the depth image nearest in
+time within ``max_dt``; frames without a depth image or a pose are skipped and counted
+(:class:`~clue.recordings.common.ReadStats` says how many and why). A bag written by
+``clue world record`` also carries the simulator's instance masks (``/clue/instance``,
+``mono16``, id + 1) for the simulated encoder.
 """
 
 from __future__ import annotations
@@ -33,12 +35,16 @@ from numpy.typing import NDArray
 from clue.files import file_kind
 from clue.recordings import DEFAULT_MAX_DT, RecordingError
 from clue.recordings.common import ReadStats, intrinsics_from
-from clue.recordings.poses import Mat, PoseTrack, TfTree, invert, pose_matrix, pose_parts
+from clue.ros import RosDataError
+from clue.ros.images import compressed_depth_png, compressed_png, depth_m, pixels, rgb
+from clue.ros.tf import Mat, PoseTrack, TfTree, invert, pose_matrix, pose_parts
 from clue.types import Frame, Intrinsics
 
 COLOR_TOPIC = "/camera/color/image_raw"
 DEPTH_TOPICS = ("/camera/aligned_depth_to_color/image_raw", "/camera/depth/image_raw")
 INFO_TOPIC = "/camera/color/camera_info"
+COMPRESSED_COLOR_TOPIC = COLOR_TOPIC + "/compressed"
+COMPRESSED_DEPTH_TOPIC = DEPTH_TOPICS[1] + "/compressedDepth"
 INSTANCE_TOPIC = "/clue/instance"
 ODOM_TOPIC = "/odom"
 FIXED_FRAME = "map"
@@ -46,6 +52,8 @@ BASE_FRAME = "base_link"
 CAMERA_FRAME = "camera_color_optical_frame"
 
 _IMAGE = "sensor_msgs/msg/Image"
+_COMPRESSED = "sensor_msgs/msg/CompressedImage"
+_IMAGES = (_IMAGE, _COMPRESSED)
 _INFO = "sensor_msgs/msg/CameraInfo"
 _TF = "tf2_msgs/msg/TFMessage"
 _ODOM = "nav_msgs/msg/Odometry"
@@ -72,48 +80,6 @@ def _field(msg: Any, name: str) -> Any:
 def _transform(tr: Any) -> Mat:
     t, q = tr.translation, tr.rotation
     return pose_matrix([t.x, t.y, t.z], [q.x, q.y, q.z, q.w])
-
-
-def _pixels(msg: Any, topic: str) -> NDArray[Any]:
-    """The image of a ``sensor_msgs/Image`` as an (H, W[, C]) array of its own type."""
-    kinds = {"rgb8": ("u1", 3), "bgr8": ("u1", 3), "rgba8": ("u1", 4), "bgra8": ("u1", 4),
-             "mono8": ("u1", 1), "8UC3": ("u1", 3), "16UC1": ("u2", 1), "mono16": ("u2", 1),
-             "32FC1": ("f4", 1)}
-    enc = str(msg.encoding)
-    if enc not in kinds:
-        raise RecordingError(f"{topic}: image encoding {enc!r} is not supported (have: "
-                             f"{', '.join(kinds)})")
-    kind, ch = kinds[enc]
-    dt = np.dtype(kind).newbyteorder(">" if msg.is_bigendian else "<")
-    h, w, step = int(msg.height), int(msg.width), int(msg.step)
-    data = np.asarray(msg.data, np.uint8)
-    if step < w * ch * dt.itemsize or len(data) < h * step:
-        raise RecordingError(f"{topic}: image of {w}x{h} px ({enc}) holds {len(data)} bytes "
-                             f"with a row step of {step}: truncated")
-    rows = data[: h * step].reshape(h, step)[:, : w * ch * dt.itemsize]
-    img = np.ascontiguousarray(rows).view(dt).reshape(h, w, ch).astype(dt.newbyteorder("="))
-    return img[..., 0] if ch == 1 else img
-
-
-def _rgb(msg: Any, topic: str) -> NDArray[np.uint8]:
-    img = _pixels(msg, topic)
-    enc = str(msg.encoding)
-    if img.dtype != np.uint8:
-        raise RecordingError(f"{topic}: a colour topic with {enc!r} images")
-    if img.ndim == 2:
-        return np.repeat(img[..., None], 3, axis=2)
-    img = img[..., :3]
-    return np.ascontiguousarray(img[..., ::-1] if enc.startswith("bgr") else img)
-
-
-def _depth_m(msg: Any, topic: str) -> NDArray[np.float32]:
-    img = _pixels(msg, topic)
-    if img.dtype == np.uint16:
-        return img.astype(np.float32) / np.float32(1000.0)  # REP 118: millimetres
-    if img.dtype == np.float32 and img.ndim == 2:
-        return np.where(np.isfinite(img) & (img > 0), img, 0).astype(np.float32)
-    raise RecordingError(f"{topic}: depth images must be 16UC1 (mm) or 32FC1 (m), got "
-                         f"{msg.encoding!r}")
 
 
 def _checked(topic: str, make: Callable[..., Mat], *args: Any) -> Mat:
@@ -161,21 +127,24 @@ class BagRecording:
             raise RecordingError(f"{path}: cannot open the bag ({type(e).__name__}: "
                                  f"{' '.join(str(e).split())[:300]})") from None
         self.topics = {c.topic: c.msgtype for c in self._reader.connections}
-        self.color_topic = self._topic(color_topic, _IMAGE, "--color-topic")
+        self.color_topic = self._topic(color_topic, _IMAGES, "--color-topic")
         if depth_topic is None:
             found = [t for t in DEPTH_TOPICS if t in self.topics]
             if not found:
                 raise RecordingError(f"{path}: no depth topic (tried {', '.join(DEPTH_TOPICS)}; "
                                      f"pass --depth-topic); the bag has: {self._listing()}")
             depth_topic = found[0]
-        self.depth_topic = self._topic(depth_topic, _IMAGE, "--depth-topic")
+        self.depth_topic = self._topic(depth_topic, _IMAGES, "--depth-topic")
         self.info_topic = self._topic(info_topic, _INFO, "--info-topic")
         self.instance_topic = instance_topic if self.topics.get(instance_topic) == _IMAGE \
             else None
         self.odom_topic = None if odom_topic is None else self._topic(odom_topic, _ODOM,
                                                                       "--odom")
         self.fixed_frame = fixed_frame.lstrip("/")
-        self._scan(camera_frame)
+        try:
+            self._scan(camera_frame)
+        except RosDataError as e:  # a tf tree with a loop or two parents, a missing frame
+            raise RecordingError(f"{self.path}: {e}") from None
 
     # ------------------------------------------------------------------ opening
     def describe(self) -> str:
@@ -184,13 +153,14 @@ class BagRecording:
     def _listing(self) -> str:
         return ", ".join(f"{t} ({m})" for t, m in sorted(self.topics.items())) or "no topics"
 
-    def _topic(self, topic: str, msgtype: str, option: str) -> str:
+    def _topic(self, topic: str, msgtype: str | tuple[str, ...], option: str) -> str:
         if topic not in self.topics:
             raise RecordingError(f"{self.path}: no topic {topic!r} ({option}); the bag has: "
                                  f"{self._listing()}")
-        if self.topics[topic] != msgtype:
+        types = (msgtype,) if isinstance(msgtype, str) else msgtype
+        if self.topics[topic] not in types:
             raise RecordingError(f"{self.path}: topic {topic!r} ({option}) holds "
-                                 f"{self.topics[topic]}, not {msgtype}")
+                                 f"{self.topics[topic]}, not {' or '.join(types)}")
         return topic
 
     def _messages(self, topics: list[str]) -> Iterator[tuple[str, Any]]:
@@ -200,6 +170,8 @@ class BagRecording:
                 yield conn.topic, self._reader.deserialize(raw, conn.msgtype)
         except RecordingError:
             raise
+        except RosDataError as e:  # an image that does not decode, a tf tree that is wrong
+            raise RecordingError(f"{self.path}: {e}") from None
         except Exception as e:  # a truncated or corrupt bag, a message that does not decode
             raise RecordingError(f"{self.path}: cannot read its messages ({type(e).__name__}: "
                                  f"{' '.join(str(e).split())[:300]})") from None
@@ -312,6 +284,12 @@ class BagRecording:
     def frames(self) -> Iterator[Frame]:
         """Second pass: frames in the order their last part arrives (colour order for
         a bag with one stamp per frame); skipped frames are counted in :attr:`stats`."""
+        try:
+            yield from self._frames()
+        except RosDataError as e:  # an image that does not decode
+            raise RecordingError(f"{self.path}: {e}") from None
+
+    def _frames(self) -> Iterator[Frame]:
         color_t = self._stamps[self.color_topic]
         depth_of = self._match(color_t, self._stamps[self.depth_topic], self.max_dt)
         inst_of = (self._match(color_t, self._stamps[self.instance_topic], self.max_dt)
@@ -347,20 +325,20 @@ class BagRecording:
             if not users:
                 continue
             if topic == self.color_topic:
-                img: Any = _rgb(msg, topic)
+                img: Any = rgb(msg, topic)
                 if img.shape[:2] != (k.height, k.width):
                     raise RecordingError(f"{self.path}: {topic} images are {img.shape[1]}x"
                                          f"{img.shape[0]} px, {self.info_topic} says "
                                          f"{k.width}x{k.height}")
             elif topic == self.depth_topic:
-                img = _depth_m(msg, topic)
+                img = depth_m(msg, topic)
                 if img.shape != (k.height, k.width):
                     raise RecordingError(
                         f"{self.path}: {topic} images are {img.shape[1]}x{img.shape[0]} px, "
                         f"the colour images ({self.color_topic}) {k.width}x{k.height}: depth "
                         "must be registered to the colour camera (an aligned_depth topic)")
             else:
-                img = _pixels(msg, topic)
+                img = pixels(msg, topic)
             for i in users:
                 parts[i][topic] = img
                 got = parts[i]
@@ -386,13 +364,16 @@ class BagWriter:
     exact), camera info, instance masks (when the frames carry them), ``/tf``
     (``map -> base_link -> camera_color_optical_frame``) and ``/odom`` (``base_link``
     in ``map``). The base is the camera's ground point facing its heading, so the
-    camera's mount (height, tilt) is the ``base_link -> camera`` transform."""
+    camera's mount (height, tilt) is the ``base_link -> camera`` transform.
+    ``compressed`` writes the images as image_transport's ``compressed`` (PNG colour)
+    and ``compressedDepth`` (quantised inverse depth) topics instead."""
 
-    def __init__(self, path: Path, ros: int) -> None:
+    def __init__(self, path: Path, ros: int, compressed: bool = False) -> None:
         rb = _rosbags()
         from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
         self.ros = ros
+        self.compressed = compressed
         if ros == 1:
             self.ts = get_typestore(Stores.ROS1_NOETIC)
             # rosbags' Noetic store lacks tf2_msgs; its definition is one line.
@@ -403,10 +384,12 @@ class BagWriter:
             self.ts = get_typestore(Stores.ROS2_HUMBLE)
             self._w = rb.rosbag2.Writer(path, version=9)
         self._w.open()
+        images = ((COMPRESSED_COLOR_TOPIC, _COMPRESSED), (COMPRESSED_DEPTH_TOPIC, _COMPRESSED)) \
+            if compressed else ((COLOR_TOPIC, _IMAGE), (DEPTH_TOPICS[1], _IMAGE))
         self._conns = {topic: self._w.add_connection(topic, msgtype, typestore=self.ts)
-                       for topic, msgtype in ((COLOR_TOPIC, _IMAGE), (DEPTH_TOPICS[1], _IMAGE),
-                                              (INFO_TOPIC, _INFO), (INSTANCE_TOPIC, _IMAGE),
-                                              ("/tf", _TF), (ODOM_TOPIC, _ODOM))}
+                       for topic, msgtype in (*images, (INFO_TOPIC, _INFO),
+                                              (INSTANCE_TOPIC, _IMAGE), ("/tf", _TF),
+                                              (ODOM_TOPIC, _ODOM))}
         self.frames = 0
 
     def _t(self, name: str) -> Any:
@@ -463,6 +446,14 @@ class BagWriter:
                 else self.ts.serialize_cdr(msg, conn.msgtype))
         self._w.write(conn, round(stamp * 1e9), data)
 
+    def _compressed(self, stamp: float, fmt: str, data: bytes) -> Any:
+        return self._t(_COMPRESSED)(header=self._header(stamp, CAMERA_FRAME), format=fmt,
+                                    data=np.frombuffer(data, np.uint8))
+
+    def write_transform(self, stamp: float, parent: str, child: str, m: Mat) -> None:
+        """One ``/tf`` message of one transform (``parent_T_child``) at ``stamp`` s."""
+        self._put("/tf", stamp, self._t(_TF)(transforms=[self._tf(stamp, parent, child, m)]))
+
     def write(self, frame: Frame, stamp: float, with_pose: bool = True) -> None:
         """One frame at ``stamp`` s; ``with_pose=False`` leaves out its /tf and /odom
         messages (a frame the pose source missed, as on a real robot)."""
@@ -479,9 +470,15 @@ class BagWriter:
                 self._tf(stamp, BASE_FRAME, CAMERA_FRAME, invert(base) @ cam)]))
             self._put(ODOM_TOPIC, stamp, self._odom(stamp, base))
         self._put(INFO_TOPIC, stamp, self._info(stamp, frame.intrinsics))
-        self._put(COLOR_TOPIC, stamp, self._image(stamp, frame.rgb, "rgb8"))
-        self._put(DEPTH_TOPICS[1], stamp, self._image(stamp, frame.depth.astype(np.float32),
-                                                      "32FC1"))
+        if self.compressed:  # as image_transport's compressed and compressedDepth write them
+            self._put(COMPRESSED_COLOR_TOPIC, stamp, self._compressed(
+                stamp, "rgb8; png compressed rgb8", compressed_png(frame.rgb)))
+            self._put(COMPRESSED_DEPTH_TOPIC, stamp, self._compressed(
+                stamp, "32FC1; compressedDepth png", compressed_depth_png(frame.depth)))
+        else:
+            self._put(COLOR_TOPIC, stamp, self._image(stamp, frame.rgb, "rgb8"))
+            self._put(DEPTH_TOPICS[1], stamp,
+                      self._image(stamp, frame.depth.astype(np.float32), "32FC1"))
         if frame.instance is not None:
             ids = (frame.instance.astype(np.int64) + 1).astype(np.uint16)
             self._put(INSTANCE_TOPIC, stamp, self._image(stamp, ids, "mono16"))
