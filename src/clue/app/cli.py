@@ -196,6 +196,44 @@ def bench_map(
     console.print(t)
 
 
+@bench_app.command("scale")
+def bench_scale(
+    env: Annotated[str, typer.Option(help="a built-in environment or a scene file")] = "outdoor",
+    spacing: Annotated[float | None, typer.Option(
+        help="survey waypoint spacing in m (default: ~12 waypoints, >= 3 m)")] = None,
+    seed: Annotated[int | None, typer.Option(
+        min=0, help="encoder noise seed (config seed; default 0)")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    config: ConfigFile = None,
+    sets: SetItems = None,
+) -> None:
+    """One scene's map built exact and compressed: voxels, bytes, file, build and load
+    time and memory, ground() time, grounding figures (each phase in its own process)."""
+    from clue.bench.scale import run_scale, summary_rows
+
+    cfg = resolve_config(config, sets, {"seed": seed})
+    if spacing is not None and not (math.isfinite(spacing) and spacing > 0):
+        raise typer.BadParameter("must be a positive number of metres", param_hint="--spacing")
+    try:
+        resolve_scene(env)  # a bad scene file fails here, not in a child process
+    except SceneError as e:
+        raise typer.BadParameter(str(e), param_hint="--env") from None
+    err = Console(stderr=True)
+
+    def said(what: str) -> None:
+        if not as_json:
+            err.print(f"[bold]scale[/] {env}: {what}", highlight=False)
+
+    result = run_scale(env, cfg, spacing, progress=said)
+    if as_json:
+        print(json.dumps(result))
+        return
+    t = Table("figure", "exact", "compressed", title=f"{env}: exact and compressed map")
+    for row in summary_rows(result):
+        t.add_row(*row)
+    console.print(t)
+
+
 @bench_app.command("grounding")
 def bench_grounding(
     env: Annotated[list[str] | None, typer.Option(

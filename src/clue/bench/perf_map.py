@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -97,6 +98,31 @@ def _synthetic_map(n: int, rng: np.random.Generator) -> VoxelMap:
     return VoxelMap.from_arrays(DIM, 0.1, coords, feats, np.ones(n, np.float32))
 
 
+def _synthetic_compressed(n: int, rng: np.random.Generator, k: int = 32) -> VoxelMap:
+    """``n`` voxels as a compressed map read from a file holds them (codes of segments
+    of :data:`~clue.mapping.codec.SEGMENT` voxels, random codebooks, 4 probes): the query
+    kernel's cost does not depend on what the codes say."""
+    from clue.mapping.codec import SEGMENT
+    from clue.mapping.voxel_map import pack_keys
+
+    side = int(np.ceil(n ** (1 / 3)))
+    idx = np.arange(n)
+    coords = np.stack([idx % side, (idx // side) % side, idx // (side * side)], 1)
+    keys = np.sort(pack_keys(coords))
+    n_seg = -(-n // SEGMENT)
+    bases = np.linalg.qr(rng.standard_normal((DIM, k)))[0].T.astype(np.float16)
+    arrays: dict[str, NDArray[Any]] = {
+              "keys": keys, "codes": rng.integers(-127, 128, (n, k), dtype=np.int8),
+              "segments": (idx // SEGMENT).astype(np.uint16),
+              "hits": np.ones(n, np.float32), "inv_norm": np.ones(n, np.float32),
+              "probe_cosines": rng.uniform(-0.5, 0.5, (4, n)).astype(np.float16),
+              "probes": rng.standard_normal((4, DIM)).astype(np.float32),
+              "codec_means": rng.standard_normal((n_seg, DIM)).astype(np.float32) * 0.05,
+              "codec_bases": np.repeat(bases[None], n_seg, axis=0),
+              "codec_scales": np.full((n_seg, k), 0.01, np.float32)}
+    return VoxelMap.from_compressed(DIM, 0.1, arrays)
+
+
 def _fusion_fps(frames: list[Frame], repeats: int) -> float:
     """Frames per second through encoder and fusion (``LanguageMap.add_frame``), into a
     map that keeps its products with the background concepts, as a map does once it
@@ -159,6 +185,17 @@ def map_perf(repeats: int = 5) -> dict[str, float | bool]:
         if n == 1_000_000:
             out["bytes_per_voxel"] = round(vmap.nbytes / len(vmap), 1)
         del vmap
+    # The same query on a compressed map of 10^6 voxels, its background concepts among
+    # the probes it keeps (as LanguageMap.compress sets them).
+    cmap = _synthetic_compressed(1_000_000, rng)
+    ctext = np.vstack([text[:1], cmap.probes])
+
+    def query_codes(v: VoxelMap = cmap) -> object:
+        return relevant_voxels(v, ctext, cfg)
+
+    out["query_ms_1m_compressed"] = round(_median_ms(query_codes, repeats), 1)
+    out["bytes_per_voxel_compressed"] = round(cmap.nbytes / len(cmap), 1)
+    del cmap
 
     # DBSCAN on a typical retained set: 8 objects of ~200 voxels plus 200 stray voxels.
     centres = rng.uniform(0, 10, (8, 3)) * [1, 1, 0.1]

@@ -211,7 +211,11 @@ def _check(cfg: ClueConfig) -> ClueConfig:
     """Ranges the types cannot say; a bad value here would fail deep inside a run."""
     for f in fields(cfg.map):
         v = getattr(cfg.map, f.name)
-        if v is not None and v <= 0:
+        if f.name == "compress_after":  # 0: compress from the first frame
+            if v is not None and (type(v) is not int or v < 0):
+                raise ConfigError(f"map.compress_after: expected a number of voxels >= 0 "
+                                  f"or null, got {v!r}")
+        elif v is not None and v <= 0:
             raise ConfigError(f"map.{f.name}: expected a positive number, got {v!r}")
     positive = {"episode.budget": cfg.episode.budget, "llm.timeout_s": cfg.llm.timeout_s,
                 "llm.max_tries": cfg.llm.max_tries, "vlm.timeout_s": cfg.vlm.timeout_s,

@@ -377,3 +377,225 @@ def local_keys(ijk: NDArray[np.int64], rows: NDArray[np.int64], lo: NDArray[np.i
         _local_keys(ijk, rows, int(lo[0]), int(lo[1]), int(lo[2]), int(ext[1]), int(ext[2]),
                     int(n_feat), out)
     return out
+
+
+@njit(nogil=True, fastmath=_FAST, cache=True)
+def _segment_cosines(codes: Any, seg: Any, slot: Any, feats: Any, inv: Any, alpha: Any,
+                     w: Any, mu2: Any, beta: Any, s2: Any, qhot: Any, out: Any, lo: int,
+                     hi: int) -> None:
+    k = codes.shape[1]
+    nq, d = qhot.shape
+    hot = len(slot) > 0
+    for j in range(lo, hi):
+        s = slot[j] if hot else -1
+        if inv[j] == 0.0:  # a zero feature: every cosine is 0, as in the exact map
+            for i in range(nq):
+                out[i, j - lo] = 0.0
+        elif s >= 0:  # still exact (in view while the map is being built)
+            for i in range(nq):
+                e = np.float32(0.0)
+                for c in range(d):
+                    e += _half_to_float(feats[s, c]) * qhot[i, c]
+                out[i, j - lo] = e * inv[j]
+        else:  # q . û = alpha + w . c and |û|² from the segment's norm terms
+            g = seg[j]
+            n2 = mu2[g]
+            for t in range(k):
+                x = np.float32(codes[j, t])
+                n2 += x * (beta[g, t] + x * s2[g, t])
+            r = np.float32(1.0) / np.sqrt(n2) if n2 > 0 else np.float32(0.0)
+            for i in range(nq):
+                a = alpha[g, i]
+                for t in range(k):
+                    a += w[g, i, t] * np.float32(codes[j, t])
+                out[i, j - lo] = a * r
+
+
+def segment_cosines(codes: NDArray[np.int8], seg: NDArray[np.uint16], slot: NDArray[np.int32],
+                    feats: NDArray[np.float16], inv: NDArray[np.float32],
+                    tables: tuple[NDArray[np.float32], ...], qhot: NDArray[np.float32],
+                    out: NDArray[np.float32], lo: int, hi: int) -> None:
+    """``out[:, :hi - lo]`` = the cosines of voxels ``lo..hi-1`` of a compressed map
+    with the unit query rows ``qhot`` (K, d), without the GIL.
+
+    A voxel with ``slot[j] >= 0`` is exact: its float16 feature is ``feats[slot[j]]``,
+    scaled by ``inv[j]``; the others are ``codes`` of segment ``seg[j]``, scored through
+    ``tables`` = ``(alpha, w, mu2, beta, s2)``: :meth:`SegmentCodes.tables` of ``qhot``
+    and :meth:`SegmentCodes.norm_terms` (``slot`` empty: every voxel is a code)."""
+    alpha, w, mu2, beta, s2 = tables
+    n, k = codes.shape
+    nq, d = qhot.shape
+    ns = len(mu2)
+    if alpha.shape != (ns, nq) or w.shape != (ns, nq, k) or beta.shape != (ns, k) \
+            or s2.shape != (ns, k) or len(seg) < n or (len(slot) and len(slot) < n) \
+            or len(inv) < n or (len(feats) and feats.shape[1] != d) or nq < 1 \
+            or out.shape[0] < nq:
+        raise ValueError("codes, segments, slots, tables and query rows do not fit")
+    if not 0 <= lo <= hi <= n or out.shape[1] < hi - lo:
+        raise ValueError("voxels lo..hi must lie in the map and fit in out")
+    if lo < hi:
+        if len(slot):
+            cold = slot[lo:hi] < 0
+            if int(slot[lo:hi].max()) >= len(feats):
+                raise IndexError("a slot lies outside the exact features")
+            if cold.any() and int(seg[lo:hi][cold].max()) >= ns:
+                raise IndexError("a segment id lies outside the codebooks")
+        elif int(seg[lo:hi].max()) >= ns:
+            raise IndexError("a segment id lies outside the codebooks")
+        _segment_cosines(codes, seg, slot, feats.view(np.uint16), inv, alpha, w, mu2, beta, s2,
+                         qhot, out, lo, hi)
+
+
+@njit(nogil=True, cache=True)
+def _match(keys: Any, delta: int, out: Any) -> None:
+    """``out[i]`` = the index of ``keys[i] + delta`` in sorted ``keys``, or -1: one sweep,
+    as the shifted keys are sorted too."""
+    n = len(keys)
+    j = 0
+    for i in range(n):
+        want = keys[i] + delta
+        while j < n and keys[j] < want:
+            j += 1
+        if j == n:
+            out[i:] = -1
+            return
+        out[i] = j if keys[j] == want else -1
+
+
+@njit(cache=True)
+def _find_root(parent: Any, i: int) -> int:
+    while parent[i] != i:
+        parent[i] = parent[parent[i]]
+        i = parent[i]
+    return i
+
+
+@njit(nogil=True, cache=True)
+def _lattice_labels(keys: Any, order: Any, deltas: Any, weight: Any, min_weight: float,
+                    use_core: bool, strict: bool, out: Any) -> bool:
+    """DBSCAN (``use_core``) or connected components on lattice points; False when
+    ``strict`` and a point's neighbour weight is too close to ``min_weight`` to tell as
+    sklearn would."""
+    n = len(keys)
+    nb = np.empty(n, np.int64)
+    core = np.ones(n, np.bool_)
+    if use_core:
+        total = weight[order].astype(np.float64)
+        for d in deltas:
+            if d == 0:
+                continue
+            _match(keys, d, nb)
+            for i in range(n):
+                if nb[i] >= 0:
+                    total[i] += weight[order[nb[i]]]
+        for i in range(n):
+            if strict and abs(total[i] - min_weight) <= 1e-9 * max(1.0, min_weight):
+                return False
+            core[i] = total[i] >= min_weight
+    parent = np.arange(n)
+    for d in deltas:
+        if d <= 0:  # each pair once (the offsets come in +- pairs)
+            continue
+        _match(keys, d, nb)
+        for i in range(n):
+            j = nb[i]
+            if j >= 0 and core[i] and core[j]:
+                a, b = _find_root(parent, i), _find_root(parent, j)
+                if a != b:
+                    parent[max(a, b)] = min(a, b)
+    # Clusters numbered by their first point in the caller's order (as sklearn and
+    # scipy number them), each point of a cluster labelled with it.
+    first = np.full(n, n, np.int64)
+    for i in range(n):
+        if core[i]:
+            r = _find_root(parent, i)
+            first[r] = min(first[r], order[i])
+    roots = np.flatnonzero(first < n)
+    rank = np.argsort(first[roots])
+    label_of = np.full(n, -1, np.int64)
+    for k in range(len(rank)):
+        label_of[roots[rank[k]]] = k
+    lab = np.full(n, -1, np.int64)
+    for i in range(n):
+        if core[i]:
+            lab[i] = label_of[_find_root(parent, i)]
+    if use_core:  # a border point joins the first-numbered cluster among its core neighbours
+        border = np.full(n, -1, np.int64)
+        for d in deltas:
+            if d == 0:
+                continue
+            _match(keys, d, nb)
+            for i in range(n):
+                j = nb[i]
+                if j >= 0 and not core[i] and core[j] and (border[i] < 0 or lab[j] < border[i]):
+                    border[i] = lab[j]
+        for i in range(n):
+            if not core[i]:
+                lab[i] = border[i]
+    for i in range(n):
+        out[order[i]] = lab[i]
+    return True
+
+
+def lattice_labels(ijk: NDArray[np.int64], deltas: NDArray[np.int64],
+                   weight: NDArray[np.float64] | None, min_weight: float, strict: bool = True
+                   ) -> NDArray[np.intp] | None:
+    """Cluster labels of voxels ``ijk`` (n, 3), unique, whose neighbours are the
+    voxels at the packed-key offsets ``deltas`` (0 included, in +- pairs): with
+    ``weight``, DBSCAN's (core: the weights of itself and its neighbours reach
+    ``min_weight``; noise -1), else connected components. Numbered as sklearn's DBSCAN
+    and scipy's ``connected_components`` number them: by each cluster's first point.
+    None where two points are one voxel, or (``strict``) where a neighbour weight lies
+    within rounding of ``min_weight``: sklearn sums a neighbourhood in its tree's
+    order, so the last bit of such a sum, and whether it reaches ``min_weight``, depends
+    on that order (not ``strict``: this sum decides)."""
+    from clue.mapping.voxel_map import pack_keys
+
+    n = len(ijk)
+    out = np.full(n, -1, np.intp)
+    if n == 0:
+        return out
+    keys = pack_keys(ijk)
+    order = np.argsort(keys, kind="stable")
+    sk = np.ascontiguousarray(keys[order])
+    if n > 1 and bool(np.any(sk[1:] == sk[:-1])):
+        return None
+    w = np.ones(n) if weight is None else np.ascontiguousarray(weight, np.float64)
+    ok = _lattice_labels(sk, order.astype(np.int64), np.asarray(deltas, np.int64), w,
+                         float(min_weight), weight is not None, strict, out)
+    return out if ok else None
+
+
+@njit(nogil=True, fastmath=_FAST, cache=True)
+def _segment_decode(codes: Any, seg: Any, means: Any, bases: Any, scales: Any,
+                    out: Any) -> None:
+    k = codes.shape[1]
+    d = means.shape[1]
+    for j in range(codes.shape[0]):
+        g = seg[j]
+        for x in range(d):
+            out[j, x] = means[g, x]
+        for t in range(k):
+            c = np.float32(codes[j, t]) * scales[g, t]
+            if c != 0.0:
+                for x in range(d):
+                    out[j, x] += c * _half_to_float(bases[g, t, x])
+
+
+def segment_decode(codes: NDArray[np.int8], seg: NDArray[np.integer],
+                   means: NDArray[np.float32], bases: NDArray[np.float16],
+                   scales: NDArray[np.float32]) -> NDArray[np.float32]:
+    """``means[seg] + (codes * scales[seg]) @ bases[seg]`` row by row, ``(n, d)``: the
+    features a compressed map's codes stand for, without gathering a basis per row."""
+    n, k = codes.shape
+    if len(seg) != n or bases.shape[1:] != (k, means.shape[1]) or scales.shape[1] != k \
+            or len(bases) != len(means) or len(scales) != len(means):
+        raise ValueError("codes, segments and codebooks do not fit")
+    if n and (int(seg.min()) < 0 or int(seg.max()) >= len(means)):
+        raise IndexError("a segment id lies outside the codebooks")
+    out = np.empty((n, means.shape[1]), np.float32)
+    if n:
+        _segment_decode(np.ascontiguousarray(codes), np.ascontiguousarray(seg),
+                        np.ascontiguousarray(means), np.ascontiguousarray(bases).view(np.uint16),
+                        np.ascontiguousarray(scales), out)
+    return out

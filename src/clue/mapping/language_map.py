@@ -5,12 +5,20 @@ features (to query) and the traversability grid (to place viewpoints). Saved map
 one ``.npz`` archive whose JSON header names the format, its version, the encoder
 that built it and that encoder's query settings, so a map is always queried in the
 space it was built in, with the temperature that space needs.
+
+A field-scale map (``map.compress_after`` voxels or more) is compressed as it is built
+(:mod:`clue.mapping.codec`: the codebook is trained on the map's own features when it
+reaches that size) and saved as version 2: its voxels' codes in key order, which
+:meth:`LanguageMap.load` memory-maps rather than reads, so loading reads the header, the
+grid and what it validates, and a query pages in the codes. Version 1 files (exact
+maps, and every map saved before compression) load as they always did.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import struct
 import zipfile
 from collections.abc import Iterable
 from dataclasses import asdict, dataclass, replace
@@ -20,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from clue import __version__
+from clue.mapping.codec import CodecError, SegmentCodes
 from clue.mapping.encoders import Encoder, encoder_from_spec
 from clue.mapping.encoders.base import FeatureImage, QuerySettings
 from clue.mapping.occupancy import OccupancyMap
@@ -29,12 +38,22 @@ from clue.planning.grid import Grid2D
 from clue.types import Frame, Outcome
 
 FORMAT = "clue-map"
-VERSION = 1
+VERSION = 1  # exact maps
+COMPRESSED_VERSION = 2  # compressed maps (codes in key order, memory-mapped on load)
 MAX_MEMBER_BYTES = 8_000_000_000  # of one array in a map file (a big real map is ~1 GB)
 DEFAULT_MAX_DEPTH = 10.0  # m: an indoor RGB-D camera's range
 DEFAULT_GRID_RESOLUTION = 0.1  # m per occupancy cell
 _ARRAYS = ("coords", "features", "hits", "occ_origin", "occ_free", "occ_occupied")
 _OPTIONAL = ("occ_free_slices", "occ_occupied_slices")  # absent in maps saved before they were kept
+_COMPRESSED = ("keys", "codes", "segments", "hits", "inv_norm", "probe_cosines", "probes",
+               "codec_means", "codec_bases", "codec_scales", "occ_origin", "occ_free",
+               "occ_occupied")
+_MAPPED = {"keys", "codes", "segments", "hits", "inv_norm", "probe_cosines"}  # per voxel
+# A voxel stays exact until the camera is this much farther from it than its range (a
+# robot turning back within a few metres does not decode what it just encoded), checked
+# every few frames (each check measures every exact voxel's distance).
+FREEZE_MARGIN = 2.0  # m
+FREEZE_EVERY = 8  # frames
 
 
 class MapFileError(ValueError):
@@ -60,6 +79,11 @@ class MapConfig:
     floor_max: float = 0.1
     robot_height: float = 1.2
     robot_radius: float = 0.35
+    # Field-scale maps: once the map holds this many voxels, voxels out of the camera's
+    # range are kept as ``code_bytes`` int8 coefficients of their segment's local PCA
+    # (clue.mapping.codec). None: an exact map.
+    compress_after: int | None = None
+    code_bytes: int = 32
 
     def resolved(self, max_depth: float = DEFAULT_MAX_DEPTH,
                  grid_resolution: float = DEFAULT_GRID_RESOLUTION) -> MapConfig:
@@ -99,7 +123,26 @@ class LanguageMap:
         self.occupancy.integrate(frame)
         self.frames += 1
         self.last_xy = (float(frame.cam_to_world[0, 3]), float(frame.cam_to_world[1, 3]))
+        vm = self.voxels
+        after = self.config.compress_after
+        if vm.codec is None and after is not None and len(vm) >= after:
+            self.compress()
+        if vm.codec is not None and self.frames % FREEZE_EVERY == 0:
+            assert self.config.max_depth is not None
+            vm.freeze_beyond(frame.cam_to_world[:3, 3], self.config.max_depth + FREEZE_MARGIN)
         return stats
+
+    def compress(self) -> None:
+        """Compress from now on (the background concepts' cosines are kept exact):
+        voxels leave the exact pool as the camera leaves them behind, a segment at a
+        time, and a saved map holds codes only."""
+        vm = self.voxels
+        if vm.codec is not None:
+            return
+        background = self.encoder.encode_text(list(self.query_settings.background))
+        if vm.probe_columns(background) is None or len(vm.probes) != len(background):
+            vm.set_probes(background)
+        vm.start_compression(SegmentCodes(vm.dim, self.config.code_bytes))
 
     def add_frames(self, frames: Iterable[Frame]) -> int:
         n = 0
@@ -123,7 +166,8 @@ class LanguageMap:
     def query(self, concept: str, config: QueryConfig | None = None) -> QueryResult:
         config = config or self.query_config()
         text = self.encoder.encode_text(query_texts(concept, config))
-        if len(text) > 1 and self.voxels.probe_columns(text[1:]) is None:
+        if len(text) > 1 and self.voxels.codec is None \
+                and self.voxels.probe_columns(text[1:]) is None:
             # The map keeps every voxel's products with the background concepts from
             # now on (fusion updates them), so each later query computes one product per
             # voxel, not one per concept; once per map and background set.
@@ -134,7 +178,9 @@ class LanguageMap:
     def save(self, path: str | Path) -> Path:
         """Write the map to ``path`` (exactly that name; no suffix is added)."""
         path = Path(path)
-        header = {"format": FORMAT, "version": VERSION, "clue": __version__,
+        compressed = self.voxels.codec is not None
+        header = {"format": FORMAT, "version": COMPRESSED_VERSION if compressed else VERSION,
+                  "clue": __version__,
                   "dim": self.encoder.dim, "encoder": self.encoder.spec(),
                   "query": self.query_settings.to_json(),
                   "config": asdict(self.config), "frames": self.frames, "last_xy": self.last_xy}
@@ -143,8 +189,19 @@ class LanguageMap:
         arrays: dict[str, Any] = {"header": np.frombuffer(json.dumps(header).encode(), np.uint8)}
         arrays.update(self.voxels.arrays())
         arrays.update(self.occupancy.arrays())
-        with path.open("wb") as fh:
-            np.savez(fh, **arrays)
+        if not compressed:
+            with path.open("wb") as fh:
+                np.savez(fh, **arrays)
+            return path
+        # The voxels' arrays stored as they are (memory-mapped on load), the rest
+        # deflated: the occupancy votes are mostly zeros, tens of MB for a field.
+        with zipfile.ZipFile(path, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
+            for name, arr in arrays.items():
+                how = zipfile.ZIP_STORED if name in _MAPPED else zipfile.ZIP_DEFLATED
+                info = zipfile.ZipInfo(name + ".npy", date_time=(1980, 1, 1, 0, 0, 0))
+                info.compress_type = how
+                with zf.open(info, "w", force_zip64=True) as fh:
+                    np.lib.format.write_array(fh, np.asanyarray(arr), allow_pickle=False)
         return path
 
     @classmethod
@@ -160,8 +217,7 @@ class LanguageMap:
                 raise MapFileError(f"{path}: not a CLUE map file (not an .npz archive)")
         try:
             _check_members(path)
-            with np.load(path, allow_pickle=False) as z:
-                data = {k: z[k] for k in z.files}
+            data = _read_members(path)
         except MapFileError:
             raise
         except (OSError, ValueError, EOFError, zipfile.BadZipFile, MemoryError) as e:
@@ -179,16 +235,20 @@ class LanguageMap:
         if not isinstance(header, dict) or header.get("format") != FORMAT:
             raise MapFileError(f"{path}: not a CLUE map file (format is "
                                f"{header.get('format') if isinstance(header, dict) else '?'!r})")
-        if header.get("version") != VERSION:
-            raise MapFileError(f"{path}: map format version {header.get('version')!r}; this CLUE "
-                               f"({__version__}) reads version {VERSION}: rebuild the map")
-        for name in (*_ARRAYS, *_OPTIONAL):
+        version = header.get("version")
+        if version not in (VERSION, COMPRESSED_VERSION):
+            raise MapFileError(f"{path}: map format version {version!r}; this CLUE "
+                               f"({__version__}) reads versions {VERSION} and "
+                               f"{COMPRESSED_VERSION}: rebuild the map")
+        compressed = version == COMPRESSED_VERSION
+        for name in (*(_COMPRESSED if compressed else _ARRAYS), *_OPTIONAL):
             arr = data.get(name)
             if arr is None and name in _OPTIONAL:
                 continue
             if arr is None:
                 raise MapFileError(f"{path}: corrupt CLUE map file (no {name!r} array)")
-            if arr.dtype.kind not in "iuf" or (arr.size and not np.isfinite(arr).all()):
+            if arr.dtype.kind not in "iuf" or (arr.dtype.kind == "f" and arr.size
+                                               and not np.isfinite(arr).all()):
                 raise MapFileError(f"{path}: corrupt CLUE map file ({name!r} holds "
                                    f"{arr.dtype} values or NaN/inf, not finite numbers)")
         try:
@@ -212,9 +272,15 @@ class LanguageMap:
                 raise MapFileError(f"{path}: map has {dim}-d features, encoder "
                                    f"{encoder.name!r} gives {encoder.dim}-d")
             m = cls(encoder, config)
-            m.voxels = VoxelMap.from_arrays(dim, config.voxel_size, data["coords"],
-                                            data["features"], data["hits"], stride=config.stride,
-                                            max_depth=m.voxels.max_depth)
+            if compressed:
+                m.voxels = VoxelMap.from_compressed(dim, config.voxel_size, data,
+                                                    stride=config.stride,
+                                                    max_depth=m.voxels.max_depth)
+            else:
+                m.voxels = VoxelMap.from_arrays(dim, config.voxel_size, data["coords"],
+                                                data["features"], data["hits"],
+                                                stride=config.stride,
+                                                max_depth=m.voxels.max_depth)
             m.occupancy.load_arrays(data["occ_origin"], data["occ_free"], data["occ_occupied"],
                                     data.get("occ_free_slices"),
                                     data.get("occ_occupied_slices"))
@@ -233,10 +299,44 @@ class LanguageMap:
         except MapFileError:
             raise
         except (KeyError, TypeError, ValueError, AttributeError, IndexError, OverflowError,
-                MemoryError) as e:
+                MemoryError, CodecError) as e:
             raise MapFileError(f"{path}: corrupt CLUE map file ({type(e).__name__}: "
                                f"{' '.join(str(e).split())[:200]})") from None
         return m
+
+
+def _read_members(path: Path) -> dict[str, np.ndarray]:
+    """Every array of the archive: those of :data:`_MAPPED` memory-mapped (copy on
+    write, so fusing into a loaded map never writes to its file) where they are stored
+    uncompressed, as ``np.savez`` stores them; the others read."""
+    out: dict[str, np.ndarray] = {}
+    with zipfile.ZipFile(path) as zf, path.open("rb") as raw:
+        for info in zf.infolist():
+            if not info.filename.endswith(".npy"):
+                continue
+            name = info.filename[:-4]
+            if name in _MAPPED and info.compress_type == zipfile.ZIP_STORED:
+                raw.seek(info.header_offset)
+                local = raw.read(30)
+                if len(local) < 30 or local[:4] != b"PK\x03\x04":
+                    raise ValueError(f"member {name!r} has no local header")
+                n_name, n_extra = struct.unpack("<HH", local[26:30])
+                raw.seek(info.header_offset + 30 + n_name + n_extra)
+                version = np.lib.format.read_magic(raw)
+                shape, fortran, dtype = (np.lib.format.read_array_header_1_0(raw)
+                                         if version == (1, 0)
+                                         else np.lib.format.read_array_header_2_0(raw))
+                if dtype.hasobject:
+                    raise ValueError(f"member {name!r} holds Python objects")
+                if math.prod(shape) == 0:
+                    out[name] = np.zeros(shape, dtype)
+                else:
+                    out[name] = np.memmap(path, dtype, "c", raw.tell(), shape,
+                                          "F" if fortran else "C")
+            else:
+                with zf.open(info) as fh:
+                    out[name] = np.lib.format.read_array(fh, allow_pickle=False)
+    return out
 
 
 def _check_members(path: Path) -> None:
@@ -261,6 +361,8 @@ def _check_members(path: Path) -> None:
 
 def _check_config(config: MapConfig) -> None:
     for k, v in asdict(config).items():
+        if k == "compress_after" and (v is None or (type(v) is int and v >= 0)):
+            continue
         if not isinstance(v, int | float) or isinstance(v, bool) or not math.isfinite(v) \
                 or v <= 0:
             raise ValueError(f"config {k} is {v!r}, not a positive number")

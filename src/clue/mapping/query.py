@@ -27,6 +27,8 @@ if TYPE_CHECKING:
     import torch
 
 _SLAB = 1 << 15  # voxels whose products are finished together (a worker's unit of work)
+_SPLIT_SAMPLE = 1 << 14  # a feature split looks at this many voxels of a group at most
+_EXACT_DBSCAN = 200_000  # points up to which an undecided core is sklearn's decision
 
 
 @dataclass(frozen=True)
@@ -210,7 +212,7 @@ def probe_confidence(vmap: VoxelMap, text: NDArray[np.floating], cols: NDArray[n
     n = len(vmap)
     if len(cols) == 0:
         return np.ones(n, np.float32)  # nothing to compete with
-    f = np.ascontiguousarray(vmap.features)
+    f = np.ascontiguousarray(vmap._feats[:n])
     q = np.ascontiguousarray(_unit_rows(text)[0])
     dots = torch.from_numpy(vmap.probe_dots)  # (k, n): one contiguous run per probe
     scale = torch.from_numpy(np.ascontiguousarray(vmap.inv_norm, np.float32)) / temperature
@@ -236,10 +238,87 @@ def probe_confidence(vmap: VoxelMap, text: NDArray[np.floating], cols: NDArray[n
     return out.numpy()
 
 
+def compressed_confidence(vmap: VoxelMap, text: NDArray[np.floating], temperature: float
+                          ) -> NDArray[np.float32]:
+    """:func:`confidence` on a compressed map (:attr:`VoxelMap.codec`): the concept's
+    cosines from the codes (:func:`~clue.mapping.kernels.segment_cosines`; exact voxels
+    from their features), the backgrounds' from the cosines the map keeps with its
+    probes (others through the codes too), then the softmax as
+    :func:`probe_confidence` takes it, in slabs over threads."""
+    import torch
+
+    from clue.mapping.kernels import segment_cosines  # numba loads on the first query
+
+    if temperature <= 0:
+        raise ValueError("temperature must be > 0")
+    n = len(vmap)
+    q = _unit_rows(text)
+    if len(q) < 2:
+        return np.ones(n, np.float32)  # nothing to compete with
+    rest, probes = q[1:], vmap.probes
+    cols: list[int] = []
+    if len(probes):
+        cos = rest @ probes.T
+        best = np.argmax(cos, axis=1)
+        kept = cos[np.arange(len(rest)), best] >= 1.0 - 1e-6
+        cols, rest = best[kept].tolist(), rest[~kept]
+    qrows = np.ascontiguousarray(np.vstack([q[:1], rest]), np.float32)
+    view = vmap.code_view()
+    tables = (*view.codec.tables(qrows), *view.codec.norm_terms())
+    kept_cos = torch.from_numpy(np.asarray(view.probe_cosines))
+    out = torch.empty(n, dtype=torch.float32)
+    inv_t = 1.0 / temperature
+
+    def work(part: list[tuple[int, int]]) -> None:
+        c = np.empty((len(qrows), _SLAB), np.float32)
+        ct, z = torch.from_numpy(c), torch.empty(_SLAB, dtype=torch.float32)
+        with torch.inference_mode():
+            for i, j in part:
+                segment_cosines(view.codes, view.segments, view.slots, view.exact,
+                                view.inv_norm, tables, qrows, c, i, j)
+                # kappa = 1 / (1 + sum_b e^((s_b - s) / T)), a background at a time
+                acc, zz, s = out[i:j], z[: j - i], ct[0, : j - i]
+                acc.fill_(1.0)
+                for b in cols:
+                    torch.sub(kept_cos[b, i:j], s, out=zz)
+                    acc.add_(zz.mul_(inv_t).exp_())
+                for r in range(1, len(qrows)):
+                    torch.sub(ct[r, : j - i], s, out=zz)
+                    acc.add_(zz.mul_(inv_t).exp_())
+                acc.reciprocal_()
+
+    _over_slabs(n, work)
+    return out.numpy()
+
+
+class RowFeatures:
+    """The features of some voxels of a map, read (and decoded) only where indexed:
+    ``RowFeatures(vmap, rows)[i]`` is ``vmap.feature_rows(rows[i])``, so clustering a
+    query's million retained voxels never copies a million feature rows."""
+
+    def __init__(self, vmap: VoxelMap, rows: NDArray[np.intp]) -> None:
+        self.vmap, self.rows = vmap, rows
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    def __getitem__(self, idx: NDArray[np.intp]) -> NDArray[np.float32]:
+        return self.vmap.feature_rows(self.rows[idx])
+
+    def mean(self, idx: NDArray[np.intp]) -> NDArray[np.float32]:
+        """The mean feature of voxels ``idx`` (:meth:`VoxelMap.mean_feature`)."""
+        return self.vmap.mean_feature(self.rows[idx])
+
+    def cosines(self, idx: NDArray[np.intp], vectors: NDArray[np.floating]
+                ) -> NDArray[np.float32]:
+        """(k, len(idx)) cosines with ``vectors`` (:meth:`VoxelMap.cosines`)."""
+        return self.vmap.cosines(self.rows[idx], vectors)
+
+
 def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
                    rows: NDArray[np.intp], eps: float, min_samples: int,
                    hits: NDArray[np.floating] | None = None, hits_full: float = 30.0,
-                   features: NDArray[np.floating] | None = None,
+                   features: NDArray[np.floating] | RowFeatures | None = None,
                    split_cosine: float = 0.9, min_part: int = 6,
                    occupied: Callable[[NDArray[np.float64]], NDArray[np.bool_]] | None = None,
                    stack_gap: float = 0.45, voxel_size: float = 0.1) -> list[Cluster]:
@@ -260,18 +339,18 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
     """
     if len(points) == 0:
         return []
-    from sklearn.cluster import DBSCAN
-
     pts = np.asarray(points, np.float64)
     kap = np.asarray(kappa, np.float64)
     w = (np.ones(len(pts)) if hits is None
          else np.clip(np.asarray(hits, np.float64) / hits_full, 0.05, 1.0))
+    lattice = _Lattice.of(pts, eps, voxel_size)
     # DBSCAN counts weights against an integer: a fully seen voxel weighs two halves.
-    labels = DBSCAN(eps=eps, min_samples=min_samples).fit_predict(pts, sample_weight=2 * w)
-    groups = [np.flatnonzero(labels == k) for k in range(int(labels.max()) + 1)]
+    labels = _dbscan(pts, 2 * w, eps, min_samples, lattice)
+    groups = _groups(labels)
     if features is not None:
         groups = [part for g in groups
-                  for part in _split_by_features(g, pts, features, eps, split_cosine, min_part)]
+                  for part in _split_by_features(g, pts, features, eps, split_cosine, min_part,
+                                                 lattice=lattice)]
     groups = [g for g in groups if len(g)]
     if occupied is not None:
         groups = _join_parts(groups, pts, occupied, stack_gap, features, split_cosine, eps,
@@ -282,10 +361,77 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
     return clusters
 
 
+@dataclass(frozen=True)
+class _Lattice:
+    """Points that are the centres of distinct voxels: their integer indices and the
+    packed-key offsets of the voxels within ``eps`` of one, so neighbourhoods are
+    lookups in sorted keys (:func:`~clue.mapping.kernels.lattice_labels`) instead of a
+    tree search over millions of points."""
+
+    ijk: NDArray[np.int64]
+    deltas: NDArray[np.int64]
+
+    @classmethod
+    def of(cls, pts: NDArray[np.float64], eps: float, voxel: float) -> _Lattice | None:
+        """None unless every point is a voxel centre (once) and no voxel offset lies
+        so near ``eps`` that float rounding could put it either side, as a tree search
+        over the float centres might."""
+        if len(pts) == 0 or voxel <= 0 or not np.isfinite(pts).all():
+            return None
+        ijk = np.floor(pts / voxel).astype(np.int64)
+        scale = float(np.abs(pts).max()) + voxel
+        if np.abs(ijk).max() >= (1 << 20) - 4 \
+                or np.abs((ijk + 0.5) * voxel - pts).max() > 1e-5 * scale:
+            return None
+        r = int(np.floor(eps / voxel)) + 1
+        grid = np.arange(-r, r + 1)
+        off = np.stack(np.meshgrid(grid, grid, grid, indexing="ij"), -1).reshape(-1, 3)
+        dist = np.linalg.norm(off, axis=1) * voxel
+        # centres are float32: their differences carry that much rounding
+        tol = 4 * scale * float(np.finfo(np.float32).eps) + 1e-9
+        if np.any(np.abs(dist - eps) <= tol):
+            return None
+        near = off[dist <= eps]
+        deltas = (near[:, 0] << 42) + (near[:, 1] << 21) + near[:, 2]
+        return cls(ijk, deltas.astype(np.int64))
+
+    def subset(self, idx: NDArray[np.intp]) -> _Lattice:
+        return _Lattice(self.ijk[idx], self.deltas)
+
+
+def _dbscan(pts: NDArray[np.float64], weight: NDArray[np.float64], eps: float,
+            min_samples: int, lattice: _Lattice | None) -> NDArray[np.intp]:
+    """sklearn's DBSCAN labels (weighted), computed on the voxel lattice where the
+    points are one (the same labels, in the same numbering). Where a voxel's neighbour
+    weight sums to ``min_samples`` within rounding, sklearn's order of summing decides
+    whether it is a core: sklearn labels up to :data:`_EXACT_DBSCAN` points then, and
+    the lattice's own sum decides beyond (sklearn would take seconds there)."""
+    if lattice is not None:
+        from clue.mapping.kernels import lattice_labels
+
+        labels = lattice_labels(lattice.ijk, lattice.deltas, weight, float(min_samples),
+                                strict=len(pts) <= _EXACT_DBSCAN)
+        if labels is not None:
+            return labels
+    from sklearn.cluster import DBSCAN
+
+    out: NDArray[np.intp] = DBSCAN(eps=eps, min_samples=min_samples).fit_predict(
+        pts, sample_weight=weight)
+    return out
+
+
+def _groups(labels: NDArray[np.intp]) -> list[NDArray[np.intp]]:
+    """The indices of each label 0, 1, ... (ascending in each), noise (-1) left out."""
+    order = np.argsort(labels, kind="stable")
+    sl = labels[order]
+    cuts = np.searchsorted(sl, np.arange(int(sl[-1]) + 2)) if len(sl) else np.zeros(1, int)
+    return [order[cuts[k]:cuts[k + 1]] for k in range(len(cuts) - 1)]
+
+
 def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
                 occupied: Callable[[NDArray[np.float64]], NDArray[np.bool_]], max_gap: float,
-                features: NDArray[np.floating] | None, split_cosine: float, eps: float,
-                voxel: float = 0.1) -> list[NDArray[np.intp]]:
+                features: NDArray[np.floating] | RowFeatures | None, split_cosine: float,
+                eps: float, voxel: float = 0.1) -> list[NDArray[np.intp]]:
     """Join the parts of one object that DBSCAN cut apart.
 
     Two cases, both for parts of one kind (mean features as alike as a feature split
@@ -306,22 +452,33 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
     """
     if len(groups) < 2:
         return groups
+    from functools import cache
+
     from scipy.spatial import cKDTree
 
-    cols = [{(int(a), int(b)) for a, b in np.floor(pts[g, :2] / voxel)} for g in groups]
-    lo = [float(pts[g, 2].min()) for g in groups]
-    hi = [float(pts[g, 2].max()) for g in groups]
-    span = [pts[g, :2].max(axis=0) - pts[g, :2].min(axis=0) for g in groups]
+    @cache
+    def cols(i: int) -> NDArray[np.int64]:  # the (x, y) voxel columns, packed and sorted
+        c = np.floor(pts[groups[i], :2] / voxel).astype(np.int64)
+        return np.unique((c[:, 0] << 32) + (c[:, 1] & 0xFFFFFFFF))
+
+    @cache
+    def tree(i: int) -> cKDTree:
+        return cKDTree(pts[groups[i]])
+
+    lo3 = np.array([pts[g].min(axis=0) for g in groups])
+    hi3 = np.array([pts[g].max(axis=0) for g in groups])
+    lo, hi = lo3[:, 2].tolist(), hi3[:, 2].tolist()
+    span = hi3[:, :2] - lo3[:, :2]
     thin = [float(s.min()) <= voxel * 1.5 for s in span]  # centres: two voxels wide
-    trees = [cKDTree(pts[g]) for g in groups]
     unit = None
     if features is not None:
-        means = np.stack([np.asarray(features[g], np.float32).mean(axis=0) for g in groups])
+        means = np.stack([features.mean(g) if isinstance(features, RowFeatures)
+                          else np.asarray(features[g], np.float32).mean(axis=0)
+                          for g in groups])
         unit = means / np.maximum(np.linalg.norm(means, axis=1, keepdims=True), 1e-9)
 
     mid = [np.median(pts[g, :2], axis=0) for g in groups]
-    box = [(pts[g, :2].min(axis=0) - voxel / 2, pts[g, :2].max(axis=0) + voxel / 2)
-           for g in groups]
+    box = [(lo3[i, :2] - voxel / 2, hi3[i, :2] + voxel / 2) for i in range(len(groups))]
 
     def inside(i: int, j: int) -> bool:  # i's middle within j's outline
         return bool(np.all(mid[i] >= box[j][0]) and np.all(mid[i] <= box[j][1]))
@@ -332,19 +489,36 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
             return False
         # Over one place: they share columns, and one's middle lies within the other's
         # outline (a table top over its legs shares only the legs' columns).
-        both = cols[i] & cols[j]
-        if not both or not (inside(i, j) or inside(j, i)):
+        both = np.intersect1d(cols(i), cols(j), assume_unique=True)
+        if len(both) == 0 or not (inside(i, j) or inside(j, i)):
             return False
         zs = np.arange(hi[i] + voxel, lo[j] - voxel / 2, voxel)  # none if touching
-        probe = np.array([((a + 0.5) * voxel, (b + 0.5) * voxel, z)
-                          for a, b in both for z in zs], np.float64).reshape(-1, 3)
+        a, b = both >> 32, (both & 0xFFFFFFFF).astype(np.uint32).astype(np.int32)
+        probe = np.stack([np.repeat((a + 0.5) * voxel, len(zs)),
+                          np.repeat((b + 0.5) * voxel, len(zs)),
+                          np.tile(zs, len(both))], axis=1).astype(np.float64).reshape(-1, 3)
         return len(probe) == 0 or not bool(occupied(probe).any())
 
     def touching(i: int, j: int) -> bool:
-        return (thin[i] or thin[j]) and trees[i].count_neighbors(trees[j], eps) > 0
+        return (thin[i] or thin[j]) and tree(i).count_neighbors(tree(j), eps) > 0
 
-    alike = [(i, j) for i in range(len(groups)) for j in range(len(groups)) if i != j
-             and (unit is None or float(unit[i] @ unit[j]) >= split_cosine)]
+    # Only pairs that can be stacked (their columns overlap) or touching (their boxes
+    # lie within eps) and may be alike are tested one by one (with the test as written,
+    # so the pairs are those a test of every pair finds).
+    cmin, cmax = np.floor(lo3[:, :2] / voxel), np.floor(hi3[:, :2] / voxel)
+    found: list[tuple[int, int]] = []
+    for a in range(0, len(groups), 512):  # (512, g) at a time: bounded memory
+        b = min(a + 512, len(groups))
+        over = np.all((cmin[a:b, None] <= cmax[None]) & (cmin[None] <= cmax[a:b, None]), axis=2)
+        near = np.all((lo3[a:b, None] - eps - 1e-9 <= hi3[None])
+                      & (lo3[None] - eps - 1e-9 <= hi3[a:b, None]), axis=2)
+        maybe = over | near
+        if unit is not None:
+            maybe &= (unit[a:b] @ unit.T) >= split_cosine - 1e-4
+        maybe[np.arange(b - a), np.arange(a, b)] = False
+        found += [(int(i) + a, int(j)) for i, j in zip(*np.nonzero(maybe), strict=True)]
+    alike = [(i, j) for i, j in found
+             if unit is None or float(unit[i] @ unit[j]) >= split_cosine]
     pairs = np.array([(i, j) for i, j in alike if stacked(i, j) or (i < j and touching(i, j))],
                      np.intp).reshape(-1, 2)
     lab = _label_pairs(pairs, len(groups))
@@ -363,39 +537,48 @@ def _absorb_fragments(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
     small group more confident than the large one by ``own_margin`` is the queried
     thing lying on a look-alike (a cutting board on a prep table), and stays apart."""
     groups = sorted(groups, key=len, reverse=True)
-    mean_k = [float(kap[g].mean()) for g in groups]
-    boxes = [(pts[g].min(axis=0) - 0.05, pts[g].max(axis=0) + 0.05) for g in groups]
+    mean_k = np.array([float(kap[g].mean()) for g in groups])
+    size = np.array([len(g) for g in groups])
+    lo = np.array([pts[g].min(axis=0) - 0.05 for g in groups]).reshape(-1, 3)
+    hi = np.array([pts[g].max(axis=0) + 0.05 for g in groups]).reshape(-1, 3)
     keep: list[list[NDArray[np.intp]]] = []
     owner: list[int] = []
-
-    def inside(c: NDArray[np.float64], k: int, floor: bool) -> bool:
-        lo, hi = boxes[k]
-        if floor:  # under the host: its footprint (a voxel of slack), down to the floor
-            return bool(np.all(c[:2] >= lo[:2] - voxel) and np.all(c[:2] <= hi[:2] + voxel)
-                        and lo[2] <= 2.5 * voxel)
-        return bool(np.all(c >= lo) and np.all(c <= hi))
 
     for i, g in enumerate(groups):
         c = np.median(pts[g], axis=0)
         floor = bool(pts[g][:, 2].max() < voxel)
-        host = next((j for j, k in enumerate(owner)
-                     if len(g) * 3 < len(groups[k]) and inside(c, k, floor)
-                     and mean_k[i] <= mean_k[k] + own_margin), None)
-        if host is None:
+        k = np.asarray(owner, np.intp)
+        if floor:  # under the host: its footprint (a voxel of slack), down to the floor
+            inside = (np.all(c[:2] >= lo[k, :2] - voxel, axis=1)
+                      & np.all(c[:2] <= hi[k, :2] + voxel, axis=1) & (lo[k, 2] <= 2.5 * voxel))
+        else:
+            inside = np.all(c >= lo[k], axis=1) & np.all(c <= hi[k], axis=1)
+        fits = np.flatnonzero((len(g) * 3 < size[k]) & inside
+                              & (mean_k[i] <= mean_k[k] + own_margin))
+        if len(fits) == 0:
             keep.append([g])
             owner.append(i)
         else:
-            keep[host].append(g)
+            keep[int(fits[0])].append(g)
     return [np.concatenate(parts) if len(parts) > 1 else parts[0] for parts in keep]
 
 
 def _split_by_features(idx: NDArray[np.intp], pts: NDArray[np.float64],
-                       features: NDArray[np.floating], eps: float, split_cosine: float,
-                       min_part: int, depth: int = 0) -> list[NDArray[np.intp]]:
-    """``idx`` as one group, or split where its features fall into two clear kinds."""
+                       features: NDArray[np.floating] | RowFeatures, eps: float,
+                       split_cosine: float,
+                       min_part: int, depth: int = 0, lattice: _Lattice | None = None
+                       ) -> list[NDArray[np.intp]]:
+    """``idx`` as one group, or split where its features fall into two clear kinds.
+
+    A group of more than :data:`_SPLIT_SAMPLE` voxels (a lawn retained for "lawn
+    mower") finds its two kinds on that many of them, evenly spread, and sorts the rest
+    by which kind's mean they are nearer (:meth:`RowFeatures.cosines`): a million
+    feature rows are never read at once."""
     if len(idx) < 2 * min_part or depth >= 3:
         return [idx]
-    f = np.asarray(features[idx], np.float32)
+    sampled = len(idx) > _SPLIT_SAMPLE and isinstance(features, RowFeatures)
+    sub = idx[np.linspace(0, len(idx) - 1, _SPLIT_SAMPLE).astype(np.intp)] if sampled else idx
+    f = np.asarray(features[sub], np.float32)
     f = f / np.maximum(np.linalg.norm(f, axis=1, keepdims=True), 1e-6)
     # 2-means from the two most different voxels (deterministic, no random restarts).
     a = int(np.argmin(f @ f.mean(axis=0)))
@@ -412,6 +595,9 @@ def _split_by_features(idx: NDArray[np.intp], pts: NDArray[np.float64],
         side = new
     na, nb = np.linalg.norm(ca), np.linalg.norm(cb)
     cos = float(ca @ cb) / max(float(na * nb), 1e-9)
+    if sampled:  # nearer to cb's direction than to ca's, for every voxel of the group
+        assert isinstance(features, RowFeatures)
+        side = features.cosines(idx, cb - ca)[0] > 0
     if min(int(side.sum()), int((~side).sum())) < min_part or cos >= split_cosine:
         return [idx]
     # Each kind must also be made of places of its own (two toolboxes on a workbench),
@@ -419,20 +605,29 @@ def _split_by_features(idx: NDArray[np.intp], pts: NDArray[np.float64],
     # pieces of at least ``min_part`` voxels. Crumbs left between the pieces are dropped.
     out: list[NDArray[np.intp]] = []
     for part in (idx[~side], idx[side]):
-        lab = _components(pts[part], eps)
-        sizes = np.bincount(lab)
+        lab = _components(pts[part], eps, None if lattice is None else lattice.subset(part))
+        pieces = _groups(lab)
+        sizes = np.array([len(p) for p in pieces])
         big = np.flatnonzero(sizes >= min_part)
         if sizes[big].sum() < 0.7 * len(part):
             return [idx]
         for k in big:
-            out += _split_by_features(part[lab == k], pts, features, eps, split_cosine,
-                                      min_part, depth + 1)
+            out += _split_by_features(part[pieces[k]], pts, features, eps, split_cosine,
+                                      min_part, depth + 1, lattice)
     return out
 
 
-def _components(pts: NDArray[np.float64], eps: float) -> NDArray[np.intp]:
+def _components(pts: NDArray[np.float64], eps: float, lattice: _Lattice | None = None
+                ) -> NDArray[np.intp]:
     """Connected-component label of each point, neighbours within ``eps``."""
     from scipy.spatial import cKDTree
+
+    if lattice is not None:
+        from clue.mapping.kernels import lattice_labels
+
+        labels = lattice_labels(lattice.ijk, lattice.deltas, None, 0.0)
+        if labels is not None:
+            return labels
 
     return _label_pairs(cKDTree(pts).query_pairs(eps, output_type="ndarray"), len(pts))
 
@@ -484,11 +679,14 @@ def relevant_voxels(vmap: VoxelMap, text: NDArray[np.floating], config: QueryCon
     """Confidence of every voxel and the rows above the threshold (the query minus
     clustering). When the map keeps its voxels' products with the background concepts
     (``text[1:]`` are among its probes), only the concept's are computed."""
+    if vmap.codec is not None:
+        kappa = compressed_confidence(vmap, text, config.temperature)
+        return kappa, np.flatnonzero(kappa > config.threshold)
     cols = vmap.probe_columns(text[1:]) if len(text) > 1 else None
     if cols is not None:
         kappa = probe_confidence(vmap, text, cols, config.temperature)
     else:
-        kappa = confidence(vmap.features, vmap.inv_norm, text, config.temperature)
+        kappa = confidence(vmap._feats[: len(vmap)], vmap.inv_norm, text, config.temperature)
     return kappa, np.flatnonzero(kappa > config.threshold)
 
 
@@ -499,7 +697,7 @@ def query_map(vmap: VoxelMap, concept: str, text: NDArray[np.floating],
     kappa, retained = relevant_voxels(vmap, text, config)
     clusters = cluster_voxels(vmap.centers(retained), kappa[retained], retained, config.eps,
                               config.min_samples, hits=vmap.hits[retained],
-                              hits_full=config.hits_full, features=vmap.features[retained],
+                              hits_full=config.hits_full, features=RowFeatures(vmap, retained),
                               split_cosine=config.split_cosine, min_part=config.min_part,
                               occupied=lambda p: vmap.rows_of(
                                   np.floor(p / vmap.voxel_size).astype(np.int64)) >= 0,

@@ -1,0 +1,241 @@
+"""Compressed (field-scale) maps: the segment codec, freezing and thawing voxels, the
+version 2 file (memory-mapped), old maps, and grounding on a compressed map against the
+exact one; the lattice DBSCAN that clustering a million voxels needs, against sklearn's."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from clue.grounding import ground
+from clue.mapping.codec import SEGMENT, CodecError, SegmentCodes
+from clue.mapping.encoders.base import FeatureImage
+from clue.mapping.encoders.sim import SimEncoder
+from clue.mapping.language_map import LanguageMap, MapConfig, MapFileError
+from clue.mapping.query import QueryConfig, _components, _dbscan, _Lattice, query_map
+from clue.mapping.voxel_map import VoxelMap, pack_keys
+from clue.types import Frame, Intrinsics
+
+TINY = Path(__file__).parent / "data" / "tiny.yaml"
+K = Intrinsics.from_fov(64, 48, 90.0)
+
+
+def _low_rank(n: int, d: int = 384, rank: int = 6, seed: int = 0, noise: float = 0.002
+              ) -> np.ndarray:
+    """Unit features that mix a few directions, as a few objects' features do."""
+    rng = np.random.default_rng(seed)
+    basis = rng.standard_normal((rank, d))
+    x = rng.dirichlet(np.ones(rank) * 0.3, n) @ basis + noise * rng.standard_normal((n, d))
+    return (x / np.linalg.norm(x, axis=1, keepdims=True)).astype(np.float32)
+
+
+def test_segment_codes_decode_and_score_without_decoding() -> None:
+    x = _low_rank(3000)
+    codec = SegmentCodes(384, 32)
+    sid, codes = codec.add(x)
+    assert sid == 0 and codes.shape == (3000, 32) and codes.dtype == np.int8
+    back = codec.decode(np.zeros(3000, np.intp), codes)
+    assert float(np.mean(np.sum(back * x, axis=1) / np.linalg.norm(back, axis=1))) > 0.995
+    # The tables give q . û and |û|² without decoding.
+    q = _low_rank(3, seed=1)
+    alpha, w = codec.tables(q)
+    mu2, beta, s2 = codec.norm_terms()
+    c = codes.astype(np.float32)
+    dots = alpha[0] + c @ w[0].T
+    norm2 = mu2[0] + c @ beta[0] + np.square(c) @ s2[0]
+    assert np.allclose(dots, back @ q.T, atol=1e-3)
+    assert np.allclose(norm2, np.square(np.linalg.norm(back, axis=1)), atol=2e-3)
+    assert codec.add(x[:5])[0] == 1  # fewer voxels than directions: still a segment
+    with pytest.raises(CodecError, match="code_bytes"):
+        SegmentCodes(384, 0)
+
+
+def _wall(x: float, y: float = 0.0) -> Frame:
+    """A camera at (x, y, 1) facing +x at a wall 2.05 m ahead."""
+    t = np.eye(4)
+    t[:3, :3] = [[0, 0, 1], [-1, 0, 0], [0, -1, 0]]
+    t[:3, 3] = [x, y, 1.0]
+    return Frame(rgb=np.zeros((K.height, K.width, 3), np.uint8),
+                 depth=np.full((K.height, K.width), 2.05, np.float32), intrinsics=K,
+                 cam_to_world=t)
+
+
+def _features(frame: Frame, seed: int) -> FeatureImage:
+    rng = np.random.default_rng(seed)
+    grid = _low_rank(48, seed=seed).reshape(6, 8, 384) + 1e-3 * rng.standard_normal((6, 8, 384))
+    return FeatureImage.from_grid(grid.astype(np.float32), K.height, K.width)
+
+
+def _frozen(m: VoxelMap) -> None:
+    """Compress a small map at once (every voxel a code)."""
+    m.set_probes(_low_rank(4, seed=9))
+    m.start_compression(SegmentCodes(m.dim, 32))
+    m.freeze_all()
+
+
+def test_frozen_voxels_score_like_exact_ones_and_thaw_when_seen_again() -> None:
+    exact = VoxelMap(384, 0.1)
+    for i in range(4):
+        exact.integrate(_wall(0.3 * i), _features(_wall(0.3 * i), i))
+    m = VoxelMap(384, 0.1)
+    for i in range(4):
+        m.integrate(_wall(0.3 * i), _features(_wall(0.3 * i), i))
+    exact.set_probes(_low_rank(4, seed=9))
+    _frozen(m)
+    assert m.exact_voxels == 0 and m.codec is not None and m.codec.count >= 1
+    text = np.vstack([_low_rank(1, seed=5), exact.probes])
+    cfg = QueryConfig(threshold=0.0)
+    ke = query_map(exact, "c", text, cfg).confidence
+    kc = query_map(m, "c", text, cfg).confidence
+    assert np.abs(ke - kc).max() < 0.02
+    # A background that is not a probe is scored through the codes.
+    other = np.vstack([text[:1], _low_rank(2, seed=11)])
+    assert np.abs(query_map(exact, "c", other, cfg).confidence
+                  - query_map(m, "c", other, cfg).confidence).max() < 0.02
+    rows = np.arange(0, len(m), 3)
+    assert np.allclose(m.mean_feature(rows), m.feature_rows(rows).mean(axis=0), atol=1e-5)
+    assert np.allclose(m.cosines(rows, text[:1])[0], np.sum(
+        m.feature_rows(rows) * text[0], axis=1) * m.inv_norm[rows] / np.linalg.norm(text[0]),
+        atol=1e-4)
+    # Seen again: decoded into the exact pool, the running mean goes on.
+    frame = _wall(0.0)
+    exact.integrate(frame, _features(frame, 7))
+    m.integrate(frame, _features(frame, 7))
+    assert 0 < m.exact_voxels <= len(m)
+    assert np.abs(m.feature_rows(np.arange(len(m))) - exact.feature_rows(np.arange(len(m)))
+                  ).max() < 0.05
+    assert np.abs(query_map(exact, "c", text, cfg).confidence
+                  - query_map(m, "c", text, cfg).confidence).max() < 0.02
+    with pytest.raises(TypeError, match="keeps the probes"):
+        m.set_probes(_low_rank(2, seed=3))
+
+
+def test_voxels_freeze_a_segment_at_a_time_once_out_of_range() -> None:
+    m = VoxelMap(384, 0.1)
+    m.set_probes(_low_rank(4, seed=9))
+    m.start_compression(SegmentCodes(384, 32))
+    rng = np.random.default_rng(0)
+    for i in range(12):  # walls along y, 5 m apart: 3072 voxels each
+        frame = replace(_wall(0.0, 5.0 * i), rgb=np.zeros((K.height, K.width, 3), np.uint8))
+        m.integrate(frame, FeatureImage.from_grid(
+            rng.standard_normal((6, 8, 384)).astype(np.float32), K.height, K.width))
+    assert m.exact_voxels == len(m)
+    n = m.freeze_beyond(np.array([0.0, 55.0, 1.0]), 12.0)  # all but the last few walls
+    assert n and n % SEGMENT == 0 and m.exact_voxels == len(m) - n
+    assert m.freeze_beyond(np.array([0.0, 55.0, 1.0]), 12.0) == 0  # the rest: under one
+
+
+def _tiny_map(compress_after: int | None) -> tuple[LanguageMap, tuple[float, float]]:
+    from clue.robot.sim import SimRobot
+    from clue.world.scene import load_scene
+    from clue.world.sim import SimWorld
+
+    with SimWorld(load_scene(TINY)) as world:
+        robot = SimRobot(world)
+        lmap = LanguageMap(SimEncoder(world.truth), MapConfig(compress_after=compress_after))
+        lmap.add_outcome(robot.look_around())
+        xy = robot.pose().xy
+    return lmap, (float(xy[0]), float(xy[1]))
+
+
+@pytest.mark.slow
+def test_a_compressed_map_round_trips_and_grounds_like_the_exact_one(tmp_path: Path) -> None:
+    exact, xy = _tiny_map(None)
+    comp, _ = _tiny_map(0)
+    assert comp.voxels.codec is not None and exact.voxels.codec is None
+    path = comp.save(tmp_path / "c.map")
+    back = LanguageMap.load(path)
+    assert back.voxels.codec is not None and back.voxels.exact_voxels == 0
+    assert isinstance(back.voxels.code_view().codes, np.memmap)  # not read whole
+    assert back.voxels.nbytes / len(back.voxels) <= 64
+    assert path.stat().st_size < exact.save(tmp_path / "e.map").stat().st_size / 4
+    # Every voxel, its hits and its index come back (in key order).
+    ka, kb = pack_keys(comp.voxels.coords.astype(np.int64)), back.voxels._bkeys
+    assert np.array_equal(np.sort(ka), kb)
+    order = np.argsort(ka)
+    assert np.array_equal(comp.voxels.hits[order], back.voxels.hits)
+    assert np.array_equal(back.voxels.rows_of(comp.voxels.coords[order]), np.arange(len(kb)))
+    assert json.loads(np.load(path)["header"].tobytes())["version"] == 2
+    for concept in ("barrel", "tarp", "box"):
+        a, b = ground(exact, concept, xy), ground(back, concept, xy)
+        assert [c.name for c in a.candidates] == [c.name for c in b.candidates], concept
+        for ca, cb in zip(a.candidates, b.candidates, strict=True):
+            assert np.linalg.norm(np.subtract(ca.focus_xyz, cb.focus_xyz)) < 0.25
+            assert abs(ca.confidence - cb.confidence) < 0.03 and ca.viewpoint_xy is not None
+    # Loaded, it fuses on: new voxels are indexed after the ones read.
+    back.fuse(_wall(0.0), _features(_wall(0.0), 1))
+    assert len(back.voxels) > len(kb) and back.voxels.exact_voxels > 0
+    assert np.array_equal(back.voxels.rows_of(comp.voxels.coords[order][:50]), np.arange(50))
+
+
+def test_a_map_saved_before_compression_existed_still_loads(tmp_path: Path) -> None:
+    """A version 1 file as the code before compression wrote it (its config without
+    the compression fields) loads exact, with every voxel."""
+    m = LanguageMap(SimEncoder())
+    m.fuse(_wall(0.0), _features(_wall(0.0), 0))
+    config = {k: v for k, v in vars(m.config).items()
+              if k not in ("compress_after", "code_bytes")}
+    header = {"format": "clue-map", "version": 1, "clue": "0.1.0", "dim": 384,
+              "encoder": m.encoder.spec(), "query": m.query_settings.to_json(),
+              "config": config, "frames": 1, "last_xy": [0.0, 0.0]}
+    old = tmp_path / "old.map"
+    with old.open("wb") as fh:
+        np.savez(fh, header=np.frombuffer(json.dumps(header).encode(), np.uint8),
+                 coords=m.voxels.coords, features=m.voxels.features, hits=m.voxels.hits,
+                 **m.occupancy.arrays())
+    back = LanguageMap.load(old)
+    assert back.voxels.codec is None and back.config.compress_after is None
+    assert np.array_equal(back.voxels.features, m.voxels.features)
+    assert np.array_equal(back.voxels.coords, m.voxels.coords)
+
+
+def test_corrupt_compressed_files_give_a_clear_error(tmp_path: Path) -> None:
+    m = LanguageMap(SimEncoder())
+    for i in range(3):
+        m.fuse(_wall(0.3 * i), _features(_wall(0.3 * i), i))
+    m.voxels.set_probes(_low_rank(4, seed=9))
+    m.voxels.start_compression(SegmentCodes(384, 32))
+    good = m.save(tmp_path / "good.map")
+    with np.load(good) as z:
+        data = {k: z[k] for k in z.files}
+
+    def rewrite(name: str, **arrays: np.ndarray) -> Path:
+        out = tmp_path / name
+        with out.open("wb") as fh:
+            np.savez(fh, **{**data, **arrays})
+        return out
+
+    assert LanguageMap.load(good).voxels.codec is not None
+    n = len(data["keys"])
+    for name, bad in [("unsorted", {"keys": data["keys"][::-1].copy()}),
+                      ("segment", {"segments": np.full(n, 7, np.uint16)}),
+                      ("codes", {"codes": data["codes"][:, :5].copy()}),
+                      ("nan", {"codec_means": data["codec_means"] * np.nan}),
+                      ("hits", {"hits": np.zeros(n, np.float32)})]:
+        with pytest.raises(MapFileError, match=rf"{name}\.map: corrupt"):
+            LanguageMap.load(rewrite(f"{name}.map", **bad))
+
+
+def test_lattice_dbscan_and_components_equal_sklearn_and_scipy() -> None:
+    from sklearn.cluster import DBSCAN
+
+    rng = np.random.default_rng(0)
+    for trial in range(60):
+        side = int(rng.integers(3, 12))
+        ijk = np.unique(rng.integers(0, side, (int(rng.integers(2, 300)), 3)), axis=0)
+        rng.shuffle(ijk)
+        pts = ((ijk.astype(np.float32) + 0.5) * np.float32(0.1)).astype(np.float64) + 40.0
+        w = 2 * np.clip(rng.integers(1, 60, len(pts)) / 30.0, 0.05, 1.0)
+        eps = (0.18, 0.15, 0.25, 0.11)[trial % 4]
+        lattice = _Lattice.of(pts, eps, 0.1)
+        assert lattice is not None
+        assert np.array_equal(_dbscan(pts, w, eps, 3, lattice),
+                              DBSCAN(eps=eps, min_samples=3).fit_predict(pts, sample_weight=w))
+        assert np.array_equal(_components(pts, eps, lattice), _components(pts, eps, None))
+    # Not a lattice (or eps on a lattice distance): the tree search decides.
+    assert _Lattice.of(np.array([[0.05, 0.05, 0.05], [0.17, 0.05, 0.05]]), 0.18, 0.1) is None
+    assert _Lattice.of(np.array([[0.05, 0.05, 0.05]]), 0.2, 0.1) is None
