@@ -207,21 +207,26 @@ class ViewpointPlanner:
         rise = max(f[2] - cfg.camera_height, 0.0)
         near = max(0.45 + half * 0.5, drop / np.tan(np.deg2rad(cfg.max_pitch_deg)),
                    rise / np.tan(np.deg2rad(cfg.max_up_deg)))
-        d = np.linalg.norm(self.xy - f[:2], axis=1)
+        # Only the band of rows (cells are in row order) that can be close enough: a
+        # field's grid holds a million standing cells.
+        reach = cfg.max_view_distance + 0.5
+        band = np.searchsorted(self.xy[:, 1], [f[1] - reach - 1e-6, f[1] + reach + 1e-6])
+        cells = self.xy[band[0]:band[1]]
+        d = np.linalg.norm(cells - f[:2], axis=1)
         # Not much further than the ideal distance: details (labels) are legible only
         # from close by, and a far viewpoint wastes the inspection.
-        sel = (d >= near) & (d <= min(max(ideal, near) + 0.7, cfg.max_view_distance + 0.5))
+        sel = (d >= near) & (d <= min(max(ideal, near) + 0.7, reach))
         if within is not None:
             sel &= d <= within
             if not sel.any():
                 return None, f"no free standing point within {within:.1f} m of it is known"
         if len(self.avoid):
-            far = np.min(np.linalg.norm(self.xy[:, None, :] - self.avoid[None], axis=2), axis=1)
+            far = np.min(np.linalg.norm(cells[:, None, :] - self.avoid[None], axis=2), axis=1)
             sel &= far > 0.5
         if not sel.any():
             return self._approach(f, "no free standing point within viewing distance is "
                                      "known yet")
-        xy, d = self.xy[sel], d[sel]
+        xy, d = cells[sel], d[sel]
         to_robot = self.robot - f[:2]
         nr = np.linalg.norm(to_robot)
         facing = ((xy - f[:2]) @ (to_robot / nr)) / np.maximum(d, 1e-9) if nr > 1e-6 \
@@ -255,7 +260,7 @@ class ViewpointPlanner:
         """The unit mean feature of an object's voxels (None for none)."""
         if len(rows) == 0:
             return None
-        mean = self.lmap.voxels.features[rows].astype(np.float32).mean(axis=0)
+        mean = self.lmap.voxels.mean_feature(rows)  # a compressed map: without decoding
         return mean / max(float(np.linalg.norm(mean)), 1e-9)
 
     def clear_lines(self, stands: NDArray[np.float64], target: NDArray[np.float64],
