@@ -537,25 +537,24 @@ def _lattice_labels(keys: Any, order: Any, deltas: Any, weight: Any, min_weight:
     return True
 
 
-def lattice_labels(ijk: NDArray[np.int64], deltas: NDArray[np.int64],
+def lattice_labels(keys: NDArray[np.int64], deltas: NDArray[np.int64],
                    weight: NDArray[np.float64] | None, min_weight: float, strict: bool = True
                    ) -> NDArray[np.intp] | None:
-    """Cluster labels of voxels ``ijk`` (n, 3), unique, whose neighbours are the
-    voxels at the packed-key offsets ``deltas`` (0 included, in +- pairs): with
-    ``weight``, DBSCAN's (core: the weights of itself and its neighbours reach
-    ``min_weight``; noise -1), else connected components. Numbered as sklearn's DBSCAN
-    and scipy's ``connected_components`` number them: by each cluster's first point.
+    """Cluster labels of voxels with packed keys ``keys``
+    (:func:`~clue.mapping.voxel_map.pack_keys`), whose neighbours are the voxels at the
+    key offsets ``deltas`` (0 included, in +- pairs): with ``weight``, DBSCAN's (core:
+    the weights of itself and its neighbours reach ``min_weight``; noise -1), else
+    connected components. Numbered as sklearn's DBSCAN and scipy's
+    ``connected_components`` number them: by each cluster's first point.
+
     None where two points are one voxel, or (``strict``) where a neighbour weight lies
     within rounding of ``min_weight``: sklearn sums a neighbourhood in its tree's
     order, so the last bit of such a sum, and whether it reaches ``min_weight``, depends
     on that order (not ``strict``: this sum decides)."""
-    from clue.mapping.voxel_map import pack_keys
-
-    n = len(ijk)
+    n = len(keys)
     out = np.full(n, -1, np.intp)
     if n == 0:
         return out
-    keys = pack_keys(ijk)
     order = np.argsort(keys, kind="stable")
     sk = np.ascontiguousarray(keys[order])
     if n > 1 and bool(np.any(sk[1:] == sk[:-1])):

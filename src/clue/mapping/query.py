@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from clue.mapping.encoders.base import DEFAULT_BACKGROUND, QuerySettings
-from clue.mapping.voxel_map import VoxelMap, one_torch_thread
+from clue.mapping.voxel_map import VoxelMap, one_torch_thread, pack_keys
 
 # torch (and numba, through the kernels) are imported where used: a command that never
 # queries a map (`clue --help`, `clue config show`) does not wait seconds to load them.
@@ -368,7 +368,7 @@ class _Lattice:
     lookups in sorted keys (:func:`~clue.mapping.kernels.lattice_labels`) instead of a
     tree search over millions of points."""
 
-    ijk: NDArray[np.int64]
+    keys: NDArray[np.int64]  # packed voxel keys (pack_keys)
     deltas: NDArray[np.int64]
 
     @classmethod
@@ -392,11 +392,13 @@ class _Lattice:
         if np.any(np.abs(dist - eps) <= tol):
             return None
         near = off[dist <= eps]
-        deltas = (near[:, 0] << 42) + (near[:, 1] << 21) + near[:, 2]
-        return cls(ijk, deltas.astype(np.int64))
+        # A neighbour's packed key is the voxel's plus its offset's (no voxel here comes
+        # near the end of a key's field).
+        deltas = pack_keys(near) - pack_keys(np.zeros((1, 3), np.int64))
+        return cls(pack_keys(ijk), deltas.astype(np.int64))
 
     def subset(self, idx: NDArray[np.intp]) -> _Lattice:
-        return _Lattice(self.ijk[idx], self.deltas)
+        return _Lattice(self.keys[idx], self.deltas)
 
 
 def _dbscan(pts: NDArray[np.float64], weight: NDArray[np.float64], eps: float,
@@ -409,7 +411,7 @@ def _dbscan(pts: NDArray[np.float64], weight: NDArray[np.float64], eps: float,
     if lattice is not None:
         from clue.mapping.kernels import lattice_labels
 
-        labels = lattice_labels(lattice.ijk, lattice.deltas, weight, float(min_samples),
+        labels = lattice_labels(lattice.keys, lattice.deltas, weight, float(min_samples),
                                 strict=len(pts) <= _EXACT_DBSCAN)
         if labels is not None:
             return labels
@@ -625,7 +627,7 @@ def _components(pts: NDArray[np.float64], eps: float, lattice: _Lattice | None =
     if lattice is not None:
         from clue.mapping.kernels import lattice_labels
 
-        labels = lattice_labels(lattice.ijk, lattice.deltas, None, 0.0)
+        labels = lattice_labels(lattice.keys, lattice.deltas, None, 0.0)
         if labels is not None:
             return labels
 
