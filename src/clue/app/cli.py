@@ -203,15 +203,22 @@ def bench_scale(
         help="survey waypoint spacing in m (default: ~12 waypoints, >= 3 m)")] = None,
     seed: Annotated[int | None, typer.Option(
         min=0, help="encoder noise seed (config seed; default 0)")] = None,
+    kind: Annotated[list[str] | None, typer.Option(
+        help="exact or compressed; repeat for both (default: both)")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
     config: ConfigFile = None,
     sets: SetItems = None,
 ) -> None:
     """One scene's map built exact and compressed: voxels, bytes, file, build and load
     time and memory, ground() time, grounding figures (each phase in its own process)."""
-    from clue.bench.scale import run_scale, summary_rows
+    from clue.bench.scale import KINDS, run_scale, summary_rows
 
     cfg = resolve_config(config, sets, {"seed": seed})
+    kinds = tuple(dict.fromkeys(kind or KINDS))
+    for k in kinds:
+        if k not in KINDS:
+            raise typer.BadParameter(f"{k!r} is neither {' nor '.join(KINDS)}",
+                                     param_hint="--kind")
     if spacing is not None and not (math.isfinite(spacing) and spacing > 0):
         raise typer.BadParameter("must be a positive number of metres", param_hint="--spacing")
     try:
@@ -224,11 +231,12 @@ def bench_scale(
         if not as_json:
             err.print(f"[bold]scale[/] {env}: {what}", highlight=False)
 
-    result = run_scale(env, cfg, spacing, progress=said)
+    result = run_scale(env, cfg, spacing, kinds, progress=said)
     if as_json:
         print(json.dumps(result))
         return
-    t = Table("figure", "exact", "compressed", title=f"{env}: exact and compressed map")
+    t = Table("figure", *[k for k in KINDS if k in result], title=f"{env}: the map built "
+              + " and ".join(k for k in KINDS if k in result))
     for row in summary_rows(result):
         t.add_row(*row)
     console.print(t)

@@ -13,7 +13,9 @@ is the child's maximum resident set, imports included):
    included, over its voxels);
 3. **ground**: :func:`clue.grounding.ground` of every object category of the scene
    from where the survey ended, on the loaded map: ``ground_ms_median`` and
-   ``ground_ms_max`` (each category once, after one warm-up query), ``ground_peak_gb``,
+   ``ground_ms_max`` (each category once, after one warm-up query and once every
+   concept's text is embedded: the text encoder's time is not the map's),
+   ``ground_peak_gb``,
    then that map's ``grounding`` figures as ``clue bench grounding`` gives them
    (:func:`clue.bench.grounding.evaluate_grounding` on the loaded map).
 
@@ -87,13 +89,18 @@ def _ground(env: str, config: dict[str, Any], path: str, nearest: dict[str, floa
     from clue.bench.grounding import evaluate_grounding
     from clue.grounding import ground
     from clue.mapping.language_map import LanguageMap
+    from clue.mapping.query import query_texts
     from clue.world.scene import resolve_scene
 
     cfg = from_dict(config)
     lmap = LanguageMap.load(path)
     categories = sorted({o.category for o in resolve_scene(env).objects})
     xy = np.asarray(start, np.float64)
-    ground(lmap, categories[0], xy, cfg.grounding)  # warm-up: compiled kernels, text model
+    # Warm-up: the compiled kernels, and every text the queries embed (the text
+    # encoder's cost is the encoder's, the same for any map; what is timed is the map's).
+    query = cfg.grounding.query_for(lmap)
+    lmap.encoder.encode_text([t for c in categories for t in query_texts(c, query)])
+    ground(lmap, categories[0], xy, cfg.grounding)
     times = []
     for c in categories:
         t0 = time.perf_counter()

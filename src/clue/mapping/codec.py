@@ -89,17 +89,22 @@ class SegmentCodes:
         x = np.asarray(units, np.float32)
         if x.ndim != 2 or x.shape[1] != self.dim or len(x) == 0:
             raise CodecError(f"a segment needs (n, {self.dim}) features, got {x.shape}")
+        from scipy.linalg import eigh
         from threadpoolctl import threadpool_limits
 
         mu = x.mean(axis=0)
         centred = x - mu
         sample = centred[np.linspace(0, len(x) - 1, min(len(x), _SAMPLE_ROWS)).astype(np.intp)]
+        k = min(self.k, len(x) - 1)  # fewer voxels than k: zero rows
+        top = np.zeros((0, self.dim))
         # The leading eigenvectors of the (d, d) scatter: a tenth of an SVD of the sample.
         # One BLAS thread: these are small, and a second thread spinning at every
         # barrier costs tens of times the work when the other core is busy.
         with threadpool_limits(1):
-            _, vec = np.linalg.eigh(sample.T.astype(np.float64) @ sample)
-        top = vec[:, ::-1][:, : min(self.k, len(x) - 1)].T  # fewer voxels than k: zero rows
+            if k > 0:
+                _, vec = eigh((sample.T @ sample).astype(np.float64),
+                              subset_by_index=[self.dim - k, self.dim - 1])
+                top = vec[:, ::-1].T
         basis = np.zeros((self.k, self.dim), np.float16)
         basis[: len(top)] = top
         coef = centred @ basis.astype(np.float32).T  # with the stored (rounded) basis
