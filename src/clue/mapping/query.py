@@ -196,6 +196,14 @@ def confidence(features: NDArray[np.float16], inv_norm: NDArray[np.float32],
     return out.numpy()
 
 
+def _exact_features(vmap: VoxelMap) -> NDArray[np.float16]:
+    """An exact map's (n, dim) float16 features, as stored (no copy)."""
+    feats = vmap.features
+    if not isinstance(feats, np.ndarray):
+        raise TypeError("the map is compressed: its query reads codes (code_view)")
+    return feats
+
+
 def probe_confidence(vmap: VoxelMap, text: NDArray[np.floating], cols: NDArray[np.intp],
                      temperature: float) -> NDArray[np.float32]:
     """:func:`confidence` of every voxel of ``vmap`` to ``text[0]`` against the
@@ -212,7 +220,7 @@ def probe_confidence(vmap: VoxelMap, text: NDArray[np.floating], cols: NDArray[n
     n = len(vmap)
     if len(cols) == 0:
         return np.ones(n, np.float32)  # nothing to compete with
-    f = np.ascontiguousarray(vmap._feats[:n])
+    f = np.ascontiguousarray(_exact_features(vmap))
     q = np.ascontiguousarray(_unit_rows(text)[0])
     dots = torch.from_numpy(vmap.probe_dots)  # (k, n): one contiguous run per probe
     scale = torch.from_numpy(np.ascontiguousarray(vmap.inv_norm, np.float32)) / temperature
@@ -688,7 +696,7 @@ def relevant_voxels(vmap: VoxelMap, text: NDArray[np.floating], config: QueryCon
     if cols is not None:
         kappa = probe_confidence(vmap, text, cols, config.temperature)
     else:
-        kappa = confidence(vmap._feats[: len(vmap)], vmap.inv_norm, text, config.temperature)
+        kappa = confidence(_exact_features(vmap), vmap.inv_norm, text, config.temperature)
     return kappa, np.flatnonzero(kappa > config.threshold)
 
 
