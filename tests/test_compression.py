@@ -239,3 +239,49 @@ def test_lattice_dbscan_and_components_equal_sklearn_and_scipy() -> None:
     # Not a lattice (or eps on a lattice distance): the tree search decides.
     assert _Lattice.of(np.array([[0.05, 0.05, 0.05], [0.17, 0.05, 0.05]]), 0.18, 0.1) is None
     assert _Lattice.of(np.array([[0.05, 0.05, 0.05]]), 0.2, 0.1) is None
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(900)
+def test_bench_scale_prints_a_compressed_maps_figures() -> None:
+    """The compressed kind end to end (the exact kind runs the same phases on an exact
+    map); each phase in a child process of its own."""
+    from typer.testing import CliRunner
+
+    from clue.app.cli import app
+
+    out = CliRunner().invoke(app, ["bench", "scale", "--env", str(TINY), "--kind",
+                                   "compressed", "--json"])
+    assert out.exit_code == 0, out.output
+    result = json.loads(out.stdout)
+    assert set(result) == {"env", "compressed"}
+    r = result["compressed"]
+    assert {"voxels", "bytes_per_voxel", "file_mb", "build_s", "build_peak_gb", "load_s",
+            "load_peak_gb", "ground_ms_median", "ground_ms_max"} <= set(r)
+    assert r["build_peak_gb"] > 0 and r["load_peak_gb"] > 0 and r["voxels"] > 1000
+    assert r["bytes_per_voxel"] <= 64 and r["grounding"]["recall"] is not None
+
+
+def test_bench_scale_refuses_bad_arguments() -> None:
+    from typer.testing import CliRunner
+
+    from clue.app.cli import app
+
+    bad = CliRunner().invoke(app, ["bench", "scale", "--env", "nowhere.yaml"])
+    assert bad.exit_code != 0 and "nowhere.yaml" in bad.output
+    bad = CliRunner().invoke(app, ["bench", "scale", "--kind", "lossy"])
+    assert bad.exit_code != 0 and "lossy" in bad.output
+
+
+def test_bench_perf_times_the_query_on_a_compressed_map() -> None:
+    from clue.bench.perf_map import _synthetic_compressed
+    from clue.mapping.query import relevant_voxels
+
+    rng = np.random.default_rng(0)
+    cmap = _synthetic_compressed(20_000, rng)
+    assert cmap.codec is not None and cmap.nbytes / len(cmap) < 64
+    text = np.vstack([rng.standard_normal((1, 384)), cmap.probes]).astype(np.float32)
+    cfg = QueryConfig()
+    kappa, retained = relevant_voxels(cmap, text, cfg)
+    assert kappa.shape == (20_000,) and np.all((kappa > 0) & (kappa < 1))
+    assert np.array_equal(retained, np.flatnonzero(kappa > cfg.threshold))
