@@ -20,7 +20,7 @@ A query never decodes: for a unit query ``q`` each segment gives ``alpha = q . m
 ``w = s * (V q)``, so ``q . û = alpha + c . w`` (``k`` multiply-adds a voxel), and
 ``|û|² = |mu|² + 2 c . (s * V mu) + |c * s|²`` (the rows of ``V`` are orthonormal up to
 float16 rounding), so the cosine needs no decoding either
-(:func:`clue.mapping.kernels.segment_confidence`).
+(:func:`clue.mapping.kernels.segment_cosines`).
 """
 
 from __future__ import annotations
