@@ -154,7 +154,8 @@ def test_a_compressed_map_round_trips_and_grounds_like_the_exact_one(tmp_path: P
     assert back.voxels.nbytes / len(back.voxels) <= 64
     assert path.stat().st_size < exact.save(tmp_path / "e.map").stat().st_size / 4
     # Every voxel, its hits and its index come back (in key order).
-    ka, kb = pack_keys(comp.voxels.coords.astype(np.int64)), back.voxels._bkeys
+    ka = pack_keys(comp.voxels.coords.astype(np.int64))
+    kb = pack_keys(back.voxels.coords.astype(np.int64))  # its coordinates, from its keys
     assert np.array_equal(np.sort(ka), kb)
     order = np.argsort(ka)
     assert np.array_equal(comp.voxels.hits[order], back.voxels.hits)

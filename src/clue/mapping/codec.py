@@ -34,7 +34,6 @@ from numpy.typing import NDArray
 T = TypeVar("T", bound=np.generic)
 
 SEGMENT = 8192  # voxels a segment: its codebook costs ~3 bytes a voxel (k = 32, d = 384)
-_SAMPLE_ROWS = 4096  # a segment's directions come from at most this many of its voxels
 
 
 class CodecError(ValueError):
@@ -94,15 +93,16 @@ class SegmentCodes:
 
         mu = x.mean(axis=0)
         centred = x - mu
-        sample = centred[np.linspace(0, len(x) - 1, min(len(x), _SAMPLE_ROWS)).astype(np.intp)]
         k = min(self.k, len(x) - 1)  # fewer voxels than k: zero rows
         top = np.zeros((0, self.dim))
-        # The leading eigenvectors of the (d, d) scatter: a tenth of an SVD of the sample.
+        # The leading eigenvectors of the (d, d) scatter of every voxel (a tenth of an
+        # SVD): a small object is a few dozen voxels of a segment, and a scatter of a
+        # sample of half the rows lost the garage's tape measure.
         # One BLAS thread: these are small, and a second thread spinning at every
         # barrier costs tens of times the work when the other core is busy.
         with threadpool_limits(1):
             if k > 0:
-                _, vec = eigh((sample.T @ sample).astype(np.float64),
+                _, vec = eigh((centred.T @ centred).astype(np.float64),
                               subset_by_index=[self.dim - k, self.dim - 1])
                 top = vec[:, ::-1].T
         basis = np.zeros((self.k, self.dim), np.float16)
