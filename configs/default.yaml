@@ -13,6 +13,8 @@ map:
   floor_max: 0.1
   robot_height: 1.2
   robot_radius: 0.35
+  compress_after: null
+  code_bytes: 32
 grounding:
   query: null
   min_confidence: 0.75
