@@ -166,6 +166,7 @@ BOUNDS: dict[str, Bound] = {
     "map.floor_max": _b(0.01, 1.0, "m"),
     "map.robot_height": _b(0.2, 5.0, "m"),  # above floor_max (its default 0.1)
     "map.robot_radius": _b(0.05, 2.0, "m"),
+    "map.code_bytes": _b(1, 1024, "bytes"),
     "grounding.query.background": Bound(max_chars=200, max_items=32),
     "grounding.query.temperature": _b(0.001, 10.0),
     "grounding.query.threshold": _FRACTION,
@@ -368,6 +369,10 @@ def _check(cfg: ClueConfig) -> ClueConfig:
     value here would fail deep inside a run, or take all memory or time."""
     for key, value in _leaves(cfg):
         check_bound(key, value)
+    v = cfg.map.compress_after  # 0: compress from the first frame
+    if v is not None and (type(v) is not int or v < 0):
+        raise ConfigError(f"map.compress_after: expected a number of voxels >= 0 or null, "
+                          f"got {v!r}")
     if cfg.map.robot_height <= cfg.map.floor_max:
         raise ConfigError(f"map.robot_height ({cfg.map.robot_height:g} m) must be above "
                           f"map.floor_max ({cfg.map.floor_max:g} m)")
