@@ -151,6 +151,7 @@ def _b(lo: float | None, hi: float | None, unit: str = "") -> Bound:
 _FRACTION = _b(0.0, 1.0)
 _COSINE = _b(-1.0, 1.0)
 _SPEC = Bound(max_chars=2000)
+_NAME = Bound(max_chars=300)  # a ROS topic, frame, action or type name
 
 #: Every key's bounds, declared once: what ``_check`` enforces, ``clue config keys``
 #: lists and ``clue bench faults`` probes (at and beyond each end). A key with no entry
@@ -203,11 +204,32 @@ BOUNDS: dict[str, Bound] = {
     "vlm.max_tries": _b(1, 20),
     "encoder.name": Bound(max_chars=100),
     "encoder.path": Bound(max_chars=4096),
+    "encoder.device": Bound(max_chars=100),
+    "encoder.dtype": Bound(max_chars=20),
+    "encoder.batch": _b(1, 1024, "frames"),
+    "encoder.cell": _b(1, 64, "px"),
+    "map.compress_after": _b(0, 10**10, "voxels"),
     "bench.seeds": _b(1, 1000),
     "bench.workers": _b(1, 256),
+    "bench.engine": Bound(max_chars=20),
+    "bench.address": Bound(max_chars=300),
+    "bench.cpus_per_episode": _b(0.01, 256.0, "CPUs"),
+    "robot.kind": Bound(max_chars=20),
+    "robot.url": Bound(max_chars=300),
+    **{f"robot.{k}": _NAME for k in (
+        "color_topic", "depth_topic", "info_topic", "instance_topic", "fixed_frame",
+        "base_frame", "camera_frame", "navigate_action", "plan_action", "spin_action",
+        "grasp", "grasp_type", "place", "place_type")},
+    "robot.throttle_ms": _b(0, 60_000, "ms"),
+    "robot.max_dt": _b(0.0001, 10.0, "s"),
+    "robot.connect_timeout_s": _b(0.1, 3600.0, "s"),
+    "robot.topic_timeout_s": _b(0.1, 3600.0, "s"),
+    "robot.goal_timeout_s": _b(0.1, 86_400.0, "s"),
+    "robot.cancel_timeout_s": _b(0.1, 3600.0, "s"),
 }
 #: Keys whose values are no quantity (flags; sections that may be null).
-UNBOUNDED = ("episode.look_around_first", "llm.tour_hint", "grounding.query")
+UNBOUNDED = ("episode.look_around_first", "llm.tour_hint", "grounding.query",
+             "robot.operator")
 
 
 # --------------------------------------------------------------------------- structure

@@ -50,7 +50,7 @@ import socket
 import threading
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from typing import Any
 from urllib.parse import urlparse
 
@@ -120,12 +120,8 @@ class RosRobotConfig:
             if self.url is None:
                 raise ValueError("url: a rosbridge robot needs its url, rosbridge://HOST:PORT")
             parse_url(self.url)
-        for f in fields(self):
-            v = getattr(self, f.name)
-            if f.name.endswith("_s") and not v > 0:
-                raise ValueError(f"{f.name}: expected seconds above 0, got {v!r}")
-        if self.throttle_ms < 0 or not self.max_dt > 0:
-            raise ValueError("throttle_ms must be >= 0 and max_dt above 0")
+        # the timeouts, throttle_ms and max_dt are bounded where every key is
+        # (clue.config.tree.BOUNDS), once
         for name in ("grasp_type", "place_type"):
             if _kind_of(getattr(self, name)) is None:
                 raise ValueError(f"{name} {getattr(self, name)!r}: an action type "
