@@ -47,6 +47,9 @@ class FrontierPiece:
     span_m: float  # the largest distance between two of its cells
 
 
+_BODY_M = 0.9  # m: a goal's cell must have been seen clear at this height or above
+
+
 def frontier_pieces(lmap: LanguageMap, robot_xy: NDArray[np.float64], radius: float,
                     clearance: float = 0.1, spacing_m: float | None = None,
                     min_cells: int = 10, reach_m: float = 2.5, hole_m2: float = 2.5,
@@ -97,6 +100,11 @@ def frontier_pieces(lmap: LanguageMap, robot_xy: NDArray[np.float64], radius: fl
     if things.any():
         stand &= ~ndimage.binary_dilation(things, structure=_disc(
             int(np.ceil((radius + clearance) / res))))
+    # ... and only where the camera saw the air clear at the body's height: the floor
+    # seen under a truck or a bench is no place to stand
+    clear = lmap.occupancy.seen_clear_above(_BODY_M)
+    if clear.shape == stand.shape:
+        stand &= clear
     if not stand.any():
         return []
     sy, sx = np.nonzero(stand)

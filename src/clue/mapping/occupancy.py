@@ -139,6 +139,17 @@ class OccupancyMap:
         out: NDArray[np.float64] = cam[None, :2] + t[hit, None] * d[hit, :2]
         return out
 
+    def seen_clear_above(self, height: float) -> NDArray[np.bool_]:
+        """Cells a ray crossed free at ``height`` or above (up to the robot's height), on
+        the grid of :meth:`grid`: the floor seen under a truck's body or a bench is no
+        room to stand in, the air seen over it is. A map saved before the slices: every
+        cell seen free."""
+        if self.legacy_low or self.slice_free_votes.shape[1:] != self.free_votes.shape:
+            return self.free_votes > 0
+        lo = min(max(int((height - self.floor_max) / self.slice_h), 0), self.n_slices - 1)
+        out: NDArray[np.bool_] = (self.slice_free_votes[lo:] > 0).any(axis=0)
+        return out
+
     def void(self) -> NDArray[np.bool_]:
         """Cells the camera looked at and found no floor in (and nothing else), on the
         grid of :meth:`grid`."""
