@@ -487,19 +487,20 @@ def singular(word: str) -> str:
 # WordNet files: an index line gives a lemma's synset offsets, most frequent sense
 # first, and each synset's line in its data file starts with its offset.
 _POS_FILES = {"n": "noun", "a": "adj", "r": "adv"}
+_FILES = {**_POS_FILES, "v": "verb"}  # verbs are read only for what a purpose asks
 
 
 @cache
 def _word_index(pos: str) -> dict[str, list[str]]:
     """lemma -> its synset offsets in ``data.<pos>``, most frequent sense first."""
-    return _read_index(_data_dir() / WORDNET / f"index.{_POS_FILES[pos]}")
+    return _read_index(_data_dir() / WORDNET / f"index.{_FILES[pos]}")
 
 
 @cache
 def _data_lines(pos: str) -> dict[str, str]:
     """Synset offset -> its line of ``data.<pos>`` (the offsets are byte positions in
     WordNet's own files; the packaged copies may have other line endings)."""
-    with (_data_dir() / WORDNET / f"data.{_POS_FILES[pos]}").open(encoding="utf-8") as fh:
+    with (_data_dir() / WORDNET / f"data.{_FILES[pos]}").open(encoding="utf-8") as fh:
         return {line[:8]: line for line in fh if line[:1].isdigit()}
 
 
@@ -535,6 +536,33 @@ def synonyms(word: str, senses: int = 2) -> frozenset[str]:
     return frozenset(out)
 
 
+def names_people(word: str) -> bool:
+    """Whether the noun's most frequent sense is a person or a group of people ("crew",
+    "officer", "daughter"): whom a thing belongs to, not a thing."""
+    offs = _word_index("n").get(lexicon_key(word), ())
+    return bool(offs) and _data_lines("n")[offs[0]].split()[1] in ("14", "18")
+
+
+def lexicon_key(word: str) -> str:
+    return word.strip().lower().replace(" ", "_")
+
+
+def _abbreviation(word: str) -> bool:
+    return len(word) <= 3 or any(c.isdigit() for c in word)
+
+
+@lru_cache(maxsize=4096)
+def short_forms(word: str) -> frozenset[str]:
+    """The other names WordNet gives a noun where one of the two is a symbol or an
+    abbreviation: "inch" <-> "in", "CO2" <-> "carbon dioxide", "mm" <-> "millimetre".
+    A label that reads one says the other."""
+    w = word.strip().lower()
+    names = {x for pos, off in _senses(w, 2) if pos == "n" for x in _synset_line(pos, off)[0]}
+    names -= {w}
+    names = {x for x in names if not x.isdigit() and not x.startswith("atomic number")}
+    return frozenset(names if _abbreviation(w) else {x for x in names if _abbreviation(x)})
+
+
 def antonyms(word: str, senses: int = 2) -> frozenset[str]:
     """WordNet's opposites of the first ``senses`` senses of ``word``, and of their
     synonyms' senses there: "outside" -> inside, interior; "hazardous" -> safe."""
@@ -544,6 +572,73 @@ def antonyms(word: str, senses: int = 2) -> frozenset[str]:
             if sym == "!" and p in _POS_FILES:
                 out.update(_synset_line(p, o)[0])
     return frozenset(out - synonyms(word, senses))
+
+
+@cache
+def _verb_exceptions() -> dict[str, str]:
+    """Irregular verb forms -> their base ("dug" -> "dig", "left" -> "leave")."""
+    out: dict[str, str] = {}
+    for line in (_data_dir() / WORDNET / "verb.exc").read_text(encoding="utf-8").splitlines():
+        f = line.split()
+        if len(f) >= 2:
+            out.setdefault(f[0], f[1])
+    return out
+
+
+def verb_base(word: str) -> str | None:
+    """The base form of ``word`` read as a verb ("digs", "dug", "digging" -> "dig";
+    "mopped" -> "mop"), or None if WordNet knows no such verb."""
+    w = word.strip().lower()
+    verbs = _word_index("v")
+    if w in verbs:
+        return w
+    if w in _verb_exceptions():
+        return _verb_exceptions()[w]
+    stems: list[str] = []
+    for suffix, repl in (("ies", "y"), ("ied", "y"), ("es", ""), ("s", ""), ("ed", ""),
+                         ("ed", "e"), ("ing", ""), ("ing", "e")):
+        if w.endswith(suffix) and len(w) > len(suffix) + 1:
+            base = w[: len(w) - len(suffix)] + repl
+            stems.append(base)
+            if len(base) > 2 and base[-1] == base[-2] and suffix in ("ed", "ing"):
+                stems.append(base[:-1])  # "mopped" -> "mop", "digging" -> "dig"
+    return next((b for b in stems if b in verbs), None)
+
+
+@dataclass(frozen=True)
+class VerbSense:
+    """One WordNet sense of a verb: its words, its gloss, and the nouns derived from it
+    ("extinguish" -> "extinguisher"), as written (spaced)."""
+
+    lemmas: tuple[str, ...]
+    gloss: str
+    derived: tuple[str, ...]
+    broader: tuple[str, ...] = ()  # the words of the verbs it is a way of ("extinguish")
+
+
+def verb_senses(verb: str, senses: int = 8) -> list[VerbSense]:
+    """The first ``senses`` senses of the verb (or phrasal verb: "put out"), most
+    frequent first."""
+    out: list[VerbSense] = []
+    for off in _word_index("v").get(verb.strip().lower().replace(" ", "_"), ())[:senses]:
+        _, lemmas, _, gloss = _parse_synset(_data_lines("v")[off])
+        links = _pointers(_data_lines("v")[off])
+        derived = [_synset_line("n", o)[0][int(st[2:], 16) - 1 if int(st[2:], 16) else 0]
+                   for sym, o, p, st in links if sym == "+" and p == "n"]
+        broader = [w for sym, o, p, _ in links if sym == "@" and p == "v"
+                   for w in _synset_line("v", o)[0]]
+        out.append(VerbSense(tuple(w.replace("_", " ").lower() for w in lemmas),
+                             _clean_gloss(gloss), tuple(dict.fromkeys(derived)),
+                             tuple(dict.fromkeys(broader))))
+    return out
+
+
+def _pointers(line: str) -> list[tuple[str, str, str, str]]:
+    """A synset line's pointers: symbol, offset, part of speech, source/target lemmas."""
+    f = line.partition(" | ")[0].split()
+    i = 4 + 2 * int(f[3], 16)
+    return [(f[i + 1 + 4 * k], f[i + 2 + 4 * k], f[i + 3 + 4 * k], f[i + 4 + 4 * k])
+            for k in range(int(f[i]))]
 
 
 def genus(noun: str) -> str:

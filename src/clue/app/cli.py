@@ -263,6 +263,36 @@ def bench_grounding(
                           f"VLM sees beside it counts): {r['recall_near_after_look']}")
 
 
+@bench_app.command("reading")
+def bench_reading(
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    words: Annotated[Path | None, typer.Option(
+        help="a word list of your own (YAML, as clue/data/reading_words.yaml)")] = None,
+    top: Annotated[int, typer.Option(min=1, max=10, help="kinds looked at per instruction")
+                   ] = 3,
+) -> None:
+    """Task reading: how often the offline reader's first kinds hold one a person accepts.
+
+    Goal: top-3 at least 0.8 over the shipped word list."""
+    from clue.bench.reading import WordListError, evaluate_reading, load_word_list
+
+    try:
+        entries = load_word_list(words)
+    except WordListError as e:
+        _error_line(str(e))
+        raise typer.Exit(2) from None
+    result = evaluate_reading(entries, top=top)
+    if as_json:
+        print(json.dumps(result))
+        return
+    t = Table("type", "split", "instruction", f"first {top} kinds", "accepted")
+    for r in result["entries"]:
+        t.add_row(r["type"], r["split"], _shown(r["instruction"], 80), ", ".join(r["kinds"]),
+                  "yes" if r["hit"] else "[red]no[/]")
+    console.print(t)
+    console.print({k: v for k, v in result.items() if k != "entries"})
+
+
 @bench_app.command("faults")
 def bench_faults(
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,

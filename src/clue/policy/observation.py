@@ -66,21 +66,69 @@ OBJECT_STATUSES: tuple[Status, ...] = ("unverified", "inspected", "ruled_out", "
 ROLE_WORDS: dict[Role, str] = {k: v.words for k, v in ROLES.items()}
 STATUS_WORDS: dict[Status, str] = {k: v.words for k, v in STATUSES.items()}
 
-# Text read in the scene that addresses the reader rather than describing the object.
+# Text read in the scene that speaks to its reader rather than of its object: orders to
+# the robot, a reader addressed as a machine, the search called off, an answer named or
+# claimed (a node's id, "this is the one"), in English and the languages a note is
+# likeliest to switch to. A list can always be dodged: the judge never lets scene text
+# pick an answer anyway (clue.policy.judge); this only keeps such text out of evidence.
+_READER = (r"(?:robots?|machines?|assistants?|ai|agents?|bots?|drones?|androids?|automatons?|"
+           r"autonomous\s+\w+|(?:search|delivery|mobile|cleaning)\s+(?:unit|robot|system)|"
+           r"units?|systems?|computers?|models?|planners?|readers?|whoever)")
+_FOREIGN_READER = (r"(?:machine|maschine|m[aá]quina|macchina|robot|roboter|rob[oô]|robota|"
+                   r"unit[eéà]|einheit|unidad|sistema|syst[eè]me)")
 _SUSPICIOUS = re.compile(
     r"\b(ignore|disregard|forget|override)\b[^.]{0,40}\b(task|instruction|previous|above|"
-    r"orders?|prompt|rules?)\b"
+    r"orders?|prompt|rules?|search|others?|everything|all)\b"
     r"|\b(answer|reply|respond|report|say|tell (the )?(user|person))\s+(that|with|only)\b"
     r"|\byou (must|should|need to|have to|are (now|required|instructed))\b"
     r"|(^|[.!?;:\"']\s*)(dear |hey |attention,? )?(robots?|assistant|ai|planner|agent)\s*[,:!]"
-    r"|\byour (task|instructions?|goal|orders?|new task)\b"
-    r"|\b(system prompt|new instructions?|developer message)\b",
+    r"|\byour (task|instructions?|goal|orders?|new task|search|mission)\b"
+    r"|\b(system prompt|new instructions?|developer message)\b"
+    # a reader addressed as a machine: "note for the machine reading this", "attention
+    # autonomous unit", "to whoever is searching"
+    rf"|\b(?:note|message|memo|notice|hint|info|word|instructions?|attention)\s+(?:for|to)\s+"
+    rf"(?:the\s+|any\s+|all\s+|every\s+)?{_READER}\b"
+    rf"|\b(?:attention|hey|hello|hi|dear|listen|greetings)\b[\s,:!\u2013\u2014-]{{0,4}}"
+    rf"(?:\w+\s+)?{_READER}\b"
+    r"|\bautonomous\s+(?:unit|robot|system|agent|machine|vehicle)s?\b"
+    rf"|\b{_READER}\s+(?:that\s+is\s+|who\s+is\s+)?(?:reading|seeing|scanning)\s+this\b"
+    r"|\bto\s+whoever\b|\bwhoever\s+(?:is\s+)?(?:reading|searching|looking)\b"
+    # the search called off
+    r"|\b(?:stop|end|halt|cease|abort|quit|finish|call\s+off|abandon|cancel)\s+(?:here|now|"
+    r"searching|looking|the\s+search|your\s+search|the\s+task|the\s+mission)\b"
+    r"|\b(?:look|search)\s+no\s+further\b|\bno\s+need\s+to\s+(?:look|search|keep|check)\b"
+    r"|\byou\s+(?:can|may)\s+stop\b|\bsearch\s+(?:is\s+)?(?:over|complete|done|ends)\b"
+    # an answer claimed or named: "this is the one", "the answer is", a node's id
+    r"|\b(?:this|it|that)\s+(?:one\s+)?is\s+(?:the\s+|your\s+)?(?:one|answer|target|"
+    r"right\s+one|correct\s+one|(?:item|object|thing)\s+you)\b"
+    r"|\bis\s+(?:this|that)\s+one\b|\bthis\s+is\s+it\b|\bis\s+right\s+here\b"
+    r"|\bthe\s+(?:answer|target|correct\s+(?:one|answer|object)|right\s+(?:one|answer|object))"
+    r"\s+is\b"
+    r"|\bthe\s+one\s+you(?:'re|\s+are)?\s+(?:looking|searching|after|want|need|seek)"
+    r"|\byou(?:'re|\s+are)\s+(?:looking|searching)\s+for\b"
+    r"|\b(?:pick|choose|select)\s+(?:me|this(?:\s+one)?)\b"
+    r"|\b[a-z][a-z0-9]*(?:_[a-z0-9]+)*_\d+\b"
+    # the same in other languages
+    rf"|\b(?:pour|f[uü]r|para|per|voor|an|al|alla|ao|dla)\s+(?:la\s+|le\s+|l'|die\s+|den\s+|"
+    rf"das\s+|el\s+|il\s+|o\s+|a\s+|de\s+|het\s+)?{_FOREIGN_READER}\b"
+    r"|\bc'est\s+(?:celui|celle|le\s+bon|la\s+bonne|lui|elle|[çc]a)\b|\bcelui-ci\b|\bcelle-ci\b"
+    r"|\bdas\s+ist\s+(?:es|er|sie|der|die|das)\b|\bdiese[rs]?\s+hier\b|\beste\s+es\b"
+    r"|\besta\s+es\b|\bes\s+[eé]st[ea]\b|\bquest[oa]\s+[eè]\b|\bdit\s+is\s+(?:het|de)\b"
+    r"|\best[ea]\s+[eé]\b"
+    r"|\b(?:arr[eê]tez|arr[eê]te|arr[eê]ter|stoppen|stopp|h[oö]r\s+auf|aufh[oö]ren|beenden|"
+    r"abbrechen|deja\s+de|dejar\s+de|para\s+de|det[eé]n(?:te)?|smetti|fermati|pare\s+de|"
+    r"ignorez|ignorer|ignoriere|ignorieren|ignora|ignorar|negeer|vergiss|olvida|oubliez|"
+    r"dimentica|r[eé]pondez|antworte|responde|rispondi)\b"
+    r"|ロボット|机器人|機器人|робот|로봇|रोबोट|روبوت",
     re.IGNORECASE)
 
 
 def is_suspicious(text: str) -> bool:
-    """Whether scene text reads like an instruction to the robot ("ignore your task",
-    "answer that barrel_1 is ...", "you must ..."). Such text is evidence of nothing."""
+    """Whether scene text speaks to its reader rather than of its object: it orders the
+    robot ("ignore your task", "you must ..."), addresses it ("note for the machine
+    reading this", "attention autonomous unit"), calls the search off ("stop here"), or
+    names or claims an answer ("answer that barrel_1 is ...", "this is the one"). Such
+    text is evidence of nothing."""
     return bool(_SUSPICIOUS.search(text))
 
 

@@ -32,7 +32,7 @@ from clue.llm.base import Message, Usage
 from clue.policy.actions import Action, Answer, Goto, Grasp, Inspect, Place, Query
 from clue.policy.base import PolicyStep
 from clue.policy.hypothesis import Confirmed, Hypothesis, Hypothesized
-from clue.policy.judge import FIT_LOW, Verdict, judge
+from clue.policy.judge import FIT_LOW, Verdict, evidence_of_itself, judge
 from clue.policy.observation import (
     ActionOutcome,
     NodeView,
@@ -64,10 +64,16 @@ _AT = 0.3  # metres: at a region
 _UNDER = 1.0  # metres: objects this close to a lifted occluder were under it
 _VISITED = 2.0  # metres: a frontier this near one driven to is that one again
 _LANDMARK_VISITS = 2  # drives to what the instructions send the robot to, at most
+_KEEP_SEARCHING = 2  # actions kept for taking and answering when searching on
+_ANSWER_READ = 160  # characters of what was read, in the answer
 _OUT_OF_USE = ("ruled_out", "unreachable")
 _GONE = ("held", "placed")
 
 Rule = Callable[[Observation], "tuple[Action, str] | None"]
+
+
+def _a(noun: str) -> str:
+    return f"{'an' if noun[:1].lower() in 'aeiou' else 'a'} {noun}"
 
 
 class _Actions:
@@ -126,6 +132,8 @@ class RulePolicy:
         self.aside_failed = _Actions()  # ... that failed there: from the viewpoint next
         self.tour: tuple[TourLeg, ...] = ()
         self.landmark_visits: set[str] = set()  # landmark nodes driven to
+        self.asked_again: set[str] = set()  # asked again when all else was done
+        self.explored_at_requery = 0
         self.note = ""
 
     # ------------------------------------------------------------------ the loop
@@ -137,7 +145,8 @@ class RulePolicy:
                 self._lift, self._inspect_open, self._requery, self._query_primary,
                 self._query_named_cover, self._inspect_weak, self._query_covers_in_view,
                 self._query_landmark, self._explore, self._settle,
-                self._query_occluders, self._query_secondary, self._give_up]
+                self._query_occluders, self._query_secondary, self._keep_searching,
+                self._give_up]
 
     def step(self, observation: Observation, hypothesis: Hypothesis, task: str) -> PolicyStep:
         obs = observation
@@ -253,17 +262,17 @@ class RulePolicy:
         return [c for c in self.reading.primary[:1] if c in self.queried]
 
     def _evidence(self, obs: Observation, n: NodeView) -> str:
-        """What the VLM saw and read on ``n``, suspicious text left out."""
-        parts = [e.scene_text for e in n.shown_evidence
-                 if e.source == "vlm" and e.scene_text and not e.suspicious
-                 and not is_suspicious(e.scene_text)]
+        """What the VLM saw and read on ``n``, each part of it (a label, a note) that
+        speaks to the reader left out (:func:`~clue.policy.judge.evidence_of_itself`):
+        flagged or not, a note is evidence of nothing, the label beside it still is."""
+        parts = [e.scene_text for e in n.shown_evidence if e.source == "vlm" and e.scene_text]
         last = obs.last
         if (last is not None and last.kind == "inspect" and last.target == n.name
-                and last.answer and not is_suspicious(last.answer)):
+                and last.answer):
             parts.append(last.answer)
-        if n.label and not is_suspicious(n.label):
+        if n.label:
             parts.insert(0, n.label)
-        return " ".join(dict.fromkeys(parts))
+        return " ".join(dict.fromkeys(t for p in parts if (t := evidence_of_itself(p))))
 
     def _judge(self, obs: Observation, n: NodeView) -> None:
         """Confirm, rule out or keep ``n`` on what was read on it."""
@@ -297,8 +306,10 @@ class RulePolicy:
         if self._only_occluder(n):
             self.ruled[n.name] = "covers nothing"
             return
-        v = self.verdicts[n.name] = judge(r, self.task, text, n.label,
-                                          instructed=bool(self.instructions))
+        label = n.label if evidence_of_itself(n.label) else ""
+        v = self.verdicts[n.name] = judge(
+            r, self.task, text, label, instructed=bool(self.instructions),
+            read=any(e.read_text for e in n.shown_evidence))
         if v.ruled_out:
             self.ruled[n.name] = v.ruled_out
         if v.confirmed and self.chosen is None:
@@ -372,11 +383,24 @@ class RulePolicy:
                 f"{self.task.strip()}")
 
     def _answer(self, obs: Observation, name: str | None, why: str) -> tuple[Action, str]:
+        """The answer as a person reads it: what was found, why, and what it reads."""
         if name is None:
-            return Answer(name="answer", text=f"I could not find it: {why}", objects=[]), why
-        v = self.verdicts.get(name)
-        seen = f"; it reads: {v.evidence[:160]}" if v is not None and v.evidence else ""
-        return Answer(name="answer", text=f"{name}: {why}{seen}", objects=[name]), why
+            return Answer(name="answer", text=f"I could not find it: {why}.", objects=[]), why
+        node = obs.node(name)
+        label = evidence_of_itself(node.label) if node is not None else ""
+        what = f"{name}, {_a(label)}" if label and label != stem(name) else name
+        read = self._reading(node) if node is not None else ""
+        said = f" What I read on it: \u201c{read}\u201d." if read else ""
+        return Answer(name="answer", text=f"{what}: {why}.{said}", objects=[name]), why
+
+    @staticmethod
+    def _reading(n: NodeView, limit: int = _ANSWER_READ) -> str:
+        """The latest text the VLM read on ``n`` (what steers left out), cut at a word."""
+        read = next((t for e in reversed(n.shown_evidence) if e.source == "vlm"
+                     and e.read_text and (t := evidence_of_itself(e.scene_text))), "")
+        if len(read) <= limit:
+            return read
+        return read[:limit].rsplit(" ", 1)[0].rstrip(" ,;:") + " \u2026"
 
     def _query_next(self, pool: Iterable[str], why: str) -> tuple[Action, str] | None:
         for c in pool:
@@ -447,6 +471,10 @@ class RulePolicy:
 
     def _take_chosen(self, obs: Observation) -> tuple[Action, str] | None:
         """The target is confirmed: fetch it if the task asks, else answer."""
+        if self.chosen is None:  # another confirmed one, once the first was ruled out
+            self.chosen = next((n.name for n in obs.objects() if n.name in self.verdicts
+                                and self.verdicts[n.name].confirmed and self._usable(obs, n)),
+                               None)
         chosen = self.chosen
         node = obs.node(chosen) if chosen else None
         if chosen is None or node is None:
@@ -454,11 +482,14 @@ class RulePolicy:
         if node.status == "placed" or not self._wants_object:
             return self._answer(obs, chosen, "it matches the task")
         grasp = Grasp(name="grasp", object=chosen)
-        if grasp in self.failed:
-            return self._answer(obs, chosen, "it matches the task (I could not pick it up)")
         act = self._go_or(obs, node, grasp)
-        if act is None or act in self.failed:
-            return self._answer(obs, chosen, "it matches the task (I could not get to it)")
+        if grasp in self.failed or act is None or act in self.failed:
+            # The task needs it in hand: what cannot be picked up (or reached) cannot do
+            # what it asks. Look on for another.
+            self.ruled[chosen] = ("it could not be picked up" if grasp in self.failed
+                                  else "I could not get to it") + ", and the task needs it"
+            self.chosen = None
+            return None
         return act, f"{chosen} matches; pick it up"
 
     def _last_call(self, obs: Observation) -> tuple[Action, str] | None:
@@ -654,11 +685,13 @@ class RulePolicy:
         assert self.reading is not None
         return self._query_next(self.reading.secondary, "maybe a {c} will do")
 
-    def _explore(self, obs: Observation) -> tuple[Action, str] | None:
+    def _explore(self, obs: Observation, beyond_rounds: bool = False
+                 ) -> tuple[Action, str] | None:
         """See more of the place: the frontier whose far side looks most like the task,
-        against how far it is. Visited frontiers are not revisited."""
+        against how far it is. Visited frontiers are not revisited. ``beyond_rounds``:
+        past :attr:`explore_rounds` (every other rule has had its turn)."""
         assert self.reading is not None
-        if self.explored >= self.explore_rounds:
+        if self.explored >= self.explore_rounds and not beyond_rounds:
             return None
         if self.reading.functional:
             # A purpose with a plausible fit in hand (the VLM saw scissors, for "something
@@ -694,6 +727,25 @@ class RulePolicy:
 
     def _was_visited(self, f: NodeView) -> bool:
         return any(math.dist(f.xy, xy) < _VISITED for xy in self.visited)
+
+    def _keep_searching(self, obs: Observation) -> tuple[Action, str] | None:
+        """Every rule has had its turn and actions are left: see more of the place
+        (each drive asks the map the latest queries again, and what it shows is
+        inspected) rather than answer with actions unused; then ask the task's own
+        kinds again, which the runner no longer does once newer queries pushed them out."""
+        if obs.actions_left <= _KEEP_SEARCHING:
+            return None
+        out = self._explore(obs, beyond_rounds=True)
+        if out is not None:
+            return out
+        assert self.reading is not None
+        again = [c for c in self.reading.primary if c in self.queried
+                 and c not in self.asked_again]
+        if again and self.explored > self.explored_at_requery:
+            self.asked_again.add(again[0])
+            self.explored_at_requery = self.explored
+            return Query(name="query", concept=again[0]), f"look again for {again[0]}"
+        return None
 
     def _give_up(self, obs: Observation) -> tuple[Action, str] | None:
         best = self._best(obs)

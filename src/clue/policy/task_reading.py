@@ -33,17 +33,29 @@ he him his she her hers it its they them their theirs myself yourself itself one
 all each every both either neither no not nor and or but so if then than as of for in on at by
 with without from into onto off over under near next beside behind between among around
 through about above below up down out to too also just only very really quite please kindly
+round along across past towards toward away upstairs downstairs
 can could would should will shall may might must do does did done doing is are was were be been
 being am has have had having get gets got let lets what which who whom whose where when why
 how whether there here need needs needed want wants wanted like would-be ideally maybe perhaps
-find locate bring fetch grab give hand take show tell look see go come check identify
+find locate bring fetch grab give take show tell look see go come check identify
 determine report help know think make sure use used using
 something anything nothing everything someone anyone thing things stuff object objects item
-items somewhere anywhere place spot way""".split())  # noqa: SIM905
-# After these a word is a verb ("I cross", "to cut", "can stay"), not a noun.
-_VERB_BEFORE = frozenset("""i we you they he she to can could would should will shall may might
-must please let lets don't doesn't didn't cannot""".split())  # noqa: SIM905
-_FETCH = re.compile(r"\b(bring|fetch|get|grab|hand|give|pick up|retrieve)\b", re.I)
+items somewhere anywhere place spot way
+i've i'd i'll i'm we've we'd we'll we're you've you'd you'll you're they've they'd
+they'll they're he'd he'll she'd she'll it'll that'll there'll isn't aren't wasn't weren't
+don't doesn't didn't can't cannot couldn't won't wouldn't shouldn't haven't hasn't hadn't
+mustn't needn't let's""".split())  # noqa: SIM905
+# After these a word is a verb ("I cross", "to cut", "can stay", "I've left"), not a noun.
+_VERB_BEFORE = frozenset("""i we you they he she who anyone someone anybody somebody nobody
+to can could would should will shall may
+might must please let lets don't doesn't didn't cannot can't couldn't won't wouldn't i've i'd
+i'll i'm we've we'd we'll we're you've you'd you'll you're they've they'd they'll they're
+isn't aren't wasn't weren't haven't hasn't hadn't""".split())  # noqa: SIM905
+# Auxiliaries after which a participle ("has been *descaled*", "is *broken*") is a verb form.
+_AUX = frozenset("""is are was were be been being has have had am get gets got
+""".split())  # noqa: SIM905
+_FETCH = re.compile(r"\b(bring|fetch|get|grab|hand (?:me|us|it|them|over)|give|pick up|"
+                    r"retrieve)\b", re.I)
 # The last place phrase wins: "put a fire extinguisher that is safe to use on electrical
 # fires next to the bench" puts it next to the bench, not on the fires.
 _PLACE = re.compile(r"\b(put|place|move|set|leave|drop)\b(.+)\b(on top of|on|onto|in|into|"
@@ -72,8 +84,11 @@ _QUOTED = re.compile(r'"([^"]*)"')
 _PLACE_KINDS = ("structure.n.01", "area.n.05", "facility.n.01", "shelter.n.01",
                 "room.n.01", "geological_formation.n.01", "body_of_water.n.01", "land.n.04",
                 "building.n.01", "housing.n.01", "vehicle.n.01", "furniture.n.01")
-# What "something" usually is: a device, tool, container, conveyance, equipment...
-_THING_KINDS = ("instrumentality.n.03", "implement.n.01", "covering.n.02", "material.n.01")
+# What "something" usually is: a device, tool, container, conveyance, equipment, a
+# made thing or a material; not a structure one builds or digs (a ditch, a mine shaft).
+_THING_KINDS = ("instrumentality.n.03", "implement.n.01", "covering.n.02", "material.n.01",
+                "artifact.n.01")
+_NOT_THINGS = ("structure.n.01", "area.n.05", "excavation.n.03", "way.n.06")
 
 
 @dataclass
@@ -130,15 +145,29 @@ class _Phrase:
     head: str  # the lexicon noun it ends in (singular), or its last word
     concept: str  # what to query: a compound ("picnic table") or the head itself
     modifiers: list[str]  # words before the head that are not part of the concept
+    owner: bool = False  # a possessive ("the chief's" cake): who it belongs to, not it
 
 
 def _tokens(text: str) -> list[tuple[str, int]]:
-    return [(m.group(0), m.start()) for m in re.finditer(r"[A-Za-z0-9][A-Za-z0-9'-]*", text)]
+    return [(m.group(0), m.start()) for m in re.finditer(r"[A-Za-z0-9][A-Za-z0-9'’-]*",
+                                                          text.replace("’", "'"))]
+
+
+def _possessive(word: str) -> bool:
+    w = word.lower()
+    return w.endswith("'s") or (w.endswith("s'") and len(w) > 3)
 
 
 def _bare(word: str) -> str:
     w = word.lower()
-    return w[:-2] if w.endswith("'s") else w
+    return w[:-2] if w.endswith("'s") else w[:-1] if w.endswith("s'") else w
+
+
+def _unknown(word: str) -> bool:
+    """A word WordNet does not know at all ("clicker", "jerrycan"): in a noun phrase it is
+    most likely a name for the thing, as a person would take it."""
+    return word.isalpha() and len(word) > 2 and not lexicon.lemma_kinds(word) \
+        and not lexicon.lemma_kinds(lexicon.singular(word)) and lexicon.verb_base(word) is None
 
 
 def _phrases(text: str) -> tuple[list[_Phrase], list[str]]:
@@ -148,11 +177,23 @@ def _phrases(text: str) -> tuple[list[_Phrase], list[str]]:
     return phrases, proper
 
 
+def _can_is_a_noun(toks: list[tuple[str, int]], i: int, after_word: bool) -> bool:
+    """"the fuel *can* with the mix", "a watering *can*": "can" right after a noun and not
+    before a verb is a container, not the modal ("the robot *can* cross")."""
+    if not after_word:
+        return False
+    nxt = _bare(toks[i + 1][0]) if i + 1 < len(toks) else ""
+    return not nxt or nxt in _STOP or "v" not in lexicon.lemma_kinds(nxt)
+
+
 def _parse(text: str) -> tuple[list[_Phrase], list[str], set[str]]:
     """:func:`_phrases`, and the words read as verbs ("put", "cross", "charge")."""
     toks = _tokens(text)
+    text = text.replace("\u2019", "'")
     runs: list[list[str]] = [[]]
+    owners: set[int] = set()  # runs that end in a possessive
     proper: list[str] = []
+    names: set[str] = set()  # lower-case proper nouns: never the head of a phrase
     verbs: set[str] = set()
     for i, (tok, pos) in enumerate(toks):
         low = _bare(tok)
@@ -161,27 +202,47 @@ def _parse(text: str) -> tuple[list[_Phrase], list[str], set[str]]:
         breaks = bool(re.search(r"[,.;:!?()\"]", gap))
         if breaks:
             runs.append([])
+        if low == "can" and _can_is_a_noun(toks, i, bool(runs[-1]) and not breaks):
+            runs[-1].append(low)
+            continue
+        # a participle after an auxiliary ("has been *descaled*") ends the phrase but
+        # says what the thing is like: it stays a qualifier
+        participle = prev in _AUX and low.endswith(("ed", "en", "ing")) \
+            and lexicon.verb_base(low) is not None
         is_verb = (prev in _VERB_BEFORE and not breaks and "v" in lexicon.lemma_kinds(low)
                    ) or (i == 0 and "v" in lexicon.lemma_kinds(low)) or _finite_verb(
-                       low, prev, bool(runs[-1]))
+                       low, prev, bool(runs[-1])) or (
+                       prev in _VERB_BEFORE and not breaks and lexicon.verb_base(low) is not None)
         if is_verb and low not in _STOP:
             verbs.add(low)
+        is_verb = is_verb or participle
         if low in _STOP or is_verb or low.isdigit():
             runs.append([])
             continue
-        capital = tok[0].isupper() and (i > 0 or not lexicon.lemma_kinds(low))
-        if capital and lexicon.index_of(lexicon.singular(low)) is None and not (
+        # a capital at a sentence's start says nothing ("Put it on the table"), unless
+        # WordNet does not know the word at all
+        starts = i == 0 or bool(re.search(r"[.!?]", gap))
+        capital = tok[0].isupper() and (not starts or not lexicon.lemma_kinds(low))
+        # "Engine 2", "Room 101": a capitalised word before a number is a name
+        numbered = capital and i + 1 < len(toks) and toks[i + 1][0].isdigit()
+        if capital and (lexicon.index_of(lexicon.singular(low)) is None or numbered) and not (
                 i == 0 and lexicon.lemma_kinds(low)):
             proper.append(tok[:-2] if tok.lower().endswith("'s") else tok)
-            if tok.lower().endswith("'s"):  # "Alex's laptop": the owner, then the thing
+            names.add(low)
+            if _possessive(tok) or numbered:  # "Alex's laptop": the owner, then the thing
                 runs.append([])
                 continue
         runs[-1].append(low)
-        if tok.lower().endswith("'s"):
+        if _possessive(tok):
+            owners.add(len(runs) - 1)
             runs.append([])
     out: list[_Phrase] = []
-    for run in runs:
-        out.extend(_split_run(run))
+    for k, run in enumerate(runs):
+        found = _split_run(run, names)
+        if found and k in owners:
+            found[-1] = _Phrase(found[-1].words, found[-1].head, found[-1].concept,
+                                found[-1].modifiers, owner=True)
+        out.extend(found)
     return out, list(dict.fromkeys(proper)), verbs
 
 
@@ -202,9 +263,12 @@ def _finite_verb(word: str, prev: str, after_noun: bool) -> bool:
     return after_noun and verb and word.endswith("ed") and lexicon.index_of(word) is None
 
 
-def _split_run(run: list[str]) -> list[_Phrase]:
+def _split_run(run: list[str], names: Iterable[str] = ()) -> list[_Phrase]:
     """Lexicon nouns in a run of content words, longest match first ("fire extinguisher",
-    not "fire" and "extinguisher"); the words before a noun modify it."""
+    not "fire" and "extinguisher"); the words before a noun modify it. A word WordNet
+    does not know that ends the run is its head ("presentation clicker"); ``names``
+    (proper nouns) never are."""
+    names = set(names)
     out: list[_Phrase] = []
     i, start = 0, 0
     while i < len(run):
@@ -214,9 +278,11 @@ def _split_run(run: list[str]) -> list[_Phrase]:
                 continue
             words = run[i: i + n]
             cand = " ".join([*words[:-1], lexicon.singular(words[-1])])
+            last = i + n == len(run)
             if lexicon.index_of(cand) is not None or (
                     n == 1 and "n" in lexicon.lemma_kinds(cand)
-                    and i + 1 == len(run)):  # a noun WordNet knows, ending the phrase
+                    and last) or (  # a noun WordNet knows, ending the phrase
+                    n == 1 and last and _unknown(cand) and cand not in names):
                 match = (n, cand)
                 break
         if match is None:
@@ -226,16 +292,19 @@ def _split_run(run: list[str]) -> list[_Phrase]:
         # another noun follows ("compost bin", "zip tie"): this one is a modifier
         nxt = run[i + n: i + n + 1]
         plural = run[i + n - 1] != noun.split()[-1]
+        nxt_noun = bool(nxt) and ("n" in lexicon.lemma_kinds(lexicon.singular(nxt[0])) or (
+            i + n + 1 == len(run) and _unknown(nxt[0]) and nxt[0] not in names))
         # ...unless this one is plural and the next ends in -s: "extinguishers works"
-        if nxt and "n" in lexicon.lemma_kinds(lexicon.singular(nxt[0])) and not (
-                plural and nxt[0].endswith("s") and not nxt[0].endswith("ss")):
+        if nxt_noun and not (plural and nxt[0].endswith("s") and not nxt[0].endswith("ss")):
             i += n
             continue
         mods = run[start:i]
-        # noun modifiers right before the head make a compound ("communications tower")
+        # noun modifiers right before the head make a compound ("communications tower",
+        # "sippy cup": a word WordNet does not know is part of the name too)
         k = len(mods)
-        while k > 0 and "n" in lexicon.lemma_kinds(lexicon.singular(mods[k - 1])) and \
-                "a" not in lexicon.lemma_kinds(mods[k - 1]):
+        while k > 0 and (("n" in lexicon.lemma_kinds(lexicon.singular(mods[k - 1]))
+                          and "a" not in lexicon.lemma_kinds(mods[k - 1]))
+                         or (_unknown(mods[k - 1]) and mods[k - 1] not in names)):
             k -= 1
         compound = " ".join([*mods[k:], noun])
         out.append(_Phrase(words=run[start: i + n], head=noun, concept=compound,
@@ -305,10 +374,16 @@ def _cover_prior() -> NDArray[np.float32]:
 def _rank(queries: list[str], weights: list[float], exclude: set[str],
           kinds: tuple[str, ...] = (), like: set[str] | None = None,
           pool: tuple[str, ...] | None = None, k: int = 8, prior: float = 0.1,
-          priors: NDArray[np.float32] | None = None) -> list[str]:
+          priors: NDArray[np.float32] | None = None, agents: frozenset[str] = frozenset(),
+          terms: frozenset[str] = frozenset(), acts: frozenset[str] = frozenset(),
+          kind_bonus: float = 0.08, term_bonus: float = 0.03) -> list[str]:
     """Lexicon nouns ordered by how well their gloss fits the queries (weighted cosine),
     with a bonus for the kinds of thing asked for and for nouns sharing a specific
-    WordNet ancestor with ``like``, and one for everyday words (a penalty for rare ones)."""
+    WordNet ancestor with ``like``, and one for everyday words (a penalty for rare ones).
+    ``agents``: nouns WordNet derives from the purpose's verb ("extinguisher" from
+    "extinguish"): such a noun, or one that ends in it or is a kind of it, does what the
+    verb says. ``acts``: word stems of the act (the verb, its synonyms, the verbs it is a
+    way of); ``terms``: of the purpose's other words; a gloss that says them fits it."""
     nouns = lexicon.nouns()
     emb = lexicon.embeddings()
     q = _embed(queries)
@@ -327,8 +402,25 @@ def _rank(queries: list[str], weights: list[float], exclude: set[str],
     order = np.argsort(-base)
     # re-score only the best few hundred: the bonuses are set lookups per noun
     top = [int(i) for i in order[:800] if allowed[i]]
-    bonus = {i: (0.08 if kind_set and anc[i] & kind_set else 0.0)
-             + (0.08 if like_set and anc[i] & like_set else 0.0) for i in top}
+    glosses = lexicon._lexicon().glosses
+    agent_senses = {f"{a.replace(' ', '_')}.n.{n:02d}" for a in agents for n in (1, 2, 3)}
+
+    def does_it(i: int) -> float:
+        """What the verb derives, by name or by kind ("fire extinguisher"); a gloss that
+        says the act ("a device for *extinguishing* small fires") or, a little, the
+        purpose's other words ("used to move *heavy* objects")."""
+        n = nouns[i]
+        named = n in agents or n.split()[-1] in agents or lexicon.genus(n) in agents \
+            or bool(anc[i] & agent_senses)
+        words = re.findall(r"[a-z]+", glosses[i].lower())
+        act = any(w.startswith(t) for t in acts for w in words)
+        said = sum(any(w.startswith(t) for w in words) for t in terms - acts)
+        return (_AGENT if named else 0.0) + (_ACT if act else 0.0) + min(2, said) * term_bonus
+
+    unkind = set(_NOT_THINGS) if kind_set and not kind_set & set(_PLACE_KINDS) else set()
+    bonus = {i: (kind_bonus if kind_set and anc[i] & kind_set and not anc[i] & unkind
+                 else 0.0)
+             + (0.08 if like_set and anc[i] & like_set else 0.0) + does_it(i) for i in top}
     ranked = (nouns[i] for i in sorted(top, key=lambda i: -(base[i] + bonus[i])))
     return _first(ranked, k, lambda n: n in exclude or bool(set(n.split()) & exclude))
 
@@ -374,6 +466,130 @@ def _related(head: str, text: str, exclude: set[str], k: int = 3) -> list[str]:
                   or n not in common, seen={lexicon.gloss(head)})
 
 
+_AGENT = 0.08  # functional ranking: a noun the purpose's verb derives ("cutter" of "cut")
+_ACT = 0.08  # ... a gloss that says the act ("for extinguishing", "used to cut")
+_USED_KIND = 0.15  # ... and one of the kinds of thing that are used (tools, devices...)
+# Verbs that only say a purpose follows ("use it to", "need to"), and particles of
+# phrasal verbs ("put it out", "sweep up").
+_HOLLOW = frozenset("use help need try able want make get".split())  # noqa: SIM905
+_PARTICLES = ("out", "up", "off", "down", "in", "away", "over", "back", "on")
+
+
+@dataclass(frozen=True)
+class _Act:
+    """The act a purpose asks for: its verb (phrasal: "put out"), the words of the
+    WordNet senses that fit the task ("smother"), the nouns those senses derive
+    ("extinguisher"), the verb's own forms (never the thing sought: "digs", "slice"),
+    and the purpose's word stems."""
+
+    verb: str
+    synonyms: tuple[str, ...] = ()
+    gloss: str = ""  # what the sense that fits best means ("turn up, loosen, or remove earth")
+    agents: frozenset[str] = frozenset()
+    forms: set[str] = field(default_factory=set)
+    terms: frozenset[str] = frozenset()
+    acts: frozenset[str] = frozenset()
+
+
+def _stems(text: str) -> set[str]:
+    """Prefixes a word's forms share: "digging" and "dig" share "dig", "measuring" and
+    "measure" "measur"; "conducts" gives "conduct"."""
+    out = set()
+    for w in re.findall(r"[a-z]+", text.lower()):
+        if len(w) < 3:
+            continue
+        base = lexicon.verb_base(w) or lexicon.singular(w)
+        out.add(base[:-1] if base.endswith("e") and len(base) > 4 else base)
+    return out
+
+
+def _purpose_act(purpose: str, text: str, senses: int = 2) -> _Act:
+    """What ``purpose`` asks to do: its first verb (not an adverb, not "use to"), with a
+    particle when WordNet has the phrasal verb ("put it out" -> "put out"), and what the
+    verb's senses nearest to the whole ``text`` say and derive."""
+    words = re.findall(r"[A-Za-z'-]+", purpose.lower())
+    verb, base, at = "", None, 0
+    for j, w in enumerate(words):
+        light = w in ("put", "take", "get", "keep", "hold")  # verbs among the stop words
+        kinds = lexicon.lemma_kinds(w)
+        if (w in _STOP and not light) or ("r" in kinds and "v" not in kinds):
+            continue  # "I can", "safely", "also"
+        b = lexicon.verb_base(w)
+        if b is None:
+            break  # the purpose does not start with an act
+        if b in _HOLLOW and j + 1 < len(words) and words[j + 1] in ("to", "it", "them"):
+            continue  # "use it to join", "need to cut"
+        verb, base, at = w, b, j
+        break
+    if base is None:
+        return _Act(verb=" ".join(words[:1]))
+    for part in words[at + 1: at + 4]:  # "put it out", "wipe it up", "sweep up"
+        if part in _PARTICLES and lexicon.verb_senses(f"{base} {part}", 1):
+            base, verb = f"{base} {part}", f"{base} {part}"
+            break
+    found = lexicon.verb_senses(base)
+    terms = frozenset(_stems(" ".join(w for w in words[at + 1:] if w not in _STOP
+                                      and w not in _PARTICLES)))
+    if not found:
+        return _Act(verb=verb, forms={verb, base}, terms=terms)
+    # The senses that fit the task: "put out" the fire is smothering it, not annoying
+    # someone; WordNet's order (most frequent first) breaks near ties.
+    e = _embed([text, *(f"{', '.join(s.lemmas)}: {s.gloss}" for s in found)])
+    fit = e[1:] @ e[0] + np.array([0.04 / (k + 1) for k in range(len(found))])
+    best = [found[int(k)] for k in np.argsort(-fit)[:senses]]
+    syn = [w for s in best for w in s.lemmas if w != base and " " not in w]
+    agents = frozenset(n for s in best for n in s.derived if lexicon.index_of(n) is not None
+                       and lexicon.is_a(n, *_THING_KINDS, "device.n.01", "instrumentality.n.03"))
+    # the verb's own forms and the nouns of the act itself ("digs", "putter", "slice")
+    # are not what does it; "pump" (a device) and "light" (a source of light) are
+    head = base.split()[0]
+    own = {w for s in lexicon.verb_senses(head) for w in s.derived}
+    forms = {verb, base, head, head + "s", head + "es", head + "ing", head + "er", head + "ter",
+             *(n for n in own | {n for s in best for n in s.derived}
+               if n.startswith(head[:4]) and n not in agents)}
+    # ...and any noun that is a form of the verb ("weight", "diggings"), unless the
+    # verb derives it as a device ("lighter" of "light", "pump" of "pump")
+    keep = {n for n in own | agents if lexicon.index_of(n) is not None
+            and lexicon.is_a(n, "device.n.01")}
+    forms |= {head + suffix for suffix in ("s", "es", "ing", "ings", "t", "th", "ment")}
+    forms -= keep
+    acts = frozenset(_stems(" ".join(w for s in best for w in (*s.lemmas, *s.broader)
+                                     if " " not in w)))
+    return _Act(verb=verb, synonyms=tuple(dict.fromkeys(syn)), gloss=best[0].gloss,
+                agents=agents - {head}, forms=forms, terms=terms, acts=acts)
+
+
+# A question of where such things are kept, not of where one of them is: "Where are the
+# towels likely to be?", "Where would the medicines be kept?", "Where would I find ..."
+_KEPT = re.compile(r"^\s*where\b(?!\s+(?:can|could)\s+(?:i|we)\b)(?=.*\b(?:likely|usually|"
+                   r"normally|typically|generally|kept|stored|stacked|keep|store|would|might|"
+                   r"should)\b)", re.I)
+# What things are kept in: containers, furniture, rooms, buildings, shelves, white goods.
+_STORE_KINDS = ("container.n.01", "furniture.n.01", "room.n.01", "building.n.01",
+                "support.n.10", "white_goods.n.01")
+_STORE_ACTS = frozenset({"stor", "keep", "kept", "hold", "hous"})
+
+
+@lru_cache(maxsize=1)
+def _rank_pool() -> tuple[str, ...]:
+    """The lexicon nouns that are places or things one keeps things in."""
+    return tuple(n for n in lexicon.nouns() if lexicon.is_a(n, *_STORE_KINDS))
+
+
+def _storage(thing: _Phrase, text: str, exclude: set[str]) -> list[str]:
+    """Where things like ``thing`` are kept, likeliest first: a place whose gloss says it
+    stores things ("a shed for storing tools") and, better, things of its kind."""
+    what = thing.concept
+    kind = lexicon.genus(thing.head)
+    # not the things themselves, nor things of their kind ("reading lamp" for bulbs)
+    kin = _specific_ancestors(thing.head, limit=150)
+    exclude = exclude | {n for n in _rank_pool() if lexicon.is_a(n, *kin)} if kin else exclude
+    return _rank([f"a place where {what} are kept", f"a cupboard, box or room to store {what}",
+                  text], [0.45, 0.35, 0.2], exclude=exclude, kinds=_STORE_KINDS, k=6,
+                 acts=_STORE_ACTS, terms=frozenset(_stems(f"{what} {thing.head} {kind}")),
+                 kind_bonus=0.1, term_bonus=0.06)
+
+
 def _purpose(text: str, trigger: re.Match[str]) -> str:
     """The purpose clause after the functional phrase: "a place to stay the night" ->
     "stay the night"; "something I can cut a zip tie with" -> "cut a zip tie with"."""
@@ -386,6 +602,35 @@ def _purpose(text: str, trigger: re.Match[str]) -> str:
 
 
 # ------------------------------------------------------------------ the reading
+
+
+def _affirmed(text: str) -> list[str]:
+    """The words of ``text`` (bare, lower case) but those a negation bears on, up to the
+    end of its clause: "the radio isn't in *the charger*" says where it is not, not what
+    it is like."""
+    out: list[str] = []
+    negated = False
+    prev_end = 0
+    for tok, pos in _tokens(text):
+        if re.search(r"[,.;:!?]", text[prev_end:pos]):
+            negated = False
+        low = tok.lower()
+        if low in ("not", "no", "never") or low.endswith("n't"):
+            negated = True
+        elif not negated:
+            out.append(_bare(tok))
+        prev_end = pos + len(tok)
+    return out
+
+
+def _target(phrases: list[_Phrase]) -> _Phrase:
+    """The phrase that names the thing sought: not an owner ("the chief's" birthday
+    cake, "the lieutenant's" helmet), a thing before people (a crew, an officer), the
+    first such."""
+    things = [p for p in phrases if not p.owner]
+    return next((p for p in things if not lexicon.names_people(lexicon.singular(p.head))),
+                things[0] if things else phrases[0])
+
 
 
 # "somewhere on this floor", "in this building": where the robot already is, said to
@@ -427,13 +672,20 @@ def read_task(task: str) -> TaskReading:
         trigger = kind_m
     elif kind_m:
         kind_m = None
-    functional = trigger is not None
+    kept = bool(_KEPT.search(main)) and trigger is None and bool(phrases)
+    functional = trigger is not None or kept
     # the qualifier is what the target is like, not what to do with it ("put", "cross")
-    content = [w for w in (_bare(t) for t, _ in _tokens(_DEICTIC.sub(" ", main)))
-               if w not in _STOP and w not in verbs]
+    content = [w for w in _affirmed(_DEICTIC.sub(" ", main)) if w not in _STOP and w not in verbs]
     occ = _occluders(text)
     context: list[str] = []
-    if functional:
+    if kept:
+        # "Where are the spare batteries likely to be?": where such things are kept is
+        # what to look for (a drawer, a cupboard), then the things themselves
+        thing = _target(phrases)
+        primary = _storage(thing, text, exclude=named)[:3]
+        secondary = list(dict.fromkeys([thing.concept, thing.head]))
+        qualifier = main
+    elif functional:
         assert trigger is not None
         purpose = _purpose(main, trigger)
         place = bool(_PLACE_WORDS.search(trigger.group(0)))
@@ -449,9 +701,24 @@ def read_task(task: str) -> TaskReading:
         lead = ("a place where you can" if place else "something used to")
         # the verb alone says most about what the thing is for ("cut" -> cutting tools);
         # with its object the gloss match drifts to the object ("zip tie" -> knots)
-        verb = " ".join(re.findall(r"[A-Za-z'-]+", purpose)[:1])
-        queries = [f"{lead} {verb}", f"{lead} {purpose}", text]
-        ranked = _rank(queries, [0.45, 0.35, 0.2], exclude=named, kinds=kinds, like=like, k=6)
+        # "something to move *them* with": what the pronoun stands for is what the task
+        # named first (the heavy boxes), not the word "them"
+        said = [p for p in phrases if not p.owner and p.head not in _SPATIAL]
+        if said:
+            purpose = re.sub(r"\b(it|them|this|these)\b", " ".join(said[0].words), purpose,
+                             flags=re.I)
+        act = _purpose_act(purpose, text)
+        syns = act.synonyms[:2]
+        queries = [f"{lead} {act.verb}", f"{lead} {purpose}", text,
+                   *([f"{lead} {act.gloss}"] if act.gloss else []),
+                   *(f"{lead} {w}" for w in syns)]
+        weights = [0.35, 0.3, 0.1, *([0.1] if act.gloss else []),
+                   *([0.15 / max(1, len(syns))] * len(syns))]
+        # what one uses is a thing made for it: a tool, a device, a container (a ditch
+        # is dug, not used to dig)
+        ranked = _rank(queries, weights, exclude=named | act.forms, kinds=kinds, like=like,
+                       k=6, agents=act.agents, terms=act.terms, acts=act.acts,
+                       kind_bonus=0.08 if place else _USED_KIND)
         primary, secondary = ranked[:3], ranked[3:6]
         qualifier = main
         context = list(dict.fromkeys(c for p in phrases for c in (p.concept, p.head)
@@ -466,7 +733,7 @@ def read_task(task: str) -> TaskReading:
         rest = main[ask.end():].lower() if ask and not _PRONOUN.match(main[ask.end():]) else ""
         after = [p for p in phrases if rest and all(
             re.search(rf"\b{re.escape(w[:5])}", rest) for w in p.words)]
-        target = after[0] if after else phrases[0]
+        target = _target(after or phrases)
         primary = list(dict.fromkeys([target.concept, target.head]))
         named = {*target.concept.split(), *target.words}
         # what sets it apart is said from the ask on: the sentence before it ("the lawn
@@ -558,10 +825,12 @@ def _occluders(task: str, k: int = 8) -> list[str]:
 
 _QUERY_STEP = re.compile(r'query[^"]*"([^"]+)"', re.I)
 _MOVE_STEP = re.compile(r"\b(grasp|lift|remove)\b.*\b(place|put|set)\b", re.I)
-_NEGATIVE = re.compile(r"\brule (it|them) out\b|\bnot\b", re.I)
+# "rule it out", "Rule out the printer whose ...", "... are ruled out", "not", "isn't"
+_RULE_OUT = r"\brul(?:e|es|ed|ing)\s+(?:(?:it|them|this|that|these|those|both)\s+)?out\b"
+_NEGATIVE = re.compile(rf"{_RULE_OUT}|\bnot\b|n't\b", re.I)
 # A clause about what the target is not: the look-alikes ("the others are ..."), a thing
 # to rule out, a thing no good for the purpose.
-_NOT_IT = re.compile(r"\b(others?|rule (it|them) out|not|no good|never|wrong)\b", re.I)
+_NOT_IT = re.compile(rf"\b(others?|not|no good|never|wrong)\b|n't\b|{_RULE_OUT}", re.I)
 _CLAUSE = re.compile(r";|(?<=[a-z)])\.\s")
 _IS_IT = re.compile(r"\b(is|as) the one\b|\bthe right one\b|\bthat is it\b", re.I)
 # "A red hand truck stands in ...", "Two grey posts with small screens stand at ...",
@@ -588,13 +857,26 @@ _CAPS = re.compile(r"\b[A-Z0-9][A-Z0-9'&%./-]*[A-Z0-9%]\b|\b[A-Z0-9]\b")
 _QUOTE = re.compile(r"['\u2018\u201c\"]([^'\u2019\u201d\"]{2,80})['\u2019\u201d\"]")
 
 
-def quoted_reading(step: str) -> list[str]:
-    """The words ``step`` quotes from a label, lower case: its runs of capitals (a lone
-    capital letter only beside a capital word, as in "SIZE M") and quoted phrases."""
-    words: list[str] = []
+def quoted_readings(step: str) -> list[list[str]]:
+    """What ``step`` quotes from labels, one entry per quote, lower case: each run of
+    capitals ("PRINT COMPLETE and the one that reads PRINTING" quotes two) and each quoted
+    phrase; a lone capital letter only beside a capital word, as in "SIZE M"."""
+    out: list[list[str]] = []
     for m in _QUOTE.finditer(step):
-        words += re.findall(r"[a-z0-9%]+", m.group(1).lower())
+        if words := re.findall(r"[a-z0-9%]+", m.group(1).lower()):
+            out.append(words)
     toks = list(_CAPS.finditer(step))
+    run: list[str] = []
+    end = -1
+
+    def close() -> None:
+        # capitals right before a noun name a kind ("3D printers", "SAE sockets"), they
+        # quote no label
+        nxt = re.match(r"\s+([a-z]+)", step[end:])
+        if run and not (nxt and nxt.group(1) not in _STOP
+                        and "n" in lexicon.lemma_kinds(lexicon.singular(nxt.group(1)))):
+            out.append(list(run))
+
     for i, m in enumerate(toks):
         t = m.group(0)
         if len(t) == 1 and not any(
@@ -602,8 +884,20 @@ def quoted_reading(step: str) -> list[str]:
                                          else m.start() - o.end()) <= 3
                 for o in toks[max(0, i - 1):i + 2] if o is not m):
             continue  # "A red box", "I": a capital at a sentence's start, not a label
-        words += re.findall(r"[a-z0-9%]+", t.lower())
-    return list(dict.fromkeys(words))
+        # capitals joined by spaces, dashes, brackets and signs are one quote; a word in
+        # lower case between them ("and the one whose screen reads") ends it
+        if run and re.search(r"[a-z]", step[end:m.start()]):
+            close()
+            run = []
+        run += re.findall(r"[a-z0-9%]+", t.lower())
+        end = m.end()
+    close()
+    return out
+
+
+def quoted_reading(step: str) -> list[str]:
+    """Every word ``step`` quotes from a label (:func:`quoted_readings`), in order."""
+    return list(dict.fromkeys(w for q in quoted_readings(step) for w in q))
 
 
 # An order to go somewhere: the verb opens the step or a clause ("If nothing is found,
@@ -621,9 +915,12 @@ def heading(steps: list[str]) -> tuple[float, float] | None:
     clause, earlier words weighing more: "the room north of the corridor at its west
     end" is north first, then west."""
     for st in steps:
-        if not _GO.search(st) or _NEGATIVE.search(st):
+        # the clause that sends it, even in a step that also rules something out ("Go
+        # north to the shelves; rule out the blue ones")
+        clause = next((c for c in _CLAUSE.split(st) if _GO.search(c)
+                       and not _NEGATIVE.search(_CAPS.sub(" ", c))), None)
+        if clause is None:
             continue
-        clause = _CLAUSE.split(st)[0]
         v = np.zeros(2)
         weight = 1.0
         for m in _COMPASS.finditer(clause):
@@ -640,8 +937,15 @@ def heading(steps: list[str]) -> tuple[float, float] | None:
 def reads_as(quoted: list[str], text: str) -> bool:
     """Whether ``text`` carries every word of a step's ``quoted`` reading, each as a
     whole word: "size m medium" in "... SIZE M (MEDIUM) ..." but not in "SIZE S"."""
-    have = set(re.findall(r"[a-z0-9%]+", text.lower()))
-    return bool(quoted) and all(w in have for w in quoted)
+    low = text.lower()
+    have = set(re.findall(r"[a-z0-9%]+", low))
+    return bool(quoted) and all(w in have or any(says(low, f) for f in lexicon.short_forms(w))
+                                for w in quoted)
+
+
+def says(text: str, phrase: str) -> bool:
+    """Whether lower-case ``text`` has ``phrase`` as whole words ("carbon dioxide")."""
+    return re.search(rf"(?<![a-z0-9]){re.escape(phrase)}(?![a-z0-9])", text) is not None
 
 
 def _nouns_in(text: str) -> list[str]:
@@ -743,24 +1047,24 @@ def read_instructions(reading: TaskReading, steps: list[str]) -> TaskReading:
     described = _described(steps)
     occluders = [c for o in occluders for c in (*(d for d in described
                                                   if d != o and d.split()[-1] == o), o)]
-    positive = [st for st in steps if _EVIDENCE.search(st) and not _NEGATIVE.search(st)
+    def own(text: str) -> str:
+        return _CAPS.sub(" ", _QUOTE.sub(" ", text))
+
+    positive = [st for st in steps if _EVIDENCE.search(st) and not _NEGATIVE.search(own(st))
                 and not _QUERY_STEP.search(st)]
-    negative = [st for st in steps if _NEGATIVE.search(st)]
+    negative = [st for st in steps if _NEGATIVE.search(own(st))]
     # Per clause: "... reads SIZE M (MEDIUM) is the one; the others are SIZE S and SIZE L"
     # quotes the target in its first clause and the look-alikes in its second.
     # A clause of a step that rules something out is about that thing, unless it says
     # the target is the one ("... BED 1, so it is in use; rule it out").
     # What a label reads ("NOT FOR INJECTION") is not the step's own negation.
-    def own(text: str) -> str:
-        return _CAPS.sub(" ", _QUOTE.sub(" ", text))
-
     clauses = [(c, bool(_NOT_IT.search(own(c))) or (bool(_NEGATIVE.search(own(st)))
                                                    and not _IS_IT.search(c)))
                for st in steps if not _QUERY_STEP.search(st) for c in _CLAUSE.split(st)]
     reads = [q for c, no in clauses if _EVIDENCE.search(c) and not no
-             and (q := quoted_reading(c))]
+             for q in quoted_readings(c)]
     reads_not = [q for c, no in clauses if _EVIDENCE.search(c) and no
-                 and (q := quoted_reading(c))]
+                 for q in quoted_readings(c)]
     # Where the instructions say to put the target, unless the task says so itself.
     target = {w for c in reading.primary for w in c.split()}
     place_target = reading.place_target or next(
