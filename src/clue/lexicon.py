@@ -539,8 +539,10 @@ def synonyms(word: str, senses: int = 2) -> frozenset[str]:
 def names_people(word: str) -> bool:
     """Whether the noun's most frequent sense is a person or a group of people ("crew",
     "officer", "daughter"): whom a thing belongs to, not a thing."""
-    offs = _word_index("n").get(lexicon_key(word), ())
-    return bool(offs) and _data_lines("n")[offs[0]].split()[1] in ("14", "18")
+    offs = _word_index("n").get(lexicon_key(word))
+    if not offs:
+        return False
+    return _data_lines("n")[offs[0]].split()[1] in ("14", "18")
 
 
 def lexicon_key(word: str) -> str:
@@ -652,7 +654,16 @@ def texts(items: Iterable[str]) -> list[str]:
     return [f"{n} ({genus(n)}): {gloss(n)}" if genus(n) else f"{n}: {gloss(n)}" for n in items]
 
 
-_SEED = "lexicon_embeddings.npz"  # shipped in clue/data: int8 embeddings and their key
+def name_texts(items: Iterable[str]) -> list[str]:
+    """What is embedded for each noun's name alone: how one speaks of using one ("you
+    can use a ladder for it"), which a purpose ("something to stand on to reach the
+    shelf") resembles when the gloss does not say it."""
+    return [f"you can use a {n} for it" for n in items]
+
+
+# Shipped in clue/data: int8 embeddings and their key, one file per kind of text.
+_SEED = "lexicon_embeddings.npz"
+_NAME_SEED = "lexicon_name_embeddings.npz"
 
 
 def _embedding_key(items: list[str]) -> str:
@@ -660,12 +671,12 @@ def _embedding_key(items: list[str]) -> str:
     return hashlib.sha1("\n".join([_model_version(), *items]).encode()).hexdigest()[:12]
 
 
-def _seed(key: str) -> NDArray[np.float32] | None:
+def _seed(key: str, name: str = _SEED) -> NDArray[np.float32] | None:
     """The embeddings shipped with the package, if they were made from these very texts."""
     from importlib import resources
 
     try:
-        with (resources.files("clue") / "data" / _SEED).open("rb") as fh, \
+        with (resources.files("clue") / "data" / name).open("rb") as fh, \
                 np.load(fh, allow_pickle=False) as z:
             if str(z["key"]) != key:
                 return None
@@ -675,21 +686,15 @@ def _seed(key: str) -> NDArray[np.float32] | None:
     return e / np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-8)
 
 
-@lru_cache(maxsize=1)
-def embeddings() -> NDArray[np.float32]:
-    """Unit sentence embeddings of ``"noun (genus): gloss"`` for every noun,
-    ``(len(nouns()), 384)``, row i for ``nouns()[i]``.
-
-    Embedding all of them takes minutes on two cores, so they come from, in order: the
-    copy shipped in ``clue/data`` (when it was made from the same texts and model), the
-    user's cache, or the sentence model (then cached).
-    """
-    items = texts(nouns())
+def _embedded(items: list[str], seed: str, cache: str) -> NDArray[np.float32]:
+    """Unit sentence embeddings of ``items``, from the shipped ``seed`` when it was made
+    from these very texts and model, else the user's cache, else the sentence model
+    (then cached)."""
     key = _embedding_key(items)
-    seeded = _seed(key)
+    seeded = _seed(key, seed)
     if seeded is not None:
         return seeded
-    path = _cache_dir() / f"embeddings-{key}.npy"
+    path = _cache_dir() / f"{cache}-{key}.npy"
     n = len(items)
     if path.exists():
         try:
@@ -707,15 +712,38 @@ def embeddings() -> NDArray[np.float32]:
     return e16.astype(np.float32)
 
 
-def write_seed(path: Path | None = None) -> Path:
-    """Write the shipped copy of the embeddings (run after a change to the lexicon's texts:
-    ``python -m clue.lexicon``). int8 keeps it small; ranking needs no more precision."""
+@lru_cache(maxsize=1)
+def embeddings() -> NDArray[np.float32]:
+    """Unit sentence embeddings of ``"noun (genus): gloss"`` for every noun,
+    ``(len(nouns()), 384)``, row i for ``nouns()[i]``.
+
+    Embedding all of them takes minutes on two cores, so they come from, in order: the
+    copy shipped in ``clue/data`` (when it was made from the same texts and model), the
+    user's cache, or the sentence model (then cached).
+    """
+    return _embedded(texts(nouns()), _SEED, "embeddings")
+
+
+@lru_cache(maxsize=1)
+def name_embeddings() -> NDArray[np.float32]:
+    """Unit sentence embeddings of :func:`name_texts` for every noun, row i for
+    ``nouns()[i]``; shipped, cached or computed as :func:`embeddings` are."""
+    return _embedded(name_texts(nouns()), _NAME_SEED, "name-embeddings")
+
+
+def write_seed(path: Path | None = None) -> list[Path]:
+    """Write the shipped copies of the embeddings (run after a change to the lexicon's
+    texts: ``python -m clue.lexicon``). int8 keeps them small; ranking needs no more
+    precision. ``path``: a folder for them (default: the package's ``clue/data``)."""
     from importlib import resources
 
-    e = embeddings()
-    out = path or Path(str(resources.files("clue") / "data" / _SEED))
-    q = np.clip(np.round(e * 127.0), -127, 127).astype(np.int8)
-    np.savez_compressed(out, key=np.array(_embedding_key(texts(nouns()))), embeddings=q)
+    folder = path or Path(str(resources.files("clue") / "data"))
+    out = []
+    for e, items, name in ((embeddings(), texts(nouns()), _SEED),
+                           (name_embeddings(), name_texts(nouns()), _NAME_SEED)):
+        q = np.clip(np.round(e * 127.0), -127, 127).astype(np.int8)
+        np.savez_compressed(folder / name, key=np.array(_embedding_key(items)), embeddings=q)
+        out.append(folder / name)
     return out
 
 
@@ -724,4 +752,4 @@ if __name__ == "__main__":
 
     t = time.perf_counter()
     print(f"{len(nouns())} nouns, {len(occluders())} occluders")
-    print(f"wrote {write_seed()} in {time.perf_counter() - t:.1f} s")
+    print(f"wrote {', '.join(map(str, write_seed()))} in {time.perf_counter() - t:.1f} s")

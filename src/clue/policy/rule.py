@@ -745,7 +745,8 @@ class RulePolicy:
             self.asked_again.add(again[0])
             self.explored_at_requery = self.explored
             return Query(name="query", concept=again[0]), f"look again for {again[0]}"
-        return None
+        # ...then the next kinds the task reading ranked: another word may name it
+        return self._query_next(self.reading.further, "maybe a {c} will do")
 
     def _give_up(self, obs: Observation) -> tuple[Action, str] | None:
         best = self._best(obs)

@@ -54,8 +54,9 @@ isn't aren't wasn't weren't haven't hasn't hadn't""".split())  # noqa: SIM905
 # Auxiliaries after which a participle ("has been *descaled*", "is *broken*") is a verb form.
 _AUX = frozenset("""is are was were be been being has have had am get gets got
 """.split())  # noqa: SIM905
-_FETCH = re.compile(r"\b(bring|fetch|get|grab|hand (?:me|us|it|them|over)|give|pick up|"
-                    r"retrieve)\b", re.I)
+# "get" fetches when it says for whom ("get me the ..."): "get the box down" does not
+_FETCH = re.compile(r"\b(bring|fetch|get (?:me|us|him|her)|grab|hand (?:me|us|it|them|over)|"
+                    r"give|pick up|retrieve)\b", re.I)
 # The last place phrase wins: "put a fire extinguisher that is safe to use on electrical
 # fires next to the bench" puts it next to the bench, not on the fires.
 _PLACE = re.compile(r"\b(put|place|move|set|leave|drop)\b(.+)\b(on top of|on|onto|in|into|"
@@ -88,7 +89,8 @@ _PLACE_KINDS = ("structure.n.01", "area.n.05", "facility.n.01", "shelter.n.01",
 # made thing or a material; not a structure one builds or digs (a ditch, a mine shaft).
 _THING_KINDS = ("instrumentality.n.03", "implement.n.01", "covering.n.02", "material.n.01",
                 "artifact.n.01")
-_NOT_THINGS = ("structure.n.01", "area.n.05", "excavation.n.03", "way.n.06")
+_NOT_THINGS = ("structure.n.01", "area.n.05", "excavation.n.03", "way.n.06",
+               "craft.n.02")  # ships and aircraft are boarded, not used at hand
 
 
 @dataclass
@@ -118,6 +120,8 @@ class TaskReading:
     # What they send it to besides the target ("go to the grey steel shelving unit"):
     # things a map finds from afar, near which a small target comes into view.
     landmarks: list[str] = field(default_factory=list)
+    # the next kinds, ranked, for when every other rule is spent and actions are left
+    further: list[str] = field(default_factory=list)
 
 
 def vocabulary() -> tuple[str, ...]:
@@ -376,7 +380,8 @@ def _rank(queries: list[str], weights: list[float], exclude: set[str],
           pool: tuple[str, ...] | None = None, k: int = 8, prior: float = 0.1,
           priors: NDArray[np.float32] | None = None, agents: frozenset[str] = frozenset(),
           terms: frozenset[str] = frozenset(), acts: frozenset[str] = frozenset(),
-          kind_bonus: float = 0.08, term_bonus: float = 0.03) -> list[str]:
+          kind_bonus: float = 0.08, term_bonus: float = 0.03, by_name: str = "",
+          only: set[str] | None = None, distinct: bool = False) -> list[str]:
     """Lexicon nouns ordered by how well their gloss fits the queries (weighted cosine),
     with a bonus for the kinds of thing asked for and for nouns sharing a specific
     WordNet ancestor with ``like``, and one for everyday words (a penalty for rare ones).
@@ -389,6 +394,13 @@ def _rank(queries: list[str], weights: list[float], exclude: set[str],
     q = _embed(queries)
     w = np.asarray(weights, np.float32) / float(sum(weights))
     fit = (emb @ q.T) @ w
+    if by_name:
+        # what the noun's name alone brings to mind for the purpose ("scissors" for
+        # cutting a zip tie), beside what its gloss says it is
+        # less what any purpose brings to mind ("stuff", "thing" fit every one)
+        e = _embed([by_name, _NO_PURPOSE])
+        names = lexicon.name_embeddings()
+        fit = fit + _NAME_WEIGHT * (names @ e[0] - names @ e[1])
     base = fit + prior * (_prior() if priors is None else priors)
     anc = lexicon._lexicon().ancestors
     allowed = np.ones(len(nouns), bool)
@@ -422,7 +434,23 @@ def _rank(queries: list[str], weights: list[float], exclude: set[str],
                  else 0.0)
              + (0.08 if like_set and anc[i] & like_set else 0.0) + does_it(i) for i in top}
     ranked = (nouns[i] for i in sorted(top, key=lambda i: -(base[i] + bonus[i])))
-    return _first(ranked, k, lambda n: n in exclude or bool(set(n.split()) & exclude))
+    # ``exclude``: nouns with any of these words; ``only``: these nouns themselves
+    def skip(n: str) -> bool:
+        return n in exclude or bool(set(n.split()) & exclude) or n in (only or ())
+
+    if not distinct:
+        return _first(ranked, k, skip)
+    # kinds that differ, not variants of one ("wire cutter", "pipe cutter", "tile
+    # cutter"): one noun per head word, so the next queries try another kind of thing
+    heads: set[str] = set()
+
+    def skip_variant(n: str) -> bool:
+        if skip(n) or n.split()[-1] in heads:
+            return True
+        heads.add(n.split()[-1])
+        return False
+
+    return _first(ranked, k, skip_variant)
 
 
 def _first(ranked: Iterable[str], k: int, skip: Callable[[str], bool],
@@ -466,6 +494,8 @@ def _related(head: str, text: str, exclude: set[str], k: int = 3) -> list[str]:
                   or n not in common, seen={lexicon.gloss(head)})
 
 
+_NAME_WEIGHT = 0.5  # functional ranking: a noun's name against the purpose, beside its gloss
+_NO_PURPOSE = "something used for it"  # what a name brings to mind for any purpose
 _AGENT = 0.08  # functional ranking: a noun the purpose's verb derives ("cutter" of "cut")
 _ACT = 0.08  # ... a gloss that says the act ("for extinguishing", "used to cut")
 _USED_KIND = 0.15  # ... and one of the kinds of thing that are used (tools, devices...)
@@ -538,7 +568,15 @@ def _purpose_act(purpose: str, text: str, senses: int = 2) -> _Act:
     fit = e[1:] @ e[0] + np.array([0.04 / (k + 1) for k in range(len(found))])
     best = [found[int(k)] for k in np.argsort(-fit)[:senses]]
     syn = [w for s in best for w in s.lemmas if w != base and " " not in w]
-    agents = frozenset(n for s in best for n in s.derived if lexicon.index_of(n) is not None
+    # what does the act, by name: "cutter", "extinguisher", "opener" (not the act itself)
+    # a sense that names no doer by itself ("douse", "smother": to put out) takes those of
+    # the act it is a way of ("extinguish" -> "extinguisher")
+    derived = [n for s in best for n in s.derived]
+    derived += [n for s in best if not any(d.endswith(("er", "or")) for d in s.derived)
+                for b in s.broader if " " not in b for t in lexicon.verb_senses(b, 2)
+                for n in t.derived]
+    agents = frozenset(n for n in derived if lexicon.index_of(n) is not None
+                       and n.endswith(("er", "or")) and n != base
                        and lexicon.is_a(n, *_THING_KINDS, "device.n.01", "instrumentality.n.03"))
     # the verb's own forms and the nouns of the act itself ("digs", "putter", "slice")
     # are not what does it; "pump" (a device) and "light" (a source of light) are
@@ -549,9 +587,10 @@ def _purpose_act(purpose: str, text: str, senses: int = 2) -> _Act:
                if n.startswith(head[:4]) and n not in agents)}
     # ...and any noun that is a form of the verb ("weight", "diggings"), unless the
     # verb derives it as a device ("lighter" of "light", "pump" of "pump")
-    keep = {n for n in own | agents if lexicon.index_of(n) is not None
+    keep = {n for n in own | agents if lexicon.index_of(n) is not None and n != head
             and lexicon.is_a(n, "device.n.01")}
-    forms |= {head + suffix for suffix in ("s", "es", "ing", "ings", "t", "th", "ment")}
+    forms |= {stem + suffix for stem in (head, head + head[-1])  # "diggings"
+              for suffix in ("s", "es", "ing", "ings", "t", "th", "ment")}
     forms -= keep
     acts = frozenset(_stems(" ".join(w for s in best for w in (*s.lemmas, *s.broader)
                                      if " " not in w)))
@@ -568,6 +607,11 @@ _KEPT = re.compile(r"^\s*where\b(?!\s+(?:can|could)\s+(?:i|we)\b)(?=.*\b(?:likel
 _STORE_KINDS = ("container.n.01", "furniture.n.01", "room.n.01", "building.n.01",
                 "support.n.10", "white_goods.n.01")
 _STORE_ACTS = frozenset({"stor", "keep", "kept", "hold", "hous"})
+
+
+@lru_cache(maxsize=1)
+def _things() -> tuple[str, ...]:
+    return lexicon.nouns()
 
 
 @lru_cache(maxsize=1)
@@ -628,7 +672,8 @@ def _target(phrases: list[_Phrase]) -> _Phrase:
     cake, "the lieutenant's" helmet), a thing before people (a crew, an officer), the
     first such."""
     things = [p for p in phrases if not p.owner]
-    return next((p for p in things if not lexicon.names_people(lexicon.singular(p.head))),
+    return next((p for p in things if lexicon.index_of(p.head) is not None
+                 or not lexicon.names_people(lexicon.singular(p.head))),
                 things[0] if things else phrases[0])
 
 
@@ -678,6 +723,7 @@ def read_task(task: str) -> TaskReading:
     content = [w for w in _affirmed(_DEICTIC.sub(" ", main)) if w not in _STOP and w not in verbs]
     occ = _occluders(text)
     context: list[str] = []
+    further: list[str] = []
     if kept:
         # "Where are the spare batteries likely to be?": where such things are kept is
         # what to look for (a drawer, a cupboard), then the things themselves
@@ -701,11 +747,14 @@ def read_task(task: str) -> TaskReading:
         lead = ("a place where you can" if place else "something used to")
         # the verb alone says most about what the thing is for ("cut" -> cutting tools);
         # with its object the gloss match drifts to the object ("zip tie" -> knots)
-        # "something to move *them* with": what the pronoun stands for is what the task
-        # named first (the heavy boxes), not the word "them"
+        # "safely" says how, not what with: the queries go without adverbs
+        purpose = " ".join(w for w in purpose.split() if not (
+            "r" in lexicon.lemma_kinds(w.lower().strip(",.")) and w.lower().endswith("ly")))
+        # "something to move *them* with": the pronoun stands for what the task named
+        # first (the heavy boxes); what they are shapes what moves them
         said = [p for p in phrases if not p.owner and p.head not in _SPATIAL]
         if said:
-            purpose = re.sub(r"\b(it|them|this|these)\b", " ".join(said[0].words), purpose,
+            purpose = re.sub(r"\b(them|these|those)\b", " ".join(said[0].words), purpose,
                              flags=re.I)
         act = _purpose_act(purpose, text)
         syns = act.synonyms[:2]
@@ -715,11 +764,21 @@ def read_task(task: str) -> TaskReading:
         weights = [0.35, 0.3, 0.1, *([0.1] if act.gloss else []),
                    *([0.15 / max(1, len(syns))] * len(syns))]
         # what one uses is a thing made for it: a tool, a device, a container (a ditch
-        # is dug, not used to dig)
-        ranked = _rank(queries, weights, exclude=named | act.forms, kinds=kinds, like=like,
-                       k=6, agents=act.agents, terms=act.terms, acts=act.acts,
-                       kind_bonus=0.08 if place else _USED_KIND)
-        primary, secondary = ranked[:3], ranked[3:6]
+        # is dug, not used to dig); not what the task is about, nor its kin (knots, for
+        # a zip tie to cut; crates, for boxes to move)
+        # ...what the task is about being made things, not events ("on fire": an extinguisher
+        # for a fire is still a "fire extinguisher")
+        named = {w for p in phrases for w in (*p.concept.split(), *p.words)
+                 if lexicon.index_of(p.head) is None
+                 or lexicon.is_a(lexicon.genus(p.head) or p.head, "artifact.n.01")}
+        about = {p.head for p in phrases if lexicon.index_of(p.head) is not None}
+        kin = {a for h in about for a in _specific_ancestors(h, limit=30)}
+        named = named | {n for n in _things() if lexicon.is_a(n, *kin)} if kin else named
+        ranked = _rank(queries, weights, exclude=named, kinds=kinds, like=like, only=act.forms,
+                       k=12, agents=act.agents, terms=act.terms, acts=act.acts,
+                       kind_bonus=0.08 if place else _USED_KIND,
+                       by_name=f"{lead} {purpose}", distinct=True)
+        primary, secondary, further = ranked[:3], ranked[3:6], ranked[6:]
         qualifier = main
         context = list(dict.fromkeys(c for p in phrases for c in (p.concept, p.head)
                                      if lexicon.index_of(p.head) is not None))
@@ -754,7 +813,8 @@ def read_task(task: str) -> TaskReading:
     return TaskReading(primary=primary, secondary=secondary, qualifier=qualifier,
                        proper_nouns=proper, fetch=bool(_FETCH.search(text)),
                        place_target=place_target, functional=functional,
-                       occluders=occ, context=context)
+                       occluders=occ, context=context,
+                       further=[c for c in further if c not in primary + secondary])
 
 
 # What covers a hidden object, by kind: something draped, a cover or lid, an upturned
