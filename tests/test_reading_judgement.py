@@ -12,7 +12,7 @@ import pytest
 
 from clue import lexicon
 from clue.graph import Evidence
-from clue.policy.actions import Answer, Goto, Grasp
+from clue.policy.actions import Answer, Goto, Grasp, Query
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.judge import _negated, _other_kind, _word_hits, evidence_of_itself, judge
 from clue.policy.observation import ActionOutcome, NodeView, is_suspicious
@@ -120,6 +120,14 @@ def test_them_in_a_purpose_stands_for_what_the_task_named() -> None:
                   "to move them with.")
     assert "hoist" in r.primary + r.secondary or "hand truck" in r.primary + r.secondary \
         or "dolly" in r.primary + r.secondary, r.primary + r.secondary
+
+
+def test_what_else_the_task_names_is_no_kin_of_the_target() -> None:
+    """"The radiators are too hot. Find the thermostat.": the radiators are why it is
+    sought; a radiator is not a kind of thermostat to look for instead."""
+    r = read_task("The radiators are too hot. Find the boiler thermostat.")
+    assert r.primary[-1] == "thermostat"
+    assert "radiator" not in r.primary + r.secondary, r.secondary
 
 
 def test_where_things_are_kept_asks_for_places() -> None:
@@ -264,6 +272,30 @@ def test_with_actions_left_it_keeps_exploring_past_its_rounds() -> None:
     assert Goto(region="frontier_9") in seen_all
     assert not any(isinstance(a, Answer) for a in seen_all[:seen_all.index(
         Goto(region="frontier_9"))])
+
+
+def test_after_each_drive_it_asks_an_earlier_kind_the_runner_no_longer_asks() -> None:
+    """A purpose's kinds are all asked before the first drive; the runner asks the map
+    again only with the latest few, so after each drive the policy asks one of the
+    earlier ones again, in turn, rather than never again."""
+    p = RulePolicy(explore_rounds=5)
+    p.reset("Find me something to water the plants with.")
+    p.reading = reading(primary=["watering can", "hose", "jug"],
+                        secondary=["bucket", "sprayer", "ewer"], functional=True)
+    p.queried = ["watering can", "hose", "jug", "bucket", "sprayer", "ewer"]
+    f1 = region("frontier_1", (5.0, 0.0), unexplored_m=4.0, distance_m=5.0)
+    f2 = region("frontier_2", (0.0, 9.0), unexplored_m=4.0, distance_m=9.0)
+    first = run(p, observe(f1, f2, step=8))
+    assert isinstance(first, Goto)
+    latest = (("bucket", ()), ("sprayer", ()), ("ewer", ()))
+    drove = ActionOutcome(first, True, target=first.region, rechecked=latest)
+    again = run(p, observe(f1, f2, step=9, at=first.region, last=drove))
+    assert again == Query(concept="watering can")
+    second = run(p, observe(f1, f2, step=10, at=first.region))
+    assert isinstance(second, Goto) and second != first
+    drove = ActionOutcome(second, True, target=second.region, rechecked=latest)
+    assert run(p, observe(f1, f2, step=11, at=second.region, last=drove)) == Query(
+        concept="hose")
 
 
 def test_what_cannot_be_picked_up_is_no_answer_to_a_fetch() -> None:

@@ -134,6 +134,7 @@ class RulePolicy:
         self.landmark_visits: set[str] = set()  # landmark nodes driven to
         self.asked_again: set[str] = set()  # asked again when all else was done
         self.explored_at_requery = 0
+        self.turn = 0  # drives that asked an earlier kind again
         self.note = ""
 
     # ------------------------------------------------------------------ the loop
@@ -197,7 +198,11 @@ class RulePolicy:
         if last is not None and last.rechecked:
             # the runner asked these again with the new view: no action spent on them
             asked = {c for c, _ in last.rechecked}
-            self.requery = [c for c in self.requery if c not in asked]
+            kept = [c for c in self.requery if c not in asked]
+            if self.requery and not kept and last.kind == "goto":
+                # the runner asked that one already: the next kind it did not ask
+                kept = self._next_again(asked)
+            self.requery = kept
         elif last is not None and last.kind == "goto" and not last.ok:
             self.requery = []  # the drive failed where it stood: the map has seen nothing new
         # coverings the map shows beyond a frontier: the map's guesses, so only those the
@@ -260,6 +265,20 @@ class RulePolicy:
         so far (not every cover and related kind: each query costs an action)."""
         assert self.reading is not None
         return [c for c in self.reading.primary[:1] if c in self.queried]
+
+    def _next_again(self, skip: set[str]) -> list[str]:
+        """After a drive, one kind asked before it, in turn: the runner asks the map again
+        only with the latest few queries, so a purpose's earlier kinds ("charger", asked
+        before the lot was seen) would never be asked where they can be found."""
+        assert self.reading is not None
+        r = self.reading
+        pool = [c for c in dict.fromkeys(r.primary + r.secondary if r.functional
+                                         and not self.instructions else r.primary[:1])
+                if c in self.queried and c not in skip]
+        if not pool:
+            return []
+        self.turn += 1
+        return [pool[(self.turn - 1) % len(pool)]]
 
     def _evidence(self, obs: Observation, n: NodeView) -> str:
         """What the VLM saw and read on ``n``, each part of it (a label, a note) that
@@ -712,7 +731,7 @@ class RulePolicy:
         f = choose_frontier(obs, pool, want, covers, self.reading.heading)
         self.visited.append(f.xy)
         self.explored += 1
-        self.requery = self._asked_again()
+        self.requery = self._next_again(set())
         that_way = f" (that way: {', '.join(f.beyond[:3])})" if f.beyond else ""
         return Goto(name="goto", region=f.name), f"explore towards {f.name}{that_way}"
 

@@ -802,7 +802,10 @@ def read_task(task: str) -> TaskReading:
             content = [w for w in content if w in tail]
         qual_words = [w for w in content if w not in named or w in target.modifiers]
         qualifier = " ".join(dict.fromkeys(qual_words))
-        secondary = _related(target.head, text, exclude=set(primary), k=3)
+        # ...and what else the task names is not a kind of it: "the lawn sprinklers will
+        # not stop" is why the valve is sought, and a sprinkler is no valve
+        others = {w for p in phrases if p is not target for w in (p.concept, p.head)}
+        secondary = _related(target.head, text, exclude=set(primary) | others, k=3)
     else:
         # no noun at all ("Where can I charge my car?" has one; "Is it safe?" none)
         ranked = _rank([text], [1.0], exclude=set(), k=4)
