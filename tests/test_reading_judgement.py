@@ -200,6 +200,14 @@ def test_a_heading_is_kept_from_a_step_that_also_rules_out() -> None:
     assert h == pytest.approx((-1.0, 0.0))
 
 
+def test_a_heading_is_read_from_where_the_step_says_the_thing_stands() -> None:
+    """"A cart stands in the room west of the hall. Go to it.": the way is said before
+    the order to go."""
+    assert heading(["Query the map for \"cart\".",
+                    "A grey cart stands in the room west of the hall. Go to it."]) \
+        == pytest.approx((-1.0, 0.0))
+
+
 def test_short_forms_read_as_the_word() -> None:
     assert reads_as(["co2"], "label reads: CARBON DIOXIDE 2 KG")
     assert _word_hits("inch sockets", "a tray of sockets marked 1/2 IN, 3/8 IN") == 1.0

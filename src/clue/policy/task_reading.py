@@ -978,12 +978,14 @@ def heading(steps: list[str]) -> tuple[float, float] | None:
     clause, earlier words weighing more: "the room north of the corridor at its west
     end" is north first, then west."""
     for st in steps:
-        # the clause that sends it, even in a step that also rules something out ("Go
-        # north to the shelves; rule out the blue ones")
-        clause = next((c for c in _CLAUSE.split(st) if _GO.search(c)
-                       and not _NEGATIVE.search(_CAPS.sub(" ", c))), None)
-        if clause is None:
+        # the clause that sends it and those before it that say where ("A hand truck
+        # stands in the room south of the corridor. Go to it."), but none that rules
+        # something out ("Go north to the shelves; rule out the blue ones")
+        parts = [c for c in _CLAUSE.split(st) if not _NEGATIVE.search(_CAPS.sub(" ", c))]
+        go = next((k for k, c in enumerate(parts) if _GO.search(c)), None)
+        if go is None:
             continue
+        clause = " ".join(parts[:go + 1])
         v = np.zeros(2)
         weight = 1.0
         for m in _COMPASS.finditer(clause):
