@@ -470,19 +470,20 @@ def singular(word: str) -> str:
 # WordNet files: an index line gives a lemma's synset offsets, most frequent sense
 # first, and each synset's line in its data file starts with its offset.
 _POS_FILES = {"n": "noun", "a": "adj", "r": "adv"}
+_FILES = {**_POS_FILES, "v": "verb"}  # verbs are read only for what a purpose asks
 
 
 @cache
 def _word_index(pos: str) -> dict[str, list[str]]:
     """lemma -> its synset offsets in ``data.<pos>``, most frequent sense first."""
-    return _read_index(_data_dir() / WORDNET / f"index.{_POS_FILES[pos]}")
+    return _read_index(_data_dir() / WORDNET / f"index.{_FILES[pos]}")
 
 
 @cache
 def _data_lines(pos: str) -> dict[str, str]:
     """Synset offset -> its line of ``data.<pos>`` (the offsets are byte positions in
     WordNet's own files; the packaged copies may have other line endings)."""
-    with (_data_dir() / WORDNET / f"data.{_POS_FILES[pos]}").open(encoding="utf-8") as fh:
+    with (_data_dir() / WORDNET / f"data.{_FILES[pos]}").open(encoding="utf-8") as fh:
         return {line[:8]: line for line in fh if line[:1].isdigit()}
 
 
@@ -518,6 +519,35 @@ def synonyms(word: str, senses: int = 2) -> frozenset[str]:
     return frozenset(out)
 
 
+def names_people(word: str) -> bool:
+    """Whether the noun's most frequent sense is a person or a group of people ("crew",
+    "officer", "daughter"): whom a thing belongs to, not a thing."""
+    offs = _word_index("n").get(lexicon_key(word))
+    if not offs:
+        return False
+    return _data_lines("n")[offs[0]].split()[1] in ("14", "18")
+
+
+def lexicon_key(word: str) -> str:
+    return word.strip().lower().replace(" ", "_")
+
+
+def _abbreviation(word: str) -> bool:
+    return len(word) <= 3 or any(c.isdigit() for c in word)
+
+
+@lru_cache(maxsize=4096)
+def short_forms(word: str) -> frozenset[str]:
+    """The other names WordNet gives a noun where one of the two is a symbol or an
+    abbreviation: "inch" <-> "in", "CO2" <-> "carbon dioxide", "mm" <-> "millimetre".
+    A label that reads one says the other."""
+    w = word.strip().lower()
+    names = {x for pos, off in _senses(w, 2) if pos == "n" for x in _synset_line(pos, off)[0]}
+    names -= {w}
+    names = {x for x in names if not x.isdigit() and not x.startswith("atomic number")}
+    return frozenset(names if _abbreviation(w) else {x for x in names if _abbreviation(x)})
+
+
 def antonyms(word: str, senses: int = 2) -> frozenset[str]:
     """WordNet's opposites of the first ``senses`` senses of ``word``, and of their
     synonyms' senses there: "outside" -> inside, interior; "hazardous" -> safe."""
@@ -527,6 +557,73 @@ def antonyms(word: str, senses: int = 2) -> frozenset[str]:
             if sym == "!" and p in _POS_FILES:
                 out.update(_synset_line(p, o)[0])
     return frozenset(out - synonyms(word, senses))
+
+
+@cache
+def _verb_exceptions() -> dict[str, str]:
+    """Irregular verb forms -> their base ("dug" -> "dig", "left" -> "leave")."""
+    out: dict[str, str] = {}
+    for line in (_data_dir() / WORDNET / "verb.exc").read_text(encoding="utf-8").splitlines():
+        f = line.split()
+        if len(f) >= 2:
+            out.setdefault(f[0], f[1])
+    return out
+
+
+def verb_base(word: str) -> str | None:
+    """The base form of ``word`` read as a verb ("digs", "dug", "digging" -> "dig";
+    "mopped" -> "mop"), or None if WordNet knows no such verb."""
+    w = word.strip().lower()
+    verbs = _word_index("v")
+    if w in verbs:
+        return w
+    if w in _verb_exceptions():
+        return _verb_exceptions()[w]
+    stems: list[str] = []
+    for suffix, repl in (("ies", "y"), ("ied", "y"), ("es", ""), ("s", ""), ("ed", ""),
+                         ("ed", "e"), ("ing", ""), ("ing", "e")):
+        if w.endswith(suffix) and len(w) > len(suffix) + 1:
+            base = w[: len(w) - len(suffix)] + repl
+            stems.append(base)
+            if len(base) > 2 and base[-1] == base[-2] and suffix in ("ed", "ing"):
+                stems.append(base[:-1])  # "mopped" -> "mop", "digging" -> "dig"
+    return next((b for b in stems if b in verbs), None)
+
+
+@dataclass(frozen=True)
+class VerbSense:
+    """One WordNet sense of a verb: its words, its gloss, and the nouns derived from it
+    ("extinguish" -> "extinguisher"), as written (spaced)."""
+
+    lemmas: tuple[str, ...]
+    gloss: str
+    derived: tuple[str, ...]
+    broader: tuple[str, ...] = ()  # the words of the verbs it is a way of ("extinguish")
+
+
+def verb_senses(verb: str, senses: int = 8) -> list[VerbSense]:
+    """The first ``senses`` senses of the verb (or phrasal verb: "put out"), most
+    frequent first."""
+    out: list[VerbSense] = []
+    for off in _word_index("v").get(verb.strip().lower().replace(" ", "_"), ())[:senses]:
+        _, lemmas, _, gloss = _parse_synset(_data_lines("v")[off])
+        links = _pointers(_data_lines("v")[off])
+        derived = [_synset_line("n", o)[0][int(st[2:], 16) - 1 if int(st[2:], 16) else 0]
+                   for sym, o, p, st in links if sym == "+" and p == "n"]
+        broader = [w for sym, o, p, _ in links if sym == "@" and p == "v"
+                   for w in _synset_line("v", o)[0]]
+        out.append(VerbSense(tuple(w.replace("_", " ").lower() for w in lemmas),
+                             _clean_gloss(gloss), tuple(dict.fromkeys(derived)),
+                             tuple(dict.fromkeys(broader))))
+    return out
+
+
+def _pointers(line: str) -> list[tuple[str, str, str, str]]:
+    """A synset line's pointers: symbol, offset, part of speech, source/target lemmas."""
+    f = line.partition(" | ")[0].split()
+    i = 4 + 2 * int(f[3], 16)
+    return [(f[i + 1 + 4 * k], f[i + 2 + 4 * k], f[i + 3 + 4 * k], f[i + 4 + 4 * k])
+            for k in range(int(f[i]))]
 
 
 def genus(noun: str) -> str:
@@ -540,7 +637,16 @@ def texts(items: Iterable[str]) -> list[str]:
     return [f"{n} ({genus(n)}): {gloss(n)}" if genus(n) else f"{n}: {gloss(n)}" for n in items]
 
 
-_SEED = "lexicon_embeddings.npz"  # shipped in clue/data: int8 embeddings and their key
+def name_texts(items: Iterable[str]) -> list[str]:
+    """What is embedded for each noun's name alone: how one speaks of using one ("you
+    can use a ladder for it"), which a purpose ("something to stand on to reach the
+    shelf") resembles when the gloss does not say it."""
+    return [f"you can use a {n} for it" for n in items]
+
+
+# Shipped in clue/data: int8 embeddings and their key, one file per kind of text.
+_SEED = "lexicon_embeddings.npz"
+_NAME_SEED = "lexicon_name_embeddings.npz"
 
 
 def _embedding_key(items: list[str]) -> str:
@@ -548,12 +654,12 @@ def _embedding_key(items: list[str]) -> str:
     return hashlib.sha1("\n".join([_model_version(), *items]).encode()).hexdigest()[:12]
 
 
-def _seed(key: str) -> NDArray[np.float32] | None:
+def _seed(key: str, name: str = _SEED) -> NDArray[np.float32] | None:
     """The embeddings shipped with the package, if they were made from these very texts."""
     from importlib import resources
 
     try:
-        with (resources.files("clue") / "data" / _SEED).open("rb") as fh, \
+        with (resources.files("clue") / "data" / name).open("rb") as fh, \
                 np.load(fh, allow_pickle=False) as z:
             if str(z["key"]) != key:
                 return None
@@ -563,21 +669,15 @@ def _seed(key: str) -> NDArray[np.float32] | None:
     return e / np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-8)
 
 
-@lru_cache(maxsize=1)
-def embeddings() -> NDArray[np.float32]:
-    """Unit sentence embeddings of ``"noun (genus): gloss"`` for every noun,
-    ``(len(nouns()), 384)``, row i for ``nouns()[i]``.
-
-    Embedding all of them takes minutes on two cores, so they come from, in order: the
-    copy shipped in ``clue/data`` (when it was made from the same texts and model), the
-    user's cache, or the sentence model (then cached).
-    """
-    items = texts(nouns())
+def _embedded(items: list[str], seed: str, cache: str) -> NDArray[np.float32]:
+    """Unit sentence embeddings of ``items``, from the shipped ``seed`` when it was made
+    from these very texts and model, else the user's cache, else the sentence model
+    (then cached)."""
     key = _embedding_key(items)
-    seeded = _seed(key)
+    seeded = _seed(key, seed)
     if seeded is not None:
         return seeded
-    path = _cache_dir() / f"embeddings-{key}.npy"
+    path = _cache_dir() / f"{cache}-{key}.npy"
     n = len(items)
     if path.exists():
         try:
@@ -595,15 +695,38 @@ def embeddings() -> NDArray[np.float32]:
     return e16.astype(np.float32)
 
 
-def write_seed(path: Path | None = None) -> Path:
-    """Write the shipped copy of the embeddings (run after a change to the lexicon's texts:
-    ``python -m clue.lexicon``). int8 keeps it small; ranking needs no more precision."""
+@lru_cache(maxsize=1)
+def embeddings() -> NDArray[np.float32]:
+    """Unit sentence embeddings of ``"noun (genus): gloss"`` for every noun,
+    ``(len(nouns()), 384)``, row i for ``nouns()[i]``.
+
+    Embedding all of them takes minutes on two cores, so they come from, in order: the
+    copy shipped in ``clue/data`` (when it was made from the same texts and model), the
+    user's cache, or the sentence model (then cached).
+    """
+    return _embedded(texts(nouns()), _SEED, "embeddings")
+
+
+@lru_cache(maxsize=1)
+def name_embeddings() -> NDArray[np.float32]:
+    """Unit sentence embeddings of :func:`name_texts` for every noun, row i for
+    ``nouns()[i]``; shipped, cached or computed as :func:`embeddings` are."""
+    return _embedded(name_texts(nouns()), _NAME_SEED, "name-embeddings")
+
+
+def write_seed(path: Path | None = None) -> list[Path]:
+    """Write the shipped copies of the embeddings (run after a change to the lexicon's
+    texts: ``python -m clue.lexicon``). int8 keeps them small; ranking needs no more
+    precision. ``path``: a folder for them (default: the package's ``clue/data``)."""
     from importlib import resources
 
-    e = embeddings()
-    out = path or Path(str(resources.files("clue") / "data" / _SEED))
-    q = np.clip(np.round(e * 127.0), -127, 127).astype(np.int8)
-    np.savez_compressed(out, key=np.array(_embedding_key(texts(nouns()))), embeddings=q)
+    folder = path or Path(str(resources.files("clue") / "data"))
+    out = []
+    for e, items, name in ((embeddings(), texts(nouns()), _SEED),
+                           (name_embeddings(), name_texts(nouns()), _NAME_SEED)):
+        q = np.clip(np.round(e * 127.0), -127, 127).astype(np.int8)
+        np.savez_compressed(folder / name, key=np.array(_embedding_key(items)), embeddings=q)
+        out.append(folder / name)
     return out
 
 
@@ -612,4 +735,4 @@ if __name__ == "__main__":
 
     t = time.perf_counter()
     print(f"{len(nouns())} nouns, {len(occluders())} occluders")
-    print(f"wrote {write_seed()} in {time.perf_counter() - t:.1f} s")
+    print(f"wrote {', '.join(map(str, write_seed()))} in {time.perf_counter() - t:.1f} s")

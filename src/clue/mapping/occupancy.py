@@ -147,8 +147,7 @@ class OccupancyMap:
         if self.legacy_low or self.slice_free_votes.shape[1:] != self.free_votes.shape:
             return self.free_votes > 0
         lo = min(max(int((height - self.floor_max) / self.slice_h), 0), self.n_slices - 1)
-        out: NDArray[np.bool_] = (self.slice_free_votes[lo:] > 0).any(axis=0)
-        return out
+        return np.asarray((self.slice_free_votes[lo:] > 0).any(axis=0), bool)
 
     def void(self) -> NDArray[np.bool_]:
         """Cells the camera looked at and found no floor in (and nothing else), on the
