@@ -201,3 +201,22 @@ def test_unknown_and_occupied_cells_are_not_free() -> None:
     grid = _lmap(free, walls).grid()
     assert grid.data[0, 0] == OCCUPIED and grid.data[10, 10] == FREE
     assert (grid.data == UNKNOWN).sum() == 0
+
+
+def test_no_goal_where_only_the_floor_under_something_was_seen() -> None:
+    """A truck's cab over the floor: the camera saw the floor under it, never the air at
+    the body's height, and the cab's own face was not mapped. No goal stands there."""
+    free, walls = _open_field(20.0)
+    n = free.shape[0]
+    c = n * RES / 2
+    lmap = _lmap(free, walls, max_depth=15.0)
+    occ = lmap.occupancy
+    under = np.zeros_like(free)
+    under[:, n - 45:] = True  # the east strip: seen only low down
+    fs = occ.slice_free_votes.copy()
+    fs[4:, under] = 0.0  # no free ray at 0.5 m and above there
+    occ.load_arrays(np.zeros(2), occ.free_votes, occ.occ_votes, fs, occ.slice_occ_votes,
+                    occ.void_votes)
+    pieces = frontier_pieces(lmap, np.array([c, c]), ROBOT_RADIUS)
+    assert pieces
+    assert all(p.goal[0] < (n - 45) * RES for p in pieces), [p.goal for p in pieces]
