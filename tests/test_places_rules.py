@@ -272,3 +272,20 @@ def test_a_look_towards_a_place_names_it_by_what_the_vlm_took_it_for(tmp_path: P
         assert g["place_1"].label == "the paint store"
         obs = ep.state.observation(2, 20, np.array([1.0, 2.0]), out)
         assert 'the VLM took it for "the paint store"' in obs.render()
+
+
+def test_a_viewpoint_moved_closer_leaves_the_robot_at_no_region() -> None:
+    """Details unreadable from afar: the object's viewpoint moves closer, and the robot,
+    still where it stood, is no longer at it (so a policy drives there before looking
+    again rather than looking again from where it is)."""
+    ep, world = _episode()
+    with world:
+        g = ep.state.graph
+        _candidate(ep, "barrel_1", (4.5, 1.0), 0.6, (1.2, 1.0))
+        assert g.robot.region == "near_barrel_1"
+        before = g["near_barrel_1"].xy
+        out = ep.executor.execute(Inspect(name="inspect", object="barrel_1",
+                                          question="What does its label say?"))
+        assert "moved closer" in g["barrel_1"].reason.text, g["barrel_1"].reason
+        assert math.dist(g["near_barrel_1"].xy, before) > 0.5
+        assert g.robot.region is None, out.summary

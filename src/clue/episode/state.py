@@ -560,7 +560,13 @@ class EpisodeState:
         if xy is None:
             return f"details not readable from {dist:.1f} m ({why}); no closer viewpoint found"
         self._set_viewpoint(obj, Viewpoint(xy))
+        # moved on purpose, to look from nearer: the robot is not at it any more (unlike a
+        # viewpoint that shifted a little as the map grew under the robot's feet)
+        self.arrived_xy = (float("nan"), float("nan"))
         vp = self.viewpoint_of(obj)
+        r = self.graph.robot
+        if vp is not None and r.region == vp:
+            self.graph.set_robot(r.xy, None, r.holding)
         return (f"details not readable from {dist:.1f} m ({why}); {vp} moved closer, "
                 f"{math.dist(xy, focus[:2]):.1f} m from it")
 
