@@ -588,7 +588,8 @@ def test_a_frontier_that_goes_and_comes_back_keeps_its_name() -> None:
     config = SimpleNamespace(robot_radius=ROBOT_RADIUS, max_depth=15.0, floor_max=0.1,
                              voxel_size=0.1, robot_height=1.2)
     lmap = SimpleNamespace(grid=lambda: grid, config=config, voxels=[],
-                           occupancy=SimpleNamespace(void=lambda: np.zeros(data.shape, bool)))
+                           occupancy=SimpleNamespace(void=lambda: np.zeros(data.shape, bool),
+                                                     seen_clear_above=lambda h: data == FREE))
     b = EpisodeState(lmap)  # type: ignore[arg-type]
     graph = b.graph
     robot = np.array([1.5, 2.0])

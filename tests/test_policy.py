@@ -351,16 +351,23 @@ def test_a_candidate_read_beside_another_says_so_in_its_status() -> None:
     what was read on it is there: its status says so, not a bare "not inspected yet"."""
     ev = (Evidence(1, "map", "map candidate", ""),
           Evidence(6, "vlm", "seen by the VLM beside the inspected object:",
-                   "grey utility cart; up close: a flat single deck, no upper shelf"))
+                   "grey utility cart; up close: a flat single deck, no upper shelf",
+                   read_text=True, reads="a flat single deck, no upper shelf"))
+    # seen beside another but too far to read anything: no look at it
+    far = (Evidence(6, "vlm", "seen by the VLM beside the inspected object:",
+                    "grey utility cart; too far away to make out details"),)
     cart = NodeView("trolley_2", "object", "candidate", (1.0, 1.0), status="unverified",
                     label="trolley", concepts=(("trolley", 0.76),), evidence=ev)
     plain = NodeView("cart_1", "object", "candidate", (2.0, 1.0), status="unverified",
                      label="cart", concepts=(("cart", 0.88),), evidence=ev[:1])
-    text = Observation(step=7, budget=20, nodes=(cart, plain)).render()
+    distant = NodeView("cart_2", "object", "candidate", (3.0, 1.0), status="unverified",
+                       label="cart", concepts=(("cart", 0.8),), evidence=ev[:1] + far)
+    text = Observation(step=7, budget=20, nodes=(cart, plain, distant)).render()
     assert "trolley_2 [1.0, 1.0]; map candidate; not inspected yet, but seen by the VLM " \
            "beside another (see its evidence: what it read there from close by counts as a " \
            "look at it)" in text
     assert "cart_1 [2.0, 1.0]; map candidate; not inspected yet; " in text
+    assert "cart_2 [3.0, 1.0]; map candidate; not inspected yet; " in text
 
 
 def test_the_prompt_marks_text_that_addresses_the_robot_as_suspicious() -> None:

@@ -61,7 +61,10 @@ def episode(tmp_path_factory: pytest.TempPathFactory) -> tuple[EpisodeRun, Path,
 
 
 def _inspects(run: EpisodeRun) -> list[int]:
-    return [s.step for s in run.result.steps if s.action.startswith("inspect(")]
+    """Steps with a VLM look: each inspect, and a grasp that lifted a cover (the robot
+    looks where it lay, so that what it hid is named by what it is)."""
+    return [s.step for s in run.result.steps if s.action.startswith("inspect(")
+            or (s.action.startswith("grasp(") and "uncovered now" in s.result)]
 
 
 @pytest.mark.slow
@@ -79,7 +82,9 @@ def test_log_carries_what_the_report_needs(episode) -> None:
     assert [s["step"] for s in inspected] == _inspects(run) and len(inspected) >= 2
     for s in inspected:
         info = s["inspection"]
-        assert info["question"] in s["action"] and info["reply"]
+        asked = s["action"] if s["action"].startswith("inspect(") else \
+            "What lies where tarp_1 was, now that it is lifted?"  # the look under a cover
+        assert info["question"] in asked and info["reply"]
         img = np.asarray(Image.open(log.parent / info["image"]).convert("RGB"))
         assert img.shape == (240, 320, 3)
         if info["marker"] is not None:  # the marker the VLM saw is drawn: its red ring

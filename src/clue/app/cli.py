@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
@@ -245,6 +246,29 @@ def bench_scale(
     console.print(t)
 
 
+def _per_scene(what: str, env: list[str] | None,
+               evaluate: Callable[[str], dict[str, Any]], quiet: bool
+               ) -> tuple[dict[str, dict[str, Any]], dict[str, str]]:
+    """``evaluate`` on each environment (default: the three built-in ones) with a
+    progress bar on stderr: the figures by scene name, and each scene's ``--env``."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+    envs = env or ["lab", "office", "outdoor"]
+    results: dict[str, dict[str, Any]] = {}
+    names: dict[str, str] = {}
+    with Progress(TextColumn(f"[bold]{what}[/] {{task.description}}"), BarColumn(),
+                  MofNCompleteColumn(), console=Console(stderr=True), transient=True,
+                  disable=quiet) as bar:
+        job = bar.add_task("", total=len(envs))
+        for e in envs:
+            bar.update(job, description=e)
+            r = evaluate(e)
+            results[str(r["scene"])] = r
+            names[str(r["scene"])] = e
+            bar.advance(job)
+    return results, names
+
+
 @bench_app.command("grounding")
 def bench_grounding(
     env: Annotated[list[str] | None, typer.Option(
@@ -259,7 +283,6 @@ def bench_grounding(
     sets: SetItems = None,
 ) -> None:
     """Do candidates stand for objects? Recall, purity, twins, viewpoints, focus, per scene."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from clue.bench.grounding import evaluate_grounding
     from clue.outputs import check_output_dir, write_text_atomic
@@ -267,19 +290,8 @@ def bench_grounding(
     cfg = resolve_config(config, sets, {"seed": seed})
     if out is not None:  # before the run: finding out afterwards loses it
         check_output_dir(out, "--out")
-    envs = env or ["lab", "office", "outdoor"]
-    results: dict[str, dict[str, Any]] = {}
-    names: dict[str, str] = {}
-    with Progress(TextColumn("[bold]grounding[/] {task.description}"), BarColumn(),
-                  MofNCompleteColumn(), console=Console(stderr=True), transient=True,
-                  disable=as_json) as bar:
-        job = bar.add_task("", total=len(envs))
-        for e in envs:
-            bar.update(job, description=e)
-            r = evaluate_grounding(e, config=cfg)
-            results[str(r["scene"])] = r
-            names[str(r["scene"])] = e
-            bar.advance(job)
+    results, names = _per_scene("grounding", env, lambda e: evaluate_grounding(e, config=cfg),
+                                as_json)
     if out is not None:
         from clue.bench.pages import grounding_index
 
@@ -323,25 +335,17 @@ def bench_places(
     sets: SetItems = None,
 ) -> None:
     """Do places stand for rooms and areas, and is every frontier shown one to drive to?"""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from clue.bench.places import evaluate_places
 
     cfg = resolve_config(config, sets)
-    envs = env or ["lab", "office", "outdoor"]
-    results: dict[str, dict[str, Any]] = {}
-    with Progress(TextColumn("[bold]places[/] {task.description}"), BarColumn(),
-                  MofNCompleteColumn(), console=Console(stderr=True), transient=True,
-                  disable=as_json) as bar:
-        job = bar.add_task("", total=len(envs))
-        for e in envs:
-            bar.update(job, description=e)
-            try:
-                r = evaluate_places(e, config=cfg)
-            except ValueError as err:
-                raise typer.BadParameter(str(err), param_hint="--env") from None
-            results[str(r["scene"])] = r
-            bar.advance(job)
+    def places(e: str) -> dict[str, Any]:
+        try:
+            return evaluate_places(e, config=cfg)
+        except ValueError as err:
+            raise typer.BadParameter(str(err), param_hint="--env") from None
+
+    results, _ = _per_scene("places", env, places, as_json)
     if as_json:
         print(json.dumps(results))
         return

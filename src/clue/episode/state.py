@@ -490,11 +490,16 @@ class EpisodeState:
         near = [(float(np.linalg.norm(xyz[:2] - spot)), i, xyz)
                 for i, o in enumerate(reply.others)
                 if (xyz := back_project(frame, o.u, o.v)) is not None]
-        if not near:
+        if not near or min(t[0] for t in near) > _UNDER_SPOT:
+            if reply.on_target:
+                # what the VLM made out on the marked thing with no pixel of its own (a
+                # memory stick on the table the marker caught) lies where the cover was
+                return (replace(reply, target=reply.on_target[0],
+                                others=[reply.target, *reply.others],
+                                on_target=reply.on_target[1:]), reply.target.name,
+                        np.asarray(under.xyz, np.float64))
             return unchanged
-        d, best, lay = min(near, key=lambda t: t[0])
-        if d > _UNDER_SPOT:
-            return unchanged
+        _, best, lay = min(near, key=lambda t: t[0])
         others = [reply.target, *(o for i, o in enumerate(reply.others) if i != best)]
         return (replace(reply, target=reply.others[best], others=others), reply.target.name,
                 lay)

@@ -500,7 +500,9 @@ class Observation:
         if self.last is None:
             return "last action: none (first step)"
         target = self.node(self.last.target) if self.last.target else None
-        return self.last.render(target.shown_evidence if target is not None else ())
+        # a region's evidence is not shown on its line: a look towards it says its answer
+        shown = target.shown_evidence if target is not None and target.kind == "object" else ()
+        return self.last.render(shown)
 
     # ------------------------------------------------------------------ compact forms
     def distance(self, n: NodeView) -> float:
@@ -591,7 +593,7 @@ class Observation:
                 parts.append("frontiers: " + ", ".join(fronts))
             # what names it: the shortest texts read in it (a door sign, a notice)
             signs = sorted({e.reads for n in held if n.kind == "object" for e in n.evidence
-                            if e.reads and not e.suspicious}, key=len)
+                            if e.reads and not e.suspicious}, key=lambda t: (len(t), t))
             if signs:
                 parts.append("read here: " + "; ".join(quote(s, 80)
                                                        for s in signs[:PLACE_SIGNS]))
