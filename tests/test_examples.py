@@ -14,7 +14,7 @@ EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
 SCENES = ("garage", "home", "clinic", "restaurant", "school", "greenhouse", "hotel", "shop",
-          "firestation", "campus", "fernholm")
+          "firestation", "campus", "fernholm", "vetclinic", "theatre", "bikecoop")
 
 
 @pytest.mark.parametrize("name", SCENES)
