@@ -220,3 +220,17 @@ def test_no_goal_where_only_the_floor_under_something_was_seen() -> None:
     pieces = frontier_pieces(lmap, np.array([c, c]), ROBOT_RADIUS)
     assert pieces
     assert all(p.goal[0] < (n - 45) * RES for p in pieces), [p.goal for p in pieces]
+
+
+def test_a_speck_of_floor_seen_far_off_is_no_place() -> None:
+    """A square metre of floor seen past the unknown borders no place: it is none of its
+    own (the room is one place, the speck none)."""
+    h, w = 42, 202
+    walls = np.zeros((h, w), bool)
+    walls[0, :52] = walls[-1, :52] = walls[:, 0] = walls[:, 51] = True
+    free = np.zeros((h, w), bool)
+    free[1:-1, 1:51] = True
+    free[15:25, 150:160] = True  # 1 x 1 m, 10 m beyond the room's east wall
+    pm = segment_places(_lmap(free, walls))
+    assert len(pm.places) == 1, pm.places
+    assert pm.place_at((15.5, 2.0), reach=0.0) == 0

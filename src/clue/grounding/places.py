@@ -294,6 +294,10 @@ def _merge_small(labels: NDArray[np.int32], res: float, min_m2: float) -> NDArra
         if not changed:
             break
     del space
+    # what is still small borders no place: a speck of floor seen far off, past the
+    # unknown, is no place of its own (it joins one once the map between is seen)
+    ids, counts = np.unique(out[out > 0], return_counts=True)
+    out[np.isin(out, ids[counts * res * res < min_m2])] = 0
     return out
 
 
