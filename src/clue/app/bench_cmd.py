@@ -32,6 +32,11 @@ if TYPE_CHECKING:
     from clue.bench.sweep import Model
     from clue.config import ClueConfig
 
+# --address of every command that can run on Ray
+RayAddress = Annotated[str | None, typer.Option(
+    help="with --engine ray, the cluster to join: auto | ray://HOST:PORT | HOST:PORT "
+         "(config bench.address; default: start a local Ray)")]
+
 
 def _parse_methods(text: str) -> list[str]:
     known = METHOD_NAMES
@@ -142,9 +147,7 @@ def tasks_cmd(
         help="pool: worker processes on this machine; ray: one Ray task per episode, "
              "locally or on a cluster (pip install -e '.[ray]'; config bench.engine; "
              "default pool)")] = None,
-    address: Annotated[str | None, typer.Option(
-        help="with --engine ray, the cluster to join: auto | ray://HOST:PORT | HOST:PORT "
-             "(config bench.address; default: start a local Ray)")] = None,
+    address: RayAddress = None,
     budget: Annotated[int | None, typer.Option(
         min=1, help=f"action budget N per episode (config episode.budget; default "
                     f"{EpisodeConfig.budget})")] = None,
@@ -265,9 +268,7 @@ def paths_cmd(
         help="pool: the trials in this process, in order; ray: as Ray tasks, locally or "
              "on a cluster, not with record:/replay: (config bench.engine; default pool)"
     )] = None,
-    address: Annotated[str | None, typer.Option(
-        help="with --engine ray, the cluster to join: auto | ray://HOST:PORT | HOST:PORT "
-             "(config bench.address; default: start a local Ray)")] = None,
+    address: RayAddress = None,
     workers: Annotated[int | None, typer.Option(
         min=1, help="with --engine ray and no --address, the local Ray's CPUs (config "
                     "bench.workers; default: min(4, CPUs))")] = None,

@@ -567,7 +567,6 @@ class EpisodeState:
         self._set_viewpoint(obj, Viewpoint(xy))
         # moved on purpose, to look from nearer: the robot is not at it any more (unlike a
         # viewpoint that shifted a little as the map grew under the robot's feet)
-        self.arrived_xy = (float("nan"), float("nan"))
         vp = self.viewpoint_of(obj)
         r = self.graph.robot
         if vp is not None and r.region == vp:
