@@ -8,7 +8,6 @@ wall time; the first episode of a process also loads the models)."""
 from __future__ import annotations
 
 import base64
-import re
 import socket
 import subprocess
 import sys
@@ -408,17 +407,12 @@ def test_a_benchmark_task_served_over_rosbridge_is_the_direct_episode(tmp_path: 
     assert s_end["end_reason"] == d_end["end_reason"] == "answered"
     # What the policy was told is the same too, distances and times included: the served
     # robot's frames are the simulator's, its poses the same to about 1e-16 (they cross
-    # /tf as quaternions), its durations the same to the nanosecond of a ROS stamp.
-    # Except the distance a drive travelled: the client measures it along the poses
-    # Nav2's feedback reports, which can miss a corner of the path (3.5 m for the
-    # simulator's 3.7 on a drive with a turn); how long each drive took, which the
-    # simulator's clock stamps, is the same.
-    def said(r: dict) -> tuple[str, str]:
-        return tuple(re.sub(r"travelled [0-9.]+ m", "travelled N m", r[k])  # type: ignore[return-value]
-                     for k in ("observation", "result"))
-
-    same = sum(said(s) == said(d) for d, s in zip(d_steps, s_steps, strict=True))
-    assert same == len(d_steps)
+    # /tf as quaternions), its durations the same to the nanosecond of a ROS stamp, and a
+    # drive's distance, summed along the poses Nav2's feedback reports, the simulator's
+    # path length (it was the straight line while the client dropped roslibpy's
+    # feedback, a mapping that is no dict: 3.5 m for 3.7 on a drive with a turn).
+    said = [(s["observation"], s["result"]) for s in s_steps]
+    assert said == [(d["observation"], d["result"]) for d in d_steps]
     assert s_end["time_s"] == pytest.approx(d_end["time_s"], abs=1e-6)
     assert report.is_file() and "lab_hazardous_barrel" in report.read_text() and \
         rrd.stat().st_size > 10_000

@@ -49,7 +49,7 @@ import math
 import socket
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 from urllib.parse import urlparse
@@ -603,9 +603,10 @@ class RosbridgeRobot:
         return dist, max(0.0, self._now() - b.start_time)
 
     def _heard_pose(self, values: Any) -> None:
-        """Feedback that reports where the robot is (Nav2's ``current_pose``)."""
-        pose = values.get("current_pose") if isinstance(values, dict) else None
-        if not isinstance(pose, dict) or "pose" not in pose:
+        """Feedback that reports where the robot is (Nav2's ``current_pose``). roslibpy
+        hands it as a ``Feedback``, a mapping that is no ``dict``."""
+        pose = values.get("current_pose") if isinstance(values, Mapping) else None
+        if not isinstance(pose, Mapping) or "pose" not in pose:
             return
         try:
             m = matrix_of_pose(pose["pose"])
