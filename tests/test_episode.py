@@ -325,6 +325,21 @@ def test_answer_without_nodes_is_accepted_and_graded_as_failure(tiny_task) -> No
     assert run.grade is not None and not run.grade.success
 
 
+def test_an_answer_records_which_of_its_nodes_are_regions(tiny_task) -> None:
+    """A region in an answer (here the person's) is where, not what: the grader is told."""
+    class Pointer(_Querier):
+        def step(self, observation: Observation, hypothesis: Hypothesis,
+                 task: str) -> PolicyStep:
+            s = super().step(observation, hypothesis, task)
+            s.action = Answer(name="answer", text="it is by the person", objects=["person"])
+            return s
+
+    run = run_episode(tiny_task.instruction, tiny_task.env, task=tiny_task, policy=Pointer())
+    assert run.result.answer_nodes == ["person"] and run.result.answer_regions == [True]
+    assert run.grade is not None and not run.grade.success
+    assert "names only regions" in run.grade.reason
+
+
 def test_log_survives_a_crash_and_holds_no_secrets(tmp_path: Path,
                                                    monkeypatch: pytest.MonkeyPatch) -> None:
     secret = "sk-test-0123456789abcdef"

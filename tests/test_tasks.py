@@ -298,6 +298,21 @@ def test_grade_node_far_from_everything(truth: FakeTruth) -> None:
     assert not g.success and g.resolved == [None] and "not within" in g.reason
 
 
+def test_grade_a_place_named_beside_the_object_refers_to_no_object(truth: FakeTruth) -> None:
+    """The answer action asks for "the place meant" beside the object found: a region
+    node whose centre lies by another object (a place's centre by a table) says where,
+    not what, and does not make a right answer wrong; regions alone name no object."""
+    task = tiny_task({"kind": "answer", "objects": ["barrel_2"]})
+    truth.move("tarp_1", 3.0, 3.0)
+    both = [truth.xy("barrel_2"), truth.xy("barrel_1")]  # the object, then a place by barrel_1
+    g = grade(task, truth, answered=True, referents=both, regions=[False, True])
+    assert g.success, g.reason
+    assert g.resolved == ["barrel_2", None]
+    assert not grade(task, truth, answered=True, referents=both).success  # as objects
+    g = grade(task, truth, answered=True, referents=[truth.xy("barrel_2")], regions=[True])
+    assert not g.success and "names only regions" in g.reason
+
+
 def test_grade_no_answer(truth: FakeTruth) -> None:
     task = tiny_task({"kind": "answer", "objects": ["barrel_1"]})
     g = grade(task, truth, answered=False, referents=[truth.xy("barrel_1")])

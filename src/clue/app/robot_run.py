@@ -129,7 +129,8 @@ def robot_episode(instruction: str, scene: Scene | None, *, config: ClueConfig,
             try:
                 services.refresh()
                 g = grade(task, services.truth, result.answered, result.answer_points,
-                          person_xy=(person.x, person.y), held=result.answer_held)
+                          person_xy=(person.x, person.y), held=result.answer_held,
+                          regions=result.answer_regions)
             except RobotError as e:
                 if result.error is None:
                     result.error, result.end_reason = f"robot failed: {e}", "robot error"

@@ -81,7 +81,8 @@ def finish(sim: Simulation, task: Task | None, result: EpisodeResult,
     g = None
     if task is not None:
         g = grade(task, sim.world.truth, result.answered, result.answer_points,
-                  person_xy=(sim.start.x, sim.start.y), held=result.answer_held)
+                  person_xy=(sim.start.x, sim.start.y), held=result.answer_held,
+                  regions=result.answer_regions)
     run = EpisodeRun(result=result, grade=g, scene=sim.scene, grid=sim.lmap.grid(),
                      log_path=log_path)
     if sim.log is not None:

@@ -300,30 +300,37 @@ def _one_of(names: Sequence[str]) -> str:
 def grade(task: Task, truth: GroundTruth, answered: bool,
           referents: Sequence[Sequence[float]],
           person_xy: tuple[float, float] | None = None,
-          held: Sequence[bool] = ()) -> Grade:
+          held: Sequence[bool] = (), regions: Sequence[bool] = ()) -> Grade:
     """Check an episode's end state against the task's success condition.
 
     ``referents`` are the map-frame x, y (and, where known, z) of the graph nodes the
     answer names; ``held`` says which of them the robot holds (its status): such a node
     refers to what is in the robot's hand, not to the spot it was picked from. An
-    ``answer`` task succeeds iff there is at least one referent and every referent
+    ``answer`` task succeeds iff at least one referent is no region and every such one
     resolves to a listed object; ``held`` and ``placed`` tasks look at the world (the
     answer must still have been given, but where its nodes point does not matter: a
     carried object has left the spot its node marks). ``person_xy`` is where the person
     waits (the robot's start): a ``held`` task also succeeds when the object was put
-    down there.
+    down there. ``regions`` says which referents are region nodes (a place, a door, a
+    viewpoint): they say where the object is, not what it is, so they refer to no
+    object (the answer action asks for "the place meant" beside the object found).
     """
     in_hand = truth.held_object()
-    resolved = [in_hand if in_hand is not None and i < len(held) and held[i]
+    region = [i < len(regions) and regions[i] for i in range(len(referents))]
+    resolved = [None if region[i]
+                else in_hand if in_hand is not None and i < len(held) and held[i]
                 else resolve_referent(truth, p) for i, p in enumerate(referents)]
     s = task.success
     if not answered:
         return Grade(False, "the episode ended without an answer", resolved)
     if isinstance(s, AnswerSuccess):
-        if not referents:
-            return Grade(False, "the answer names no graph node, so it refers to no object",
+        things = [(p, name) for p, name, r in zip(referents, resolved, region, strict=True)
+                  if not r]
+        if not things:
+            what = "only regions" if referents else "no graph node"
+            return Grade(False, f"the answer names {what}, so it refers to no object",
                          resolved)
-        for (x, y, *_), name in zip(referents, resolved, strict=True):
+        for (x, y, *_), name in things:
             if name is None:
                 return Grade(False, f"the answer names a node at ({x:.2f}, {y:.2f}), which is "
                              f"not within {REFERENT_RADIUS:g} m of any object", resolved)

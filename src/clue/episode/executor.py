@@ -196,6 +196,7 @@ class Executor:
         nodes = [self.graph[n] for n in a.objects]
         r.answer_points = [n.point for n in nodes]
         r.answer_held = [n.status == "held" for n in nodes]
+        r.answer_regions = [n.kind == "region" for n in nodes]
         return ActionOutcome(a, True, summary=f"answered {quote(a.text, 300)}")
 
     def _query(self, a: Query) -> ActionOutcome:

@@ -78,10 +78,12 @@ class EpisodeResult:
     answered: bool = False
     answer_text: str = ""
     answer_nodes: list[str] = field(default_factory=list)
-    # x, y[, z] of each answered node (z: where the robot looked at it), and whether the
-    # robot held it when it answered
+    # x, y[, z] of each answered node (z: where the robot looked at it), whether the
+    # robot held it when it answered, and whether it is a region (a place, a door, a
+    # viewpoint: where, not what)
     answer_points: list[tuple[float, ...]] = field(default_factory=list)
     answer_held: list[bool] = field(default_factory=list)
+    answer_regions: list[bool] = field(default_factory=list)
     actions: int = 0
     behaviour_time_s: float = 0.0
     model_time_s: float = 0.0
