@@ -680,8 +680,10 @@ def _shown(obs: Observation, text: str, owner: str, attr: str, value: Any) -> bo
         case ("node", "links"):  # "linked: a, b" or an object's "view from a [x, y]"
             return all(n in seg or owner in _segment(text, n) or _left_out(obs, text, n)
                        for n in value)
-        case ("node", "distance_m"):
-            return f"{value:.1f} m away" in seg
+        case ("node", "distance_m"):  # a region's "away", an object's drive to its view
+            return f"{value:.1f} m away" in seg or f"{value:.1f} m to drive" in seg
+        case ("node", "apart_m"):
+            return f"{value:.1f} m from the robot" in seg
         case ("node", "beyond"):
             return "that way: " + ", ".join(value) in seg
         case ("node", "unexplored_m"):

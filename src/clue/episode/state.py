@@ -1005,6 +1005,8 @@ class EpisodeState:
             evidence=tuple(n.evidence), links=links,
             # in the hand it is where the robot is: its old spot is no distance to it
             distance_m=None if status == "held" else self.distance_to(n, field),
+            apart_m=round(math.dist(n.xy, here), 1)
+            if n.kind == "object" and status != "held" else None,
             beyond=self._place_words(n.name) if n.role == "place" else n.beyond,
             unexplored_m=n.unexplored_m, covers=n.covers,
             covered_by=n.covered_by, note=n.description,

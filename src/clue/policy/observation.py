@@ -211,7 +211,8 @@ class NodeView:
     height: float | None = None  # of its base above the floor, metres
     evidence: tuple[Evidence, ...] = ()
     links: tuple[str, ...] = ()  # linked nodes (an object's viewpoint, a viewpoint's object)
-    distance_m: float | None = None  # straight line from the robot
+    distance_m: float | None = None  # along the robot's way there (an object's: to its view)
+    apart_m: float | None = None  # objects: straight line from the robot (a look from here)
     beyond: tuple[str, ...] = ()  # frontiers and places: what the map shows that way
     unexplored_m: float | None = None  # frontiers: length of the unexplored boundary
     covers: str = ""  # the VLM saw it draped over something: the outline it shows
@@ -287,7 +288,15 @@ class NodeView:
             parts.append(f"to the {self.bearing}")
         if self.label and self.role in ("frontier", "door"):
             parts.append(f"the VLM saw {quote(self.label, 60)} that way")
-        if self.distance_m is not None and form != "held":
+        if self.kind == "object" and form != "held":
+            # How far the camera is from it (what a look from here spans) and how far the
+            # robot drives to look at it: two numbers players took for one.
+            far = [f"{self.apart_m:.1f} m from the robot"] if self.apart_m is not None else []
+            if self.distance_m is not None:
+                far.append(f"{self.distance_m:.1f} m to drive")
+            if far:
+                parts.append(", ".join(far))
+        elif self.distance_m is not None and form != "held":
             parts.append(f"{self.distance_m:.1f} m away")
         if self.place and form == "full":
             parts.append(f"in {self.place}")
@@ -306,9 +315,8 @@ class NodeView:
             approach = v.approach
             # where it is: how far, or (not known) its coordinates; the name is what to drive to
             where = f"{'approach via' if approach else 'view from'} {v.name}"
-            if form != "brief":
-                where += f" ({v.distance_m:.1f} m from the robot)" if v.distance_m is not None \
-                    else f" [{_num(v.xy[0])}, {_num(v.xy[1])}]"
+            if form != "brief" and v.distance_m is None:  # else its object says how far
+                where += f" [{_num(v.xy[0])}, {_num(v.xy[1])}]"
             if v.status == "unreachable":
                 where += f", UNREACHABLE ({v.reason})"
             elif approach and form != "brief":

@@ -95,9 +95,10 @@ a held object is shown in the hand, without its old spot:
   - map: the query concepts that matched it with the map's confidence (0-1); its size \
 w×d×h and the height of its base above the floor (when it is off the floor), of the \
 part the map matched (of a thin or open frame, such as a ladder or a cart, that can \
-be a part only: the VLM's size, seen up close, is the better one); its distance from \
-the robot (along the way it would drive, as are all distances shown); the place it is \
-in; "view from near_x": its viewpoint region, from which the \
+be a part only: the VLM's size, seen up close, is the better one); how far it is from \
+the robot in a straight line (what a look from where the robot stands spans) and how \
+far the robot drives to its viewpoint (along the way it would drive, as are all other \
+distances shown); the place it is in; "view from near_x": its viewpoint region, from which the \
 robot can reach it and has a clear line of sight to it ("approach via near_x" when no \
 such place is known yet: the nearest reachable place, to go and see more from; the \
 viewpoint follows).
