@@ -28,7 +28,7 @@ from clue.policy.search import choose_frontier
 from clue.policy.task_reading import read_instructions, read_task
 from clue.robot.sim import SimRobot
 from clue.vlm.base import Inspection, SeenObject
-from clue.vlm.sim import SimVLM
+from clue.vlm.sim import SimVLM, _reply_to
 from clue.world.scene import load_scene
 from clue.world.sim import SimWorld
 
@@ -123,6 +123,18 @@ def test_the_sim_vlm_answers_the_question_asked() -> None:
         same = ex.execute(Inspect(name="inspect", object="barrel_1",
                                   question="Which barrel is this?"))
         assert same.answer.startswith("As asked: a barrel is the marked object"), same.answer
+
+
+def test_the_sim_vlm_counts_alike_things_it_was_asked_about() -> None:
+    """Two parts bins beside the marked one are "two parts bins", not the same phrase
+    twice (an LLM player read "a parts bin is in view beside it; a parts bin is ...")."""
+    stand = SeenObject("repair stand", "a steel repair stand", 160, 120)
+    bins = [SeenObject("parts bin", "a blue plastic parts bin", 100 + 40 * i, 120)
+            for i in range(2)]
+    said = _reply_to("Is there a parts bin here?", None, stand, [], bins)  # type: ignore[arg-type]
+    assert said == "As asked: two parts bins are in view beside it.", said
+    one = _reply_to("Is there a parts bin here?", None, stand, [], bins[:1])  # type: ignore[arg-type]
+    assert one == "As asked: a parts bin is in view beside it.", one
 
 
 def test_a_look_mentions_a_query_by_any_word_of_three_letters_or_more() -> None:
