@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 from typer.testing import CliRunner
@@ -135,6 +136,24 @@ def test_the_sim_vlm_counts_alike_things_it_was_asked_about() -> None:
     assert said == "As asked: two parts bins are in view beside it.", said
     one = _reply_to("Is there a parts bin here?", None, stand, [], bins[:1])  # type: ignore[arg-type]
     assert one == "As asked: a parts bin is in view beside it.", one
+
+
+def test_the_sim_vlm_answers_a_kind_and_never_denies_what_it_describes() -> None:
+    """Asked for a container, a wheelie bin is one; a look that way has no marked object
+    and nothing "beside it"; asked for a bucket at a mop standing in a mop bucket, it
+    does not say that no bucket can be seen (players read both as contradictions)."""
+    bin_ = SeenObject("wheelie bin", "a green wheelie bin", 160, 120)
+    table = SeenObject("exam table", "a steel exam table", 100, 120)
+    said = _reply_to("Is there a container for salt?", None, bin_, [], [])  # type: ignore[arg-type]
+    assert said == "As asked: a wheelie bin is the marked object.", said
+    said = _reply_to("Is there an exam table?", None, bin_, [], [table],  # type: ignore[arg-type]
+                     marked=False)
+    assert said == "As asked: an exam table is in view.", said
+    mop = SeenObject("mop", "a string mop in a yellow mop bucket", 160, 120)
+    scene_mop = SimpleNamespace(appearance="string mop in a yellow mop bucket", details="")
+    assert _reply_to("Is there a bucket here?", scene_mop, mop, [], []) == ""  # type: ignore[arg-type]
+    assert _reply_to("Is there a radio here?", scene_mop, mop, [], []) \
+        == "No radio can be seen in this view."  # type: ignore[arg-type]
 
 
 def test_a_look_mentions_a_query_by_any_word_of_three_letters_or_more() -> None:

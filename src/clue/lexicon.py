@@ -435,6 +435,17 @@ def is_a(noun: str, *senses: str) -> bool:
     return i is not None and bool(_lexicon().ancestors[i] & set(senses))
 
 
+def kind_of(noun: str, kind: str) -> bool:
+    """Whether ``noun`` names ``kind`` or a kind of it by their senses ("bin" and
+    "bucket" are containers, a "table" is not)."""
+    i, j = index_of(noun), index_of(kind)
+    if i is None or j is None:
+        return False
+    lex = _lexicon()
+    own = {s for s in lex.ancestors[j] if s.rsplit(".", 2)[0] == kind.lower().replace(" ", "_")}
+    return bool(lex.ancestors[i] & own)
+
+
 def occluders() -> tuple[str, ...]:
     """Nouns for things that can cover or hide something (tarp, blanket, lid, box...)."""
     lex = _lexicon()

@@ -172,7 +172,7 @@ class SimVLM:
                     *([size] if size else []), *about]
             if on_it:
                 said.append("On it: " + "; ".join(_a(o.description) for o in on_it) + ".")
-            reply = _reply_to(question, obj, target, on_it, others)
+            reply = _reply_to(question, obj, target, on_it, others, marked=marker is not None)
             answer = " ".join([*([reply] if reply else []), *said])
         elif marker is None:
             answer = self._nothing_in_view(inst, min_px) if not seen else ""
@@ -515,20 +515,31 @@ _ASKS_TEXT = {"read", "reads", "say", "says", "label", "labels", "written", "tex
               "sticker", "tag", "print", "printed", "marking", "markings"}
 
 
+def _is_asked(name: str, asked: set[str]) -> bool:
+    """Whether a thing of this name is what the question asks about: a word of its name,
+    or a kind its name's head is (a wheelie bin is a container)."""
+    words = name.lower().split()
+    if asked & (set(words) | {w[:-1] for w in words if w.endswith("s")}):
+        return True
+    head = lexicon.singular(words[-1]) if words else ""
+    return any(lexicon.kind_of(head, lexicon.singular(w)) for w in asked if w != head)
+
+
 def _reply_to(question: str, obj: SceneObject, target: SeenObject, on_it: list[SeenObject],
-              others: list[SeenObject]) -> str:
+              others: list[SeenObject], marked: bool = True) -> str:
     """The reply's first sentence: the question answered from what the view shows. Asked
-    about a kind of thing, whether the marked object, something on it or something else
-    in view is one, or that none in view is; asked only what something reads, that
-    nothing can be read (where nothing can: a reading is quoted in the description that
-    follows, once); else nothing (the description is all it can say)."""
+    about a kind of thing, whether the marked object (``marked``; else the one in the
+    middle of a look that way), something on it or something else in view is one, or
+    that none in view is (unless a description says one is: a mop in a mop bucket);
+    asked only what something reads, that nothing can be read (where nothing can: a
+    reading is quoted in the description that follows, once); else nothing (the
+    description is all it can say)."""
     words = _question_words(question)
     asked = words - _ASKS_TEXT - _NOT_KINDS
-    kinds = [(target.name, "the marked object"), *((o.name, "on it") for o in on_it),
-             *((o.name, "in view beside it") for o in others)]
-    found = [(name, where) for name, where in kinds
-             if asked & (set(name.lower().split()) | {w[:-1] for w in name.lower().split()
-                                                      if w.endswith("s")})]
+    kinds = [(target.name, "the marked object" if marked else "in the middle of the view"),
+             *((o.name, "on it") for o in on_it),
+             *((o.name, "in view beside it" if marked else "in view") for o in others)]
+    found = [(name, where) for name, where in kinds if _is_asked(name, asked)]
     if found:
         # two bins beside it are "two parts bins", not "a parts bin; a parts bin"
         counts = Counter(found)
@@ -540,7 +551,9 @@ def _reply_to(question: str, obj: SceneObject, target: SeenObject, on_it: list[S
     # unsaid: a VLM asked for a radio says it sees none.
     subject = next((w for w in re.findall(r"[a-z]+", question.lower())
                     if w in asked and lexicon.index_of(lexicon.singular(w)) is not None), "")
-    if subject:
+    described = set(re.findall(r"[a-z]+", " ".join(
+        [obj.appearance, *(o.description for o in (target, *on_it, *others))]).lower()))
+    if subject and not {subject, lexicon.singular(subject)} & described:
         return f"No {lexicon.singular(subject)} can be seen in this view."
     if words & _ASKS_TEXT:
         if not target.legible:
