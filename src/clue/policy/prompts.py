@@ -109,8 +109,10 @@ kept when the object is grasped or placed.
 them where a door or a narrow passage joins two, and open ground where what the \
 ground looks like changes), the robot's place first, then the nearest: for each, what \
 the VLM took it for once a look towards it showed it (e.g. "the kitchen"), its size, \
-which way and how far it is, what the map shows in it, its objects and frontiers, what \
-was read in it (signs, labels: quoted), and its doors to other places. Places and \
+which way and how far it is, what the map shows in it (the words of a fixed \
+vocabulary the map matches best there: guesses, like a query's candidates, but a query \
+for that very word usually finds it, where a broader word may not), its objects and \
+frontiers, what was read in it (signs, labels: quoted), and its doors to other places. Places and \
 doors are region nodes: goto drives to one, inspect looks towards one (and names it).
 - Regions: points in free space the robot can drive to: "the person" (where the \
 person who gave the task waits, at the robot's start), frontiers (edges of the \
