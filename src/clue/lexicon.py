@@ -476,6 +476,25 @@ def singular(word: str) -> str:
     return w
 
 
+def plural(phrase: str) -> str:
+    """A thing's name for more than one: its last word in the plural ("parts bin" ->
+    "parts bins", "box" -> "boxes", "battery" -> "batteries"), by the regular rules."""
+    if re.search(r"(s|x|z|ch|sh)$", phrase):
+        return phrase + "es"
+    if re.search(r"[^aeiou]y$", phrase):
+        return phrase[:-1] + "ies"
+    return phrase + "s"
+
+
+_COUNT_WORDS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
+                "ten", "eleven", "twelve")
+
+
+def count_word(n: int) -> str:
+    """A count as a word ("two"), in figures past twelve."""
+    return _COUNT_WORDS[n] if 0 <= n < len(_COUNT_WORDS) else str(n)
+
+
 # ------------------------------------------------------------------ word relations
 # Synonyms and antonyms of any word (nouns, adjectives, adverbs), read straight from the
 # WordNet files: an index line gives a lemma's synset offsets, most frequent sense

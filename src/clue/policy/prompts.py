@@ -23,6 +23,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TypeVar
 
+from clue.lexicon import count_word
 from clue.policy.actions import ACTION_TYPES
 from clue.policy.hypothesis import Hypothesis
 from clue.policy.observation import (
@@ -211,14 +212,6 @@ nothing else (no markdown fences, no text before or after), e.g.:
 "action": {"name": "query", "concept": "barrel"}}"""
 
 
-_COUNT_WORDS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
-                "ten", "eleven", "twelve")
-
-
-def _count_word(n: int) -> str:
-    return _COUNT_WORDS[n] if 0 <= n < len(_COUNT_WORDS) else str(n)
-
-
 def _terms(table: Mapping[K, Term], keys: Sequence[K]) -> str:
     """``"map candidate" (what it means), "weak map match" (...)``: the observation's
     words for ``keys``, each with its meaning where the words alone do not say it."""
@@ -229,7 +222,7 @@ def _terms(table: Mapping[K, Term], keys: Sequence[K]) -> str:
 def _action_space(tour_hint: bool) -> str:
     """The action space: one entry per behaviour, from the action types themselves."""
     hint = ", and a tour hint suggests the visiting order" if tour_hint else ""
-    entries = [a.PROMPT.replace("{query_hint}", hint).replace("{recheck}", _count_word(RECHECK))
+    entries = [a.PROMPT.replace("{query_hint}", hint).replace("{recheck}", count_word(RECHECK))
                for a in ACTION_TYPES]
     return "\n".join([_ACTIONS_HEAD, *(f"- {e}" for e in entries)])
 
@@ -243,7 +236,7 @@ def system_prompt(config: PromptConfig | None = None) -> str:
         _ROLE,
         _OBSERVATION.format(hint=_OBSERVATION_HINT if hint else "", roles=_terms(
             ROLES, OBJECT_ROLES), statuses=_terms(STATUSES, OBJECT_STATUSES),
-            full=_count_word(FULL_CANDIDATES), fronts=_count_word(FULL_FRONTIERS)),
+            full=count_word(FULL_CANDIDATES), fronts=count_word(FULL_FRONTIERS)),
         _action_space(hint),
         _PRINCIPLES.format(hint=_PRINCIPLES_HINT if hint else ""),
     ]

@@ -484,19 +484,6 @@ def _where(u: float, w: int, capital: bool = False) -> str:
     return text[0].upper() + text[1:] if capital else text
 
 
-def _count(k: int) -> str:
-    return ("two", "three", "four", "five")[k - 2] if 2 <= k <= 5 else str(k)
-
-
-def _plural(phrase: str) -> str:
-    """A thing's name for more than one: its last word in the plural."""
-    if re.search(r"(s|x|z|ch|sh)$", phrase):
-        return phrase + "es"
-    if re.search(r"[^aeiou]y$", phrase):
-        return phrase[:-1] + "ies"
-    return phrase + "s"
-
-
 def _a(phrase: str) -> str:
     if re.match(r"(?i)(a|an|the|some)\s", phrase):
         return phrase
@@ -544,7 +531,8 @@ def _reply_to(question: str, obj: SceneObject, target: SeenObject, on_it: list[S
         # two bins beside it are "two parts bins", not "a parts bin; a parts bin"
         counts = Counter(found)
         return "As asked: " + "; ".join(
-            f"{_a(n)} is {w}" if k == 1 else f"{_count(k)} {_plural(n)} are {w}"
+            f"{_a(n)} is {w}" if k == 1
+            else f"{lexicon.count_word(k)} {lexicon.plural(n)} are {w}"
             for (n, w), k in list(counts.items())[:3]) + "."
     # The thing asked about: the question's first noun ("is a handheld radio in the
     # cab?" asks for a radio; the cab is where). None in view is said so, not left
