@@ -27,8 +27,11 @@ from clue.episode.executor import EpisodeConfig
 from clue.llm.base import LLMError, SpecError
 
 if TYPE_CHECKING:
+    from rich.console import Console
+
     from clue.bench.harness import Engine
     from clue.bench.ray_engine import RayEngine
+    from clue.bench.records import BenchResults
     from clue.bench.sweep import Model
     from clue.config import ClueConfig
 
@@ -36,6 +39,21 @@ if TYPE_CHECKING:
 RayAddress = Annotated[str | None, typer.Option(
     help="with --engine ray, the cluster to join: auto | ray://HOST:PORT | HOST:PORT "
          "(config bench.address; default: start a local Ray)")]
+
+
+def _show(results: BenchResults, as_json: bool) -> Console | None:
+    """``--json``: the aggregate JSON object, and None; else Tables 1 and 2 on the
+    console returned, for the lines that follow them."""
+    from rich.console import Console
+
+    from clue.bench.tables import json_summary, print_tables
+
+    if as_json:
+        print(json.dumps(json_summary(results), indent=2))
+        return None
+    console = Console()
+    print_tables(results, console)
+    return console
 
 
 def _parse_methods(text: str) -> list[str]:
@@ -166,7 +184,6 @@ def tasks_cmd(
 
     from clue.app.methods import run_method
     from clue.bench.harness import run_benchmark
-    from clue.bench.tables import json_summary, print_tables
     from clue.outputs import check_output_dir
 
     cfg = resolve(config, sets, {"llm.spec": llm, "vlm.spec": vlm, "bench.workers": workers,
@@ -202,11 +219,9 @@ def tasks_cmd(
                                 resume=resume is not None)
     except (SweepError, StoreError) as e:
         raise typer.BadParameter(str(e)) from None
-    if as_json:
-        print(json.dumps(json_summary(results), indent=2))
+    console = _show(results, as_json)
+    if console is None:
         return
-    console = Console()
-    print_tables(results, console)
     raised = sum(r.end_reason == "error" for r in results.episodes)
     kept = results.meta.get("resumed", 0)
     console.print(f"wall time {results.wall_s:.1f} s; tables, CSV and JSON in [bold]{out_dir}[/]"
@@ -224,10 +239,7 @@ def merge_cmd(
         "--json", help="print only the aggregate JSON object")] = False,
 ) -> None:
     """Join the results stores of several runs or machines into one set of tables."""
-    from rich.console import Console
-
     from clue.bench.merge import MergeError, merge_stores
-    from clue.bench.tables import json_summary, print_tables
     from clue.outputs import check_output_dir
 
     check_output_dir(out, "--out")
@@ -235,11 +247,9 @@ def merge_cmd(
         results = merge_stores(folders, out)
     except (MergeError, StoreError) as e:
         raise typer.BadParameter(str(e)) from None
-    if as_json:
-        print(json.dumps(json_summary(results), indent=2))
+    console = _show(results, as_json)
+    if console is None:
         return
-    console = Console()
-    print_tables(results, console)
     m = results.meta
     console.print(f"{len(results.episodes)} episodes from {len(folders)} stores"
                   + (f"; {m['duplicates']} found twice, kept once" if m["duplicates"] else "")
