@@ -32,7 +32,7 @@ from clue.ros.bridge import (
     GoalRejected,
     ServiceFailed,
 )
-from clue.ros.tf import TfTree, pose_matrix
+from clue.ros.tf import TfTree, pose_matrix, pose_parts, quaternion_of
 
 roslibpy = pytest.importorskip("roslibpy")
 pytest.importorskip("websockets")
@@ -161,6 +161,67 @@ def test_the_bridge_runs_ros2_actions_as_roslibpy_speaks_them(
 
 
 # --------------------------------------------------------------------------- pieces
+
+
+def test_a_publisher_does_not_wait_for_the_socket_and_order_is_kept(
+        bridge: tuple[BridgeServer, Any]) -> None:
+    """A frame's messages are queued for the client's own sender: the publisher (the
+    worker that renders the next frame) goes on while the socket writes, and what a
+    client hears keeps the order it was published in."""
+    from clue.ros.bridge import _Client
+
+    release, sent = threading.Event(), []
+
+    class StuckSocket:  # a connection whose writes wait until released
+        def send(self, text: str) -> None:
+            release.wait(10)
+            sent.append(text)
+
+    client = _Client(StuckSocket())
+    for i in range(5):
+        client.send(str(i))  # returns although no write has finished
+    assert sent == []
+    release.set()
+    deadline = time.monotonic() + 10
+    while len(sent) < 5 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert sent == ["0", "1", "2", "3", "4"]
+    client.close()
+    # through roslibpy: large messages arrive whole and in order
+    server, ros = bridge
+    got: list[int] = []
+    all_in = threading.Event()
+    big = "x" * 400_000  # about what a served colour image is as base64 text
+
+    def heard(m: dict[str, Any]) -> None:
+        got.append(int(m["data"].split()[0]))
+        if len(got) == 40:
+            all_in.set()
+
+    roslibpy.Topic(ros, "/fast", "std_msgs/msg/String").subscribe(heard)
+    time.sleep(0.3)
+    for i in range(40):
+        server.publish("/fast", {"data": f"{i} {big}"})
+    _wait(all_in, "40 large messages")
+    assert got == list(range(40))
+
+
+def test_quaternions_of_rotations_are_scipys() -> None:
+    from scipy.spatial.transform import Rotation
+
+    rots = list(Rotation.random(500, random_state=3).as_matrix())
+    # each branch of Shepperd's method, and the half turns where w is 0
+    rots += [np.eye(3), np.diag([1.0, -1, -1]), np.diag([-1.0, 1, -1]), np.diag([-1.0, -1, 1]),
+             Rotation.from_euler("z", 179.9, degrees=True).as_matrix()]
+    for r in rots:
+        q = np.array(quaternion_of(r))
+        want = Rotation.from_matrix(r).as_quat()
+        assert min(np.abs(q - want).max(), np.abs(q + want).max()) < 1e-12
+        assert q[3] >= 0 and abs(np.linalg.norm(q) - 1) < 1e-12
+        m = np.eye(4)
+        m[:3, :3] = r
+        t, q2 = pose_parts(m)
+        assert np.allclose(pose_matrix(t, q2)[:3, :3], r, atol=1e-12)
 
 
 def test_tf_lookups_interpolate_and_know_how_far_tf_has_reached() -> None:

@@ -161,11 +161,11 @@ def bench_perf(
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
     """Performance figures of this machine: rendering, planning, mapping."""
-    from clue.app.sim_cmd import rosbridge_perf
+    from clue.app.sim_cmd import rosbridge_perf_apart
     from clue.bench.perf import perf_sections
 
     result: dict[str, float | bool] = {}
-    for section in [*perf_sections(), rosbridge_perf]:
+    for section in [*perf_sections(), rosbridge_perf_apart]:
         result.update(section())
     if as_json:
         print(json.dumps(result))

@@ -99,7 +99,19 @@ def _first_line(proc: subprocess.Popen[str], timeout_s: float) -> str:
     return got[0].strip() if got else ""
 
 
-def rosbridge_perf(task_id: str = "lab_hazardous_barrel", repeats: int = 3
+def rosbridge_perf_apart() -> dict[str, float | bool]:
+    """:func:`rosbridge_perf` in a fresh process of its own (``clue bench perf``): the
+    figures before it leave threads behind (torch's pool of the encoder benchmark
+    spins on after its work) that take a core from the served simulator, which needs
+    both (it renders while the client decodes), and not from the direct episode."""
+    from concurrent.futures import ProcessPoolExecutor
+    from multiprocessing import get_context
+
+    with ProcessPoolExecutor(1, mp_context=get_context("spawn")) as pool:
+        return pool.submit(rosbridge_perf).result()
+
+
+def rosbridge_perf(task_id: str = "lab_hazardous_barrel", repeats: int = 5
                    ) -> dict[str, float | bool]:
     """One benchmark task's episode run directly and through ``clue sim serve`` (its own
     process), alternately ``repeats`` times after a warm-up of each: the fastest wall

@@ -39,6 +39,7 @@ LOG = logging.getLogger("clue.ros.bridge")
 # action_msgs/msg/GoalStatus
 STATUS_UNKNOWN, STATUS_ACCEPTED, STATUS_EXECUTING = 0, 1, 2
 STATUS_SUCCEEDED, STATUS_CANCELED, STATUS_ABORTED = 4, 5, 6
+SEND_QUEUE = 64  # messages waiting for one client: about 13 frames of a served camera
 
 
 class GoalRejected(Exception):
@@ -68,24 +69,48 @@ ActionHandler = Callable[[ActionGoal], tuple[int, dict[str, Any]]]
 
 
 class _Client:
-    """One connection: its subscriptions and a lock that keeps its sends whole."""
+    """One connection: its subscriptions, and a thread of its own that sends what is
+    queued for it in order. The worker that renders a frame hands its messages over and
+    goes on with the next one while the socket writes (which let go of the GIL); a
+    queue of :data:`SEND_QUEUE` messages bounds what waits for a slow client, whose
+    sender then holds the worker back."""
 
     def __init__(self, conn: Any) -> None:
         self.conn = conn
-        self.lock = threading.Lock()
         self.subs: dict[str, dict[str, int]] = {}  # topic -> subscription id -> throttle ms
         self.last_sent: dict[str, float] = {}
         self.goals: dict[str, ActionGoal] = {}
         self.closed = False
+        self._out: queue.Queue[str | None] = queue.Queue(SEND_QUEUE)
+        self._sender = threading.Thread(target=self._send_all, name="rosbridge-send",
+                                        daemon=True)
+        self._sender.start()
 
     def send(self, text: str) -> None:
         if self.closed:
             return
-        with self.lock:
+        while not self.closed:  # a full queue: wait, unless the connection goes
+            try:
+                self._out.put(text, timeout=0.5)
+                return
+            except queue.Full:
+                continue
+
+    def close(self) -> None:
+        """Stop sending (what is still queued is dropped: the peer is gone)."""
+        self.closed = True
+        with contextlib.suppress(queue.Full):
+            self._out.put_nowait(None)
+
+    def _send_all(self) -> None:
+        while (text := self._out.get()) is not None:
+            if self.closed:
+                return
             try:
                 self.conn.send(text)
             except Exception:  # the peer went away; its handler thread cleans up
                 self.closed = True
+                return
 
     def wants(self, topic: str) -> bool:
         """Whether a message on ``topic`` goes out now (subscribed, not throttled)."""
@@ -184,7 +209,7 @@ class BridgeServer:
             self._server.shutdown()
             self._server = None
         for c in self._clients_now():
-            c.closed = True
+            c.close()
             with contextlib.suppress(Exception):  # already gone
                 c.conn.close()
         self._jobs.put(None)
@@ -222,7 +247,7 @@ class BridgeServer:
         except Exception:  # the connection broke: forget the client
             LOG.debug("rosbridge connection closed", exc_info=True)
         finally:
-            client.closed = True
+            client.close()
             for goal in client.goals.values():
                 goal.cancelled.set()  # nobody waits for it any more
             with self._clients_lock:

@@ -48,10 +48,34 @@ def pose_matrix(t_xyz: Sequence[float], q_xyzw: Sequence[float]) -> Mat:
     return m
 
 
+def quaternion_of(r: NDArray[np.float64]) -> list[float]:
+    """The unit quaternion (x, y, z, w), w >= 0, of a 3 x 3 rotation matrix, by
+    Shepperd's method (the largest of the four squared components first, so no
+    division is by a small number). Scipy's ``Rotation.from_matrix`` gives the same
+    but takes ~100 us for one matrix; a served camera writes several a frame."""
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = (
+        (float(v) for v in row) for row in r[:3, :3])
+    tr = r00 + r11 + r22
+    if tr >= max(r00, r11, r22):
+        s = 2.0 * math.sqrt(max(1.0 + tr, 0.0))
+        q = [(r21 - r12) / s, (r02 - r20) / s, (r10 - r01) / s, 0.25 * s]
+    elif r00 >= r11 and r00 >= r22:
+        s = 2.0 * math.sqrt(max(1.0 + r00 - r11 - r22, 0.0))
+        q = [0.25 * s, (r01 + r10) / s, (r02 + r20) / s, (r21 - r12) / s]
+    elif r11 >= r22:
+        s = 2.0 * math.sqrt(max(1.0 + r11 - r00 - r22, 0.0))
+        q = [(r01 + r10) / s, 0.25 * s, (r12 + r21) / s, (r02 - r20) / s]
+    else:
+        s = 2.0 * math.sqrt(max(1.0 + r22 - r00 - r11, 0.0))
+        q = [(r02 + r20) / s, (r12 + r21) / s, 0.25 * s, (r10 - r01) / s]
+    n = math.sqrt(sum(v * v for v in q))
+    sign = -1.0 if q[3] < 0 else 1.0
+    return [sign * v / n for v in q]
+
+
 def pose_parts(m: Mat) -> tuple[list[float], list[float]]:
     """Translation and unit quaternion (x, y, z, w) of a rigid transform."""
-    q = Rotation.from_matrix(m[:3, :3]).as_quat()
-    return [float(v) for v in m[:3, 3]], [float(v) for v in q]
+    return [float(v) for v in m[:3, 3]], quaternion_of(m)
 
 
 def planar_pose(x: float, y: float, yaw: float) -> Mat:
