@@ -742,6 +742,42 @@ def test_grounding_on_the_tiny_scene(sentences: None) -> None:
     assert vague.broadened_hint is not None and "'lemonade'" in vague.broadened_hint
 
 
+def test_columns_in_common_are_numpys_intersection() -> None:
+    from clue.mapping.query import _common
+
+    rng = np.random.default_rng(0)
+    for _ in range(500):
+        a, b = (np.unique(rng.integers(0, 50, rng.integers(0, 30))) for _ in range(2))
+        assert np.array_equal(_common(a, b), np.intersect1d(a, b, assume_unique=True))
+
+
+def test_the_grid_and_the_standing_space_are_derived_once_per_change_of_the_map() -> None:
+    """A field's grid of millions of cells is derived once per change of the votes (and
+    grounding's standing space with it), each caller getting its own copy; the next
+    frame makes both anew."""
+    from clue.grounding.candidates import _standing_space
+    from clue.robot.sim import SimRobot
+    from clue.world.scene import load_scene
+    from clue.world.sim import SimWorld
+
+    with SimWorld(load_scene(TINY)) as world:
+        robot = SimRobot(world)
+        lmap = LanguageMap(SimEncoder(world.truth))
+        lmap.add_outcome(robot.look_around())
+        first = lmap.grid()
+        first.data[:] = OCCUPIED  # the caller's copy: the map's grid is not touched
+        again = lmap.grid()
+        assert np.array_equal(again.data, lmap.occupancy._derive_grid().data)
+        assert (again.data == FREE).any()
+        space = _standing_space(lmap, 0.1)
+        assert _standing_space(lmap, 0.1) is space and _standing_space(lmap, 0.2) is not space
+        lmap.add_frame(robot.capture())
+        grown = lmap.grid()
+        assert np.array_equal(grown.data, lmap.occupancy._derive_grid().data)
+        fresh = _standing_space(lmap, 0.1)
+        assert fresh is not space and np.array_equal(fresh.grid.data, grown.data)
+
+
 def test_grounding_on_an_empty_map_says_what_to_try(sentences: None) -> None:
     r = ground(LanguageMap(SimEncoder()), "red backpack", (0.0, 0.0))
     assert r.candidates == [] and r.tour_order == [] and r.tour_length == 0.0

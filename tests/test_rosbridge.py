@@ -488,6 +488,52 @@ def test_a_served_simulator_of_another_scene_is_refused(served: str, tmp_path: P
     assert "this server simulates scene 'tiny'" in end["error"]
 
 
+def test_a_behaviours_frames_reach_the_sink_while_it_runs(served: str) -> None:
+    """StreamsFrames: frames are handed over in order while the robot turns (the map
+    grows during a drive); the outcome lists every frame and says how many the sink
+    had, and the executor fuses only the rest."""
+    from clue.episode.executor import Executor
+    from clue.robot.base import StreamsFrames
+    from clue.types import Frame
+
+    got: list[tuple[Frame, bool]] = []
+    cfg = RosRobotConfig(kind="rosbridge", url=served)
+    with RosbridgeRobot(cfg) as robot:
+        assert isinstance(robot, StreamsFrames)
+
+        def sink(f: Frame) -> None:
+            got.append((f, robot._running is not None))  # during the behaviour
+
+        robot.frame_sink = sink
+        out = robot.look_around()
+        robot.frame_sink = None
+        again = robot.look_around()
+    assert out.success and len(out.frames) >= 12 and got and all(during for _, during in got)
+    assert out.streamed == len(got)
+    assert [id(f) for f, _ in got] == [id(f) for f in out.frames[:len(got)]]
+    assert again.streamed == 0  # no sink, nothing handed over
+
+    class Map:  # what the executor fuses
+        def __init__(self) -> None:
+            self.fused: list[Frame] = []
+
+        def add_frame(self, f: Frame) -> None:
+            self.fused.append(f)
+
+    class Rec:
+        def behaviour(self, o: Any) -> list[Frame]:
+            return list(o.frames)
+
+    from dataclasses import replace
+
+    for streamed in (0, 1, len(out.frames)):
+        ex = object.__new__(Executor)  # only what absorb uses
+        fused = Map()
+        ex.lmap, ex.rec = fused, Rec()  # type: ignore[assignment]
+        ex.absorb(replace(out, streamed=streamed))
+        assert [id(f) for f in fused.fused] == [id(f) for f in out.frames[streamed:]]
+
+
 def test_grasps_go_to_an_operator_when_asked(served: str) -> None:
     """``robot.operator``: a person does it and says how it went."""
     asked: list[str] = []

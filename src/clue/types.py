@@ -111,6 +111,10 @@ class Outcome:
     distance_m: float = 0.0
     duration_s: float = 0.0
     frames: list[Frame] = field(default_factory=list)
+    # How many of ``frames``, from the first, the robot already handed to its frame sink
+    # while the behaviour ran (:class:`clue.robot.base.StreamsFrames`): fused then, not
+    # again.
+    streamed: int = 0
 
     def summary(self) -> str:
         status = "succeeded" if self.success else f"failed: {self.reason}"

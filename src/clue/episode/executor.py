@@ -11,6 +11,7 @@ says what came of it as a typed :class:`~clue.policy.observation.ActionOutcome`.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,7 +51,7 @@ from clue.policy.actions import (
     validate_against_graph,
 )
 from clue.policy.observation import RECHECK, ActionOutcome, SeenView, quote
-from clue.robot.base import Robot
+from clue.robot.base import Robot, StreamsFrames
 from clue.types import Outcome
 from clue.vlm.base import VLM
 from clue.vlm.marker import aim
@@ -93,10 +94,28 @@ class Executor:
 
     # ------------------------------------------------------------------ helpers
 
+    def act(self, behaviour: Callable[[], Outcome]) -> Outcome:
+        """Run a robot behaviour and take in its outcome (:meth:`absorb`). A robot that
+        streams its frames (:class:`~clue.robot.base.StreamsFrames`) hands each to the
+        map while it moves: the same frames fused in the same order, sooner."""
+        robot = self.robot
+        streams = robot if isinstance(robot, StreamsFrames) else None
+        if streams is not None:
+            streams.frame_sink = self.lmap.add_frame
+        try:
+            out = behaviour()
+        finally:
+            if streams is not None:
+                streams.frame_sink = None
+        self.absorb(out)
+        return out
+
     def absorb(self, out: Outcome) -> None:
-        """Time, trajectory and map growth from a behaviour's outcome."""
-        for f in self.rec.behaviour(out):
-            self.lmap.add_frame(f)
+        """Time, trajectory and map growth from a behaviour's outcome (the frames the
+        robot streamed are in the map already)."""
+        for i, f in enumerate(self.rec.behaviour(out)):
+            if i >= out.streamed:
+                self.lmap.add_frame(f)
 
     def robot_xy(self) -> NDArray[np.float64]:
         return self.robot.pose().xy
@@ -308,8 +327,7 @@ class Executor:
         obj = self.state.object_of(a.region)
         face = self._focus(obj) if obj is not None and node.role == "viewpoint" else None
         frames = self.lmap.frames
-        out = self.robot.goto(self._xy(a.region), face=face)
-        self.absorb(out)
+        out = self.act(lambda: self.robot.goto(self._xy(a.region), face=face))
         self.update_robot(arrived_at=a.region if out.success else None)
         summary = out.summary()
         if not out.success:
@@ -320,7 +338,7 @@ class Executor:
                                  target=a.region, rechecked=again, not_rechecked=dropped)
         if node.role == "frontier":
             # A frontier is there to see what lies beyond: look all the way round.
-            self.absorb(self.robot.look_around())
+            self.act(self.robot.look_around)
             summary += "; looked around at the frontier"
             self.state.apply(FrontierReached(a.region))
         self.state.apply(MapGrew(self._here()))
@@ -332,8 +350,7 @@ class Executor:
         if self.graph[a.object].kind == "region":
             return self._look_that_way(a)
         focus = self._focus(a.object)
-        out = self.robot.face(focus)
-        self.absorb(out)
+        out = self.act(lambda: self.robot.face(focus))
         self.rec.result.behaviour_time_s += self.config.inspect_s
         frame = out.frames[-1] if out.frames else self.robot.capture()
         marker = aim(frame, focus)
@@ -381,8 +398,7 @@ class Executor:
         the view (no marker); what it reports becomes object nodes."""
         node = self.graph[a.object]
         x, y = self.state.frontier_middles.get(a.object, node.xy)
-        out = self.robot.face(np.array([x, y]))
-        self.absorb(out)
+        out = self.act(lambda: self.robot.face(np.array([x, y])))
         self.rec.result.behaviour_time_s += self.config.inspect_s
         frame = out.frames[-1] if out.frames else self.robot.capture()
         reply = self.vlm.inspect(frame, None, a.question)
@@ -408,8 +424,7 @@ class Executor:
         xy = self._xy(a.object)
         focus = self._focus(a.object)
         frames = self.lmap.frames
-        out = self.robot.grasp(np.array([focus[0], focus[1], focus[2]]))
-        self.absorb(out)
+        out = self.act(lambda: self.robot.grasp(np.array([focus[0], focus[1], focus[2]])))
         if out.success:
             here = self._here()
             seen_from = self.rec.result.trajectory[-2] if len(self.rec.result.trajectory) > 1 \
@@ -437,8 +452,7 @@ class Executor:
         """The cover is up: look where it lay, so that what it hid is named by what it is
         (one VLM call, taken by the runner with the grasp)."""
         focus = np.asarray(spot, np.float64)
-        out = self.robot.face(focus)
-        self.absorb(out)
+        out = self.act(lambda: self.robot.face(focus))
         self.rec.result.behaviour_time_s += self.config.inspect_s
         frame = out.frames[-1] if out.frames else self.robot.capture()
         marker = aim(frame, focus)
@@ -460,8 +474,7 @@ class Executor:
                                  summary=f"place failed: the map shows no free spot within "
                                          f"reach next to {a.target}")
         frames = self.lmap.frames
-        out = self.robot.place(spot)
-        self.absorb(out)
+        out = self.act(lambda: self.robot.place(spot))
         if out.success:
             self.state.apply(Placed(a.object, a.target, (float(spot[0]), float(spot[1])),
                                     self.step, self._here()))

@@ -87,8 +87,7 @@ class Episode:
             self.view.start(self.task, self.state)
         last: ActionOutcome | None = None
         if self.config.look_around_first:
-            out = self.robot.look_around()
-            ex.absorb(out)
+            out = ex.act(self.robot.look_around)
             last = ActionOutcome(None, True, summary=out.summary(),
                                  automatic="look_around (automatic, before the first step)")
         p = self.robot.pose()

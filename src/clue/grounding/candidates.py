@@ -10,6 +10,7 @@ such as lifting an occluder).
 from __future__ import annotations
 
 import re
+import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import NamedTuple
@@ -177,23 +178,15 @@ class ViewpointPlanner:
     def __init__(self, lmap: LanguageMap, robot_xy: NDArray[np.float64],
                  config: GroundingConfig, avoid: Sequence[tuple[float, float]] = (),
                  moved: ArrayLike = ()) -> None:
-        from scipy.ndimage import label
-
         self.lmap, self.robot, self.config = lmap, robot_xy, config
         # voxels of what the robot took away (a lifted blanket): the map still holds
         # them where it lay, but they hide nothing now
         self.moved = np.asarray(moved, np.intp).ravel()
         self.avoid = np.asarray(list(avoid), np.float64).reshape(-1, 2)
-        grid = self.grid = lmap.grid()
-        radius = lmap.config.robot_radius  # the map's robot: what it plans free space for
-        passable = ~grid.inflated(radius, unknown_blocks=False)
-        labels, _ = label(passable, structure=np.ones((3, 3), bool))
-        comp = _component_at(grid, labels, robot_xy)
-        stand = ~grid.inflated(radius + config.clearance, unknown_blocks=True)
-        ok = stand & (labels == comp) & (grid.data == FREE) if comp else np.zeros_like(stand)
-        cells = np.argwhere(ok)
-        self.xy = np.c_[grid.origin[0] + (cells[:, 1] + 0.5) * grid.resolution,
-                        grid.origin[1] + (cells[:, 0] + 0.5) * grid.resolution]
+        space = _standing_space(lmap, config.clearance)
+        self.grid = space.grid
+        comp = _component_at(space.grid, space.labels, robot_xy)
+        self.xy = space.cells_of(comp)
 
     def plan(self, focus: tuple[float, float, float], extent: tuple[float, float, float],
              own_rows: NDArray[np.intp], within: float | None = None) -> Viewpoint:
@@ -323,6 +316,55 @@ class ViewpointPlanner:
         blocked = np.zeros(valid.shape, bool)
         blocked[valid] = hit
         return np.asarray(~blocked.any(axis=1), dtype=bool)
+
+
+@dataclass
+class _StandingSpace:
+    """Where the map's robot can stand, derived from one version of its grid: the
+    connected components of the space it can pass through, and the standing cells
+    (clear by its radius and a clearance, known free) of each, as (x, y) centres in
+    row order."""
+
+    grid: Grid2D
+    labels: NDArray[np.int32]
+    standable: NDArray[np.bool_]
+    _cells: dict[int, NDArray[np.float64]] = field(default_factory=dict)
+
+    def cells_of(self, comp: int) -> NDArray[np.float64]:
+        if comp not in self._cells:
+            g = self.grid
+            cells = np.argwhere(self.standable & (self.labels == comp)) if comp \
+                else np.zeros((0, 2), np.intp)
+            self._cells[comp] = np.c_[g.origin[0] + (cells[:, 1] + 0.5) * g.resolution,
+                                      g.origin[1] + (cells[:, 0] + 0.5) * g.resolution]
+        return self._cells[comp]
+
+
+# A map's standing space, kept while its occupancy grid's version and the clearance stay
+# what they were: on a field's grid of millions of cells the two dilations and the
+# labelling take tenths of a second, and every grounding and every viewpoint needs them.
+_SPACES: weakref.WeakKeyDictionary[LanguageMap, tuple[tuple[int, float, float],
+                                                       _StandingSpace]] = \
+    weakref.WeakKeyDictionary()
+
+
+def _standing_space(lmap: LanguageMap, clearance: float) -> _StandingSpace:
+    from scipy.ndimage import label
+
+    radius = lmap.config.robot_radius  # the map's robot: what it plans free space for
+    version = getattr(getattr(lmap, "occupancy", None), "version", None)
+    key = (version, radius, clearance) if version is not None else None
+    kept = _SPACES.get(lmap) if key is not None else None
+    if kept is not None and kept[0] == key:
+        return kept[1]
+    grid = lmap.grid()
+    passable = ~grid.inflated(radius, unknown_blocks=False)
+    labels, _ = label(passable, structure=np.ones((3, 3), bool))
+    stand = ~grid.inflated(radius + clearance, unknown_blocks=True)
+    space = _StandingSpace(grid, labels, stand & (grid.data == FREE))
+    if key is not None:
+        _SPACES[lmap] = (key, space)
+    return space
 
 
 def plan_viewpoints(grid: Grid2D, robot_xy: NDArray[np.float64], targets_xy: NDArray[np.float64],

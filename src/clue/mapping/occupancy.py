@@ -84,6 +84,11 @@ class OccupancyMap:
         self.slice_free_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
         self.slice_occ_votes: NDArray[np.float32] = np.zeros((self.n_slices, 0, 0), np.float32)
         self.void_votes = np.zeros((0, 0), np.float32)  # no floor where rays expected it
+        # Counts every change of the votes: what is derived from the grid (it, and the
+        # standing space grounding plans viewpoints in) is computed once per version, as
+        # a field's grid of millions of cells costs tenths of a second to derive.
+        self.version = 0
+        self._grid: tuple[int, Grid2D] | None = None
 
     # ------------------------------------------------------------------ fusion
     def integrate(self, frame: Frame) -> None:
@@ -121,6 +126,7 @@ class OccupancyMap:
         self.slice_free_votes += slice_free.reshape(self.n_slices, *shape)
         self.slice_occ_votes += slice_occ.reshape(self.n_slices, *shape)
         self.void_votes += void.reshape(shape)
+        self.version += 1
 
     def _void_points(self, frame: Frame, cam: NDArray[np.float64]) -> NDArray[np.float64]:
         """Where the rays of every ``stride``-th pixel with no return would have met the
@@ -222,9 +228,17 @@ class OccupancyMap:
             new[..., shift[1]:shift[1] + ny, shift[0]:shift[0] + nx] = old
             setattr(self, name, new)
         self.origin = lo
+        self.version += 1
 
     def grid(self) -> Grid2D:
-        """The current estimate as a :class:`Grid2D` (FREE / OCCUPIED / UNKNOWN)."""
+        """The current estimate as a :class:`Grid2D` (FREE / OCCUPIED / UNKNOWN), the
+        caller's own copy (derived once per :attr:`version`)."""
+        if self._grid is None or self._grid[0] != self.version:
+            self._grid = (self.version, self._derive_grid())
+        g = self._grid[1]
+        return Grid2D(data=g.data.copy(), origin=g.origin, resolution=g.resolution)
+
+    def _derive_grid(self) -> Grid2D:
         data = np.full(self.free_votes.shape, UNKNOWN, np.int8)
         data[self.free_votes > 0] = FREE
         occ = ((self.slice_occ_votes > 0)
@@ -258,6 +272,7 @@ class OccupancyMap:
                              f"free {free.shape}, occupied {occupied.shape}, slices "
                              f"{free_slices.shape} and {occupied_slices.shape}")
         self.origin = origin.astype(np.float64)
+        self.version += 1
         self.free_votes = free.astype(np.float32)
         self.occ_votes = occupied.astype(np.float32)
         self.slice_free_votes = free_slices.astype(np.float32)

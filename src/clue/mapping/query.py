@@ -499,7 +499,7 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
             return False
         # Over one place: they share columns, and one's middle lies within the other's
         # outline (a table top over its legs shares only the legs' columns).
-        both = np.intersect1d(cols(i), cols(j), assume_unique=True)
+        both = _common(cols(i), cols(j))
         if len(both) == 0 or not (inside(i, j) or inside(j, i)):
             return False
         zs = np.arange(hi[i] + voxel, lo[j] - voxel / 2, voxel)  # none if touching
@@ -534,6 +534,18 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
     lab = _label_pairs(pairs, len(groups))
     return [np.concatenate([g for g, k in zip(groups, lab, strict=True) if k == c])
             for c in dict.fromkeys(lab.tolist())]
+
+
+def _common(a: NDArray[np.int64], b: NDArray[np.int64]) -> NDArray[np.int64]:
+    """The values in both of two sorted arrays of unique values, sorted: the smaller
+    looked up in the larger (``np.intersect1d`` sorts both together on every call, and
+    a lawn's columns number hundreds of thousands)."""
+    if len(a) > len(b):
+        a, b = b, a
+    if len(a) == 0:
+        return a
+    pos = np.minimum(np.searchsorted(b, a), len(b) - 1)
+    return a[b[pos] == a]
 
 
 def _absorb_fragments(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],

@@ -10,7 +10,8 @@ another robot adapter (e.g. Spot with its own SDK) implements the same methods.
 
 from __future__ import annotations
 
-from typing import Protocol
+from collections.abc import Callable
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -50,6 +51,17 @@ class Robot(Protocol):
     def holding(self) -> bool:
         """Whether the hand holds something."""
         ...
+
+
+@runtime_checkable
+class StreamsFrames(Protocol):
+    """A robot whose frames arrive while a behaviour runs (a real robot's camera during
+    a drive): set ``frame_sink`` and each frame is handed to it, in order, as soon as it
+    is whole, on the thread that waits for the behaviour, so the map grows while the
+    robot moves instead of after. The outcome still lists every frame, and its
+    ``streamed`` says how many of them, from the first, the sink was given."""
+
+    frame_sink: Callable[[Frame], object] | None
 
 
 class RobotError(RuntimeError):

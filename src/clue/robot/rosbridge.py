@@ -220,6 +220,7 @@ class _Behaviour:
     path: list[tuple[float, float]]
     start_pose: Pose2D
     start_time: float
+    streamed: int = 0  # frames handed to the frame sink so far
 
 
 class RosbridgeRobot:
@@ -252,6 +253,9 @@ class RosbridgeRobot:
             collections.deque(maxlen=64)
         self._latest: Frame | None = None
         self._collecting: list[Frame] | None = None
+        self._running: _Behaviour | None = None  # the behaviour that collects frames
+        # StreamsFrames: whoever runs a behaviour may take its frames as they come
+        self.frame_sink: Callable[[Frame], object] | None = None
         self._feedback: list[tuple[float, float]] | None = None
         self._clock: float | None = None
         self._heard: collections.Counter[str] = collections.Counter()
@@ -576,6 +580,7 @@ class RosbridgeRobot:
             self._advance(final=True)  # what is left of before belongs to before
             b = _Behaviour([], [], self.pose(), self._now())
             self._collecting = b.frames
+            self._running = b
             self._feedback = b.path
         return b
 
@@ -591,6 +596,7 @@ class RosbridgeRobot:
                 self._cv.wait(min(left, 0.1))
             self._advance(final=True)
             self._collecting = None
+            self._running = None
             self._feedback = None
             self._check_lost()
             if want_frames and not b.frames:
@@ -627,14 +633,37 @@ class RosbridgeRobot:
         return self._clients[key]
 
     def _wait(self, event: threading.Event, timeout: float) -> bool:
-        """Wait for ``event`` at most ``timeout`` s; a lost connection raises."""
+        """Wait for ``event`` at most ``timeout`` s, handing the running behaviour's
+        frames to the frame sink meanwhile; a lost connection raises."""
         deadline = time.monotonic() + timeout
-        while not event.wait(min(0.1, max(0.0, deadline - time.monotonic()))):
+        while True:
+            self._hand_over()
+            if event.is_set():
+                return True
             with self._cv:
                 self._check_lost()
-            if time.monotonic() >= deadline:
-                return False
-        return True
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    return event.is_set()
+                b = self._running
+                fresh = b is not None and self.frame_sink is not None \
+                    and len(b.frames) > b.streamed
+                if not fresh and not event.is_set():
+                    self._cv.wait(min(0.1, left))  # a frame, a result or a loss notifies
+
+    def _hand_over(self) -> None:
+        """The running behaviour's frames the sink has not had, in order (outside the
+        lock: fusing one takes milliseconds, while the next is being decoded)."""
+        sink, b = self.frame_sink, self._running
+        if sink is None or b is None:
+            return
+        while True:
+            with self._cv:
+                if b.streamed >= len(b.frames):
+                    return
+                f = b.frames[b.streamed]
+            sink(f)
+            b.streamed += 1
 
     def _goal(self, name: str, type_name: str, goal: dict[str, Any], what: str) -> _GoalEnd:
         """Send an action goal and wait for its result; past ``goal_timeout_s`` it is
@@ -647,10 +676,14 @@ class RosbridgeRobot:
         def resultback(r: Any) -> None:
             box["result"] = r
             done.set()
+            with self._cv:
+                self._cv.notify_all()
 
         def errback(e: Any) -> None:
             box["error"] = e
             done.set()
+            with self._cv:
+                self._cv.notify_all()
 
         client = self._client(name, type_name)
         gid = client.send_goal(roslibpy.Goal(goal), resultback, self._heard_pose, errback)
@@ -746,8 +779,9 @@ class RosbridgeRobot:
         if not ok:
             return Outcome(name, False, reason=self._failure(end, c.navigate_action,
                                                               "navigation"),
-                           distance_m=dist, duration_s=took, frames=b.frames)
-        return Outcome(name, True, distance_m=dist, duration_s=took, frames=b.frames)
+                           distance_m=dist, duration_s=took, frames=b.frames, streamed=b.streamed)
+        return Outcome(name, True, distance_m=dist, duration_s=took,
+                       frames=b.frames, streamed=b.streamed)
 
     def face(self, xy: NDArray[np.float64]) -> Outcome:
         """Turn in place towards (x, y); towards (x, y, z), also tilt to look at it."""
@@ -767,8 +801,8 @@ class RosbridgeRobot:
         if not ok:
             return Outcome("face", False, reason=self._failure(end, c.navigate_action,
                                                                 "turning"),
-                           duration_s=took, frames=b.frames)
-        return Outcome("face", True, duration_s=took, frames=b.frames)
+                           duration_s=took, frames=b.frames, streamed=b.streamed)
+        return Outcome("face", True, duration_s=took, frames=b.frames, streamed=b.streamed)
 
     def _camera_height(self) -> float:
         with self._cv:
@@ -797,8 +831,9 @@ class RosbridgeRobot:
         if not ok:
             return Outcome("look_around", False,
                            reason=self._failure(end, c.spin_action, "the look-around"),
-                           duration_s=took, frames=b.frames)
-        return Outcome("look_around", True, distance_m=0.0, duration_s=took, frames=b.frames)
+                           duration_s=took, frames=b.frames, streamed=b.streamed)
+        return Outcome("look_around", True, distance_m=0.0, duration_s=took,
+                       frames=b.frames, streamed=b.streamed)
 
     # ------------------------------------------------------------------ manipulation
     def _point(self, t: NDArray[np.float64]) -> dict[str, Any]:
@@ -824,13 +859,15 @@ class RosbridgeRobot:
             dist, took = self._end(b, False, label)
             if not ok:
                 return Outcome(label, False, reason=f"{name}: {res['message']}",
-                               distance_m=dist, duration_s=took, frames=b.frames)
+                               distance_m=dist, duration_s=took,
+                               frames=b.frames, streamed=b.streamed)
         else:
             end = self._goal(name, type_name, {"target": self._point(t)}, verb)
             dist, took = self._end(b, False, label)
             if not end.accepted or end.status != 4 or not isinstance(end.values, dict):
                 return Outcome(label, False, reason=self._failure(end, name, verb),
-                               distance_m=dist, duration_s=took, frames=b.frames)
+                               distance_m=dist, duration_s=took,
+                               frames=b.frames, streamed=b.streamed)
             res = end.values
         success = bool(res.get("success", False))
         said = [v for v in (res.get("distance_m"), res.get("duration_s"))
@@ -838,7 +875,7 @@ class RosbridgeRobot:
         if len(said) == 2:
             dist, took = float(said[0]), float(said[1])  # what the server says it cost
         return Outcome(label, success, reason=str(res.get("message", "")), distance_m=dist,
-                       duration_s=took, frames=b.frames)
+                       duration_s=took, frames=b.frames, streamed=b.streamed)
 
     def _by_operator(self, verb: str, t: NDArray[np.float64], label: str,
                      b: _Behaviour) -> Outcome:
@@ -854,7 +891,7 @@ class RosbridgeRobot:
         dist, took = self._end(b, False, label)
         return Outcome(label, ok, reason=said or ("done by the operator" if ok else
                                                   "the operator could not do it"),
-                       distance_m=dist, duration_s=took, frames=b.frames)
+                       distance_m=dist, duration_s=took, frames=b.frames, streamed=b.streamed)
 
     def grasp(self, target: NDArray[np.float64]) -> Outcome:
         t = np.asarray(target, dtype=np.float64)
