@@ -104,11 +104,9 @@ def rosbridge_perf_apart() -> dict[str, float | bool]:
     figures before it leave threads behind (torch's pool of the encoder benchmark
     spins on after its work) that take a core from the served simulator, which needs
     both (it renders while the client decodes), and not from the direct episode."""
-    from concurrent.futures import ProcessPoolExecutor
-    from multiprocessing import get_context
+    from clue.bench.scale import in_child
 
-    with ProcessPoolExecutor(1, mp_context=get_context("spawn")) as pool:
-        return pool.submit(rosbridge_perf).result()
+    return in_child(rosbridge_perf)
 
 
 def rosbridge_perf(task_id: str = "lab_hazardous_barrel", repeats: int = 5

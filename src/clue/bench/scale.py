@@ -113,8 +113,9 @@ def _ground(env: str, config: dict[str, Any], path: str, nearest: dict[str, floa
             "grounding": figures}
 
 
-def _in_child(fn: Callable[..., dict[str, Any]], *args: Any) -> dict[str, Any]:
-    """``fn(*args)`` in a fresh (spawned) process, so its peak memory is its own."""
+def in_child(fn: Callable[..., dict[str, Any]], *args: Any) -> dict[str, Any]:
+    """``fn(*args)`` in a fresh (spawned) process, so its peak memory (and the threads
+    and caches it leaves) is its own."""
     ctx = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=1, mp_context=ctx) as pool:
         return pool.submit(fn, *args).result()
@@ -133,14 +134,14 @@ def run_scale(env: str, config: ClueConfig | None = None, spacing: float | None 
             path = str(Path(tmp) / f"{kind}.map")
             if progress is not None:
                 progress(f"{kind}: build")
-            built = _in_child(_build, env, data, path, spacing)
+            built = in_child(_build, env, data, path, spacing)
             nearest, start = built.pop("nearest"), built.pop("start")
             if progress is not None:
                 progress(f"{kind}: load")
-            loaded = _in_child(_load, path)
+            loaded = in_child(_load, path)
             if progress is not None:
                 progress(f"{kind}: ground")
-            grounded = _in_child(_ground, env, data, path, nearest, start)
+            grounded = in_child(_ground, env, data, path, nearest, start)
             out[kind] = {**built, **loaded, **grounded}
             Path(path).unlink()
     return out

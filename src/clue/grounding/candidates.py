@@ -330,6 +330,18 @@ class _StandingSpace:
     standable: NDArray[np.bool_]
     _cells: dict[int, NDArray[np.float64]] = field(default_factory=dict)
 
+    @classmethod
+    def of(cls, grid: Grid2D, radius: float, clearance: float) -> _StandingSpace:
+        """Passing needs a way clear of obstacles by ``radius`` (it may cross unknown
+        space, as a navigation stack plans optimistically); standing, known free space
+        with no occupied or unknown cell within ``radius + clearance``."""
+        from scipy.ndimage import label
+
+        passable = ~grid.inflated(radius, unknown_blocks=False)
+        labels, _ = label(passable, structure=np.ones((3, 3), bool))
+        stand = ~grid.inflated(radius + clearance, unknown_blocks=True)
+        return cls(grid, labels, stand & (grid.data == FREE))
+
     def cells_of(self, comp: int) -> NDArray[np.float64]:
         if comp not in self._cells:
             g = self.grid
@@ -349,21 +361,13 @@ _SPACES: weakref.WeakKeyDictionary[LanguageMap, tuple[tuple[int, float, float],
 
 
 def _standing_space(lmap: LanguageMap, clearance: float) -> _StandingSpace:
-    from scipy.ndimage import label
-
     radius = lmap.config.robot_radius  # the map's robot: what it plans free space for
-    version = getattr(getattr(lmap, "occupancy", None), "version", None)
-    key = (version, radius, clearance) if version is not None else None
-    kept = _SPACES.get(lmap) if key is not None else None
+    key = (lmap.occupancy.version, radius, clearance)
+    kept = _SPACES.get(lmap)
     if kept is not None and kept[0] == key:
         return kept[1]
-    grid = lmap.grid()
-    passable = ~grid.inflated(radius, unknown_blocks=False)
-    labels, _ = label(passable, structure=np.ones((3, 3), bool))
-    stand = ~grid.inflated(radius + clearance, unknown_blocks=True)
-    space = _StandingSpace(grid, labels, stand & (grid.data == FREE))
-    if key is not None:
-        _SPACES[lmap] = (key, space)
+    space = _StandingSpace.of(lmap.grid(), radius, clearance)
+    _SPACES[lmap] = (key, space)
     return space
 
 
@@ -381,20 +385,12 @@ def plan_viewpoints(grid: Grid2D, robot_xy: NDArray[np.float64], targets_xy: NDA
     targets = np.asarray(targets_xy, np.float64).reshape(-1, 2)
     if len(targets) == 0:
         return []
-    from scipy.ndimage import label
     from scipy.spatial import cKDTree
 
-    passable = ~grid.inflated(robot_radius, unknown_blocks=False)
-    labels, _ = label(passable, structure=np.ones((3, 3), bool))
-    comp = _component_at(grid, labels, robot_xy)
-    if comp == 0:
+    space = _StandingSpace.of(grid, robot_radius, clearance)
+    xy = space.cells_of(_component_at(grid, space.labels, robot_xy))
+    if len(xy) == 0:
         return [None] * len(targets)
-    stand = ~grid.inflated(robot_radius + clearance, unknown_blocks=True)
-    cells = np.argwhere(stand & (labels == comp) & (grid.data == FREE))
-    if len(cells) == 0:
-        return [None] * len(targets)
-    xy = np.c_[grid.origin[0] + (cells[:, 1] + 0.5) * grid.resolution,
-               grid.origin[1] + (cells[:, 0] + 0.5) * grid.resolution]
     away = robot_xy[None, :] - targets
     norm = np.linalg.norm(away, axis=1, keepdims=True)
     direction = np.where(norm > 1e-6, away / np.maximum(norm, 1e-12), np.array([[1.0, 0.0]]))

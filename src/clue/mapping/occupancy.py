@@ -272,7 +272,6 @@ class OccupancyMap:
                              f"free {free.shape}, occupied {occupied.shape}, slices "
                              f"{free_slices.shape} and {occupied_slices.shape}")
         self.origin = origin.astype(np.float64)
-        self.version += 1
         self.free_votes = free.astype(np.float32)
         self.occ_votes = occupied.astype(np.float32)
         self.slice_free_votes = free_slices.astype(np.float32)
@@ -280,3 +279,4 @@ class OccupancyMap:
         # a map saved before the votes for missing floor holds none
         self.void_votes = (void.astype(np.float32) if void is not None and void.shape == free.shape
                            else np.zeros(free.shape, np.float32))
+        self.version += 1

@@ -87,8 +87,6 @@ class _Client:
         self._sender.start()
 
     def send(self, text: str) -> None:
-        if self.closed:
-            return
         while not self.closed:  # a full queue: wait, unless the connection goes
             try:
                 self._out.put(text, timeout=0.5)
