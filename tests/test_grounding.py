@@ -133,6 +133,94 @@ def test_parts_of_one_object_that_the_map_cut_apart_are_one_candidate() -> None:
     assert len(ground(apart, "box", (5.0, 5.0)).candidates) == 2
 
 
+def test_a_surface_seen_thinly_from_afar_is_one_candidate_not_dozens_of_specks() -> None:
+    """A strip of river bank 20 m off: every other column of voxels seen, most by two
+    pixels, a few patches well (DBSCAN's cores: each alone a speck of a candidate). The
+    noise between, gathered across gaps of a voxel, joins them: one candidate. Two
+    thinly seen strips of two kinds side by side stay two (a part of noise is split by
+    features too); noise that touches no core stays noise; two well-seen boxes a
+    voxel apart stay two."""
+    from dataclasses import replace
+
+    bag = _unit(("bag", 1.0))
+    strip = np.array([(x, y, 0) for x in range(10, 70, 2) for y in range(20, 28)
+                      if not (x % 10 == 0 and y < 22)])
+    patches = np.array([(x + dx, y, 0) for x in range(10, 70, 10) for dx in (0, 1)
+                        for y in (20, 21)])
+    bare = np.array([(x, y, 0) for x in range(10, 40, 2) for y in range(60, 63)])
+    lmap = _map([(strip, bag, 2.0), (patches, bag, 50.0), (bare, bag, 2.0)])
+    r = ground(lmap, "bag", (5.0, 5.0))
+    assert len(r.candidates) == 1, [c.extent for c in r.candidates]
+    assert r.candidates[0].extent[0] == pytest.approx(6.0, abs=0.3)
+    # noise alone, with no core to join: nothing (and no error)
+    assert ground(_map([(bare, bag, 2.0)]), "bag", (5.0, 5.0)).candidates == []
+    # the rule is what makes it one: without it each patch is a candidate of its own
+    off = GroundingConfig(query=replace(lmap.query_config(), sparse_eps=None))
+    assert len(ground(lmap, "bag", (5.0, 5.0), off).candidates) == 6
+    backpack, duffel = _unit(("bag", 1.0), ("backpack", 1.0)), _unit(("bag", 1.0),
+                                                                     ("duffel bag", 1.0))
+    two = ground(_map([(part[side(part)], kind, hits)
+                       for part, hits in ((strip, 2.0), (patches, 50.0))
+                       for side, kind in ((lambda a: a[:, 0] < 40, backpack),
+                                          (lambda a: a[:, 0] >= 40, duffel))]),
+                 "bag", (5.0, 5.0))
+    assert len(two.candidates) == 2
+    box = _unit(("box", 1.0))
+    apart = _map([(_blob((10, 10, 0), (4, 4, 4)), box), (_blob((15, 10, 0), (4, 4, 4)), box),
+                  (strip, box, 2.0), (patches, box, 50.0)])
+    assert len(ground(apart, "box", (5.0, 5.0)).candidates) == 3
+
+
+def test_the_sides_of_one_thing_with_nothing_ever_seen_between_them_are_one_candidate() -> None:
+    """A vehicle seen from its two sides: two alike faces 0.6 m apart, its body between
+    them where no ray passed. With the space between them never seen clear at their
+    height they are one candidate; seen clear there (two cars a hand apart, the ground
+    between them in view), two; seen clear only below them (under a truck's body), one."""
+    box = _unit(("box", 1.0))
+    west = _blob((20, 20, 2), (1, 20, 10))  # x = 2.0 m, 0.2-1.2 m high
+    east = _blob((27, 20, 2), (1, 20, 10))  # x = 2.7 m
+
+    def with_slices(seen_between: slice) -> LanguageMap:
+        lmap = _map([(west, box), (east, box)])
+        occ = lmap.occupancy
+        n, shape = occ.n_slices, occ.free_votes.shape
+        free, hit = np.ones((n, *shape), np.float32), np.zeros((n, *shape), np.float32)
+        free[:, 20:40, 20:28] = 0.0  # the body: no ray crossed it...
+        free[seen_between, 20:40, 21:27] = 1.0  # ...except in these slices
+        hit[:, 20:40, 20] = hit[:, 20:40, 27] = 5.0
+        occ.load_arrays(np.zeros(2), occ.free_votes, occ.occ_votes, free, hit)
+        return lmap
+
+    assert len(ground(with_slices(slice(0, 0)), "box", (5.0, 5.0)).candidates) == 1
+    assert len(ground(with_slices(slice(0, None)), "box", (5.0, 5.0)).candidates) == 2
+    assert len(ground(with_slices(slice(0, 1)), "box", (5.0, 5.0)).candidates) == 1
+    # Two bodies seen whole (crates a hand apart along a wall) with the gap between
+    # them in shadow at the back but seen clear between their middles: two. Two faces
+    # with the same gap are the sides of one body: one.
+    def gap_seen_between_middles(a: np.ndarray, b: np.ndarray) -> LanguageMap:
+        lmap = _map([(a, box), (b, box)])
+        occ = lmap.occupancy
+        n, shape = occ.n_slices, occ.free_votes.shape
+        free, hit = np.ones((n, *shape), np.float32), np.zeros((n, *shape), np.float32)
+        free[:, 20:40, 16:28] = 0.0
+        free[:, 28:32, 20:24] = 1.0
+        occ.load_arrays(np.zeros(2), occ.free_votes, occ.occ_votes, free, hit)
+        return lmap
+
+    bodies = (_blob((16, 20, 2), (4, 20, 10)), _blob((24, 20, 2), (4, 20, 10)))
+    faces = (_blob((19, 20, 2), (1, 20, 10)), _blob((24, 20, 2), (1, 20, 10)))
+    assert len(ground(gap_seen_between_middles(*bodies), "box", (5.0, 5.0)).candidates) == 2
+    assert len(ground(gap_seen_between_middles(*faces), "box", (5.0, 5.0)).candidates) == 1
+    # a map without the slices' votes cannot tell: the faces stay two
+    assert len(ground(_map([(west, box), (east, box)]), "box", (5.0, 5.0)).candidates) == 2
+    # nor can one of things above the robot's height, where no slice records a ray
+    # (two helmets on a high rack)
+    lifted = with_slices(slice(0, 0))
+    up = np.array([0, 0, 13])
+    lifted.voxels = _map([(west + up, box), (east + up, box)]).voxels
+    assert len(ground(lifted, "box", (5.0, 5.0)).candidates) == 2
+
+
 def test_the_floor_under_an_object_where_their_features_mixed_is_part_of_it() -> None:
     """A bin's body from 0.1 m up, and the floor's layer of voxels under its footprint
     where the bin's features mixed with the floor's: a feature split cuts that layer off,

@@ -177,6 +177,8 @@ BOUNDS: dict[str, Bound] = {
     "grounding.query.split_cosine": _COSINE,
     "grounding.query.min_part": _b(1, 100_000, "voxels"),
     "grounding.query.stack_gap": _b(0.0, 10.0, "m"),
+    "grounding.query.sparse_eps": _b(0.01, 5.0, "m"),
+    "grounding.query.hidden_gap": _b(0.0, 20.0, "m"),
     "grounding.min_confidence": _FRACTION,
     "grounding.view_distance": _b(0.1, 20.0, "m"),
     "grounding.max_view_distance": _b(0.1, 50.0, "m"),

@@ -185,7 +185,7 @@ class LanguageMap:
             # now on (fusion updates them), so each later query computes one product per
             # voxel, not one per concept; once per map and background set.
             self.voxels.set_probes(self.encoder.encode_text(list(config.background)))
-        return query_map(self.voxels, concept, text, config)
+        return query_map(self.voxels, concept, text, config, self.occupancy.seen_clear_between)
 
     # ------------------------------------------------------------------ files
     def save(self, path: str | Path) -> Path:

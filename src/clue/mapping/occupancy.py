@@ -155,6 +155,34 @@ class OccupancyMap:
         lo = min(max(int((height - self.floor_max) / self.slice_h), 0), self.n_slices - 1)
         return np.asarray((self.slice_free_votes[lo:] > 0).any(axis=0), bool)
 
+    def seen_clear_between(self, xy: NDArray[np.floating], z0: float, z1: float
+                           ) -> NDArray[np.bool_]:
+        """For each point ``(n, 2)``, whether the map cannot say that the space there
+        between heights ``z0`` and ``z1`` was hidden: a ray crossed its cell free in a
+        slice of that band more often than anything was seen there, or the band lies
+        above the slices (up to the robot's height: above it nothing was recorded), or
+        the point lies outside the grid. A map saved before the slices: cells seen free
+        at all, or outside."""
+        pts = np.asarray(xy, np.float64).reshape(-1, 2)
+        ix = np.floor((pts[:, 0] - self.origin[0]) / self.resolution).astype(np.intp)
+        iy = np.floor((pts[:, 1] - self.origin[1]) / self.resolution).astype(np.intp)
+        h, w = self.free_votes.shape
+        inside = (ix >= 0) & (iy >= 0) & (ix < w) & (iy < h)
+        out = np.ones(len(pts), bool)
+        lo = int(np.floor((z0 - self.floor_max) / self.slice_h))
+        if not inside.any() or lo >= self.n_slices:
+            return out
+        iy, ix = iy[inside], ix[inside]
+        if self.legacy_low or self.slice_free_votes.shape[1:] != self.free_votes.shape:
+            out[inside] = self.free_votes[iy, ix] > 0
+            return out
+        lo = max(lo, 0)
+        hi = min(max(int(np.floor((z1 - self.floor_max) / self.slice_h)), lo), self.n_slices - 1)
+        free = self.slice_free_votes[lo:hi + 1, iy, ix]
+        occ = self.slice_occ_votes[lo:hi + 1, iy, ix]
+        out[inside] = ((free > 0) & (occ < self.occupied_ratio * free)).any(axis=0)
+        return out
+
     def void(self) -> NDArray[np.bool_]:
         """Cells the camera looked at and found no floor in (and nothing else), on the
         grid of :meth:`grid`."""

@@ -56,6 +56,15 @@ class QueryConfig:
     # Parts one above the other with nothing in the map between them, at most this far
     # apart, are one object (a chair's seat over its base: the column was never seen).
     stack_gap: float = 0.45
+    # Noise of a surface seen by few pixels a voxel (a river or a fence's rails tens of
+    # metres away: sampled with gaps of a voxel, no voxel seen well enough to be a DBSCAN
+    # core) is joined across gaps this wide, into one part, and to the clusters it
+    # touches that look like it (None: left as noise).
+    sparse_eps: float | None = 0.25
+    # Alike parts side by side, at most this far apart, with no ray ever seen crossing
+    # the space between them at their height, are one object: the sides of a tractor
+    # seen from two ways, whose faces between were seen edge-on or never (None: never).
+    hidden_gap: float | None = 1.0
 
     @classmethod
     def for_encoder(cls, settings: QuerySettings) -> QueryConfig:
@@ -329,7 +338,10 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
                    features: NDArray[np.floating] | RowFeatures | None = None,
                    split_cosine: float = 0.9, min_part: int = 6,
                    occupied: Callable[[NDArray[np.float64]], NDArray[np.bool_]] | None = None,
-                   stack_gap: float = 0.45, voxel_size: float = 0.1) -> list[Cluster]:
+                   stack_gap: float = 0.45, voxel_size: float = 0.1,
+                   sparse_eps: float | None = None,
+                   clear: Callable[[NDArray[np.float64], float, float], NDArray[np.bool_]]
+                   | None = None, hidden_gap: float | None = None) -> list[Cluster]:
     """Retained voxels into object-sized clusters, most confident first.
 
     1. DBSCAN over voxel centres with each voxel weighted by how well it was seen
@@ -341,9 +353,14 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
        duffel bag, both retained for "bag") is split in two by 2-means on the unit
        features, when the two means differ (cosine < ``split_cosine``) and both parts
        are spatially coherent, repeatedly.
-    3. With ``occupied`` (does the map hold a voxel at these points?): parts of one
+    3. With ``sparse_eps``: DBSCAN's noise joined across gaps of that width into parts
+       of a thinly seen surface, each joined with the clusters of its kind it touches
+       (:func:`_gather_sparse`).
+    4. With ``occupied`` (does the map hold a voxel at these points?): parts of one
        kind stacked with empty map between them, or a thin part touching another,
-       are joined (:func:`_join_parts`).
+       are joined (:func:`_join_parts`); with ``clear`` (was the space at these points
+       seen clear between two heights?) and ``hidden_gap``, so are parts side by side
+       with nothing ever seen between them.
     """
     if len(points) == 0:
         return []
@@ -360,9 +377,13 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
                   for part in _split_by_features(g, pts, features, eps, split_cosine, min_part,
                                                  lattice=lattice)]
     groups = [g for g in groups if len(g)]
+    means = None
+    if sparse_eps is not None:
+        groups, means = _gather_sparse(groups, labels, pts, 2 * w, kap, features, sparse_eps,
+                                       min_samples, min_part, split_cosine, voxel_size)
     if occupied is not None:
         groups = _join_parts(groups, pts, occupied, stack_gap, features, split_cosine, eps,
-                             voxel_size)
+                             voxel_size, means, clear, hidden_gap)
     groups = _absorb_fragments(groups, pts, kap, voxel_size)
     clusters = [_describe(g, pts, kap, w, rows) for g in groups]
     clusters.sort(key=lambda c: -c.confidence)
@@ -441,10 +462,13 @@ def _groups(labels: NDArray[np.intp]) -> list[NDArray[np.intp]]:
 def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
                 occupied: Callable[[NDArray[np.float64]], NDArray[np.bool_]], max_gap: float,
                 features: NDArray[np.floating] | RowFeatures | None, split_cosine: float,
-                eps: float, voxel: float = 0.1) -> list[NDArray[np.intp]]:
-    """Join the parts of one object that DBSCAN cut apart.
+                eps: float, voxel: float = 0.1, means: NDArray[np.float32] | None = None,
+                clear: Callable[[NDArray[np.float64], float, float], NDArray[np.bool_]]
+                | None = None, hidden_gap: float | None = None) -> list[NDArray[np.intp]]:
+    """Join the parts of one object that DBSCAN cut apart (``means``: the groups' mean
+    features, where known; else read from ``features``).
 
-    Two cases, both for parts of one kind (mean features as alike as a feature split
+    Three cases, all for parts of one kind (mean features as alike as a feature split
     requires to keep them together):
 
     * **Stacked, nothing between.** Something holds up every object. When one part
@@ -459,6 +483,15 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
       it comes off the object it is attached to even where their voxels touch. Broad
       objects that touch (two tarps side by side) are left to DBSCAN and the feature
       split.
+    * **Side by side, never seen between** (with ``clear`` and ``hidden_gap``). The
+      faces of a vehicle seen from two sides are parts with the body between them,
+      where no ray ever passed; two cars a metre apart have the ground between them
+      seen, at their height, from somewhere. Parts whose heights overlap, at most
+      ``hidden_gap`` apart, are joined when the line between their nearest points
+      crosses only space known hidden at the height they share (``clear`` False: the
+      wheel's face to the body's side, through the wheel) and one of them is a face
+      (thin in plan) or the line between their middles is hidden too; never where
+      that height lies above what the map records (two helmets on a high rack).
     """
     if len(groups) < 2:
         return groups
@@ -475,6 +508,10 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
     def tree(i: int) -> cKDTree:
         return cKDTree(pts[groups[i]])
 
+    @cache
+    def plan_tree(i: int) -> cKDTree:  # in plan (x, y)
+        return cKDTree(pts[groups[i], :2])
+
     lo3 = np.array([pts[g].min(axis=0) for g in groups])
     hi3 = np.array([pts[g].max(axis=0) for g in groups])
     lo, hi = lo3[:, 2].tolist(), hi3[:, 2].tolist()
@@ -482,9 +519,8 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
     thin = [float(s.min()) <= voxel * 1.5 for s in span]  # centres: two voxels wide
     unit = None
     if features is not None:
-        means = np.stack([features.mean(g) if isinstance(features, RowFeatures)
-                          else np.asarray(features[g], np.float32).mean(axis=0)
-                          for g in groups])
+        if means is None:
+            means = _mean_features(groups, features)
         unit = means / np.maximum(np.linalg.norm(means, axis=1, keepdims=True), 1e-9)
 
     mid = [np.median(pts[g, :2], axis=0) for g in groups]
@@ -510,18 +546,54 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
         return len(probe) == 0 or not bool(occupied(probe).any())
 
     def touching(i: int, j: int) -> bool:
-        return (thin[i] or thin[j]) and tree(i).count_neighbors(tree(j), eps) > 0
+        return (thin[i] or thin[j]) and bool(np.all(lo3[i] - eps - 1e-9 <= hi3[j])) \
+            and bool(np.all(lo3[j] - eps - 1e-9 <= hi3[i])) \
+            and tree(i).count_neighbors(tree(j), eps) > 0
 
-    # Only pairs that can be stacked (their columns overlap) or touching (their boxes
-    # lie within eps) and may be alike are tested one by one (with the test as written,
-    # so the pairs are those a test of every pair finds).
+    def beside(i: int, j: int) -> bool:
+        if clear is None or hidden_gap is None:
+            return False
+        z0, z1 = max(lo[i], lo[j]), min(hi[i], hi[j])
+        if z1 < z0 - voxel / 2:  # not at one height
+            return False
+        gap = np.maximum(np.maximum(lo3[i, :2], lo3[j, :2]) - np.minimum(hi3[i, :2], hi3[j, :2]),
+                         0.0)
+        if float(np.linalg.norm(gap)) > hidden_gap + voxel:
+            return False
+        # The line between their nearest points (the wheel's face to the body's side,
+        # through the wheel): hidden all along it at the height they share.
+        if len(groups[i]) > len(groups[j]):
+            i, j = j, i
+        a = pts[groups[i], :2]
+        a = a[np.linspace(0, len(a) - 1, min(len(a), 4096)).astype(np.intp)]
+        d, k = plan_tree(j).query(a, distance_upper_bound=hidden_gap + 1e-9)
+        m = int(np.argmin(d))
+        if not np.isfinite(d[m]):
+            return False
+
+        def hidden(s: NDArray[np.float64], e: NDArray[np.float64]) -> bool:
+            n = max(int(np.ceil(float(np.linalg.norm(e - s)) / (voxel / 2))), 1)
+            line = s + (np.arange(n + 1) / n)[:, None] * (e - s)
+            return not bool(clear(line, z0, max(z1, z0)).any())
+
+        # A face seen alone (one voxel thick in plan) bounds what lies hidden behind it;
+        # two bodies each seen whole (two crates a hand apart along a wall, the gap
+        # between them in shadow) are two unless their middles, too, see only hidden
+        # space between them.
+        return hidden(a[m], pts[groups[j][k[m]], :2]) and (
+            thin[i] or thin[j] or hidden(mid[i], mid[j]))
+
+    # Only pairs that can be stacked (their columns overlap), touching or beside (their
+    # boxes lie within eps, or the hidden gap) and may be alike are tested one by one
+    # (with the tests as written, so the pairs are those a test of every pair finds).
     cmin, cmax = np.floor(lo3[:, :2] / voxel), np.floor(hi3[:, :2] / voxel)
     found: list[tuple[int, int]] = []
+    reach = eps if clear is None or hidden_gap is None else max(eps, hidden_gap)
     for a in range(0, len(groups), 512):  # (512, g) at a time: bounded memory
         b = min(a + 512, len(groups))
         over = np.all((cmin[a:b, None] <= cmax[None]) & (cmin[None] <= cmax[a:b, None]), axis=2)
-        near = np.all((lo3[a:b, None] - eps - 1e-9 <= hi3[None])
-                      & (lo3[None] - eps - 1e-9 <= hi3[a:b, None]), axis=2)
+        near = np.all((lo3[a:b, None] - reach - 1e-9 <= hi3[None])
+                      & (lo3[None] - reach - 1e-9 <= hi3[a:b, None]), axis=2)
         maybe = over | near
         if unit is not None:
             maybe &= (unit[a:b] @ unit.T) >= split_cosine - 1e-4
@@ -529,11 +601,104 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
         found += [(int(i) + a, int(j)) for i, j in zip(*np.nonzero(maybe), strict=True)]
     alike = [(i, j) for i, j in found
              if unit is None or float(unit[i] @ unit[j]) >= split_cosine]
-    pairs = np.array([(i, j) for i, j in alike if stacked(i, j) or (i < j and touching(i, j))],
-                     np.intp).reshape(-1, 2)
+    pairs = np.array([(i, j) for i, j in alike if stacked(i, j)
+                      or (i < j and (touching(i, j) or beside(i, j)))], np.intp).reshape(-1, 2)
     lab = _label_pairs(pairs, len(groups))
     return [np.concatenate([g for g, k in zip(groups, lab, strict=True) if k == c])
             for c in dict.fromkeys(lab.tolist())]
+
+
+def _gather_sparse(groups: list[NDArray[np.intp]], labels: NDArray[np.intp],
+                   pts: NDArray[np.float64], weight: NDArray[np.float64],
+                   kap: NDArray[np.float64],
+                   features: NDArray[np.floating] | RowFeatures | None, eps: float,
+                   min_samples: int, min_part: int, split_cosine: float, voxel: float,
+                   own_margin: float = 0.1
+                   ) -> tuple[list[NDArray[np.intp]], NDArray[np.float32] | None]:
+    """DBSCAN's groups, with its noise gathered into the surfaces it samples, and the
+    mean feature of each group (None without ``features``).
+
+    A surface far from every viewpoint (a river bank 20 m off, a fence's rails) is hit
+    by a pixel or two a voxel, and its voxels, each in one ray's footprint, come with
+    gaps of a voxel between rows: none is a DBSCAN core, or a few are, and it falls
+    apart into dozens of specks. A gap of an unseen voxel in such a sampling separates
+    nothing. So the noise is joined across gaps up to ``eps`` into parts; a part with
+    at least ``min_part`` voxels and ``min_samples`` of weight (the weights DBSCAN
+    counted) is joined to every group or part within ``eps`` of it whose mean
+    feature is as alike as a feature split requires to keep two together, unless that
+    one is more confident than the part by ``own_margin``: an alarm clock seen well on
+    a nightstand, beside the thinly seen bed its look mixed into, stays the clock.
+    A part joined to no group stays noise (a DBSCAN core is the evidence that
+    something is there; this only extends what it found). Well-seen objects (DBSCAN's
+    groups) are never joined to each other here except through such a part, so two
+    crates a gap apart stay two; specks of noise stay noise."""
+    noise = np.flatnonzero(labels < 0)
+    if len(noise) < min_part:
+        return groups, None if features is None else _mean_features(groups, features)
+    lattice = _Lattice.of(pts, eps, voxel)
+    lab = _components(pts[noise], eps, None if lattice is None else lattice.subset(noise))
+    # A component of noise can run through things of several kinds (a fence into the
+    # hedge beside it): split by features as a cluster is, pieces coherent at ``eps``.
+    parts = [q for p in _groups(lab)
+             if len(p) >= min_part and float(weight[noise[p]].sum()) >= min_samples
+             for q in (_split_by_features(noise[p], pts, features, eps, split_cosine, min_part,
+                                          lattice=lattice)
+                       if features is not None else [noise[p]])
+             if float(weight[q].sum()) >= min_samples]
+    if not parts:
+        return groups, None if features is None else _mean_features(groups, features)
+    from scipy.spatial import cKDTree
+
+    every = groups + parts
+    lo = np.array([pts[g].min(axis=0) for g in every])
+    hi = np.array([pts[g].max(axis=0) for g in every])
+    unit = means = None
+    if features is not None:
+        means = _mean_features(every, features)
+        unit = means / np.maximum(np.linalg.norm(means, axis=1, keepdims=True), 1e-9)
+    trees: dict[int, cKDTree] = {}
+
+    def tree(i: int) -> cKDTree:
+        if i not in trees:
+            trees[i] = cKDTree(pts[every[i]])
+        return trees[i]
+
+    conf = np.array([float(kap[g].mean()) for g in every])
+    pairs: list[tuple[int, int]] = []
+    for a in range(len(groups), len(every), 512):  # (512, all) at a time: bounded memory
+        b = min(a + 512, len(every))
+        near = np.all((lo[a:b, None] - eps - 1e-9 <= hi[None])
+                      & (lo[None] - eps - 1e-9 <= hi[a:b, None]), axis=2)
+        near &= conf[None] <= conf[a:b, None] + own_margin
+        if unit is not None:
+            near &= (unit[a:b] @ unit.T) >= split_cosine
+        near[np.arange(b - a), np.arange(a, b)] = False
+        pairs += [(i + a, int(k)) for i, k in zip(*np.nonzero(near), strict=True)
+                  if tree(i + a).count_neighbors(tree(int(k)), eps) > 0]
+    joined = _label_pairs(np.array(pairs, np.intp).reshape(-1, 2), len(every))
+    out, out_means = [], []
+    for c in dict.fromkeys(joined.tolist()):
+        members = np.flatnonzero(joined == c)
+        if members[0] >= len(groups):  # noise joined to no group: still noise
+            continue
+        out.append(np.sort(np.concatenate([every[k] for k in members])) if len(members) > 1
+                   else every[members[0]])
+        if means is not None:  # the mean of a union: its parts' means, by their sizes
+            n = np.array([len(every[k]) for k in members], np.float64)
+            out_means.append(means[members[0]] if len(members) == 1 else
+                             (n @ means[members].astype(np.float64) / n.sum()).astype(np.float32))
+    if means is None:
+        return out, None
+    return out, np.stack(out_means) if out_means else np.zeros((0, means.shape[1]), np.float32)
+
+
+def _mean_features(groups: list[NDArray[np.intp]],
+                   features: NDArray[np.floating] | RowFeatures) -> NDArray[np.float32]:
+    """The mean feature of each group, ``(len(groups), d)``."""
+    if not groups:
+        return np.zeros((0, 0), np.float32)
+    return np.stack([features.mean(g) if isinstance(features, RowFeatures)
+                     else np.asarray(features[g], np.float32).mean(axis=0) for g in groups])
 
 
 def _common(a: NDArray[np.int64], b: NDArray[np.int64]) -> NDArray[np.int64]:
@@ -713,9 +878,14 @@ def relevant_voxels(vmap: VoxelMap, text: NDArray[np.floating], config: QueryCon
 
 
 def query_map(vmap: VoxelMap, concept: str, text: NDArray[np.floating],
-              config: QueryConfig) -> QueryResult:
+              config: QueryConfig,
+              clear: Callable[[NDArray[np.float64], float, float], NDArray[np.bool_]]
+              | None = None) -> QueryResult:
     """The whole §4.3 query: ``text`` holds the embeddings of
-    :func:`query_texts` (the concept first, then its background concepts)."""
+    :func:`query_texts` (the concept first, then its background concepts). ``clear``
+    says where the map's rays passed free between two heights
+    (:meth:`~clue.mapping.occupancy.OccupancyMap.seen_clear_between`), for joining
+    the sides of one thing (:func:`_join_parts`)."""
     kappa, retained = relevant_voxels(vmap, text, config)
     clusters = cluster_voxels(vmap.centers(retained), kappa[retained], retained, config.eps,
                               config.min_samples, hits=vmap.hits[retained],
@@ -723,7 +893,9 @@ def query_map(vmap: VoxelMap, concept: str, text: NDArray[np.floating],
                               split_cosine=config.split_cosine, min_part=config.min_part,
                               occupied=lambda p: vmap.rows_of(
                                   np.floor(p / vmap.voxel_size).astype(np.int64)) >= 0,
-                              stack_gap=config.stack_gap, voxel_size=vmap.voxel_size)
+                              stack_gap=config.stack_gap, voxel_size=vmap.voxel_size,
+                              sparse_eps=config.sparse_eps, clear=clear,
+                              hidden_gap=config.hidden_gap)
     return QueryResult(concept=concept, confidence=kappa, retained=retained, clusters=clusters)
 
 
