@@ -145,12 +145,16 @@ class OccupancyMap:
         out: NDArray[np.float64] = cam[None, :2] + t[hit, None] * d[hit, :2]
         return out
 
+    def _has_slices(self) -> bool:
+        """Whether the votes per slice of height are kept (a map saved before them: no)."""
+        return not self.legacy_low and self.slice_free_votes.shape[1:] == self.free_votes.shape
+
     def seen_clear_above(self, height: float) -> NDArray[np.bool_]:
         """Cells a ray crossed free at ``height`` or above (up to the robot's height), on
         the grid of :meth:`grid`: the floor seen under a truck's body or a bench is no
         room to stand in, the air seen over it is. A map saved before the slices: every
         cell seen free."""
-        if self.legacy_low or self.slice_free_votes.shape[1:] != self.free_votes.shape:
+        if not self._has_slices():
             return self.free_votes > 0
         lo = min(max(int((height - self.floor_max) / self.slice_h), 0), self.n_slices - 1)
         return np.asarray((self.slice_free_votes[lo:] > 0).any(axis=0), bool)
@@ -173,7 +177,7 @@ class OccupancyMap:
         if not inside.any() or lo >= self.n_slices:
             return out
         iy, ix = iy[inside], ix[inside]
-        if self.legacy_low or self.slice_free_votes.shape[1:] != self.free_votes.shape:
+        if not self._has_slices():
             out[inside] = self.free_votes[iy, ix] > 0
             return out
         lo = max(lo, 0)

@@ -380,7 +380,7 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
     means = None
     if sparse_eps is not None:
         groups, means = _gather_sparse(groups, labels, pts, 2 * w, kap, features, sparse_eps,
-                                       min_samples, min_part, split_cosine, voxel_size)
+                                       min_samples, min_part, split_cosine, voxel_size, lattice)
     if occupied is not None:
         groups = _join_parts(groups, pts, occupied, stack_gap, features, split_cosine, eps,
                              voxel_size, means, clear, hidden_gap)
@@ -399,6 +399,8 @@ class _Lattice:
 
     keys: NDArray[np.int64]  # packed voxel keys (pack_keys)
     deltas: NDArray[np.int64]
+    scale: float  # the largest coordinate's magnitude plus a voxel: the rounding's scale
+    voxel: float
 
     @classmethod
     def of(cls, pts: NDArray[np.float64], eps: float, voxel: float) -> _Lattice | None:
@@ -412,22 +414,27 @@ class _Lattice:
         if np.abs(ijk).max() >= (1 << 20) - 4 \
                 or np.abs((ijk + 0.5) * voxel - pts).max() > 1e-5 * scale:
             return None
-        r = int(np.floor(eps / voxel)) + 1
+        return cls(pack_keys(ijk), np.zeros(0, np.int64), scale, voxel).within(eps)
+
+    def within(self, eps: float) -> _Lattice | None:
+        """The same voxels with their neighbours within ``eps`` (None where a voxel
+        offset lies within rounding of ``eps``)."""
+        r = int(np.floor(eps / self.voxel)) + 1
         grid = np.arange(-r, r + 1)
         off = np.stack(np.meshgrid(grid, grid, grid, indexing="ij"), -1).reshape(-1, 3)
-        dist = np.linalg.norm(off, axis=1) * voxel
+        dist = np.linalg.norm(off, axis=1) * self.voxel
         # centres are float32: their differences carry that much rounding
-        tol = 4 * scale * float(np.finfo(np.float32).eps) + 1e-9
+        tol = 4 * self.scale * float(np.finfo(np.float32).eps) + 1e-9
         if np.any(np.abs(dist - eps) <= tol):
             return None
         near = off[dist <= eps]
         # A neighbour's packed key is the voxel's plus its offset's (no voxel here comes
         # near the end of a key's field).
         deltas = pack_keys(near) - pack_keys(np.zeros((1, 3), np.int64))
-        return cls(pack_keys(ijk), deltas.astype(np.int64))
+        return _Lattice(self.keys, deltas.astype(np.int64), self.scale, self.voxel)
 
     def subset(self, idx: NDArray[np.intp]) -> _Lattice:
-        return _Lattice(self.keys[idx], self.deltas)
+        return _Lattice(self.keys[idx], self.deltas, self.scale, self.voxel)
 
 
 def _dbscan(pts: NDArray[np.float64], weight: NDArray[np.float64], eps: float,
@@ -613,10 +620,11 @@ def _gather_sparse(groups: list[NDArray[np.intp]], labels: NDArray[np.intp],
                    kap: NDArray[np.float64],
                    features: NDArray[np.floating] | RowFeatures | None, eps: float,
                    min_samples: int, min_part: int, split_cosine: float, voxel: float,
-                   own_margin: float = 0.1
+                   lattice: _Lattice | None = None, own_margin: float = 0.1
                    ) -> tuple[list[NDArray[np.intp]], NDArray[np.float32] | None]:
     """DBSCAN's groups, with its noise gathered into the surfaces it samples, and the
-    mean feature of each group (None without ``features``).
+    mean feature of each group (None without ``features``). ``lattice``: the points'
+    lattice at DBSCAN's eps, whose keys serve this ``eps`` too.
 
     A surface far from every viewpoint (a river bank 20 m off, a fence's rails) is hit
     by a pixel or two a voxel, and its voxels, each in one ray's footprint, come with
@@ -635,7 +643,7 @@ def _gather_sparse(groups: list[NDArray[np.intp]], labels: NDArray[np.intp],
     noise = np.flatnonzero(labels < 0)
     if len(noise) < min_part:
         return groups, None if features is None else _mean_features(groups, features)
-    lattice = _Lattice.of(pts, eps, voxel)
+    lattice = lattice.within(eps) if lattice is not None else _Lattice.of(pts, eps, voxel)
     lab = _components(pts[noise], eps, None if lattice is None else lattice.subset(noise))
     # A component of noise can run through things of several kinds (a fence into the
     # hedge beside it): split by features as a cluster is, pieces coherent at ``eps``.
