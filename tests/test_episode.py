@@ -14,7 +14,7 @@ import pytest
 from clue.app.run import run_episode
 from clue.bench.tasks import Task, load_task
 from clue.episode import Episode, EpisodeConfig
-from clue.episode.events import DropSpotWanted, RuledOut
+from clue.episode.events import DropSpotWanted, PlaceFailed, RuledOut
 from clue.episode.log import read_log
 from clue.graph import Evidence, Reason
 from clue.llm.base import Message, Usage
@@ -407,6 +407,34 @@ def test_sim_robot_steps_in_to_grasp() -> None:
         assert out.success and out.distance_m > 0
         assert world.truth.held_object() == "tarp_1"
         assert math.dist(robot.pose().xy, (4.5, 3.0)) < 1.6
+
+
+def test_a_drop_spot_where_a_place_failed_is_not_offered_again() -> None:
+    """Every free point round the robot lies on a spot it looks from but the one where
+    the place failed, which so scores best: the next spot offered is another, not that
+    one under a new name (eleven failed places in a row, each at the same point)."""
+    ep, world = _episode(_Querier())
+    with world:
+        ep.lmap.add_outcome(ep.robot.look_around())
+        p = ep.executor.robot_xy()
+        here = (float(p[0]), float(p[1]))
+        ep.state.apply(DropSpotWanted(here, (here[0] + 1.0, here[1])))
+        spot = ep.state.drop_spots[-1]
+        s = np.asarray(ep.state.graph[spot].xy)
+        k = 0
+        for r in (0.8, 1.0, 1.2, 1.4):
+            for ang in np.linspace(0, 2 * np.pi, 16, endpoint=False):
+                q = p + r * np.array([np.cos(ang), np.sin(ang)])
+                d = float(np.linalg.norm(q - s))
+                if d < 1e-6:
+                    continue
+                v = q if d >= 0.9 else q + 0.8 * (q - s) / d  # on q's view, not on s's
+                k += 1
+                ep.state.graph.add_region(f"near_x_{k}", (float(v[0]), float(v[1])))
+                ep.state.graph.set(f"near_x_{k}", role="viewpoint", status="open")
+        ep.state.apply(PlaceFailed(spot, here))
+        again = np.asarray(ep.state.graph[ep.state.drop_spots[-1]].xy)
+        assert float(np.linalg.norm(again - s)) >= 0.4, (again, s)
 
 
 def test_a_drop_spot_keeps_off_the_spots_the_robot_looks_from() -> None:

@@ -6,6 +6,7 @@ each property is checked against numbers."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -220,6 +221,79 @@ def test_no_goal_where_only_the_floor_under_something_was_seen() -> None:
     pieces = frontier_pieces(lmap, np.array([c, c]), ROBOT_RADIUS)
     assert pieces
     assert all(p.goal[0] < (n - 45) * RES for p in pieces), [p.goal for p in pieces]
+
+
+def test_a_goal_keeps_room_from_a_thing_seen_only_in_part() -> None:
+    """The near face of a table top seen from afar is all the map shows of it: a goal at
+    the bare clearance from that face stands inside the rest. Where a cell with more
+    room sees the piece, the goal is there; down a corridor too narrow for the room, the
+    goal is still at the bare clearance (none is lost)."""
+    free, walls = _open_field(20.0)
+    n = free.shape[0]
+    c = n * RES / 2
+    robot = np.array([c, c])
+    east = max(frontier_pieces(_lmap(free, walls, max_depth=15.0), robot, ROBOT_RADIUS),
+               key=lambda p: p.middle[0])
+    gx, gy = int(east.goal[0] / RES), int(east.goal[1] / RES)
+    things = np.zeros_like(free)
+    things[gy - 10:gy + 11, gx - 5] = True  # a face 2 m long, 0.5 m short of that goal
+    pieces = frontier_pieces(_lmap(free, walls, things=things, max_depth=15.0), robot,
+                             ROBOT_RADIUS)
+    ty, tx = np.nonzero(things)
+    face = np.c_[(tx + 0.5) * RES, (ty + 0.5) * RES]
+    near = min(pieces, key=lambda p: math.dist(p.middle, east.middle))
+    assert math.dist(near.middle, east.middle) < 1.0
+    room = float(np.min(np.linalg.norm(face - np.asarray(near.goal), axis=1)))
+    assert room >= ROBOT_RADIUS + 0.1 + 0.35, (room, near.goal)
+    # a corridor 1.4 m wide from a room to the unseen: 0.7 m from each wall at most
+    h, w = 60, 120
+    walls = np.zeros((h, w), bool)
+    walls[0, :41] = walls[-1, :41] = walls[:, 0] = walls[:, 40] = True
+    walls[23, 40:] = walls[37, 40:] = True
+    walls[24:37, 40] = False
+    free = np.zeros((h, w), bool)
+    free[1:-1, 1:40] = True
+    free[24:37, 40:90] = True  # seen 5 m down the corridor, the rest unseen
+    pieces = frontier_pieces(_lmap(free, walls, max_depth=15.0), np.array([2.0, 3.0]),
+                             ROBOT_RADIUS)
+    assert any(p.middle[0] > 8.5 for p in pieces), [p.middle for p in pieces]
+
+
+def test_a_thing_standing_where_no_floor_was_placed_takes_the_place_round_its_outline() -> None:
+    """A tree's canopy hides the ground round its trunk: no floor is placed within the
+    usual reach of its middle, but its node is shown in the place round its outline."""
+    from clue.episode.events import MapGrew
+    from clue.episode.state import EpisodeState
+
+    free, walls = _two_rooms()
+    canopy = np.zeros_like(walls)
+    canopy[9:33, 13:37] = True  # 2.4 m across, in the west room
+    lmap = _lmap(free & ~canopy, walls | canopy)
+    state = EpisodeState(lmap)
+    state.apply(MapGrew((1.0, 1.0)))
+    west = state.place_of((1.0, 1.0))
+    assert west
+    assert state.place_of((2.5, 2.1)) == ""  # 1.2 m from the floor
+    assert state.place_of((2.5, 2.1), size=2.4) == west
+
+
+def test_nested_areas_hold_a_point_in_the_smallest() -> None:
+    from types import SimpleNamespace
+
+    from clue.bench.places import _area_of
+
+    yard = SimpleNamespace(rect=(0.0, 0.0, 14.0, 6.0))
+    shed = SimpleNamespace(rect=(10.0, 2.0, 13.0, 5.0))
+    pts = np.array([[11.0, 3.0], [2.0, 3.0], [20.0, 3.0]])
+    for areas, want in (([yard, shed], [1, 0, -1]), ([shed, yard], [0, 1, -1])):
+        got = _area_of(SimpleNamespace(areas=areas), pts)  # type: ignore[arg-type]
+        assert got.tolist() == want
+    # ... and the one listed later is drawn over the other, whatever its index
+    from clue.world.render import _area_heights
+
+    strip = [SimpleNamespace(rect=(float(i), 20.0, i + 1.0, 21.0)) for i in range(3)]
+    z = _area_heights(SimpleNamespace(areas=[*strip, yard, shed]))  # type: ignore[arg-type]
+    assert z[4] > z[3] and len(set(z[:3])) == 3
 
 
 def test_a_speck_of_floor_seen_far_off_is_no_place() -> None:

@@ -225,8 +225,10 @@ def _score(world: SimWorld, lmap: LanguageMap, nearest: dict[str, float],
                 found.add(obj)
                 per_object[obj] += 1
             # What the camera must see at the focus: the object it lies on (for a
-            # confusion, any of them: a "coat rack" focus on a tarp means the tarp).
-            targets = on or ([obj] if obj is not None else [])
+            # confusion, any of them: a "coat rack" focus on a tarp means the tarp), or
+            # the one of the queried kind it is counted as finding (a focus on the desk
+            # a hand's breadth from the scale on it: the view shows the scale)
+            targets = [*on, *([obj] if obj is not None and obj not in on else [])]
             target = targets[0] if targets else None
             if cand.viewpoint_xy is None or cand.approach:  # only a place to go and look from
                 n_vp_missing += 1

@@ -7,14 +7,16 @@ state plans places and frontiers (:class:`clue.episode.state.EpisodeState`, as a
 does after each drive) and renders the observation a policy would get. The figures,
 against the simulator's truth (a benchmark, like the grader, may read it):
 
-* ``area_recall``: the scene's areas (``areas:`` of the scene file) that the survey saw
+* ``area_recall``: the scene's areas (``areas:`` of the scene file; where they nest, a
+  point lies in the smallest) that the survey saw
   (a quarter of their floor at least; ``areas_unseen`` counts the rest), ≥ 70 % of whose
   seen cells lie in one place (one place may cover several: a lobby open to its
   corridor);
 * ``place_purity``: over all placed cells, the share that lie in the area most of their
   place lies in (1.0: no place spans two areas);
 * ``object_place_ok``: the scene's objects (not covered, in some area) whose place, the
-  one a node at their position is shown in, is the place that covers most of their area;
+  one a node at their position and of their size is shown in, is the place that covers
+  most of their area;
 * ``frontier_reachable``: frontier goals, over every planning, that the robot's own
   planner reaches on the true grid (A*, the robot's radius) from where it stood;
 * ``frontier_span_max_m``: the longest stretch of boundary one frontier stands for;
@@ -115,10 +117,12 @@ class _Tally:
 
 
 def _area_of(scene: Scene, xy: NDArray[np.float64]) -> NDArray[np.int64]:
-    """For map points ``(n, 2)``, the index of the scene area holding each (-1: none)."""
+    """For map points ``(n, 2)``, the index of the scene area holding each (-1: none);
+    where areas nest (a shed in a yard), the smallest that holds it."""
     out = np.full(len(xy), -1, np.int64)
-    for k, a in enumerate(scene.areas):
-        x0, y0, x1, y1 = a.rect
+    sizes = [(a.rect[2] - a.rect[0]) * (a.rect[3] - a.rect[1]) for a in scene.areas]
+    for k in sorted(range(len(scene.areas)), key=lambda k: (sizes[k], k)):
+        x0, y0, x1, y1 = scene.areas[k].rect
         inside = (xy[:, 0] >= x0) & (xy[:, 0] < x1) & (xy[:, 1] >= y0) & (xy[:, 1] < y1)
         out[inside & (out < 0)] = k
     return out
@@ -180,10 +184,18 @@ def _score_objects(scene: Scene, world: SimWorld, state: EpisodeState,
         if k < 0 or k not in majority:
             continue
         n += 1
-        got = state.place_of((float(xy[0]), float(xy[1])))
+        # the place its node is shown in: a node's extent is its outline in the map,
+        # here the object's own
+        got = state.place_of((float(xy[0]), float(xy[1])), _plan_size(world, o.name))
         if got and got == majority[k]:
             ok += 1
         elif len(wrong) < 20:
             wrong.append(o.name)
     return {"objects_scored": n, "object_place_ok": round(ok / n, 3) if n else None,
             "object_place_wrong": wrong}
+
+
+def _plan_size(world: SimWorld, name: str) -> float:
+    """The larger side of an object's footprint (all its parts), in metres."""
+    x0, y0, x1, y1 = world.footprint(name).bounds
+    return float(max(x1 - x0, y1 - y0))

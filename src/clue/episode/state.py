@@ -56,7 +56,7 @@ from clue.grounding.candidates import (
     ViewpointPlanner,
 )
 from clue.grounding.frontiers import COMPASS, compass, frontier_pieces
-from clue.grounding.places import PlaceConfig, PlaceMap, segment_places
+from clue.grounding.places import PLACE_REACH, PlaceConfig, PlaceMap, segment_places
 from clue.mapping.language_map import LanguageMap
 from clue.planning.distance import distance_at, field_from
 from clue.planning.grid import FREE
@@ -103,6 +103,7 @@ class EpisodeState:
         self.frontiers: list[str] = []
         self.past_frontiers: dict[str, XY] = {}  # every frontier's last spot
         self.drop_spots: list[str] = []
+        self.failed_drops: list[XY] = []  # drop spots a place failed at: not offered again
         self.moved: list[NDArray[np.intp]] = []  # voxel rows of objects the robot took away
         self.ruled_out: dict[str, str] = {}  # from the policy's hypothesis
         self.tour_objects: list[str] = []  # the last query's candidates, for the tour hint
@@ -160,6 +161,7 @@ class EpisodeState:
                     # that spot did not work: offer another one, away from it
                     self.graph.remove_node(target)
                     self.drop_spots = [s for s in self.drop_spots if s != target]
+                    self.failed_drops.append(node.xy)
                     self._add_drop_spot(np.asarray(robot_xy), np.asarray(node.xy))
             case DropSpotWanted(robot_xy=robot_xy, avoid=avoid):
                 self._add_drop_spot(np.asarray(robot_xy), np.asarray(avoid))
@@ -751,6 +753,11 @@ class EpisodeState:
                             float(np.hypot(q[0] - x, q[1] - y)) < _PLACED_CLEAR
                             for x, y in placed):
                         continue
+                    # nor where a place failed (the held thing would not fit there, or
+                    # reached under the robot): offered again, it fails again
+                    if any(float(np.hypot(q[0] - x, q[1] - y)) < _FAILED_CLEAR
+                           for x, y in self.failed_drops):
+                        continue
                     # on a viewpoint is the worst free spot there is, not a forbidden one
                     on_view = any(float(np.linalg.norm(q - v)) < _VIEW_CLEAR for v in views)
                     score = float(np.linalg.norm(q - avoid)) - (10.0 if on_view else 0.0)
@@ -776,14 +783,19 @@ class EpisodeState:
                                  self.config.clearance, min_cells=self.min_frontier_cells)
         outlines = self._outlines()
         keep: list[str] = []
+        edges: list[tuple[float, float]] = []
         for piece in pieces:
-            xy = piece.goal
-            if any(math.dist(xy, v) < 1.5 for v in [*self.visited_spots, *self.failed_spots]):
-                continue
+            # which way on a piece is, is told by its edge (where it is seen from nearest),
+            # where to drive by its goal, which keeps room from what the map shows
+            xy, edge = piece.goal, piece.edge
+            if any(min(math.dist(edge, v), math.dist(xy, v)) < 1.5
+                   for v in [*self.visited_spots, *self.failed_spots]):
+                continue  # looked from there already, or the drive there failed
             if any(_inside(xy, box) for box in outlines):
                 continue  # on what the map holds an object's outline: no place to stand
-            if any(math.dist(self.graph[k].xy, xy) < 1.0 for k in keep):
+            if any(math.dist(e, edge) < 1.0 for e in edges):
                 continue  # the same way on as a longer piece already listed
+            edges.append(edge)
             old = [f for f in self.frontiers if f in self.graph and f not in keep
                    and math.dist(self.graph[f].xy, xy) < 1.5]
             if old:
@@ -881,11 +893,15 @@ class EpisodeState:
                 self.graph.remove_node(k)
         self.doors = keep
 
-    def place_of(self, xy: tuple[float, float]) -> str:
-        """The place node a map point lies in ("" where the map has none)."""
+    def place_of(self, xy: tuple[float, float], size: float = 0.0) -> str:
+        """The place node a map point lies in ("" where the map has none). A thing
+        ``size`` metres across in plan, standing where no floor was placed (a tree's
+        canopy hides the ground round its trunk), takes the nearest place within the
+        usual reach of its outline, not of its middle."""
         if self.place_map is None:
             return ""
-        return self.place_names.get(self.place_map.place_at(xy), "")
+        return self.place_names.get(self.place_map.place_at(xy, reach=PLACE_REACH + size / 2),
+                                    "")
 
     # ------------------------------------------------------------------ the policy's word
 
@@ -996,7 +1012,8 @@ class EpisodeState:
         links = tuple(self.graph.neighbors(n.name))
         concepts = tuple(sorted(n.concepts.items(), key=lambda t: -t[1]))[:3]
         where = self.frontier_middles.get(n.name, n.xy) if n.role == "frontier" else n.xy
-        place = "" if n.role == "place" or status == "held" else self.place_of(n.xy)
+        place = "" if n.role == "place" or status == "held" else self.place_of(
+            n.xy, max(n.extent[:2]) if n.extent and n.kind == "object" else 0.0)
         return NodeView(
             name=n.name, kind=n.kind, role=n.role or "place", xy=n.xy,
             status=status, reason=reason.text, label=n.label,
@@ -1057,6 +1074,7 @@ _SMALL = 0.3
 _VIEW_CLEAR = 0.9  # metres: a drop spot this near a viewpoint would block it
 _TOUR_FIELDS = 5  # tour legs measured along the way (one distance field each); the rest straight
 _PLACED_CLEAR = 1.2  # metres: ... and this near where the robot put something down
+_FAILED_CLEAR = 0.4  # metres: ... and this near a drop spot where a place failed
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,8 @@ what has been seen outdoors becomes many goals round the robot, not one). Each p
 gets a *goal*: a cell the robot can stand on (clear of obstacles and unseen cells by its
 radius and a clearance), reach (in its connected free space; the way may cross unseen
 space, as navigation plans), near the piece, with a clear line of sight to the piece's
-middle. A piece with no such cell is no goal.
+middle, and where it can be had, :data:`_ROOM_M` more room than that from anything the
+map shows. A piece with no such cell is no goal.
 
 Nothing here decides what to show: :class:`clue.episode.state.EpisodeState` keeps the
 pieces as frontier nodes and the observation lists them all.
@@ -43,11 +44,17 @@ class FrontierPiece:
 
     goal: tuple[float, float]  # where to drive: standable, reachable, sees the piece
     middle: tuple[float, float]  # the piece's own middle, on the boundary
+    edge: tuple[float, float]  # the standable cell nearest it that sees it: which way on
     length_m: float  # of boundary
     span_m: float  # the largest distance between two of its cells
 
 
 _BODY_M = 0.9  # m: a goal's cell must have been seen clear at this height or above
+# m of room beyond the clearance that a goal keeps from what the map shows, where a cell
+# with it sees the piece: the map's outline of a thing is often one face of it (the near
+# edge of a table top seen from across the room, a corner of a vehicle), and a goal at
+# the bare clearance from that face stands inside the rest of it
+_ROOM_M = 0.4
 
 
 def frontier_pieces(lmap: LanguageMap, robot_xy: NDArray[np.float64], radius: float,
@@ -112,6 +119,12 @@ def frontier_pieces(lmap: LanguageMap, robot_xy: NDArray[np.float64], radius: fl
     from scipy.spatial import cKDTree
 
     tree = cKDTree(stand_xy)
+    # each standable cell's room from what the map shows, as far as it matters (a tree of
+    # the shown cells: the field's grid is millions of cells, its goals a few hundred)
+    oy, ox = np.nonzero(things | (data == OCCUPIED))
+    shown = cKDTree(np.c_[grid.origin[0] + (ox + 0.5) * res,
+                          grid.origin[1] + (oy + 0.5) * res]) if len(oy) else None
+    room = _Room(shown, radius + clearance + _ROOM_M)
     sight = data == OCCUPIED
     out: list[FrontierPiece] = []
     for k in range(1, n + 1):
@@ -124,17 +137,22 @@ def frontier_pieces(lmap: LanguageMap, robot_xy: NDArray[np.float64], radius: fl
             if length < 1.0:
                 continue  # a metre of boundary at least: less is a corner
             mid = piece[int(np.argmin(np.linalg.norm(piece - piece.mean(axis=0), axis=1)))]
-            goal = _goal(grid, tree, stand_xy, sight, mid, reach_m)
-            if goal is None:
+            found = _goals(grid, tree, stand_xy, room, sight, mid, reach_m)
+            if found is None:
                 continue
+            goal, near = found
             span = float(np.linalg.norm(piece.max(axis=0) - piece.min(axis=0)))
             out.append(FrontierPiece((float(goal[0]), float(goal[1])),
-                                     (float(mid[0]), float(mid[1])), round(length, 1),
+                                     (float(mid[0]), float(mid[1])),
+                                     (float(near[0]), float(near[1])), round(length, 1),
                                      round(span, 1)))
     out.sort(key=lambda p: -p.length_m)
+    # pieces are told apart by their edge, not their goal: the cells with room lie back
+    # from the boundary, where the goals of a doorway and of the wall beside it can meet,
+    # and the doorway's piece would be lost
     kept: list[FrontierPiece] = []
     for p in out:
-        if all(math.dist(p.goal, q.goal) >= apart_m for q in kept):
+        if all(math.dist(p.edge, q.edge) >= apart_m for q in kept):
             kept.append(p)
     return kept
 
@@ -226,21 +244,45 @@ def _cut(pts: NDArray[np.float64], spacing: float, res: float) -> list[NDArray[n
     return [pts[assign == j] for j in range(k) if (assign == j).any()]
 
 
-def _goal(grid: Grid2D, tree: object, stand_xy: NDArray[np.float64],
-          sight: NDArray[np.bool_], mid: NDArray[np.float64], reach_m: float
-          ) -> NDArray[np.float64] | None:
-    """The standable cell nearest the piece's middle (within ``reach_m``) with a clear
-    line of sight to it."""
+@dataclass(frozen=True)
+class _Room:
+    """Which cells keep ``need`` metres from everything the map shows (a tree of the
+    shown cells; None: nothing shown)."""
+
+    shown: object
+    need: float
+
+    def of(self, xy: NDArray[np.float64]) -> NDArray[np.bool_]:
+        if self.shown is None:
+            return np.ones(len(xy), bool)
+        d = self.shown.query(xy, distance_upper_bound=self.need)[0]  # type: ignore[attr-defined]
+        return np.asarray(d >= self.need, bool)
+
+
+def _goals(grid: Grid2D, tree: object, stand_xy: NDArray[np.float64], room: _Room,
+           sight: NDArray[np.bool_], mid: NDArray[np.float64], reach_m: float
+           ) -> tuple[NDArray[np.float64], NDArray[np.float64]] | None:
+    """Of the standable cells within ``reach_m`` of the piece's middle with a clear line
+    of sight to it: the nearest with room where one has it (else the nearest), and the
+    nearest; None where none sees it."""
     idx = tree.query_ball_point(mid, reach_m)  # type: ignore[attr-defined]
     if not idx:
         return None
-    cand = stand_xy[np.asarray(idx)]
-    order = np.argsort(np.linalg.norm(cand - mid, axis=1), kind="stable")
+    idx = np.asarray(idx)
+    order = idx[np.argsort(np.linalg.norm(stand_xy[idx] - mid, axis=1), kind="stable")]
     target = grid.to_cell(mid)
-    for i in order[:64]:
-        if line_free(sight, grid.to_cell(cand[i]), target):
-            return cand[i]
-    return None
+
+    def first(cells: NDArray[np.intp]) -> NDArray[np.float64] | None:
+        for i in cells[:64]:
+            if line_free(sight, grid.to_cell(stand_xy[i]), target):
+                return stand_xy[i]
+        return None
+
+    near = first(order)
+    if near is None:
+        return None
+    goal = first(order[room.of(stand_xy[order])])
+    return (near if goal is None else goal), near
 
 
 __all__ = ["COMPASS", "FrontierPiece", "compass", "frontier_pieces"]

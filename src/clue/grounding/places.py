@@ -37,6 +37,8 @@ from numpy.typing import NDArray
 from clue.mapping.language_map import LanguageMap
 from clue.planning.grid import UNKNOWN, Grid2D, small_holes
 
+PLACE_REACH = 0.6  # m: a point on structure or furniture takes the nearest place this near
+
 
 @dataclass(frozen=True)
 class PlaceConfig:
@@ -86,7 +88,7 @@ class PlaceMap:
     doors: list[Door]
 
     def place_at(self, xy: tuple[float, float] | NDArray[np.floating],
-                 reach: float = 0.6) -> int:
+                 reach: float = PLACE_REACH) -> int:
         """The place at a map point (0: none); a point on structure or furniture takes
         the nearest place within ``reach`` metres."""
         cy, cx = self.grid.to_cell((float(xy[0]), float(xy[1])))
@@ -396,4 +398,4 @@ def _doors(labels: NDArray[np.int32], grid: Grid2D, dist: NDArray[np.float64],
     return doors
 
 
-__all__ = ["Door", "Place", "PlaceConfig", "PlaceMap", "segment_places"]
+__all__ = ["PLACE_REACH", "Door", "Place", "PlaceConfig", "PlaceMap", "segment_places"]

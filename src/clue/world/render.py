@@ -34,6 +34,21 @@ def yaw_quat(yaw: float) -> NDArray[np.float64]:
     return np.array([np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)])
 
 
+def _area_heights(scene: Scene) -> list[float]:
+    """The height of each floor area's box: one of four layers, so that touching areas
+    do not fight over a pixel, and an area that overlaps earlier ones above all of them
+    (a shed listed after the yard it stands in is drawn over it)."""
+    out: list[float] = []
+    for k, a in enumerate(scene.areas):
+        x0, y0, x1, y1 = a.rect
+        under = [out[j] for j, b in enumerate(scene.areas[:k])
+                 if min(x1, b.rect[2]) > max(x0, b.rect[0])
+                 and min(y1, b.rect[3]) > max(y0, b.rect[1])]
+        z = 0.0005 + 0.0005 * (k % 4)
+        out.append(max(z, max(under) + 0.0005) if under else z)
+    return out
+
+
 class SceneModel:
     """The compiled MuJoCo model of a scene plus the geom → instance-id table.
 
@@ -73,12 +88,12 @@ class SceneModel:
         # so the camera must not see free floor there (no depth return instead).
         add(wb, FLOOR_ID, type=mujoco.mjtGeom.mjGEOM_BOX, pos=[cx, cy, -0.05],
             size=[(x1 - x0) / 2, (y1 - y0) / 2, 0.05], rgba=[*fc, 1.0])
-        for k, a in enumerate(scene.areas):
+        for k, (a, z) in enumerate(zip(scene.areas, _area_heights(scene), strict=True)):
             if a.color is None:
                 continue
             ax0, ay0, ax1, ay1 = a.rect
             add(wb, 2 + self.n_objects + k, type=mujoco.mjtGeom.mjGEOM_BOX,
-                pos=[(ax0 + ax1) / 2, (ay0 + ay1) / 2, 0.0005 + 0.0005 * (k % 4)],
+                pos=[(ax0 + ax1) / 2, (ay0 + ay1) / 2, z],
                 size=[(ax1 - ax0) / 2, (ay1 - ay0) / 2, 0.0005], rgba=[*a.color, 1.0])
         wc = scene.surfaces.wall_color
         for w in scene.walls:
