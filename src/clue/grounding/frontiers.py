@@ -121,11 +121,11 @@ def frontier_pieces(lmap: LanguageMap, robot_xy: NDArray[np.float64], radius: fl
     tree = cKDTree(stand_xy)
     # each standable cell's room from what the map shows, as far as it matters (a tree of
     # the shown cells: the field's grid is millions of cells, its goals a few hundred)
-    oy, ox = np.nonzero(things | (data == OCCUPIED))
+    sight = data == OCCUPIED
+    oy, ox = np.nonzero(things | sight)
     shown = cKDTree(np.c_[grid.origin[0] + (ox + 0.5) * res,
                           grid.origin[1] + (oy + 0.5) * res]) if len(oy) else None
     room = _Room(shown, radius + clearance + _ROOM_M)
-    sight = data == OCCUPIED
     out: list[FrontierPiece] = []
     for k in range(1, n + 1):
         ys, xs = np.nonzero(labels == k)

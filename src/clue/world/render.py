@@ -38,15 +38,17 @@ def _area_heights(scene: Scene) -> list[float]:
     """The height of each floor area's box: one of four layers, so that touching areas
     do not fight over a pixel, and an area that overlaps earlier ones above all of them
     (a shed listed after the yard it stands in is drawn over it)."""
-    out: list[float] = []
-    for k, a in enumerate(scene.areas):
-        x0, y0, x1, y1 = a.rect
-        under = [out[j] for j, b in enumerate(scene.areas[:k])
-                 if min(x1, b.rect[2]) > max(x0, b.rect[0])
-                 and min(y1, b.rect[3]) > max(y0, b.rect[1])]
-        z = 0.0005 + 0.0005 * (k % 4)
-        out.append(max(z, max(under) + 0.0005) if under else z)
-    return out
+    r = np.asarray([a.rect for a in scene.areas], np.float64).reshape(-1, 4)
+    # which pairs overlap, all at once: a scene may hold 2,000 areas
+    lo, hi = r[:, :2], r[:, 2:]
+    overlap = np.asarray((np.minimum(hi[:, None], hi[None]) > np.maximum(lo[:, None], lo[None]))
+                         .all(axis=2), bool)
+    out = 0.0005 + 0.0005 * (np.arange(len(r)) % 4)
+    for k in range(len(r)):
+        under = out[:k][overlap[k, :k]]
+        if len(under):
+            out[k] = max(out[k], float(under.max()) + 0.0005)
+    return [float(z) for z in out]
 
 
 class SceneModel:
