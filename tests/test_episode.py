@@ -150,9 +150,10 @@ def test_budget_exhaustion_ends_the_episode_unanswered() -> None:
 
 
 def test_a_query_pushed_out_of_the_re_asked_few_is_named_once() -> None:
-    """Four queries that found nothing: after a drive the runner asks the latest three
-    again, and says once that the first is no longer asked, so a policy whose main query
-    was pushed out by three others knows to ask it itself."""
+    """Five queries that found nothing: after a drive the runner asks the latest three
+    again and the episode's first (most often the task's own thing, pushed out by the
+    broader words tried after it), and says once that the second is no longer asked, so
+    that a policy knows to ask it itself."""
     ep, world = _episode(_Querier(), look_around_first=False)
     with world:
         ex, g = ep.executor, ep.state.graph
@@ -160,13 +161,13 @@ def test_a_query_pushed_out_of_the_re_asked_few_is_named_once() -> None:
         g.add_region("spot", (2.6, 2.0))
         g.add_region("back", (1.2, 2.0))
         g.set_robot((1.0, 2.0), "start")
-        for concept in ("unicorn", "dragon", "griffin", "phoenix"):
+        for concept in ("unicorn", "dragon", "griffin", "phoenix", "sphinx"):
             assert not ex.execute(Query(name="query", concept=concept)).ok
         out = ex.execute(Goto(name="goto", region="spot"))
-        assert [c for c, _ in out.rechecked] == ["phoenix", "griffin", "dragon"]
-        assert out.not_rechecked == ("unicorn",)
-        assert 'no longer asked again (only the latest queries are): query("unicorn")' \
-            in out.render()
+        assert [c for c, _ in out.rechecked] == ["sphinx", "phoenix", "griffin", "unicorn"]
+        assert out.not_rechecked == ("dragon",)
+        assert ('no longer asked again (only the first and the latest queries are): '
+                'query("dragon")') in out.render()
         again = ex.execute(Goto(name="goto", region="back"))
         assert again.ok and again.not_rechecked == ()
 

@@ -133,6 +133,43 @@ def test_open_ground_is_cut_where_its_floor_changes_and_into_bounded_tiles() -> 
     assert len(pm.places) == 1
 
 
+def test_a_gradual_border_between_two_floors_does_not_join_them() -> None:
+    # 30 x 20 m of open ground: asphalt west of x = 12 m, grass east of x = 15 m, and
+    # between them a border whose 1 m cells hold a quarter, a half and three quarters of
+    # grass voxels (as where a lawn meets a car park, seen from afar). Linking cell to
+    # cell, each step alike, runs from one floor to the other; the regions' means do
+    # not, and the seam between is no place of its own.
+    h, w = 200, 300
+    free = np.ones((h, w), bool)
+    walls = np.zeros((h, w), bool)
+    x = np.arange(w)
+    share = np.clip((x // 10 - 11) / 4.0, 0.0, 1.0)  # grass share per 1 m column
+    rng = np.random.default_rng(0)
+    floor = np.where(rng.random((h, w)) < share[None, :], 2, 1)
+    pm = segment_places(_lmap(free, walls, floor=floor))
+    assert len(pm.places) == 2, [p.bbox for p in pm.places.values()]
+    a, b = sorted(pm.places.values(), key=lambda p: p.center[0])
+    assert 12.0 <= a.bbox[2] <= 15.0 and 12.0 <= b.bbox[0] <= 15.0, (a.bbox, b.bbox)
+
+
+def test_one_floor_seen_in_stretches_is_one_place() -> None:
+    # a 40 m track of one look whose floor the map holds in stretches: 1.5 m strips
+    # between them were driven past but no floor voxel landed there
+    h, w = 60, 400
+    free = np.ones((h, w), bool)
+    walls = np.zeros((h, w), bool)
+    floor = np.ones((h, w), int)
+    for x0 in (120, 260):
+        floor[:, x0:x0 + 15] = -1
+    pm = segment_places(_lmap(free, walls, floor=floor))
+    assert len(pm.places) == 1, [p.bbox for p in pm.places.values()]
+    # the same stretches 6 m apart are two pieces of ground, two places
+    floor[:, 120:180] = -1
+    floor[:, 260:275] = 1
+    pm = segment_places(_lmap(free, walls, floor=floor))
+    assert len(pm.places) == 2, [p.bbox for p in pm.places.values()]
+
+
 def _open_field(size_m: float = 30.0) -> tuple[np.ndarray, np.ndarray]:
     """A seen disc of ``size_m`` across amid the unseen (outdoors, from the robot)."""
     n = int(size_m / RES) + 40

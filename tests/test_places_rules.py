@@ -320,3 +320,47 @@ def test_a_viewpoint_moved_closer_leaves_the_robot_at_no_region() -> None:
         assert "moved closer" in g["barrel_1"].reason.text, g["barrel_1"].reason
         assert math.dist(g["near_barrel_1"].xy, before) > 0.5
         assert g.robot.region is None, out.summary
+
+
+def test_a_drive_to_a_place_looks_all_round_there_as_at_a_frontier() -> None:
+    """A place is driven to to see what is in it, and a drive shows only what lay ahead:
+    the robot looks all round on arrival (the spot counts as looked around at), as at a
+    frontier; a drive to another kind of region (a viewpoint) does not."""
+    ep, world = _episode()
+    with world:
+        g, ex = ep.state.graph, ep.executor
+        g.add_region("start", (1.0, 2.0))
+        g.set_robot((1.0, 2.0), "start")
+        g.add_region("room", (3.0, 2.0))
+        g.set("room", role="place", status="open")
+        g.add_region("spot", (1.5, 2.0))
+        g.set("spot", role="viewpoint", status="open")
+        looked = len(ep.state.visited_spots)
+        frames = ep.lmap.frames
+        out = ex.execute(Goto(name="goto", region="spot"))
+        assert out.ok and "looked around" not in out.summary
+        assert len(ep.state.visited_spots) == looked
+        driven = ep.lmap.frames - frames
+        frames = ep.lmap.frames
+        out = ex.execute(Goto(name="goto", region="room"))
+        assert out.ok and "looked around at the place" in out.summary, out.summary
+        assert len(ep.state.visited_spots) == looked + 1
+        assert ep.lmap.frames - frames >= driven + 8  # the turn all round: a dozen frames
+        assert g["room"].status == "open"  # a place is not used up, as a frontier is
+
+
+def test_the_report_names_the_scene_object_each_answered_node_was_taken_for() -> None:
+    """The robot's drum_4 may be the scene's drum_3: the result table says so beside the
+    node, so that a grade naming drum_3 does not read as a different object."""
+    from clue.app.cli import _referents
+    from clue.bench.tasks import Grade
+
+    def run(nodes: list[str], resolved: list[str | None], regions: list[bool]) -> object:
+        result = SimpleNamespace(answer_nodes=nodes, answer_regions=regions)
+        return SimpleNamespace(result=result, grade=Grade(True, "", resolved))
+
+    got = _referents(run(["drum_4", "place_3", "barrel_1", "box_2"],  # type: ignore[arg-type]
+                         ["drum_3", None, "barrel_1", None], [False, True, False, False]))
+    assert got == ("drum_4 (the scene's drum_3), place_3 (a region: where, not what), "
+                   "barrel_1, box_2 (no scene object there)")
+    assert _referents(run([], [], [])) == "-"  # type: ignore[arg-type]

@@ -445,14 +445,29 @@ def _trace(rec: StepRecord) -> None:
             console.print(f"  [yellow]{_text(note)}[/]", highlight=False)
 
 
+def _referents(run: EpisodeRun) -> str:
+    """The answer's nodes, each with the scene object the grader took it for where
+    their names differ (the robot's drum_4 may be the scene's drum_3)."""
+    nodes = run.result.answer_nodes
+    if not nodes:
+        return "-"
+    got = run.grade.resolved if run.grade is not None else []
+    if len(got) != len(nodes):
+        return _shown(", ".join(nodes)) + " (the robot's node names; the grader uses the scene's)"
+    region = list(run.result.answer_regions) + [False] * len(nodes)
+    return _shown(", ".join(
+        n if g == n else f"{n} (a region: where, not what)" if region[i]
+        else f"{n} (no scene object there)" if g is None
+        else f"{n} (the scene's {g})" for i, (n, g) in enumerate(zip(nodes, got, strict=True))))
+
+
 def _report(run: EpisodeRun) -> None:
     """The result table. Cells are rich markup: text the LLM wrote (an answer holding
     "[/x]" would raise MarkupError) or a server said is escaped and cut."""
     r = run.result
     t = Table(title="episode", show_header=False)
     t.add_row("answer", _shown(r.answer_text, 600) or f"(none: {_shown(r.end_reason)})")
-    t.add_row("answer refers to", (_shown(", ".join(r.answer_nodes)) or "-")
-              + " (the robot's node names; the grader below uses the scene's)")
+    t.add_row("answer refers to", _referents(run))
     if run.grade is not None:
         ok = "[green]success[/]" if run.grade.success else "[red]failure[/]"
         t.add_row("graded", f"{ok} — {_shown(run.grade.reason)}")

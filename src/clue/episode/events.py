@@ -106,8 +106,9 @@ class DriveFailed:
 
 
 @dataclass(frozen=True)
-class FrontierReached:
-    """The robot drove to frontier ``region`` and looked all around there."""
+class LookedAround:
+    """The robot drove to ``region`` (a frontier, or a place: to see what lies there)
+    and looked all around there."""
 
     region: str
 
@@ -165,7 +166,7 @@ class RuledOut:
 
 
 Event = (PersonWaits | RobotAt | Found | Inspected | LookedAt | MapGrew | DriveFailed
-         | FrontierReached | Held | Uncovered | GraspFailed | Placed | PlaceFailed
+         | LookedAround | Held | Uncovered | GraspFailed | Placed | PlaceFailed
          | DropSpotWanted | RuledOut)
 
 

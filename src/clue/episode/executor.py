@@ -22,10 +22,10 @@ from clue.episode.events import (
     DriveFailed,
     DropSpotWanted,
     Found,
-    FrontierReached,
     GraspFailed,
     Held,
     Inspected,
+    LookedAround,
     LookedAt,
     MapGrew,
     Placed,
@@ -282,8 +282,9 @@ class Executor:
 
     def _recheck(self, frames_before: int
                  ) -> tuple[tuple[tuple[str, tuple[str, ...]], ...], tuple[str, ...]]:
-        """The latest ``RECHECK`` queries (of the last twice as many) that found nothing
-        or only what has since been ruled out, asked again if the camera has captured
+        """The episode's first query and the latest ``RECHECK`` (of the last twice as
+        many) that found nothing or only what has since been ruled out, asked again if the
+        camera has captured
         frames since ``frames_before`` (a query whose find is still to be checked, or
         was taken, has done its work): (concept, new candidates) each, newest first.
         What they find becomes object nodes as an explicit query's would; weak matches
@@ -296,13 +297,17 @@ class Executor:
         out: list[tuple[str, tuple[str, ...]]] = []
         left: list[str] = []
         newest = list(reversed(self._watch))
+        # The episode's first query is most often the task's own thing ("life jacket"),
+        # pushed out by the broader words tried after it: it is asked again always.
+        first = self.asked[0] if self.asked else None
         for concept in [*newest, *(c for c in reversed(self.asked) if c not in newest)]:
             if any(not self.state.is_out(n.name) for n in self.graph.objects()
                    if n.concepts.get(concept, 0.0) > lam or _names(n.label, concept)
                    or any(e.source == "vlm" and e.read_text and _names(e.scene_text, concept)
                           for e in n.evidence)):
                 continue  # a node answers it: its name, or the text read on it, says so
-            if len(out) == RECHECK or concept not in newest:
+            latest = sum(c != first for c, _ in out)
+            if concept != first and (latest == RECHECK or concept not in newest):
                 # one that would qualify, beyond the latest few: the policy hears so once
                 if concept not in self._told_dropped:
                     left.append(concept)
@@ -336,11 +341,12 @@ class Executor:
             again, dropped = self._recheck(frames)
             return ActionOutcome(a, False, summary=f"{summary}; {what}",
                                  target=a.region, rechecked=again, not_rechecked=dropped)
-        if node.role == "frontier":
-            # A frontier is there to see what lies beyond: look all the way round.
+        if node.role in ("frontier", "place"):
+            # A frontier is there to see what lies beyond, a place to see what is in it
+            # (a drive shows only what lay ahead): look all the way round.
             self.act(self.robot.look_around)
-            summary += "; looked around at the frontier"
-            self.state.apply(FrontierReached(a.region))
+            summary += f"; looked around at the {node.role}"
+            self.state.apply(LookedAround(a.region))
         self.state.apply(MapGrew(self._here()))
         again, dropped = self._recheck(frames)
         return ActionOutcome(a, True, summary=summary, target=a.region,

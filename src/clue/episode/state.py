@@ -33,10 +33,10 @@ from clue.episode.events import (
     DropSpotWanted,
     Event,
     Found,
-    FrontierReached,
     GraspFailed,
     Held,
     Inspected,
+    LookedAround,
     LookedAt,
     MapGrew,
     PersonWaits,
@@ -146,9 +146,10 @@ class EpisodeState:
             case DriveFailed():
                 return Applied(said=self._replan_viewpoint(event.region, event.reason,
                                                            np.asarray(event.robot_xy)))
-            case FrontierReached(region=region):
+            case LookedAround(region=region):
                 self.visited_spots.append(self.graph[region].xy)
-                self.graph.set(region, status="visited", unexplored_m=None, beyond=())
+                if self.graph[region].role == "frontier":
+                    self.graph.set(region, status="visited", unexplored_m=None, beyond=())
             case Held():
                 return self._held(event)
             case GraspFailed(obj=obj, reason=reason):

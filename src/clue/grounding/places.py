@@ -17,7 +17,14 @@ robot's own map shows:
 5. Open ground (outdoors, a hall) is one region of space; it is cut where what the floor
    looks like changes (the map's own features of the floor voxels: asphalt, grass, a
    gravel track), and what is still larger than ``max_m2`` into tiles fixed in the map
-   frame (``tile_m`` a side), so that they stay put as the map grows.
+   frame (``tile_m`` a side), so that they stay put as the map grows. The floor's looks
+   are found by hierarchical region merging on the floor's coarse cells (on their
+   region adjacency graph, most alike pair first, each region compared by its mean:
+   centroid linkage): cells that look the same start as one region, and two
+   neighbouring regions merge while their mean looks stay alike. Linking single cells
+   (connected components of alike neighbours) leaks from one floor into the next through
+   the cells on their border, whose voxels mix both; a region's mean does not. Pieces of
+   one look a few metres apart (a track seen in stretches) are one place.
 
 Places smaller than ``min_m2`` are parts of their largest neighbour. Between two places
 a door is where their boundary is narrowest (at most ``max_door_m`` wide); places that
@@ -47,11 +54,16 @@ class PlaceConfig:
     min_core_m2: float = 0.3  # a room's core must be at least this big
     min_m2: float = 3.0  # smaller places are parts of their largest neighbour
     max_door_m: float = 2.2  # a boundary at least this wide everywhere is open, no door
-    floor_alike: float = 0.85  # floors whose features are less alike than this differ
+    floor_alike: float = 0.85  # floors whose mean features are less alike than this differ
+    floor_same: float = 0.97  # neighbouring floor cells this alike start as one region
     floor_cell_m: float = 1.0  # the floor's look is compared in cells of this size
+    floor_gap_m: float = 3.0  # pieces of one look at most this far apart are one place
     split_m2: float = 50.0  # regions larger than this are cut where the floor's look changes
-    max_m2: float = 2500.0  # open ground larger than this is cut into tiles ...
-    tile_m: float = 40.0  # ... of this size, fixed in the map frame
+    # Open ground larger than this (a hectare: a field, a car park of 300 cars) is cut
+    # into tiles of ``tile_m`` a side, fixed in the map frame; a field of one crop is
+    # one place up to that size, as a person would name it.
+    max_m2: float = 10000.0
+    tile_m: float = 100.0
     hole_m2: float = 2.5  # unseen pockets smaller than this inside seen space are space
 
 
@@ -196,6 +208,8 @@ def _split_open_ground(lmap: LanguageMap, grid: Grid2D, labels: NDArray[np.int32
     feats, seen, k = _floor_grid(lmap, grid, cfg.floor_cell_m)
     out = labels.copy()
     nxt = int(labels.max()) + 1
+    grow = max(1, round(0.5 * cfg.floor_gap_m / res))  # grid cells each piece reaches out
+    h, w = labels.shape
     for r in big:
         mask = labels == r
         # coarse cells of this region, and which neighbours look alike
@@ -203,15 +217,30 @@ def _split_open_ground(lmap: LanguageMap, grid: Grid2D, labels: NDArray[np.int32
         ys, xs = np.nonzero(mask)
         coarse[ys // k, xs // k] = True
         coarse &= seen
-        kinds = _alike_regions(feats, coarse, cfg.floor_alike)
-        for kind in np.unique(kinds[kinds > 0]):
-            cells = mask & np.kron(kinds == kind, np.ones((k, k), bool))[:mask.shape[0],
-                                                                       :mask.shape[1]]
-            sub, m = ndimage.label(cells, structure=np.ones((3, 3), bool))
-            for j in range(1, m + 1):
-                part = sub == j
-                for tile in _tiles(part, grid, cfg):
-                    out[tile] = nxt
+        kinds = _alike_regions(feats, coarse, cfg.floor_alike, cfg.floor_same,
+                               max(1, round(cfg.floor_gap_m / cfg.floor_cell_m)))
+        for kind, box in enumerate(ndimage.find_objects(kinds), start=1):
+            if box is None:
+                continue
+            # the kind's window on the grid, with room for its pieces to reach out
+            y0, x0 = max(box[0].start * k - grow, 0), max(box[1].start * k - grow, 0)
+            y1, x1 = min(box[0].stop * k + grow, h), min(box[1].stop * k + grow, w)
+            cy0, cx0 = y0 // k, x0 // k
+            coarse_kind = kinds[cy0:-(-y1 // k), cx0:-(-x1 // k)] == kind
+            fine = np.repeat(np.repeat(coarse_kind, k, axis=0), k, axis=1)
+            oy, ox = y0 - cy0 * k, x0 - cx0 * k
+            cells = mask[y0:y1, x0:x1] & fine[oy:oy + y1 - y0, ox:ox + x1 - x0]
+            # pieces of this look with less than floor_gap_m between them are one
+            near = ndimage.binary_dilation(cells, iterations=grow)
+            sub, _ = ndimage.label(near, structure=np.ones((3, 3), bool))
+            sub[~cells] = 0
+            for j, piece in enumerate(ndimage.find_objects(sub), start=1):
+                if piece is None:
+                    continue
+                py, px = np.nonzero(sub[piece] == j)
+                py, px = py + piece[0].start + y0, px + piece[1].start + x0
+                for ty, tx in _tiles(py, px, grid, cfg):
+                    out[ty, tx] = nxt
                     nxt += 1
         # cells of the region with no floor seen in their coarse cell: left to merging
         rest = mask & (out == r)
@@ -219,55 +248,146 @@ def _split_open_ground(lmap: LanguageMap, grid: Grid2D, labels: NDArray[np.int32
     return out
 
 
-def _alike_regions(feats: NDArray[np.float32], mask: NDArray[np.bool_],
-                   alike: float) -> NDArray[np.int32]:
-    """Connected regions of ``mask`` cells whose neighbours' features are at least
-    ``alike`` similar (a graph segmentation: an edge joins 4-neighbours that look
-    alike; its components are the regions)."""
+def _alike_regions(feats: NDArray[np.float32], mask: NDArray[np.bool_], alike: float,
+                   same: float, reach: int = 1) -> NDArray[np.int32]:
+    """The ``mask`` cells (unit features ``feats``) in regions of one look, labelled 1..n
+    (0 elsewhere): 4-neighbours at least ``same`` alike start as one region; then,
+    most alike first, two regions whose unit mean features are at least ``alike`` alike
+    merge, their mean the mean of all their cells (centroid linkage). Regions are
+    neighbours when two of their cells are within ``reach`` cells along a row or column:
+    what lies between them was not seen."""
+    import heapq
+
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
     h, w = mask.shape
-    idx = np.full((h, w), -1, np.int64)
-    ys, xs = np.nonzero(mask)
-    idx[ys, xs] = np.arange(len(ys))
-    rows, cols = [], []
-    for dy, dx in ((0, 1), (1, 0)):
-        a = mask[: h - dy, : w - dx] & mask[dy:, dx:]
-        ay, ax = np.nonzero(a)
-        sim = np.einsum("ij,ij->i", feats[ay, ax], feats[ay + dy, ax + dx])
-        keep = sim >= alike
-        rows.append(idx[ay[keep], ax[keep]])
-        cols.append(idx[ay[keep] + dy, ax[keep] + dx])
-    r = np.concatenate(rows) if rows else np.zeros(0, np.int64)
-    c = np.concatenate(cols) if cols else np.zeros(0, np.int64)
-    n = len(ys)
-    graph = coo_matrix((np.ones(len(r)), (r, c)), shape=(n, n))
-    _, comp = connected_components(graph, directed=False)
     out = np.zeros((h, w), np.int32)
-    out[ys, xs] = comp + 1
+    ys, xs = np.nonzero(mask)
+    n = len(ys)
+    if n == 0:
+        return out
+    idx = np.full((h, w), -1, np.int64)
+    idx[ys, xs] = np.arange(n)
+    pairs_a, pairs_b, seeds = [], [], []
+    for d in range(1, reach + 1):
+        for dy, dx in ((0, d), (d, 0)):
+            both = mask[: h - dy, : w - dx] & mask[dy:, dx:]
+            ay, ax = np.nonzero(both)
+            pairs_a.append(idx[ay, ax])
+            pairs_b.append(idx[ay + dy, ax + dx])
+            seeds.append(np.einsum("ij,ij->i", feats[ay, ax], feats[ay + dy, ax + dx]) >= same
+                         if d == 1 else np.zeros(len(ay), bool))
+    ea, eb, seed = np.concatenate(pairs_a), np.concatenate(pairs_b), np.concatenate(seeds)
+    graph = coo_matrix((np.ones(int(seed.sum())), (ea[seed], eb[seed])), shape=(n, n))
+    _, comp = connected_components(graph, directed=False)
+    r = int(comp.max()) + 1
+    sums = _sum_by(comp, feats[ys, xs], r)
+    unit = sums / np.maximum(np.linalg.norm(sums, axis=1, keepdims=True), 1e-12)
+    ca, cb = comp[ea], comp[eb]
+    cross = ca != cb
+    edges = np.unique(np.sort(np.c_[ca[cross], cb[cross]], axis=1), axis=0)
+    nbrs: list[set[int]] = [set() for _ in range(r)]
+    for a, b in edges.tolist():
+        nbrs[a].add(b)
+        nbrs[b].add(a)
+    sims = np.einsum("ij,ij->i", unit[edges[:, 0]], unit[edges[:, 1]]) if len(edges) else []
+    # (-similarity, a, b, a's version, b's version): an entry is stale once either merged
+    heap = [(-float(s), int(a), int(b), 0, 0) for s, (a, b) in zip(sims, edges, strict=True)
+            if s >= alike]
+    heapq.heapify(heap)
+    version = np.zeros(r, np.int64)
+    parent = np.arange(r)
+    while heap:
+        _, a, b, va, vb = heapq.heappop(heap)
+        if parent[a] != a or parent[b] != b or version[a] != va or version[b] != vb:
+            continue
+        parent[b] = a
+        sums[a] += sums[b]
+        unit[a] = sums[a] / max(float(np.linalg.norm(sums[a])), 1e-12)
+        version[a] += 1
+        for c in nbrs[b]:
+            nbrs[c].discard(b)
+            if c != a:
+                nbrs[c].add(a)
+                nbrs[a].add(c)
+        nbrs[a].discard(a)
+        nbrs[a].discard(b)
+        nbrs[b] = set()
+        near = np.fromiter(nbrs[a], np.int64, len(nbrs[a]))
+        if len(near):
+            for c, s in zip(near.tolist(), (unit[near] @ unit[a]).tolist(), strict=True):
+                if s >= alike:
+                    heapq.heappush(heap, (-s, a, c, int(version[a]), int(version[c])))
+    root = parent.copy()
+    while True:  # each region's final owner (merges point to their survivor)
+        nxt = parent[root]
+        if np.array_equal(nxt, root):
+            break
+        root = nxt
+    _, lab = np.unique(root[comp], return_inverse=True)
+    out[ys, xs] = lab.astype(np.int32) + 1
+    return _absorb_seams(out, feats)
+
+
+def _sum_by(group: NDArray[np.integer], rows: NDArray[np.floating], n: int
+            ) -> NDArray[np.float64]:
+    """``(n, d)``: the sum of the ``rows`` of each group (one sparse product; numpy's
+    ``add.at`` takes seconds over a field's cells)."""
+    from scipy import sparse
+
+    member = sparse.csr_matrix((np.ones(len(group)), (group, np.arange(len(group)))),
+                               shape=(n, len(group)))
+    return np.asarray(member @ rows.astype(np.float64))
+
+
+def _absorb_seams(labels: NDArray[np.int32], feats: NDArray[np.float32]) -> NDArray[np.int32]:
+    """Regions with no interior cell (every cell has a 4-neighbour outside it) joined to
+    their most alike neighbouring region that has one: where two floors meet, the cells
+    on the line hold voxels of both and look like neither, a seam a cell or two wide,
+    not a floor of its own."""
+    from scipy import ndimage
+
+    n = int(labels.max())
+    if n < 2:
+        return labels
+    inner = labels > 0
+    for dy, dx in ((0, 1), (0, -1), (1, 0), (-1, 0)):
+        shifted = np.roll(labels, (dy, dx), axis=(0, 1))
+        inner &= shifted == labels
+    inner[[0, -1], :] = False
+    inner[:, [0, -1]] = False
+    has_inner = np.zeros(n + 1, bool)
+    has_inner[np.unique(labels[inner])] = True
+    seams = [r for r in range(1, n + 1) if not has_inner[r]]
+    if not seams:
+        return labels
+    flat = labels.ravel()
+    on = np.flatnonzero(flat)
+    means = _sum_by(flat[on], feats.reshape(-1, feats.shape[-1])[on], n + 1)
+    means /= np.maximum(np.linalg.norm(means, axis=1, keepdims=True), 1e-12)
+    out = labels.copy()
+    for r in seams:
+        m = labels == r
+        ring = ndimage.binary_dilation(m) & ~m
+        nb = np.unique(labels[ring])
+        nb = nb[(nb > 0) & has_inner[nb]]
+        if len(nb):
+            out[m] = nb[int(np.argmax(means[nb] @ means[r]))]
     return out
 
 
-def _tiles(part: NDArray[np.bool_], grid: Grid2D, cfg: PlaceConfig) -> list[NDArray[np.bool_]]:
-    """``part`` as it is, or, larger than ``max_m2``, cut along a lattice of ``tile_m``
-    fixed in the map frame."""
+def _tiles(ys: NDArray[np.intp], xs: NDArray[np.intp], grid: Grid2D, cfg: PlaceConfig
+           ) -> list[tuple[NDArray[np.intp], NDArray[np.intp]]]:
+    """A part's cells (rows ``ys``, columns ``xs``) as they are, or, larger than
+    ``max_m2``, cut along a lattice of ``tile_m`` fixed in the map frame."""
     res = grid.resolution
-    if part.sum() * res * res <= cfg.max_m2:
-        return [part]
-    ys, xs = np.nonzero(part)
-    wx = grid.origin[0] + (xs + 0.5) * res
-    wy = grid.origin[1] + (ys + 0.5) * res
-    tx = np.floor(wx / cfg.tile_m).astype(np.int64)
-    ty = np.floor(wy / cfg.tile_m).astype(np.int64)
-    key = tx * 100003 + ty
-    out = []
-    for kk in np.unique(key):
-        sel = key == kk
-        m = np.zeros_like(part)
-        m[ys[sel], xs[sel]] = True
-        out.append(m)
-    return out
+    if len(ys) * res * res <= cfg.max_m2:
+        return [(ys, xs)]
+    tx = np.floor((grid.origin[0] + (xs + 0.5) * res) / cfg.tile_m).astype(np.int64)
+    ty = np.floor((grid.origin[1] + (ys + 0.5) * res) / cfg.tile_m).astype(np.int64)
+    _, tile = np.unique(tx * 100003 + ty, return_inverse=True)
+    return [(ys[tile == t], xs[tile == t]) for t in range(int(tile.max()) + 1)]
 
 
 def _merge_small(labels: NDArray[np.int32], res: float, min_m2: float) -> NDArray[np.int32]:

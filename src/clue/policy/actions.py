@@ -125,7 +125,8 @@ class Query(_Action):
         'confidence). The map has coarse semantics only: it knows "bag" but not brands or '
         'fine attributes, it gives false positives among similar things, and it contains '
         'only what the camera has seen so far. After a goto, grasp or place the runner asks '
-        'the map again for your latest {recheck} queries that found nothing (no object '
+        'the map again for your first query and your latest {recheck} queries that found '
+        'nothing (no object '
         'matched them on the map or was named so by the VLM), or only what you have since '
         'ruled out, and the result lists what they match now: you need not repeat those '
         'queries yourself. An older one that would qualify is named once, when it is no '
@@ -143,7 +144,9 @@ class Answer(_Action):
         '{"name": "answer", "text": A, "objects": [...]}: end the episode with answer A to '
         'the person, listing in "objects" the graph node(s) the answer refers to (the '
         'object found, the object delivered, the place meant). If nothing satisfies the '
-        'task after a real search, say so with an empty "objects" list. This is your last '
+        'task after a real search, say so with an empty "objects" list. A task to find or '
+        'point out something ("find", "where is", "which") is done by an answer naming its '
+        'node; it need not be fetched unless the task asks to bring it. This is your last '
         'action.')
 
     name: Literal["answer"] = "answer"

@@ -405,7 +405,8 @@ class ActionOutcome:
                     for c, found in self.rechecked]
             lines.append("  asked the map again with the new view: " + "; ".join(said))
         if self.not_rechecked:
-            lines.append("  no longer asked again (only the latest queries are): " + ", ".join(
+            lines.append("  no longer asked again (only the first and the latest queries "
+                         "are): " + ", ".join(
                 f"query({quote(c, 80)})" for c in self.not_rechecked)
                 + "; ask it yourself when it matters")
         return "\n".join(lines)

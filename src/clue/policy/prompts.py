@@ -114,7 +114,8 @@ which way and how far it is, what the map shows in it (the words of a fixed \
 vocabulary the map matches best there: guesses, like a query's candidates, but a query \
 for that very word usually finds it, where a broader word may not), its objects and \
 frontiers, what was read in it (signs, labels: quoted), and its doors to other places. Places and \
-doors are region nodes: goto drives to one, inspect looks towards one (and names it).
+doors are region nodes: goto drives to one (and at a place, as at a frontier, looks \
+all round there), inspect looks towards one (and names it).
 - Regions: points in free space the robot can drive to: "the person" (where the \
 person who gave the task waits, at the robot's start), frontiers (edges of the \
 explored space, each with which way it lies, how far, its place, how much boundary is \
@@ -168,8 +169,9 @@ only when nothing better is left.
 - Map candidates are unverified guesses and often wrong. Verify with inspect from close \
 by before you rely on a candidate; answer only with what an observation has confirmed.
 - If an object of interest may be covered or hidden (e.g. the VLM reports a tarp or a \
-box over it), remove the occlusion: go near it, grasp the occluder, place it elsewhere, \
-then inspect again.{hint}
+box over it), remove the occlusion: go near it and grasp the occluder (the robot \
+then looks where it lay, and the grasp's result names what it uncovered, with what the \
+VLM saw on it); place the occluder elsewhere before grasping anything else.{hint}
 - Do not return to hypotheses you have ruled out. Do not repeat an action that failed \
 or was rejected without first changing what caused it; read the reason.
 - Respect the budget: every action, rejected ones included, uses one step. Be \
