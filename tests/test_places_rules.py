@@ -364,3 +364,29 @@ def test_the_report_names_the_scene_object_each_answered_node_was_taken_for() ->
     assert got == ("drum_4 (the scene's drum_3), place_3 (a region: where, not what), "
                    "barrel_1, box_2 (no scene object there)")
     assert _referents(run([], [], [])) == "-"  # type: ignore[arg-type]
+
+
+def test_a_query_too_faint_to_list_says_where_its_best_match_lies() -> None:
+    """Nothing passed: the best match's confidence is given with which way and how far
+    it lies (and in which place), so that a faint match far off still says where to go."""
+    from clue.grounding import GroundingResult
+    from clue.mapping.query import Cluster, QueryResult
+
+    ep, world = _episode()
+    with world:
+        g, ex = ep.state.graph, ep.executor
+        g.add_region("start", (1.0, 2.0))
+        g.set_robot((1.0, 2.0), "start")
+        x, y = ep.robot.pose().xy
+        faint = Cluster(centroid=(x + 21.0, y + 20.0, 0.4), size=12, confidence=0.53,
+                        rows=np.zeros(0, np.intp))
+        result = GroundingResult(
+            concept="life jacket", candidates=[], tour_order=[], tour_length=0.0,
+            broadened_hint=None, robot_xy=(x, y),
+            query=QueryResult("life jacket", np.zeros(0, np.float32), np.zeros(0, np.intp),
+                              [faint]))
+        ex._ground = lambda concept: result  # type: ignore[method-assign]
+        out = ex.execute(Query(name="query", concept="life jacket"))
+        assert not out.ok
+        assert "its best match had confidence 0.53, too low to list, 29 m north-east of " \
+               "the robot" in out.summary, out.summary

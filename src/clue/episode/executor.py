@@ -10,6 +10,7 @@ says what came of it as a typed :class:`~clue.policy.observation.ActionOutcome`.
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -36,6 +37,7 @@ from clue.episode.events import (
 from clue.episode.recorder import StepRecorder
 from clue.episode.state import EpisodeState
 from clue.grounding import GroundingConfig, GroundingResult, ground
+from clue.grounding.frontiers import compass
 from clue.llm.base import Usage
 from clue.mapping.language_map import LanguageMap
 from clue.planning.astar import astar
@@ -241,10 +243,12 @@ class Executor:
             summary = (f"query({c}) found only what was already ruled out: "
                        f"{', '.join(done)}; explore a frontier, or query another concept")
         else:
-            best = max((cl.confidence for cl in g.query.clusters), default=None) \
+            top = max(g.query.clusters, key=lambda cl: cl.confidence, default=None) \
                 if g.query is not None else None
-            seen = (f"its best match had confidence {best:.2f}, too low to list"
-                    if best is not None else "nothing in the map resembles it")
+            best = top.confidence if top is not None else None
+            seen = (f"its best match had confidence {best:.2f}, too low to list, "
+                    f"{self._whereabouts(top.centroid)}" if top is not None
+                    else "nothing in the map resembles it")
             frames, before = self._empty
             before = before if frames == self.lmap.frames else []
             after_drive = bool(self._rechecked_empty) and \
@@ -273,6 +277,16 @@ class Executor:
                            "frontier (the runner asks this query again there)")
         return ActionOutcome(a, bool(strong or weak), summary=summary,
                              found=tuple(strong), weak=tuple(weak))
+
+    def _whereabouts(self, xyz: tuple[float, float, float]) -> str:
+        """Where a map point lies from the robot, in words ("34 m north-east of the
+        robot, in place_4"): a faint match far off still says which way to look."""
+        here = self.robot_xy()
+        dx, dy = xyz[0] - float(here[0]), xyz[1] - float(here[1])
+        place = self.state.place_of((xyz[0], xyz[1]))
+        d = math.hypot(dx, dy)
+        where = f"{d:.0f} m {compass(dx, dy)} of the robot" if d >= 1.0 else "by the robot"
+        return where + (f", in {place}" if place else "")
 
     def _ground(self, concept: str) -> GroundingResult:
         """Ground ``concept`` from where the robot stands, keeping off the spots where a

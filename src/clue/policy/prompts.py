@@ -162,9 +162,12 @@ physical ones (the thing may be hidden under or behind something).
 candidate locations. Query what the map can recognise (the object's category), not \
 fine detail.
 - If a query finds nothing, broaden the concept step by step, e.g. "Jansport backpack" \
--> "backpack" -> "bag". If broad queries still find nothing, the robot has probably not \
-seen the object yet: go to the frontier whose "that way" fits the task best and is not \
-too far; the result of the goto says what your queries match then. Check weak matches \
+-> "backpack" -> "bag", while the map shows something like it (a faint best match, weak \
+matches). When nothing in the map resembles it, or the camera has seen nothing new since \
+your last query, the robot has probably not seen the object yet and another word asked \
+from the same spot finds nothing either: go to the frontier or place whose words fit \
+the task best and is not too far (a faint match's direction is a lead); the runner asks \
+your queries again there and the result of the goto says what they match then. Check weak matches \
 only when nothing better is left.
 - Map candidates are unverified guesses and often wrong. Verify with inspect from close \
 by before you rely on a candidate; answer only with what an observation has confirmed.
