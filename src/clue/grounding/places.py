@@ -65,6 +65,9 @@ class PlaceConfig:
     max_m2: float = 10000.0
     tile_m: float = 100.0
     hole_m2: float = 2.5  # unseen pockets smaller than this inside seen space are space
+    # A thing seen on unseen ground this near open ground's seen floor lies in it (far
+    # off, the rays reach the things standing on a field before any of its floor).
+    beyond_m: float = 8.0
 
 
 @dataclass
@@ -98,15 +101,29 @@ class PlaceMap:
     grid: Grid2D
     places: dict[int, Place]
     doors: list[Door]
+    beyond_m: float = 0.0  # how far past open ground's seen floor a point still lies in it
 
     def place_at(self, xy: tuple[float, float] | NDArray[np.floating],
                  reach: float = PLACE_REACH) -> int:
         """The place at a map point (0: none); a point on structure or furniture takes
-        the nearest place within ``reach`` metres."""
+        the nearest place within ``reach`` metres; a point on unseen ground (a thing
+        seen across a field whose floor the rays never reached) the nearest open
+        ground within ``beyond_m``: outdoors no wall parts the ground between."""
         cy, cx = self.grid.to_cell((float(xy[0]), float(xy[1])))
         h, w = self.labels.shape
-        if 0 <= cy < h and 0 <= cx < w and self.labels[cy, cx]:
+        inside = 0 <= cy < h and 0 <= cx < w
+        if inside and self.labels[cy, cx]:
             return int(self.labels[cy, cx])
+        got = self._nearest(cy, cx, reach)
+        if got or not inside or self.beyond_m <= reach \
+                or self.grid.data[cy, cx] != UNKNOWN:
+            return got
+        got = self._nearest(cy, cx, self.beyond_m)
+        return got if got and self.places[got].open_ground else 0
+
+    def _nearest(self, cy: int, cx: int, reach: float) -> int:
+        """The place of the nearest placed cell within ``reach`` metres of a cell."""
+        h, w = self.labels.shape
         r = int(np.ceil(reach / self.grid.resolution))
         y0, y1, x0, x1 = max(cy - r, 0), min(cy + r + 1, h), max(cx - r, 0), min(cx + r + 1, w)
         if y0 >= y1 or x0 >= x1:
@@ -140,15 +157,23 @@ def segment_places(lmap: LanguageMap, config: PlaceConfig | None = None) -> Plac
         small = np.flatnonzero(sizes * res * res < cfg.min_core_m2) + 1
         cores[np.isin(cores, small)] = 0
     labels = watershed(-dist, markers=cores, mask=space).astype(np.int32)
+    rooms = int(labels.max())
     labels = _split_open_ground(lmap, grid, labels, cfg)
+    opened = labels > rooms  # cut from open ground (the split numbers its parts after)
     labels = _merge_small(labels, res, cfg.min_m2)
     labels = _relabel(labels)
     places = _describe(labels, grid, dist)
+    if len(places):
+        on = labels > 0
+        share = np.bincount(labels[on], weights=opened[on], minlength=len(places) + 1)
+        cells = np.bincount(labels[on], minlength=len(places) + 1)
+        for pid, p in places.items():
+            p.open_ground = bool(share[pid] * 2 > cells[pid])
     floors = _floor_features(lmap, grid, labels, cfg)
     for pid, f in floors.items():
         places[pid].floor = f
     doors = _doors(labels, grid, dist, cfg)
-    return PlaceMap(labels, grid, places, doors)
+    return PlaceMap(labels, grid, places, doors, beyond_m=cfg.beyond_m)
 
 
 # ---------------------------------------------------------------------- the steps
@@ -242,9 +267,19 @@ def _split_open_ground(lmap: LanguageMap, grid: Grid2D, labels: NDArray[np.int32
                 for ty, tx in _tiles(py, px, grid, cfg):
                     out[ty, tx] = nxt
                     nxt += 1
-        # cells of the region with no floor seen in their coarse cell: left to merging
+        # cells of the region with no floor seen in their coarse cell (under and round
+        # what stands on it, far ground the rays reached but no floor voxel did): the
+        # nearest piece's, as they are the same space
         rest = mask & (out == r)
-        out[rest] = 0
+        if rest.any():
+            box = ndimage.find_objects(mask.astype(np.int8))[0]
+            win, left = out[box], rest[box]
+            placed = mask[box] & ~left
+            if placed.any():
+                _, (iy, ix) = ndimage.distance_transform_edt(~placed, return_indices=True)
+                win[left] = win[iy[left], ix[left]]
+            else:
+                win[left] = 0
     return out
 
 
