@@ -45,11 +45,12 @@ def _axis(i: int) -> np.ndarray:
 
 def _lmap(free: np.ndarray, walls: np.ndarray, floor: np.ndarray | None = None,
           things: np.ndarray | None = None, void: np.ndarray | None = None,
-          max_depth: float = 6.0) -> LanguageMap:
+          max_depth: float = 6.0, low: np.ndarray | None = None) -> LanguageMap:
     """A map whose grid (``RES`` cells, origin 0, 0) is ``free`` seen floor and
     ``walls`` (2.5 m tall voxels and occupied cells); ``floor`` (per cell, a feature
     axis or -1) gives floor voxels their look; ``things`` are 0.5 m tall obstacles the
-    floor was seen under (an open frame), ``void`` cells looked at with no floor."""
+    floor was seen under (an open frame), ``void`` cells looked at with no floor,
+    ``low`` occupied cells of furniture below structure height (a table, 0.7 m)."""
     lmap = LanguageMap(_Axes(), MapConfig(max_depth=max_depth))
     coords, feats = [], []
     wy, wx = np.nonzero(walls)
@@ -65,11 +66,17 @@ def _lmap(free: np.ndarray, walls: np.ndarray, floor: np.ndarray | None = None,
         for z in (3, 5):
             coords.append(np.c_[tx, ty, np.full(len(tx), z)])
             feats.append(np.repeat(_axis(3)[None], len(tx), 0))
+    if low is not None:
+        ly, lx = np.nonzero(low)
+        for z in (3, 5, 7):
+            coords.append(np.c_[lx, ly, np.full(len(lx), z)])
+            feats.append(np.repeat(_axis(3)[None], len(lx), 0))
     c = np.vstack(coords).astype(np.int32)
     f = np.vstack(feats).astype(np.float16)
     lmap.voxels = VoxelMap.from_arrays(D, RES, c, f, np.full(len(c), 50.0, np.float32))
-    fv = np.where(free & ~walls, 1.0, 0.0).astype(np.float32)
-    ov = np.where(walls, 5.0, 0.0).astype(np.float32)
+    solid = walls if low is None else walls | low
+    fv = np.where(free & ~solid, 1.0, 0.0).astype(np.float32)
+    ov = np.where(solid, 5.0, 0.0).astype(np.float32)
     n = lmap.occupancy.n_slices
     fs = np.repeat(fv[None], n, 0)
     os_ = np.repeat(ov[None], n, 0)
@@ -168,6 +175,47 @@ def test_one_floor_seen_in_stretches_is_one_place() -> None:
     floor[:, 260:275] = 1
     pm = segment_places(_lmap(free, walls, floor=floor))
     assert len(pm.places) == 2, [p.bbox for p in pm.places.values()]
+
+
+def test_a_thing_on_unseen_ground_lies_in_the_open_ground_beside_it() -> None:
+    # a 20 m x 20 m seen field of grass with unseen ground past its east edge: a thing
+    # 4 m past the edge (seen from afar before any of its floor) lies in the field; so
+    # does seen space whose floor no voxel reached (under a trailer); a point past a
+    # room's wall, behind a door, lies in no place
+    h, w = 200, 300
+    free = np.zeros((h, w), bool)
+    free[:, :200] = True  # east of x = 20 m: never seen
+    walls = np.zeros((h, w), bool)
+    floor = np.where(free, 2, -1)
+    floor[80:120, 80:120] = -1  # seen free, no floor voxel
+    pm = segment_places(_lmap(free, walls, floor=floor), PlaceConfig(split_m2=50.0))
+    (field,) = pm.places.values()
+    assert field.open_ground
+    assert pm.place_at((10.0, 10.0)) == field.id  # no floor voxel, but seen space
+    assert pm.place_at((24.0, 10.0)) == field.id  # 4 m out on unseen ground
+    assert pm.place_at((30.0, 10.0)) == 0  # 10 m out: too far to say
+    rooms_free, rooms_walls = (np.pad(a, ((0, 0), (0, 40))) for a in _two_rooms(0.9))
+    rooms = segment_places(_lmap(rooms_free, rooms_walls))  # unseen east of the rooms
+    assert not any(p.open_ground for p in rooms.places.values())
+    assert rooms.grid.data[rooms.grid.to_cell((12.0, 2.0))] == UNKNOWN
+    assert rooms.place_at((12.0, 2.0)) == 0  # 2 m past the east wall
+
+
+def test_a_place_s_centre_is_where_the_robot_can_stand() -> None:
+    # a 5 x 4 m room with a 3 x 2 m table in its middle: the table is space of the
+    # room (furniture does not cut it), but a drive to the room must not end on it
+    free, walls = _two_rooms(0.9)
+    walls[1:-1, 51] = True  # one closed room west, and one east
+    table = np.zeros_like(free)
+    table[11:31, 10:40] = True
+    pm = segment_places(_lmap(free, walls, low=table))
+    west = min(pm.places.values(), key=lambda p: p.center[0])
+    cy, cx = pm.grid.to_cell(west.center)
+    assert pm.grid.data[cy, cx] == FREE
+    assert pm.place_at((2.5, 2.1)) == west.id  # the table top is in the room
+    ty, tx = np.nonzero(table)
+    gap = np.min(np.hypot(ty - cy, tx - cx)) * RES
+    assert gap >= ROBOT_RADIUS + 0.1, (west.center, gap)
 
 
 def _open_field(size_m: float = 30.0) -> tuple[np.ndarray, np.ndarray]:

@@ -390,3 +390,23 @@ def test_a_query_too_faint_to_list_says_where_its_best_match_lies() -> None:
         assert not out.ok
         assert "its best match had confidence 0.53, too low to list, 29 m north-east of " \
                "the robot" in out.summary, out.summary
+
+
+def test_water_standing_above_the_floor_is_named_by_a_natural_word() -> None:
+    """What the map shows above the ground may be no made thing: a pond's water, a tree,
+    a river bank. Named from man-made words only, a pond came out "watercolor,
+    aquarium"; the words of what stands on the ground include the natural ones."""
+    from clue.grounding import GroundingConfig
+    from clue.grounding.beyond import words_of
+    from clue.mapping.voxel_map import VoxelMap
+
+    enc = SimEncoder(None, noise=0.0)
+    lmap = LanguageMap(enc)
+    f = np.asarray(enc.encode_text(["dark green pond water"]), np.float32)[0]
+    ij = np.stack(np.meshgrid(np.arange(40), np.arange(40), indexing="ij"), -1).reshape(-1, 2)
+    coords = np.c_[ij, np.full(len(ij), 2)].astype(np.int32)  # 0.2-0.3 m up: on the ground
+    lmap.voxels = VoxelMap.from_arrays(enc.dim, 0.1, coords,
+                                       np.repeat(f[None], len(coords), 0).astype(np.float16),
+                                       np.full(len(coords), 50.0, np.float32))
+    words = words_of(lmap, GroundingConfig(), np.arange(len(coords)), "things")
+    assert words and set(words) & {"pond", "water", "lake", "pool"}, words

@@ -2,8 +2,8 @@
 chair"), or in a place ("holds: shelf, barrel; ground: gravel").
 
 The words are the most common things of the general lexicon, matched against half-metre
-cells of the voxels there (man-made things above the floor; the ground's kinds, such as
-a track, grass or water, at floor level), each word counting only where the map's own
+cells of the voxels there (things above the floor, man-made or not; the ground's kinds,
+such as a track, grass or water, at floor level), each word counting only where the map's own
 confidence (kappa, :func:`clue.mapping.query.confidence`) says a query for it would
 report it, and in two cells at least.
 """
@@ -46,9 +46,9 @@ def words_beyond(lmap: LanguageMap, config: GroundingConfig, robot_xy: NDArray[n
 
 def words_of(lmap: LanguageMap, config: GroundingConfig, rows: NDArray[np.intp],
              vocabulary: str = "things", top: int = 4) -> tuple[str, ...]:
-    """The ``top`` words of ``vocabulary`` ("things": man-made things; "ground": what the
-    ground is) that the voxels ``rows`` show most, by the number of half-metre cells a
-    query for the word would report."""
+    """The ``top`` words of ``vocabulary`` ("things": what stands on the ground;
+    "ground": what the ground is) that the voxels ``rows`` show most, by the number of
+    half-metre cells a query for the word would report."""
     vm = lmap.voxels
     if len(rows) < 5:
         return ()
@@ -90,18 +90,22 @@ def words_of(lmap: LanguageMap, config: GroundingConfig, rows: NDArray[np.intp],
 
 @lru_cache(maxsize=2)
 def _vocab_words(vocabulary: str) -> tuple[str, ...]:
-    """The most common words of the general lexicon of one kind: 1500 man-made things
-    (enough to say what lies that way, few enough to embed in seconds), or 300 of what
-    the ground may be (substances, landforms and waters, plants: gravel, a track, grass)."""
+    """The most common words of the general lexicon of one kind: 300 of what the ground
+    may be (substances, landforms and waters, plants: gravel, a track, grass), or for
+    what stands above it 1500 man-made things (enough to say what lies that way, few
+    enough to embed in seconds) and those 300: a pond's water, a tree or a river bank
+    stands above the floor too, and with man-made words only it is named by the nearest
+    of those ("watercolor", "aquarium")."""
     from clue import lexicon
 
+    def common(kinds: tuple[str, ...], n: int) -> list[str]:
+        made = [w for w in lexicon.nouns() if lexicon.kind(w) in kinds]
+        return sorted(made, key=lambda w: -lexicon.count(w))[:n]
+
+    ground = common(("substance", "object", "plant"), 300)
     if vocabulary == "things":
-        kinds: tuple[str, ...] = ("artifact",)
-        n = 1500
-    else:
-        kinds, n = ("substance", "object", "plant"), 300
-    made = [w for w in lexicon.nouns() if lexicon.kind(w) in kinds]
-    return tuple(sorted(made, key=lambda w: -lexicon.count(w))[:n])
+        return tuple(dict.fromkeys([*common(("artifact",), 1500), *ground]))
+    return tuple(ground)
 
 
 _EMB: dict[str, tuple[tuple[str, ...], NDArray[np.float32]]] = {}

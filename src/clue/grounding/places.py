@@ -42,7 +42,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from clue.mapping.language_map import LanguageMap
-from clue.planning.grid import UNKNOWN, Grid2D, small_holes
+from clue.planning.grid import FREE, OCCUPIED, UNKNOWN, Grid2D, small_holes
+from clue.types import ROBOT_RADIUS
 
 PLACE_REACH = 0.6  # m: a point on structure or furniture takes the nearest place this near
 
@@ -467,6 +468,11 @@ def _relabel(labels: NDArray[np.int32]) -> NDArray[np.int32]:
 
 def _describe(labels: NDArray[np.int32], grid: Grid2D, dist: NDArray[np.float64]
               ) -> dict[int, Place]:
+    """Each place's size, box and centre: its most interior cell where the robot can
+    stand (known free floor, clear of anything occupied by its radius and a margin), so
+    that a drive to the place ends there and not on a table or a trailer's bed, which
+    are space of the place too (low things do not cut a room); its most interior cell
+    where it has no such cell."""
     from scipy import ndimage
 
     res = grid.resolution
@@ -474,6 +480,8 @@ def _describe(labels: NDArray[np.int32], grid: Grid2D, dist: NDArray[np.float64]
     n = int(labels.max()) if labels.size else 0
     if n == 0:
         return out
+    clear = ndimage.distance_transform_edt(grid.data != OCCUPIED) * res
+    stand = (grid.data == FREE) & (clear > ROBOT_RADIUS + 0.1)
     objs = ndimage.find_objects(labels)
     for pid in range(1, n + 1):
         sl = objs[pid - 1]
@@ -481,7 +489,8 @@ def _describe(labels: NDArray[np.int32], grid: Grid2D, dist: NDArray[np.float64]
             continue
         m = labels[sl] == pid
         cells = int(m.sum())
-        d = np.where(m, dist[sl], -1.0)
+        ok = m & stand[sl]
+        d = np.where(ok if ok.any() else m, dist[sl], -1.0)
         iy, ix = np.unravel_index(int(np.argmax(d)), d.shape)
         cx, cy = grid.to_xy((iy + sl[0].start, ix + sl[1].start))
         x0 = grid.origin[0] + sl[1].start * res
