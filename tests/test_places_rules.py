@@ -322,11 +322,20 @@ def test_a_viewpoint_moved_closer_leaves_the_robot_at_no_region() -> None:
         assert g.robot.region is None, out.summary
 
 
-def test_a_drive_to_a_place_looks_all_round_there_as_at_a_frontier() -> None:
+def test_a_drive_to_a_place_looks_all_round_there_as_at_a_frontier(tmp_path: Path) -> None:
     """A place is driven to to see what is in it, and a drive shows only what lay ahead:
     the robot looks all round on arrival (the spot counts as looked around at), as at a
-    frontier; a drive to another kind of region (a viewpoint) does not."""
-    ep, world = _episode()
+    frontier, and where no look has named the place the VLM says what kind it is (once);
+    a drive to another kind of region (a viewpoint) does neither."""
+    text = (DATA / "tiny.yaml").read_text()
+    area = "  - {name: room, rect: [0, 0, 6, 4]}"
+    path = tmp_path / "store.yaml"
+    path.write_text(text.replace(area, "  - {name: paint_store, rect: [0, 0, 6, 4], "
+                                       "appearance: grey concrete floor, color: silver}"))
+    world = SimWorld(load_scene(path))
+    ep = Episode("find the acid", SimRobot(world), LanguageMap(SimEncoder(world.truth)),
+                 _Idle(), SimVLM(world.truth),  # type: ignore[arg-type]
+                 EpisodeConfig(look_around_first=False))
     with world:
         g, ex = ep.state.graph, ep.executor
         g.add_region("start", (1.0, 2.0))
@@ -339,7 +348,7 @@ def test_a_drive_to_a_place_looks_all_round_there_as_at_a_frontier() -> None:
         frames = ep.lmap.frames
         out = ex.execute(Goto(name="goto", region="spot"))
         assert out.ok and "looked around" not in out.summary
-        assert len(ep.state.visited_spots) == looked
+        assert len(ep.state.visited_spots) == looked and ex.rec.result.vlm_calls == 0
         driven = ep.lmap.frames - frames
         frames = ep.lmap.frames
         out = ex.execute(Goto(name="goto", region="room"))
@@ -347,6 +356,15 @@ def test_a_drive_to_a_place_looks_all_round_there_as_at_a_frontier() -> None:
         assert len(ep.state.visited_spots) == looked + 1
         assert ep.lmap.frames - frames >= driven + 8  # the turn all round: a dozen frames
         assert g["room"].status == "open"  # a place is not used up, as a frontier is
+        assert "the VLM described the view there" in out.summary
+        assert ex.rec.result.vlm_calls == 1
+        assert g["room"].label == "the paint store", g["room"].label
+        assert "The view shows the paint store" in out.render(), out.render()
+        # named once: a second drive there does not ask again
+        assert ex.execute(Goto(name="goto", region="spot")).ok
+        again = ex.execute(Goto(name="goto", region="room"))
+        assert again.ok and "the VLM described" not in again.summary
+        assert ex.rec.result.vlm_calls == 1
 
 
 def test_the_report_names_the_scene_object_each_answered_node_was_taken_for() -> None:

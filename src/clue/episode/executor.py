@@ -71,6 +71,10 @@ class EpisodeConfig:
 
 
 
+# What the runner asks the VLM on arriving at a place no look has named.
+PLACE_QUESTION = "What kind of place is this, and what is in it?"
+
+
 class Executor:
     """Checks and runs actions for one episode."""
 
@@ -355,16 +359,34 @@ class Executor:
             again, dropped = self._recheck(frames)
             return ActionOutcome(a, False, summary=f"{summary}; {what}",
                                  target=a.region, rechecked=again, not_rechecked=dropped)
+        answer = ""
+        seen: tuple[SeenView, ...] = ()
         if node.role in ("frontier", "place"):
             # A frontier is there to see what lies beyond, a place to see what is in it
             # (a drive shows only what lay ahead): look all the way round.
             self.act(self.robot.look_around)
             summary += f"; looked around at the {node.role}"
             self.state.apply(LookedAround(a.region))
+            if node.role == "place" and not self.graph[a.region].label:
+                # A place no look has named yet: the VLM says what kind it is (one call,
+                # taken by the runner with the drive, as a grasp's look under a cover).
+                answer, seen = self._name_place(a.region)
+                summary += "; the VLM described the view there (no marker)"
         self.state.apply(MapGrew(self._here()))
         again, dropped = self._recheck(frames)
-        return ActionOutcome(a, True, summary=summary, target=a.region,
-                             rechecked=again, not_rechecked=dropped)
+        return ActionOutcome(a, True, summary=summary, target=a.region, answer=answer,
+                             seen=seen, rechecked=again, not_rechecked=dropped)
+
+    def _name_place(self, place: str) -> tuple[str, tuple[SeenView, ...]]:
+        """Have the VLM describe the view where the robot stands in ``place``: what kind
+        of place it takes it for names the place, what it reports becomes nodes."""
+        frame = self.robot.capture()
+        reply = self.vlm.inspect(frame, None, PLACE_QUESTION)
+        self.rec.vlm(reply.usage)
+        self.rec.inspection(frame, None, PLACE_QUESTION, reply)
+        self.vlm_usage = reply.usage
+        seen = self.state.apply(LookedAt(place, frame, reply, self.step)).seen
+        return reply.answer, tuple(seen)
 
     def _inspect(self, a: Inspect) -> ActionOutcome:
         if self.graph[a.object].kind == "region":

@@ -51,7 +51,8 @@ class _Action(BaseModel):
 class Goto(_Action):
     PROMPT: ClassVar[str] = (
         '{"name": "goto", "region": R}: drive to region node R (a viewpoint, a frontier, '
-        'a door, a place, a drop spot or the person). Objects are not drive targets: to '
+        'a door, a place, a drop spot or the person; at a frontier or a place the robot '
+        'looks all round on arrival). Objects are not drive targets: to '
         'approach barrel_1, go to the region linked to it, e.g. {"name": "goto", '
         '"region": "near_barrel_1"}.')
 

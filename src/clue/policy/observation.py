@@ -380,12 +380,14 @@ class ActionOutcome:
         tag = "REJECTED" if self.rejected else ("ok" if self.ok else "FAILED")
         body = self.summary
         inspect = self.kind == "inspect" and not self.rejected
+        # a goto to a place the VLM looked at on arrival reads as a look does
+        looked = inspect or (self.kind == "goto" and bool(self.answer or self.seen))
         if inspect and self.marker_on:
             on = "object" if self.marker_on == "object" else f"{self.marker_on}, not on an object"
             body = "; ".join(p for p in (f"marker landed on: {on}", self.summary) if p)
         did = self.automatic if self.action is None else str(self.action)
         lines = [f"last action: {did} -> {tag}: {body}".rstrip(": ")]
-        if inspect:
+        if looked:
             if self.answer and not repeats(self.answer, evidence):
                 lines.append(f"  VLM answer: {quote(self.answer)}")
             if self.seen:

@@ -115,7 +115,8 @@ vocabulary the map matches best there: guesses, like a query's candidates, but a
 for that very word usually finds it, where a broader word may not), its objects and \
 frontiers, what was read in it (signs, labels: quoted), and its doors to other places. Places and \
 doors are region nodes: goto drives to one (and at a place, as at a frontier, looks \
-all round there), inspect looks towards one (and names it).
+all round there; at a place no look has named yet, the VLM then says what kind of place \
+it is), inspect looks towards one (and names it).
 - Regions: points in free space the robot can drive to: "the person" (where the \
 person who gave the task waits, at the robot's start), frontiers (edges of the \
 explored space, each with which way it lies, how far, its place, how much boundary is \
