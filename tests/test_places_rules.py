@@ -52,6 +52,22 @@ def _episode() -> tuple[Episode, SimWorld]:
     return ep, world
 
 
+def _paint_store(tmp_path: Path) -> tuple[Episode, SimWorld]:
+    """The tiny scene with its one area a paint store of grey concrete floor (what the
+    simulated VLM names a view of it by)."""
+    text = (DATA / "tiny.yaml").read_text()
+    area = "  - {name: room, rect: [0, 0, 6, 4]}"
+    assert area in text
+    path = tmp_path / "store.yaml"
+    path.write_text(text.replace(area, "  - {name: paint_store, rect: [0, 0, 6, 4], "
+                                       "appearance: grey concrete floor, color: silver}"))
+    world = SimWorld(load_scene(path))
+    ep = Episode("find the acid", SimRobot(world), LanguageMap(SimEncoder(world.truth)),
+                 _Idle(), SimVLM(world.truth),  # type: ignore[arg-type]
+                 EpisodeConfig(look_around_first=False))
+    return ep, world
+
+
 def _candidate(ep: Episode, obj: str, xy: tuple[float, float], focus_z: float,
                spot: tuple[float, float]) -> None:
     """A map candidate ``obj`` at ``xy`` with a viewpoint at ``spot``, the robot there."""
@@ -281,16 +297,7 @@ def test_the_tour_skips_a_candidate_whose_text_was_read_beside_another() -> None
 def test_a_look_towards_a_place_names_it_by_what_the_vlm_took_it_for(tmp_path: Path) -> None:
     """The simulated VLM names the part of the plan the floor in view belongs to; the
     place looked at keeps that name, and its line in the prompt shows it."""
-    text = (DATA / "tiny.yaml").read_text()
-    area = "  - {name: room, rect: [0, 0, 6, 4]}"
-    assert area in text
-    path = tmp_path / "store.yaml"
-    path.write_text(text.replace(area, "  - {name: paint_store, rect: [0, 0, 6, 4], "
-                                       "appearance: grey concrete floor, color: silver}"))
-    world = SimWorld(load_scene(path))
-    ep = Episode("find the acid", SimRobot(world), LanguageMap(SimEncoder(world.truth)),
-                 _Idle(), SimVLM(world.truth),  # type: ignore[arg-type]
-                 EpisodeConfig(look_around_first=False))
+    ep, world = _paint_store(tmp_path)
     with world:
         g = ep.state.graph
         g.add_region("start", (1.0, 2.0))
@@ -327,15 +334,7 @@ def test_a_drive_to_a_place_looks_all_round_there_as_at_a_frontier(tmp_path: Pat
     the robot looks all round on arrival (the spot counts as looked around at), as at a
     frontier, and where no look has named the place the VLM says what kind it is (once);
     a drive to another kind of region (a viewpoint) does neither."""
-    text = (DATA / "tiny.yaml").read_text()
-    area = "  - {name: room, rect: [0, 0, 6, 4]}"
-    path = tmp_path / "store.yaml"
-    path.write_text(text.replace(area, "  - {name: paint_store, rect: [0, 0, 6, 4], "
-                                       "appearance: grey concrete floor, color: silver}"))
-    world = SimWorld(load_scene(path))
-    ep = Episode("find the acid", SimRobot(world), LanguageMap(SimEncoder(world.truth)),
-                 _Idle(), SimVLM(world.truth),  # type: ignore[arg-type]
-                 EpisodeConfig(look_around_first=False))
+    ep, world = _paint_store(tmp_path)
     with world:
         g, ex = ep.state.graph, ep.executor
         g.add_region("start", (1.0, 2.0))
