@@ -70,7 +70,6 @@ class EpisodeConfig:
     look_around_first: bool = True  # Alg. 1 starts from an empty map; look before acting
 
 
-
 # What the runner asks the VLM on arriving at a place no look has named.
 PLACE_QUESTION = "What kind of place is this, and what is in it?"
 
@@ -302,9 +301,9 @@ class Executor:
                  ) -> tuple[tuple[tuple[str, tuple[str, ...]], ...], tuple[str, ...]]:
         """The episode's first query and the latest ``RECHECK`` (of the last twice as
         many) that found nothing or only what has since been ruled out, asked again if the
-        camera has captured
-        frames since ``frames_before`` (a query whose find is still to be checked, or
-        was taken, has done its work): (concept, new candidates) each, newest first.
+        camera has captured frames since ``frames_before`` (a query whose find is still to
+        be checked, or was taken, has done its work): (concept, new candidates) each,
+        newest first.
         What they find becomes object nodes as an explicit query's would; weak matches
         do not (a policy asks for those itself when nothing better is left). Older
         queries that would qualify are not asked; the second item names each once, so
