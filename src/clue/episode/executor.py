@@ -54,8 +54,8 @@ from clue.policy.actions import (
 )
 from clue.policy.observation import RECHECK, ActionOutcome, SeenView, quote
 from clue.robot.base import Robot, StreamsFrames
-from clue.types import Outcome
-from clue.vlm.base import VLM
+from clue.types import Frame, Outcome
+from clue.vlm.base import VLM, Inspection
 from clue.vlm.marker import aim
 
 
@@ -376,14 +376,21 @@ class Executor:
         return ActionOutcome(a, True, summary=summary, target=a.region, answer=answer,
                              seen=seen, rechecked=again, not_rechecked=dropped)
 
+    def _ask_vlm(self, frame: Frame, marker: tuple[float, float] | None, question: str
+                 ) -> Inspection:
+        """One VLM call on ``frame``, recorded (usage, the inspection's picture) and its
+        usage kept for the step."""
+        reply = self.vlm.inspect(frame, marker, question)
+        self.rec.vlm(reply.usage)
+        self.rec.inspection(frame, marker, question, reply)
+        self.vlm_usage = reply.usage
+        return reply
+
     def _name_place(self, place: str) -> tuple[str, tuple[SeenView, ...]]:
         """Have the VLM describe the view where the robot stands in ``place``: what kind
         of place it takes it for names the place, what it reports becomes nodes."""
         frame = self.robot.capture()
-        reply = self.vlm.inspect(frame, None, PLACE_QUESTION)
-        self.rec.vlm(reply.usage)
-        self.rec.inspection(frame, None, PLACE_QUESTION, reply)
-        self.vlm_usage = reply.usage
+        reply = self._ask_vlm(frame, None, PLACE_QUESTION)
         seen = self.state.apply(LookedAt(place, frame, reply, self.step)).seen
         return reply.answer, tuple(seen)
 
@@ -395,10 +402,7 @@ class Executor:
         self.rec.result.behaviour_time_s += self.config.inspect_s
         frame = out.frames[-1] if out.frames else self.robot.capture()
         marker = aim(frame, focus)
-        reply = self.vlm.inspect(frame, marker, a.question)
-        self.rec.vlm(reply.usage)
-        self.rec.inspection(frame, marker, a.question, reply)
-        self.vlm_usage = reply.usage
+        reply = self._ask_vlm(frame, marker, a.question)
         r = self.rec.result
         if a.object not in r.inspected:
             r.inspected.append(a.object)
@@ -442,10 +446,7 @@ class Executor:
         out = self.act(lambda: self.robot.face(np.array([x, y])))
         self.rec.result.behaviour_time_s += self.config.inspect_s
         frame = out.frames[-1] if out.frames else self.robot.capture()
-        reply = self.vlm.inspect(frame, None, a.question)
-        self.rec.vlm(reply.usage)
-        self.rec.inspection(frame, None, a.question, reply)
-        self.vlm_usage = reply.usage
+        reply = self._ask_vlm(frame, None, a.question)
         self.update_robot()
         seen = self.state.apply(LookedAt(a.object, frame, reply, self.step)).seen
         self.state.apply(MapGrew(self._here(), frontiers=False))
@@ -498,11 +499,7 @@ class Executor:
         frame = out.frames[-1] if out.frames else self.robot.capture()
         marker = aim(frame, focus)
         question = f"What lies where {cover} was, now that it is lifted?"
-        reply = self.vlm.inspect(frame, marker, question) if marker is not None else None
-        if reply is not None:
-            self.rec.vlm(reply.usage)
-            self.rec.inspection(frame, marker, question, reply)
-            self.vlm_usage = reply.usage
+        reply = self._ask_vlm(frame, marker, question) if marker is not None else None
         got = self.state.apply(Uncovered(cover, spot, across, outline, frame, reply, self.step,
                                          self._here()))
         assert got.uncovered is not None
