@@ -18,6 +18,7 @@ from numpy.typing import NDArray
 
 from clue.cache import cache_dir, load_array, save_array
 from clue.grounding.candidates import GroundingConfig
+from clue.grounding.places import sum_by
 from clue.mapping.language_map import LanguageMap
 from clue.mapping.query import confidence
 
@@ -59,11 +60,7 @@ def words_of(lmap: LanguageMap, config: GroundingConfig, rows: NDArray[np.intp],
     _, inv = np.unique(cell, axis=0, return_inverse=True)
     inv = inv.ravel()
     f = vm.features[rows].astype(np.float32) * vm.inv_norm[rows][:, None]
-    from scipy import sparse
-
-    member = sparse.csr_matrix((np.ones(len(inv), np.float32), (inv, np.arange(len(inv)))),
-                               shape=(int(inv.max()) + 1, len(inv)))
-    sums = np.asarray(member @ f)  # one sparse product instead of a slow np.add.at
+    sums = sum_by(inv, f, int(inv.max()) + 1, np.float32)
     means = sums / np.maximum(np.linalg.norm(sums, axis=1, keepdims=True), 1e-6)
     qcfg = config.query_for(lmap)
     words, emb = _vocabulary_embeddings(lmap, qcfg.background, vocabulary)

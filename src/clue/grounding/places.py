@@ -159,7 +159,8 @@ def segment_places(lmap: LanguageMap, config: PlaceConfig | None = None) -> Plac
         cores[np.isin(cores, small)] = 0
     labels = watershed(-dist, markers=cores, mask=space).astype(np.int32)
     rooms = int(labels.max())
-    labels = _split_open_ground(lmap, grid, labels, cfg)
+    floor = _floor_voxels(lmap, grid)
+    labels = _split_open_ground(floor, grid, labels, cfg)
     opened = labels > rooms  # cut from open ground (the split numbers its parts after)
     labels = _merge_small(labels, res, cfg.min_m2)
     labels = _relabel(labels)
@@ -170,7 +171,7 @@ def segment_places(lmap: LanguageMap, config: PlaceConfig | None = None) -> Plac
         cells = np.bincount(labels[on], minlength=len(places) + 1)
         for pid, p in places.items():
             p.open_ground = bool(share[pid] * 2 > cells[pid])
-    floors = _floor_features(lmap, grid, labels, cfg)
+    floors = _floor_features(floor, grid, labels)
     for pid, f in floors.items():
         places[pid].floor = f
     doors = _doors(labels, grid, dist, cfg)
@@ -195,35 +196,48 @@ def _tall_cells(lmap: LanguageMap, grid: Grid2D, tall_m: float) -> NDArray[np.bo
     return tall
 
 
-def _floor_grid(lmap: LanguageMap, grid: Grid2D, cell_m: float
-                ) -> tuple[NDArray[np.float32], NDArray[np.bool_], int]:
-    """The unit mean feature of the floor voxels in each ``cell_m`` cell (coarse cells
-    of the grid, ``k`` grid cells a side): ``(features (H, W, d), seen (H, W), k)``."""
+def _floor_voxels(lmap: LanguageMap, grid: Grid2D
+                  ) -> tuple[NDArray[np.int64], NDArray[np.float32]] | None:
+    """The map's floor voxels (below its floor band's top): their grid cells (row,
+    column, as the grid rounds them; not clipped to it) and unit features, decoded once
+    for the floor's looks and the places' floors (None: an empty map)."""
     vm = lmap.voxels
-    k = max(1, round(cell_m / grid.resolution))
-    h, w = -(-grid.shape[0] // k), -(-grid.shape[1] // k)
-    dim = vm.features.shape[1] if len(vm) else 1
     if len(vm) == 0:
-        return np.zeros((h, w, dim), np.float32), np.zeros((h, w), bool), k
+        return None
     c = vm.centers()
     low = np.flatnonzero(c[:, 2] < lmap.config.floor_max)
-    cells = grid.to_cells(c[low, :2].astype(np.float64)) // k
+    cells = grid.to_cells(c[low, :2].astype(np.float64))
+    return cells, vm.features[low].astype(np.float32) * vm.inv_norm[low][:, None]
+
+
+def _floor_grid(floor: tuple[NDArray[np.int64], NDArray[np.float32]] | None, grid: Grid2D,
+                cell_m: float) -> tuple[NDArray[np.float32], NDArray[np.bool_], int]:
+    """The unit mean feature of the floor voxels (:func:`_floor_voxels`) in each
+    ``cell_m`` cell (coarse cells of the grid, ``k`` grid cells a side):
+    ``(features (H, W, d), seen (H, W), k)``."""
+    k = max(1, round(cell_m / grid.resolution))
+    h, w = -(-grid.shape[0] // k), -(-grid.shape[1] // k)
+    if floor is None:
+        return np.zeros((h, w, 1), np.float32), np.zeros((h, w), bool), k
+    cells, f = floor
+    cells = cells // k
     ok = (cells[:, 0] >= 0) & (cells[:, 0] < h) & (cells[:, 1] >= 0) & (cells[:, 1] < w)
-    low, cells = low[ok], cells[ok]
-    flat = cells[:, 0] * w + cells[:, 1]
-    f = vm.features[low].astype(np.float32) * vm.inv_norm[low][:, None]
-    sums = np.zeros((h * w, dim), np.float32)
-    np.add.at(sums, flat, f)
+    flat = cells[ok, 0] * w + cells[ok, 1]
+    # summed in float32 in the voxels' order, as numpy's add.at did (which took 9 s on
+    # the field's two million floor voxels)
+    sums = sum_by(flat, f[ok], h * w, np.float32)
     norm = np.linalg.norm(sums, axis=1)
     seen = norm > 0
     sums[seen] /= norm[seen][:, None]
-    return sums.reshape(h, w, dim), seen.reshape(h, w), k
+    return sums.reshape(h, w, f.shape[1]), seen.reshape(h, w), k
 
 
-def _split_open_ground(lmap: LanguageMap, grid: Grid2D, labels: NDArray[np.int32],
-                       cfg: PlaceConfig) -> NDArray[np.int32]:
-    """Regions larger than ``split_m2`` cut where the floor's look changes, then into
-    fixed tiles where larger than ``max_m2``."""
+def _split_open_ground(floor: tuple[NDArray[np.int64], NDArray[np.float32]] | None,
+                       grid: Grid2D, labels: NDArray[np.int32], cfg: PlaceConfig
+                       ) -> NDArray[np.int32]:
+    """Regions larger than ``split_m2`` cut where the floor's look (of the floor voxels
+    ``floor``, :func:`_floor_voxels`) changes, then into fixed tiles where larger than
+    ``max_m2``."""
     from scipy import ndimage
 
     res = grid.resolution
@@ -231,7 +245,7 @@ def _split_open_ground(lmap: LanguageMap, grid: Grid2D, labels: NDArray[np.int32
            (labels == r).sum() * res * res > cfg.split_m2]
     if not big:
         return labels
-    feats, seen, k = _floor_grid(lmap, grid, cfg.floor_cell_m)
+    feats, seen, k = _floor_grid(floor, grid, cfg.floor_cell_m)
     out = labels.copy()
     nxt = int(labels.max()) + 1
     grow = max(1, round(0.5 * cfg.floor_gap_m / res))  # grid cells each piece reaches out
@@ -273,7 +287,7 @@ def _split_open_ground(lmap: LanguageMap, grid: Grid2D, labels: NDArray[np.int32
         # nearest piece's, as they are the same space
         rest = mask & (out == r)
         if rest.any():
-            box = ndimage.find_objects(mask.astype(np.int8))[0]
+            box = (slice(int(ys.min()), int(ys.max()) + 1), slice(int(xs.min()), int(xs.max()) + 1))
             win, left = out[box], rest[box]
             placed = mask[box] & ~left
             if placed.any():
@@ -318,7 +332,7 @@ def _alike_regions(feats: NDArray[np.float32], mask: NDArray[np.bool_], alike: f
     graph = coo_matrix((np.ones(int(seed.sum())), (ea[seed], eb[seed])), shape=(n, n))
     _, comp = connected_components(graph, directed=False)
     r = int(comp.max()) + 1
-    sums = _sum_by(comp, feats[ys, xs], r)
+    sums = sum_by(comp, feats[ys, xs], r)
     unit = sums / np.maximum(np.linalg.norm(sums, axis=1, keepdims=True), 1e-12)
     ca, cb = comp[ea], comp[eb]
     cross = ca != cb
@@ -366,15 +380,16 @@ def _alike_regions(feats: NDArray[np.float32], mask: NDArray[np.bool_], alike: f
     return _absorb_seams(out, feats)
 
 
-def _sum_by(group: NDArray[np.integer], rows: NDArray[np.floating], n: int
-            ) -> NDArray[np.float64]:
-    """``(n, d)``: the sum of the ``rows`` of each group (one sparse product; numpy's
-    ``add.at`` takes seconds over a field's cells)."""
+def sum_by(group: NDArray[np.integer], rows: NDArray[np.floating], n: int,
+            dtype: type[np.floating] = np.float64) -> NDArray[np.floating]:
+    """``(n, d)``: the sum of the ``rows`` of each group, in ``dtype``, each group's
+    rows added in their order (one sparse product; numpy's ``add.at`` takes seconds over
+    a field's cells)."""
     from scipy import sparse
 
-    member = sparse.csr_matrix((np.ones(len(group)), (group, np.arange(len(group)))),
+    member = sparse.csr_matrix((np.ones(len(group), dtype), (group, np.arange(len(group)))),
                                shape=(n, len(group)))
-    return np.asarray(member @ rows.astype(np.float64))
+    return np.asarray(member @ rows.astype(dtype, copy=False))
 
 
 def _absorb_seams(labels: NDArray[np.int32], feats: NDArray[np.float32]) -> NDArray[np.int32]:
@@ -400,7 +415,7 @@ def _absorb_seams(labels: NDArray[np.int32], feats: NDArray[np.float32]) -> NDAr
         return labels
     flat = labels.ravel()
     on = np.flatnonzero(flat)
-    means = _sum_by(flat[on], feats.reshape(-1, feats.shape[-1])[on], n + 1)
+    means = sum_by(flat[on], feats.reshape(-1, feats.shape[-1])[on], n + 1)
     means /= np.maximum(np.linalg.norm(means, axis=1, keepdims=True), 1e-12)
     out = labels.copy()
     for r in seams:
@@ -501,21 +516,19 @@ def _describe(labels: NDArray[np.int32], grid: Grid2D, dist: NDArray[np.float64]
     return out
 
 
-def _floor_features(lmap: LanguageMap, grid: Grid2D, labels: NDArray[np.int32],
-                    cfg: PlaceConfig) -> dict[int, NDArray[np.float32]]:
-    """Each place's unit mean floor feature (what its floor looks like to the map)."""
-    vm = lmap.voxels
+def _floor_features(floor: tuple[NDArray[np.int64], NDArray[np.float32]] | None,
+                    grid: Grid2D, labels: NDArray[np.int32]
+                    ) -> dict[int, NDArray[np.float32]]:
+    """Each place's unit mean floor feature (what its floor looks like to the map), from
+    the floor voxels ``floor`` (:func:`_floor_voxels`)."""
     out: dict[int, NDArray[np.float32]] = {}
-    if len(vm) == 0:
+    if floor is None:
         return out
-    c = vm.centers()
-    low = np.flatnonzero(c[:, 2] < lmap.config.floor_max)
-    cells = grid.to_cells(c[low, :2].astype(np.float64))
+    cells, f = floor
     ok = (cells[:, 0] >= 0) & (cells[:, 0] < grid.shape[0]) & (cells[:, 1] >= 0) \
         & (cells[:, 1] < grid.shape[1])
-    low, cells = low[ok], cells[ok]
-    lab = labels[cells[:, 0], cells[:, 1]]
-    f = vm.features[low].astype(np.float32) * vm.inv_norm[low][:, None]
+    lab = labels[cells[ok, 0], cells[ok, 1]]
+    f = f[ok]
     for pid in np.unique(lab[lab > 0]):
         s = f[lab == pid].sum(axis=0)
         nrm = float(np.linalg.norm(s))
@@ -562,4 +575,4 @@ def _doors(labels: NDArray[np.int32], grid: Grid2D, dist: NDArray[np.float64],
     return doors
 
 
-__all__ = ["PLACE_REACH", "Door", "Place", "PlaceConfig", "PlaceMap", "segment_places"]
+__all__ = ["PLACE_REACH", "Door", "Place", "PlaceConfig", "PlaceMap", "segment_places", "sum_by"]
