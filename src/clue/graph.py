@@ -38,7 +38,7 @@ NodeKind = Literal["object", "region"]
 # What a node is for the task, and where it stands (the observation's words for each are
 # clue.policy.observation.ROLES and STATUSES).
 Role = Literal["candidate", "weak_candidate", "seen", "viewpoint", "frontier", "drop_spot",
-               "person", "place"]
+               "person", "place", "sighting"]
 Status = Literal["unverified", "inspected", "ruled_out", "held", "placed", "unreachable",
                  "visited", "open"]
 Source = Literal["map", "vlm", "robot", "policy"]

@@ -197,6 +197,7 @@ BOUNDS: dict[str, Bound] = {
     "episode.place_range": _b(0.0, 100.0, "m"),
     "episode.max_frontiers": _b(0, 100),
     "episode.min_frontier_cells": _b(1, 1_000_000, "cells"),
+    "episode.far_looks": _b(0, 36, "looks"),
     "llm.spec": _SPEC,
     "llm.timeout_s": _b(0.1, 3600.0, "s"),
     "llm.max_tries": _b(1, 20),

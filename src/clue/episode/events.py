@@ -72,6 +72,17 @@ class LookedAt:
 
 
 @dataclass(frozen=True)
+class SawFar:
+    """What the VLM made out in the distance in ``frame`` (``reply.far``, beyond the depth
+    camera's range): each thing a sighting to head for, placed by its bearing in the image
+    and the distance the VLM estimated."""
+
+    frame: Frame
+    reply: Inspection
+    step: int
+
+
+@dataclass(frozen=True)
 class Uncovered:
     """The robot lifted ``cover`` and looked where it lay (``spot``, x y z): ``reply`` is
     the VLM's on that spot, or None when no look could be made."""
@@ -165,7 +176,7 @@ class RuledOut:
     entries: tuple[str, ...]
 
 
-Event = (PersonWaits | RobotAt | Found | Inspected | LookedAt | MapGrew | DriveFailed
+Event = (PersonWaits | RobotAt | Found | Inspected | LookedAt | SawFar | MapGrew | DriveFailed
          | LookedAround | Held | Uncovered | GraspFailed | Placed | PlaceFailed
          | DropSpotWanted | RuledOut)
 

@@ -10,6 +10,7 @@ says what came of it as a typed :class:`~clue.policy.observation.ActionOutcome`.
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from collections.abc import Callable
@@ -32,6 +33,7 @@ from clue.episode.events import (
     Placed,
     PlaceFailed,
     RobotAt,
+    SawFar,
     Uncovered,
 )
 from clue.episode.recorder import StepRecorder
@@ -68,10 +70,22 @@ class EpisodeConfig:
     max_frontiers: int = 4
     min_frontier_cells: int = 10  # a metre of boundary: smaller gaps are corners, not ways on
     look_around_first: bool = True  # Alg. 1 starts from an empty map; look before acting
+    # VLM looks into the distance after each look all round, spread round (0: none): what
+    # lies beyond the depth camera's range becomes sightings to head for
+    far_looks: int = 4
 
 
 # What the runner asks the VLM on arriving at a place no look has named.
 PLACE_QUESTION = "What kind of place is this, and what is in it?"
+# ... and after a look all round, of views that reach beyond the depth camera's range.
+FAR_QUESTION = "What can be seen in the distance, farther than the depth camera reaches?"
+# A view is asked about the distance when this share of the band just under its horizon
+# (within HORIZON_BAND radians: the ground there lies beyond the depth camera's range
+# outdoors) has no depth return; the sky above has none anywhere, indoors too.
+FAR_SHARE = 0.1
+HORIZON_BAND = 0.1
+# How far short of a sighting's judged spot a drive towards it aims, in turn (metres).
+TOWARDS_SHORT_M = (4.0, 10.0, 16.0, 24.0)
 
 
 class Executor:
@@ -149,6 +163,8 @@ class Executor:
         graph_problem = validate_against_graph(a, self.graph)
         if graph_problem is not None:
             return graph_problem
+        if isinstance(a, Goto) and self.graph[a.region].role == "sighting":
+            return None  # beyond the map: only the drive towards it can tell
         if isinstance(a, Goto):
             why = self._reachable(self._xy(a.region))
             return f"{a} was rejected: region {a.region} is not reachable: {why}" if why else None
@@ -349,8 +365,10 @@ class Executor:
         obj = self.state.object_of(a.region)
         face = self._focus(obj) if obj is not None and node.role == "viewpoint" else None
         frames = self.lmap.frames
-        out = self.act(lambda: self.robot.goto(self._xy(a.region), face=face))
-        self.update_robot(arrived_at=a.region if out.success else None)
+        far = node.role == "sighting"
+        out = self._towards(np.asarray(node.xy, np.float64)) if far else \
+            self.act(lambda: self.robot.goto(self._xy(a.region), face=face))
+        self.update_robot(arrived_at=a.region if out.success and not far else None)
         summary = out.summary()
         if not out.success:
             what = self.state.apply(DriveFailed(a.region, out.reason, self._here())).said
@@ -360,11 +378,17 @@ class Executor:
                                  target=a.region, rechecked=again, not_rechecked=dropped)
         answer = ""
         seen: tuple[SeenView, ...] = ()
-        if node.role in ("frontier", "place"):
+        if node.role in ("frontier", "place", "sighting"):
             # A frontier is there to see what lies beyond, a place to see what is in it
             # (a drive shows only what lay ahead): look all the way round.
-            self.act(self.robot.look_around)
-            summary += f"; looked around at the {node.role}"
+            looked = self.act(self.robot.look_around)
+            self.look_far(looked.frames)
+            if far:
+                left = float(np.linalg.norm(np.asarray(node.xy) - self.robot_xy()))
+                summary += (f"; drove towards {a.region} ({node.label}), stopping {left:.0f} m "
+                            "short of where it was judged to be; looked around there")
+            else:
+                summary += f"; looked around at the {node.role}"
             self.state.apply(LookedAround(a.region))
             if node.role == "place" and not self.graph[a.region].label:
                 # A place no look has named yet: the VLM says what kind it is (one call,
@@ -386,10 +410,72 @@ class Executor:
         self.vlm_usage = reply.usage
         return reply
 
+    def _most_open_way(self, reach: float = 12.0) -> NDArray[np.float64]:
+        """A point ``reach`` m off in the one of 12 headings along which the map shows the
+        longest run of free floor from the robot."""
+        grid = self.lmap.grid()
+        here = self.robot_xy()
+        best, run = 0.0, -1.0
+        steps = np.arange(1, int(reach / grid.resolution) + 1) * grid.resolution
+        h, w = grid.data.shape
+        for ang in np.linspace(0, 2 * np.pi, 12, endpoint=False):
+            pts = here + steps[:, None] * np.array([np.cos(ang), np.sin(ang)])
+            ij = grid.to_cells(pts)
+            ok = (ij[:, 0] >= 0) & (ij[:, 0] < h) & (ij[:, 1] >= 0) & (ij[:, 1] < w)
+            free = np.zeros(len(pts), bool)
+            free[ok] = grid.data[ij[ok, 0], ij[ok, 1]] == FREE
+            n = int(np.argmin(free)) if not free.all() else len(free)
+            if n > run:
+                best, run = float(ang), float(n)
+        return here + reach * np.array([math.cos(best), math.sin(best)])
+
+    def look_far(self, frames: list[Frame]) -> None:
+        """After a look all round: the VLM says what it makes out far off, in up to
+        ``far_looks`` of its views, spread round, that reach beyond the depth camera's
+        range (indoors, where everything is in range, it is seldom asked)."""
+        n = self.config.far_looks
+        if n <= 0:
+            return
+        apart = 0.9 * 2 * math.pi / n
+        chosen: list[tuple[float, Frame]] = []
+        for f in frames:
+            if not _reaches_far(f):
+                continue
+            fwd = f.cam_to_world[:3, 2]
+            yaw = math.atan2(float(fwd[1]), float(fwd[0]))
+            if all(abs(math.remainder(yaw - y, 2 * math.pi)) >= apart for y, _ in chosen):
+                chosen.append((yaw, f))
+            if len(chosen) == n:
+                break
+        for _, f in chosen:
+            reply = self._ask_vlm(f, None, FAR_QUESTION)
+            self.state.apply(SawFar(f, reply, self.step))
+
+    def _towards(self, xy: NDArray[np.float64]) -> Outcome:
+        """Drive towards a thing seen far off, stopping short of it (it may be a building,
+        a hedge or a pond, and its distance is a guess): the nearest of a few goals short
+        of it that the robot can reach."""
+        here = self.robot_xy()
+        d = float(np.linalg.norm(xy - here))
+        way = (xy - here) / max(d, 1e-9)
+        out: Outcome | None = None
+        for short in TOWARDS_SHORT_M:
+            if d - short < 1.0 and out is not None:
+                break
+            goal: NDArray[np.float64] = here + way * max(d - short, 1.0)
+            out = self.act(functools.partial(self.robot.goto, goal))
+            if out.success:
+                break
+        assert out is not None
+        return out
+
     def _name_place(self, place: str) -> tuple[str, tuple[SeenView, ...]]:
         """Have the VLM describe the view where the robot stands in ``place``: what kind
-        of place it takes it for names the place, what it reports becomes nodes."""
-        frame = self.robot.capture()
+        of place it takes it for names the place, what it reports becomes nodes. The
+        robot faces the way the place is most open first: the way it came in often
+        shows only the wall beside the door."""
+        out = self.act(lambda: self.robot.face(self._most_open_way()))
+        frame = out.frames[-1] if out.frames else self.robot.capture()
         reply = self._ask_vlm(frame, None, PLACE_QUESTION)
         seen = self.state.apply(LookedAt(place, frame, reply, self.step)).seen
         return reply.answer, tuple(seen)
@@ -552,6 +638,20 @@ class Executor:
             if best is not None:
                 break
         return None if best is None else best[1]
+
+
+def _reaches_far(frame: Frame) -> bool:
+    """Whether ``frame`` shows ground or things beyond the depth camera's range: enough of
+    the rows just under the horizon have no depth return (indoors, walls and floor there
+    are in range)."""
+    h = frame.depth.shape[0]
+    k = frame.intrinsics
+    rows = np.arange(h, dtype=np.float64)
+    rays = frame.cam_to_world[:3, :3] @ np.stack(
+        [np.zeros(h), (rows - k.cy) / k.fy, np.ones(h)])
+    down = rays[2] / np.linalg.norm(rays, axis=0)  # sine of each row's ray below level
+    band = (down < 0) & (down >= -HORIZON_BAND)
+    return bool(band.any()) and float(np.mean(frame.depth[band] <= 0)) >= FAR_SHARE
 
 
 def _names(label: str, concept: str) -> bool:

@@ -88,6 +88,7 @@ class Episode:
         last: ActionOutcome | None = None
         if self.config.look_around_first:
             out = ex.act(self.robot.look_around)
+            ex.look_far(out.frames)
             last = ActionOutcome(None, True, summary=out.summary(),
                                  automatic="look_around (automatic, before the first step)")
         p = self.robot.pose()

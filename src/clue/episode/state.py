@@ -44,6 +44,7 @@ from clue.episode.events import (
     PlaceFailed,
     RobotAt,
     RuledOut,
+    SawFar,
     Uncovered,
 )
 from clue.graph import Changes, Evidence, Graph, Node, Reason, Status
@@ -59,7 +60,7 @@ from clue.grounding.frontiers import COMPASS, compass, frontier_pieces
 from clue.grounding.places import PLACE_REACH, PlaceConfig, PlaceMap, segment_places
 from clue.mapping.language_map import LanguageMap
 from clue.planning.distance import distance_at, field_from
-from clue.planning.grid import FREE
+from clue.planning.grid import FREE, UNKNOWN
 from clue.planning.tour import plan_tour
 from clue.policy.observation import (
     ActionOutcome,
@@ -70,11 +71,14 @@ from clue.policy.observation import (
     is_suspicious,
 )
 from clue.types import Frame
-from clue.vlm.base import Inspection, SeenObject
+from clue.vlm.base import Inspection, SeenObject, pixel_bearing
 from clue.vlm.marker import back_project
 
 PERSON = "person"
 AT_REGION = 0.3  # metres: the robot this near a region node stands at it
+# A sighting this near (metres) to a known part of the map is in the map now: the map's
+# own nodes and queries describe it from then on.
+SIGHTING_MAPPED_M = 2.0
 
 
 @dataclass
@@ -117,6 +121,7 @@ class EpisodeState:
         self.door_pairs: dict[str, tuple[str, str]] = {}
         self.place_words: dict[str, tuple[int, tuple[str, ...]]] = {}  # cells then, words
         self.arrived_xy: XY = (float("nan"), float("nan"))  # where the robot came to its region
+        self.sightings: dict[str, float] = {}  # things seen far off -> from how far, metres
 
     # ------------------------------------------------------------------ the one writer
 
@@ -134,10 +139,14 @@ class EpisodeState:
                                                           event.step, event.marker,
                                                           event.in_sight)))
             case LookedAt():
+                self._saw_far(event.frame, event.reply, event.step)
                 return Applied(seen=tuple(self._looked_at(event)))
+            case SawFar(frame=frame, reply=reply, step=step):
+                self._saw_far(frame, reply, step)
             case Uncovered():
                 return self._uncovered(event)
             case MapGrew(robot_xy=xy):
+                self._drop_mapped_sightings()
                 if event.frontiers:
                     self._update_places()
                     self._update_frontiers(np.asarray(xy, np.float64))
@@ -146,6 +155,10 @@ class EpisodeState:
             case DriveFailed():
                 return Applied(said=self._replan_viewpoint(event.region, event.reason,
                                                            np.asarray(event.robot_xy)))
+            case LookedAround(region=region) if region in self.sightings:
+                # driven to and looked round there: what it was seen as is the map's now
+                self.graph.remove_node(region)
+                del self.sightings[region]
             case LookedAround(region=region):
                 self.visited_spots.append(self.graph[region].xy)
                 if self.graph[region].role == "frontier":
@@ -526,6 +539,58 @@ class EpisodeState:
             e.step, "vlm", "looked that way; the VLM described the view:",
             scene_text=said[:400], suspicious=is_suspicious(said)))
         return seen
+
+    def _saw_far(self, frame: Frame, reply: Inspection, step: int) -> None:
+        """Each thing the VLM made out in the distance as a sighting node where its bearing
+        and estimated distance put it: one per thing, however often it is seen (the same
+        kind that near the spot is the same), placed by its nearest sighting (a distance
+        judged from nearer is the better one)."""
+        cam = frame.cam_to_world[:3, 3]
+        for thing in reply.far:
+            d = thing.distance_m
+            if not d or d <= 0:
+                continue
+            ux, uy = pixel_bearing(frame, thing.u, thing.v)
+            xy = (round(float(cam[0]) + ux * d, 1), round(float(cam[1]) + uy * d, 1))
+            if self._near_known(xy):
+                continue  # the map has it already
+            label = " ".join(thing.name.split())[:60]
+            # as near as either judgement allows (one from far off may be well out)
+            same = [n for n in self.sightings if self.graph[n].label == label
+                    and math.dist(self.graph[n].xy, xy)
+                    <= max(10.0, 0.3 * max(d, self.sightings[n]))]
+            if same:
+                name = min(same, key=lambda n: math.dist(self.graph[n].xy, xy))
+                if d < self.sightings[name]:
+                    self.sightings[name] = d
+                    self.graph.update_node(name, xy=xy,
+                                           description=thing.description[:120])
+                continue
+            name = self.graph.next_name("sighting")
+            self.graph.add_region(name, xy, description=thing.description[:120])
+            self.graph.set(name, role="sighting", status="open", label=label)
+            self.graph.add_evidence(name, Evidence(
+                step, "vlm", f"seen by the VLM in the distance, about {d:.0f} m from "
+                             f"[{cam[0]:.0f}, {cam[1]:.0f}]"))
+            self.sightings[name] = d
+
+    def _near_known(self, xy: XY) -> bool:
+        """Whether the map has seen anything within ``SIGHTING_MAPPED_M`` of ``xy``."""
+        grid = self.lmap.grid()
+        i, j = grid.to_cell(xy)
+        r = max(1, round(SIGHTING_MAPPED_M / grid.resolution))
+        h, w = grid.data.shape
+        win = grid.data[max(i - r, 0):min(i + r + 1, h), max(j - r, 0):min(j + r + 1, w)]
+        return bool(win.size and (win != UNKNOWN).any())
+
+    def _drop_mapped_sightings(self) -> None:
+        """A sighting lasts until the map reaches what it describes; then the map's own
+        places, frontiers and queries say what is there."""
+        for name in list(self.sightings):
+            if name in self.graph and self.graph.robot.region != name \
+                    and self._near_known(self.graph[name].xy):
+                self.graph.remove_node(name)
+                del self.sightings[name]
 
     def _on_node(self, host: str, thing: SeenObject, step: int) -> None:
         """Something the VLM saw on or in ``host`` with no pixel of its own (keys on a car
@@ -1032,7 +1097,8 @@ class EpisodeState:
             uncovered_by=reason.about if reason.kind == "uncovered" else "",
             place=place,
             bearing=compass(where[0] - here[0], where[1] - here[1])
-            if n.role in ("frontier", "door", "place") and math.dist(where, here) > 0.5 else "")
+            if n.role in ("frontier", "door", "place", "sighting")
+            and math.dist(where, here) > 0.5 else "")
 
     def _place_words(self, name: str) -> tuple[str, ...]:
         """What the map shows in a place (things, then the ground), recomputed when the

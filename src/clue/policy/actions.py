@@ -51,8 +51,10 @@ class _Action(BaseModel):
 class Goto(_Action):
     PROMPT: ClassVar[str] = (
         '{"name": "goto", "region": R}: drive to region node R (a viewpoint, a frontier, '
-        'a door, a place, a drop spot or the person; at a frontier or a place the robot '
-        'looks all round on arrival). Objects are not drive targets: to '
+        'a door, a place, a drop spot, the person, or something seen in the distance: '
+        'the robot then drives towards it, however far, and stops short of it; at a '
+        'frontier, a place or a thing seen in the distance the robot looks all round on '
+        'arrival). Objects are not drive targets: to '
         'approach barrel_1, go to the region linked to it, e.g. {"name": "goto", '
         '"region": "near_barrel_1"}.')
 

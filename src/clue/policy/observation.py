@@ -49,6 +49,7 @@ ROLES: dict[Role, Term] = {
     "drop_spot": Term("drop spot"),
     "person": Term("the person"),
     "place": Term("place"),
+    "sighting": Term("seen in the distance"),
 }
 OBJECT_ROLES: tuple[Role, ...] = ("candidate", "weak_candidate", "seen")
 STATUSES: dict[Status, Term] = {
@@ -147,6 +148,7 @@ FOLD_RULED_OUT = 2  # more ruled-out objects than this are one line of names (th
 # reasons are the policy's own, in the hypothesis it is sent with the observation)
 REASON_CHARS = 60  # a ruled-out or unreachable object's reason, cut to this
 FULL_FRONTIERS = 8  # frontiers shown in full, the nearest; the rest one name each
+FULL_SIGHTINGS = 8  # things seen far off shown in full, the nearest; the rest one name each
 PLACE_OBJECTS = 8  # objects named on a place's line; the rest are counted
 PLACE_SIGNS = 2  # texts read in a place shown on its line, the shortest (signs)
 CHANGED_NAMES = 8  # names listed per kind of change
@@ -482,7 +484,7 @@ class Observation:
         shown = {v for o in objects for v in o.links
                  if v in views and views[v].role == "viewpoint"}
         regions = [n for n in self.regions() if n.name not in shown
-                   and n.role not in ("place", "door")]
+                   and n.role not in ("place", "door", "sighting")]
         lines.append("## Objects" + ("" if objects else ": none yet"))
         lines += self._render_objects(objects, views)
         places = self.with_role("place")
@@ -492,6 +494,11 @@ class Observation:
             lines += self._render_places(places, views)
         lines.append("## Regions" + ("" if regions else ": none"))
         lines += self._render_regions(regions, views)
+        far = self.with_role("sighting")
+        if far:
+            lines.append("## Seen in the distance (beyond the depth camera's range, not in "
+                         "the map yet; the VLM's estimates)")
+            lines += self._render_sightings(far)
         lines.append("## Last action")
         lines.append(self.render_last())
         if tour_hint and self.tour:
@@ -621,6 +628,22 @@ class Observation:
             lines.append("- " + "; ".join(parts))
         return lines
 
+    def _render_sightings(self, far: list[NodeView]) -> list[str]:
+        """What the looks round made out far off, nearest first: which way and about how
+        far (straight, as the VLM judged it), the rest one name each."""
+        order = sorted(far, key=self.distance)
+        lines = []
+        for n in order[:FULL_SIGHTINGS]:
+            what = n.label + (f" ({n.note})" if n.note and n.note != n.label else "")
+            lines.append(f"- {n.name}: {what}; to the {n.bearing or 'here'}, about "
+                         f"{_about(self.distance(n))} m")
+        rest = order[FULL_SIGHTINGS:]
+        if rest:
+            lines.append(f"- +{len(rest)} more, farther: " + ", ".join(
+                f"{n.name} ({n.label}, {n.bearing}, {_about(self.distance(n))} m)"
+                for n in rest))
+        return lines
+
     def _render_regions(self, regions: list[NodeView], views: dict[str, NodeView]
                         ) -> list[str]:
         """Regions in full, but frontiers beyond the nearest few one name each (none left
@@ -664,6 +687,11 @@ class Observation:
                 names = [*names[:CHANGED_NAMES], f"+{more} more"]
             out.append(f"{word} {', '.join(names)}" if names else word)
         return out
+
+
+def _about(m: float) -> str:
+    """A far distance no finer than it was judged: 5 m steps to 50 m, then 10 m."""
+    return f"{max(5 * round(m / 5), 5) if m < 50 else 10 * round(m / 10):.0f}"
 
 
 def _listed(names: list[str], limit: int) -> str:

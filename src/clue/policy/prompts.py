@@ -125,6 +125,12 @@ other one by name, and the directions no frontier lies in), drop spots (free flo
 within reach to put something down, listed while the robot holds something). \
 Viewpoints are not listed here: each object's line names its viewpoint ("view from \
 near_x"), a region goto accepts.
+- Seen in the distance: what the VLM made out far off, beyond the depth camera's range, \
+in its looks all round (after each look all round, where the view reaches that far): \
+what it is, which way and about how far (its estimate, straight). These are region \
+nodes too: a goto drives towards one in a single action, through what the map has not \
+seen yet, which is the quick way across open ground to somewhere far; once the map \
+reaches it, it leaves this list and the map's places, objects and queries take over.
 - The last action and its outcome: success, failure and why, or the rejection; for a \
 query, the candidates and weak matches; for an inspect, what the marker landed on, \
 whose evidence is new (the VLM's answer is in it; shown apart only where it adds \

@@ -37,6 +37,9 @@ class SeenObject:
     # part of it in view) and, for a cover, how wide the outline it is draped over is.
     across_m: float | None = None
     covers_across_m: float | None = None
+    # How far it is, judged from the image, for a thing beyond the depth camera's range
+    # (no depth to back-project it through): the caller can only take its bearing.
+    distance_m: float | None = None
 
 
 @dataclass(frozen=True)
@@ -52,6 +55,9 @@ class Inspection:
     on_target: list[SeenObject] = field(default_factory=list)
     # what kind of place the view shows, in a few words ("a seminar room"), if it can tell
     room: str = ""
+    # things made out in the distance, beyond the depth camera's range (a silo across the
+    # fields), each with its estimated ``distance_m``: where to head for, not map points
+    far: list[SeenObject] = field(default_factory=list)
 
 
 class VLM(Protocol):
@@ -86,11 +92,24 @@ def depth_at(frame: Frame, u: float, v: float) -> float:
     return float(np.median(ok)) if ok.size else 0.0
 
 
+def pixel_bearing(frame: Frame, u: float, v: float) -> tuple[float, float]:
+    """The map-frame horizontal unit direction (x, y) of the ray through pixel (u, v):
+    which way a thing seen there lies, with no depth needed."""
+    k = frame.intrinsics
+    ray = frame.cam_to_world[:3, :3] @ np.array([(u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0])
+    n = float(np.hypot(ray[0], ray[1]))
+    if n < 1e-9:  # straight up or down: no bearing; the camera's own heading instead
+        ray = frame.cam_to_world[:3, 2]
+        n = max(float(np.hypot(ray[0], ray[1])), 1e-9)
+    return float(ray[0]) / n, float(ray[1]) / n
+
+
 def object_line(frame: Frame, o: SeenObject) -> str:
     """One object as a clause: name, look, where, distance, what it reads or why not."""
-    d = depth_at(frame, o.u, o.v)
+    d = o.distance_m if o.distance_m is not None else depth_at(frame, o.u, o.v)
     parts = [f"{o.name} ({o.description.rstrip('.')}) {where_words(o.u, frame.depth.shape[1])}"
-             + (f", about {d:.1f} m away" if d > 0 else "")]
+             + (f", about {d:.1f} m away" if 0 < d < 20 else f", about {d:.0f} m away"
+                if d else "")]
     if o.covers:
         parts.append(f"draped over {o.covers}")
     if o.covered_by:
@@ -107,8 +126,9 @@ _ON_WORDS = {"wall": "the wall", "floor": "the floor", "nothing": "nothing visib
 
 
 def render_text(frame: Frame, marker_on: MarkerOn, target: SeenObject | None, answer: str,
-                others: list[SeenObject]) -> str:
-    """The whole reply as plain text: marked object, answer, the others with positions."""
+                others: list[SeenObject], far: list[SeenObject] | None = None) -> str:
+    """The whole reply as plain text: marked object, answer, the others with positions,
+    what is made out in the distance."""
     if target is not None:
         lines = [f"Marked object: {object_line(frame, target)}."]
     else:
@@ -117,4 +137,6 @@ def render_text(frame: Frame, marker_on: MarkerOn, target: SeenObject | None, an
         lines.append(f"Answer: {answer}")
     if others:
         lines.append("Also in view: " + "; ".join(object_line(frame, o) for o in others) + ".")
+    if far:
+        lines.append("In the distance: " + "; ".join(object_line(frame, o) for o in far) + ".")
     return "\n".join(lines)

@@ -81,6 +81,8 @@ class _Object(BaseModel):
         "about how wide it is, in metres; null if too little of it is in view to judge"))] = None
     covers_across_m: Annotated[float | None, Field(ge=0, le=1000, description=(
         "if it is draped over something: about how wide that outline is, in metres"))] = None
+    distance_m: Annotated[float | None, Field(ge=0, le=100000, description=(
+        "for a thing in the distance: about how far it is, in metres"))] = None
 
 
 def _first(limit: int) -> BeforeValidator:
@@ -99,6 +101,9 @@ class _Reply(BaseModel):
                                               "allows one, else why not")]
     others: Annotated[list[_Object], _first(MAX_OTHERS), Field(
         max_length=MAX_OTHERS, description="other objects clearly in view")] = []
+    far: Annotated[list[_Object], _first(MAX_OTHERS), Field(
+        max_length=MAX_OTHERS, description="things made out in the distance (farther "
+                                           "than about 15 m), each with distance_m")] = []
 
     @model_validator(mode="after")
     def _consistent(self) -> _Reply:
@@ -119,7 +124,8 @@ _OBJECT_SHAPE = ('{"name": "<category>", "description": "<one sentence>", "u": <
                  'or null, "covers_across_m": <metres> or null}')
 SHAPE = ('{"marker_on": "object" | "wall" | "floor" | "nothing" | "unknown", '
          f'"target": {_OBJECT_SHAPE} or null, "answer": "<answer>", '
-         '"others": [<objects shaped like target>]}')
+         '"others": [<objects shaped like target>], '
+         '"far": [<objects shaped like target, with "distance_m": <metres>>]}')
 
 
 def png_data_url(rgb: np.ndarray) -> str:
@@ -141,7 +147,10 @@ def inspection_prompt(question: str, marker: tuple[float, float] | None,
                 "Say whether it lies on an object, a wall, the floor or nothing, and describe "
                 "the object it lies on (if any) as the target.")
     else:
-        mark = "There is no marker: the target is the object nearest the centre of the image."
+        mark = ("There is no marker: the target is the object nearest the centre of the "
+                "image. Also list, as far, what you can make out in the distance (farther "
+                "than about 15 m: buildings, vehicles, trees, water, fields, tracks), each "
+                "with a pixel on it and about how far it is.")
     return (f"{size} {mark} List the other objects clearly in view (at most {MAX_OTHERS}), "
             "each with a pixel (u, v) that lies on it. Strings at most "
             f"{MAX_CHARS} characters. Reply with one JSON object shaped like this and "
@@ -202,12 +211,15 @@ class OpenAICompatVLM:
             # Pixels off the image are clamped onto it: the model meant something in view.
             return SeenObject(o.name, o.description, min(max(o.u, 0.0), w - 1.0),
                               min(max(o.v, 0.0), h - 1.0), o.text, o.covered_by, o.covers,
-                              o.legible, o.why_illegible, o.across_m, o.covers_across_m)
+                              o.legible, o.why_illegible, o.across_m, o.covers_across_m,
+                              o.distance_m)
 
         target = seen(r.target) if r.target is not None else None
         others = [seen(o) for o in r.others]
-        text = render_text(frame, r.marker_on, target, r.answer, others)
-        return Inspection(r.marker_on, target, r.answer, others, text, usage)
+        # a far thing without a distance cannot be placed even roughly: left out
+        far = [seen(o) for o in r.far if o.distance_m]
+        text = render_text(frame, r.marker_on, target, r.answer, others, far)
+        return Inspection(r.marker_on, target, r.answer, others, text, usage, far=far)
 
     def _estimate(self, messages: list[dict[str, Any]]) -> int:
         total = IMAGE_TOKENS_ESTIMATE

@@ -62,9 +62,13 @@ def _rebuild_inspection(data: Any) -> Inspection:
             and isinstance(data["others"], list)):
         raise TypeError("'answer' and 'text' must be strings, 'others' a list")
     target = None if data["target"] is None else _seen(data["target"])
+    # recordings older than a field replay without it
     return Inspection(data["marker_on"], target, data["answer"],
                       [_seen(o) for o in data["others"]], data["text"],
-                      usage_of(data["usage"]))
+                      usage_of(data["usage"]),
+                      on_target=[_seen(o) for o in data.get("on_target", [])],
+                      room=str(data.get("room", "")),
+                      far=[_seen(o) for o in data.get("far", [])])
 
 
 class RecordingVLM:

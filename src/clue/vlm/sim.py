@@ -115,6 +115,7 @@ class SimVLM:
                  min_fraction: float = 0.0005, clear_fraction: float = 0.001,
                  min_visible: float = 0.3, big_fraction: float = 0.08,
                  marker_radius: float | None = None, max_others: int = 6,
+                 far_fraction: float = 0.00025, max_far: int = 8,
                  image_tokens: int = IMAGE_TOKENS_ESTIMATE) -> None:
         self.truth = truth
         self.detail_range = detail_range
@@ -124,6 +125,8 @@ class SimVLM:
         self.big_fraction = big_fraction
         self.marker_radius = marker_radius
         self.max_others = max_others
+        self.far_fraction = far_fraction
+        self.max_far = max_far
         self.image_tokens = image_tokens
         self.history: list[tuple[str, str]] = []
 
@@ -181,12 +184,15 @@ class SimVLM:
         room = self._room(inst, min_px)
         if room and (marker is None or asked & _ROOM_WORDS):
             answer = f"The view shows {room}. " + answer if answer else f"The view shows {room}."
-        text = render_text(frame, marker_on, target, answer, others)
+        # Asked about the view as a whole (no marker), it also says what it makes out
+        # in the distance, as a person looking round would.
+        far = self._far(frame, inst, depth) if marker is None else []
+        text = render_text(frame, marker_on, target, answer, others, far)
         self.history.append((question, text))
         usage = Usage(count_tokens(question) + self.image_tokens, count_tokens(text),
                       0.0, estimated=True)
         return Inspection(marker_on, target, answer, others, text, usage,
-                          on_target=on_it if target is not None else [], room=room)
+                          on_target=on_it if target is not None else [], room=room, far=far)
 
     def _room(self, inst: np.ndarray, min_px: int) -> str:
         """The named part of the plan most of the floor in view belongs to, as a person
@@ -198,6 +204,51 @@ class SimVLM:
         best = int(np.bincount(ids - first).argmax()) + first
         name = self.truth.instance_names[best].replace("_", " ").strip()
         return f"the {name}" if name else ""
+
+    def _far(self, frame: Frame, inst: np.ndarray, depth: np.ndarray) -> list[SeenObject]:
+        """What lies beyond the depth camera's range, big enough in the image to make out
+        (``far_fraction`` of it): objects and named stretches of ground with no depth return
+        at all (what has some is close enough to be in the map), alike ones said together
+        ("apple trees, 5 of them"), the biggest in view first. Too far for any detail to be
+        read; the distance is an estimate, no finer than a person's: an object's from where
+        it stands, ground's from where the ray through it meets the ground."""
+        h, w = inst.shape
+        beyond = (depth <= 0) & (inst >= 2)
+        if not beyond.any():
+            return []
+        min_px = max(8, round(self.far_fraction * h * w))
+        names, looks = self.truth.instance_names, self.truth.instance_appearance
+        near = set(np.unique(inst[(depth > 0) & (inst >= 2)]).tolist())
+        ids, counts = np.unique(inst[beyond], return_counts=True)
+        cam = frame.cam_to_world[:3, 3]
+        groups: dict[tuple[str, str], list[tuple[int, float, float, float]]] = {}
+        for iid, n in zip(ids.tolist(), counts.tolist(), strict=True):
+            if n < min_px or iid in near or iid >= len(names):
+                continue
+            spot = pixel_on(beyond & (inst == iid))
+            assert spot is not None
+            u, v = spot
+            if self._is_object(iid):
+                obj = self.truth.object(names[iid])
+                pos = self.truth.state(obj.name).position
+                d = math.hypot(float(pos[0] - cam[0]), float(pos[1] - cam[1]))
+                key = (obj.category, obj.appearance)
+            else:
+                k = frame.intrinsics
+                ray = frame.cam_to_world[:3, :3] @ np.array(
+                    [(u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0])
+                if ray[2] >= -1e-6:
+                    continue  # at or above the horizon: no ground there to range
+                d = float(cam[2] / -ray[2]) * math.hypot(float(ray[0]), float(ray[1]))
+                key = (names[iid].replace("_", " ").strip(), looks[iid])
+            groups.setdefault(key, []).append((n, d, u, v))
+        out = []
+        for (name, look), seen in sorted(groups.items(), key=lambda kv: -sum(m[0] for m in
+                                                                           kv[1])):
+            _, d, u, v = max(seen)
+            look = look if len(seen) == 1 else f"{look}, {len(seen)} of them"
+            out.append(SeenObject(name, look, u, v, legible=False, distance_m=_far_said(d)))
+        return out[: self.max_far]
 
     # ------------------------------------------------------------------ what is where
 
@@ -477,6 +528,12 @@ def _length(m: float) -> str:
 def _as_said(m: float) -> float:
     """A length in metres as :func:`_length` says it (a VLM's estimate is no finer)."""
     return max(round(m * 100), 1) / 100 if m < 0.3 else float(f"{m:.1f}")
+
+
+def _far_said(m: float) -> float:
+    """A far distance as a person estimates it: to the nearest 5 m up to 50 m, then the
+    nearest 10 m."""
+    return float(max(5 * round(m / 5), 5) if m < 50 else 10 * round(m / 10))
 
 
 def _where(u: float, w: int, capital: bool = False) -> str:
