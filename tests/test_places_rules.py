@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -15,7 +16,7 @@ from typer.testing import CliRunner
 
 from clue.app.cli import app
 from clue.episode import Episode, EpisodeConfig
-from clue.episode.events import Inspected
+from clue.episode.events import Inspected, MapGrew
 from clue.episode.executor import _mentions
 from clue.graph import Reason
 from clue.llm.base import Usage
@@ -427,3 +428,29 @@ def test_water_standing_above_the_floor_is_named_by_a_natural_word() -> None:
                                        np.full(len(coords), 50.0, np.float32))
     words = words_of(lmap, GroundingConfig(), np.arange(len(coords)), "things")
     assert words and set(words) & {"pond", "water", "lake", "pool"}, words
+
+
+def test_a_drive_says_what_the_map_shows_anew_in_places() -> None:
+    """Players missed a place's new words ("drum, canvas") in the places list: a goto's
+    outcome names the words the map shows in places that it did not before the drive,
+    the robot's place first, and nothing when the drive showed nothing new."""
+    ep, world = _episode()
+    with world:
+        ex, state = ep.executor, ep.state
+        ex.act(ep.robot.look_around)
+        ex.update_robot()
+        state.apply(MapGrew(ex._here()))
+        now = state.place_words_now()
+        here = state.place_of(ex._here())
+        assert here and now[here]
+        new = state.new_place_words({}, ex._here())
+        assert new[0] == (here, now[here])
+        assert state.new_place_words(now, ex._here()) == ()
+        g = state.graph
+        g.add_region("spot", (1.5, 2.0))
+        g.set("spot", role="viewpoint", status="open")
+        out = ex.execute(Goto(name="goto", region="spot"))
+        assert out.ok and out.new_words == ()  # the room was all seen already
+        said = replace(out, new_words=((here, ("barrel", "tarp")),)).render()
+        assert f"new in what the map shows (a query for the word finds it): {here}: " \
+               "barrel, tarp" in said

@@ -256,3 +256,24 @@ def test_a_referent_resolves_at_its_height(shelf_world: SimWorld) -> None:
     assert truth.object_near(np.array([1.5, 3.6]), z=1.0) == "bottle_1"
     # without a height, the smallest footprint as before
     assert truth.object_near(np.array([1.5, 3.6])) == "bottle_1"
+
+
+def test_a_world_dropped_unclosed_leaves_another_world_s_camera_working() -> None:
+    """Freed by the garbage collector, a camera's GL objects once went in whichever
+    context was current: another world's framebuffer with them, whose pictures then
+    stopped changing."""
+    import gc
+
+    scene = load_scene(TINY)
+    dropped = SimWorld(scene)
+    dropped.render(Pose2D(1.0, 2.0, 0.0))
+    kept = SimWorld(scene)
+    east = kept.render(Pose2D(1.0, 2.0, 0.0)).rgb
+    del dropped
+    gc.collect()
+    west = kept.render(Pose2D(1.0, 2.0, math.pi)).rgb
+    fresh = SimWorld(scene)
+    assert not np.array_equal(west, east)
+    assert np.array_equal(west, fresh.render(Pose2D(1.0, 2.0, math.pi)).rgb)
+    kept.close()
+    fresh.close()

@@ -365,6 +365,7 @@ class Executor:
         obj = self.state.object_of(a.region)
         face = self._focus(obj) if obj is not None and node.role == "viewpoint" else None
         frames = self.lmap.frames
+        words = self.state.place_words_now()
         far = node.role == "sighting"
         out = self._towards(np.asarray(node.xy, np.float64)) if far else \
             self.act(lambda: self.robot.goto(self._xy(a.region), face=face))
@@ -398,7 +399,8 @@ class Executor:
         self.state.apply(MapGrew(self._here()))
         again, dropped = self._recheck(frames)
         return ActionOutcome(a, True, summary=summary, target=a.region, answer=answer,
-                             seen=seen, rechecked=again, not_rechecked=dropped)
+                             seen=seen, rechecked=again, not_rechecked=dropped,
+                             new_words=self.state.new_place_words(words, self._here()))
 
     def _ask_vlm(self, frame: Frame, marker: tuple[float, float] | None, question: str
                  ) -> Inspection:

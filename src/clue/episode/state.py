@@ -76,9 +76,11 @@ from clue.vlm.marker import back_project
 
 PERSON = "person"
 AT_REGION = 0.3  # metres: the robot this near a region node stands at it
-# A sighting this near (metres) to a known part of the map is in the map now: the map's
-# own nodes and queries describe it from then on.
+# A sighting this near (metres; or a share of the distance it was judged from, which is
+# as far out as the judgement may be) to a known part of the map is in the map now: the
+# map's own nodes and queries describe it from then on.
 SIGHTING_MAPPED_M = 2.0
+SIGHTING_MAPPED_SHARE = 0.15
 
 
 @dataclass
@@ -552,7 +554,7 @@ class EpisodeState:
                 continue
             ux, uy = pixel_bearing(frame, thing.u, thing.v)
             xy = (round(float(cam[0]) + ux * d, 1), round(float(cam[1]) + uy * d, 1))
-            if self._near_known(xy):
+            if self._near_known(xy, d):
                 continue  # the map has it already
             label = " ".join(thing.name.split())[:60]
             # as near as either judgement allows (one from far off may be well out)
@@ -574,11 +576,14 @@ class EpisodeState:
                              f"[{cam[0]:.0f}, {cam[1]:.0f}]"))
             self.sightings[name] = d
 
-    def _near_known(self, xy: XY) -> bool:
-        """Whether the map has seen anything within ``SIGHTING_MAPPED_M`` of ``xy``."""
+    def _near_known(self, xy: XY, judged_m: float) -> bool:
+        """Whether the map has seen anything near ``xy``, a spot judged to be
+        ``judged_m`` away: within ``SIGHTING_MAPPED_M``, or the share of that distance
+        the judgement may be out by."""
         grid = self.lmap.grid()
         i, j = grid.to_cell(xy)
-        r = max(1, round(SIGHTING_MAPPED_M / grid.resolution))
+        near = max(SIGHTING_MAPPED_M, SIGHTING_MAPPED_SHARE * judged_m)
+        r = max(1, round(near / grid.resolution))
         h, w = grid.data.shape
         win = grid.data[max(i - r, 0):min(i + r + 1, h), max(j - r, 0):min(j + r + 1, w)]
         return bool(win.size and (win != UNKNOWN).any())
@@ -588,7 +593,7 @@ class EpisodeState:
         places, frontiers and queries say what is there."""
         for name in list(self.sightings):
             if name in self.graph and self.graph.robot.region != name \
-                    and self._near_known(self.graph[name].xy):
+                    and self._near_known(self.graph[name].xy, self.sightings[name]):
                 self.graph.remove_node(name)
                 del self.sightings[name]
 
@@ -1099,6 +1104,24 @@ class EpisodeState:
             bearing=compass(where[0] - here[0], where[1] - here[1])
             if n.role in ("frontier", "door", "place", "sighting")
             and math.dist(where, here) > 0.5 else "")
+
+    def place_words_now(self) -> dict[str, tuple[str, ...]]:
+        """What the map shows in each place now, by place node."""
+        return {n.name: self._place_words(n.name) for n in self.graph.regions()
+                if n.role == "place"}
+
+    def new_place_words(self, before: dict[str, tuple[str, ...]], robot_xy: XY,
+                        limit: int = 4) -> tuple[tuple[str, tuple[str, ...]], ...]:
+        """The words each place shows now that it did not in ``before``, the robot's own
+        place first, then the nearest (``limit`` places): what a drive's look round added
+        to the map, said where a policy reads the drive's outcome."""
+        now = self.place_words_now()
+        here = self.place_of(robot_xy)
+        new = [(p, tuple(w for w in words if w not in before.get(p, ())))
+               for p, words in now.items()]
+        new = [(p, w) for p, w in new if w]
+        new.sort(key=lambda t: (t[0] != here, math.dist(self.graph[t[0]].xy, robot_xy)))
+        return tuple(new[:limit])
 
     def _place_words(self, name: str) -> tuple[str, ...]:
         """What the map shows in a place (things, then the ground), recomputed when the

@@ -370,6 +370,8 @@ class ActionOutcome:
     rechecked: tuple[tuple[str, tuple[str, ...]], ...] = ()
     # ... and older ones that would qualify but are no longer asked (only the latest few are)
     not_rechecked: tuple[str, ...] = ()
+    # goto: words the map shows in places that it did not before the drive, by place
+    new_words: tuple[tuple[str, tuple[str, ...]], ...] = ()
     automatic: str = ""  # what the runner did by itself, when ``action`` is None
 
     @property
@@ -408,6 +410,9 @@ class ActionOutcome:
             said = [f"query({quote(c, 80)}) -> " + (", ".join(found) if found else "nothing new")
                     for c, found in self.rechecked]
             lines.append("  asked the map again with the new view: " + "; ".join(said))
+        if self.new_words:
+            lines.append("  new in what the map shows (a query for the word finds it): "
+                         + "; ".join(f"{p}: {', '.join(w)}" for p, w in self.new_words))
         if self.not_rechecked:
             lines.append("  no longer asked again (only the first and the latest queries "
                          "are): " + ", ".join(

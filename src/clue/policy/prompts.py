@@ -176,6 +176,11 @@ from the same spot finds nothing either: go to the frontier or place whose words
 the task best and is not too far (a faint match's direction is a lead); the runner asks \
 your queries again there and the result of the goto says what they match then. Check weak matches \
 only when nothing better is left.
+- On a large site, what the task needs may be far off, in another building or area: \
+read the things seen in the distance for where such a thing is likely kept or used \
+(boats by water, tools in a workshop or shed, plants in a greenhouse) and drive towards \
+that in one goto; from open ground the looks all round reach farthest, so go out there \
+before searching room after room of a building that does not fit the task.
 - Map candidates are unverified guesses and often wrong. Verify with inspect from close \
 by before you rely on a candidate; answer only with what an observation has confirmed.
 - If an object of interest may be covered or hidden (e.g. the VLM reports a tarp or a \

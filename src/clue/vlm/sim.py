@@ -115,7 +115,7 @@ class SimVLM:
                  min_fraction: float = 0.0005, clear_fraction: float = 0.001,
                  min_visible: float = 0.3, big_fraction: float = 0.08,
                  marker_radius: float | None = None, max_others: int = 6,
-                 far_fraction: float = 0.00025, max_far: int = 8,
+                 far_fraction: float = 0.00025, max_far: int = 12,
                  image_tokens: int = IMAGE_TOKENS_ESTIMATE) -> None:
         self.truth = truth
         self.detail_range = detail_range
@@ -181,7 +181,8 @@ class SimVLM:
             answer = self._nothing_in_view(inst, min_px) if not seen else ""
         else:
             answer = self._off_object(marker_on, marker, seen, depth, w)
-        room = self._room(inst, min_px)
+        # the ground in range names the place: a yard far off is not where the view is
+        room = self._room(np.where(depth > 0, inst, -1), min_px)
         if room and (marker is None or asked & _ROOM_WORDS):
             answer = f"The view shows {room}. " + answer if answer else f"The view shows {room}."
         # Asked about the view as a whole (no marker), it also says what it makes out

@@ -273,6 +273,14 @@ class Camera:
             self._ctx.free()
             self._closed = True
 
+    def __del__(self) -> None:
+        # A camera dropped unclosed must free its GL objects in its own context: left to
+        # the MjrContext's own destructor they are freed in whichever context is current,
+        # another camera's, whose framebuffer goes with them (its pictures then stop
+        # changing).
+        if not getattr(self, "_closed", True):
+            self.close()
+
     def __enter__(self) -> Camera:
         return self
 
