@@ -111,7 +111,7 @@ def test_a_goto_to_a_sighting_drives_towards_it_in_one_action_and_stops_short() 
     assert ex.check(a) is None  # beyond the map: not rejected as outside it
     out = ex.execute(a)
     assert out.ok, out.summary
-    x, y = ex.robot_xy()
+    x = float(ex.robot_xy()[0])
     assert 40.0 < x < SILO[0] - 2.0  # most of the way, short of the silo itself
     assert f"drove towards {silo} (silo)" in out.summary
     assert silo not in ep.state.graph  # reached: the map describes it from now on
