@@ -181,6 +181,22 @@ def test_a_look_mentions_a_query_by_any_word_of_three_letters_or_more() -> None:
     assert _mentions("a tan firefighter turnout coat", "jacket")
     assert _mentions("a brown carton", "box")
     assert not _mentions("a tan firefighter turnout coat", "helmet")
+    # a word whose f turns to v: a shelving unit is a shelf (a player was told "the VLM
+    # says no shelf" of one)
+    assert _mentions("a grey steel shelving unit", "shelf")
+    assert not _mentions("a spiral sea shell", "shelf")
+
+
+def test_the_sim_vlm_takes_a_shelving_unit_for_a_shelf() -> None:
+    from clue import lexicon
+
+    assert lexicon.same_root("shelf", "shelving") and lexicon.same_root("knives", "knife")
+    assert not lexicon.same_root("shelf", "shell")
+    unit = SeenObject("shelving unit", "grey steel shelving unit", 10.0, 10.0)
+    obj = SimpleNamespace(appearance="grey steel shelving unit", details="")
+    said = _reply_to("Is there a shelf with boxes on it?", obj,  # type: ignore[arg-type]
+                     unit, [], [])
+    assert said.startswith("As asked: a shelving unit is the marked object"), said
 
 
 def test_the_task_text_gives_a_heading_unless_negated() -> None:

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from pathlib import Path
 
 import numpy as np
@@ -134,16 +134,19 @@ def _far(name: str, xy: tuple[float, float], label: str, note: str) -> NodeView:
                     label=label, note=note, bearing="east")
 
 
-def test_the_observation_lists_what_was_seen_in_the_distance_nearest_first() -> None:
+def test_the_observation_lists_all_that_was_seen_in_the_distance_by_direction() -> None:
     obs = Observation(step=1, budget=20, robot_xy=(0.0, 0.0), nodes=(
         _far("sighting_1", (120.0, 0.0), "silo", "grey steel grain silo"),
-        _far("sighting_2", (43.0, 0.0), "farm yard", "concrete yard")))
+        _far("sighting_2", (43.0, 0.0), "farm yard", "concrete yard"),
+        replace(_far("sighting_3", (0.0, 150.0), "river", "dark river water"),
+                bearing="north", status="unreachable")))
     text = obs.render()
     head = text.index("## Seen in the distance")
     assert head > text.index("## Regions")
     lines = text[head:].splitlines()
-    assert lines[1] == "- sighting_2: farm yard (concrete yard); to the east, about 45 m"
-    assert lines[2] == "- sighting_1: silo (grey steel grain silo); to the east, about 120 m"
+    assert lines[1] == ("- east: sighting_2 farm yard (concrete yard) 45 m; "
+                        "sighting_1 silo (grey steel grain silo) 120 m")
+    assert lines[2] == "- north: sighting_3 river (dark river water) 150 m, UNREACHABLE"
     assert "sighting_1" not in text[text.index("## Regions"):head]
 
 

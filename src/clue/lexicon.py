@@ -476,6 +476,21 @@ def singular(word: str) -> str:
     return w
 
 
+def same_root(a: str, b: str) -> bool:
+    """Whether two words are forms of one noun: a plural and its singular, or a word
+    whose final f turns to v before an ending ("shelf", "shelves", "shelving"; "knife",
+    "knives"), so a shelving unit is never said to show no shelf."""
+    a, b = singular(a), singular(b)
+    if a == b:
+        return True
+    for x, y in ((a, b), (b, a)):
+        if len(x) >= 4 and x.endswith(("f", "fe")):
+            stem = x[:-2] if x.endswith("fe") else x[:-1]
+            if y.startswith(stem + "v") and y[len(stem) + 1:] in ("e", "es", "ing", "ed"):
+                return True
+    return False
+
+
 def plural(phrase: str) -> str:
     """A thing's name for more than one: its last word in the plural ("parts bin" ->
     "parts bins", "box" -> "boxes", "battery" -> "batteries"), by the regular rules."""

@@ -84,8 +84,11 @@ FAR_QUESTION = "What can be seen in the distance, farther than the depth camera 
 # outdoors) has no depth return; the sky above has none anywhere, indoors too.
 FAR_SHARE = 0.1
 HORIZON_BAND = 0.1
-# How far short of a sighting's judged spot a drive towards it aims, in turn (metres).
+# How far short of a sighting's judged spot a drive towards it aims, in turn (metres),
+# then which shares of the way (a river or a field of crops met at a slant is long
+# across the line of sight).
 TOWARDS_SHORT_M = (4.0, 10.0, 16.0, 24.0)
+TOWARDS_SHARE = (0.8, 0.6, 0.4)
 
 
 class Executor:
@@ -461,10 +464,13 @@ class Executor:
         d = float(np.linalg.norm(xy - here))
         way = (xy - here) / max(d, 1e-9)
         out: Outcome | None = None
-        for short in TOWARDS_SHORT_M:
-            if d - short < 1.0 and out is not None:
-                break
-            goal: NDArray[np.float64] = here + way * max(d - short, 1.0)
+        tried: list[float] = []
+        for reach in [d - short for short in TOWARDS_SHORT_M] + [d * k for k in TOWARDS_SHARE]:
+            reach = max(reach, 1.0)
+            if any(abs(reach - t) < 2.0 for t in tried):
+                continue
+            tried.append(reach)
+            goal: NDArray[np.float64] = here + way * reach
             out = self.act(functools.partial(self.robot.goto, goal))
             if out.success:
                 break
@@ -672,8 +678,8 @@ def _mentions(text: str, concept: str) -> bool:
     words = set(re.findall(r"[a-z0-9]+", text.lower()))
     heads = [w for w in re.findall(r"[a-z0-9]+", concept.lower())
              if len(w) >= 3 and w not in _FUNCTION_WORDS]
-    if any(w in words for w in heads):
-        return True
+    if any(w in words or any(lexicon.same_root(w, x) for x in words) for w in heads):
+        return True  # "shelving" for "shelf" too
     # one named as the kind the other is ("a turnout coat" for "jacket", a jacket being
     # a coat; "a carton" for "box")
     return any(lexicon.genus(h) in words for h in heads) or any(

@@ -148,7 +148,6 @@ FOLD_RULED_OUT = 2  # more ruled-out objects than this are one line of names (th
 # reasons are the policy's own, in the hypothesis it is sent with the observation)
 REASON_CHARS = 60  # a ruled-out or unreachable object's reason, cut to this
 FULL_FRONTIERS = 8  # frontiers shown in full, the nearest; the rest one name each
-FULL_SIGHTINGS = 8  # things seen far off shown in full, the nearest; the rest one name each
 PLACE_OBJECTS = 8  # objects named on a place's line; the rest are counted
 PLACE_SIGNS = 2  # texts read in a place shown on its line, the shortest (signs)
 CHANGED_NAMES = 8  # names listed per kind of change
@@ -634,19 +633,25 @@ class Observation:
         return lines
 
     def _render_sightings(self, far: list[NodeView]) -> list[str]:
-        """What the looks round made out far off, nearest first: which way and about how
-        far (straight, as the VLM judged it), the rest one name each."""
-        order = sorted(far, key=self.distance)
+        """What the looks round made out far off, every one, a line per direction (the
+        nearest direction first), each thing with how far it was judged (straight), the
+        nearest first: a river 120 m off is as much a lead as a bench at 40."""
+        by_way: dict[str, list[NodeView]] = {}
+        for n in sorted(far, key=self.distance):
+            by_way.setdefault(n.bearing or "here", []).append(n)
         lines = []
-        for n in order[:FULL_SIGHTINGS]:
-            what = n.label + (f" ({n.note})" if n.note and n.note != n.label else "")
-            lines.append(f"- {n.name}: {what}; to the {n.bearing or 'here'}, about "
-                         f"{_about(self.distance(n))} m")
-        rest = order[FULL_SIGHTINGS:]
-        if rest:
-            lines.append(f"- +{len(rest)} more, farther: " + ", ".join(
-                f"{n.name} ({n.label}, {n.bearing}, {_about(self.distance(n))} m)"
-                for n in rest))
+        for way, things in sorted(by_way.items(), key=lambda kv: self.distance(kv[1][0])):
+            said = []
+            shown: list[NodeView] = []
+            for n in things:
+                if any(m.label == n.label and abs(self.distance(m) - self.distance(n))
+                       <= 0.2 * self.distance(n) for m in shown):
+                    continue  # the same stretch of track seen from two spots: said once
+                shown.append(n)
+                what = n.label + (f" ({n.note})" if n.note and n.note != n.label else "")
+                out = ", UNREACHABLE" if n.status == "unreachable" else ""
+                said.append(f"{n.name} {what} {_about(self.distance(n))} m{out}")
+            lines.append(f"- {way}: " + "; ".join(said))
         return lines
 
     def _render_regions(self, regions: list[NodeView], views: dict[str, NodeView]

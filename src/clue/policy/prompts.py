@@ -126,8 +126,9 @@ within reach to put something down, listed while the robot holds something). \
 Viewpoints are not listed here: each object's line names its viewpoint ("view from \
 near_x"), a region goto accepts.
 - Seen in the distance: what the VLM made out far off, beyond the depth camera's range, \
-in its looks all round (after each look all round, where the view reaches that far): \
-what it is, which way and about how far (its estimate, straight). These are region \
+in its looks all round (after each look all round, where the view reaches that far), \
+every one, a line per direction: what it is and about how far (its estimate, straight; \
+UNREACHABLE once a drive towards it failed). These are region \
 nodes too: a goto drives towards one in a single action, through what the map has not \
 seen yet, which is the quick way across open ground to somewhere far; once the map \
 reaches it, it leaves this list and the map's places, objects and queries take over.

@@ -566,6 +566,8 @@ def _is_asked(name: str, asked: set[str]) -> bool:
     words = name.lower().split()
     if asked & (set(words) | {w[:-1] for w in words if w.endswith("s")}):
         return True
+    if any(lexicon.same_root(a, w) for a in asked for w in words):
+        return True  # a shelving unit is a shelf
     head = lexicon.singular(words[-1]) if words else ""
     return any(lexicon.kind_of(head, lexicon.singular(w)) for w in asked if w != head)
 
@@ -599,7 +601,8 @@ def _reply_to(question: str, obj: SceneObject, target: SeenObject, on_it: list[S
                     if w in asked and lexicon.index_of(lexicon.singular(w)) is not None), "")
     described = set(re.findall(r"[a-z]+", " ".join(
         [obj.appearance, *(o.description for o in (target, *on_it, *others))]).lower()))
-    if subject and not {subject, lexicon.singular(subject)} & described:
+    if subject and not {subject, lexicon.singular(subject)} & described and not any(
+            lexicon.same_root(subject, w) for w in described):
         return f"No {lexicon.singular(subject)} can be seen in this view."
     if words & _ASKS_TEXT:
         if not target.legible:
