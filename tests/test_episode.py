@@ -456,3 +456,67 @@ def test_a_drop_spot_keeps_off_the_spots_the_robot_looks_from() -> None:
         ep.state.apply(DropSpotWanted(here, tuple(cover_xy)))
         again = np.asarray(ep.state.graph[ep.state.drop_spots[0]].xy)
         assert float(np.linalg.norm(again - spot)) >= 0.9
+
+
+def test_a_big_held_thing_is_put_down_clear_of_the_robot() -> None:
+    """Set down 0.7 m off, a tarp 0.8 m across lay where the robot stood ("the spot is
+    where the robot stands", four places in a row by one player): the spot chosen
+    beside the robot leaves room for what it holds."""
+    ep, world = _episode(_Querier())
+    with world:
+        ex, g = ep.executor, ep.state.graph
+        ep.lmap.add_outcome(ep.robot.look_around())
+        assert ep.robot.goto(np.array([2.6, 3.0])).success
+        ex.update_robot()
+        g.add_object("tarp_1", (4.5, 3.0))
+        g.set("tarp_1", role="candidate", status="unverified", focus=(4.5, 3.0, 0.9),
+              extent=(0.8, 0.8, 1.0))
+        assert ex.execute(Grasp(name="grasp", object="tarp_1")).ok
+        here = ex.robot_xy()
+        g.add_region("here", (float(here[0]), float(here[1])))
+        spot = ex._place_spot("here")
+        assert spot is not None
+        assert float(np.linalg.norm(spot - here)) >= 0.35 + 0.4 * math.sqrt(2) + 0.1 - 1e-6
+        out = ex.execute(Place(name="place", object="tarp_1", target="here"))
+        assert out.ok, out.summary
+
+
+def test_placing_next_to_a_big_thing_counts_from_its_edge() -> None:
+    """From a big thing's viewpoint its middle may lie past the reach: "canvas_1 is 2.0 m
+    away; go to near_canvas_1 first" was said to a robot standing at near_canvas_1."""
+    ep, world = _episode(_Querier())
+    with world:
+        ex, g = ep.executor, ep.state.graph
+        ep.lmap.add_outcome(ep.robot.look_around())
+        assert ep.robot.goto(np.array([2.5, 1.5])).success
+        ex.update_robot()
+        g.add_object("mug_1", (2.5, 0.6))
+        g.set("mug_1", role="candidate", status="unverified", focus=(2.5, 0.6, 0.8),
+              extent=(0.1, 0.1, 0.1))
+        assert ex.execute(Grasp(name="grasp", object="mug_1")).ok
+        x, y = (float(v) for v in ex.robot_xy())
+        for name, side, ok in (("big", 1.6, True), ("small", 0.2, False)):
+            g.add_object(name, (x + 2.4, y))
+            g.set(name, role="candidate", status="unverified", extent=(side, side, 0.5))
+            why = ex.check(Place(name="place", object="mug_1", target=name))
+            assert (why is None) == ok, why
+
+
+def test_a_drive_with_something_in_hand_offers_a_drop_spot_where_it_ends() -> None:
+    """The only drop spot offered lay 8 m back where the tarp was lifted: after a drive
+    with something in hand there is one within reach of where the robot now stands."""
+    ep, world = _episode(_Querier())
+    with world:
+        ex, g = ep.executor, ep.state.graph
+        ep.lmap.add_outcome(ep.robot.look_around())
+        assert ep.robot.goto(np.array([2.5, 1.5])).success
+        ex.update_robot()
+        g.add_object("mug_1", (2.5, 0.6))
+        g.set("mug_1", role="candidate", status="unverified", focus=(2.5, 0.6, 0.8),
+              extent=(0.1, 0.1, 0.1))
+        assert ex.execute(Grasp(name="grasp", object="mug_1")).ok
+        g.add_region("far_end", (5.0, 2.0))
+        g.set("far_end", role="viewpoint", status="open")
+        assert ex.execute(Goto(name="goto", region="far_end")).ok
+        here = ex._here()
+        assert any(math.dist(g[d].xy, here) < 2.0 for d in ep.state.drop_spots)

@@ -183,11 +183,19 @@ class Executor:
                 held = self.graph.robot.holding
                 what = f"it holds {held}" if held else "its hands are empty"
                 return f"{a} was rejected: the robot is not holding {a.object} ({what})"
-            return self._too_far(a, a.target, self.config.place_range, "",
-                                 "go next to it first")
+            # next to a thing is beside its edge: from its viewpoint a big one's middle
+            # may lie further off than the reach
+            return self._too_far(a, a.target, self.config.place_range + self._half(a.target),
+                                 "", "go next to it first")
         if isinstance(a, Inspect) and self.graph[a.object].status == "held":
             return f"{a} was rejected: {a.object} is in the robot's hand, behind the camera"
         return None
+
+    def _half(self, name: str) -> float:
+        """Half the larger side of an object node's footprint (0 for a region, or an
+        object of unknown size)."""
+        n = self.graph[name]
+        return 0.5 * max(n.extent[:2]) if n.kind == "object" and n.extent else 0.0
 
     def _too_far(self, a: Action, node: str, limit: float, what: str, fix: str) -> str | None:
         """The rejection for acting on ``node`` from further than ``limit``, pointing to
@@ -400,10 +408,16 @@ class Executor:
                 answer, seen = self._name_place(a.region)
                 summary += "; the VLM described the view there (no marker)"
         self.state.apply(MapGrew(self._here()))
+        here = self._here()
+        if self.robot.holding() and not any(
+                math.dist(self.graph[d].xy, here) < 2.0 for d in self.state.drop_spots
+                if d in self.graph):
+            # carried somewhere new: a spot to put it down here, not only where it was taken
+            self.state.apply(DropSpotWanted(here, here))
         again, dropped = self._recheck(frames)
         return ActionOutcome(a, True, summary=summary, target=a.region, answer=answer,
                              seen=seen, rechecked=again, not_rechecked=dropped,
-                             new_words=self.state.new_place_words(words, self._here()))
+                             new_words=self.state.new_place_words(words, here))
 
     def _ask_vlm(self, frame: Frame, marker: tuple[float, float] | None, question: str
                  ) -> Inspection:
@@ -626,20 +640,29 @@ class Executor:
         node = self.graph[target]
         robot = self.robot_xy()
         xy = np.asarray(node.xy, np.float64)
-        if node.kind == "region" and float(np.linalg.norm(xy - robot)) > 0.6:
+        # What is put down must clear the robot: a tarp two metres long set down 0.7 m
+        # off would lie where the robot stands.
+        held = self.graph.get(self.graph.robot.holding or "")
+        # its half diagonal: however it turns with the robot, no corner reaches it
+        held_half = 0.5 * math.hypot(*held.extent[:2]) if held is not None and held.extent \
+            else 0.0
+        clear = self.lmap.config.robot_radius + held_half + 0.1
+        near, far = max(0.65, clear), max(1.5, clear + 0.25)
+        if node.kind == "region" and float(np.linalg.norm(xy - robot)) > max(0.6, clear):
             return xy
         grid = self.lmap.grid()
-        blocked = grid.inflated(0.3, unknown_blocks=True)
-        half = 0.5 * max(node.extent[:2]) if node.kind == "object" and node.extent else 0.0
+        # ... and fit where it is put: wall and things clear of its corners too
+        blocked = grid.inflated(max(0.3, held_half), unknown_blocks=True)
+        half = self._half(target)
         best: tuple[float, NDArray[np.float64]] | None = None
-        for r in (half + 0.45, half + 0.65, half + 0.85):
+        for r in (half + 0.45, half + 0.65, half + 0.85, half + 1.1, half + 1.4):
             for ang in np.linspace(0, 2 * np.pi, 24, endpoint=False):
                 q = xy + r * np.array([np.cos(ang), np.sin(ang)])
                 c = grid.to_cell(q)
                 if not grid.inside(c) or blocked[c] or grid.data[c] != FREE:
                     continue
                 d = float(np.linalg.norm(q - robot))
-                if d < 0.65 or d > 1.5:
+                if d < near or d > far:
                     continue
                 if best is None or d < best[0]:
                     best = (d, q)
