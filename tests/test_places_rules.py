@@ -470,3 +470,23 @@ def test_a_drive_says_what_the_map_shows_anew_in_places() -> None:
         said = replace(out, new_words=((here, ("barrel", "tarp")),)).render()
         assert f"new in what the map shows (a query for the word finds it): {here}: " \
                "barrel, tarp" in said
+
+
+def test_a_drive_to_a_place_whose_centre_is_blocked_tries_another_spot_in_it(
+        tmp_path: Path) -> None:
+    """A place's centre may hold what the map has not seen (two gotos to small rooms
+    failed "inside an obstacle" and marked them unreachable): another spot well inside
+    the place is driven to instead."""
+    ep, world = _paint_store(tmp_path)
+    with world:
+        ex, state = ep.executor, ep.state
+        ex.act(ep.robot.look_around)
+        ex.update_robot()
+        state.apply(MapGrew(ex._here()))
+        place = state.place_of(ex._here())
+        assert place
+        state.graph.update_node(place, xy=(2.5, 0.6))  # on the table: no standing there
+        goals = ex._place_goals(place)
+        assert goals and all(math.dist(g, (2.5, 0.6)) >= 1.5 for g in goals)
+        out = ex.execute(Goto(name="goto", region=place))
+        assert out.ok, out.summary

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy import ndimage
 
 from clue import lexicon
 from clue.episode.events import (
@@ -380,6 +381,13 @@ class Executor:
         far = node.role == "sighting"
         out = self._towards(np.asarray(node.xy, np.float64)) if far else \
             self.act(lambda: self.robot.goto(self._xy(a.region), face=face))
+        if not out.success and node.role == "place":
+            # its centre may hold what the map has not seen yet (a bench, a bale): another
+            # spot well inside the place does as well
+            for goal in self._place_goals(a.region):
+                out = self.act(functools.partial(self.robot.goto, goal))
+                if out.success:
+                    break
         self.update_robot(arrived_at=a.region if out.success and not far else None)
         summary = out.summary()
         if not out.success:
@@ -469,6 +477,32 @@ class Executor:
         for _, f in chosen:
             reply = self._ask_vlm(f, None, FAR_QUESTION)
             self.state.apply(SawFar(f, reply, self.step))
+
+    def _place_goals(self, place: str, n: int = 3, apart: float = 1.5
+                     ) -> list[NDArray[np.float64]]:
+        """Up to ``n`` other spots to drive to in ``place``: its cells the robot could
+        stand on by its own map, the most interior first, ``apart`` metres from the
+        centre and from each other."""
+        pm = self.state.place_map
+        pid = next((k for k, v in self.state.place_names.items() if v == place), 0)
+        if pm is None or not pid:
+            return []
+        grid = pm.grid
+        free = (pm.labels == pid) & ~grid.inflated(self.lmap.config.robot_radius,
+                                                   unknown_blocks=True)
+        if not free.any():
+            return []
+        depth = ndimage.distance_transform_edt(free)
+        cells = np.argwhere(free)
+        order = np.argsort(-depth[free], kind="stable")
+        got: list[NDArray[np.float64]] = [np.asarray(self.graph[place].xy, np.float64)]
+        for k in order:
+            q = grid.to_xy((int(cells[k, 0]), int(cells[k, 1])))
+            if all(float(np.linalg.norm(q - g)) >= apart for g in got):
+                got.append(q)
+                if len(got) > n:
+                    break
+        return got[1:]
 
     def _towards(self, xy: NDArray[np.float64]) -> Outcome:
         """Drive towards a thing seen far off, stopping short of it (it may be a building,
