@@ -242,6 +242,36 @@ def test_lattice_dbscan_and_components_equal_sklearn_and_scipy() -> None:
     assert _Lattice.of(np.array([[0.05, 0.05, 0.05]]), 0.2, 0.1) is None
 
 
+def test_lattice_dbscan_decides_ties_as_sklearn_without_its_dbscan(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """Neighbour weights that sum to min_samples within rounding (tenths and thirds of a
+    voxel's weight) are cores exactly where sklearn's sums say, and sklearn's DBSCAN
+    itself is never run: only its neighbour search, for the tied voxels."""
+    from sklearn.cluster import DBSCAN
+
+    from clue.mapping.kernels import lattice_labels
+
+    rng = np.random.default_rng(1)
+    expected = []
+    for _ in range(40):
+        side = int(rng.integers(3, 9))
+        ijk = np.unique(rng.integers(0, side, (int(rng.integers(5, 400)), 3)), axis=0)
+        rng.shuffle(ijk)
+        pts = ((ijk.astype(np.float32) + 0.5) * np.float32(0.1)).astype(np.float64) + 40.0
+        w = 2 * np.clip(rng.choice([1.5, 3.0, 4.5, 6.0, 9.0, 10.0, 21.0], len(pts)) / 30.0,
+                        0.05, 1.0)
+        expected.append((pts, w, DBSCAN(eps=0.18, min_samples=3).fit_predict(
+            pts, sample_weight=w)))
+    ties = 0
+    monkeypatch.setattr(DBSCAN, "fit_predict", lambda *a, **k: pytest.fail("sklearn ran"))
+    for pts, w, want in expected:
+        lattice = _Lattice.of(pts, 0.18, 0.1)
+        assert lattice is not None
+        ties += lattice_labels(lattice.keys, lattice.deltas, w, 3.0) is None
+        assert np.array_equal(_dbscan(pts, w, 0.18, 3, lattice), want)
+    assert ties >= 5  # the tie case was met, not only clear sums
+
+
 @pytest.mark.slow
 @pytest.mark.timeout(900)
 def test_bench_scale_prints_a_compressed_maps_figures() -> None:

@@ -471,27 +471,29 @@ def _find_root(parent: Any, i: int) -> int:
 
 
 @njit(nogil=True, cache=True)
-def _lattice_labels(keys: Any, order: Any, deltas: Any, weight: Any, min_weight: float,
-                    use_core: bool, strict: bool, out: Any) -> bool:
-    """DBSCAN (``use_core``) or connected components on lattice points; False when
-    ``strict`` and a point's neighbour weight is too close to ``min_weight`` to tell as
-    sklearn would."""
+def _lattice_totals(keys: Any, order: Any, deltas: Any, weight: Any) -> Any:
+    """Each point's weight plus its neighbours' (in the sorted keys' order), summed in
+    the order of ``deltas``."""
     n = len(keys)
     nb = np.empty(n, np.int64)
-    core = np.ones(n, np.bool_)
-    if use_core:
-        total = weight[order].astype(np.float64)
-        for d in deltas:
-            if d == 0:
-                continue
-            _match(keys, d, nb)
-            for i in range(n):
-                if nb[i] >= 0:
-                    total[i] += weight[order[nb[i]]]
+    total = weight[order].astype(np.float64)
+    for d in deltas:
+        if d == 0:
+            continue
+        _match(keys, d, nb)
         for i in range(n):
-            if strict and abs(total[i] - min_weight) <= 1e-9 * max(1.0, min_weight):
-                return False
-            core[i] = total[i] >= min_weight
+            if nb[i] >= 0:
+                total[i] += weight[order[nb[i]]]
+    return total
+
+
+@njit(nogil=True, cache=True)
+def _lattice_labels(keys: Any, order: Any, deltas: Any, core: Any, use_core: bool,
+                    out: Any) -> None:
+    """DBSCAN with the given ``core`` points (``use_core``; in the sorted keys' order),
+    or connected components, on lattice points."""
+    n = len(keys)
+    nb = np.empty(n, np.int64)
     parent = np.arange(n)
     for d in deltas:
         if d <= 0:  # each pair once (the offsets come in +- pairs)
@@ -534,35 +536,76 @@ def _lattice_labels(keys: Any, order: Any, deltas: Any, weight: Any, min_weight:
                 lab[i] = border[i]
     for i in range(n):
         out[order[i]] = lab[i]
-    return True
+
+
+def _sorted_keys(keys: NDArray[np.int64]) -> tuple[NDArray[np.int64], NDArray[np.int64]] | None:
+    """The order that sorts ``keys`` and the sorted keys; None where two are equal."""
+    order = np.argsort(keys, kind="stable")
+    sk = np.ascontiguousarray(keys[order])
+    if len(sk) > 1 and bool(np.any(sk[1:] == sk[:-1])):
+        return None
+    return order.astype(np.int64), sk
+
+
+def lattice_weights(keys: NDArray[np.int64], deltas: NDArray[np.int64],
+                    weight: NDArray[np.float64]) -> NDArray[np.float64] | None:
+    """Each voxel's weight plus those of its neighbours at the key offsets ``deltas``
+    (the neighbour weight DBSCAN compares with its ``min_samples``), in the order of
+    ``keys``; None where two points are one voxel. Summed in the order of ``deltas``:
+    a sum that lands within rounding of the threshold may differ from sklearn's in its
+    last bit (:func:`lattice_labels`)."""
+    n = len(keys)
+    if n == 0:
+        return np.zeros(0, np.float64)
+    sorted_ = _sorted_keys(keys)
+    if sorted_ is None:
+        return None
+    order, sk = sorted_
+    total = _lattice_totals(sk, order, np.asarray(deltas, np.int64),
+                            np.ascontiguousarray(weight, np.float64))
+    out = np.empty(n, np.float64)
+    out[order] = total
+    return out
 
 
 def lattice_labels(keys: NDArray[np.int64], deltas: NDArray[np.int64],
-                   weight: NDArray[np.float64] | None, min_weight: float, strict: bool = True
-                   ) -> NDArray[np.intp] | None:
+                   weight: NDArray[np.float64] | None, min_weight: float, strict: bool = True,
+                   core: NDArray[np.bool_] | None = None) -> NDArray[np.intp] | None:
     """Cluster labels of voxels with packed keys ``keys``
     (:func:`~clue.mapping.voxel_map.pack_keys`), whose neighbours are the voxels at the
     key offsets ``deltas`` (0 included, in +- pairs): with ``weight``, DBSCAN's (core:
-    the weights of itself and its neighbours reach ``min_weight``; noise -1), else
+    the weights of itself and its neighbours reach ``min_weight``; noise -1); with
+    ``core`` (in the order of ``keys``), DBSCAN's with those core points; else
     connected components. Numbered as sklearn's DBSCAN and scipy's
     ``connected_components`` number them: by each cluster's first point.
 
-    None where two points are one voxel, or (``strict``) where a neighbour weight lies
-    within rounding of ``min_weight``: sklearn sums a neighbourhood in its tree's
-    order, so the last bit of such a sum, and whether it reaches ``min_weight``, depends
-    on that order (not ``strict``: this sum decides)."""
+    None where two points are one voxel, or (``strict``, with ``weight``) where a
+    neighbour weight lies within rounding of ``min_weight``: sklearn sums a
+    neighbourhood in its tree's order, so the last bit of such a sum, and whether it
+    reaches ``min_weight``, depends on that order (not ``strict``: this sum decides;
+    a caller that knows sklearn's sums passes ``core``)."""
     n = len(keys)
     out = np.full(n, -1, np.intp)
     if n == 0:
         return out
-    order = np.argsort(keys, kind="stable")
-    sk = np.ascontiguousarray(keys[order])
-    if n > 1 and bool(np.any(sk[1:] == sk[:-1])):
+    sorted_ = _sorted_keys(keys)
+    if sorted_ is None:
         return None
-    w = np.ones(n) if weight is None else np.ascontiguousarray(weight, np.float64)
-    ok = _lattice_labels(sk, order.astype(np.int64), np.asarray(deltas, np.int64), w,
-                         float(min_weight), weight is not None, strict, out)
-    return out if ok else None
+    order, sk = sorted_
+    dl = np.asarray(deltas, np.int64)
+    use_core = weight is not None or core is not None
+    if core is not None:
+        mask = np.ascontiguousarray(np.asarray(core, np.bool_)[order])
+    elif weight is not None:
+        total = _lattice_totals(sk, order, dl, np.ascontiguousarray(weight, np.float64))
+        if strict and bool(np.any(np.abs(total - min_weight)
+                                  <= 1e-9 * max(1.0, float(min_weight)))):
+            return None
+        mask = total >= min_weight
+    else:
+        mask = np.ones(n, np.bool_)
+    _lattice_labels(sk, order, dl, mask, use_core, out)
+    return out
 
 
 @njit(nogil=True, fastmath=_FAST, cache=True)

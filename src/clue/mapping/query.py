@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
+from functools import cache
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -25,6 +26,7 @@ from clue.mapping.voxel_map import VoxelMap, one_torch_thread, pack_keys
 # queries a map (`clue --help`, `clue config show`) does not wait seconds to load them.
 if TYPE_CHECKING:
     import torch
+    from threadpoolctl import ThreadpoolController
 
 _SLAB = 1 << 15  # voxels whose products are finished together (a worker's unit of work)
 _SPLIT_SAMPLE = 1 << 14  # a feature split looks at this many voxels of a group at most
@@ -364,8 +366,37 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
     """
     if len(points) == 0:
         return []
-    pts = np.asarray(points, np.float64)
-    kap = np.asarray(kappa, np.float64)
+    # One BLAS thread: the products here are matrix-vector ones over a group's features
+    # (a 2-means step), memory-bound, thousands of them; a second BLAS thread meeting
+    # the first at every one cost a field's lawn 2 of its 10 s with the other core busy.
+    # Each product is one dot per row, so the figures are the same on any thread count.
+    with _blas().limit(limits=1, user_api="blas"):
+        return _cluster_voxels(np.asarray(points, np.float64), np.asarray(kappa, np.float64),
+                               rows, eps, min_samples, hits, hits_full, features, split_cosine,
+                               min_part, occupied, stack_gap, voxel_size, sparse_eps, clear,
+                               hidden_gap)
+
+
+@cache
+def _blas() -> ThreadpoolController:
+    """The BLAS libraries loaded (numpy's among them, by now), found once:
+    ``threadpool_limits`` looks them up on every call (milliseconds) and sets OpenMP's
+    threads too, which torch's own pool then has to start again."""
+    from threadpoolctl import ThreadpoolController
+
+    return ThreadpoolController()
+
+
+def _cluster_voxels(pts: NDArray[np.float64], kap: NDArray[np.float64],
+                    rows: NDArray[np.intp], eps: float, min_samples: int,
+                    hits: NDArray[np.floating] | None, hits_full: float,
+                    features: NDArray[np.floating] | RowFeatures | None,
+                    split_cosine: float, min_part: int,
+                    occupied: Callable[[NDArray[np.float64]], NDArray[np.bool_]] | None,
+                    stack_gap: float, voxel_size: float, sparse_eps: float | None,
+                    clear: Callable[[NDArray[np.float64], float, float], NDArray[np.bool_]]
+                    | None, hidden_gap: float | None) -> list[Cluster]:
+    """:func:`cluster_voxels` on float64 points and confidences."""
     w = (np.ones(len(pts)) if hits is None
          else np.clip(np.asarray(hits, np.float64) / hits_full, 0.05, 1.0))
     lattice = _Lattice.of(pts, eps, voxel_size)
@@ -442,20 +473,45 @@ def _dbscan(pts: NDArray[np.float64], weight: NDArray[np.float64], eps: float,
     """sklearn's DBSCAN labels (weighted), computed on the voxel lattice where the
     points are one (the same labels, in the same numbering). Where a voxel's neighbour
     weight sums to ``min_samples`` within rounding, sklearn's order of summing decides
-    whether it is a core: sklearn labels up to :data:`_EXACT_DBSCAN` points then, and
-    the lattice's own sum decides beyond (sklearn would take seconds there)."""
+    whether it is a core: up to :data:`_EXACT_DBSCAN` points, sklearn's own sums of
+    those few voxels decide (:func:`_sklearn_weights`), and the lattice's own sum beyond
+    (sklearn's neighbourhoods of a million points would take seconds)."""
     if lattice is not None:
-        from clue.mapping.kernels import lattice_labels
+        from clue.mapping.kernels import lattice_labels, lattice_weights
 
-        labels = lattice_labels(lattice.keys, lattice.deltas, weight, float(min_samples),
-                                strict=len(pts) <= _EXACT_DBSCAN)
-        if labels is not None:
-            return labels
+        total = lattice_weights(lattice.keys, lattice.deltas, weight)
+        if total is not None:
+            core = total >= min_samples
+            tied = np.flatnonzero(np.abs(total - min_samples)
+                                  <= 1e-9 * max(1.0, float(min_samples)))
+            if len(tied) and len(pts) <= _EXACT_DBSCAN:
+                core[tied] = _sklearn_weights(pts, weight, eps, tied) >= min_samples
+            labels = lattice_labels(lattice.keys, lattice.deltas, None, 0.0, core=core)
+            if labels is not None:
+                return labels
     from sklearn.cluster import DBSCAN
 
     out: NDArray[np.intp] = DBSCAN(eps=eps, min_samples=min_samples).fit_predict(
         pts, sample_weight=weight)
     return out
+
+
+def _sklearn_weights(pts: NDArray[np.float64], weight: NDArray[np.float64], eps: float,
+                     idx: NDArray[np.intp]) -> NDArray[np.float64]:
+    """The neighbour weights of points ``idx`` as sklearn's DBSCAN sums them: its
+    neighbour search (the same tree over all the points, each point's neighbours in
+    the order it returns them) and ``np.sum`` over their weights, bit for bit. For the
+    few voxels whose sum ties with ``min_samples`` within rounding; the rest need no
+    tree (a fence's 160,000 voxels took sklearn 1.7 s)."""
+    from sklearn.cluster import DBSCAN
+    from sklearn.neighbors import NearestNeighbors
+
+    d = DBSCAN(eps=eps)  # its defaults: the neighbour search it would build
+    nn = NearestNeighbors(radius=d.eps, algorithm=d.algorithm, leaf_size=d.leaf_size,
+                          metric=d.metric, metric_params=d.metric_params, p=d.p).fit(pts)
+    hoods = nn.radius_neighbors(pts[idx], return_distance=False)
+    w = np.asarray(weight, np.float64)
+    return np.array([np.sum(w[h]) for h in hoods], np.float64)
 
 
 def _groups(labels: NDArray[np.intp]) -> list[NDArray[np.intp]]:
@@ -502,7 +558,6 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
     """
     if len(groups) < 2:
         return groups
-    from functools import cache
 
     from scipy.spatial import cKDTree
 
@@ -761,20 +816,24 @@ def _absorb_fragments(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
 def _split_by_features(idx: NDArray[np.intp], pts: NDArray[np.float64],
                        features: NDArray[np.floating] | RowFeatures, eps: float,
                        split_cosine: float,
-                       min_part: int, depth: int = 0, lattice: _Lattice | None = None
-                       ) -> list[NDArray[np.intp]]:
+                       min_part: int, depth: int = 0, lattice: _Lattice | None = None,
+                       unit: NDArray[np.float32] | None = None) -> list[NDArray[np.intp]]:
     """``idx`` as one group, or split where its features fall into two clear kinds.
 
     A group of more than :data:`_SPLIT_SAMPLE` voxels (a lawn retained for "lawn
     mower") finds its two kinds on that many of them, evenly spread, and sorts the rest
     by which kind's mean they are nearer (:meth:`RowFeatures.cosines`): a million
-    feature rows are never read at once."""
+    feature rows are never read at once. ``unit``: the unit features of ``idx``, where
+    known (a part's, from the split it came from: its rows are not decoded again)."""
     if len(idx) < 2 * min_part or depth >= 3:
         return [idx]
     sampled = len(idx) > _SPLIT_SAMPLE and isinstance(features, RowFeatures)
     sub = idx[np.linspace(0, len(idx) - 1, _SPLIT_SAMPLE).astype(np.intp)] if sampled else idx
-    f = np.asarray(features[sub], np.float32)
-    f = f / np.maximum(np.linalg.norm(f, axis=1, keepdims=True), 1e-6)
+    if unit is not None and not sampled:
+        f = unit  # each row normalised on its own: the same as decoding it again
+    else:
+        f = np.asarray(features[sub], np.float32)
+        f = f / np.maximum(np.linalg.norm(f, axis=1, keepdims=True), 1e-6)
     # 2-means from the two most different voxels (deterministic, no random restarts).
     a = int(np.argmin(f @ f.mean(axis=0)))
     b = int(np.argmin(f @ f[a]))
@@ -799,16 +858,19 @@ def _split_by_features(idx: NDArray[np.intp], pts: NDArray[np.float64],
     # not noise sprinkled through one object: most of its voxels lie in connected
     # pieces of at least ``min_part`` voxels. Crumbs left between the pieces are dropped.
     out: list[NDArray[np.intp]] = []
-    for part in (idx[~side], idx[side]):
+    for kind in (~side, side):
+        part = idx[kind]
         lab = _components(pts[part], eps, None if lattice is None else lattice.subset(part))
         pieces = _groups(lab)
         sizes = np.array([len(p) for p in pieces])
         big = np.flatnonzero(sizes >= min_part)
         if sizes[big].sum() < 0.7 * len(part):
             return [idx]
+        known = None if sampled else f[kind]  # f holds every row of idx
         for k in big:
             out += _split_by_features(part[pieces[k]], pts, features, eps, split_cosine,
-                                      min_part, depth + 1, lattice)
+                                      min_part, depth + 1, lattice,
+                                      None if known is None else known[pieces[k]])
     return out
 
 

@@ -163,16 +163,22 @@ class VoxelMap:
         rows = np.asarray(rows, np.intp)
         if self.codec is None:
             return self._feats[rows].astype(np.float32)
+        slot = self._slot[rows] if self._slot is not None else None
+        hot = None if slot is None else slot >= 0
+        if hot is not None and hot.all():
+            return self._feats[slot].astype(np.float32)
+        cold = rows if hot is None else rows[~hot]
+        dec = self.codec.decode(self._seg[cold], self._codes[cold])
+        # The code stands for the direction; the norm is the exact one (1 / inv_norm).
+        scale = self._inv_norm[cold] * np.linalg.norm(dec, axis=1)
+        # In place: a field's feature split reads 16,384 rows at a time, and each copy of
+        # them is 25 MB of fresh memory
+        np.divide(dec, np.where(scale > 0, scale, np.inf)[:, None], out=dec)
+        if slot is None or hot is None or not hot.any():
+            return dec
         out = np.empty((len(rows), self.dim), np.float32)
-        slot = self._slot[rows] if self._slot is not None else np.full(len(rows), -1)
-        hot = slot >= 0
         out[hot] = self._feats[slot[hot]]
-        cold = rows[~hot]
-        if len(cold):
-            dec = self.codec.decode(self._seg[cold], self._codes[cold])
-            # The code stands for the direction; the norm is the exact one (1 / inv_norm).
-            scale = self._inv_norm[cold] * np.linalg.norm(dec, axis=1)
-            out[~hot] = dec / np.where(scale > 0, scale, np.inf)[:, None]
+        out[~hot] = dec
         return out
 
     def mean_feature(self, rows: NDArray[np.intp]) -> NDArray[np.float32]:
