@@ -16,7 +16,14 @@ from clue.mapping.codec import SEGMENT, CodecError, SegmentCodes
 from clue.mapping.encoders.base import FeatureImage
 from clue.mapping.encoders.sim import SimEncoder
 from clue.mapping.language_map import LanguageMap, MapConfig, MapFileError
-from clue.mapping.query import QueryConfig, _components, _dbscan, _Lattice, query_map
+from clue.mapping.query import (
+    QueryConfig,
+    _components,
+    _dbscan,
+    _Lattice,
+    _lattice_touch,
+    query_map,
+)
 from clue.mapping.voxel_map import VoxelMap, pack_keys
 from clue.types import Frame, Intrinsics
 
@@ -270,6 +277,32 @@ def test_lattice_dbscan_decides_ties_as_sklearn_without_its_dbscan(
         ties += lattice_labels(lattice.keys, lattice.deltas, w, 3.0) is None
         assert np.array_equal(_dbscan(pts, w, 0.18, 3, lattice), want)
     assert ties >= 5  # the tie case was met, not only clear sums
+
+
+def test_lattice_touch_is_a_tree_searchs_any_pair_within_eps() -> None:
+    """Whether two sets of voxels come within eps of each other, by key lookups on the
+    lattice, is what a tree search over their centres finds."""
+    from scipy.spatial import cKDTree
+
+    rng = np.random.default_rng(2)
+    seen = set()
+    for trial in range(80):
+        ijk = np.unique(rng.integers(0, 12, (int(rng.integers(4, 400)), 3)), axis=0)
+        rng.shuffle(ijk)
+        pts = ((ijk.astype(np.float32) + 0.5) * np.float32(0.1)).astype(np.float64) + 40.0
+        eps = (0.25, 0.18, 0.11)[trial % 3]
+        lattice = _Lattice.of(pts, eps, 0.1)
+        assert lattice is not None
+        # two slabs of the cloud, a gap of 0 to 2 voxels between them
+        k, gap = int(rng.integers(2, 10)), int(rng.integers(0, 3))
+        a, b = np.flatnonzero(ijk[:, 0] < k), np.flatnonzero(ijk[:, 0] >= k + gap)
+        want = bool(cKDTree(pts[a]).count_neighbors(cKDTree(pts[b]), eps) > 0)
+        assert _lattice_touch(np.sort(lattice.keys[a]), np.sort(lattice.keys[b]),
+                              lattice.deltas) == want
+        seen.add(want)
+    assert seen == {True, False}
+    assert not _lattice_touch(np.zeros(0, np.int64), np.arange(3, dtype=np.int64),
+                              np.zeros(1, np.int64))
 
 
 @pytest.mark.slow

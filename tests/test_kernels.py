@@ -7,7 +7,14 @@ import pytest
 import torch
 from scipy import sparse
 
-from clue.mapping.kernels import block_dots, fuse_rows, half_dots, mark_ray_cells, vec_dots
+from clue.mapping.kernels import (
+    block_dots,
+    fuse_rows,
+    half_dots,
+    mark_ray_cells,
+    side_means,
+    vec_dots,
+)
 
 
 @pytest.mark.parametrize(("n", "k"), [(1, 4), (2, 4), (7, 4), (1001, 4), (33, 8)])
@@ -189,3 +196,22 @@ def test_pixel_voxels_are_the_floored_points_of_points_world(stride: int) -> Non
     flat = ((rel[0] * ext[1] + rel[1]) * ext[2] + rel[2]) * 9 + rows
     assert np.array_equal(local_keys(ijk, rows, lo, ext, 9, np.int64), flat)
     assert np.array_equal(local_keys(ijk, rows, lo, ext, 9, np.int32), flat.astype(np.int32))
+
+
+def test_side_means_are_numpys_masked_means_bit_for_bit() -> None:
+    """A 2-means step's two means, one pass and no copies: the very float32 values of
+    ``f[~side].mean(axis=0)`` and ``f[side].mean(axis=0)`` (the split's decisions
+    compare them with thresholds)."""
+    rng = np.random.default_rng(3)
+    for _ in range(60):
+        n, d = int(rng.integers(2, 3000)), int(rng.choice([3, 384, 512]))
+        f = rng.standard_normal((n, d)).astype(np.float32)
+        f /= np.linalg.norm(f, axis=1, keepdims=True)
+        side = rng.random(n) < rng.uniform(0.05, 0.95)
+        side[:2] = [False, True]
+        a, b = side_means(f, side)
+        assert a.dtype == b.dtype == np.float32
+        assert np.array_equal(a, f[~side].mean(axis=0))
+        assert np.array_equal(b, f[side].mean(axis=0))
+    with pytest.raises(ValueError):
+        side_means(np.zeros((3, 4), np.float32), np.zeros(2, bool))

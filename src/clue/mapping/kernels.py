@@ -608,6 +608,40 @@ def lattice_labels(keys: NDArray[np.int64], deltas: NDArray[np.int64],
     return out
 
 
+@njit(nogil=True, cache=True)
+def _side_sums(f: Any, side: Any, out: Any) -> None:
+    """``out[0]``, ``out[1]``: the sums of the rows of ``f`` off and on ``side``, each
+    row added in turn (as numpy sums a column), started from the first row."""
+    n, d = f.shape
+    seen = np.zeros(2, np.bool_)
+    for i in range(n):
+        k = 1 if side[i] else 0
+        if seen[k]:
+            for x in range(d):
+                out[k, x] += f[i, x]
+        else:
+            for x in range(d):
+                out[k, x] = f[i, x]
+            seen[k] = True
+
+
+def side_means(f: NDArray[np.float32], side: NDArray[np.bool_]
+               ) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+    """``f[~side].mean(axis=0), f[side].mean(axis=0)``, bit for bit, in one pass and
+    without copying the rows (a 2-means step on a lawn's 16,384 sampled features copied
+    25 MB of fresh memory for each of its ten steps)."""
+    f = np.ascontiguousarray(f, np.float32)
+    side = np.ascontiguousarray(side, np.bool_)
+    if f.ndim != 2 or len(side) != len(f):
+        raise ValueError("one side flag per row")
+    out = np.zeros((2, f.shape[1]), np.float32)
+    _side_sums(f, side, out)
+    on = int(side.sum())
+    # numpy's mean: the float32 sum divided by the count (an intp), rounded to float32
+    return (np.true_divide(out[0], np.intp(len(f) - on), out=out[0], casting="unsafe"),
+            np.true_divide(out[1], np.intp(on), out=out[1], casting="unsafe"))
+
+
 @njit(nogil=True, fastmath=_FAST, cache=True)
 def _segment_decode(codes: Any, seg: Any, means: Any, bases: Any, scales: Any,
                     out: Any) -> None:

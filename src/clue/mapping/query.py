@@ -661,13 +661,38 @@ def _join_parts(groups: list[NDArray[np.intp]], pts: NDArray[np.float64],
             maybe &= (unit[a:b] @ unit.T) >= split_cosine - 1e-4
         maybe[np.arange(b - a), np.arange(a, b)] = False
         found += [(int(i) + a, int(j)) for i, j in zip(*np.nonzero(maybe), strict=True)]
-    alike = [(i, j) for i, j in found
+    fi, fj = np.array(found, np.intp).reshape(-1, 2).T
+    may = _may_join(fi, fj, lo3, hi3, np.array(thin, bool), voxel, max_gap, eps,
+                    None if clear is None else hidden_gap)
+    alike = [(i, j) for i, j in zip(fi[may].tolist(), fj[may].tolist(), strict=True)
              if unit is None or float(unit[i] @ unit[j]) >= split_cosine]
     pairs = np.array([(i, j) for i, j in alike if stacked(i, j)
                       or (i < j and (touching(i, j) or beside(i, j)))], np.intp).reshape(-1, 2)
     lab = _label_pairs(pairs, len(groups))
     return [np.concatenate([g for g, k in zip(groups, lab, strict=True) if k == c])
             for c in dict.fromkeys(lab.tolist())]
+
+
+def _may_join(i: NDArray[np.intp], j: NDArray[np.intp], lo3: NDArray[np.float64],
+              hi3: NDArray[np.float64], thin: NDArray[np.bool_], voxel: float, max_gap: float,
+              eps: float, hidden_gap: float | None) -> NDArray[np.bool_]:
+    """Which pairs ``(i[k], j[k])`` of :func:`_join_parts`'s groups pass the box tests
+    that open its ``stacked``, ``touching`` and ``beside`` (the same comparisons, on
+    every pair at once): only those are tested one by one (a fence's 762 parts gave
+    thousands of pairs, each a few Python calls to turn down)."""
+    lo, hi = lo3[:, 2], hi3[:, 2]
+    stack = (lo[i] <= lo[j]) & (lo[j] - hi[i] - voxel <= max_gap + 1e-6)
+    touch = (thin[i] | thin[j]) & np.all(lo3[i] - eps - 1e-9 <= hi3[j], axis=1) \
+        & np.all(lo3[j] - eps - 1e-9 <= hi3[i], axis=1)
+    side = np.zeros(len(i), bool)
+    if hidden_gap is not None:
+        z0, z1 = np.maximum(lo[i], lo[j]), np.minimum(hi[i], hi[j])
+        gap = np.maximum(np.maximum(lo3[i, :2], lo3[j, :2]) - np.minimum(hi3[i, :2], hi3[j, :2]),
+                         0.0)
+        # a hair of slack: ``beside`` takes the norm of one pair (a dot, maybe fused)
+        side = (z1 >= z0 - voxel / 2) \
+            & (np.linalg.norm(gap, axis=1) <= hidden_gap + voxel + 1e-9)
+    return np.asarray(stack | ((i < j) & (touch | side)), bool)
 
 
 def _gather_sparse(groups: list[NDArray[np.intp]], labels: NDArray[np.intp],
@@ -720,11 +745,20 @@ def _gather_sparse(groups: list[NDArray[np.intp]], labels: NDArray[np.intp],
         means = _mean_features(every, features)
         unit = means / np.maximum(np.linalg.norm(means, axis=1, keepdims=True), 1e-9)
     trees: dict[int, cKDTree] = {}
+    keys: dict[int, NDArray[np.int64]] = {}
 
     def tree(i: int) -> cKDTree:
         if i not in trees:
             trees[i] = cKDTree(pts[every[i]])
         return trees[i]
+
+    def touch(i: int, k: int) -> bool:  # some voxel of one within eps of one of the other
+        if lattice is None:
+            return bool(tree(i).count_neighbors(tree(k), eps) > 0)
+        for j in (i, k):
+            if j not in keys:
+                keys[j] = np.sort(lattice.keys[every[j]])
+        return _lattice_touch(keys[i], keys[k], lattice.deltas)
 
     conf = np.array([float(kap[g].mean()) for g in every])
     pairs: list[tuple[int, int]] = []
@@ -737,7 +771,7 @@ def _gather_sparse(groups: list[NDArray[np.intp]], labels: NDArray[np.intp],
             near &= (unit[a:b] @ unit.T) >= split_cosine
         near[np.arange(b - a), np.arange(a, b)] = False
         pairs += [(i + a, int(k)) for i, k in zip(*np.nonzero(near), strict=True)
-                  if tree(i + a).count_neighbors(tree(int(k)), eps) > 0]
+                  if touch(i + a, int(k))]
     joined = _label_pairs(np.array(pairs, np.intp).reshape(-1, 2), len(every))
     out, out_means = [], []
     for c in dict.fromkeys(joined.tolist()):
@@ -753,6 +787,23 @@ def _gather_sparse(groups: list[NDArray[np.intp]], labels: NDArray[np.intp],
     if means is None:
         return out, None
     return out, np.stack(out_means) if out_means else np.zeros((0, means.shape[1]), np.float32)
+
+
+def _lattice_touch(a: NDArray[np.int64], b: NDArray[np.int64], deltas: NDArray[np.int64]
+                   ) -> bool:
+    """Whether a voxel of sorted keys ``a`` has one of sorted keys ``b`` at one of the
+    offsets ``deltas`` (:class:`_Lattice`): a tree search's "any pair within eps" on
+    voxel centres, as lookups (a tree over a lawn's 200,000 voxels took 0.1 s to build)."""
+    if len(a) > len(b):
+        a, b = b, a
+    if len(a) == 0:
+        return False
+    for s in range(0, len(a), 1 << 14):  # bounded memory: 16,384 voxels' neighbours at a time
+        near = (a[s:s + (1 << 14), None] + deltas[None]).ravel()
+        pos = np.minimum(np.searchsorted(b, near), len(b) - 1)
+        if bool((b[pos] == near).any()):
+            return True
+    return False
 
 
 def _mean_features(groups: list[NDArray[np.intp]],
@@ -827,6 +878,8 @@ def _split_by_features(idx: NDArray[np.intp], pts: NDArray[np.float64],
     known (a part's, from the split it came from: its rows are not decoded again)."""
     if len(idx) < 2 * min_part or depth >= 3:
         return [idx]
+    from clue.mapping.kernels import side_means
+
     sampled = len(idx) > _SPLIT_SAMPLE and isinstance(features, RowFeatures)
     sub = idx[np.linspace(0, len(idx) - 1, _SPLIT_SAMPLE).astype(np.intp)] if sampled else idx
     if unit is not None and not sampled:
@@ -843,7 +896,7 @@ def _split_by_features(idx: NDArray[np.intp], pts: NDArray[np.float64],
         new = (f @ cb) > (f @ ca)
         if new.sum() in (0, len(f)):
             return [idx]
-        ca, cb = f[~new].mean(axis=0), f[new].mean(axis=0)
+        ca, cb = side_means(f, new)
         if np.array_equal(new, side):
             break
         side = new
