@@ -21,7 +21,6 @@ from clue.mapping.query import (
     _components,
     _dbscan,
     _Lattice,
-    _lattice_touch,
     query_map,
 )
 from clue.mapping.voxel_map import VoxelMap, pack_keys
@@ -279,30 +278,36 @@ def test_lattice_dbscan_decides_ties_as_sklearn_without_its_dbscan(
     assert ties >= 5  # the tie case was met, not only clear sums
 
 
-def test_lattice_touch_is_a_tree_searchs_any_pair_within_eps() -> None:
-    """Whether two sets of voxels come within eps of each other, by key lookups on the
-    lattice, is what a tree search over their centres finds."""
+def test_lattice_owner_pairs_are_the_groups_a_tree_search_finds_touching() -> None:
+    """Which groups of voxels come within eps of each other, by one sweep of the
+    lattice's keys per offset, is what a tree search over each pair's centres finds."""
     from scipy.spatial import cKDTree
 
+    from clue.mapping.kernels import lattice_owner_pairs
+
     rng = np.random.default_rng(2)
-    seen = set()
-    for trial in range(80):
-        ijk = np.unique(rng.integers(0, 12, (int(rng.integers(4, 400)), 3)), axis=0)
+    sizes = []
+    for trial in range(40):
+        ijk = np.unique(rng.integers(0, 12, (int(rng.integers(4, 500)), 3)), axis=0)
         rng.shuffle(ijk)
         pts = ((ijk.astype(np.float32) + 0.5) * np.float32(0.1)).astype(np.float64) + 40.0
         eps = (0.25, 0.18, 0.11)[trial % 3]
         lattice = _Lattice.of(pts, eps, 0.1)
         assert lattice is not None
-        # two slabs of the cloud, a gap of 0 to 2 voxels between them
-        k, gap = int(rng.integers(2, 10)), int(rng.integers(0, 3))
-        a, b = np.flatnonzero(ijk[:, 0] < k), np.flatnonzero(ijk[:, 0] >= k + gap)
-        want = bool(cKDTree(pts[a]).count_neighbors(cKDTree(pts[b]), eps) > 0)
-        assert _lattice_touch(np.sort(lattice.keys[a]), np.sort(lattice.keys[b]),
-                              lattice.deltas) == want
-        seen.add(want)
-    assert seen == {True, False}
-    assert not _lattice_touch(np.zeros(0, np.int64), np.arange(3, dtype=np.int64),
-                              np.zeros(1, np.int64))
+        # owners in slabs along x (gaps of 0 to 2 voxels touch or not), some voxels none
+        owner = np.minimum(ijk[:, 0] // int(rng.integers(1, 4)), 6).astype(np.intp)
+        owner[rng.random(len(pts)) < 0.2] = -1
+        least = int(rng.integers(0, 3))
+        want = {(a, b) for a in range(7) for b in range(max(a + 1, least), 7)
+                if (owner == a).any() and (owner == b).any()
+                and cKDTree(pts[owner == a]).count_neighbors(cKDTree(pts[owner == b]), eps) > 0}
+        got = lattice_owner_pairs(lattice.keys, lattice.deltas, owner, least)
+        assert got is not None
+        assert {(int(a), int(b)) for a, b in got} == want
+        sizes.append(len(want))
+    assert min(sizes) < max(sizes)  # touching and apart both met
+    assert lattice_owner_pairs(np.zeros(2, np.int64), np.zeros(1, np.int64),
+                               np.zeros(2, np.intp)) is None  # two points, one voxel
 
 
 @pytest.mark.slow

@@ -538,6 +538,36 @@ def _lattice_labels(keys: Any, order: Any, deltas: Any, core: Any, use_core: boo
         out[order[i]] = lab[i]
 
 
+@njit(nogil=True, cache=True)
+def _owner_pairs(keys: Any, order: Any, deltas: Any, owner: Any, least: int) -> Any:
+    """The pairs (a, b), a < b, of owners whose voxels are neighbours, b >= ``least``,
+    packed as a * (owners + 1) + b; ``owner`` in the caller's order (-1: none)."""
+    n = len(keys)
+    nb = np.empty(n, np.int64)
+    span = np.int64(owner.max() + 1)
+    found = set()
+    found.add(np.int64(-1))  # typed as int64; taken out below
+    for d in deltas:
+        if d <= 0:  # each pair once (the offsets come in +- pairs)
+            continue
+        _match(keys, d, nb)
+        for i in range(n):
+            j = nb[i]
+            if j < 0:
+                continue
+            a, b = owner[order[i]], owner[order[j]]
+            if a < 0 or b < 0 or a == b:
+                continue
+            lo, hi = min(a, b), max(a, b)
+            if hi >= least:
+                found.add(np.int64(lo) * span + hi)
+    found.discard(np.int64(-1))
+    out = np.empty(len(found), np.int64)
+    for k, v in enumerate(found):
+        out[k] = v
+    return out
+
+
 def _sorted_keys(keys: NDArray[np.int64]) -> tuple[NDArray[np.int64], NDArray[np.int64]] | None:
     """The order that sorts ``keys`` and the sorted keys; None where two are equal."""
     order = np.argsort(keys, kind="stable")
@@ -566,6 +596,24 @@ def lattice_weights(keys: NDArray[np.int64], deltas: NDArray[np.int64],
     out = np.empty(n, np.float64)
     out[order] = total
     return out
+
+
+def lattice_owner_pairs(keys: NDArray[np.int64], deltas: NDArray[np.int64],
+                        owner: NDArray[np.intp], least: int = 0) -> NDArray[np.intp] | None:
+    """Which owners touch: the pairs ``(a, b)``, ``a < b``, ``b >= least``, sorted, of
+    owners (``owner[i]`` of voxel ``i``; -1: none) with voxels at one of the key offsets
+    ``deltas`` from each other; one sweep of the sorted keys per offset, so a lawn's
+    million voxels need no tree. None where two points are one voxel."""
+    sorted_ = _sorted_keys(keys)
+    if sorted_ is None:
+        return None
+    if len(keys) == 0 or int(np.max(owner)) < 0:
+        return np.zeros((0, 2), np.intp)
+    order, sk = sorted_
+    packed = np.sort(_owner_pairs(sk, order, np.asarray(deltas, np.int64),
+                                  np.ascontiguousarray(owner, np.int64), int(least)))
+    span = int(np.max(owner)) + 1
+    return np.stack([packed // span, packed % span], axis=1).astype(np.intp)
 
 
 def lattice_labels(keys: NDArray[np.int64], deltas: NDArray[np.int64],

@@ -745,20 +745,21 @@ def _gather_sparse(groups: list[NDArray[np.intp]], labels: NDArray[np.intp],
         means = _mean_features(every, features)
         unit = means / np.maximum(np.linalg.norm(means, axis=1, keepdims=True), 1e-9)
     trees: dict[int, cKDTree] = {}
-    keys: dict[int, NDArray[np.int64]] = {}
 
     def tree(i: int) -> cKDTree:
         if i not in trees:
             trees[i] = cKDTree(pts[every[i]])
         return trees[i]
 
+    # On the lattice, every pair of a part and a group or part whose voxels touch, in one
+    # sweep of the keys per offset (what a tree search per pair finds: a lawn's pieces
+    # made thousands of pairs, and a tree over one of 200,000 voxels took 0.1 s).
+    touching = None if lattice is None else _touching(every, lattice, len(pts), len(groups))
+
     def touch(i: int, k: int) -> bool:  # some voxel of one within eps of one of the other
-        if lattice is None:
+        if touching is None:
             return bool(tree(i).count_neighbors(tree(k), eps) > 0)
-        for j in (i, k):
-            if j not in keys:
-                keys[j] = np.sort(lattice.keys[every[j]])
-        return _lattice_touch(keys[i], keys[k], lattice.deltas)
+        return (min(i, k), max(i, k)) in touching
 
     conf = np.array([float(kap[g].mean()) for g in every])
     pairs: list[tuple[int, int]] = []
@@ -789,21 +790,17 @@ def _gather_sparse(groups: list[NDArray[np.intp]], labels: NDArray[np.intp],
     return out, np.stack(out_means) if out_means else np.zeros((0, means.shape[1]), np.float32)
 
 
-def _lattice_touch(a: NDArray[np.int64], b: NDArray[np.int64], deltas: NDArray[np.int64]
-                   ) -> bool:
-    """Whether a voxel of sorted keys ``a`` has one of sorted keys ``b`` at one of the
-    offsets ``deltas`` (:class:`_Lattice`): a tree search's "any pair within eps" on
-    voxel centres, as lookups (a tree over a lawn's 200,000 voxels took 0.1 s to build)."""
-    if len(a) > len(b):
-        a, b = b, a
-    if len(a) == 0:
-        return False
-    for s in range(0, len(a), 1 << 14):  # bounded memory: 16,384 voxels' neighbours at a time
-        near = (a[s:s + (1 << 14), None] + deltas[None]).ravel()
-        pos = np.minimum(np.searchsorted(b, near), len(b) - 1)
-        if bool((b[pos] == near).any()):
-            return True
-    return False
+def _touching(every: list[NDArray[np.intp]], lattice: _Lattice, n: int, least: int
+              ) -> set[tuple[int, int]] | None:
+    """The pairs ``(a, b)``, ``a < b``, ``b >= least``, of the disjoint groups ``every``
+    (indices into the ``n`` points of ``lattice``) with voxels neighbours on it (None
+    where the kernel declines)."""
+    from clue.mapping.kernels import lattice_owner_pairs
+
+    owner = np.full(n, -1, np.intp)
+    owner[np.concatenate(every)] = np.repeat(np.arange(len(every)), [len(g) for g in every])
+    pairs = lattice_owner_pairs(lattice.keys, lattice.deltas, owner, least)
+    return None if pairs is None else {(int(a), int(b)) for a, b in pairs.tolist()}
 
 
 def _mean_features(groups: list[NDArray[np.intp]],
