@@ -678,8 +678,8 @@ def _may_join(i: NDArray[np.intp], j: NDArray[np.intp], lo3: NDArray[np.float64]
               eps: float, hidden_gap: float | None) -> NDArray[np.bool_]:
     """Which pairs ``(i[k], j[k])`` of :func:`_join_parts`'s groups pass the box tests
     that open its ``stacked``, ``touching`` and ``beside`` (the same comparisons, on
-    every pair at once): only those are tested one by one (a fence's 762 parts gave
-    thousands of pairs, each a few Python calls to turn down)."""
+    every pair at once, ``beside``'s norm with a hair of slack): only those are tested
+    one by one, so a pair that no test can join costs no Python calls."""
     lo, hi = lo3[:, 2], hi3[:, 2]
     stack = (lo[i] <= lo[j]) & (lo[j] - hi[i] - voxel <= max_gap + 1e-6)
     touch = (thin[i] | thin[j]) & np.all(lo3[i] - eps - 1e-9 <= hi3[j], axis=1) \
@@ -689,7 +689,7 @@ def _may_join(i: NDArray[np.intp], j: NDArray[np.intp], lo3: NDArray[np.float64]
         z0, z1 = np.maximum(lo[i], lo[j]), np.minimum(hi[i], hi[j])
         gap = np.maximum(np.maximum(lo3[i, :2], lo3[j, :2]) - np.minimum(hi3[i, :2], hi3[j, :2]),
                          0.0)
-        # a hair of slack: ``beside`` takes the norm of one pair (a dot, maybe fused)
+        # slack: ``beside`` takes the norm of one pair's gap (a dot, maybe fused)
         side = (z1 >= z0 - voxel / 2) \
             & (np.linalg.norm(gap, axis=1) <= hidden_gap + voxel + 1e-9)
     return np.asarray(stack | ((i < j) & (touch | side)), bool)
