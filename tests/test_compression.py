@@ -16,7 +16,13 @@ from clue.mapping.codec import SEGMENT, CodecError, SegmentCodes
 from clue.mapping.encoders.base import FeatureImage
 from clue.mapping.encoders.sim import SimEncoder
 from clue.mapping.language_map import LanguageMap, MapConfig, MapFileError
-from clue.mapping.query import QueryConfig, _components, _dbscan, _Lattice, query_map
+from clue.mapping.query import (
+    QueryConfig,
+    _components,
+    _dbscan,
+    _Lattice,
+    query_map,
+)
 from clue.mapping.voxel_map import VoxelMap, pack_keys
 from clue.types import Frame, Intrinsics
 
@@ -240,6 +246,68 @@ def test_lattice_dbscan_and_components_equal_sklearn_and_scipy() -> None:
     # Not a lattice (or eps on a lattice distance): the tree search decides.
     assert _Lattice.of(np.array([[0.05, 0.05, 0.05], [0.17, 0.05, 0.05]]), 0.18, 0.1) is None
     assert _Lattice.of(np.array([[0.05, 0.05, 0.05]]), 0.2, 0.1) is None
+
+
+def test_lattice_dbscan_decides_ties_as_sklearn_without_its_dbscan(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """Neighbour weights that sum to min_samples within rounding (tenths and thirds of a
+    voxel's weight) are cores exactly where sklearn's sums say, and sklearn's DBSCAN
+    itself is never run: only its neighbour search, for the tied voxels."""
+    from sklearn.cluster import DBSCAN
+
+    from clue.mapping.kernels import lattice_labels
+
+    rng = np.random.default_rng(1)
+    expected = []
+    for _ in range(40):
+        side = int(rng.integers(3, 9))
+        ijk = np.unique(rng.integers(0, side, (int(rng.integers(5, 400)), 3)), axis=0)
+        rng.shuffle(ijk)
+        pts = ((ijk.astype(np.float32) + 0.5) * np.float32(0.1)).astype(np.float64) + 40.0
+        w = 2 * np.clip(rng.choice([1.5, 3.0, 4.5, 6.0, 9.0, 10.0, 21.0], len(pts)) / 30.0,
+                        0.05, 1.0)
+        expected.append((pts, w, DBSCAN(eps=0.18, min_samples=3).fit_predict(
+            pts, sample_weight=w)))
+    ties = 0
+    monkeypatch.setattr(DBSCAN, "fit_predict", lambda *a, **k: pytest.fail("sklearn ran"))
+    for pts, w, want in expected:
+        lattice = _Lattice.of(pts, 0.18, 0.1)
+        assert lattice is not None
+        ties += lattice_labels(lattice.keys, lattice.deltas, w, 3.0) is None
+        assert np.array_equal(_dbscan(pts, w, 0.18, 3, lattice), want)
+    assert ties >= 5  # the tie case was met, not only clear sums
+
+
+def test_lattice_owner_pairs_are_the_groups_a_tree_search_finds_touching() -> None:
+    """Which groups of voxels come within eps of each other, by one sweep of the
+    lattice's keys per offset, is what a tree search over each pair's centres finds."""
+    from scipy.spatial import cKDTree
+
+    from clue.mapping.kernels import lattice_owner_pairs
+
+    rng = np.random.default_rng(2)
+    sizes = []
+    for trial in range(40):
+        ijk = np.unique(rng.integers(0, 12, (int(rng.integers(4, 500)), 3)), axis=0)
+        rng.shuffle(ijk)
+        pts = ((ijk.astype(np.float32) + 0.5) * np.float32(0.1)).astype(np.float64) + 40.0
+        eps = (0.25, 0.18, 0.11)[trial % 3]
+        lattice = _Lattice.of(pts, eps, 0.1)
+        assert lattice is not None
+        # owners in slabs along x (gaps of 0 to 2 voxels touch or not), some voxels none
+        owner = np.minimum(ijk[:, 0] // int(rng.integers(1, 4)), 6).astype(np.intp)
+        owner[rng.random(len(pts)) < 0.2] = -1
+        least = int(rng.integers(0, 3))
+        want = {(a, b) for a in range(7) for b in range(max(a + 1, least), 7)
+                if (owner == a).any() and (owner == b).any()
+                and cKDTree(pts[owner == a]).count_neighbors(cKDTree(pts[owner == b]), eps) > 0}
+        got = lattice_owner_pairs(lattice.keys, lattice.deltas, owner, least)
+        assert got is not None
+        assert {(int(a), int(b)) for a, b in got} == want
+        sizes.append(len(want))
+    assert min(sizes) < max(sizes)  # touching and apart both met
+    assert lattice_owner_pairs(np.zeros(2, np.int64), np.zeros(1, np.int64),
+                               np.zeros(2, np.intp)) is None  # two points, one voxel
 
 
 @pytest.mark.slow
