@@ -38,6 +38,7 @@ episode:
   max_frontiers: 4
   min_frontier_cells: 10
   look_around_first: true
+  far_looks: 4
 llm:
   spec: rule
   timeout_s: 120.0
