@@ -54,6 +54,66 @@ def test_segment_codes_decode_and_score_without_decoding() -> None:
         SegmentCodes(384, 0)
 
 
+def test_a_codes_cosine_is_not_raised_by_what_the_code_leaves_out() -> None:
+    """A code of a unit feature scores ``q . û``: divided by ``|û|`` (< 1 when the code
+    leaves part of the feature out) every cosine of the voxel rose, a look-alike's for
+    the concept with them, against background concepts scored exactly."""
+    from clue.mapping.kernels import segment_cosines
+
+    x = _low_rank(500, rank=8)
+    codec = SegmentCodes(384, 2)  # two directions for eight: much is left out
+    _, codes = codec.add(x)
+    back = codec.decode(np.zeros(len(x), np.intp), codes)
+    norm = np.linalg.norm(back, axis=1)
+    assert np.median(norm) < 0.9
+    q = x[:3]
+    out = np.empty((3, len(x)), np.float32)
+    segment_cosines(codes, np.zeros(len(x), np.uint16), np.zeros(0, np.int32),
+                    np.zeros((0, 384), np.float16), np.ones(len(x), np.float32),
+                    codec.tables(q), q, out, 0, len(x))
+    assert np.allclose(out, q @ back.T, atol=1e-4)
+    # Nearer the exact cosines on average than the raised ones were.
+    exact = q @ x.T
+    assert np.abs(out - exact).mean() < np.abs(out / norm - exact).mean()
+
+
+def _rare_segment(rng: np.random.Generator, d: int = 384) -> tuple[np.ndarray, np.ndarray]:
+    """A segment's unit features as a map's are: most voxels of a few big surfaces
+    (floor, walls, furniture: 12 looks), each voxel with the noise of the patch of
+    voxels it lies in (noise is correlated over an image tile, so 100 patches of ~80
+    voxels share theirs), and a small object of 4 voxels whose look is its own; which
+    rows are the small object's."""
+    n = SEGMENT
+    looks = rng.standard_normal((12, d)) / np.sqrt(d)
+    patches = 0.3 * rng.standard_normal((100, d)) / np.sqrt(d)
+    x = looks[rng.integers(0, len(looks), n)] + patches[rng.integers(0, len(patches), n)]
+    x += 0.02 * rng.standard_normal((n, d)) / np.sqrt(d)
+    rare = np.arange(4)
+    x[rare] = rng.standard_normal(d) / np.sqrt(d) + 0.02 * rng.standard_normal(
+        (len(rare), d)) / np.sqrt(d)
+    return (x / np.linalg.norm(x, axis=1, keepdims=True)).astype(np.float32), rare
+
+
+def test_a_small_objects_feature_is_spanned_by_its_segments_directions() -> None:
+    """Floor and walls are most of a segment's voxels: the leading directions of their
+    scatter alone leave a small object's look out (its cosine from the code is lost);
+    those that also span a farthest-point sample of the segment keep it."""
+    from scipy.linalg import eigh
+
+    x, rare = _rare_segment(np.random.default_rng(3))
+    codec = SegmentCodes(384, 32)
+    _, codes = codec.add(x)
+    back = codec.decode(np.zeros(len(x), np.intp), codes)
+    kept = np.sum(back * x, axis=1)  # q . û for q the voxel's own unit feature
+    assert kept[rare].min() > 0.9
+    assert kept.mean() > 0.9  # the big surfaces' codes lose nothing for it
+    # The directions of the plain scatter (the codec before) lose it.
+    c = x - x.mean(axis=0)
+    _, vec = eigh((c.T @ c).astype(np.float64), subset_by_index=[384 - 32, 383])
+    plain = x.mean(axis=0) + (c[rare] @ vec) @ vec.T
+    assert np.sum(plain * x[rare], axis=1).max() < 0.5
+
+
 def _wall(x: float, y: float = 0.0) -> Frame:
     """A camera at (x, y, 1) facing +x at a wall 2.05 m ahead."""
     t = np.eye(4)
@@ -98,9 +158,11 @@ def test_frozen_voxels_score_like_exact_ones_and_thaw_when_seen_again() -> None:
                   - query_map(m, "c", other, cfg).confidence).max() < 0.02
     rows = np.arange(0, len(m), 3)
     assert np.allclose(m.mean_feature(rows), m.feature_rows(rows).mean(axis=0), atol=1e-5)
-    assert np.allclose(m.cosines(rows, text[:1])[0], np.sum(
-        m.feature_rows(rows) * text[0], axis=1) * m.inv_norm[rows] / np.linalg.norm(text[0]),
-        atol=1e-4)
+    # A code's cosine is q . û, the decoded unit feature not renormalised.
+    assert m.codec is not None
+    decoded = m.codec.decode(m._seg[rows], m._codes[rows])
+    assert np.allclose(m.cosines(rows, text[:1])[0],
+                       decoded @ text[0] / np.linalg.norm(text[0]), atol=1e-4)
     # Seen again: decoded into the exact pool, the running mean goes on.
     frame = _wall(0.0)
     exact.integrate(frame, _features(frame, 7))

@@ -2,11 +2,20 @@
 
 Voxels are compressed in segments of :data:`SEGMENT` (those the camera left behind
 together, in the order they were first seen, so a segment covers a few objects and their
-surroundings). Each segment gets its own mean ``mu`` and its ``k`` leading principal
-directions ``V`` (float16, ``(k, d)``), and each of its voxels' unit features ``u``
-becomes ``k`` signed bytes: ``c = round(V (u - mu) / s)``, ``s`` the per-direction step
-that spans the segment's largest coefficient in 127 steps. The decoded feature is
-``mu + V^T (c * s)``.
+surroundings). Each segment gets its own mean ``mu`` and ``k`` principal directions ``V``
+(float16, ``(k, d)``), and each of its voxels' unit features ``u`` becomes ``k`` signed
+bytes: ``c = round(V (u - mu) / s)``, ``s`` the per-direction step that spans the
+segment's largest coefficient in 127 steps. The decoded feature is ``mu + V^T (c * s)``.
+
+The directions are those of the voxels' scatter plus, weighted as much, the scatter of
+:data:`SAMPLE` of them picked farthest-point first (:func:`_farthest`): a sample
+balanced over the segment's distinct features rather than over its voxels. Floor and
+walls are most of a segment's voxels, so the leading directions of the plain scatter
+left out what a small object adds: the campus's mug, 7 voxels of 8192, scored 0.45
+for "mug" from its codes where its feature scores 0.64, and was lost; with the sample
+it scores 0.61. Over the campus map's segments the worst voxel's decoded feature keeps a
+cosine of 0.88 with its feature, not 0.61, and the mean is unchanged (0.985; int8
+rounding is a tenth of what the directions leave out).
 
 Why this and not product quantisation: the map's features are mixtures of a few objects'
 features, so they lie near a low-dimensional subspace *locally*, while over a whole field
@@ -17,10 +26,14 @@ whole map 10 (it needs 48 directions) and PQ's codebook is slow to train and to 
 with (k-means per sub-space); see the README's figures.
 
 A query never decodes: for a unit query ``q`` each segment gives ``alpha = q . mu`` and
-``w = s * (V q)``, so ``q . û = alpha + c . w`` (``k`` multiply-adds a voxel), and
-``|û|² = |mu|² + 2 c . (s * V mu) + |c * s|²`` (the rows of ``V`` are orthonormal up to
-float16 rounding), so the cosine needs no decoding either
-(:func:`clue.mapping.kernels.segment_cosines`).
+``w = s * (V q)``, so a voxel's cosine is ``q . û = alpha + c . w`` (``k`` multiply-adds
+a voxel; :func:`clue.mapping.kernels.segment_cosines`). It is not divided by ``|û|``:
+the coded feature was a unit vector, and what the code leaves out is as likely to add to
+a concept's cosine as to take from it, while the division raised every cosine of the
+voxel (by 0.006 on average where one could win) against background concepts scored
+exactly. ``|û|² = |mu|² + 2 c . (s * V mu) + |c * s|²`` (:meth:`SegmentCodes.norm_terms`;
+the rows of ``V`` are orthonormal up to float16 rounding) gives a decoded feature's
+direction where a mean feature is wanted.
 """
 
 from __future__ import annotations
@@ -34,6 +47,13 @@ from numpy.typing import NDArray
 T = TypeVar("T", bound=np.generic)
 
 SEGMENT = 8192  # voxels a segment: its codebook costs ~3 bytes a voxel (k = 32, d = 384)
+
+
+# Voxels a segment's farthest-point sample takes: a few per distinct feature of a
+# segment's objects and their boundaries (512, weighted three times, did no better on
+# the campus and the fire station).
+SAMPLE = 256
+_PROJECT = 64  # dimensions the sample's distances are measured in (a fixed random projection)
 
 
 class CodecError(ValueError):
@@ -96,14 +116,18 @@ class SegmentCodes:
         k = min(self.k, len(x) - 1)  # fewer voxels than k: zero rows
         top = np.zeros((0, self.dim))
         # The leading eigenvectors of the (d, d) scatter of every voxel (a tenth of an
-        # SVD): a small object is a few dozen voxels of a segment, and a scatter of a
-        # sample of half the rows lost the garage's tape measure.
+        # SVD; a scatter of a sample of half the rows lost the garage's tape measure),
+        # plus that of a farthest-point sample, each scaled to a mean over its rows: the
+        # sample spans the rare features (see the module's docstring).
         # One BLAS thread: these are small, and a second thread spinning at every
         # barrier costs tens of times the work when the other core is busy.
         with threadpool_limits(1):
             if k > 0:
-                _, vec = eigh((centred.T @ centred).astype(np.float64),
-                              subset_by_index=[self.dim - k, self.dim - 1])
+                scatter = (centred.T @ centred).astype(np.float64) / len(x)
+                if len(x) > SAMPLE:
+                    rare = centred[_farthest(x, SAMPLE)]
+                    scatter += (rare.T @ rare).astype(np.float64) / SAMPLE
+                _, vec = eigh(scatter, subset_by_index=[self.dim - k, self.dim - 1])
                 top = vec[:, ::-1].T
         basis = np.zeros((self.k, self.dim), np.float16)
         basis[: len(top)] = top
@@ -203,6 +227,35 @@ class SegmentCodes:
         out._scales = np.ascontiguousarray(scales, np.float32)
         out._count = len(means)
         return out
+
+
+def _farthest(x: NDArray[np.float32], m: int) -> NDArray[np.intp]:
+    """``m`` of the rows of ``x`` (n > m), each the farthest from those picked before it,
+    the first the farthest from the origin; distances in a fixed random projection to
+    :data:`_PROJECT` dimensions (they keep their order where it matters, between
+    features far apart, at a sixth of the work of 384 dimensions)."""
+    p = x @ _projection(x.shape[1])
+    sq = np.einsum("ij,ij->i", p, p)
+    picked = np.empty(m, np.intp)
+    picked[0] = int(np.argmax(sq))
+    dist = sq + sq[picked[0]] - 2 * (p @ p[picked[0]])
+    for i in range(1, m):
+        picked[i] = j = int(np.argmax(dist))
+        np.minimum(dist, sq + sq[j] - 2 * (p @ p[j]), out=dist)
+    return picked
+
+
+_PROJECTIONS: dict[int, NDArray[np.float32]] = {}
+
+
+def _projection(d: int) -> NDArray[np.float32]:
+    """The fixed (seeded) projection of ``d``-d features for :func:`_farthest`: the same
+    features always get the same sample, so a map is coded the same in every run."""
+    if d not in _PROJECTIONS:
+        rng = np.random.default_rng(0)
+        _PROJECTIONS[d] = (rng.standard_normal((d, _PROJECT))
+                           / np.sqrt(_PROJECT)).astype(np.float32)
+    return _PROJECTIONS[d]
 
 
 def _grown(a: NDArray[T], cap: int) -> NDArray[T]:

@@ -381,8 +381,7 @@ def local_keys(ijk: NDArray[np.int64], rows: NDArray[np.int64], lo: NDArray[np.i
 
 @njit(nogil=True, fastmath=_FAST, cache=True)
 def _segment_cosines(codes: Any, seg: Any, slot: Any, feats: Any, inv: Any, alpha: Any,
-                     w: Any, mu2: Any, beta: Any, s2: Any, qhot: Any, out: Any, lo: int,
-                     hi: int) -> None:
+                     w: Any, qhot: Any, out: Any, lo: int, hi: int) -> None:
     k = codes.shape[1]
     nq, d = qhot.shape
     hot = len(slot) > 0
@@ -397,18 +396,13 @@ def _segment_cosines(codes: Any, seg: Any, slot: Any, feats: Any, inv: Any, alph
                 for c in range(d):
                     e += _half_to_float(feats[s, c]) * qhot[i, c]
                 out[i, j - lo] = e * inv[j]
-        else:  # q . û = alpha + w . c and |û|² from the segment's norm terms
+        else:  # q . û = alpha + w . c: the code stands for a unit feature
             g = seg[j]
-            n2 = mu2[g]
-            for t in range(k):
-                x = np.float32(codes[j, t])
-                n2 += x * (beta[g, t] + x * s2[g, t])
-            r = np.float32(1.0) / np.sqrt(n2) if n2 > 0 else np.float32(0.0)
             for i in range(nq):
                 a = alpha[g, i]
                 for t in range(k):
                     a += w[g, i, t] * np.float32(codes[j, t])
-                out[i, j - lo] = a * r
+                out[i, j - lo] = a
 
 
 def segment_cosines(codes: NDArray[np.int8], seg: NDArray[np.uint16], slot: NDArray[np.int32],
@@ -420,14 +414,18 @@ def segment_cosines(codes: NDArray[np.int8], seg: NDArray[np.uint16], slot: NDAr
 
     A voxel with ``slot[j] >= 0`` is exact: its float16 feature is ``feats[slot[j]]``,
     scaled by ``inv[j]``; the others are ``codes`` of segment ``seg[j]``, scored through
-    ``tables`` = ``(alpha, w, mu2, beta, s2)``: :meth:`SegmentCodes.tables` of ``qhot``
-    and :meth:`SegmentCodes.norm_terms` (``slot`` empty: every voxel is a code)."""
-    alpha, w, mu2, beta, s2 = tables
+    ``tables`` = ``(alpha, w)``, :meth:`SegmentCodes.tables` of ``qhot`` (``slot`` empty:
+    every voxel is a code). A code's cosine is ``q . û`` as it is: the feature it codes
+    was a unit vector, and dividing by ``|û|`` (< 1 by what the code leaves out)
+    raised every cosine of a voxel by the same factor, the concept's and not the
+    background concepts' (those the map keeps exact), so look-alikes rose into the
+    candidates (the fire station's extinguishers for "fire hose")."""
+    alpha, w = tables
     n, k = codes.shape
     nq, d = qhot.shape
-    ns = len(mu2)
-    if alpha.shape != (ns, nq) or w.shape != (ns, nq, k) or beta.shape != (ns, k) \
-            or s2.shape != (ns, k) or len(seg) < n or (len(slot) and len(slot) < n) \
+    ns = len(alpha)
+    if alpha.shape != (ns, nq) or w.shape != (ns, nq, k) \
+            or len(seg) < n or (len(slot) and len(slot) < n) \
             or len(inv) < n or (len(feats) and feats.shape[1] != d) or nq < 1 \
             or out.shape[0] < nq:
         raise ValueError("codes, segments, slots, tables and query rows do not fit")
@@ -442,8 +440,8 @@ def segment_cosines(codes: NDArray[np.int8], seg: NDArray[np.uint16], slot: NDAr
                 raise IndexError("a segment id lies outside the codebooks")
         elif int(seg[lo:hi].max()) >= ns:
             raise IndexError("a segment id lies outside the codebooks")
-        _segment_cosines(codes, seg, slot, feats.view(np.uint16), inv, alpha, w, mu2, beta, s2,
-                         qhot, out, lo, hi)
+        _segment_cosines(codes, seg, slot, feats.view(np.uint16), inv, alpha, w, qhot, out, lo,
+                         hi)
 
 
 @njit(nogil=True, cache=True)

@@ -281,7 +281,7 @@ def compressed_confidence(vmap: VoxelMap, text: NDArray[np.floating], temperatur
         cols, rest = best[kept].tolist(), rest[~kept]
     qrows = np.ascontiguousarray(np.vstack([q[:1], rest]), np.float32)
     view = vmap.code_view()
-    tables = (*view.codec.tables(qrows), *view.codec.norm_terms())
+    tables = view.codec.tables(qrows)
     kept_cos = torch.from_numpy(np.asarray(view.probe_cosines))
     out = torch.empty(n, dtype=torch.float32)
     inv_t = 1.0 / temperature

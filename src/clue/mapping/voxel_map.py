@@ -215,7 +215,7 @@ class VoxelMap:
             return out
         from clue.mapping.kernels import segment_cosines
 
-        tables = (*self.codec.tables(q), *self.codec.norm_terms())
+        tables = self.codec.tables(q)
         slot = (self._slot[rows] if self._slot is not None else np.zeros(0, np.int32))
         segment_cosines(np.ascontiguousarray(self._codes[rows]), self._seg[rows], slot,
                         self._feats, self._inv_norm[rows], tables, np.ascontiguousarray(q),
