@@ -807,3 +807,55 @@ def test_map_quality_on_the_tiny_scene(sentences: None) -> None:
     assert cats["table"]["true_positives"] >= 1 and cats["tarp"]["true_positives"] >= 1
     assert r["precision"] is not None and r["precision"] >= 0.5
     assert "container" in r["broader"]
+
+
+def test_a_huge_faint_plane_is_summarised_and_the_objects_on_it_clustered_exactly(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """Above ``coarse_above`` retained voxels the big plains are split and summarised on
+    coarse cells: the confident objects standing on a 300,000-voxel faint plane come out
+    as the exact clustering finds them, the plane as one weak cluster, and no feature
+    split ever sees the plane's voxels one by one."""
+    import clue.mapping.query as q
+
+    rng = np.random.default_rng(0)
+    d = 8
+    gx, gy = np.meshgrid(np.arange(600), np.arange(500), indexing="ij")
+    plane = np.stack([gx.ravel(), gy.ravel(), np.zeros(gx.size, int)], 1)
+    box = np.stack(np.meshgrid(range(4), range(4), range(1, 5), indexing="ij"), -1).reshape(-1, 3)
+    objects = [box + np.array([x, y, 0]) for x, y in ((100, 100), (300, 240), (520, 40))]
+    ijk = np.vstack([plane, *objects])
+    n_obj = len(ijk) - len(plane)
+    feats = np.zeros((len(ijk), d), np.float32)
+    feats[: len(plane), 0] = 1.0
+    feats[len(plane):, 1] = 1.0
+    feats += 0.05 * rng.standard_normal(feats.shape).astype(np.float32)
+    kappa = np.r_[0.6 + 0.05 * rng.random(len(plane)), 0.9 + 0.05 * rng.random(n_obj)]
+    pts = ((ijk + 0.5) * 0.1).astype(np.float32).astype(np.float64)
+    hits = np.full(len(ijk), 40.0)
+
+    seen: list[int] = []
+    split = q._split_by_features
+
+    def spy(idx: np.ndarray, *args: object, **kw: object) -> list[np.ndarray]:
+        seen.append(len(idx))
+        return split(idx, *args, **kw)  # type: ignore[arg-type]
+
+    def run(coarse_above: int | None) -> list[q.Cluster]:
+        return q.cluster_voxels(pts, kappa, np.arange(len(ijk)), 0.18, 3, hits=hits,
+                                features=feats, sparse_eps=0.25, coarse_above=coarse_above)
+
+    exact = run(None)
+    monkeypatch.setattr(q, "_split_by_features", spy)
+    approx = run(200_000)
+    assert 0 < max(seen) < 50_000  # the plane never went through a voxel-wise split
+
+    def confident(cs: list[q.Cluster]) -> list[tuple[int, tuple[float, float, float]]]:
+        return sorted((c.size, c.centroid) for c in cs if c.confidence > 0.75)
+
+    assert len(confident(exact)) == 3
+    assert [s for s, _ in confident(approx)] == [s for s, _ in confident(exact)]
+    for (_, a), (_, b) in zip(confident(approx), confident(exact), strict=True):
+        assert a == pytest.approx(b, abs=1e-6)
+    weak = [c for c in approx if c.confidence <= 0.75]
+    assert len(weak) == 1 and weak[0].size >= 0.99 * len(plane)
+    assert weak[0].confidence == pytest.approx(0.625, abs=0.01)

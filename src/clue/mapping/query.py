@@ -31,6 +31,14 @@ if TYPE_CHECKING:
 _SLAB = 1 << 15  # voxels whose products are finished together (a worker's unit of work)
 _SPLIT_SAMPLE = 1 << 14  # a feature split looks at this many voxels of a group at most
 _EXACT_DBSCAN = 200_000  # points up to which an undecided core is sklearn's decision
+# A query retaining more voxels than QueryConfig.coarse_above clusters its big plains (a
+# field's lawns) on a lattice of cells this many voxels wide (0.4 m): every neighbour
+# within DBSCAN's eps or the sparse eps lies in a voxel's own cell or the next, so each
+# object lies within one connected piece of cells.
+_COARSE = 4
+_COARSE_BIG = 20_000  # voxels of a connected piece of cells that is summarised, not clustered
+_COARSE_SAMPLE = 2048  # voxels a coarse feature split decodes
+_DESCRIBE_SAMPLE = 1 << 16  # voxels a summary's focus and extent are read from
 
 
 @dataclass(frozen=True)
@@ -67,6 +75,11 @@ class QueryConfig:
     # the space between them at their height, are one object: the sides of a tractor
     # seen from two ways, whose faces between were seen edge-on or never (None: never).
     hidden_gap: float | None = 1.0
+    # Above this many retained voxels (a field's lawns for "tractor": a million), the
+    # big connected plains are split by features on 0.4 m cells and summarised, each
+    # one cluster; only what stands out of them by confidence, and everything small, is
+    # clustered voxel by voxel (:func:`_coarse_groups`; None: always voxel by voxel).
+    coarse_above: int | None = 200_000
 
     @classmethod
     def for_encoder(cls, settings: QuerySettings) -> QueryConfig:
@@ -343,7 +356,8 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
                    stack_gap: float = 0.45, voxel_size: float = 0.1,
                    sparse_eps: float | None = None,
                    clear: Callable[[NDArray[np.float64], float, float], NDArray[np.bool_]]
-                   | None = None, hidden_gap: float | None = None) -> list[Cluster]:
+                   | None = None, hidden_gap: float | None = None,
+                   coarse_above: int | None = None) -> list[Cluster]:
     """Retained voxels into object-sized clusters, most confident first.
 
     1. DBSCAN over voxel centres with each voxel weighted by how well it was seen
@@ -363,6 +377,9 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
        are joined (:func:`_join_parts`); with ``clear`` (was the space at these points
        seen clear between two heights?) and ``hidden_gap``, so are parts side by side
        with nothing ever seen between them.
+
+    With ``coarse_above`` and more points than that, big plains go through
+    :func:`_coarse_groups` instead of steps 1-4 (an approximation).
     """
     if len(points) == 0:
         return []
@@ -374,7 +391,7 @@ def cluster_voxels(points: NDArray[np.floating], kappa: NDArray[np.floating],
         return _cluster_voxels(np.asarray(points, np.float64), np.asarray(kappa, np.float64),
                                rows, eps, min_samples, hits, hits_full, features, split_cosine,
                                min_part, occupied, stack_gap, voxel_size, sparse_eps, clear,
-                               hidden_gap)
+                               hidden_gap, coarse_above)
 
 
 @cache
@@ -395,10 +412,65 @@ def _cluster_voxels(pts: NDArray[np.float64], kap: NDArray[np.float64],
                     occupied: Callable[[NDArray[np.float64]], NDArray[np.bool_]] | None,
                     stack_gap: float, voxel_size: float, sparse_eps: float | None,
                     clear: Callable[[NDArray[np.float64], float, float], NDArray[np.bool_]]
-                    | None, hidden_gap: float | None) -> list[Cluster]:
+                    | None, hidden_gap: float | None, coarse_above: int | None = None
+                    ) -> list[Cluster]:
     """:func:`cluster_voxels` on float64 points and confidences."""
     w = (np.ones(len(pts)) if hits is None
          else np.clip(np.asarray(hits, np.float64) / hits_full, 0.05, 1.0))
+
+    def exact(idx: NDArray[np.intp] | None) -> list[NDArray[np.intp]]:
+        """Steps 1-4 on the points ``idx`` (None: all), as indices into all of them."""
+        if idx is None:
+            return _exact_groups(pts, kap, w, eps, min_samples, features, split_cosine,
+                                 min_part, occupied, stack_gap, voxel_size, sparse_eps, clear,
+                                 hidden_gap)
+        if len(idx) == 0:
+            return []
+        sub = _subset_features(features, idx)
+        return [idx[g] for g in _exact_groups(pts[idx], kap[idx], w[idx], eps, min_samples,
+                                              sub, split_cosine, min_part, occupied,
+                                              stack_gap, voxel_size, sparse_eps, clear,
+                                              hidden_gap)]
+
+    coarse = coarse_above is not None and len(pts) > coarse_above and features is not None \
+        and max(eps, sparse_eps or 0.0) < _COARSE * voxel_size
+    if coarse:
+        assert features is not None
+        fine, summary = _coarse_groups(pts, kap, features, voxel_size, split_cosine,
+                                       min_part)
+        groups = exact(fine) + summary
+    else:
+        groups = exact(None)
+    groups = _absorb_fragments(groups, pts, kap, voxel_size)
+    # A summarised plain's focus and extent are read from a sample of it (its size,
+    # confidence, weight and centroid from all of it): quantiles of 300,000 voxels cost
+    # more than the rest of its clustering.
+    clusters = [_describe(g, pts, kap, w, rows, _DESCRIBE_SAMPLE if coarse else None)
+                for g in groups]
+    clusters.sort(key=lambda c: -c.confidence)
+    return clusters
+
+
+def _subset_features(features: NDArray[np.floating] | RowFeatures | None,
+                     idx: NDArray[np.intp]) -> NDArray[np.floating] | RowFeatures | None:
+    """The features of points ``idx`` (a RowFeatures of their rows: nothing decoded)."""
+    if features is None:
+        return None
+    if isinstance(features, RowFeatures):
+        return RowFeatures(features.vmap, features.rows[idx])
+    return np.asarray(features)[idx]
+
+
+def _exact_groups(pts: NDArray[np.float64], kap: NDArray[np.float64],
+                  w: NDArray[np.float64], eps: float, min_samples: int,
+                  features: NDArray[np.floating] | RowFeatures | None,
+                  split_cosine: float, min_part: int,
+                  occupied: Callable[[NDArray[np.float64]], NDArray[np.bool_]] | None,
+                  stack_gap: float, voxel_size: float, sparse_eps: float | None,
+                  clear: Callable[[NDArray[np.float64], float, float], NDArray[np.bool_]]
+                  | None, hidden_gap: float | None) -> list[NDArray[np.intp]]:
+    """Steps 1-4 of :func:`cluster_voxels`: the groups (indices of ``pts``), before
+    fragments are absorbed."""
     lattice = _Lattice.of(pts, eps, voxel_size)
     # DBSCAN counts weights against an integer: a fully seen voxel weighs two halves.
     labels = _dbscan(pts, 2 * w, eps, min_samples, lattice)
@@ -415,10 +487,204 @@ def _cluster_voxels(pts: NDArray[np.float64], kap: NDArray[np.float64],
     if occupied is not None:
         groups = _join_parts(groups, pts, occupied, stack_gap, features, split_cosine, eps,
                              voxel_size, means, clear, hidden_gap)
-    groups = _absorb_fragments(groups, pts, kap, voxel_size)
-    clusters = [_describe(g, pts, kap, w, rows) for g in groups]
-    clusters.sort(key=lambda c: -c.confidence)
-    return clusters
+    return groups
+
+
+def _coarse_groups(pts: NDArray[np.float64], kap: NDArray[np.float64],
+                   features: NDArray[np.floating] | RowFeatures, voxel: float,
+                   split_cosine: float, min_part: int, own_margin: float = 0.1
+                   ) -> tuple[NDArray[np.intp], list[NDArray[np.intp]]]:
+    """The points to cluster voxel by voxel (sorted) and the plains summarised, each one
+    group, of a query retaining a million voxels (a field's lawns).
+
+    The points fall into cells of :data:`_COARSE` voxels, and the cells into connected
+    pieces (cells touching by a face, an edge or a corner). A piece of at most
+    :data:`_COARSE_BIG` voxels is clustered voxel by voxel, as every object is. A
+    bigger one is split by features on its cells (:func:`_coarse_split`), as a cluster
+    is, into parts: those of object size are clustered voxel by voxel too, the rest
+    are plains. (A lawn's 0.4 m cells number a tenth of its voxels, and a split reads
+    2,048 of them, so a million voxels are never split one by one.) In each plain,
+    the cells more confident than the plain by ``own_margin``, with two rings of cells
+    around them, are clustered voxel by voxel too (a
+    tractor parked on the lawn): anything less confident than that, lying in the
+    plain's box, :func:`_absorb_fragments` would put back into the plain anyway. The
+    rest of a plain is one group: the lawn's mottling is never clustered. Cells a split
+    leaves between plains as crumbs are dropped, as :func:`_split_by_features` drops
+    its crumbs, unless more confident than their piece by ``own_margin``."""
+    from clue.mapping.kernels import lattice_labels
+
+    cell, keys = _coarse_cells(pts, voxel)
+    nc = len(keys)
+    deltas = _cell_deltas()
+    lab = lattice_labels(keys, deltas, None, 0.0)
+    assert lab is not None  # the cells are distinct
+    count = np.bincount(cell, minlength=nc).astype(np.float64)
+    ksum = np.bincount(cell, kap, minlength=nc)
+    per = np.bincount(lab, count)  # voxels of each piece
+    big = per > _COARSE_BIG
+    fine = ~big[lab]  # cells clustered voxel by voxel
+    if fine.all():
+        return np.arange(len(pts)), []
+    rep = np.full(nc, len(pts), np.intp)  # each cell's first point, whose feature it shows
+    np.minimum.at(rep, cell, np.arange(len(pts)))
+    parts = [part for b in np.flatnonzero(big).tolist()
+             for part in _coarse_split(np.flatnonzero(lab == b), cell, rep, keys, deltas, count,
+                                       features, split_cosine, min_part)]
+    # A part of object size (a path between two lawns) is clustered voxel by voxel.
+    plains = [part for part in parts if count[part].sum() > _COARSE_BIG]
+    for part in parts:
+        if count[part].sum() <= _COARSE_BIG:
+            fine[part] = True
+    plain = np.full(nc, -1, np.intp)
+    # the confidence a cell must exceed by own_margin to stand out: its plain's, or its
+    # piece's where it lies in none
+    ref = (np.bincount(lab, ksum) / np.maximum(per, 1.0))[lab]
+    for j, part in enumerate(plains):
+        plain[part] = j
+        ref[part] = ksum[part].sum() / count[part].sum()
+    cmean = ksum / np.maximum(count, 1.0)
+    hot = ~fine & (cmean > ref + own_margin)
+    # A cell on the edge of a more confident plain that the split gave to its neighbour
+    # (a strip between two lawns) joins the plain it is as confident as.
+    for _ in range(3):
+        hot = _join_neighbour(hot, plain, ref, cmean, keys, deltas, own_margin)
+    fine |= _grow(_grow(hot, keys, deltas), keys, deltas)
+    kind = np.where(fine, -2, plain)[cell]  # -2: voxel by voxel; -1: a crumb, dropped
+    summary = [g for j in range(len(plains)) if len(g := np.flatnonzero(kind == j))]
+    return np.flatnonzero(kind == -2), summary
+
+
+def _coarse_cells(pts: NDArray[np.float64], voxel: float
+                  ) -> tuple[NDArray[np.intp], NDArray[np.int64]]:
+    """Each point's coarse cell (an index) and the cells' packed keys, ascending.
+    Counted on a dense grid of the cells where it is small (a sort of a million keys
+    costs a tenth of a second)."""
+    ijk = np.floor_divide(np.floor(pts / voxel).astype(np.int64), _COARSE)
+    lo = ijk.min(axis=0)
+    span = ijk.max(axis=0) - lo + 1
+    total = int(np.prod(span))
+    if total > 1 << 23:
+        keys, inv = np.unique(pack_keys(ijk), return_inverse=True)
+        return np.asarray(inv, np.intp).ravel(), keys
+    shape = (int(span[0]), int(span[1]), int(span[2]))
+    lin = np.ravel_multi_index(tuple((ijk - lo).T), shape)
+    occupied = np.bincount(lin, minlength=total) > 0
+    ids = np.cumsum(occupied) - 1
+    cells = np.flatnonzero(occupied)
+    # x-major, as pack_keys packs: the keys come out ascending
+    cijk = np.stack(np.unravel_index(cells, shape), axis=1) + lo
+    return ids[lin].astype(np.intp), pack_keys(cijk)
+
+
+@cache
+def _cell_deltas() -> NDArray[np.int64]:
+    """The packed-key offsets of a cell's 26 neighbours and itself."""
+    g = np.arange(-1, 2)
+    off = np.stack(np.meshgrid(g, g, g, indexing="ij"), -1).reshape(-1, 3)
+    return (pack_keys(off) - pack_keys(np.zeros((1, 3), np.int64))).astype(np.int64)
+
+
+def _grow(mark: NDArray[np.bool_], keys: NDArray[np.int64], deltas: NDArray[np.int64]
+          ) -> NDArray[np.bool_]:
+    """``mark`` with every neighbour of a marked cell (``keys`` ascending) marked."""
+    out = mark.copy()
+    at = keys[mark]
+    for d in deltas.tolist():
+        pos = np.minimum(np.searchsorted(keys, at + d), len(keys) - 1)
+        out[pos[keys[pos] == at + d]] = True
+    return out
+
+
+def _join_neighbour(hot: NDArray[np.bool_], plain: NDArray[np.intp], ref: NDArray[np.float64],
+                    cmean: NDArray[np.float64], keys: NDArray[np.int64],
+                    deltas: NDArray[np.int64], own_margin: float) -> NDArray[np.bool_]:
+    """``hot`` less the hot cells that a neighbouring cell's plain is confident enough
+    for (within ``own_margin``); those move to that plain (``plain``, ``ref``: each
+    cell's plain and its confidence, updated in place)."""
+    at = np.flatnonzero(hot)
+    if len(at) == 0:
+        return hot
+    best = np.full(len(at), -np.inf)
+    host = np.full(len(at), -1, np.intp)
+    for d in deltas.tolist():
+        pos = np.minimum(np.searchsorted(keys, keys[at] + d), len(keys) - 1)
+        ok = (keys[pos] == keys[at] + d) & (plain[pos] >= 0) & ~hot[pos]
+        better = ok & (ref[pos] > best)
+        best[better], host[better] = ref[pos[better]], pos[better]
+    move = (host >= 0) & (cmean[at] <= best + own_margin)
+    plain[at[move]], ref[at[move]] = plain[host[move]], best[move]
+    out = hot.copy()
+    out[at[move]] = False
+    return out
+
+
+def _coarse_split(cells: NDArray[np.intp], cell: NDArray[np.intp], rep: NDArray[np.intp],
+                  keys: NDArray[np.int64], deltas: NDArray[np.int64],
+                  count: NDArray[np.float64], features: NDArray[np.floating] | RowFeatures,
+                  split_cosine: float, min_part: int, depth: int = 0
+                  ) -> list[NDArray[np.intp]]:
+    """:func:`_split_by_features` on coarse cells: two kinds found on a sample of the
+    cells' voxels, each cell of the kind its first voxel is nearer, each kind's pieces
+    of at least ``min_part`` cells (most of its cells) split again, down to pieces of
+    object size (``count``: each cell's voxels), which are clustered voxel by voxel."""
+    if len(cells) < 2 * min_part or depth >= 3 or count[cells].sum() <= _COARSE_BIG:
+        return [cells]
+    inside = np.zeros(len(keys), bool)
+    inside[cells] = True
+    vox = np.flatnonzero(inside[cell])
+    sub = vox[np.linspace(0, len(vox) - 1, min(len(vox), _COARSE_SAMPLE)).astype(np.intp)]
+    kinds = _two_kinds(np.asarray(features[sub], np.float32))
+    if kinds is None:
+        return [cells]
+    ca, cb = kinds
+    if float(ca @ cb) / max(float(np.linalg.norm(ca) * np.linalg.norm(cb)), 1e-9) \
+            >= split_cosine:
+        return [cells]
+    side = _nearer(features, rep[cells], cb - ca)
+    if min(int(side.sum()), int((~side).sum())) < min_part:
+        return [cells]
+    from clue.mapping.kernels import lattice_labels
+
+    out: list[NDArray[np.intp]] = []
+    for part in (cells[~side], cells[side]):
+        lab = lattice_labels(keys[part], deltas, None, 0.0)
+        assert lab is not None
+        pieces = [p for p in _groups(lab) if len(p) >= min_part]
+        if sum(len(p) for p in pieces) < 0.7 * len(part):
+            return [cells]
+        for p in pieces:
+            out += _coarse_split(part[p], cell, rep, keys, deltas, count, features,
+                                 split_cosine, min_part, depth + 1)
+    return out
+
+
+def _two_kinds(f: NDArray[np.float32]) -> tuple[NDArray[np.float32], NDArray[np.float32]] | None:
+    """The means of the two kinds of rows ``f`` (2-means on their directions from the
+    two most different rows, as :func:`_split_by_features` finds them); None: one kind."""
+    from clue.mapping.kernels import side_means
+
+    f = f / np.maximum(np.linalg.norm(f, axis=1, keepdims=True), 1e-6)
+    a = int(np.argmin(f @ f.mean(axis=0)))
+    b = int(np.argmin(f @ f[a]))
+    ca, cb = f[a].copy(), f[b].copy()
+    side = np.zeros(len(f), bool)
+    for _ in range(10):
+        new = (f @ cb) > (f @ ca)
+        if new.sum() in (0, len(f)):
+            return None
+        ca, cb = side_means(f, new)
+        if np.array_equal(new, side):
+            break
+        side = new
+    return ca, cb
+
+
+def _nearer(features: NDArray[np.floating] | RowFeatures, idx: NDArray[np.intp],
+            v: NDArray[np.float32]) -> NDArray[np.bool_]:
+    """Whether each point ``idx``'s feature points along ``v`` (a positive product)."""
+    if isinstance(features, RowFeatures):
+        return np.asarray(features.cosines(idx, v)[0] > 0, bool)
+    return np.asarray(np.asarray(features[idx], np.float32) @ v > 0, bool)
 
 
 @dataclass(frozen=True)
@@ -950,12 +1216,19 @@ def _label_pairs(pairs: NDArray[np.intp], n: int) -> NDArray[np.intp]:
 
 
 def _describe(g: NDArray[np.intp], pts: NDArray[np.float64], kap: NDArray[np.float64],
-              w: NDArray[np.float64], rows: NDArray[np.intp]) -> Cluster:
+              w: NDArray[np.float64], rows: NDArray[np.intp], sample: int | None = None
+              ) -> Cluster:
+    """``g`` as a cluster; with ``sample``, a group larger than that has its focus and
+    extent read from that many of its voxels, evenly spread."""
     p, k, wt = pts[g], kap[g], w[g]
     # Confidence-weighted centroid: voxels where a patch bled onto the wall or floor
     # behind an object are retained with lower confidence, and pull the centre less.
     cw = np.square(k) * wt
     cen = (p * cw[:, None]).sum(axis=0) / max(cw.sum(), 1e-12)
+    size, mean_k, weight = len(g), float(k.mean()), float(wt.sum())
+    if sample is not None and len(g) > sample:
+        pick = np.linspace(0, len(g) - 1, sample).astype(np.intp)
+        p, k, wt, cw = p[pick], k[pick], wt[pick], cw[pick]
     # Focus: among the most confident half, a well-seen voxel near their weighted
     # median, so it sits on the object itself: on a solid part of it, not on a voxel
     # that a thin rail only grazes (a marker there would land on the wall behind).
@@ -967,12 +1240,12 @@ def _describe(g: NDArray[np.intp], pts: NDArray[np.float64], kap: NDArray[np.flo
     lo = np.quantile(p, 0.03, axis=0) if len(p) > 10 else p.min(axis=0)
     hi = np.quantile(p, 0.97, axis=0) if len(p) > 10 else p.max(axis=0)
     ext = hi - lo + 0.1  # voxel centres: add one voxel of thickness
-    return Cluster(centroid=(float(cen[0]), float(cen[1]), float(cen[2])), size=len(g),
-                   confidence=float(k.mean()), rows=rows[g],
+    return Cluster(centroid=(float(cen[0]), float(cen[1]), float(cen[2])), size=size,
+                   confidence=mean_k, rows=rows[g],
                    focus=(float(focus[0]), float(focus[1]), float(focus[2])),
                    extent=(float(ext[0]), float(ext[1]), float(ext[2])),
                    base_z=float(max(lo[2] - 0.05, 0.0)), top_z=float(hi[2] + 0.05),
-                   weight=float(wt.sum()))
+                   weight=weight)
 
 
 def _weighted_median(v: NDArray[np.float64], w: NDArray[np.float64]) -> float:
@@ -1015,7 +1288,7 @@ def query_map(vmap: VoxelMap, concept: str, text: NDArray[np.floating],
                                   np.floor(p / vmap.voxel_size).astype(np.int64)) >= 0,
                               stack_gap=config.stack_gap, voxel_size=vmap.voxel_size,
                               sparse_eps=config.sparse_eps, clear=clear,
-                              hidden_gap=config.hidden_gap)
+                              hidden_gap=config.hidden_gap, coarse_above=config.coarse_above)
     return QueryResult(concept=concept, confidence=kappa, retained=retained, clusters=clusters)
 
 
