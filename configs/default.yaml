@@ -20,7 +20,7 @@ grounding:
   query: null
   min_confidence: 0.75
   view_distance: 1.2
-  max_view_distance: 3.0
+  max_view_distance: 2.4
   clearance: 0.1
   max_weak: 3
   weak_min: 0.6

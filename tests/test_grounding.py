@@ -705,3 +705,15 @@ def test_purity_counts_a_kind_of_the_queried_category() -> None:
     assert _kind_of("bin", "bin") and _kind_of("bookshelf", "shelf")
     assert not _kind_of("cabin", "bin") and not _kind_of("chair", "armchair")
     assert not _kind_of("backpack", "bag") and not _kind_of("table", "hall table")
+
+
+def test_a_viewpoint_is_planned_no_further_than_a_label_is_read_from() -> None:
+    """Planned up to 3.7 m off a big thing so that it fits in view, a viewpoint left its
+    label unreadable (the simulated VLM, as a camera, reads details within 2.5 m of
+    things up to a metre across): the planner's farthest ideal stays inside that."""
+    import inspect
+
+    from clue.vlm.sim import SimVLM
+
+    reads = inspect.signature(SimVLM).parameters["detail_range"].default
+    assert GroundingConfig().max_view_distance < reads

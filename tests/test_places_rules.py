@@ -490,3 +490,12 @@ def test_a_drive_to_a_place_whose_centre_is_blocked_tries_another_spot_in_it(
         assert goals and all(math.dist(g, (2.5, 0.6)) >= 1.5 for g in goals)
         out = ex.execute(Goto(name="goto", region=place))
         assert out.ok, out.summary
+
+
+def test_the_sim_vlm_takes_the_noun_a_question_asks_for_not_a_verb() -> None:
+    from clue.vlm.sim import _question_words, _subject
+
+    q = "Does it hold a spade or a shovel?"
+    assert _subject(q, _question_words(q)) == "spade"  # not "hold"
+    q = "Is there a handheld radio in the cab?"
+    assert _subject(q, _question_words(q)) == "radio"

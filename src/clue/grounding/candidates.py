@@ -28,7 +28,9 @@ from clue.planning.tour import plan_tour
 class GroundingConfig:
     """``min_confidence`` is the paper's lambda (on a cluster's mean confidence);
     ``view_distance`` how far from a small candidate the robot should stand to inspect
-    it (bigger objects get up to ``max_view_distance``, so they fit in view);
+    it (bigger objects get up to ``max_view_distance``, so they fit in view, but no
+    further than a label is read from: planned 2.7-3.7 m off, a shelf's, a cabinet's and
+    a life jacket's labels came back "too far away", each look wasted);
     ``clearance`` is kept between a standing robot and anything occupied or unseen on
     top of its radius, as the map's grid is an estimate of the real one.
     ``max_weak`` clusters below lambda, or more than ``relative_margin`` below the
@@ -40,7 +42,7 @@ class GroundingConfig:
     query: QueryConfig | None = None
     min_confidence: float = 0.75
     view_distance: float = 1.2
-    max_view_distance: float = 3.0
+    max_view_distance: float = 2.4
     clearance: float = 0.1
     max_weak: int = 3
     weak_min: float = 0.6

@@ -572,6 +572,36 @@ def _is_asked(name: str, asked: set[str]) -> bool:
     return any(lexicon.kind_of(head, lexicon.singular(w)) for w in asked if w != head)
 
 
+_DETERMINERS = frozenset({"a", "an", "the", "any", "some", "this", "that", "each", "no"})
+_PRONOUNS = frozenset({"it", "they", "you", "i", "we", "he", "she", "one"})
+
+
+def _subject(question: str, asked: set[str]) -> str:
+    """The thing a question asks about: the head (last noun) of its first noun phrase
+    after a determiner ("does it hold a spade?" asks for a spade, "is a handheld radio
+    in the cab?" for a radio), else its first noun not right after a pronoun (after one
+    it is a verb: "hold"), else its first noun."""
+    words = re.findall(r"[a-z]+", question.lower())
+
+    def noun(w: str) -> bool:
+        return w in asked and lexicon.index_of(lexicon.singular(w)) is not None
+
+    for k, w in enumerate(words):
+        if w not in _DETERMINERS:
+            continue
+        phrase = []
+        for x in words[k + 1:k + 4]:
+            if x not in asked:
+                break
+            phrase.append(x)
+        head = next((x for x in reversed(phrase) if noun(x)), "")
+        if head:
+            return head
+    nouns = [(i, w) for i, w in enumerate(words) if noun(w)]
+    return next((w for i, w in nouns if i == 0 or words[i - 1] not in _PRONOUNS),
+                nouns[0][1] if nouns else "")
+
+
 def _reply_to(question: str, obj: SceneObject, target: SeenObject, on_it: list[SeenObject],
               others: list[SeenObject], marked: bool = True) -> str:
     """The reply's first sentence: the question answered from what the view shows. Asked
@@ -597,8 +627,7 @@ def _reply_to(question: str, obj: SceneObject, target: SeenObject, on_it: list[S
     # The thing asked about: the question's first noun ("is a handheld radio in the
     # cab?" asks for a radio; the cab is where). None in view is said so, not left
     # unsaid: a VLM asked for a radio says it sees none.
-    subject = next((w for w in re.findall(r"[a-z]+", question.lower())
-                    if w in asked and lexicon.index_of(lexicon.singular(w)) is not None), "")
+    subject = _subject(question, asked)
     described = set(re.findall(r"[a-z]+", " ".join(
         [obj.appearance, *(o.description for o in (target, *on_it, *others))]).lower()))
     if subject and not {subject, lexicon.singular(subject)} & described and not any(
