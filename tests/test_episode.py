@@ -458,6 +458,19 @@ def test_a_drop_spot_keeps_off_the_spots_the_robot_looks_from() -> None:
         assert float(np.linalg.norm(again - spot)) >= 0.9
 
 
+def _holding(ep: Episode, name: str, at: tuple[float, float], stand: tuple[float, float],
+             focus_z: float, extent: tuple[float, float, float]) -> None:
+    """The robot, having looked round, stands at ``stand`` and grasps the map candidate
+    ``name`` at ``at`` (a node of the given size)."""
+    ex, g = ep.executor, ep.state.graph
+    ep.lmap.add_outcome(ep.robot.look_around())
+    assert ep.robot.goto(np.array(stand)).success
+    ex.update_robot()
+    g.add_object(name, at)
+    g.set(name, role="candidate", status="unverified", focus=(*at, focus_z), extent=extent)
+    assert ex.execute(Grasp(name="grasp", object=name)).ok
+
+
 def test_a_big_held_thing_is_put_down_clear_of_the_robot() -> None:
     """Set down 0.7 m off, a tarp 0.8 m across lay where the robot stood ("the spot is
     where the robot stands", four places in a row by one player): the spot chosen
@@ -465,13 +478,7 @@ def test_a_big_held_thing_is_put_down_clear_of_the_robot() -> None:
     ep, world = _episode(_Querier())
     with world:
         ex, g = ep.executor, ep.state.graph
-        ep.lmap.add_outcome(ep.robot.look_around())
-        assert ep.robot.goto(np.array([2.6, 3.0])).success
-        ex.update_robot()
-        g.add_object("tarp_1", (4.5, 3.0))
-        g.set("tarp_1", role="candidate", status="unverified", focus=(4.5, 3.0, 0.9),
-              extent=(0.8, 0.8, 1.0))
-        assert ex.execute(Grasp(name="grasp", object="tarp_1")).ok
+        _holding(ep, "tarp_1", (4.5, 3.0), (2.6, 3.0), 0.9, (0.8, 0.8, 1.0))
         here = ex.robot_xy()
         g.add_region("here", (float(here[0]), float(here[1])))
         spot = ex._place_spot("here")
@@ -487,13 +494,7 @@ def test_placing_next_to_a_big_thing_counts_from_its_edge() -> None:
     ep, world = _episode(_Querier())
     with world:
         ex, g = ep.executor, ep.state.graph
-        ep.lmap.add_outcome(ep.robot.look_around())
-        assert ep.robot.goto(np.array([2.5, 1.5])).success
-        ex.update_robot()
-        g.add_object("mug_1", (2.5, 0.6))
-        g.set("mug_1", role="candidate", status="unverified", focus=(2.5, 0.6, 0.8),
-              extent=(0.1, 0.1, 0.1))
-        assert ex.execute(Grasp(name="grasp", object="mug_1")).ok
+        _holding(ep, "mug_1", (2.5, 0.6), (2.5, 1.5), 0.8, (0.1, 0.1, 0.1))
         x, y = (float(v) for v in ex.robot_xy())
         for name, side, ok in (("big", 1.6, True), ("small", 0.2, False)):
             g.add_object(name, (x + 2.4, y))
@@ -508,13 +509,7 @@ def test_a_drive_with_something_in_hand_offers_a_drop_spot_where_it_ends() -> No
     ep, world = _episode(_Querier())
     with world:
         ex, g = ep.executor, ep.state.graph
-        ep.lmap.add_outcome(ep.robot.look_around())
-        assert ep.robot.goto(np.array([2.5, 1.5])).success
-        ex.update_robot()
-        g.add_object("mug_1", (2.5, 0.6))
-        g.set("mug_1", role="candidate", status="unverified", focus=(2.5, 0.6, 0.8),
-              extent=(0.1, 0.1, 0.1))
-        assert ex.execute(Grasp(name="grasp", object="mug_1")).ok
+        _holding(ep, "mug_1", (2.5, 0.6), (2.5, 1.5), 0.8, (0.1, 0.1, 0.1))
         g.add_region("far_end", (5.0, 2.0))
         g.set("far_end", role="viewpoint", status="open")
         assert ex.execute(Goto(name="goto", region="far_end")).ok
