@@ -277,3 +277,25 @@ def test_a_world_dropped_unclosed_leaves_another_world_s_camera_working() -> Non
     assert np.array_equal(west, fresh.render(Pose2D(1.0, 2.0, math.pi)).rgb)
     kept.close()
     fresh.close()
+
+
+def test_a_camera_dropped_away_from_its_context_s_thread_neither_raises_nor_frees() -> None:
+    """A camera whose context is current on another thread (a served simulator renders on
+    its own) cannot be freed from this one: its destructor once raised EGL_BAD_ACCESS."""
+    import gc
+    import sys
+    import threading
+
+    world = SimWorld(load_scene(TINY))
+    t = threading.Thread(target=lambda: world.render(Pose2D(1.0, 2.0, 0.0)))
+    t.start()
+    t.join()
+    seen: list[object] = []
+    old = sys.unraisablehook
+    sys.unraisablehook = seen.append
+    try:
+        del world
+        gc.collect()
+    finally:
+        sys.unraisablehook = old
+    assert seen == []

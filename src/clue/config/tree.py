@@ -178,6 +178,7 @@ BOUNDS: dict[str, Bound] = {
     "grounding.query.min_part": _b(1, 100_000, "voxels"),
     "grounding.query.stack_gap": _b(0.0, 10.0, "m"),
     "grounding.query.sparse_eps": _b(0.01, 5.0, "m"),
+    "grounding.query.coarse_above": _b(1, 10**10, "voxels"),
     "grounding.query.hidden_gap": _b(0.0, 20.0, "m"),
     "grounding.min_confidence": _FRACTION,
     "grounding.view_distance": _b(0.1, 20.0, "m"),

@@ -167,6 +167,10 @@ def optical_pose(position: NDArray[np.float64], yaw: float, pitch: float = 0.0
     return m
 
 
+# GL contexts and their objects a destructor could not free in their own context.
+_UNFREED: list[object] = []
+
+
 class Camera:
     """An offscreen RGB-D + instance camera over a :class:`SceneModel`.
 
@@ -278,8 +282,16 @@ class Camera:
         # the MjrContext's own destructor they are freed in whichever context is current,
         # another camera's, whose framebuffer goes with them (its pictures then stop
         # changing).
-        if not getattr(self, "_closed", True):
+        if getattr(self, "_closed", True):
+            return
+        try:
             self.close()
+        except Exception:  # a destructor must not raise
+            # Its context is current on another thread (a served simulator's): freeing from
+            # here cannot work, and in this thread's context would take another camera's
+            # buffers. Kept alive instead, as the process's small leak.
+            self._closed = True
+            _UNFREED.append((self._con, self._ctx))
 
     def __enter__(self) -> Camera:
         return self
