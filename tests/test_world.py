@@ -287,7 +287,7 @@ def test_a_camera_dropped_away_from_its_context_s_thread_neither_raises_nor_free
     import threading
 
     world = SimWorld(load_scene(TINY))
-    t = threading.Thread(target=lambda: world.render(Pose2D(1.0, 2.0, 0.0)))
+    t = threading.Thread(target=world.render, args=(Pose2D(1.0, 2.0, 0.0),))
     t.start()
     t.join()
     seen: list[object] = []
