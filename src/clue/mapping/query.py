@@ -633,10 +633,11 @@ def _coarse_split(cells: NDArray[np.intp], cell: NDArray[np.intp], rep: NDArray[
     inside[cells] = True
     vox = np.flatnonzero(inside[cell])
     sub = vox[np.linspace(0, len(vox) - 1, min(len(vox), _COARSE_SAMPLE)).astype(np.intp)]
-    kinds = _two_kinds(np.asarray(features[sub], np.float32))
+    f = np.asarray(features[sub], np.float32)
+    kinds = _two_kinds(f / np.maximum(np.linalg.norm(f, axis=1, keepdims=True), 1e-6))
     if kinds is None:
         return [cells]
-    ca, cb = kinds
+    ca, cb, _ = kinds
     if float(ca @ cb) / max(float(np.linalg.norm(ca) * np.linalg.norm(cb)), 1e-9) \
             >= split_cosine:
         return [cells]
@@ -658,12 +659,13 @@ def _coarse_split(cells: NDArray[np.intp], cell: NDArray[np.intp], rep: NDArray[
     return out
 
 
-def _two_kinds(f: NDArray[np.float32]) -> tuple[NDArray[np.float32], NDArray[np.float32]] | None:
-    """The means of the two kinds of rows ``f`` (2-means on their directions from the
-    two most different rows, as :func:`_split_by_features` finds them); None: one kind."""
+def _two_kinds(f: NDArray[np.float32]
+               ) -> tuple[NDArray[np.float32], NDArray[np.float32], NDArray[np.bool_]] | None:
+    """2-means of unit rows ``f`` from their two most different rows (deterministic, no
+    random restarts): the two kinds' means and which rows are of the second; None: one
+    kind. What :func:`_split_by_features` and :func:`_coarse_split` both split by."""
     from clue.mapping.kernels import side_means
 
-    f = f / np.maximum(np.linalg.norm(f, axis=1, keepdims=True), 1e-6)
     a = int(np.argmin(f @ f.mean(axis=0)))
     b = int(np.argmin(f @ f[a]))
     ca, cb = f[a].copy(), f[b].copy()
@@ -676,7 +678,7 @@ def _two_kinds(f: NDArray[np.float32]) -> tuple[NDArray[np.float32], NDArray[np.
         if np.array_equal(new, side):
             break
         side = new
-    return ca, cb
+    return ca, cb, side
 
 
 def _nearer(features: NDArray[np.floating] | RowFeatures, idx: NDArray[np.intp],
@@ -1141,8 +1143,6 @@ def _split_by_features(idx: NDArray[np.intp], pts: NDArray[np.float64],
     known (a part's, from the split it came from: its rows are not decoded again)."""
     if len(idx) < 2 * min_part or depth >= 3:
         return [idx]
-    from clue.mapping.kernels import side_means
-
     sampled = len(idx) > _SPLIT_SAMPLE and isinstance(features, RowFeatures)
     sub = idx[np.linspace(0, len(idx) - 1, _SPLIT_SAMPLE).astype(np.intp)] if sampled else idx
     if unit is not None and not sampled:
@@ -1150,19 +1150,10 @@ def _split_by_features(idx: NDArray[np.intp], pts: NDArray[np.float64],
     else:
         f = np.asarray(features[sub], np.float32)
         f = f / np.maximum(np.linalg.norm(f, axis=1, keepdims=True), 1e-6)
-    # 2-means from the two most different voxels (deterministic, no random restarts).
-    a = int(np.argmin(f @ f.mean(axis=0)))
-    b = int(np.argmin(f @ f[a]))
-    ca, cb = f[a].copy(), f[b].copy()
-    side = np.zeros(len(f), bool)
-    for _ in range(10):
-        new = (f @ cb) > (f @ ca)
-        if new.sum() in (0, len(f)):
-            return [idx]
-        ca, cb = side_means(f, new)
-        if np.array_equal(new, side):
-            break
-        side = new
+    kinds = _two_kinds(f)
+    if kinds is None:
+        return [idx]
+    ca, cb, side = kinds
     na, nb = np.linalg.norm(ca), np.linalg.norm(cb)
     cos = float(ca @ cb) / max(float(na * nb), 1e-9)
     if sampled:  # nearer to cb's direction than to ca's, for every voxel of the group
